@@ -1,0 +1,49 @@
+#include "cli/commands.h"
+
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+#include <stdexcept>
+
+#include "api/cell_writer.h"
+#include "api/reachability_writer.h"
+#include "api/request_error.h"
+#include "api/request_reader.h"
+#include "planning/reach/reachability.h"
+
+namespace reachgraph::cli {
+
+std::string readInput(const std::string& path) {
+  if (path == "-") {
+    return std::string(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+  }
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw std::runtime_error("cannot open " + path);
+  std::ostringstream bytes;
+  bytes << file.rdbuf();
+  return bytes.str();
+}
+
+int runCells(std::ostream& out) {
+  out << api::cellsJson().dump(2) << "\n";
+  return kExitOk;
+}
+
+int runCheck(const std::string& path, std::ostream& out, std::ostream& err) {
+  api::ReadRequest read;
+  try {
+    read = api::parsePlanRequest(readInput(path));
+  } catch (const api::RequestError& error) {
+    out << api::problemJson(error).dump(2) << "\n";
+    err << "reachgraph check: " << path << ": " << error.what() << "\n";
+    return kExitBadRequest;
+  }
+  for (const auto& warning : read.warnings) {
+    err << "warning: " << warning.pointer << ": " << warning.message << "\n";
+  }
+  out << api::reachabilityJson(checkReachability(read.request)).dump(2) << "\n";
+  return kExitOk;
+}
+
+}  // namespace reachgraph::cli

@@ -1,0 +1,24 @@
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+namespace reachgraph::cli {
+
+/// Exit statuses shared by every command.
+enum ExitStatus : int {
+  kExitOk = 0,
+  kExitInternal = 1,    ///< an internal failure or the time limit
+  kExitBadRequest = 2,  ///< the request breaks the contract; the errors were printed
+};
+
+/// `reachgraph cells`: the built-in cells as JSON.
+int runCells(std::ostream& out);
+
+/// `reachgraph check FILE`: reachability of each target by each arm.
+int runCheck(const std::string& path, std::ostream& out, std::ostream& err);
+
+/// The bytes of a file, or of standard input for "-". Throws std::runtime_error.
+std::string readInput(const std::string& path);
+
+}  // namespace reachgraph::cli

@@ -1,0 +1,20 @@
+# The planning library: geometry, robots, kinematics, collision, planners.
+# No JSON and no HTTP here; third parties stay PRIVATE where our headers allow.
+add_library(reachgraph_planning
+  geometry/shape.cc
+  geometry/mesh_loader.cc
+  scene/grasps.cc
+  kinematics/kinematic_chain.cc
+  kinematics/inverse_kinematics.cc
+  kinematics/ur_inverse_kinematics.cc
+  kinematics/numeric_inverse_kinematics.cc
+  robot/robot_model.cc
+  robot/builtin_cells.cc
+  collision/collision_world.cc
+  collision/detail/fcl_geometry.cc
+  reach/reachability.cc
+)
+target_include_directories(reachgraph_planning PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(reachgraph_planning
+  PUBLIC Eigen3::Eigen
+  PRIVATE reachgraph_warnings fcl urdfdom::urdfdom_model assimp::assimp reachgraph_ompl)

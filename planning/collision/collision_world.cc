@@ -1,0 +1,259 @@
+#include "planning/collision/collision_world.h"
+
+#include <cstdint>
+#include <stdexcept>
+
+#include <fcl/fcl.h>
+
+#include "planning/collision/detail/fcl_geometry.h"
+
+namespace reachgraph {
+
+namespace {
+
+using fcl::CollisionObjectd;
+
+struct BodyGeometry {
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  int frame = 0;
+  Pose X_FS = Pose::Identity();
+  bool is_hand = false;
+};
+
+struct RobotGeometry {
+  KinematicChain chain;
+  Pose X_WB = Pose::Identity();
+  std::vector<BodyGeometry> bodies;
+  std::vector<std::vector<char>> allowed;  // allowed[i][j]: never checked
+};
+
+// Scene objects carry their identity in FCL's user data: an index into
+// either the fixed list or the request's object list.
+struct ObjectTag {
+  bool fixed = false;
+  int index = 0;
+};
+
+// A posed robot body for one query.
+struct PosedBody {
+  CollisionObjectd object;
+  bool is_hand;
+  bool is_held;
+  int frame;
+};
+
+bool narrowPhase(const CollisionObjectd* a, const CollisionObjectd* b) {
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  return fcl::collide(a, b, request, result) > 0;
+}
+
+const ObjectTag* tagOf(CollisionObjectd* a, CollisionObjectd* b, CollisionObjectd** query) {
+  if (a->getUserData() != nullptr) {
+    *query = b;
+    return static_cast<const ObjectTag*>(a->getUserData());
+  }
+  *query = a;
+  return static_cast<const ObjectTag*>(b->getUserData());
+}
+
+struct FixedQuery {
+  bool collect = false;
+  bool hit = false;
+  std::vector<int>* hits = nullptr;
+};
+
+bool fixedCallback(CollisionObjectd* a, CollisionObjectd* b, void* data) {
+  auto* query = static_cast<FixedQuery*>(data);
+  CollisionObjectd* body;
+  const ObjectTag* tag = tagOf(a, b, &body);
+  if (query->collect) {
+    for (int seen : *query->hits)
+      if (seen == tag->index) return false;
+  }
+  if (!narrowPhase(body, tag == a->getUserData() ? a : b)) return false;
+  query->hit = true;
+  if (query->collect) query->hits->push_back(tag->index);
+  return !query->collect;  // true stops the traversal
+}
+
+struct RemovableQuery {
+  const RobotCheckOptions* options = nullptr;
+  RobotContacts* contacts = nullptr;
+  bool body_is_hand = false;
+  int skip_object = -1;  // the object the robot holds
+};
+
+bool removableCallback(CollisionObjectd* a, CollisionObjectd* b, void* data) {
+  auto* query = static_cast<RemovableQuery*>(data);
+  CollisionObjectd* body;
+  const ObjectTag* tag = tagOf(a, b, &body);
+  CollisionObjectd* object = tag == a->getUserData() ? a : b;
+  const int index = tag->index;
+  if (index == query->skip_object) return false;
+  if (query->options->present && !query->options->present->contains(index)) return false;
+  RobotContacts& contacts = *query->contacts;
+  if (index == query->options->grasp_object) {
+    bool& flag = query->body_is_hand ? contacts.grasp_object_by_hand : contacts.grasp_object_by_arm;
+    if (!flag && narrowPhase(body, object)) flag = true;
+    return false;
+  }
+  if (contacts.removable.contains(index)) return false;
+  if (narrowPhase(body, object)) contacts.removable.insert(index);
+  return false;  // the whole set, never the first one found
+}
+
+}  // namespace
+
+struct CollisionWorld::Impl {
+  std::vector<RobotGeometry> robots;
+  std::vector<std::string> fixed_ids;
+  std::vector<std::unique_ptr<CollisionObjectd>> fixed_objects;
+  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> object_geometry;  // per request object
+  std::vector<std::unique_ptr<CollisionObjectd>> removable_objects;
+  std::vector<ObjectTag> fixed_tags;
+  std::vector<ObjectTag> object_tags;
+  fcl::DynamicAABBTreeCollisionManagerd fixed_manager;
+  fcl::DynamicAABBTreeCollisionManagerd removable_manager;
+  int object_count = 0;
+
+  void poseBodies(int robot, const Eigen::VectorXd& q, const std::optional<HeldObject>& held,
+                  std::vector<PosedBody>* posed) const {
+    const RobotGeometry& geometry = robots.at(robot);
+    thread_local std::vector<Pose> X_BF;
+    geometry.chain.framePoses(q, &X_BF);
+    posed->clear();
+    posed->reserve(geometry.bodies.size() + 1);
+    for (const BodyGeometry& body : geometry.bodies) {
+      posed->push_back(PosedBody{CollisionObjectd(body.geometry, geometry.X_WB * X_BF[body.frame] * body.X_FS),
+                                 body.is_hand, false, body.frame});
+    }
+    if (held) {
+      if (held->object < 0 || held->object >= object_count) throw std::invalid_argument("held object out of range");
+      const Pose X_WT = geometry.X_WB * X_BF.back() * geometry.chain.tipOffset();
+      posed->push_back(PosedBody{CollisionObjectd(object_geometry[held->object], X_WT * held->X_TO), false, true,
+                                 geometry.chain.dof()});
+    }
+  }
+};
+
+CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>& objects)
+    : impl_(std::make_unique<Impl>()) {
+  for (const RobotModel& model : cell.robots) {
+    RobotGeometry geometry;
+    geometry.chain = model.chain;
+    geometry.X_WB = model.X_WB;
+    for (const CollisionBody& body : model.bodies) {
+      geometry.bodies.push_back(
+          BodyGeometry{detail::makeFclGeometry(body.shape), body.frame, body.X_FS, body.is_hand});
+    }
+    const std::size_t n = geometry.bodies.size();
+    geometry.allowed.assign(n, std::vector<char>(n, 0));
+    for (const auto& [i, j] : model.allowed_pairs) {
+      geometry.allowed[i][j] = geometry.allowed[j][i] = 1;
+    }
+    impl_->robots.push_back(std::move(geometry));
+  }
+
+  // Tags live in vectors sized up front: FCL keeps raw pointers to them.
+  std::size_t fixed_count = cell.fixed.size();
+  for (const auto& object : objects)
+    if (!object.movable) ++fixed_count;
+  impl_->fixed_tags.reserve(fixed_count);
+  impl_->object_tags.reserve(objects.size());
+  auto add_fixed = [&](const SceneObject& object) {
+    impl_->fixed_tags.push_back(ObjectTag{true, static_cast<int>(impl_->fixed_ids.size())});
+    impl_->fixed_ids.push_back(object.id);
+    auto fcl_object = std::make_unique<CollisionObjectd>(detail::makeFclGeometry(object.shape), object.X_WO);
+    fcl_object->setUserData(&impl_->fixed_tags.back());
+    impl_->fixed_objects.push_back(std::move(fcl_object));
+  };
+  for (const auto& object : cell.fixed) add_fixed(object);
+  impl_->object_count = static_cast<int>(objects.size());
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    impl_->object_geometry.push_back(detail::makeFclGeometry(objects[i].shape));
+    impl_->object_tags.push_back(ObjectTag{false, static_cast<int>(i)});
+    if (!objects[i].movable) {
+      add_fixed(objects[i]);
+      continue;
+    }
+    auto fcl_object = std::make_unique<CollisionObjectd>(impl_->object_geometry.back(), objects[i].X_WO);
+    fcl_object->setUserData(&impl_->object_tags.back());
+    impl_->removable_objects.push_back(std::move(fcl_object));
+  }
+  for (auto& object : impl_->fixed_objects) impl_->fixed_manager.registerObject(object.get());
+  for (auto& object : impl_->removable_objects) impl_->removable_manager.registerObject(object.get());
+  impl_->fixed_manager.setup();
+  impl_->removable_manager.setup();
+}
+
+CollisionWorld::~CollisionWorld() = default;
+CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
+CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
+
+int CollisionWorld::robotCount() const { return static_cast<int>(impl_->robots.size()); }
+int CollisionWorld::objectCount() const { return impl_->object_count; }
+const std::string& CollisionWorld::fixedId(int fixed_index) const { return impl_->fixed_ids.at(fixed_index); }
+
+RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
+                                         const RobotCheckOptions& options) const {
+  thread_local std::vector<PosedBody> posed;
+  impl_->poseBodies(robot, q, options.held, &posed);
+  RobotContacts contacts;
+  contacts.removable = ObjectSet(impl_->object_count);
+
+  FixedQuery fixed_query;
+  fixed_query.collect = options.collect_fixed;
+  fixed_query.hits = &contacts.fixed_hits;
+  for (PosedBody& body : posed) {
+    impl_->fixed_manager.collide(&body.object, &fixed_query, fixedCallback);
+    if (fixed_query.hit && !options.collect_fixed) break;
+  }
+  contacts.fixed = fixed_query.hit;
+  if (contacts.fixed && !options.collect_fixed) return contacts;
+
+  if (options.check_self) {
+    const RobotGeometry& geometry = impl_->robots[robot];
+    const int last_frame = geometry.chain.dof();
+    for (std::size_t i = 0; i < posed.size() && !contacts.self; ++i) {
+      for (std::size_t j = i + 1; j < posed.size(); ++j) {
+        const bool allowed =
+            posed[j].is_held ? (posed[i].is_hand || posed[i].frame == last_frame)
+                             : geometry.allowed[i][j] != 0;
+        if (allowed || !posed[i].object.getAABB().overlap(posed[j].object.getAABB())) continue;
+        if (narrowPhase(&posed[i].object, &posed[j].object)) {
+          contacts.self = true;
+          break;
+        }
+      }
+    }
+  }
+
+  RemovableQuery removable_query;
+  removable_query.options = &options;
+  removable_query.contacts = &contacts;
+  removable_query.skip_object = options.held ? options.held->object : -1;
+  for (PosedBody& body : posed) {
+    removable_query.body_is_hand = body.is_hand;
+    impl_->removable_manager.collide(&body.object, &removable_query, removableCallback);
+  }
+  return contacts;
+}
+
+bool CollisionWorld::robotsCollide(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                                   const std::optional<HeldObject>& held0,
+                                   const std::optional<HeldObject>& held1) const {
+  if (robotCount() < 2) return false;
+  thread_local std::vector<PosedBody> first;
+  thread_local std::vector<PosedBody> second;
+  impl_->poseBodies(0, q0, held0, &first);
+  impl_->poseBodies(1, q1, held1, &second);
+  for (PosedBody& a : first) {
+    for (PosedBody& b : second) {
+      if (a.object.getAABB().overlap(b.object.getAABB()) && narrowPhase(&a.object, &b.object)) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace reachgraph

@@ -1,0 +1,84 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/geometry/object_set.h"
+#include "planning/geometry/pose.h"
+#include "planning/robot/cell.h"
+#include "planning/scene/scene_object.h"
+
+namespace reachgraph {
+
+/// An object carried in a hand: which scene object, and where it sits in the
+/// tip frame.
+struct HeldObject {
+  int object = -1;
+  Pose X_TO = Pose::Identity();
+};
+
+/// What one robot check asks.
+struct RobotCheckOptions {
+  /// Which scene objects are still on the table; nullptr: all of them.
+  const ObjectSet* present = nullptr;
+  /// The object being grasped: reported apart (by hand or by arm) and never
+  /// added to the removable set. -1: none.
+  int grasp_object = -1;
+  /// An object in this robot's hand, moving with it.
+  std::optional<HeldObject> held;
+  bool check_self = true;
+  /// Keep looking after the first fixed contact and list every fixed object
+  /// hit (slower; for reports). Otherwise a fixed contact ends the check, and
+  /// `self` and `removable` are left unset: the configuration is invalid anyway.
+  bool collect_fixed = false;
+};
+
+/// What one robot touches in one configuration.
+struct RobotContacts {
+  bool fixed = false;   ///< the robot (or what it holds) touches something fixed
+  bool self = false;    ///< two of its non-adjacent bodies touch
+  ObjectSet removable;  ///< every removable object touched (scene indices)
+  bool grasp_object_by_hand = false;  ///< the hand touches the object being grasped
+  bool grasp_object_by_arm = false;   ///< another body touches it
+  std::vector<int> fixed_hits;        ///< with collect_fixed: fixed indices (see fixedId)
+
+  /// Free of fixed geometry and of itself: a configuration the planners may use.
+  bool valid() const { return !fixed && !self; }
+};
+
+/// The collision model of a cell with a table of objects, built on FCL with a
+/// broad phase over the scene. Const after construction and safe to query
+/// from several threads at once.
+class CollisionWorld {
+ public:
+  /// `objects` are the request's objects; the movable ones are indexed 0..n-1
+  /// in that order (their index is their bit in ObjectSet), the fixed ones
+  /// join the cell's fixed furniture.
+  CollisionWorld(const Cell& cell, const std::vector<SceneObject>& objects);
+  ~CollisionWorld();
+  CollisionWorld(CollisionWorld&&) noexcept;
+  CollisionWorld& operator=(CollisionWorld&&) noexcept;
+
+  int robotCount() const;
+  int objectCount() const;  ///< the request's objects, fixed and movable
+  const std::string& fixedId(int fixed_index) const;
+
+  /// Checks robot `robot` at joint values `q`.
+  RobotContacts checkRobot(int robot, const Eigen::VectorXd& q,
+                           const RobotCheckOptions& options = {}) const;
+
+  /// True when the two robots (with what they hold) touch each other.
+  bool robotsCollide(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                     const std::optional<HeldObject>& held0 = std::nullopt,
+                     const std::optional<HeldObject>& held1 = std::nullopt) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace reachgraph

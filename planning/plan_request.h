@@ -1,0 +1,48 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planning/geometry/pose.h"
+#include "planning/robot/cell.h"
+#include "planning/scene/scene_object.h"
+
+namespace reachgraph {
+
+/// An object to end up in a hand; `robot` pins it to one arm.
+struct Target {
+  std::string object;
+  std::optional<std::string> robot;
+};
+
+enum class PlannerKind { kMinRemoval, kRrtConnect };
+
+/// Options of a plan request, with the contract's defaults.
+struct PlanOptions {
+  std::uint64_t seed = 0;          ///< the same request and seed give the same result
+  double time_limit_s = 30.0;      ///< the whole plan's time budget
+  PlannerKind planner = PlannerKind::kMinRemoval;
+  int grasps_per_object = 35;      ///< automatic grasps per object
+  std::map<std::string, Pose> disposal;  ///< per robot name: where removed objects go
+};
+
+/// A validated plan request: the cell, the objects on its table and the targets.
+struct PlanRequest {
+  std::shared_ptr<const Cell> cell;
+  std::vector<SceneObject> objects;  ///< the request's objects (fixed and movable)
+  std::vector<Target> targets;
+  PlanOptions options;
+
+  /// The index of the object with this id in `objects`, or -1.
+  int objectIndex(const std::string& id) const {
+    for (std::size_t i = 0; i < objects.size(); ++i)
+      if (objects[i].id == id) return static_cast<int>(i);
+    return -1;
+  }
+};
+
+}  // namespace reachgraph

@@ -1,0 +1,305 @@
+#include "planning/robot/robot_model.h"
+
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+#include <console_bridge/console.h>
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "planning/geometry/mesh_loader.h"
+
+namespace reachgraph {
+
+namespace {
+
+// urdfdom reports why a URDF fails only through console_bridge's global
+// output handler; capture it for the duration of one parse.
+class CapturingOutputHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) {
+      if (!messages_.empty()) messages_ += "; ";
+      messages_ += text;
+    }
+  }
+  const std::string& messages() const { return messages_; }
+
+ private:
+  std::string messages_;
+};
+
+urdf::ModelInterfaceSharedPtr parseUrdfText(const std::string& urdf) {
+  if (urdf.find("<!DOCTYPE") != std::string::npos || urdf.find("<!ENTITY") != std::string::npos) {
+    throw RobotModelError("urdf", "URDF must not contain a DTD or entity declarations");
+  }
+  static std::mutex console_mutex;
+  std::lock_guard<std::mutex> lock(console_mutex);
+  CapturingOutputHandler handler;
+  console_bridge::useOutputHandler(&handler);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(urdf);
+  } catch (const std::exception& error) {
+    console_bridge::restorePreviousOutputHandler();
+    throw RobotModelError("urdf", std::string("URDF does not parse: ") + error.what());
+  }
+  console_bridge::restorePreviousOutputHandler();
+  if (!model) {
+    throw RobotModelError("urdf", "URDF does not parse" +
+                                      (handler.messages().empty() ? std::string()
+                                                                  : ": " + handler.messages()));
+  }
+  return model;
+}
+
+Pose toPose(const urdf::Pose& pose) {
+  double x, y, z, w;
+  pose.rotation.getQuaternion(x, y, z, w);
+  return makePose(Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z),
+                  Eigen::Quaterniond(w, x, y, z));
+}
+
+bool isMoving(const urdf::Joint& joint) {
+  return joint.type == urdf::Joint::REVOLUTE || joint.type == urdf::Joint::CONTINUOUS ||
+         joint.type == urdf::Joint::PRISMATIC;
+}
+
+std::string jointTypeName(const urdf::Joint& joint) {
+  switch (joint.type) {
+    case urdf::Joint::FLOATING: return "floating";
+    case urdf::Joint::PLANAR: return "planar";
+    case urdf::Joint::REVOLUTE: return "revolute";
+    case urdf::Joint::CONTINUOUS: return "continuous";
+    case urdf::Joint::PRISMATIC: return "prismatic";
+    case urdf::Joint::FIXED: return "fixed";
+    default: return "unknown";
+  }
+}
+
+ChainJoint toChainJoint(const urdf::Joint& joint, const Pose& X_PJ) {
+  ChainJoint out;
+  out.name = joint.name;
+  out.type = joint.type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
+  out.X_PJ = X_PJ;
+  out.axis = Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z);
+  if (out.axis.norm() < 1e-9) throw RobotModelError("urdf", "joint " + joint.name + " has a zero axis");
+  if (joint.type == urdf::Joint::CONTINUOUS) {
+    // Unlimited in the URDF; bounded to one turn each way so the planners'
+    // spaces stay finite.
+    out.lower = -2 * M_PI;
+    out.upper = 2 * M_PI;
+  } else {
+    if (!joint.limits) throw RobotModelError("urdf", "joint " + joint.name + " has no <limit>");
+    out.lower = joint.limits->lower;
+    out.upper = joint.limits->upper;
+    if (!(out.lower < out.upper)) {
+      throw RobotModelError("urdf", "joint " + joint.name + " has lower limit >= upper limit");
+    }
+  }
+  out.velocity = joint.limits ? joint.limits->velocity : 0.0;
+  if (!(out.velocity > 0.0) || !std::isfinite(out.velocity)) {
+    throw RobotModelError("urdf", "joint " + joint.name + " needs a positive velocity limit");
+  }
+  return out;
+}
+
+Shape toShape(const urdf::Geometry& geometry, const std::string& link_name,
+              const RobotDescription& description) {
+  switch (geometry.type) {
+    case urdf::Geometry::SPHERE:
+      return Sphere{static_cast<const urdf::Sphere&>(geometry).radius};
+    case urdf::Geometry::BOX: {
+      const auto& dim = static_cast<const urdf::Box&>(geometry).dim;
+      return Box{Eigen::Vector3d(dim.x, dim.y, dim.z)};
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
+      return Cylinder{cylinder.radius, cylinder.length};
+    }
+    case urdf::Geometry::MESH: {
+      const auto& mesh = static_cast<const urdf::Mesh&>(geometry);
+      auto found = description.meshes.find(mesh.filename);
+      if (found == description.meshes.end()) {
+        throw RobotModelError("meshes", "link " + link_name + " names mesh '" + mesh.filename +
+                                            "' whose bytes the cell does not supply");
+      }
+      MeshFormat format;
+      if (!parseMeshFormat(found->second.format, &format)) {
+        throw RobotModelError("meshes", "mesh '" + mesh.filename + "' has unknown format '" +
+                                            found->second.format + "'");
+      }
+      Mesh loaded;
+      try {
+        loaded = loadMesh(found->second.bytes, format, 1.0);
+      } catch (const MeshError& error) {
+        throw RobotModelError("meshes", "mesh '" + mesh.filename + "': " + error.what());
+      }
+      const Eigen::Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+      if (!(scale.minCoeff() > 0.0)) {
+        throw RobotModelError("urdf", "link " + link_name + " has a mesh scale that is not positive");
+      }
+      auto scaled = std::make_shared<TriangleMesh>(*loaded.triangles);
+      for (auto& vertex : scaled->vertices) vertex = vertex.cwiseProduct(scale);
+      return Mesh{std::move(scaled)};
+    }
+  }
+  throw RobotModelError("urdf", "link " + link_name + " has an unknown geometry type");
+}
+
+void checkPositive(const Shape& shape, const std::string& where) {
+  const Eigen::Vector3d extent = localHalfExtents(shape);
+  if (!(extent.minCoeff() > 0.0) && !std::holds_alternative<Mesh>(shape)) {
+    throw RobotModelError(where == "hand" ? "hand" : "urdf", where + " has a shape with a size that is not positive");
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> RobotModel::jointNames() const {
+  std::vector<std::string> names;
+  for (const auto& joint : chain.joints()) names.push_back(joint.name);
+  return names;
+}
+
+RobotModel loadRobotModel(const RobotDescription& description) {
+  const urdf::ModelInterfaceSharedPtr model = parseUrdfText(description.urdf);
+  const urdf::LinkConstSharedPtr base = model->getLink(description.base_link);
+  if (!base) throw RobotModelError("base_link", "URDF has no link '" + description.base_link + "'");
+  const urdf::LinkConstSharedPtr tip = model->getLink(description.tip_link);
+  if (!tip) throw RobotModelError("tip_link", "URDF has no link '" + description.tip_link + "'");
+
+  // The links from the tip up to the base; the tip must hang below the base.
+  std::vector<urdf::LinkConstSharedPtr> path;  // base first after reversal
+  for (urdf::LinkConstSharedPtr link = tip; link; link = link->getParent()) {
+    path.push_back(link);
+    if (link == base) break;
+  }
+  if (path.back() != base) {
+    throw RobotModelError("tip_link", "tip link '" + description.tip_link + "' is not below base link '" +
+                                          description.base_link + "'");
+  }
+  std::reverse(path.begin(), path.end());
+
+  // Frame of every link in the base's subtree: chain frame index and the
+  // link's pose in that frame. Moving joints advance the frame index.
+  std::vector<ChainJoint> joints;
+  std::map<std::string, std::pair<int, Pose>> link_frames;
+  link_frames[base->name] = {0, Pose::Identity()};
+  std::string last_moving_link;  // its own geometry is the wrist, not the hand
+  std::set<std::string> on_chain;
+  for (const auto& link : path) on_chain.insert(link->name);
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const urdf::Joint& joint = *path[i]->parent_joint;
+    const auto [parent_frame, X_FP] = link_frames.at(path[i - 1]->name);
+    const Pose X_FJ = X_FP * toPose(joint.parent_to_joint_origin_transform);
+    if (isMoving(joint)) {
+      joints.push_back(toChainJoint(joint, X_FJ));
+      link_frames[path[i]->name] = {static_cast<int>(joints.size()), Pose::Identity()};
+      last_moving_link = path[i]->name;
+    } else if (joint.type == urdf::Joint::FIXED) {
+      link_frames[path[i]->name] = {parent_frame, X_FJ};
+    } else {
+      throw RobotModelError("urdf", "joint " + joint.name + " on the chain is " + jointTypeName(joint) +
+                                        ": only revolute, continuous, prismatic and fixed joints");
+    }
+  }
+  if (joints.empty()) {
+    throw RobotModelError("tip_link", "the chain from '" + description.base_link + "' to '" +
+                                          description.tip_link + "' has no moving joint");
+  }
+  const int last_frame = static_cast<int>(joints.size());
+  // Nothing moves after the last moving joint on the path, so the tip's frame is the last one.
+  const Pose X_NT = link_frames.at(tip->name).second;
+
+  // Links that hang off the chain through fixed joints carry geometry too
+  // (covers, a flange, hand links); a branch that moves cannot be posed.
+  std::vector<urdf::LinkConstSharedPtr> pending(path.begin(), path.end());
+  while (!pending.empty()) {
+    const urdf::LinkConstSharedPtr link = pending.back();
+    pending.pop_back();
+    for (const auto& child_joint : link->child_joints) {
+      const std::string& child = child_joint->child_link_name;
+      if (on_chain.count(child)) continue;
+      if (child_joint->type != urdf::Joint::FIXED) {
+        throw RobotModelError("urdf", "link '" + child + "' hangs off the chain by " +
+                                          jointTypeName(*child_joint) + " joint " + child_joint->name +
+                                          ": the chain from '" + description.base_link + "' to '" +
+                                          description.tip_link + "' must be serial");
+      }
+      const auto [frame, X_FL] = link_frames.at(link->name);
+      link_frames[child] = {frame, X_FL * toPose(child_joint->parent_to_joint_origin_transform)};
+      pending.push_back(model->getLink(child));
+    }
+  }
+
+  RobotModel robot;
+  robot.name = description.name;
+  robot.urdf = description.urdf;
+  robot.base_link = description.base_link;
+  robot.tip_link = description.tip_link;
+  robot.chain = KinematicChain(std::move(joints), X_NT);
+  robot.X_WB = description.X_WB;
+
+  for (const auto& [link_name, frame_pose] : link_frames) {
+    const urdf::LinkConstSharedPtr link = model->getLink(link_name);
+    std::vector<urdf::CollisionSharedPtr> collisions = link->collision_array;
+    if (collisions.empty() && link->collision) collisions.push_back(link->collision);
+    for (const auto& collision : collisions) {
+      if (!collision || !collision->geometry) continue;
+      CollisionBody body;
+      body.link = link_name;
+      body.frame = frame_pose.first;
+      body.X_FS = frame_pose.second * toPose(collision->origin);
+      body.shape = toShape(*collision->geometry, link_name, description);
+      checkPositive(body.shape, "link " + link_name);
+      body.is_hand = body.frame == last_frame && link_name != last_moving_link;
+      robot.bodies.push_back(std::move(body));
+    }
+  }
+  for (std::size_t i = 0; i < description.hand.size(); ++i) {
+    CollisionBody body;
+    body.link = "hand";
+    body.frame = last_frame;
+    body.X_FS = X_NT * description.hand[i].X_TS;
+    body.shape = description.hand[i].shape;
+    checkPositive(body.shape, "hand");
+    body.is_hand = true;
+    robot.bodies.push_back(std::move(body));
+  }
+  // Shapes of one link, or of links joined by one joint, touch by design.
+  for (std::size_t i = 0; i < robot.bodies.size(); ++i) {
+    for (std::size_t j = i + 1; j < robot.bodies.size(); ++j) {
+      if (std::abs(robot.bodies[i].frame - robot.bodies[j].frame) <= 1) {
+        robot.allowed_pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
+      }
+    }
+  }
+
+  const int dof = robot.chain.dof();
+  if (description.home.size() != dof) {
+    std::ostringstream message;
+    message << "home has " << description.home.size() << " values; the chain from '" << description.base_link
+            << "' to '" << description.tip_link << "' has " << dof << " moving joints";
+    throw RobotModelError("home", message.str());
+  }
+  for (int i = 0; i < dof; ++i) {
+    const ChainJoint& joint = robot.chain.joints()[i];
+    if (!std::isfinite(description.home[i]) || description.home[i] < joint.lower ||
+        description.home[i] > joint.upper) {
+      std::ostringstream message;
+      message << "home value " << description.home[i] << " of joint " << joint.name << " is outside its limits ["
+              << joint.lower << ", " << joint.upper << "]";
+      throw RobotModelError("home", message.str());
+    }
+  }
+  robot.home = description.home;
+  robot.X_W_disposal = description.X_W_disposal ? *description.X_W_disposal
+                                                 : robot.X_WB * robot.chain.tipPose(robot.home);
+  return robot;
+}
+
+}  // namespace reachgraph

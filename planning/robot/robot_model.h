@@ -1,0 +1,91 @@
+#pragma once
+
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/geometry/pose.h"
+#include "planning/geometry/shape.h"
+#include "planning/kinematics/kinematic_chain.h"
+
+namespace reachgraph {
+
+/// A collision shape fixed to a hand's tip (TCP) frame.
+struct HandShape {
+  Shape shape;
+  Pose X_TS = Pose::Identity();  ///< the shape in the tip frame
+};
+
+/// Mesh bytes a cell supplies for a URDF `<mesh filename=...>`.
+struct MeshResource {
+  std::string format;  ///< stl, obj, ply or dae
+  std::string bytes;
+};
+
+/// Everything needed to build one arm: what a request's inline cell holds.
+struct RobotDescription {
+  std::string name;
+  std::string urdf;  ///< the URDF text; never a path
+  std::string base_link;
+  std::string tip_link;  ///< the TCP: grasp centre at its origin, approach along its z
+  Pose X_WB = Pose::Identity();  ///< the base link in the world
+  Eigen::VectorXd home;          ///< joint values, one per moving joint of the chain
+  std::vector<HandShape> hand;   ///< extra shapes fixed to the tip
+  std::map<std::string, MeshResource> meshes;  ///< keyed by the URDF's mesh filename
+  /// Where the tip releases removed objects; nullopt: the tip pose at home.
+  std::optional<Pose> X_W_disposal;
+};
+
+/// A collision shape of the robot, fixed to one frame of the chain.
+struct CollisionBody {
+  std::string link;  ///< the URDF link it comes from, or "hand" for a hand shape
+  int frame = 0;     ///< chain frame 0..n it is fixed to
+  Pose X_FS = Pose::Identity();  ///< the shape in that frame
+  Shape shape;
+  bool is_hand = false;  ///< fixed to the tip's frame: may touch an object it grasps
+};
+
+/// Thrown when a robot description cannot be built; the message says what is
+/// wrong and `field()` which member of the description is at fault ("urdf",
+/// "base_link", "tip_link", "home", "hand" or "meshes").
+class RobotModelError : public std::runtime_error {
+ public:
+  RobotModelError(std::string field, const std::string& message)
+      : std::runtime_error(message), field_(std::move(field)) {}
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string field_;
+};
+
+/// One arm with its hand, as the planners see it.
+struct RobotModel {
+  std::string name;
+  std::string urdf;
+  std::string base_link;
+  std::string tip_link;
+  KinematicChain chain;
+  std::vector<CollisionBody> bodies;
+  /// Body index pairs allowed to touch (same or adjacent links): never checked.
+  std::vector<std::pair<int, int>> allowed_pairs;
+  Pose X_WB = Pose::Identity();
+  Eigen::VectorXd home;
+  Pose X_W_disposal = Pose::Identity();
+
+  std::vector<std::string> jointNames() const;
+};
+
+/// Builds a robot from its description: parses the URDF (refusing DTDs and
+/// entities), extracts the serial chain base_link -> tip_link, its joint
+/// limits, every link's collision geometry (links fixed below the tip become
+/// part of the hand), and adds the hand shapes. Throws RobotModelError naming
+/// what is wrong: a URDF that does not parse, a missing link, a tip that is
+/// not below the base, a branch that moves, a mesh whose bytes are missing.
+RobotModel loadRobotModel(const RobotDescription& description);
+
+}  // namespace reachgraph

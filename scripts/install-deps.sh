@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages reachgraph builds against, and only those
+# that are missing, so a machine that already has them pays nothing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev libompl-dev libfcl-dev liburdfdom-dev libassimp-dev
+  # OMPL's CMake config names these Boost libraries; libompl-dev omits them.
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  nlohmann-json3-dev libcli11-dev catch2
+  libcpp-httplib-dev libsqlite3-dev libspdlog-dev
+  graphviz curl
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$package")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,22 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# One Catch2 main and the shared fixtures, linked by every layer's tests.
+add_library(reachgraph_test_support STATIC
+  support/test_main.cc
+  support/test_scenes.cc
+)
+target_include_directories(reachgraph_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(reachgraph_test_support PUBLIC reachgraph_planning Catch2::Catch2
+  PRIVATE reachgraph_warnings)
+
+# reachgraph_add_tests(NAME SOURCES...): one executable per layer, each
+# TEST_CASE registered with CTest.
+function(reachgraph_add_tests name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE reachgraph_test_support reachgraph_warnings)
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300)
+endfunction()
+
+add_subdirectory(planning)
+add_subdirectory(api)

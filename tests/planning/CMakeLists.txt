@@ -1,0 +1,11 @@
+reachgraph_add_tests(reachgraph_planning_tests
+  kinematic_chain_test.cc
+  inverse_kinematics_test.cc
+  robot_model_test.cc
+  mesh_loader_test.cc
+  grasps_test.cc
+  collision_world_test.cc
+  builtin_cells_test.cc
+  reachability_test.cc
+)
+target_link_libraries(reachgraph_planning_tests PRIVATE fcl)

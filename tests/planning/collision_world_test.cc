@@ -1,0 +1,142 @@
+#include "planning/collision/collision_world.h"
+
+#include <catch2/catch.hpp>
+
+#include "planning/robot/builtin_cells.h"
+#include "tests/support/test_scenes.h"
+
+namespace reachgraph {
+namespace {
+
+// A point on the centre line of the forearm tube of `robot` at configuration q.
+Eigen::Vector3d forearmMidpoint(const RobotModel& robot, const Eigen::VectorXd& q) {
+  std::vector<Pose> X_BF;
+  robot.chain.framePoses(q, &X_BF);
+  return robot.X_WB * X_BF[3] * Eigen::Vector3d(0, 0, 0.2);
+}
+
+SceneObject cylinderAt(const std::string& id, const Eigen::Vector3d& centre, double radius = 0.01,
+                       double height = 0.05, bool movable = true) {
+  SceneObject object;
+  object.id = id;
+  object.shape = Cylinder{radius, height};
+  object.X_WO = makePose(centre);
+  object.movable = movable;
+  return object;
+}
+
+TEST_CASE("home and zero are free for both built-in arms") {
+  const auto cell = builtinCell("dual_ur5");
+  const CollisionWorld dut(*cell, {});
+  for (int r = 0; r < 2; ++r) {
+    RobotCheckOptions options;
+    options.collect_fixed = true;
+    const RobotContacts home = dut.checkRobot(r, cell->robots[r].home, options);
+    CHECK_FALSE(home.fixed);
+    CHECK_FALSE(home.self);
+    CHECK_FALSE(dut.checkRobot(r, Eigen::VectorXd::Zero(6)).self);
+  }
+  CHECK_FALSE(dut.robotsCollide(cell->robots[0].home, cell->robots[1].home));
+}
+
+TEST_CASE("a cylinder through a link is touched; one 10 cm away is not") {
+  const auto cell = builtinCell("dual_ur5");
+  const RobotModel& r1 = cell->robots[0];
+  const Eigen::Vector3d through = forearmMidpoint(r1, r1.home);
+  // The forearm is horizontal at home: step sideways, horizontally, off its axis.
+  std::vector<Pose> X_BF;
+  r1.chain.framePoses(r1.home, &X_BF);
+  const Eigen::Vector3d axis = (r1.X_WB * X_BF[3]).linear().col(2);
+  const Eigen::Vector3d sideways = axis.cross(Eigen::Vector3d::UnitZ()).normalized();
+  // 10 cm of clearance from the tube's surface (radius 4 cm) to the probe's (1 cm).
+  const Eigen::Vector3d away = through + (0.10 + 0.04 + 0.01) * sideways;
+  const CollisionWorld dut(*cell, {cylinderAt("through", through), cylinderAt("away", away)});
+  const RobotContacts contacts = dut.checkRobot(0, r1.home);
+  CHECK(contacts.valid());
+  CHECK(contacts.removable.elements() == std::vector<int>{0});
+  // The other arm touches neither.
+  CHECK(dut.checkRobot(1, cell->robots[1].home).removable.empty());
+}
+
+TEST_CASE("the touched set holds every removable object, not the first one found") {
+  const auto cell = builtinCell("dual_ur5");
+  const RobotModel& r1 = cell->robots[0];
+  std::vector<Pose> X_BF;
+  r1.chain.framePoses(r1.home, &X_BF);
+  const Eigen::Vector3d upper_arm = r1.X_WB * X_BF[2] * Eigen::Vector3d(0, 0, 0.2);
+  const Eigen::Vector3d wrist = r1.X_WB * X_BF[5] * Eigen::Vector3d(0, 0, 0);
+  std::vector<SceneObject> objects = {cylinderAt("O1", upper_arm), cylinderAt("O2", forearmMidpoint(r1, r1.home)),
+                                      cylinderAt("O3", wrist), cylinderAt("O4", Eigen::Vector3d(0.9, 0.0, 0.05))};
+  const CollisionWorld dut(*cell, objects);
+  CHECK(dut.checkRobot(0, r1.home).removable.elements() == std::vector<int>{0, 1, 2});
+
+  SECTION("objects no longer present are not touched") {
+    ObjectSet present(4);
+    present.insert(1);
+    present.insert(3);
+    RobotCheckOptions options;
+    options.present = &present;
+    CHECK(dut.checkRobot(0, r1.home, options).removable.elements() == std::vector<int>{1});
+  }
+  SECTION("the object being grasped is reported apart") {
+    RobotCheckOptions options;
+    options.grasp_object = 1;
+    const RobotContacts contacts = dut.checkRobot(0, r1.home, options);
+    CHECK(contacts.removable.elements() == std::vector<int>{0, 2});
+    CHECK(contacts.grasp_object_by_arm);
+    CHECK_FALSE(contacts.grasp_object_by_hand);
+  }
+}
+
+TEST_CASE("fixed objects make a configuration invalid and are named") {
+  const auto cell = builtinCell("dual_ur5");
+  const RobotModel& r1 = cell->robots[0];
+  const CollisionWorld dut(*cell, {cylinderAt("post", forearmMidpoint(r1, r1.home), 0.01, 0.05, false)});
+  RobotCheckOptions options;
+  options.collect_fixed = true;
+  const RobotContacts contacts = dut.checkRobot(0, r1.home, options);
+  CHECK(contacts.fixed);
+  CHECK_FALSE(contacts.valid());
+  REQUIRE(contacts.fixed_hits.size() == 1);
+  CHECK(dut.fixedId(contacts.fixed_hits[0]) == "post");
+  // The arm straight down through the table.
+  Eigen::VectorXd down = Eigen::VectorXd::Zero(6);
+  down[0] = 0.0;
+  down[1] = 1.2;
+  CHECK(dut.checkRobot(0, down).fixed);
+}
+
+TEST_CASE("self-collision: the forearm folded onto the shoulder") {
+  const auto cell = builtinCell("dual_ur5");
+  const CollisionWorld dut(*cell, {});
+  Eigen::VectorXd folded = cell->robots[0].home;
+  folded[2] = M_PI;  // elbow fully folded
+  RobotCheckOptions options;
+  options.collect_fixed = true;  // else a fixed contact ends the check before self
+  CHECK(dut.checkRobot(0, folded, options).self);
+}
+
+TEST_CASE("a held object collides with what the hand alone clears") {
+  const auto cell = builtinCell("dual_ur5");
+  const RobotModel& r1 = cell->robots[0];
+  SceneObject long_bar = cylinderAt("bar", Eigen::Vector3d(2, 2, 2), 0.02, 2.0);
+  const CollisionWorld dut(*cell, {long_bar});
+  HeldObject held{0, Pose::Identity()};  // a 2 m bar through the TCP, along the tip's z: reaches the table
+  RobotCheckOptions options;
+  options.held = held;
+  CHECK_FALSE(dut.checkRobot(0, r1.home).fixed);
+  CHECK(dut.checkRobot(0, r1.home, options).fixed);
+}
+
+TEST_CASE("the two arms against each other") {
+  const auto cell = builtinCell("dual_ur5");
+  const CollisionWorld dut(*cell, {});
+  // R1 stretched out horizontally across to R2's side passes through R2's shoulder.
+  Eigen::VectorXd across = Eigen::VectorXd::Zero(6);
+  across[0] = -M_PI / 2;
+  CHECK(dut.robotsCollide(across, cell->robots[1].home));
+  CHECK_FALSE(dut.robotsCollide(cell->robots[0].home, cell->robots[1].home));
+}
+
+}  // namespace
+}  // namespace reachgraph

@@ -1,0 +1,62 @@
+#include "planning/geometry/mesh_loader.h"
+
+#include <catch2/catch.hpp>
+
+namespace reachgraph {
+namespace {
+
+const char* kCubeObj =
+    "mtllib /etc/passwd\n"  // must never be opened
+    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+    "f 1 2 3 4\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+
+const char* kTrianglePly =
+    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+    "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+
+const char* kTriangleDae = R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <library_geometries><geometry id="g"><mesh>
+    <source id="p"><float_array id="pa" count="9">0 0 0 1 0 0 0 1 0</float_array>
+      <technique_common><accessor source="#pa" count="3" stride="3">
+        <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+      </accessor></technique_common></source>
+    <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+    <triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
+  </mesh></geometry></library_geometries>
+  <library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#g"/></node></visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>)";
+
+TEST_CASE("meshes are read from bytes in each supported format") {
+  SECTION("OBJ, quads triangulated, scaled") {
+    const Mesh dut = loadMesh(kCubeObj, MeshFormat::kObj, 0.1);
+    CHECK(dut.triangles->triangles.size() == 12);
+    CHECK(localHalfExtents(dut).x() == Approx(0.1));
+  }
+  SECTION("PLY") {
+    CHECK(loadMesh(kTrianglePly, MeshFormat::kPly).triangles->triangles.size() == 1);
+  }
+  SECTION("Collada") {
+    CHECK(loadMesh(kTriangleDae, MeshFormat::kCollada).triangles->triangles.size() == 1);
+  }
+}
+
+TEST_CASE("bytes that are not a mesh are refused with a reason") {
+  CHECK_THROWS_AS(loadMesh("", MeshFormat::kStl), MeshError);
+  CHECK_THROWS_AS(loadMesh("this is not a mesh", MeshFormat::kStl), MeshError);
+  CHECK_THROWS_AS(loadMesh("ply\ngarbage", MeshFormat::kPly), MeshError);
+  CHECK_THROWS_AS(loadMesh("v 0 0 0\n", MeshFormat::kObj), MeshError);  // no triangles
+  CHECK_THROWS_WITH(loadMesh(kCubeObj, MeshFormat::kObj, -1.0), Catch::Contains("scale"));
+}
+
+TEST_CASE("mesh format names") {
+  MeshFormat format;
+  CHECK(parseMeshFormat("dae", &format));
+  CHECK(format == MeshFormat::kCollada);
+  CHECK_FALSE(parseMeshFormat("fbx", &format));
+}
+
+}  // namespace
+}  // namespace reachgraph

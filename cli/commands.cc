@@ -11,6 +11,7 @@
 #include "api/request_error.h"
 #include "api/request_reader.h"
 #include "planning/reach/reachability.h"
+#include "planning/robot/builtin_cells.h"
 
 namespace reachgraph::cli {
 
@@ -25,8 +26,17 @@ std::string readInput(const std::string& path) {
   return bytes.str();
 }
 
-int runCells(std::ostream& out) {
-  out << api::cellsJson().dump(2) << "\n";
+int runCells(const std::string& name, bool with_urdf, std::ostream& out, std::ostream& err) {
+  if (name.empty()) {
+    out << api::cellsJson().dump(2) << "\n";
+    return kExitOk;
+  }
+  const auto cell = builtinCell(name);
+  if (!cell) {
+    err << "reachgraph cells: no built-in cell named '" << name << "'\n";
+    return kExitBadRequest;
+  }
+  out << api::cellJson(*cell, with_urdf).dump(2) << "\n";
   return kExitOk;
 }
 

@@ -12,8 +12,9 @@ enum ExitStatus : int {
   kExitBadRequest = 2,  ///< the request breaks the contract; the errors were printed
 };
 
-/// `reachgraph cells`: the built-in cells as JSON.
-int runCells(std::ostream& out);
+/// `reachgraph cells [NAME] [--urdf]`: the built-in cells as JSON, or one
+/// of them (with its robots' URDF text when `with_urdf`).
+int runCells(const std::string& name, bool with_urdf, std::ostream& out, std::ostream& err);
 
 /// `reachgraph check FILE`: reachability of each target by each arm.
 int runCheck(const std::string& path, std::ostream& out, std::ostream& err);

@@ -18,6 +18,11 @@ struct IkOptions {
   int restarts = 12;                 ///< numeric solver: random starts besides the seed
   int max_iterations = 200;          ///< numeric solver: iterations per start
   unsigned seed = 0;                 ///< numeric solver: seed of its own generator
+  /// Closed-form solver: also return every copy of a solution shifted by
+  /// whole turns within the joint limits (up to 8 * 2^5 for a UR5's +-2 pi).
+  /// Off by default: one solution per branch, each joint at the copy nearest
+  /// zero, is what grasp checks and goal sets want.
+  bool all_turns = false;
 };
 
 /// Solves the tip pose for joint values. Every returned solution is within

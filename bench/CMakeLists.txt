@@ -1,0 +1,6 @@
+# Benchmarks: programs that print tables. Figures of speed live here, never in tests.
+add_executable(collision_bench collision_bench.cc)
+target_link_libraries(collision_bench PRIVATE reachgraph_planning reachgraph_warnings)
+
+add_executable(reach_region reach_region.cc)
+target_link_libraries(reach_region PRIVATE reachgraph_planning reachgraph_warnings)

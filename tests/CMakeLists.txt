@@ -20,3 +20,4 @@ endfunction()
 
 add_subdirectory(planning)
 add_subdirectory(api)
+add_subdirectory(cli)

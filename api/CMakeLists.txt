@@ -1,0 +1,15 @@
+# The JSON layer: strict parsing, request validation and the writers that turn
+# planning types into the contract's JSON. No HTTP here.
+add_library(reachgraph_api
+  base64.cc
+  cell_writer.cc
+  reachability_writer.cc
+  request_error.cc
+  request_reader.cc
+  scene_json.cc
+  strict_json.cc
+)
+target_include_directories(reachgraph_api PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(reachgraph_api
+  PUBLIC reachgraph_planning nlohmann_json::nlohmann_json
+  PRIVATE reachgraph_warnings)

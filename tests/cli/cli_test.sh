@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Usage: cli_test.sh REACHGRAPH EXAMPLES_DIR
+# Checks the commands' output shape and exit statuses on the shipped examples
+# and on bad requests. Uses only bash, grep and the program itself.
+set -uo pipefail
+reachgraph=$1
+examples=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+
+expect() {  # expect NAME EXPECTED_STATUS ACTUAL_STATUS [FILE PATTERN...]
+  local name=$1 want=$2 got=$3
+  shift 3
+  local ok=1
+  [ "$want" = "$got" ] || { echo "FAIL $name: exit $got, expected $want"; ok=0; }
+  while [ $# -ge 2 ]; do
+    if ! grep -q -- "$2" "$1"; then echo "FAIL $name: no '$2' in output"; ok=0; fi
+    shift 2
+  done
+  if [ $ok = 1 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
+}
+
+"$reachgraph" cells >"$work/cells.json"
+expect "cells" 0 $? "$work/cells.json" '"dual_ur5"' "$work/cells.json" '"shoulder_pan_joint"'
+
+"$reachgraph" cells dual_ur5 --urdf >"$work/cell.json"
+expect "cells NAME --urdf" 0 $? "$work/cell.json" '<robot name' "$work/cell.json" '"disposal_pose"'
+
+"$reachgraph" cells no_such_cell >"$work/out" 2>"$work/err"
+expect "cells unknown" 2 $? "$work/err" "no_such_cell"
+
+for scene in experiment1 experiment2 clutter25 inline_cell; do
+  "$reachgraph" check "$examples/$scene.json" >"$work/$scene.json" 2>"$work/err"
+  expect "check $scene" 0 $? "$work/$scene.json" '"grasp_reports"' "$work/$scene.json" '"ur_analytic"'
+done
+# Experiment 1's obstacles stand in front of its targets: some grasps touch them.
+expect "experiment1 obstacles touched" 0 0 "$work/experiment1.json" '"O4"' "$work/experiment1.json" '"O6"'
+# The inline cell's own robot names and hand links come through.
+expect "inline cell robots" 0 0 "$work/inline_cell.json" '"left"' "$work/inline_cell.json" '"right"'
+
+echo '{}' >"$work/empty.json"
+"$reachgraph" check "$work/empty.json" >"$work/out" 2>"$work/err"
+expect "check {}" 2 $? "$work/out" '"/cell"' "$work/out" '"/objects"' "$work/out" '"/targets"'
+
+printf '{"cell": "dual_ur5", "objects": [], "targets": [' >"$work/broken.json"
+"$reachgraph" check "$work/broken.json" >"$work/out" 2>"$work/err"
+expect "check broken JSON" 2 $? "$work/out" 'invalid-json'
+
+sed 's/"radius": 0.03/"radius": -0.03/' "$examples/experiment1.json" >"$work/negative.json"
+"$reachgraph" check "$work/negative.json" >"$work/out" 2>"$work/err"
+expect "check negative radius" 2 $? "$work/out" '/objects/0/shape/radius'
+
+"$reachgraph" check "$work/does-not-exist.json" >"$work/out" 2>"$work/err"
+expect "check missing file" 1 $? "$work/err" "cannot open"
+
+echo "cli: $passed passed, $failed failed"
+[ "$failed" = 0 ]

@@ -4,3 +4,6 @@ target_link_libraries(collision_bench PRIVATE reachgraph_planning reachgraph_war
 
 add_executable(reach_region reach_region.cc)
 target_link_libraries(reach_region PRIVATE reachgraph_planning reachgraph_warnings)
+
+add_executable(motion_bench motion_bench.cc)
+target_link_libraries(motion_bench PRIVATE reachgraph_api reachgraph_warnings)

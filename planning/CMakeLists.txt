@@ -13,6 +13,13 @@ add_library(reachgraph_planning
   collision/collision_world.cc
   collision/detail/fcl_geometry.cc
   reach/reachability.cc
+  motion/path_checks.cc
+  motion/path_shortcut.cc
+  motion/grasp_goals.cc
+  motion/roadmap.cc
+  motion/rrt_connect_planner.cc
+  motion/min_removal_planner.cc
+  motion/motion_planner.cc
 )
 target_include_directories(reachgraph_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachgraph_planning

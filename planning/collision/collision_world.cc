@@ -116,6 +116,7 @@ struct CollisionWorld::Impl {
   fcl::DynamicAABBTreeCollisionManagerd fixed_manager;
   fcl::DynamicAABBTreeCollisionManagerd removable_manager;
   int object_count = 0;
+  std::vector<SceneObject> objects;
 
   void poseBodies(int robot, const Eigen::VectorXd& q, const std::optional<HeldObject>& held,
                   std::vector<PosedBody>* posed) const {
@@ -170,6 +171,7 @@ CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>&
   };
   for (const auto& object : cell.fixed) add_fixed(object);
   impl_->object_count = static_cast<int>(objects.size());
+  impl_->objects = objects;
   for (std::size_t i = 0; i < objects.size(); ++i) {
     impl_->object_geometry.push_back(detail::makeFclGeometry(objects[i].shape));
     impl_->object_tags.push_back(ObjectTag{false, static_cast<int>(i)});
@@ -193,6 +195,7 @@ CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 
 int CollisionWorld::robotCount() const { return static_cast<int>(impl_->robots.size()); }
 int CollisionWorld::objectCount() const { return impl_->object_count; }
+const SceneObject& CollisionWorld::object(int index) const { return impl_->objects.at(index); }
 const std::string& CollisionWorld::fixedId(int fixed_index) const { return impl_->fixed_ids.at(fixed_index); }
 
 RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,

@@ -65,6 +65,8 @@ class CollisionWorld {
 
   int robotCount() const;
   int objectCount() const;  ///< the request's objects, fixed and movable
+  /// The request's object with this index.
+  const SceneObject& object(int index) const;
   const std::string& fixedId(int fixed_index) const;
 
   /// Checks robot `robot` at joint values `q`.

@@ -7,5 +7,6 @@ reachgraph_add_tests(reachgraph_planning_tests
   collision_world_test.cc
   builtin_cells_test.cc
   reachability_test.cc
+  motion_planner_test.cc
 )
 target_link_libraries(reachgraph_planning_tests PRIVATE fcl)

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/collision/collision_world.h"
+#include "planning/kinematics/inverse_kinematics.h"
+#include "planning/robot/robot_model.h"
+#include "planning/scene/scene_object.h"
+
+namespace reachgraph {
+
+/// One way to finish a grasp: the arm at the pre-grasp, then a straight
+/// Cartesian line of the tip to the grasp.
+struct GraspGoal {
+  int grasp = -1;                        ///< index into the grasp list
+  Eigen::VectorXd q_pre;                 ///< the arm at the pre-grasp
+  std::vector<Eigen::VectorXd> approach; ///< q_pre ... q_grasp, the tip on a straight line
+};
+
+struct GraspGoalSet {
+  std::vector<GraspGoal> goals;
+  int ik_solutions = 0;  ///< grasp IK solutions found, usable or not
+  long checks = 0;
+};
+
+/// Every usable goal for grasping `object` (scene index `object_index`):
+/// each IK solution of each grasp whose grasp and pre-grasp configurations
+/// are clear of fixed geometry and of the arm itself, where no arm body but
+/// the hand touches the object, and the pre-grasp touches it not at all.
+/// The approach is checked against removable objects later, by the planner.
+GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const RobotModel& model,
+                               const InverseKinematics& ik, const SceneObject& object, int object_index,
+                               const std::vector<Grasp>& grasps, const ObjectSet* present);
+
+}  // namespace reachgraph

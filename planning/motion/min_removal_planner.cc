@@ -1,0 +1,384 @@
+#include "planning/motion/min_removal_planner.h"
+
+#include <chrono>
+#include <limits>
+#include <queue>
+#include <random>
+#include <unordered_map>
+
+#include "planning/motion/grasp_goals.h"
+#include "planning/motion/path_checks.h"
+#include "planning/motion/path_shortcut.h"
+
+namespace reachgraph {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+struct LocalEdge {
+  int to = 0;
+  int id = 0;
+  double length = 0.0;
+};
+
+struct EdgeLabel {
+  bool valid = false;
+  ObjectSet obstacles;
+};
+
+// A search label: one way to reach `vertex`, carrying the obstacles on it.
+struct Label {
+  int vertex = 0;
+  int parent = -1;
+  double length = 0.0;
+  ObjectSet obstacles;
+  int size = 0;
+  bool dead = false;
+};
+
+struct QueueEntry {
+  int size;
+  double f;  // length so far plus the distance to the nearest goal
+  int label;
+  bool operator>(const QueueEntry& other) const {
+    if (size != other.size) return size > other.size;
+    if (f != other.f) return f > other.f;
+    return label > other.label;  // deterministic among equals
+  }
+};
+
+// The roadmap plus this request's own vertices (start, goals, grown samples)
+// and the lazily computed labels of every edge the search touched.
+class SearchGraph {
+ public:
+  SearchGraph(const Roadmap& roadmap, const CollisionWorld& world, int robot, const RobotCheckOptions& options)
+      : roadmap_(roadmap), world_(world), robot_(robot), options_(options) {}
+
+  int addVertex(const Eigen::VectorXd& q) {
+    local_vertices_.push_back(q);
+    local_adjacency_.emplace_back();
+    return roadmap_.vertexCount() + static_cast<int>(local_vertices_.size()) - 1;
+  }
+  // A terminal: reached from `from` through a fixed waypoint path (the approach).
+  int addTerminal(int from, const std::vector<Eigen::VectorXd>* approach) {
+    const int terminal = addVertex(approach->back());
+    const int id = next_edge_id_++;
+    approaches_[id] = approach;
+    terminals_.emplace(terminal, true);
+    addLocalEdge(from, terminal, id, pathLength(*approach), /*both_ways=*/false);
+    return terminal;
+  }
+  void link(int a, int b) {
+    addLocalEdge(a, b, next_edge_id_++, (vertex(a) - vertex(b)).norm(), true);
+  }
+  void linkToRoadmap(int local, int count) {
+    for (int v : roadmap_.nearest(vertex(local), count)) link(local, v);
+  }
+
+  const Eigen::VectorXd& vertex(int v) const {
+    return v < roadmap_.vertexCount() ? roadmap_.vertex(v) : local_vertices_[v - roadmap_.vertexCount()];
+  }
+  bool isTerminal(int v) const { return terminals_.count(v) > 0; }
+  int vertexCount() const { return roadmap_.vertexCount() + static_cast<int>(local_vertices_.size()); }
+
+  template <class Visit>
+  void forEachEdge(int v, Visit&& visit) const {
+    if (v < roadmap_.vertexCount()) {
+      for (const RoadmapEdge& e : roadmap_.edges(v)) visit(e.to, e.id, e.length);
+      auto extra = roadmap_links_.find(v);
+      if (extra != roadmap_links_.end())
+        for (const LocalEdge& e : extra->second) visit(e.to, e.id, e.length);
+    } else {
+      for (const LocalEdge& e : local_adjacency_[v - roadmap_.vertexCount()]) visit(e.to, e.id, e.length);
+    }
+  }
+
+  // The edge's label, computed on first use. Roadmap edges blocked by fixed
+  // geometry are remembered in the shared roadmap.
+  const EdgeLabel& label(int id, int from, int to) {
+    auto found = labels_.find(id);
+    if (found != labels_.end()) return found->second;
+    EdgeLabel label;
+    const bool shared = id < roadmap_.edgeCount();
+    if (shared && roadmap_.edgeState(id) == Roadmap::EdgeState::kBlocked) {
+      return labels_.emplace(id, std::move(label)).first->second;
+    }
+    SegmentCheck check;
+    auto approach = approaches_.find(id);
+    if (approach != approaches_.end()) {
+      check = checkPath(world_, robot_, *approach->second, options_, GraspObjectRule::kHandOnly, kMotionResolution);
+    } else {
+      check = checkSegment(world_, robot_, vertex(from), vertex(to), options_, GraspObjectRule::kUntouchable,
+                           kMotionResolution);
+    }
+    checks_ += check.checks;
+    if (shared && (check.valid || check.blocked_by_fixed)) {
+      roadmap_.setEdgeState(id, check.valid ? Roadmap::EdgeState::kFree : Roadmap::EdgeState::kBlocked);
+    }
+    label.valid = check.valid;
+    label.obstacles = std::move(check.obstacles);
+    return labels_.emplace(id, std::move(label)).first->second;
+  }
+
+  long checks() const { return checks_; }
+
+ private:
+  void addLocalEdge(int a, int b, int id, double length, bool both_ways) {
+    auto attach = [&](int from, int to) {
+      if (from < roadmap_.vertexCount()) roadmap_links_[from].push_back(LocalEdge{to, id, length});
+      else local_adjacency_[from - roadmap_.vertexCount()].push_back(LocalEdge{to, id, length});
+    };
+    attach(a, b);
+    if (both_ways) attach(b, a);
+  }
+
+  const Roadmap& roadmap_;
+  const CollisionWorld& world_;
+  int robot_;
+  RobotCheckOptions options_;
+  std::vector<Eigen::VectorXd> local_vertices_;
+  std::vector<std::vector<LocalEdge>> local_adjacency_;
+  std::unordered_map<int, std::vector<LocalEdge>> roadmap_links_;
+  std::unordered_map<int, const std::vector<Eigen::VectorXd>*> approaches_;
+  std::unordered_map<int, bool> terminals_;
+  std::unordered_map<int, EdgeLabel> labels_;
+  int next_edge_id_ = std::numeric_limits<int>::max() / 2;  // above every roadmap edge id
+  long checks_ = 0;
+};
+
+enum class SearchOutcome { kFound, kExhausted, kStopped, kOverBudget };
+
+struct SearchResult {
+  SearchOutcome outcome = SearchOutcome::kExhausted;
+  std::vector<int> vertices;  // start ... terminal
+  ObjectSet obstacles;
+};
+
+SearchResult search(SearchGraph& graph, int start, const ObjectSet& start_obstacles,
+                    const std::vector<Eigen::VectorXd>& goal_configurations, bool exact, std::size_t max_labels,
+                    const Termination& termination) {
+  auto heuristic = [&](int v) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& g : goal_configurations) best = std::min(best, (graph.vertex(v) - g).norm());
+    return best;
+  };
+  std::vector<Label> labels;
+  std::unordered_map<int, std::vector<int>> at_vertex;
+  std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>> open;
+  labels.push_back(Label{start, -1, 0.0, start_obstacles, start_obstacles.size(), false});
+  at_vertex[start].push_back(0);
+  open.push(QueueEntry{labels[0].size, heuristic(start), 0});
+  long pops = 0;
+  SearchResult result;
+  while (!open.empty()) {
+    if ((++pops & 63) == 0 && termination.shouldStop()) {
+      result.outcome = SearchOutcome::kStopped;
+      return result;
+    }
+    if (exact && labels.size() > max_labels) {
+      result.outcome = SearchOutcome::kOverBudget;
+      return result;
+    }
+    const int current = open.top().label;
+    open.pop();
+    if (labels[current].dead) continue;
+    const int v = labels[current].vertex;
+    if (graph.isTerminal(v)) {
+      result.outcome = SearchOutcome::kFound;
+      result.obstacles = labels[current].obstacles;
+      for (int l = current; l >= 0; l = labels[l].parent) result.vertices.push_back(labels[l].vertex);
+      std::reverse(result.vertices.begin(), result.vertices.end());
+      return result;
+    }
+    graph.forEachEdge(v, [&](int w, int id, double length) {
+      const EdgeLabel& edge = graph.label(id, v, w);
+      if (!edge.valid) return;
+      ObjectSet obstacles = labels[current].obstacles;
+      obstacles |= edge.obstacles;
+      const double total = labels[current].length + length;
+      const int size = obstacles.size();
+      std::vector<int>& here = at_vertex[w];
+      for (int other : here) {
+        const Label& old = labels[other];
+        if (old.dead) continue;
+        if (exact ? (old.obstacles.isSubsetOf(obstacles) && old.length <= total)
+                  : (old.size < size || (old.size == size && old.length <= total)))
+          return;  // dominated
+      }
+      for (int other : here) {
+        Label& old = labels[other];
+        if (!old.dead && (exact ? (obstacles.isSubsetOf(old.obstacles) && total <= old.length) : true)) old.dead = true;
+      }
+      labels.push_back(Label{w, current, total, std::move(obstacles), size, false});
+      const int index = static_cast<int>(labels.size()) - 1;
+      here.push_back(index);
+      open.push(QueueEntry{size, total + heuristic(w), index});
+    });
+  }
+  return result;
+}
+
+}  // namespace
+
+MinRemovalPlanner::MinRemovalPlanner(const Cell& cell, const CollisionWorld& world, MinRemovalOptions options)
+    : cell_(cell), world_(world), options_(options), roadmaps_(cell.robots.size()) {
+  for (const RobotModel& robot : cell.robots) ik_.push_back(makeInverseKinematics(robot.chain));
+}
+
+std::shared_ptr<const Roadmap> MinRemovalPlanner::roadmap(int robot, bool* built) {
+  if (built) *built = false;
+  if (!roadmaps_.at(robot)) {
+    std::vector<const SceneObject*> fixed;
+    for (const SceneObject& object : cell_.fixed) fixed.push_back(&object);
+    for (int i = 0; i < world_.objectCount(); ++i)
+      if (!world_.object(i).movable) fixed.push_back(&world_.object(i));
+    const std::uint64_t digest = roadmapDigest(cell_.robots[robot], fixed);
+    roadmaps_[robot] = cachedRoadmap(digest, world_, robot, cell_.robots[robot], options_.roadmap, built);
+  }
+  return roadmaps_[robot];
+}
+
+MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termination& termination) {
+  const auto started = std::chrono::steady_clock::now();
+  if (request.robot < 0 || request.robot >= static_cast<int>(cell_.robots.size()))
+    throw std::invalid_argument("motion request for an unknown robot");
+  if (request.object < 0 || request.object >= world_.objectCount())
+    throw std::invalid_argument("motion request for an unknown object");
+  const RobotModel& model = cell_.robots[request.robot];
+  if (termination.shouldStop()) {
+    MotionResult stopped;
+    stopped.status = MotionStatus::kTimeLimit;
+    return stopped;
+  }
+  if (request.start.size() != model.chain.dof()) throw std::invalid_argument("start configuration has the wrong size");
+
+  MotionResult result;
+  result.obstacles = ObjectSet(world_.objectCount());
+  RobotCheckOptions options;
+  options.present = request.present;
+  options.grasp_object = request.object;
+
+  const GraspGoalSet goals = computeGraspGoals(world_, request.robot, model, *ik_[request.robot],
+                                               world_.object(request.object), request.object, request.grasps,
+                                               request.present);
+  result.stats.validity_checks += goals.checks;
+  result.stats.goals = static_cast<int>(goals.goals.size());
+  auto finish = [&](MotionStatus status) {
+    result.status = status;
+    result.stats.time_s = secondsSince(started);
+    return result;
+  };
+  if (goals.goals.empty()) return finish(MotionStatus::kUnreachable);
+
+  const SegmentCheck at_start = checkSegment(world_, request.robot, request.start, request.start, options,
+                                             GraspObjectRule::kUntouchable, kMotionResolution);
+  result.stats.validity_checks += at_start.checks;
+  if (!at_start.valid) return finish(MotionStatus::kBlockedByFixed);
+
+  const std::shared_ptr<const Roadmap> map = roadmap(request.robot);
+  SearchGraph graph(*map, world_, request.robot, options);
+  const int start = graph.addVertex(request.start);
+  graph.linkToRoadmap(start, options_.goal_neighbours);
+  std::vector<Eigen::VectorXd> goal_configurations;
+  std::vector<int> anchors = {start};  // the request's own vertices grown samples link to
+  std::unordered_map<int, int> goal_of_terminal;
+  for (std::size_t g = 0; g < goals.goals.size(); ++g) {
+    const int pre = graph.addVertex(goals.goals[g].q_pre);
+    anchors.push_back(pre);
+    graph.linkToRoadmap(pre, options_.goal_neighbours);
+    graph.link(start, pre);  // often the direct way is free
+    goal_of_terminal[graph.addTerminal(pre, &goals.goals[g].approach)] = static_cast<int>(g);
+    goal_configurations.push_back(goals.goals[g].q_pre);
+  }
+
+  int removable = 0;
+  for (int i = 0; i < world_.objectCount(); ++i) removable += world_.object(i).movable ? 1 : 0;
+  bool exact = removable <= options_.removable_limit;
+  std::mt19937_64 rng(request.seed);
+  SearchResult found;
+  for (int round = 0;; ++round) {
+    found = search(graph, start, at_start.obstacles, goal_configurations, exact, options_.max_labels, termination);
+    if (found.outcome == SearchOutcome::kOverBudget) {
+      exact = false;
+      --round;
+      continue;
+    }
+    if (found.outcome != SearchOutcome::kExhausted || round >= options_.grow_rounds) break;
+    // The roadmap reaches no goal: grow it around the goals (and the start).
+    std::normal_distribution<double> offset(0.0, 0.4);
+    const auto& joints = model.chain.joints();
+    const ObjectSet none(world_.objectCount());
+    RobotCheckOptions fixed_only = options;
+    fixed_only.present = &none;
+    std::vector<Eigen::VectorXd> centres = goal_configurations;
+    centres.push_back(request.start);
+    std::vector<int> added;
+    for (const auto& centre : centres) {
+      for (int s = 0; s < options_.grow_samples; ++s) {
+        Eigen::VectorXd q = centre;
+        for (int i = 0; i < q.size(); ++i) q[i] = std::clamp(q[i] + offset(rng), joints[i].lower, joints[i].upper);
+        ++result.stats.validity_checks;
+        if (world_.checkRobot(request.robot, q, fixed_only).valid()) added.push_back(graph.addVertex(q));
+      }
+    }
+    for (std::size_t a = 0; a < added.size(); ++a) {
+      graph.linkToRoadmap(added[a], options_.goal_neighbours);
+      for (std::size_t b = a + 1; b < added.size(); ++b)
+        if ((graph.vertex(added[a]) - graph.vertex(added[b])).norm() < 1.0) graph.link(added[a], added[b]);
+    }
+    for (int anchor : anchors) {
+      for (int a : added)
+        if ((graph.vertex(anchor) - graph.vertex(a)).norm() < 1.0) graph.link(anchor, a);
+    }
+  }
+  result.stats.validity_checks += graph.checks();
+  result.stats.paths = 1;
+  result.mode = exact ? "exact" : "greedy";
+  if (found.outcome == SearchOutcome::kStopped) return finish(MotionStatus::kTimeLimit);
+  if (found.outcome != SearchOutcome::kFound) return finish(MotionStatus::kBlockedByFixed);
+
+  const GraspGoal& goal = goals.goals[goal_of_terminal.at(found.vertices.back())];
+  std::vector<Eigen::VectorXd> path;
+  for (std::size_t i = 0; i + 1 < found.vertices.size(); ++i) path.push_back(graph.vertex(found.vertices[i]));
+  ObjectSet obstacles = found.obstacles;
+  // Shorten without adding any object to SO; keep the search's path if the
+  // shorter one fails the dense check.
+  std::vector<Eigen::VectorXd> shortened = path;
+  result.stats.validity_checks += shortcutPath(world_, request.robot, options, obstacles, &shortened);
+  SegmentCheck dense = checkPath(world_, request.robot, shortened, options, GraspObjectRule::kUntouchable,
+                                 kDenseResolution, &obstacles);
+  result.stats.validity_checks += dense.checks;
+  if (!dense.valid) {
+    shortened = path;
+    dense = checkPath(world_, request.robot, shortened, options, GraspObjectRule::kUntouchable, kDenseResolution);
+    result.stats.validity_checks += dense.checks;
+    if (!dense.valid) return finish(MotionStatus::kBlockedByFixed);
+    obstacles |= dense.obstacles;
+  }
+  const SegmentCheck approach = checkPath(world_, request.robot, goal.approach, options, GraspObjectRule::kHandOnly,
+                                          kDenseResolution);
+  result.stats.validity_checks += approach.checks;
+  if (!approach.valid) return finish(MotionStatus::kBlockedByFixed);
+  obstacles |= approach.obstacles;
+  result.path = std::move(shortened);
+  result.path.insert(result.path.end(), goal.approach.begin() + 1, goal.approach.end());
+  result.obstacles = obstacles;
+  result.grasp = goal.grasp;
+  result.optimal = exact && obstacles == found.obstacles;
+  return finish(MotionStatus::kFound);
+}
+
+const char* motionStatusName(MotionStatus status) {
+  switch (status) {
+    case MotionStatus::kFound: return "found";
+    case MotionStatus::kUnreachable: return "unreachable";
+    case MotionStatus::kBlockedByFixed: return "blocked_by_fixed";
+    case MotionStatus::kTimeLimit: return "time_limit";
+  }
+  return "unknown";
+}
+
+}  // namespace reachgraph

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planning/kinematics/inverse_kinematics.h"
+#include "planning/motion/motion_planner.h"
+#include "planning/motion/roadmap.h"
+
+namespace reachgraph {
+
+struct MinRemovalOptions {
+  RoadmapOptions roadmap;
+  int goal_neighbours = 10;     ///< roadmap vertices each start and goal links to
+  std::size_t max_labels = 200000;  ///< beyond this the exact search gives way to greedy
+  int removable_limit = 256;    ///< more removable objects than this: greedy from the start
+  int grow_rounds = 2;          ///< rounds of extra samples around goals the roadmap misses
+  int grow_samples = 40;        ///< samples per goal per round
+};
+
+/// The fewest-removals planner: a lazy roadmap of the arm against fixed
+/// geometry, cached across requests by digest; per request its edges are
+/// labelled (lazily) with the removable objects they touch, and a
+/// label-setting search over obstacle sets with dominance pruning finds the
+/// goal reachable with the fewest removed objects — exactly over the
+/// roadmap (Hauser's minimum constraint removal) — ties broken by length.
+class MinRemovalPlanner : public MotionPlanner {
+ public:
+  MinRemovalPlanner(const Cell& cell, const CollisionWorld& world, MinRemovalOptions options = {});
+  MotionResult plan(const MotionRequest& request, const Termination& termination) override;
+  std::string name() const override { return "min_removal"; }
+
+  /// The roadmap `robot` plans on (built or taken from the cache on first use).
+  std::shared_ptr<const Roadmap> roadmap(int robot, bool* built = nullptr);
+
+ private:
+  const Cell& cell_;
+  const CollisionWorld& world_;
+  MinRemovalOptions options_;
+  std::vector<std::unique_ptr<InverseKinematics>> ik_;
+  std::vector<std::shared_ptr<const Roadmap>> roadmaps_;
+};
+
+}  // namespace reachgraph

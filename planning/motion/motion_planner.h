@@ -1,0 +1,71 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/collision/collision_world.h"
+#include "planning/geometry/object_set.h"
+#include "planning/motion/termination.h"
+#include "planning/plan_request.h"
+#include "planning/scene/scene_object.h"
+
+namespace reachgraph {
+
+/// One question the task graph asks: how does `robot` get from `start` to a
+/// grasp of `object`, and which removable objects are in the way?
+struct MotionRequest {
+  int robot = 0;
+  Eigen::VectorXd start;
+  int object = -1;                     ///< scene index of the object to grasp
+  std::vector<Grasp> grasps;           ///< tip poses in the object frame
+  const ObjectSet* present = nullptr;  ///< objects still on the table; nullptr: all
+  std::uint64_t seed = 0;
+};
+
+enum class MotionStatus {
+  kFound,           ///< a path, with its obstacle set
+  kUnreachable,     ///< no grasp has an IK solution free of fixed collisions
+  kBlockedByFixed,  ///< grasps are reachable, but fixed geometry walls them off
+  kTimeLimit,       ///< stopped by the termination condition
+};
+
+/// "found", "unreachable", "blocked_by_fixed", "time_limit".
+const char* motionStatusName(MotionStatus status);
+
+struct MotionStats {
+  int paths = 0;                ///< paths computed (the paper's Table I counts these)
+  long validity_checks = 0;     ///< collision checks of single configurations
+  int goals = 0;                ///< grasp configurations that were usable goals
+  double time_s = 0.0;
+};
+
+struct MotionResult {
+  MotionStatus status = MotionStatus::kUnreachable;
+  std::vector<Eigen::VectorXd> path;  ///< start ... pre-grasp, grasp; joint waypoints
+  ObjectSet obstacles;                ///< SO: removable objects the path passes through
+  int grasp = -1;                     ///< index into the request's grasps
+  std::string mode;                   ///< how the answer was found ("exact", "greedy", "rrt_connect")
+  bool optimal = false;               ///< fewest obstacles proven over what was searched
+  MotionStats stats;
+};
+
+/// A motion planner whose paths may pass through removable objects, never
+/// through fixed ones or the arm itself, and that reports the objects passed.
+class MotionPlanner {
+ public:
+  virtual ~MotionPlanner() = default;
+  /// The best path to a grasp of the request's object, or why there is none.
+  /// Throws std::invalid_argument on a malformed request.
+  virtual MotionResult plan(const MotionRequest& request, const Termination& termination) = 0;
+  virtual std::string name() const = 0;
+};
+
+/// The planner of `kind` for robots of `cell` over `world` (both must outlive it).
+std::unique_ptr<MotionPlanner> makeMotionPlanner(PlannerKind kind, const Cell& cell,
+                                                 const CollisionWorld& world);
+
+}  // namespace reachgraph

@@ -1,0 +1,54 @@
+#include "planning/motion/path_checks.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace reachgraph {
+
+SegmentCheck checkSegment(const CollisionWorld& world, int robot, const Eigen::VectorXd& a,
+                          const Eigen::VectorXd& b, const RobotCheckOptions& options,
+                          GraspObjectRule rule, double resolution, const ObjectSet* allowed) {
+  SegmentCheck out;
+  out.obstacles = ObjectSet(world.objectCount());
+  const double span = (b - a).cwiseAbs().maxCoeff();
+  const int steps = std::max(1, static_cast<int>(std::ceil(span / resolution)));
+  for (int i = 0; i <= steps; ++i) {
+    const Eigen::VectorXd q = a + (b - a) * (static_cast<double>(i) / steps);
+    const RobotContacts contacts = world.checkRobot(robot, q, options);
+    ++out.checks;
+    const bool target_violation =
+        contacts.grasp_object_by_arm || (rule == GraspObjectRule::kUntouchable && contacts.grasp_object_by_hand);
+    if (!contacts.valid() || target_violation) {
+      out.valid = false;
+      out.blocked_by_fixed = !contacts.valid();
+      return out;
+    }
+    out.obstacles |= contacts.removable;
+    if (allowed && !out.obstacles.isSubsetOf(*allowed)) {
+      out.valid = false;
+      return out;
+    }
+  }
+  return out;
+}
+
+SegmentCheck checkPath(const CollisionWorld& world, int robot, const std::vector<Eigen::VectorXd>& path,
+                       const RobotCheckOptions& options, GraspObjectRule rule, double resolution,
+                       const ObjectSet* allowed) {
+  SegmentCheck out;
+  out.obstacles = ObjectSet(world.objectCount());
+  if (path.size() == 1) return checkSegment(world, robot, path[0], path[0], options, rule, resolution, allowed);
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const SegmentCheck segment = checkSegment(world, robot, path[i], path[i + 1], options, rule, resolution, allowed);
+    out.checks += segment.checks;
+    out.obstacles |= segment.obstacles;
+    if (!segment.valid) {
+      out.valid = false;
+      out.blocked_by_fixed = segment.blocked_by_fixed;
+      return out;
+    }
+  }
+  return out;
+}
+
+}  // namespace reachgraph

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/collision/collision_world.h"
+
+namespace reachgraph {
+
+/// The largest joint step (radians, any joint) between two checks of a
+/// motion. OMPL's default, 1 % of the space's extent, is about 0.29 rad for
+/// a UR5's limits: enough to step over an 8 cm cylinder.
+constexpr double kMotionResolution = 0.02;
+/// The step of the final check of a returned path.
+constexpr double kDenseResolution = 0.005;
+
+/// What a straight joint-space segment passes through.
+struct SegmentCheck {
+  bool valid = true;     ///< never fixed, never itself, never the protected object by a non-hand body
+  bool blocked_by_fixed = false;  ///< invalid because of fixed geometry or self-collision
+  ObjectSet obstacles;   ///< removable objects touched
+  long checks = 0;
+};
+
+/// How a segment treats the object being grasped.
+enum class GraspObjectRule {
+  kUntouchable,  ///< any contact invalidates (the way to the pre-grasp)
+  kHandOnly,     ///< the hand may touch it (the final approach)
+};
+
+/// Sweeps the segment a -> b at `resolution`, both ends included.
+/// `options.grasp_object` is the object the rule protects. With `allowed`,
+/// stops (invalid) as soon as an obstacle outside `allowed` is touched.
+SegmentCheck checkSegment(const CollisionWorld& world, int robot, const Eigen::VectorXd& a,
+                          const Eigen::VectorXd& b, const RobotCheckOptions& options,
+                          GraspObjectRule rule, double resolution,
+                          const ObjectSet* allowed = nullptr);
+
+/// The same over a whole waypoint path.
+SegmentCheck checkPath(const CollisionWorld& world, int robot, const std::vector<Eigen::VectorXd>& path,
+                       const RobotCheckOptions& options, GraspObjectRule rule, double resolution,
+                       const ObjectSet* allowed = nullptr);
+
+}  // namespace reachgraph

@@ -1,0 +1,178 @@
+#include "planning/motion/roadmap.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <list>
+#include <map>
+#include <mutex>
+#include <random>
+#include <set>
+
+// OMPL 1.5's GNAT header uses std::cout without including <iostream>.
+#include <iostream>
+
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+
+namespace reachgraph {
+
+namespace {
+
+class Fnv1a {
+ public:
+  void add(const void* data, std::size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i) hash_ = (hash_ ^ bytes[i]) * 1099511628211ull;
+  }
+  void add(double value) { add(&value, sizeof value); }
+  void add(const std::string& text) {
+    add(text.data(), text.size());
+    add(static_cast<double>(text.size()));
+  }
+  void add(const Pose& pose) {
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) add(pose.matrix()(r, c));
+  }
+  void add(const Shape& shape) {
+    add(shapeTypeName(shape));
+    if (const auto* mesh = std::get_if<Mesh>(&shape)) {
+      for (const auto& v : mesh->triangles->vertices) add(v.data(), 3 * sizeof(double));
+      for (const auto& t : mesh->triangles->triangles) add(t.data(), 3 * sizeof(int));
+    } else {
+      const Eigen::Vector3d extent = localHalfExtents(shape);
+      add(extent.data(), 3 * sizeof(double));
+    }
+  }
+  std::uint64_t value() const { return hash_; }
+
+ private:
+  std::uint64_t hash_ = 1469598103934665603ull;
+};
+
+}  // namespace
+
+std::uint64_t roadmapDigest(const RobotModel& model, const std::vector<const SceneObject*>& fixed) {
+  Fnv1a hash;
+  hash.add(model.urdf);
+  hash.add(model.base_link);
+  hash.add(model.tip_link);
+  hash.add(model.X_WB);
+  for (const auto& joint : model.chain.joints()) hash.add(joint.lower), hash.add(joint.upper);
+  for (const auto& body : model.bodies) {
+    hash.add(static_cast<double>(body.frame));
+    hash.add(body.X_FS);
+    hash.add(body.shape);
+  }
+  for (const SceneObject* object : fixed) {
+    hash.add(object->id);
+    hash.add(object->X_WO);
+    hash.add(object->shape);
+  }
+  return hash.value();
+}
+
+std::shared_ptr<Roadmap> Roadmap::build(const CollisionWorld& world, int robot, const RobotModel& model,
+                                        const RoadmapOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  auto roadmap = std::shared_ptr<Roadmap>(new Roadmap());
+  const int dof = model.chain.dof();
+  std::mt19937_64 rng(options.seed);
+  std::vector<std::uniform_real_distribution<double>> uniform;
+  for (const auto& joint : model.chain.joints()) {
+    uniform.emplace_back(std::max(joint.lower, -M_PI), std::min(joint.upper, M_PI));
+  }
+  // Fixed geometry only: a present set with no removable object in it.
+  const ObjectSet none(world.objectCount());
+  RobotCheckOptions check;
+  check.present = &none;
+  const int max_attempts = options.vertices * 200;
+  for (int attempt = 0; attempt < max_attempts && roadmap->vertexCount() < options.vertices; ++attempt) {
+    Eigen::VectorXd q(dof);
+    for (int i = 0; i < dof; ++i) q[i] = uniform[i](rng);
+    if (world.checkRobot(robot, q, check).valid()) roadmap->vertices_.push_back(q);
+  }
+
+  ompl::NearestNeighborsGNATNoThreadSafety<int> nn;
+  const auto& vertices = roadmap->vertices_;
+  nn.setDistanceFunction([&vertices](const int& a, const int& b) { return (vertices[a] - vertices[b]).norm(); });
+  roadmap->adjacency_.resize(vertices.size());
+  std::set<std::pair<int, int>> linked;
+  std::vector<int> found;
+  for (int v = 0; v < roadmap->vertexCount(); ++v) {
+    if (v > 0) {
+      nn.nearestK(v, options.neighbours, found);
+      for (int w : found) {
+        if (!linked.emplace(std::min(v, w), std::max(v, w)).second) continue;
+        const double length = (vertices[v] - vertices[w]).norm();
+        roadmap->adjacency_[v].push_back(RoadmapEdge{w, roadmap->edge_count_, length});
+        roadmap->adjacency_[w].push_back(RoadmapEdge{v, roadmap->edge_count_, length});
+        ++roadmap->edge_count_;
+      }
+    }
+    nn.add(v);
+  }
+  // Later vertices only looked back: let earlier ones look forward as well.
+  for (int v = 0; v < roadmap->vertexCount(); ++v) {
+    nn.nearestK(v, options.neighbours + 1, found);
+    for (int w : found) {
+      if (w == v || !linked.emplace(std::min(v, w), std::max(v, w)).second) continue;
+      const double length = (vertices[v] - vertices[w]).norm();
+      roadmap->adjacency_[v].push_back(RoadmapEdge{w, roadmap->edge_count_, length});
+      roadmap->adjacency_[w].push_back(RoadmapEdge{v, roadmap->edge_count_, length});
+      ++roadmap->edge_count_;
+    }
+  }
+  roadmap->edge_state_ = std::make_unique<std::atomic<std::int8_t>[]>(roadmap->edge_count_);
+  for (int e = 0; e < roadmap->edge_count_; ++e) roadmap->edge_state_[e].store(0);
+  roadmap->build_seconds_ =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return roadmap;
+}
+
+std::vector<int> Roadmap::nearest(const Eigen::VectorXd& q, int count) const {
+  // A linear scan: a request asks this for a handful of configurations only.
+  std::vector<std::pair<double, int>> distances;
+  distances.reserve(vertices_.size());
+  for (int v = 0; v < vertexCount(); ++v) distances.emplace_back((vertices_[v] - q).squaredNorm(), v);
+  const int k = std::min<int>(count, static_cast<int>(distances.size()));
+  std::partial_sort(distances.begin(), distances.begin() + k, distances.end());
+  std::vector<int> out;
+  for (int i = 0; i < k; ++i) out.push_back(distances[i].second);
+  return out;
+}
+
+std::size_t Roadmap::memoryBytes() const {
+  std::size_t bytes = sizeof(*this);
+  for (const auto& v : vertices_) bytes += sizeof(v) + v.size() * sizeof(double);
+  for (const auto& edges : adjacency_) bytes += sizeof(edges) + edges.capacity() * sizeof(RoadmapEdge);
+  return bytes + edge_count_;
+}
+
+std::shared_ptr<const Roadmap> cachedRoadmap(std::uint64_t digest, const CollisionWorld& world, int robot,
+                                             const RobotModel& model, const RoadmapOptions& options, bool* built) {
+  constexpr std::size_t kCapacity = 16;
+  static std::mutex mutex;
+  static std::list<std::pair<std::uint64_t, std::shared_ptr<const Roadmap>>> recent;  // most recent first
+  Fnv1a key;
+  key.add(&digest, sizeof digest);
+  key.add(static_cast<double>(options.vertices));
+  key.add(static_cast<double>(options.neighbours));
+  key.add(static_cast<double>(options.seed));
+  std::lock_guard<std::mutex> lock(mutex);
+  for (auto it = recent.begin(); it != recent.end(); ++it) {
+    if (it->first == key.value()) {
+      recent.splice(recent.begin(), recent, it);
+      if (built) *built = false;
+      return recent.front().second;
+    }
+  }
+  // Built under the lock: two requests for a new cell wait for one build.
+  auto roadmap = Roadmap::build(world, robot, model, options);
+  recent.emplace_front(key.value(), roadmap);
+  if (recent.size() > kCapacity) recent.pop_back();
+  if (built) *built = true;
+  return roadmap;
+}
+
+}  // namespace reachgraph

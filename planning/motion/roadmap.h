@@ -1,0 +1,74 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/collision/collision_world.h"
+#include "planning/robot/robot_model.h"
+#include "planning/scene/scene_object.h"
+
+namespace reachgraph {
+
+struct RoadmapOptions {
+  int vertices = 1500;  ///< configurations free of fixed geometry and of the arm
+  int neighbours = 12;  ///< edges per vertex to its nearest neighbours
+  std::uint64_t seed = 1;
+};
+
+struct RoadmapEdge {
+  int to = 0;
+  int id = 0;  ///< index of the undirected edge
+  double length = 0.0;
+};
+
+/// A lazy joint-space roadmap of one arm against fixed geometry only: its
+/// vertices are checked when sampled, its edges when a search first uses
+/// them (the verdict is kept, for every later request with the same digest).
+/// Shared between requests: the edge cache is atomic, the rest immutable.
+class Roadmap {
+ public:
+  /// Samples `options.vertices` valid configurations within the joint limits
+  /// (each joint also within +-pi: the turn IK goals and homes live in) and
+  /// links each to its nearest neighbours with OMPL's GNAT.
+  static std::shared_ptr<Roadmap> build(const CollisionWorld& world, int robot, const RobotModel& model,
+                                        const RoadmapOptions& options);
+
+  int vertexCount() const { return static_cast<int>(vertices_.size()); }
+  int edgeCount() const { return edge_count_; }
+  const Eigen::VectorXd& vertex(int index) const { return vertices_[index]; }
+  const std::vector<RoadmapEdge>& edges(int vertex) const { return adjacency_[vertex]; }
+  /// Indices of the `count` vertices nearest to q (Euclidean in joint space).
+  std::vector<int> nearest(const Eigen::VectorXd& q, int count) const;
+
+  enum class EdgeState : std::int8_t { kUnknown = 0, kFree = 1, kBlocked = 2 };
+  EdgeState edgeState(int edge) const { return static_cast<EdgeState>(edge_state_[edge].load(std::memory_order_relaxed)); }
+  void setEdgeState(int edge, EdgeState state) const {
+    edge_state_[edge].store(static_cast<std::int8_t>(state), std::memory_order_relaxed);
+  }
+
+  double buildSeconds() const { return build_seconds_; }
+  std::size_t memoryBytes() const;
+
+ private:
+  std::vector<Eigen::VectorXd> vertices_;
+  std::vector<std::vector<RoadmapEdge>> adjacency_;
+  int edge_count_ = 0;
+  std::unique_ptr<std::atomic<std::int8_t>[]> edge_state_;
+  double build_seconds_ = 0.0;
+};
+
+/// A digest of everything a roadmap depends on: the robot (URDF, links, base
+/// pose, hand, limits) and the fixed objects it must avoid.
+std::uint64_t roadmapDigest(const RobotModel& model, const std::vector<const SceneObject*>& fixed);
+
+/// The roadmap for this digest, built once and then shared; keeps the most
+/// recently used few.
+std::shared_ptr<const Roadmap> cachedRoadmap(std::uint64_t digest, const CollisionWorld& world, int robot,
+                                             const RobotModel& model, const RoadmapOptions& options,
+                                             bool* built = nullptr);
+
+}  // namespace reachgraph

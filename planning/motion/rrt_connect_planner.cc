@@ -1,0 +1,204 @@
+#include "planning/motion/rrt_connect_planner.h"
+
+#include <chrono>
+#include <limits>
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/util/Console.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/samplers/UniformValidStateSampler.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+
+#include "planning/motion/grasp_goals.h"
+#include "planning/motion/path_checks.h"
+#include "planning/motion/path_shortcut.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace reachgraph {
+
+namespace {
+
+// A uniform sampler seeded by the request: OMPL's own samplers draw from a
+// process-wide seed, which would make results depend on what ran before.
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint32_t seed) : ob::RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+Eigen::VectorXd toVector(const ob::State* state, int dof) {
+  const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+  return Eigen::Map<const Eigen::VectorXd>(values, dof);
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Bounds one goal's RRT-Connect solve: the paper ran each to completion;
+// a goal that does not connect within this is skipped.
+constexpr double kPerGoalSeconds = 0.1;
+
+// One goal per grasp, its IK solution nearest the start (the paper's "a path
+// for each goal configuration", one per grasp): every solution of every
+// grasp would multiply the paper's 16-29 paths per arm by up to eight.
+std::vector<const GraspGoal*> nearestGoalPerGrasp(const GraspGoalSet& goals, const Eigen::VectorXd& start) {
+  std::vector<const GraspGoal*> chosen;
+  for (const GraspGoal& goal : goals.goals) {
+    if (!chosen.empty() && chosen.back()->grasp == goal.grasp) {
+      if ((goal.q_pre - start).norm() < (chosen.back()->q_pre - start).norm()) chosen.back() = &goal;
+    } else {
+      chosen.push_back(&goal);
+    }
+  }
+  return chosen;
+}
+
+}  // namespace
+
+RrtConnectPlanner::RrtConnectPlanner(const Cell& cell, const CollisionWorld& world) : cell_(cell), world_(world) {
+  // OMPL logs every solve at info level; a service logs its own way.
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  for (const RobotModel& robot : cell.robots) ik_.push_back(makeInverseKinematics(robot.chain));
+}
+
+MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termination& termination) {
+  const auto started = std::chrono::steady_clock::now();
+  if (request.robot < 0 || request.robot >= static_cast<int>(cell_.robots.size()))
+    throw std::invalid_argument("motion request for an unknown robot");
+  if (request.object < 0 || request.object >= world_.objectCount())
+    throw std::invalid_argument("motion request for an unknown object");
+  const RobotModel& model = cell_.robots[request.robot];
+  if (termination.shouldStop()) {
+    MotionResult stopped;
+    stopped.status = MotionStatus::kTimeLimit;
+    return stopped;
+  }
+  const int dof = model.chain.dof();
+  if (request.start.size() != dof) throw std::invalid_argument("start configuration has the wrong size");
+
+  MotionResult result;
+  result.mode = "rrt_connect";
+  result.obstacles = ObjectSet(world_.objectCount());
+  RobotCheckOptions options;
+  options.present = request.present;
+  options.grasp_object = request.object;
+
+  // The object is looked up by index in the world; its pose comes from the goals' caller.
+  const GraspGoalSet goals = computeGraspGoals(world_, request.robot, model, *ik_[request.robot],
+                                               world_.object(request.object), request.object, request.grasps,
+                                               request.present);
+  result.stats.validity_checks += goals.checks;
+  result.stats.goals = static_cast<int>(goals.goals.size());
+  if (goals.goals.empty()) {
+    result.status = MotionStatus::kUnreachable;
+    result.stats.time_s = secondsSince(started);
+    return result;
+  }
+
+  auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
+  ob::RealVectorBounds bounds(dof);
+  for (int i = 0; i < dof; ++i) {
+    bounds.setLow(i, model.chain.joints()[i].lower);
+    bounds.setHigh(i, model.chain.joints()[i].upper);
+  }
+  space->setBounds(bounds);
+  const std::uint32_t seed = static_cast<std::uint32_t>(request.seed ^ (request.seed >> 32));
+  space->setStateSamplerAllocator(
+      [seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed); });
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  long checks = 0;
+  si->setStateValidityChecker([&](const ob::State* state) {
+    ++checks;
+    const RobotContacts contacts = world_.checkRobot(request.robot, toVector(state, dof), options);
+    return contacts.valid() && !contacts.grasp_object_by_arm && !contacts.grasp_object_by_hand;
+  });
+  // The L2 step bounds every joint's step too.
+  si->setStateValidityCheckingResolution(kMotionResolution / space->getMaximumExtent());
+  si->setup();
+
+  const SegmentCheck at_start = checkSegment(world_, request.robot, request.start, request.start, options,
+                                             GraspObjectRule::kUntouchable, kMotionResolution);
+  result.stats.validity_checks += at_start.checks;
+  if (!at_start.valid) {
+    result.status = MotionStatus::kBlockedByFixed;
+    result.stats.time_s = secondsSince(started);
+    return result;
+  }
+
+  double best_length = std::numeric_limits<double>::infinity();
+  bool stopped = false;
+  for (const GraspGoal* candidate : nearestGoalPerGrasp(goals, request.start)) {
+    const GraspGoal& goal = *candidate;
+    if (termination.shouldStop()) {
+      stopped = true;
+      break;
+    }
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<> start(space), target(space);
+    for (int i = 0; i < dof; ++i) start[i] = request.start[i], target[i] = goal.q_pre[i];
+    pdef->setStartAndGoalStates(start, target);
+    og::RRTConnect planner(si);
+    planner.setProblemDefinition(pdef);
+    planner.setup();
+    const auto goal_started = std::chrono::steady_clock::now();
+    const ob::PlannerTerminationCondition ptc([&] {
+      return termination.shouldStop() || secondsSince(goal_started) > kPerGoalSeconds;
+    });
+    const ob::PlannerStatus status = planner.solve(ptc);
+    ++result.stats.paths;
+    // An approximate solution is never a path.
+    if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) continue;
+    const auto& geometric = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    std::vector<Eigen::VectorXd> path;
+    for (std::size_t i = 0; i < geometric.getStateCount(); ++i) path.push_back(toVector(geometric.getState(i), dof));
+
+    SegmentCheck swept = checkPath(world_, request.robot, path, options, GraspObjectRule::kUntouchable,
+                                   kMotionResolution);
+    const SegmentCheck approach = checkPath(world_, request.robot, goal.approach, options,
+                                            GraspObjectRule::kHandOnly, kMotionResolution);
+    result.stats.validity_checks += swept.checks + approach.checks;
+    if (!swept.valid || !approach.valid) continue;
+    ObjectSet obstacles = swept.obstacles;
+    obstacles |= approach.obstacles;
+    // Shorten without adding any object to SO, then check densely.
+    std::vector<Eigen::VectorXd> shortened = path;
+    result.stats.validity_checks += shortcutPath(world_, request.robot, options, obstacles, &shortened);
+    const SegmentCheck dense = checkPath(world_, request.robot, shortened, options, GraspObjectRule::kUntouchable,
+                                         kDenseResolution, &obstacles);
+    result.stats.validity_checks += dense.checks;
+    if (dense.valid) path = std::move(shortened);
+    else {
+      const SegmentCheck dense_raw = checkPath(world_, request.robot, path, options, GraspObjectRule::kUntouchable,
+                                               kDenseResolution);
+      result.stats.validity_checks += dense_raw.checks;
+      if (!dense_raw.valid) continue;
+      obstacles |= dense_raw.obstacles;
+    }
+    const double length = pathLength(path) + pathLength(goal.approach);
+    const int size = obstacles.size();
+    if (result.grasp < 0 || size < result.obstacles.size() ||
+        (size == result.obstacles.size() && length < best_length)) {
+      result.grasp = goal.grasp;
+      result.obstacles = obstacles;
+      best_length = length;
+      result.path = path;
+      result.path.insert(result.path.end(), goal.approach.begin() + 1, goal.approach.end());
+    }
+  }
+  result.stats.validity_checks += checks;
+  result.stats.time_s = secondsSince(started);
+  if (result.grasp >= 0) {
+    result.status = MotionStatus::kFound;
+  } else {
+    result.status = stopped || termination.shouldStop() ? MotionStatus::kTimeLimit : MotionStatus::kBlockedByFixed;
+  }
+  return result;
+}
+
+}  // namespace reachgraph

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planning/kinematics/inverse_kinematics.h"
+#include "planning/motion/motion_planner.h"
+
+namespace reachgraph {
+
+/// The paper's planner, kept as the baseline: OMPL RRT-Connect from the
+/// start to each usable grasp goal in turn, with a validity checker that
+/// refuses fixed geometry and self-collision and lets removable objects be
+/// crossed; the path with the fewest obstacles (then the shortest) wins.
+class RrtConnectPlanner : public MotionPlanner {
+ public:
+  RrtConnectPlanner(const Cell& cell, const CollisionWorld& world);
+  MotionResult plan(const MotionRequest& request, const Termination& termination) override;
+  std::string name() const override { return "rrt_connect"; }
+
+ private:
+  const Cell& cell_;
+  const CollisionWorld& world_;
+  std::vector<std::unique_ptr<InverseKinematics>> ik_;
+};
+
+}  // namespace reachgraph

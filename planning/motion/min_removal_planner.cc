@@ -243,17 +243,13 @@ std::shared_ptr<const Roadmap> MinRemovalPlanner::roadmap(int robot, bool* built
 
 MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termination& termination) {
   const auto started = std::chrono::steady_clock::now();
-  if (request.robot < 0 || request.robot >= static_cast<int>(cell_.robots.size()))
-    throw std::invalid_argument("motion request for an unknown robot");
-  if (request.object < 0 || request.object >= world_.objectCount())
-    throw std::invalid_argument("motion request for an unknown object");
+  validateMotionRequest(request, cell_, world_);
   const RobotModel& model = cell_.robots[request.robot];
   if (termination.shouldStop()) {
     MotionResult stopped;
     stopped.status = MotionStatus::kTimeLimit;
     return stopped;
   }
-  if (request.start.size() != model.chain.dof()) throw std::invalid_argument("start configuration has the wrong size");
 
   MotionResult result;
   result.obstacles = ObjectSet(world_.objectCount());

@@ -64,6 +64,10 @@ class MotionPlanner {
   virtual std::string name() const = 0;
 };
 
+/// Throws std::invalid_argument when the request names a robot or object
+/// the cell and world do not have, or its start has the wrong size.
+void validateMotionRequest(const MotionRequest& request, const Cell& cell, const CollisionWorld& world);
+
 /// The planner of `kind` for robots of `cell` over `world` (both must outlive it).
 std::unique_ptr<MotionPlanner> makeMotionPlanner(PlannerKind kind, const Cell& cell,
                                                  const CollisionWorld& world);

@@ -69,10 +69,7 @@ RrtConnectPlanner::RrtConnectPlanner(const Cell& cell, const CollisionWorld& wor
 
 MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termination& termination) {
   const auto started = std::chrono::steady_clock::now();
-  if (request.robot < 0 || request.robot >= static_cast<int>(cell_.robots.size()))
-    throw std::invalid_argument("motion request for an unknown robot");
-  if (request.object < 0 || request.object >= world_.objectCount())
-    throw std::invalid_argument("motion request for an unknown object");
+  validateMotionRequest(request, cell_, world_);
   const RobotModel& model = cell_.robots[request.robot];
   if (termination.shouldStop()) {
     MotionResult stopped;
@@ -80,7 +77,6 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
     return stopped;
   }
   const int dof = model.chain.dof();
-  if (request.start.size() != dof) throw std::invalid_argument("start configuration has the wrong size");
 
   MotionResult result;
   result.mode = "rrt_connect";

@@ -164,3 +164,27 @@ TEST_CASE("the same seed twice gives identical paths", "[motion]") {
 
 }  // namespace
 }  // namespace reachgraph
+
+namespace reachgraph {
+namespace {
+
+TEST_CASE("a malformed motion request is misuse, not an outcome", "[motion]") {
+  const auto cell = builtinCell("dual_ur5");
+  const std::vector<SceneObject> objects = {testing::standingCylinder("T", 0.55, 0.0)};
+  const CollisionWorld world(*cell, objects);
+  auto dut = makeMotionPlanner(PlannerKind::kMinRemoval, *cell, world);
+  MotionRequest request;
+  request.robot = 0;
+  request.start = cell->robots[0].home;
+  request.object = 3;
+  CHECK_THROWS_WITH(dut->plan(request, Termination()), Catch::Contains("unknown object"));
+  request.object = 0;
+  request.robot = 2;
+  CHECK_THROWS_WITH(dut->plan(request, Termination()), Catch::Contains("unknown robot"));
+  request.robot = 0;
+  request.start = Eigen::VectorXd::Zero(5);
+  CHECK_THROWS_WITH(dut->plan(request, Termination()), Catch::Contains("wrong size"));
+}
+
+}  // namespace
+}  // namespace reachgraph

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <random>
 #include <unordered_map>
@@ -33,6 +34,7 @@ struct EdgeLabel {
 struct Label {
   int vertex = 0;
   int parent = -1;
+  int via_edge = -1;  // the edge from the parent
   double length = 0.0;
   ObjectSet obstacles;
   int size = 0;
@@ -96,16 +98,43 @@ class SearchGraph {
     }
   }
 
-  // The edge's label, computed on first use. Roadmap edges blocked by fixed
-  // geometry are remembered in the shared roadmap.
-  const EdgeLabel& label(int id, int from, int to) {
-    auto found = labels_.find(id);
-    if (found != labels_.end()) return found->second;
+  // What a vertex touches; nullopt when the arm cannot be there (fixed,
+  // itself, or the target by anything but the hand at a terminal).
+  const std::optional<ObjectSet>& vertexLabel(int v) {
+    auto found = vertex_labels_.find(v);
+    if (found != vertex_labels_.end()) return found->second;
+    const RobotContacts contacts = world_.checkRobot(robot_, vertex(v), options_);
+    ++checks_;
+    const bool target_ok = !contacts.grasp_object_by_arm && (isTerminal(v) || !contacts.grasp_object_by_hand);
+    std::optional<ObjectSet> label;
+    if (contacts.valid() && target_ok) label = contacts.removable;
+    return vertex_labels_.emplace(v, std::move(label)).first->second;
+  }
+
+  // The edge's label as far as it is known: swept at the motion resolution
+  // once refined, else the union of its ends' labels, which can only grow
+  // when refined. A search on these is a lower bound; a path whose edges are
+  // all refined is exact.
+  EdgeLabel edgeLabel(int id, int from, int to) {
+    auto fine = fine_labels_.find(id);
+    if (fine != fine_labels_.end()) return fine->second;
     EdgeLabel label;
-    const bool shared = id < roadmap_.edgeCount();
-    if (shared && roadmap_.edgeState(id) == Roadmap::EdgeState::kBlocked) {
-      return labels_.emplace(id, std::move(label)).first->second;
-    }
+    if (id < roadmap_.edgeCount() && roadmap_.edgeState(id) == Roadmap::EdgeState::kBlocked) return label;
+    const auto& a = vertexLabel(from);
+    const auto& b = vertexLabel(to);
+    if (!a || !b) return label;
+    label.valid = true;
+    label.obstacles = *a;
+    label.obstacles |= *b;
+    return label;
+  }
+
+  bool refined(int id) const { return fine_labels_.count(id) > 0; }
+
+  // Sweeps the edge; true when that changed its label. Roadmap edges blocked
+  // by fixed geometry are remembered in the shared roadmap.
+  bool refine(int id, int from, int to) {
+    const EdgeLabel before = edgeLabel(id, from, to);
     SegmentCheck check;
     auto approach = approaches_.find(id);
     if (approach != approaches_.end()) {
@@ -115,12 +144,16 @@ class SearchGraph {
                            kMotionResolution);
     }
     checks_ += check.checks;
+    const bool shared = id < roadmap_.edgeCount();
     if (shared && (check.valid || check.blocked_by_fixed)) {
       roadmap_.setEdgeState(id, check.valid ? Roadmap::EdgeState::kFree : Roadmap::EdgeState::kBlocked);
     }
+    EdgeLabel label;
     label.valid = check.valid;
     label.obstacles = std::move(check.obstacles);
-    return labels_.emplace(id, std::move(label)).first->second;
+    const bool changed = label.valid != before.valid || (label.valid && label.obstacles != before.obstacles);
+    fine_labels_[id] = std::move(label);
+    return changed;
   }
 
   long checks() const { return checks_; }
@@ -144,7 +177,8 @@ class SearchGraph {
   std::unordered_map<int, std::vector<LocalEdge>> roadmap_links_;
   std::unordered_map<int, const std::vector<Eigen::VectorXd>*> approaches_;
   std::unordered_map<int, bool> terminals_;
-  std::unordered_map<int, EdgeLabel> labels_;
+  std::unordered_map<int, EdgeLabel> fine_labels_;
+  std::unordered_map<int, std::optional<ObjectSet>> vertex_labels_;
   int next_edge_id_ = std::numeric_limits<int>::max() / 2;  // above every roadmap edge id
   long checks_ = 0;
 };
@@ -154,6 +188,7 @@ enum class SearchOutcome { kFound, kExhausted, kStopped, kOverBudget };
 struct SearchResult {
   SearchOutcome outcome = SearchOutcome::kExhausted;
   std::vector<int> vertices;  // start ... terminal
+  std::vector<int> edges;     // the edge into each vertex after the start
   ObjectSet obstacles;
 };
 
@@ -168,7 +203,7 @@ SearchResult search(SearchGraph& graph, int start, const ObjectSet& start_obstac
   std::vector<Label> labels;
   std::unordered_map<int, std::vector<int>> at_vertex;
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>> open;
-  labels.push_back(Label{start, -1, 0.0, start_obstacles, start_obstacles.size(), false});
+  labels.push_back(Label{start, -1, -1, 0.0, start_obstacles, start_obstacles.size(), false});
   at_vertex[start].push_back(0);
   open.push(QueueEntry{labels[0].size, heuristic(start), 0});
   long pops = 0;
@@ -189,30 +224,42 @@ SearchResult search(SearchGraph& graph, int start, const ObjectSet& start_obstac
     if (graph.isTerminal(v)) {
       result.outcome = SearchOutcome::kFound;
       result.obstacles = labels[current].obstacles;
-      for (int l = current; l >= 0; l = labels[l].parent) result.vertices.push_back(labels[l].vertex);
+      for (int l = current; l >= 0; l = labels[l].parent) {
+        result.vertices.push_back(labels[l].vertex);
+        if (labels[l].via_edge >= 0) result.edges.push_back(labels[l].via_edge);
+      }
       std::reverse(result.vertices.begin(), result.vertices.end());
+      std::reverse(result.edges.begin(), result.edges.end());
       return result;
     }
     graph.forEachEdge(v, [&](int w, int id, double length) {
-      const EdgeLabel& edge = graph.label(id, v, w);
+      const EdgeLabel edge = graph.edgeLabel(id, v, w);
       if (!edge.valid) return;
       ObjectSet obstacles = labels[current].obstacles;
       obstacles |= edge.obstacles;
       const double total = labels[current].length + length;
       const int size = obstacles.size();
       std::vector<int>& here = at_vertex[w];
+      // A subset of obstacles dominates whatever its length: every way on
+      // from here costs it no more removals. Equal sets compare by length.
+      auto dominates = [](const ObjectSet& a, double a_length, int a_size, const ObjectSet& b, double b_length,
+                          int b_size) {
+        if (!a.isSubsetOf(b)) return false;
+        return a_size < b_size || a_length <= b_length;
+      };
       for (int other : here) {
         const Label& old = labels[other];
         if (old.dead) continue;
-        if (exact ? (old.obstacles.isSubsetOf(obstacles) && old.length <= total)
+        if (exact ? dominates(old.obstacles, old.length, old.size, obstacles, total, size)
                   : (old.size < size || (old.size == size && old.length <= total)))
-          return;  // dominated
+          return;
       }
       for (int other : here) {
         Label& old = labels[other];
-        if (!old.dead && (exact ? (obstacles.isSubsetOf(old.obstacles) && total <= old.length) : true)) old.dead = true;
+        if (!old.dead && (!exact || dominates(obstacles, total, size, old.obstacles, old.length, old.size)))
+          old.dead = true;
       }
-      labels.push_back(Label{w, current, total, std::move(obstacles), size, false});
+      labels.push_back(Label{w, current, id, total, std::move(obstacles), size, false});
       const int index = static_cast<int>(labels.size()) - 1;
       here.push_back(index);
       open.push(QueueEntry{size, total + heuristic(w), index});
@@ -302,6 +349,19 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       --round;
       continue;
     }
+    if (found.outcome == SearchOutcome::kFound) {
+      // Sweep the path's edges; search again until none of them changes.
+      bool changed = false;
+      for (std::size_t e = 0; e < found.edges.size(); ++e) {
+        if (!graph.refined(found.edges[e]))
+          changed = graph.refine(found.edges[e], found.vertices[e], found.vertices[e + 1]) || changed;
+      }
+      if (changed) {
+        --round;
+        continue;
+      }
+      break;
+    }
     if (found.outcome != SearchOutcome::kExhausted || round >= options_.grow_rounds) break;
     // The roadmap reaches no goal: grow it around the goals (and the start).
     std::normal_distribution<double> offset(0.0, 0.4);
@@ -331,7 +391,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     }
   }
   result.stats.validity_checks += graph.checks();
-  result.stats.paths = 1;
+  result.stats.paths = 1;  // one query, one path: what Table I counts
   result.mode = exact ? "exact" : "greedy";
   if (found.outcome == SearchOutcome::kStopped) return finish(MotionStatus::kTimeLimit);
   if (found.outcome != SearchOutcome::kFound) return finish(MotionStatus::kBlockedByFixed);

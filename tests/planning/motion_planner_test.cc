@@ -95,25 +95,21 @@ TEST_CASE("a target behind one removable cylinder inside fixed walls: SO is that
   }
 }
 
-// Hidden ([.]) while it fails: min_removal returns the three front cylinders
-// here, not the one on R1's side. Either the side way is not in the roadmap
-// (no goal of a side grasp links to it) or the search misses it; issue 3's
-// note says where this stands. Run it with: reachgraph_planning_tests "[two-ways]"
-TEST_CASE("two ways in, through 1 object or through 3: min_removal takes the one", "[.][two-ways]") {
-  // Walls at the back and on R2's side, a roof: open at the front, where
-  // three cylinders stand across the opening, and on R1's side, where one does.
+TEST_CASE("two ways in, through 1 object or through 3: min_removal takes the one", "[motion]") {
+  // Walls at the back and on R2's side, too tall to reach over: open at the
+  // front, where three cylinders stand across the opening, and on R1's side,
+  // where one does. (A roof would also shut the side: the wrist needs the height.)
   std::vector<SceneObject> scene = {standingCylinder("T", 0.55, 0.0),
                                     standingCylinder("F1", 0.45, -0.065), standingCylinder("F2", 0.45, 0.0),
                                     standingCylinder("F3", 0.45, 0.065), standingCylinder("S", 0.56, 0.10)};
-  scene.push_back(fixedBox("wall_right", {0.55, -0.12, 0.11}, {0.26, 0.02, 0.22}));
-  scene.push_back(fixedBox("wall_back", {0.68, 0.0, 0.11}, {0.02, 0.26, 0.22}));
-  scene.push_back(fixedBox("roof", {0.55, 0.0, 0.23}, {0.28, 0.26, 0.02}));
+  scene.push_back(fixedBox("wall_right", {0.55, -0.12, 0.225}, {0.26, 0.02, 0.45}));
+  scene.push_back(fixedBox("wall_back", {0.68, 0.0, 0.225}, {0.02, 0.26, 0.45}));
   const Fixture fixture(scene);
   MinRemovalPlanner dut(*fixture.cell, fixture.world);
   const MotionRequest request = fixture.request(0, "T");
   const MotionResult result = dut.plan(request, Termination::after(30));
   checkPathIsHonest(fixture, request, result);
-  CHECK(result.obstacles.size() == 1);
+  CHECK(fixture.ids(result.obstacles) == std::vector<std::string>{"S"});
   CHECK(result.mode == "exact");
   CHECK(result.optimal);
   const MotionResult baseline = makeMotionPlanner(PlannerKind::kRrtConnect, *fixture.cell, fixture.world)

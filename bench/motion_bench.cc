@@ -40,49 +40,71 @@ double p95(std::vector<double> v) {
   return v[std::min(v.size() - 1, static_cast<std::size_t>(0.95 * v.size()))];
 }
 
-void runScene(const std::string& name, const PlanRequest& request) {
+void printRow(const std::string& scene, const char* planner, const Row& row, double build_ms, double warm_ms) {
+  long checks = 0;
+  for (long c : row.checks) checks += c;
+  double so = 0;
+  for (int s : row.so) so += s;
+  std::printf("%-12s %-12s %5zu %8.2f %8.2f %8.2f %9.0f %6.2f %6d %9.1f\n", scene.c_str(), planner, row.ms.size(),
+              median(row.ms), p95(row.ms), warm_ms, row.checks.empty() ? 0.0 : double(checks) / row.checks.size(),
+              row.so.empty() ? 0.0 : so / row.so.size(), row.missed, build_ms);
+}
+
+// Every movable object of the scene grasped by each arm from home — the
+// queries Algorithm 1 asks first — by both planners on the same queries.
+void runScene(const std::string& name, const PlanRequest& request, int* larger, int* smaller, int* compared) {
   const Cell& cell = *request.cell;
   const CollisionWorld world(cell, request.objects);
-  for (PlannerKind kind : {PlannerKind::kMinRemoval, PlannerKind::kRrtConnect}) {
-    Row row;
-    std::unique_ptr<MotionPlanner> planner = makeMotionPlanner(kind, cell, world);
-    double build_ms = 0;
-    if (auto* mr = dynamic_cast<MinRemovalPlanner*>(planner.get())) {
-      for (int r = 0; r < 2; ++r) {
-        bool built = false;
-        const auto started = std::chrono::steady_clock::now();
-        auto map = mr->roadmap(r, &built);
-        build_ms += 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      }
-    }
-    // Every object of the scene, grasped by each arm: the queries Algorithm 1 asks.
-    for (std::size_t o = 0; o < request.objects.size(); ++o) {
-      if (!request.objects[o].movable) continue;
-      for (int r = 0; r < 2; ++r) {
-        MotionRequest query;
-        query.robot = r;
-        query.start = cell.robots[r].home;
-        query.object = static_cast<int>(o);
-        query.grasps = graspsOf(request.objects[o]);
-        query.seed = 1;
-        const MotionResult result = planner->plan(query, Termination::after(30));
-        if (result.status != MotionStatus::kFound) {
-          ++row.missed;
-          continue;
-        }
-        row.ms.push_back(1e3 * result.stats.time_s);
-        row.checks.push_back(result.stats.validity_checks);
-        row.so.push_back(result.obstacles.size());
-      }
-    }
-    long checks = 0;
-    for (long c : row.checks) checks += c;
-    double so = 0;
-    for (int s : row.so) so += s;
-    std::printf("%-14s %-12s %6zu %8.2f %8.2f %10.0f %7.2f %7d %10.1f\n", name.c_str(), planner->name().c_str(),
-                row.ms.size(), median(row.ms), p95(row.ms), row.checks.empty() ? 0.0 : double(checks) / row.checks.size(),
-                row.so.empty() ? 0.0 : so / row.so.size(), row.missed, build_ms);
+  MinRemovalPlanner min_removal(cell, world);
+  RrtConnectPlanner rrt_connect(cell, world);
+  double build_ms = 0;
+  for (int r = 0; r < 2; ++r) {
+    bool built = false;
+    const auto started = std::chrono::steady_clock::now();
+    min_removal.roadmap(r, &built);
+    if (built) build_ms += 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   }
+  Row fast, baseline;
+  std::vector<MotionRequest> queries;
+  for (std::size_t o = 0; o < request.objects.size(); ++o) {
+    if (!request.objects[o].movable) continue;
+    for (int r = 0; r < 2; ++r) {
+      MotionRequest query;
+      query.robot = r;
+      query.start = cell.robots[r].home;
+      query.object = static_cast<int>(o);
+      query.grasps = graspsOf(request.objects[o]);
+      query.seed = 1;
+      queries.push_back(query);
+    }
+  }
+  for (const MotionRequest& query : queries) {
+    const MotionResult a = min_removal.plan(query, Termination::after(30));
+    const MotionResult b = rrt_connect.plan(query, Termination::after(30));
+    for (auto [result, row] : {std::pair<const MotionResult*, Row*>{&a, &fast}, {&b, &baseline}}) {
+      if (result->status != MotionStatus::kFound) {
+        ++row->missed;
+        continue;
+      }
+      row->ms.push_back(1e3 * result->stats.time_s);
+      row->checks.push_back(result->stats.validity_checks);
+      row->so.push_back(result->obstacles.size());
+    }
+    if (a.status == MotionStatus::kFound && b.status == MotionStatus::kFound) {
+      ++*compared;
+      if (a.obstacles.size() > b.obstacles.size()) ++*larger;
+      if (a.obstacles.size() < b.obstacles.size()) ++*smaller;
+    }
+  }
+  // Warm: the same queries again on the same planner (roadmap, goals and
+  // the roadmap's fixed-geometry verdicts cached).
+  std::vector<double> warm;
+  for (const MotionRequest& query : queries) {
+    const MotionResult again = min_removal.plan(query, Termination::after(30));
+    if (again.status == MotionStatus::kFound) warm.push_back(1e3 * again.stats.time_s);
+  }
+  printRow(name, "min_removal", fast, build_ms, median(warm));
+  printRow(name, "rrt_connect", baseline, 0.0, 0.0);
 }
 
 std::vector<SceneObject> clutter(int count, std::uint64_t seed) {
@@ -113,17 +135,21 @@ int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IONBF, 0);  // rows appear as they finish
   std::printf("motion planning per path (object x arm queries from home), dual_ur5\n");
   std::printf("paper (Table I, 2.3 GHz i7, RRT-Connect): 96-234 ms per path, 16-29 paths per arm per experiment\n");
-  std::printf("%-14s %-12s %6s %8s %8s %10s %7s %7s %10s\n", "scene", "planner", "paths", "med ms", "p95 ms",
-              "checks", "|SO|", "missed", "build ms");
+  std::printf("%-12s %-12s %5s %8s %8s %8s %9s %6s %6s %9s\n", "scene", "planner", "paths", "med ms", "p95 ms",
+              "warm ms", "checks", "|SO|", "missed", "build ms");
+  int larger = 0, smaller = 0, compared = 0;
   for (const char* scene : {"experiment1", "experiment2"}) {
     const auto read = api::parsePlanRequest(slurp(examples + "/" + scene + ".json"));
-    runScene(scene, read.request);
+    runScene(scene, read.request, &larger, &smaller, &compared);
   }
   for (int count : {10, 20, 40, 80}) {
     PlanRequest request;
     request.cell = builtinCell("dual_ur5");
     request.objects = clutter(count, 100 + count);
-    runScene("clutter" + std::to_string(count), request);
+    runScene("clutter" + std::to_string(count), request, &larger, &smaller, &compared);
   }
+  std::printf("|SO| min_removal vs rrt_connect on %d queries both solved: larger %d, smaller %d\n", compared, larger,
+              smaller);
+  std::printf("(build ms: cold roadmaps of both arms, 1500 vertices each; warm ms: median of the same queries again)\n");
   return 0;
 }

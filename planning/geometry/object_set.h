@@ -1,49 +1,50 @@
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
 namespace reachgraph {
 
 /// A set of scene object indices as a bitset: the obstacle sets SO that the
-/// planners compute, union and compare in their inner loops.
+/// planners compute, union and compare in their inner loops. Up to 256
+/// objects live inline, so copying a search label allocates nothing.
 class ObjectSet {
  public:
   ObjectSet() = default;
-  explicit ObjectSet(int capacity) : words_((capacity + 63) / 64, 0) {}
+  explicit ObjectSet(int capacity) { reserveWords((capacity + 63) / 64); }
 
-  int capacity() const { return static_cast<int>(words_.size()) * 64; }
+  int capacity() const { return words_ * 64; }
   void insert(int index) {
-    grow(index);
-    words_[index / 64] |= std::uint64_t{1} << (index % 64);
+    reserveWords(index / 64 + 1);
+    data()[index / 64] |= std::uint64_t{1} << (index % 64);
   }
   void erase(int index) {
-    if (index / 64 < static_cast<int>(words_.size())) words_[index / 64] &= ~(std::uint64_t{1} << (index % 64));
+    if (index >= 0 && index / 64 < words_) data()[index / 64] &= ~(std::uint64_t{1} << (index % 64));
   }
   bool contains(int index) const {
-    return index >= 0 && index / 64 < static_cast<int>(words_.size()) &&
-           ((words_[index / 64] >> (index % 64)) & 1u);
+    return index >= 0 && index / 64 < words_ && ((data()[index / 64] >> (index % 64)) & 1u);
   }
   bool empty() const {
-    for (auto word : words_)
-      if (word) return false;
+    for (int i = 0; i < words_; ++i)
+      if (data()[i]) return false;
     return true;
   }
   int size() const {
     int count = 0;
-    for (auto word : words_) count += __builtin_popcountll(word);
+    for (int i = 0; i < words_; ++i) count += __builtin_popcountll(data()[i]);
     return count;
   }
   ObjectSet& operator|=(const ObjectSet& other) {
-    if (other.words_.size() > words_.size()) words_.resize(other.words_.size(), 0);
-    for (std::size_t i = 0; i < other.words_.size(); ++i) words_[i] |= other.words_[i];
+    reserveWords(other.words_);
+    for (int i = 0; i < other.words_; ++i) data()[i] |= other.data()[i];
     return *this;
   }
   /// True when every element of this set is in `other`.
   bool isSubsetOf(const ObjectSet& other) const {
-    for (std::size_t i = 0; i < words_.size(); ++i) {
-      std::uint64_t theirs = i < other.words_.size() ? other.words_[i] : 0;
-      if (words_[i] & ~theirs) return false;
+    for (int i = 0; i < words_; ++i) {
+      const std::uint64_t theirs = i < other.words_ ? other.data()[i] : 0;
+      if (data()[i] & ~theirs) return false;
     }
     return true;
   }
@@ -52,18 +53,29 @@ class ObjectSet {
   /// The members in increasing order.
   std::vector<int> elements() const {
     std::vector<int> out;
-    for (std::size_t i = 0; i < words_.size(); ++i) {
-      for (std::uint64_t word = words_[i]; word; word &= word - 1)
-        out.push_back(static_cast<int>(i * 64) + __builtin_ctzll(word));
+    for (int i = 0; i < words_; ++i) {
+      for (std::uint64_t word = data()[i]; word; word &= word - 1)
+        out.push_back(i * 64 + __builtin_ctzll(word));
     }
     return out;
   }
 
  private:
-  void grow(int index) {
-    if (index / 64 >= static_cast<int>(words_.size())) words_.resize(index / 64 + 1, 0);
+  static constexpr int kInlineWords = 4;
+  std::uint64_t* data() { return words_ <= kInlineWords ? inline_ : heap_.data(); }
+  const std::uint64_t* data() const { return words_ <= kInlineWords ? inline_ : heap_.data(); }
+  void reserveWords(int words) {
+    if (words <= words_) return;
+    if (words > kInlineWords) {
+      if (words_ <= kInlineWords) heap_.assign(inline_, inline_ + words_);
+      heap_.resize(words, 0);
+    }
+    words_ = words;
   }
-  std::vector<std::uint64_t> words_;
+
+  int words_ = 0;
+  std::uint64_t inline_[kInlineWords] = {0, 0, 0, 0};
+  std::vector<std::uint64_t> heap_;
 };
 
 }  // namespace reachgraph

@@ -1,5 +1,6 @@
 #include "planning/motion/min_removal_planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <optional>
@@ -101,14 +102,17 @@ class SearchGraph {
   // What a vertex touches; nullopt when the arm cannot be there (fixed,
   // itself, or the target by anything but the hand at a terminal).
   const std::optional<ObjectSet>& vertexLabel(int v) {
-    auto found = vertex_labels_.find(v);
-    if (found != vertex_labels_.end()) return found->second;
+    if (static_cast<int>(vertex_labels_.size()) < vertexCount()) {
+      vertex_labels_.resize(vertexCount());
+      vertex_known_.resize(vertexCount(), 0);
+    }
+    if (vertex_known_[v]) return vertex_labels_[v];
     const RobotContacts contacts = world_.checkRobot(robot_, vertex(v), options_);
     ++checks_;
     const bool target_ok = !contacts.grasp_object_by_arm && (isTerminal(v) || !contacts.grasp_object_by_hand);
-    std::optional<ObjectSet> label;
-    if (contacts.valid() && target_ok) label = contacts.removable;
-    return vertex_labels_.emplace(v, std::move(label)).first->second;
+    if (contacts.valid() && target_ok) vertex_labels_[v] = contacts.removable;
+    vertex_known_[v] = 1;
+    return vertex_labels_[v];
   }
 
   // The edge's label as far as it is known: swept at the motion resolution
@@ -130,6 +134,18 @@ class SearchGraph {
   }
 
   bool refined(int id) const { return fine_labels_.count(id) > 0; }
+
+  // The A* heuristic: joint-space distance to the nearest goal, kept across
+  // the searches of one query (the goals do not change).
+  double distanceToGoals(int v, const std::vector<Eigen::VectorXd>& goals) {
+    if (static_cast<int>(heuristic_.size()) < vertexCount()) heuristic_.resize(vertexCount(), -1.0);
+    double& h = heuristic_[v];
+    if (h < 0.0) {
+      h = std::numeric_limits<double>::infinity();
+      for (const auto& g : goals) h = std::min(h, (vertex(v) - g).norm());
+    }
+    return h;
+  }
 
   // Sweeps the edge; true when that changed its label. Roadmap edges blocked
   // by fixed geometry are remembered in the shared roadmap.
@@ -176,9 +192,11 @@ class SearchGraph {
   std::vector<std::vector<LocalEdge>> local_adjacency_;
   std::unordered_map<int, std::vector<LocalEdge>> roadmap_links_;
   std::unordered_map<int, const std::vector<Eigen::VectorXd>*> approaches_;
-  std::unordered_map<int, bool> terminals_;
+  std::unordered_map<int, bool> terminals_;  // few: one per goal
   std::unordered_map<int, EdgeLabel> fine_labels_;
-  std::unordered_map<int, std::optional<ObjectSet>> vertex_labels_;
+  std::vector<double> heuristic_;
+  std::vector<std::optional<ObjectSet>> vertex_labels_;
+  std::vector<char> vertex_known_;
   int next_edge_id_ = std::numeric_limits<int>::max() / 2;  // above every roadmap edge id
   long checks_ = 0;
 };
@@ -195,13 +213,9 @@ struct SearchResult {
 SearchResult search(SearchGraph& graph, int start, const ObjectSet& start_obstacles,
                     const std::vector<Eigen::VectorXd>& goal_configurations, bool exact, std::size_t max_labels,
                     const Termination& termination) {
-  auto heuristic = [&](int v) {
-    double best = std::numeric_limits<double>::infinity();
-    for (const auto& g : goal_configurations) best = std::min(best, (graph.vertex(v) - g).norm());
-    return best;
-  };
+  auto heuristic = [&](int v) { return graph.distanceToGoals(v, goal_configurations); };
   std::vector<Label> labels;
-  std::unordered_map<int, std::vector<int>> at_vertex;
+  std::vector<std::vector<int>> at_vertex(graph.vertexCount());
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>> open;
   labels.push_back(Label{start, -1, -1, 0.0, start_obstacles, start_obstacles.size(), false});
   at_vertex[start].push_back(0);
@@ -304,10 +318,17 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   options.present = request.present;
   options.grasp_object = request.object;
 
-  const GraspGoalSet goals = computeGraspGoals(world_, request.robot, model, *ik_[request.robot],
-                                               world_.object(request.object), request.object, request.grasps,
-                                               request.present);
-  result.stats.validity_checks += goals.checks;
+  auto& cached = goal_cache_[{request.robot, request.object}];
+  if (cached.first.size() != request.grasps.size() || cached.second.goals.empty() ||
+      !std::equal(cached.first.begin(), cached.first.end(), request.grasps.begin(), [](const Grasp& a, const Grasp& b) {
+        return a.X_OG.isApprox(b.X_OG, 0.0) && a.X_OPre.isApprox(b.X_OPre, 0.0);
+      })) {
+    cached.first = request.grasps;
+    cached.second = computeGraspGoals(world_, request.robot, model, *ik_[request.robot], world_.object(request.object),
+                                      request.object, request.grasps, nullptr);
+    result.stats.validity_checks += cached.second.checks;
+  }
+  const GraspGoalSet& goals = cached.second;
   result.stats.goals = static_cast<int>(goals.goals.size());
   auto finish = [&](MotionStatus status) {
     result.status = status;
@@ -344,6 +365,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   SearchResult found;
   for (int round = 0;; ++round) {
     found = search(graph, start, at_start.obstacles, goal_configurations, exact, options_.max_labels, termination);
+    ++result.stats.searches;
     if (found.outcome == SearchOutcome::kOverBudget) {
       exact = false;
       --round;
@@ -364,7 +386,9 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     }
     if (found.outcome != SearchOutcome::kExhausted || round >= options_.grow_rounds) break;
     // The roadmap reaches no goal: grow it around the goals (and the start).
-    std::normal_distribution<double> offset(0.0, 0.4);
+    // Narrow passages first: the valid neighbourhood of a goal in a slot is
+    // small, so start close and widen each round.
+    std::normal_distribution<double> offset(0.0, 0.1 * (1 << round));
     const auto& joints = model.chain.joints();
     const ObjectSet none(world_.objectCount());
     RobotCheckOptions fixed_only = options;

@@ -1,10 +1,12 @@
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "planning/kinematics/inverse_kinematics.h"
+#include "planning/motion/grasp_goals.h"
 #include "planning/motion/motion_planner.h"
 #include "planning/motion/roadmap.h"
 
@@ -15,7 +17,7 @@ struct MinRemovalOptions {
   int goal_neighbours = 10;     ///< roadmap vertices each start and goal links to
   std::size_t max_labels = 200000;  ///< beyond this the exact search gives way to greedy
   int removable_limit = 256;    ///< more removable objects than this: greedy from the start
-  int grow_rounds = 2;          ///< rounds of extra samples around goals the roadmap misses
+  int grow_rounds = 3;          ///< rounds of extra samples around goals the roadmap misses (sigma 0.1, 0.2, 0.4 rad)
   int grow_samples = 40;        ///< samples per goal per round
 };
 
@@ -40,6 +42,9 @@ class MinRemovalPlanner : public MotionPlanner {
   MinRemovalOptions options_;
   std::vector<std::unique_ptr<InverseKinematics>> ik_;
   std::vector<std::shared_ptr<const Roadmap>> roadmaps_;
+  // Goals depend on the arm, the object and its grasps, never on which
+  // removable objects are left: Algorithm 1 asks again after each removal.
+  std::map<std::pair<int, int>, std::pair<std::vector<Grasp>, GraspGoalSet>> goal_cache_;
 };
 
 }  // namespace reachgraph

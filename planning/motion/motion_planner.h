@@ -40,6 +40,7 @@ struct MotionStats {
   int paths = 0;                ///< paths computed (the paper's Table I counts these)
   long validity_checks = 0;     ///< collision checks of single configurations
   int goals = 0;                ///< grasp configurations that were usable goals
+  int searches = 0;             ///< min_removal: graph searches (one more per path whose labels changed)
   double time_s = 0.0;
 };
 

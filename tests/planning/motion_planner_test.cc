@@ -95,6 +95,27 @@ TEST_CASE("a target behind one removable cylinder inside fixed walls: SO is that
   }
 }
 
+TEST_CASE("a corridor of k removable cylinders in front of a walled target: SO is all k", "[motion]") {
+  // A slot 16 cm wide (the fingers span 13 cm) between tall walls around the
+  // target and K1, closed at the back: only near-straight approaches along
+  // x fit, and on those the palm sweeps K1, the palm at the pre-grasp
+  // touches K2 and the wrist behind it K3, whatever the path to it.
+  std::vector<SceneObject> scene = {standingCylinder("T", 0.55, 0.10), standingCylinder("K1", 0.45, 0.10),
+                                    standingCylinder("K2", 0.39, 0.10), standingCylinder("K3", 0.33, 0.10)};
+  scene.push_back(fixedBox("wall_left", {0.535, 0.19, 0.225}, {0.27, 0.02, 0.45}));
+  scene.push_back(fixedBox("wall_right", {0.535, 0.01, 0.225}, {0.27, 0.02, 0.45}));
+  scene.push_back(fixedBox("wall_back", {0.68, 0.10, 0.225}, {0.02, 0.20, 0.45}));
+  const Fixture fixture(scene);
+  for (PlannerKind kind : {PlannerKind::kMinRemoval, PlannerKind::kRrtConnect}) {
+    auto dut = makeMotionPlanner(kind, *fixture.cell, fixture.world);
+    const MotionRequest request = fixture.request(0, "T");
+    const MotionResult result = dut->plan(request, Termination::after(30));
+    INFO(dut->name());
+    checkPathIsHonest(fixture, request, result);
+    CHECK(fixture.ids(result.obstacles) == std::vector<std::string>{"K1", "K2", "K3"});
+  }
+}
+
 TEST_CASE("two ways in, through 1 object or through 3: min_removal takes the one", "[motion]") {
   // Walls at the back and on R2's side, too tall to reach over: open at the
   // front, where three cylinders stand across the opening, and on R1's side,

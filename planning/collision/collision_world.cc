@@ -98,8 +98,14 @@ bool removableCallback(CollisionObjectd* a, CollisionObjectd* b, void* data) {
     if (!flag && narrowPhase(body, object)) flag = true;
     return false;
   }
-  if (contacts.removable.contains(index)) return false;
-  if (narrowPhase(body, object)) contacts.removable.insert(index);
+  // Hand and arm are told apart: a caller that caches contacts across
+  // targets must know which bodies touched each object.
+  ObjectSet& seen = query->body_is_hand ? contacts.removable_by_hand : contacts.removable_by_arm;
+  if (seen.contains(index)) return false;
+  if (narrowPhase(body, object)) {
+    seen.insert(index);
+    contacts.removable.insert(index);
+  }
   return false;  // the whole set, never the first one found
 }
 
@@ -204,6 +210,8 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
   impl_->poseBodies(robot, q, options.held, &posed);
   RobotContacts contacts;
   contacts.removable = ObjectSet(impl_->object_count);
+  contacts.removable_by_hand = ObjectSet(impl_->object_count);
+  contacts.removable_by_arm = ObjectSet(impl_->object_count);
 
   FixedQuery fixed_query;
   fixed_query.collect = options.collect_fixed;

@@ -42,6 +42,8 @@ struct RobotContacts {
   bool fixed = false;   ///< the robot (or what it holds) touches something fixed
   bool self = false;    ///< two of its non-adjacent bodies touch
   ObjectSet removable;  ///< every removable object touched (scene indices)
+  ObjectSet removable_by_hand;  ///< those touched by a hand body
+  ObjectSet removable_by_arm;   ///< those touched by any other body (or a held object)
   bool grasp_object_by_hand = false;  ///< the hand touches the object being grasped
   bool grasp_object_by_arm = false;   ///< another body touches it
   std::vector<int> fixed_hits;        ///< with collect_fixed: fixed indices (see fixedId)

@@ -40,6 +40,10 @@ class ObjectSet {
     for (int i = 0; i < other.words_; ++i) data()[i] |= other.data()[i];
     return *this;
   }
+  ObjectSet& operator&=(const ObjectSet& other) {
+    for (int i = 0; i < words_; ++i) data()[i] &= i < other.words_ ? other.data()[i] : 0;
+    return *this;
+  }
   /// True when every element of this set is in `other`.
   bool isSubsetOf(const ObjectSet& other) const {
     for (int i = 0; i < words_; ++i) {

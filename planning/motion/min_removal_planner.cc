@@ -57,8 +57,18 @@ struct QueueEntry {
 // and the lazily computed labels of every edge the search touched.
 class SearchGraph {
  public:
-  SearchGraph(const Roadmap& roadmap, const CollisionWorld& world, int robot, const RobotCheckOptions& options)
-      : roadmap_(roadmap), world_(world), robot_(robot), options_(options) {}
+  using Contact = MinRemovalPlanner::Contact;
+
+  SearchGraph(const Roadmap& roadmap, const CollisionWorld& world, int robot, const RobotCheckOptions& options,
+              MinRemovalPlanner::ContactCache* cache)
+      : roadmap_(roadmap), world_(world), robot_(robot), options_(options), cache_(cache) {
+    untargeted_.grasp_object = -1;
+    untargeted_.present = nullptr;
+    if (cache_->vertices.size() < static_cast<std::size_t>(roadmap_.vertexCount())) {
+      cache_->vertices.resize(roadmap_.vertexCount());
+      cache_->vertex_known.resize(roadmap_.vertexCount(), 0);
+    }
+  }
 
   int addVertex(const Eigen::VectorXd& q) {
     local_vertices_.push_back(q);
@@ -107,11 +117,21 @@ class SearchGraph {
       vertex_known_.resize(vertexCount(), 0);
     }
     if (vertex_known_[v]) return vertex_labels_[v];
+    vertex_known_[v] = 1;
+    if (v < roadmap_.vertexCount()) {
+      if (!cache_->vertex_known[v]) {
+        const RobotContacts contacts = world_.checkRobot(robot_, vertex(v), untargeted_);
+        ++checks_;
+        cache_->vertices[v] = Contact{contacts.valid(), contacts.removable_by_hand, contacts.removable_by_arm};
+        cache_->vertex_known[v] = 1;
+      }
+      vertex_labels_[v] = forThisQuery(cache_->vertices[v], /*hand_may_touch=*/false);
+      return vertex_labels_[v];
+    }
     const RobotContacts contacts = world_.checkRobot(robot_, vertex(v), options_);
     ++checks_;
     const bool target_ok = !contacts.grasp_object_by_arm && (isTerminal(v) || !contacts.grasp_object_by_hand);
     if (contacts.valid() && target_ok) vertex_labels_[v] = contacts.removable;
-    vertex_known_[v] = 1;
     return vertex_labels_[v];
   }
 
@@ -124,6 +144,16 @@ class SearchGraph {
     if (fine != fine_labels_.end()) return fine->second;
     EdgeLabel label;
     if (id < roadmap_.edgeCount() && roadmap_.edgeState(id) == Roadmap::EdgeState::kBlocked) return label;
+    if (id < roadmap_.edgeCount()) {
+      // Swept by an earlier query of this planner: exact already.
+      auto cached = cache_->edges.find(id);
+      if (cached != cache_->edges.end()) {
+        const std::optional<ObjectSet> derived = forThisQuery(cached->second, false);
+        label.valid = derived.has_value();
+        if (derived) label.obstacles = *derived;
+        return label;
+      }
+    }
     const auto& a = vertexLabel(from);
     const auto& b = vertexLabel(to);
     if (!a || !b) return label;
@@ -133,7 +163,9 @@ class SearchGraph {
     return label;
   }
 
-  bool refined(int id) const { return fine_labels_.count(id) > 0; }
+  bool refined(int id) const {
+    return fine_labels_.count(id) > 0 || (id < roadmap_.edgeCount() && cache_->edges.count(id) > 0);
+  }
 
   // The A* heuristic: joint-space distance to the nearest goal, kept across
   // the searches of one query (the goals do not change).
@@ -151,22 +183,32 @@ class SearchGraph {
   // by fixed geometry are remembered in the shared roadmap.
   bool refine(int id, int from, int to) {
     const EdgeLabel before = edgeLabel(id, from, to);
-    SegmentCheck check;
-    auto approach = approaches_.find(id);
-    if (approach != approaches_.end()) {
-      check = checkPath(world_, robot_, *approach->second, options_, GraspObjectRule::kHandOnly, kMotionResolution);
-    } else {
-      check = checkSegment(world_, robot_, vertex(from), vertex(to), options_, GraspObjectRule::kUntouchable,
-                           kMotionResolution);
-    }
-    checks_ += check.checks;
-    const bool shared = id < roadmap_.edgeCount();
-    if (shared && (check.valid || check.blocked_by_fixed)) {
-      roadmap_.setEdgeState(id, check.valid ? Roadmap::EdgeState::kFree : Roadmap::EdgeState::kBlocked);
-    }
     EdgeLabel label;
-    label.valid = check.valid;
-    label.obstacles = std::move(check.obstacles);
+    if (id < roadmap_.edgeCount()) {
+      auto cached = cache_->edges.find(id);
+      if (cached == cache_->edges.end()) {
+        const SegmentCheck check = checkSegment(world_, robot_, vertex(from), vertex(to), untargeted_,
+                                                GraspObjectRule::kUntouchable, kMotionResolution);
+        checks_ += check.checks;
+        roadmap_.setEdgeState(id, check.valid ? Roadmap::EdgeState::kFree : Roadmap::EdgeState::kBlocked);
+        cached = cache_->edges.emplace(id, Contact{check.valid, check.by_hand, check.by_arm}).first;
+      }
+      const std::optional<ObjectSet> derived = forThisQuery(cached->second, false);
+      label.valid = derived.has_value();
+      if (derived) label.obstacles = *derived;
+    } else {
+      SegmentCheck check;
+      auto approach = approaches_.find(id);
+      if (approach != approaches_.end()) {
+        check = checkPath(world_, robot_, *approach->second, options_, GraspObjectRule::kHandOnly, kMotionResolution);
+      } else {
+        check = checkSegment(world_, robot_, vertex(from), vertex(to), options_, GraspObjectRule::kUntouchable,
+                             kMotionResolution);
+      }
+      checks_ += check.checks;
+      label.valid = check.valid;
+      label.obstacles = std::move(check.obstacles);
+    }
     const bool changed = label.valid != before.valid || (label.valid && label.obstacles != before.obstacles);
     fine_labels_[id] = std::move(label);
     return changed;
@@ -175,6 +217,19 @@ class SearchGraph {
   long checks() const { return checks_; }
 
  private:
+  // A cached contact as this query sees it: only objects still present, the
+  // target never an obstacle, and touching the target disqualifies.
+  std::optional<ObjectSet> forThisQuery(const Contact& contact, bool hand_may_touch) const {
+    const int target = options_.grasp_object;
+    if (!contact.valid || contact.by_arm.contains(target) || (!hand_may_touch && contact.by_hand.contains(target)))
+      return std::nullopt;
+    ObjectSet label = contact.by_arm;
+    label |= contact.by_hand;
+    if (options_.present) label &= *options_.present;
+    label.erase(target);
+    return label;
+  }
+
   void addLocalEdge(int a, int b, int id, double length, bool both_ways) {
     auto attach = [&](int from, int to) {
       if (from < roadmap_.vertexCount()) roadmap_links_[from].push_back(LocalEdge{to, id, length});
@@ -188,6 +243,8 @@ class SearchGraph {
   const CollisionWorld& world_;
   int robot_;
   RobotCheckOptions options_;
+  RobotCheckOptions untargeted_;  // every object present, no target: what the cache holds
+  MinRemovalPlanner::ContactCache* cache_;
   std::vector<Eigen::VectorXd> local_vertices_;
   std::vector<std::vector<LocalEdge>> local_adjacency_;
   std::unordered_map<int, std::vector<LocalEdge>> roadmap_links_;
@@ -285,7 +342,8 @@ SearchResult search(SearchGraph& graph, int start, const ObjectSet& start_obstac
 }  // namespace
 
 MinRemovalPlanner::MinRemovalPlanner(const Cell& cell, const CollisionWorld& world, MinRemovalOptions options)
-    : cell_(cell), world_(world), options_(options), roadmaps_(cell.robots.size()) {
+    : cell_(cell), world_(world), options_(options), roadmaps_(cell.robots.size()),
+      contact_caches_(cell.robots.size()) {
   for (const RobotModel& robot : cell.robots) ik_.push_back(makeInverseKinematics(robot.chain));
 }
 
@@ -343,7 +401,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   if (!at_start.valid) return finish(MotionStatus::kBlockedByFixed);
 
   const std::shared_ptr<const Roadmap> map = roadmap(request.robot);
-  SearchGraph graph(*map, world_, request.robot, options);
+  SearchGraph graph(*map, world_, request.robot, options, &contact_caches_[request.robot]);
   const int start = graph.addVertex(request.start);
   graph.linkToRoadmap(start, options_.goal_neighbours);
   std::vector<Eigen::VectorXd> goal_configurations;

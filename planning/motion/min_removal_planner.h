@@ -3,6 +3,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "planning/kinematics/inverse_kinematics.h"
@@ -45,6 +46,26 @@ class MinRemovalPlanner : public MotionPlanner {
   // Goals depend on the arm, the object and its grasps, never on which
   // removable objects are left: Algorithm 1 asks again after each removal.
   std::map<std::pair<int, int>, std::pair<std::vector<Grasp>, GraspGoalSet>> goal_cache_;
+
+ public:
+  /// What the arm touches at a roadmap vertex or along a roadmap edge with
+  /// every removable object present and no target. Touching one object never
+  /// depends on another, so a query's label is this intersected with what is
+  /// present, the target taken out under its touch rule: the checks are paid
+  /// once per planner, not once per question Algorithm 1 asks.
+  struct Contact {
+    bool valid = false;  ///< clear of fixed geometry and of the arm itself
+    ObjectSet by_hand;
+    ObjectSet by_arm;
+  };
+  struct ContactCache {
+    std::vector<char> vertex_known;
+    std::vector<Contact> vertices;
+    std::unordered_map<int, Contact> edges;
+  };
+
+ private:
+  std::vector<ContactCache> contact_caches_;  // per robot
 };
 
 }  // namespace reachgraph

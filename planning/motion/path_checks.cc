@@ -10,6 +10,8 @@ SegmentCheck checkSegment(const CollisionWorld& world, int robot, const Eigen::V
                           GraspObjectRule rule, double resolution, const ObjectSet* allowed) {
   SegmentCheck out;
   out.obstacles = ObjectSet(world.objectCount());
+  out.by_hand = ObjectSet(world.objectCount());
+  out.by_arm = ObjectSet(world.objectCount());
   const double span = (b - a).cwiseAbs().maxCoeff();
   const int steps = std::max(1, static_cast<int>(std::ceil(span / resolution)));
   for (int i = 0; i <= steps; ++i) {
@@ -24,6 +26,8 @@ SegmentCheck checkSegment(const CollisionWorld& world, int robot, const Eigen::V
       return out;
     }
     out.obstacles |= contacts.removable;
+    out.by_hand |= contacts.removable_by_hand;
+    out.by_arm |= contacts.removable_by_arm;
     if (allowed && !out.obstacles.isSubsetOf(*allowed)) {
       out.valid = false;
       return out;
@@ -42,6 +46,8 @@ SegmentCheck checkPath(const CollisionWorld& world, int robot, const std::vector
     const SegmentCheck segment = checkSegment(world, robot, path[i], path[i + 1], options, rule, resolution, allowed);
     out.checks += segment.checks;
     out.obstacles |= segment.obstacles;
+    out.by_hand |= segment.by_hand;
+    out.by_arm |= segment.by_arm;
     if (!segment.valid) {
       out.valid = false;
       out.blocked_by_fixed = segment.blocked_by_fixed;

@@ -12,14 +12,17 @@ namespace reachgraph {
 /// motion. OMPL's default, 1 % of the space's extent, is about 0.29 rad for
 /// a UR5's limits: enough to step over an 8 cm cylinder.
 constexpr double kMotionResolution = 0.02;
-/// The step of the final check of a returned path.
-constexpr double kDenseResolution = 0.005;
+/// The step of the final check of a returned path: half the search's, and
+/// 1/29 of OMPL's default.
+constexpr double kDenseResolution = 0.01;
 
 /// What a straight joint-space segment passes through.
 struct SegmentCheck {
   bool valid = true;     ///< never fixed, never itself, never the protected object by a non-hand body
   bool blocked_by_fixed = false;  ///< invalid because of fixed geometry or self-collision
   ObjectSet obstacles;   ///< removable objects touched
+  ObjectSet by_hand;     ///< of those, touched by the hand
+  ObjectSet by_arm;      ///< of those, touched by another body
   long checks = 0;
 };
 

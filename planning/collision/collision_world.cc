@@ -1,5 +1,6 @@
 #include "planning/collision/collision_world.h"
 
+#include <atomic>
 #include <cstdint>
 #include <stdexcept>
 
@@ -124,23 +125,49 @@ struct CollisionWorld::Impl {
   int object_count = 0;
   std::vector<SceneObject> objects;
 
+  // Posed bodies are kept per thread and reused while the same world and
+  // robot are checked: only their transforms and boxes change, so a check
+  // constructs no FCL object and touches no shared_ptr count.
+  struct PosedCache {
+    std::uint64_t generation = 0;
+    int robot = -1;
+    std::vector<PosedBody> bodies;
+  };
+
   void poseBodies(int robot, const Eigen::VectorXd& q, const std::optional<HeldObject>& held,
-                  std::vector<PosedBody>* posed) const {
+                  PosedCache* cache) const {
     const RobotGeometry& geometry = robots.at(robot);
     thread_local std::vector<Pose> X_BF;
     geometry.chain.framePoses(q, &X_BF);
-    posed->clear();
-    posed->reserve(geometry.bodies.size() + 1);
-    for (const BodyGeometry& body : geometry.bodies) {
-      posed->push_back(PosedBody{CollisionObjectd(body.geometry, geometry.X_WB * X_BF[body.frame] * body.X_FS),
-                                 body.is_hand, false, body.frame});
+    std::vector<PosedBody>& posed = cache->bodies;
+    if (cache->generation != generation || cache->robot != robot) {
+      posed.clear();
+      posed.reserve(geometry.bodies.size() + 1);
+      for (const BodyGeometry& body : geometry.bodies) {
+        posed.push_back(PosedBody{CollisionObjectd(body.geometry), body.is_hand, false, body.frame});
+      }
+      cache->generation = generation;
+      cache->robot = robot;
+    }
+    while (posed.size() > geometry.bodies.size()) posed.pop_back();  // last call's held object
+    for (std::size_t i = 0; i < geometry.bodies.size(); ++i) {
+      const BodyGeometry& body = geometry.bodies[i];
+      posed[i].object.setTransform(geometry.X_WB * X_BF[body.frame] * body.X_FS);
+      posed[i].object.computeAABB();
     }
     if (held) {
       if (held->object < 0 || held->object >= object_count) throw std::invalid_argument("held object out of range");
       const Pose X_WT = geometry.X_WB * X_BF.back() * geometry.chain.tipOffset();
-      posed->push_back(PosedBody{CollisionObjectd(object_geometry[held->object], X_WT * held->X_TO), false, true,
-                                 geometry.chain.dof()});
+      posed.push_back(PosedBody{CollisionObjectd(object_geometry[held->object], X_WT * held->X_TO), false, true,
+                                geometry.chain.dof()});
     }
+  }
+
+  const std::uint64_t generation = nextGeneration();
+
+  static std::uint64_t nextGeneration() {
+    static std::atomic<std::uint64_t> counter{0};
+    return ++counter;
   }
 };
 
@@ -206,8 +233,9 @@ const std::string& CollisionWorld::fixedId(int fixed_index) const { return impl_
 
 RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
                                          const RobotCheckOptions& options) const {
-  thread_local std::vector<PosedBody> posed;
-  impl_->poseBodies(robot, q, options.held, &posed);
+  thread_local Impl::PosedCache cache;
+  impl_->poseBodies(robot, q, options.held, &cache);
+  std::vector<PosedBody>& posed = cache.bodies;
   RobotContacts contacts;
   contacts.removable = ObjectSet(impl_->object_count);
   contacts.removable_by_hand = ObjectSet(impl_->object_count);
@@ -255,10 +283,12 @@ bool CollisionWorld::robotsCollide(const Eigen::VectorXd& q0, const Eigen::Vecto
                                    const std::optional<HeldObject>& held0,
                                    const std::optional<HeldObject>& held1) const {
   if (robotCount() < 2) return false;
-  thread_local std::vector<PosedBody> first;
-  thread_local std::vector<PosedBody> second;
-  impl_->poseBodies(0, q0, held0, &first);
-  impl_->poseBodies(1, q1, held1, &second);
+  thread_local Impl::PosedCache first_cache;
+  thread_local Impl::PosedCache second_cache;
+  impl_->poseBodies(0, q0, held0, &first_cache);
+  impl_->poseBodies(1, q1, held1, &second_cache);
+  std::vector<PosedBody>& first = first_cache.bodies;
+  std::vector<PosedBody>& second = second_cache.bodies;
   for (PosedBody& a : first) {
     for (PosedBody& b : second) {
       if (a.object.getAABB().overlap(b.object.getAABB()) && narrowPhase(&a.object, &b.object)) return true;

@@ -2,22 +2,111 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <queue>
 #include <random>
 #include <unordered_map>
 
-#include "planning/motion/grasp_goals.h"
 #include "planning/motion/path_checks.h"
 #include "planning/motion/path_shortcut.h"
 
 namespace reachgraph {
 
+using Contact = MinRemovalPlanner::Contact;
+
+// Sweeps memoised for one planner (one world) and one arm: roadmap vertices
+// and edges by index, any other segment by its two ends and resolution.
+class MinRemovalPlanner::ContactMemo {
+ public:
+  ContactMemo(const CollisionWorld& world, int robot, const Roadmap& roadmap)
+      : world_(world), robot_(robot), roadmap_(roadmap), vertex_known_(roadmap.vertexCount(), 0),
+        vertices_(roadmap.vertexCount()) {}
+
+  const Contact& roadmapVertex(int v) {
+    if (!vertex_known_[v]) {
+      vertices_[v] = sweep(roadmap_.vertex(v), roadmap_.vertex(v), kMotionResolution);
+      vertex_known_[v] = 1;
+    }
+    return vertices_[v];
+  }
+  const Contact* knownRoadmapEdge(int id) const {
+    auto found = edges_.find(id);
+    return found == edges_.end() ? nullptr : &found->second;
+  }
+  // The verdict against fixed geometry goes to the shared roadmap as well.
+  const Contact& roadmapEdge(int id, int from, int to) {
+    auto found = edges_.find(id);
+    if (found != edges_.end()) return found->second;
+    Contact contact = sweep(roadmap_.vertex(from), roadmap_.vertex(to), kMotionResolution);
+    roadmap_.setEdgeState(id, contact.valid ? Roadmap::EdgeState::kFree : Roadmap::EdgeState::kBlocked);
+    return edges_.emplace(id, std::move(contact)).first->second;
+  }
+  const Contact& segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) {
+    std::vector<Segment>& bucket = segments_[hash(a, b, resolution)];
+    for (const Segment& entry : bucket) {
+      if (entry.resolution == resolution && entry.a == a && entry.b == b) return entry.contact;
+    }
+    bucket.push_back(Segment{a, b, resolution, sweep(a, b, resolution)});
+    return bucket.back().contact;
+  }
+  long checks() const { return checks_; }
+
+ private:
+  struct Segment {
+    Eigen::VectorXd a, b;
+    double resolution;
+    Contact contact;
+  };
+
+  Contact sweep(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) {
+    RobotCheckOptions everything;  // every object present, no target
+    const SegmentCheck check =
+        checkSegment(world_, robot_, a, b, everything, GraspObjectRule::kUntouchable, resolution);
+    checks_ += check.checks;
+    return Contact{check.valid, check.by_hand, check.by_arm};
+  }
+  static std::uint64_t hash(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) {
+    std::uint64_t h = 1469598103934665603ull;
+    auto add = [&h](const void* data, std::size_t size) {
+      const auto* bytes = static_cast<const unsigned char*>(data);
+      for (std::size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
+    };
+    add(a.data(), a.size() * sizeof(double));
+    add(b.data(), b.size() * sizeof(double));
+    add(&resolution, sizeof resolution);
+    return h;
+  }
+
+  const CollisionWorld& world_;
+  int robot_;
+  const Roadmap& roadmap_;
+  std::vector<char> vertex_known_;
+  std::vector<Contact> vertices_;
+  std::unordered_map<int, Contact> edges_;
+  std::unordered_map<std::uint64_t, std::vector<Segment>> segments_;
+  long checks_ = 0;
+};
+
 namespace {
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// A memoised contact as one query sees it: only objects still present, the
+// target never an obstacle, touching the target (with the arm, or with the
+// hand where the hand may not touch it) disqualifies.
+std::optional<ObjectSet> labelFor(const Contact& contact, const RobotCheckOptions& query, bool hand_may_touch) {
+  const int target = query.grasp_object;
+  if (!contact.valid || contact.by_arm.contains(target) || (!hand_may_touch && contact.by_hand.contains(target)))
+    return std::nullopt;
+  ObjectSet label = contact.by_arm;
+  label |= contact.by_hand;
+  if (query.present) label &= *query.present;
+  label.erase(target);
+  return label;
 }
 
 struct LocalEdge {
@@ -53,22 +142,12 @@ struct QueueEntry {
   }
 };
 
-// The roadmap plus this request's own vertices (start, goals, grown samples)
-// and the lazily computed labels of every edge the search touched.
+// The roadmap plus this query's own vertices (start, goals, grown samples),
+// with the labels this query derived from the memo.
 class SearchGraph {
  public:
-  using Contact = MinRemovalPlanner::Contact;
-
-  SearchGraph(const Roadmap& roadmap, const CollisionWorld& world, int robot, const RobotCheckOptions& options,
-              MinRemovalPlanner::ContactCache* cache)
-      : roadmap_(roadmap), world_(world), robot_(robot), options_(options), cache_(cache) {
-    untargeted_.grasp_object = -1;
-    untargeted_.present = nullptr;
-    if (cache_->vertices.size() < static_cast<std::size_t>(roadmap_.vertexCount())) {
-      cache_->vertices.resize(roadmap_.vertexCount());
-      cache_->vertex_known.resize(roadmap_.vertexCount(), 0);
-    }
-  }
+  SearchGraph(const Roadmap& roadmap, MinRemovalPlanner::ContactMemo* memo, const RobotCheckOptions& query)
+      : roadmap_(roadmap), memo_(memo), query_(query) {}
 
   int addVertex(const Eigen::VectorXd& q) {
     local_vertices_.push_back(q);
@@ -84,9 +163,7 @@ class SearchGraph {
     addLocalEdge(from, terminal, id, pathLength(*approach), /*both_ways=*/false);
     return terminal;
   }
-  void link(int a, int b) {
-    addLocalEdge(a, b, next_edge_id_++, (vertex(a) - vertex(b)).norm(), true);
-  }
+  void link(int a, int b) { addLocalEdge(a, b, next_edge_id_++, (vertex(a) - vertex(b)).norm(), true); }
   void linkToRoadmap(int local, int count) {
     for (int v : roadmap_.nearest(vertex(local), count)) link(local, v);
   }
@@ -109,50 +186,34 @@ class SearchGraph {
     }
   }
 
-  // What a vertex touches; nullopt when the arm cannot be there (fixed,
-  // itself, or the target by anything but the hand at a terminal).
+  // What the arm touches at a vertex for this query; nullopt where it may
+  // not be. A terminal's hand holds the target.
   const std::optional<ObjectSet>& vertexLabel(int v) {
     if (static_cast<int>(vertex_labels_.size()) < vertexCount()) {
       vertex_labels_.resize(vertexCount());
       vertex_known_.resize(vertexCount(), 0);
     }
-    if (vertex_known_[v]) return vertex_labels_[v];
-    vertex_known_[v] = 1;
-    if (v < roadmap_.vertexCount()) {
-      if (!cache_->vertex_known[v]) {
-        const RobotContacts contacts = world_.checkRobot(robot_, vertex(v), untargeted_);
-        ++checks_;
-        cache_->vertices[v] = Contact{contacts.valid(), contacts.removable_by_hand, contacts.removable_by_arm};
-        cache_->vertex_known[v] = 1;
-      }
-      vertex_labels_[v] = forThisQuery(cache_->vertices[v], /*hand_may_touch=*/false);
-      return vertex_labels_[v];
+    if (!vertex_known_[v]) {
+      const Contact& contact = v < roadmap_.vertexCount()
+                                   ? memo_->roadmapVertex(v)
+                                   : memo_->segment(vertex(v), vertex(v), kMotionResolution);
+      vertex_labels_[v] = labelFor(contact, query_, isTerminal(v));
+      vertex_known_[v] = 1;
     }
-    const RobotContacts contacts = world_.checkRobot(robot_, vertex(v), options_);
-    ++checks_;
-    const bool target_ok = !contacts.grasp_object_by_arm && (isTerminal(v) || !contacts.grasp_object_by_hand);
-    if (contacts.valid() && target_ok) vertex_labels_[v] = contacts.removable;
     return vertex_labels_[v];
   }
 
-  // The edge's label as far as it is known: swept at the motion resolution
-  // once refined, else the union of its ends' labels, which can only grow
-  // when refined. A search on these is a lower bound; a path whose edges are
-  // all refined is exact.
+  // The edge's label as far as it is known: swept once refined (or swept
+  // for an earlier query), else the union of its ends' labels, which can
+  // only grow when swept. A search on these is a lower bound; a path whose
+  // edges are all swept is exact.
   EdgeLabel edgeLabel(int id, int from, int to) {
     auto fine = fine_labels_.find(id);
     if (fine != fine_labels_.end()) return fine->second;
     EdgeLabel label;
-    if (id < roadmap_.edgeCount() && roadmap_.edgeState(id) == Roadmap::EdgeState::kBlocked) return label;
     if (id < roadmap_.edgeCount()) {
-      // Swept by an earlier query of this planner: exact already.
-      auto cached = cache_->edges.find(id);
-      if (cached != cache_->edges.end()) {
-        const std::optional<ObjectSet> derived = forThisQuery(cached->second, false);
-        label.valid = derived.has_value();
-        if (derived) label.obstacles = *derived;
-        return label;
-      }
+      if (roadmap_.edgeState(id) == Roadmap::EdgeState::kBlocked) return label;
+      if (const Contact* known = memo_->knownRoadmapEdge(id)) return fromContact(labelFor(*known, query_, false));
     }
     const auto& a = vertexLabel(from);
     const auto& b = vertexLabel(to);
@@ -164,7 +225,29 @@ class SearchGraph {
   }
 
   bool refined(int id) const {
-    return fine_labels_.count(id) > 0 || (id < roadmap_.edgeCount() && cache_->edges.count(id) > 0);
+    return fine_labels_.count(id) > 0 || (id < roadmap_.edgeCount() && memo_->knownRoadmapEdge(id) != nullptr);
+  }
+
+  // Sweeps the edge; true when that changed its label.
+  bool refine(int id, int from, int to) {
+    const EdgeLabel before = edgeLabel(id, from, to);
+    EdgeLabel label;
+    if (id < roadmap_.edgeCount()) {
+      label = fromContact(labelFor(memo_->roadmapEdge(id, from, to), query_, false));
+    } else if (auto approach = approaches_.find(id); approach != approaches_.end()) {
+      label.valid = true;
+      const std::vector<Eigen::VectorXd>& way = *approach->second;
+      for (std::size_t i = 0; i + 1 < way.size() && label.valid; ++i) {
+        const auto part = labelFor(memo_->segment(way[i], way[i + 1], kMotionResolution), query_, true);
+        if (part) label.obstacles |= *part;
+        else label.valid = false;
+      }
+    } else {
+      label = fromContact(labelFor(memo_->segment(vertex(from), vertex(to), kMotionResolution), query_, false));
+    }
+    const bool changed = label.valid != before.valid || (label.valid && label.obstacles != before.obstacles);
+    fine_labels_[id] = std::move(label);
+    return changed;
   }
 
   // The A* heuristic: joint-space distance to the nearest goal, kept across
@@ -179,57 +262,13 @@ class SearchGraph {
     return h;
   }
 
-  // Sweeps the edge; true when that changed its label. Roadmap edges blocked
-  // by fixed geometry are remembered in the shared roadmap.
-  bool refine(int id, int from, int to) {
-    const EdgeLabel before = edgeLabel(id, from, to);
-    EdgeLabel label;
-    if (id < roadmap_.edgeCount()) {
-      auto cached = cache_->edges.find(id);
-      if (cached == cache_->edges.end()) {
-        const SegmentCheck check = checkSegment(world_, robot_, vertex(from), vertex(to), untargeted_,
-                                                GraspObjectRule::kUntouchable, kMotionResolution);
-        checks_ += check.checks;
-        roadmap_.setEdgeState(id, check.valid ? Roadmap::EdgeState::kFree : Roadmap::EdgeState::kBlocked);
-        cached = cache_->edges.emplace(id, Contact{check.valid, check.by_hand, check.by_arm}).first;
-      }
-      const std::optional<ObjectSet> derived = forThisQuery(cached->second, false);
-      label.valid = derived.has_value();
-      if (derived) label.obstacles = *derived;
-    } else {
-      SegmentCheck check;
-      auto approach = approaches_.find(id);
-      if (approach != approaches_.end()) {
-        check = checkPath(world_, robot_, *approach->second, options_, GraspObjectRule::kHandOnly, kMotionResolution);
-      } else {
-        check = checkSegment(world_, robot_, vertex(from), vertex(to), options_, GraspObjectRule::kUntouchable,
-                             kMotionResolution);
-      }
-      checks_ += check.checks;
-      label.valid = check.valid;
-      label.obstacles = std::move(check.obstacles);
-    }
-    const bool changed = label.valid != before.valid || (label.valid && label.obstacles != before.obstacles);
-    fine_labels_[id] = std::move(label);
-    return changed;
-  }
-
-  long checks() const { return checks_; }
-
  private:
-  // A cached contact as this query sees it: only objects still present, the
-  // target never an obstacle, and touching the target disqualifies.
-  std::optional<ObjectSet> forThisQuery(const Contact& contact, bool hand_may_touch) const {
-    const int target = options_.grasp_object;
-    if (!contact.valid || contact.by_arm.contains(target) || (!hand_may_touch && contact.by_hand.contains(target)))
-      return std::nullopt;
-    ObjectSet label = contact.by_arm;
-    label |= contact.by_hand;
-    if (options_.present) label &= *options_.present;
-    label.erase(target);
+  static EdgeLabel fromContact(std::optional<ObjectSet> derived) {
+    EdgeLabel label;
+    label.valid = derived.has_value();
+    if (derived) label.obstacles = std::move(*derived);
     return label;
   }
-
   void addLocalEdge(int a, int b, int id, double length, bool both_ways) {
     auto attach = [&](int from, int to) {
       if (from < roadmap_.vertexCount()) roadmap_links_[from].push_back(LocalEdge{to, id, length});
@@ -240,22 +279,18 @@ class SearchGraph {
   }
 
   const Roadmap& roadmap_;
-  const CollisionWorld& world_;
-  int robot_;
-  RobotCheckOptions options_;
-  RobotCheckOptions untargeted_;  // every object present, no target: what the cache holds
-  MinRemovalPlanner::ContactCache* cache_;
+  MinRemovalPlanner::ContactMemo* memo_;
+  RobotCheckOptions query_;
   std::vector<Eigen::VectorXd> local_vertices_;
   std::vector<std::vector<LocalEdge>> local_adjacency_;
   std::unordered_map<int, std::vector<LocalEdge>> roadmap_links_;
   std::unordered_map<int, const std::vector<Eigen::VectorXd>*> approaches_;
   std::unordered_map<int, bool> terminals_;  // few: one per goal
   std::unordered_map<int, EdgeLabel> fine_labels_;
-  std::vector<double> heuristic_;
   std::vector<std::optional<ObjectSet>> vertex_labels_;
   std::vector<char> vertex_known_;
+  std::vector<double> heuristic_;
   int next_edge_id_ = std::numeric_limits<int>::max() / 2;  // above every roadmap edge id
-  long checks_ = 0;
 };
 
 enum class SearchOutcome { kFound, kExhausted, kStopped, kOverBudget };
@@ -342,10 +377,11 @@ SearchResult search(SearchGraph& graph, int start, const ObjectSet& start_obstac
 }  // namespace
 
 MinRemovalPlanner::MinRemovalPlanner(const Cell& cell, const CollisionWorld& world, MinRemovalOptions options)
-    : cell_(cell), world_(world), options_(options), roadmaps_(cell.robots.size()),
-      contact_caches_(cell.robots.size()) {
+    : cell_(cell), world_(world), options_(options), roadmaps_(cell.robots.size()), memos_(cell.robots.size()) {
   for (const RobotModel& robot : cell.robots) ik_.push_back(makeInverseKinematics(robot.chain));
 }
+
+MinRemovalPlanner::~MinRemovalPlanner() = default;
 
 std::shared_ptr<const Roadmap> MinRemovalPlanner::roadmap(int robot, bool* built) {
   if (built) *built = false;
@@ -356,6 +392,7 @@ std::shared_ptr<const Roadmap> MinRemovalPlanner::roadmap(int robot, bool* built
       if (!world_.object(i).movable) fixed.push_back(&world_.object(i));
     const std::uint64_t digest = roadmapDigest(cell_.robots[robot], fixed);
     roadmaps_[robot] = cachedRoadmap(digest, world_, robot, cell_.robots[robot], options_.roadmap, built);
+    memos_[robot] = std::make_unique<ContactMemo>(world_, robot, *roadmaps_[robot]);
   }
   return roadmaps_[robot];
 }
@@ -363,18 +400,27 @@ std::shared_ptr<const Roadmap> MinRemovalPlanner::roadmap(int robot, bool* built
 MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termination& termination) {
   const auto started = std::chrono::steady_clock::now();
   validateMotionRequest(request, cell_, world_);
-  const RobotModel& model = cell_.robots[request.robot];
   if (termination.shouldStop()) {
     MotionResult stopped;
     stopped.status = MotionStatus::kTimeLimit;
     return stopped;
   }
+  const RobotModel& model = cell_.robots[request.robot];
+  const std::shared_ptr<const Roadmap> map = roadmap(request.robot);
+  ContactMemo& memo = *memos_[request.robot];
+  const long checks_before = memo.checks();
 
   MotionResult result;
   result.obstacles = ObjectSet(world_.objectCount());
   RobotCheckOptions options;
   options.present = request.present;
   options.grasp_object = request.object;
+  auto finish = [&](MotionStatus status) {
+    result.status = status;
+    result.stats.validity_checks += memo.checks() - checks_before;
+    result.stats.time_s = secondsSince(started);
+    return result;
+  };
 
   auto& cached = goal_cache_[{request.robot, request.object}];
   if (cached.first.size() != request.grasps.size() || cached.second.goals.empty() ||
@@ -388,24 +434,32 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   }
   const GraspGoalSet& goals = cached.second;
   result.stats.goals = static_cast<int>(goals.goals.size());
-  auto finish = [&](MotionStatus status) {
-    result.status = status;
-    result.stats.time_s = secondsSince(started);
-    return result;
-  };
   if (goals.goals.empty()) return finish(MotionStatus::kUnreachable);
 
-  const SegmentCheck at_start = checkSegment(world_, request.robot, request.start, request.start, options,
-                                             GraspObjectRule::kUntouchable, kMotionResolution);
-  result.stats.validity_checks += at_start.checks;
-  if (!at_start.valid) return finish(MotionStatus::kBlockedByFixed);
+  // Labels of segments and paths for this query, from the memo.
+  auto segmentLabel = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution, bool hand_may_touch) {
+    return labelFor(memo.segment(a, b, resolution), options, hand_may_touch);
+  };
+  auto pathLabel = [&](const std::vector<Eigen::VectorXd>& path, double resolution,
+                       bool hand_may_touch) -> std::optional<ObjectSet> {
+    ObjectSet all(world_.objectCount());
+    if (path.size() == 1) return segmentLabel(path[0], path[0], resolution, hand_may_touch);
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      const auto part = segmentLabel(path[i], path[i + 1], resolution, hand_may_touch);
+      if (!part) return std::nullopt;
+      all |= *part;
+    }
+    return all;
+  };
 
-  const std::shared_ptr<const Roadmap> map = roadmap(request.robot);
-  SearchGraph graph(*map, world_, request.robot, options, &contact_caches_[request.robot]);
+  const auto at_start = segmentLabel(request.start, request.start, kMotionResolution, false);
+  if (!at_start) return finish(MotionStatus::kBlockedByFixed);
+
+  SearchGraph graph(*map, &memo, options);
   const int start = graph.addVertex(request.start);
   graph.linkToRoadmap(start, options_.goal_neighbours);
   std::vector<Eigen::VectorXd> goal_configurations;
-  std::vector<int> anchors = {start};  // the request's own vertices grown samples link to
+  std::vector<int> anchors = {start};  // the query's own vertices grown samples link to
   std::unordered_map<int, int> goal_of_terminal;
   for (std::size_t g = 0; g < goals.goals.size(); ++g) {
     const int pre = graph.addVertex(goals.goals[g].q_pre);
@@ -422,7 +476,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   std::mt19937_64 rng(request.seed);
   SearchResult found;
   for (int round = 0;; ++round) {
-    found = search(graph, start, at_start.obstacles, goal_configurations, exact, options_.max_labels, termination);
+    found = search(graph, start, *at_start, goal_configurations, exact, options_.max_labels, termination);
     ++result.stats.searches;
     if (found.outcome == SearchOutcome::kOverBudget) {
       exact = false;
@@ -448,9 +502,6 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     // small, so start close and widen each round.
     std::normal_distribution<double> offset(0.0, 0.1 * (1 << round));
     const auto& joints = model.chain.joints();
-    const ObjectSet none(world_.objectCount());
-    RobotCheckOptions fixed_only = options;
-    fixed_only.present = &none;
     std::vector<Eigen::VectorXd> centres = goal_configurations;
     centres.push_back(request.start);
     std::vector<int> added;
@@ -458,8 +509,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       for (int s = 0; s < options_.grow_samples; ++s) {
         Eigen::VectorXd q = centre;
         for (int i = 0; i < q.size(); ++i) q[i] = std::clamp(q[i] + offset(rng), joints[i].lower, joints[i].upper);
-        ++result.stats.validity_checks;
-        if (world_.checkRobot(request.robot, q, fixed_only).valid()) added.push_back(graph.addVertex(q));
+        if (memo.segment(q, q, kMotionResolution).valid) added.push_back(graph.addVertex(q));
       }
     }
     for (std::size_t a = 0; a < added.size(); ++a) {
@@ -472,7 +522,6 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
         if ((graph.vertex(anchor) - graph.vertex(a)).norm() < 1.0) graph.link(anchor, a);
     }
   }
-  result.stats.validity_checks += graph.checks();
   result.stats.paths = 1;  // one query, one path: what Table I counts
   result.mode = exact ? "exact" : "greedy";
   if (found.outcome == SearchOutcome::kStopped) return finish(MotionStatus::kTimeLimit);
@@ -482,25 +531,30 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   std::vector<Eigen::VectorXd> path;
   for (std::size_t i = 0; i + 1 < found.vertices.size(); ++i) path.push_back(graph.vertex(found.vertices[i]));
   ObjectSet obstacles = found.obstacles;
-  // Shorten without adding any object to SO; keep the search's path if the
-  // shorter one fails the dense check.
-  std::vector<Eigen::VectorXd> shortened = path;
-  result.stats.validity_checks += shortcutPath(world_, request.robot, options, obstacles, &shortened);
-  SegmentCheck dense = checkPath(world_, request.robot, shortened, options, GraspObjectRule::kUntouchable,
-                                 kDenseResolution, &obstacles);
-  result.stats.validity_checks += dense.checks;
-  if (!dense.valid) {
-    shortened = path;
-    dense = checkPath(world_, request.robot, shortened, options, GraspObjectRule::kUntouchable, kDenseResolution);
-    result.stats.validity_checks += dense.checks;
-    if (!dense.valid) return finish(MotionStatus::kBlockedByFixed);
-    obstacles |= dense.obstacles;
+  // Shorten greedily without adding any object to SO: from each kept
+  // waypoint jump to the farthest one a straight segment reaches.
+  std::vector<Eigen::VectorXd> shortened = {path.front()};
+  for (std::size_t from = 0; from + 1 < path.size();) {
+    std::size_t to = path.size() - 1;
+    for (; to > from + 1; --to) {
+      const auto direct = segmentLabel(path[from], path[to], kMotionResolution, false);
+      if (direct && direct->isSubsetOf(obstacles)) break;
+    }
+    shortened.push_back(path[to]);
+    from = to;
   }
-  const SegmentCheck approach = checkPath(world_, request.robot, goal.approach, options, GraspObjectRule::kHandOnly,
-                                          kDenseResolution);
-  result.stats.validity_checks += approach.checks;
-  if (!approach.valid) return finish(MotionStatus::kBlockedByFixed);
-  obstacles |= approach.obstacles;
+  // The final check, twice as fine; keep the search's path if the shorter
+  // one fails it.
+  auto dense = pathLabel(shortened, kDenseResolution, false);
+  if (!dense || !dense->isSubsetOf(obstacles)) {
+    shortened = path;
+    dense = pathLabel(shortened, kDenseResolution, false);
+    if (!dense) return finish(MotionStatus::kBlockedByFixed);
+    obstacles |= *dense;
+  }
+  const auto approach = pathLabel(goal.approach, kDenseResolution, true);
+  if (!approach) return finish(MotionStatus::kBlockedByFixed);
+  obstacles |= *approach;
   result.path = std::move(shortened);
   result.path.insert(result.path.end(), goal.approach.begin() + 1, goal.approach.end());
   result.obstacles = obstacles;

@@ -48,24 +48,22 @@ class MinRemovalPlanner : public MotionPlanner {
   std::map<std::pair<int, int>, std::pair<std::vector<Grasp>, GraspGoalSet>> goal_cache_;
 
  public:
-  /// What the arm touches at a roadmap vertex or along a roadmap edge with
-  /// every removable object present and no target. Touching one object never
-  /// depends on another, so a query's label is this intersected with what is
-  /// present, the target taken out under its touch rule: the checks are paid
-  /// once per planner, not once per question Algorithm 1 asks.
+  ~MinRemovalPlanner() override;
+
+  /// What the arm touches along a segment (or at one configuration) with
+  /// every removable object present and no target. Touching one object
+  /// never depends on another, so a query's label is this intersected with
+  /// what is present, the target taken out under its touch rule: each sweep
+  /// is paid once per planner, not once per question Algorithm 1 asks.
   struct Contact {
     bool valid = false;  ///< clear of fixed geometry and of the arm itself
     ObjectSet by_hand;
     ObjectSet by_arm;
   };
-  struct ContactCache {
-    std::vector<char> vertex_known;
-    std::vector<Contact> vertices;
-    std::unordered_map<int, Contact> edges;
-  };
+  class ContactMemo;
 
  private:
-  std::vector<ContactCache> contact_caches_;  // per robot
+  std::vector<std::unique_ptr<ContactMemo>> memos_;  // per robot
 };
 
 }  // namespace reachgraph

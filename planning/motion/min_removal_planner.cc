@@ -129,6 +129,7 @@ struct Label {
   ObjectSet obstacles;
   int size = 0;
   bool dead = false;
+  int next_here = -1;  // the previous label at the same vertex
 };
 
 struct QueueEntry {
@@ -207,30 +208,53 @@ class SearchGraph {
   // for an earlier query), else the union of its ends' labels, which can
   // only grow when swept. A search on these is a lower bound; a path whose
   // edges are all swept is exact.
-  EdgeLabel edgeLabel(int id, int from, int to) {
-    auto fine = fine_labels_.find(id);
-    if (fine != fine_labels_.end()) return fine->second;
-    EdgeLabel label;
+  const EdgeLabel& edgeLabel(int id, int from, int to) {
+    EdgeLabel* slot;
     if (id < roadmap_.edgeCount()) {
-      if (roadmap_.edgeState(id) == Roadmap::EdgeState::kBlocked) return label;
-      if (const Contact* known = memo_->knownRoadmapEdge(id)) return fromContact(labelFor(*known, query_, false));
+      if (roadmap_state_.empty()) {
+        roadmap_state_.assign(roadmap_.edgeCount(), kUnknown);
+        roadmap_labels_.resize(roadmap_.edgeCount());
+      }
+      slot = &roadmap_labels_[id];
+      if (roadmap_state_[id] != kUnknown) return *slot;
+      roadmap_state_[id] = kCoarse;
+      if (roadmap_.edgeState(id) == Roadmap::EdgeState::kBlocked) {
+        *slot = EdgeLabel{};
+        roadmap_state_[id] = kFine;
+        return *slot;
+      }
+      if (const Contact* known = memo_->knownRoadmapEdge(id)) {
+        *slot = fromContact(labelFor(*known, query_, false));
+        roadmap_state_[id] = kFine;
+        return *slot;
+      }
+    } else {
+      auto found = local_labels_.find(id);
+      if (found != local_labels_.end()) return found->second.second;
+      slot = &local_labels_[id].second;
+      local_labels_[id].first = kCoarse;
     }
     const auto& a = vertexLabel(from);
     const auto& b = vertexLabel(to);
-    if (!a || !b) return label;
-    label.valid = true;
-    label.obstacles = *a;
-    label.obstacles |= *b;
-    return label;
+    *slot = EdgeLabel{};
+    if (a && b) {
+      slot->valid = true;
+      slot->obstacles = *a;
+      slot->obstacles |= *b;
+    }
+    return *slot;
   }
 
   bool refined(int id) const {
-    return fine_labels_.count(id) > 0 || (id < roadmap_.edgeCount() && memo_->knownRoadmapEdge(id) != nullptr);
+    if (id < roadmap_.edgeCount())
+      return (!roadmap_state_.empty() && roadmap_state_[id] == kFine) || memo_->knownRoadmapEdge(id) != nullptr;
+    auto found = local_labels_.find(id);
+    return found != local_labels_.end() && found->second.first == kFine;
   }
 
   // Sweeps the edge; true when that changed its label.
   bool refine(int id, int from, int to) {
-    const EdgeLabel before = edgeLabel(id, from, to);
+    const EdgeLabel before = edgeLabel(id, from, to);  // a copy: the slot is overwritten below
     EdgeLabel label;
     if (id < roadmap_.edgeCount()) {
       label = fromContact(labelFor(memo_->roadmapEdge(id, from, to), query_, false));
@@ -246,7 +270,12 @@ class SearchGraph {
       label = fromContact(labelFor(memo_->segment(vertex(from), vertex(to), kMotionResolution), query_, false));
     }
     const bool changed = label.valid != before.valid || (label.valid && label.obstacles != before.obstacles);
-    fine_labels_[id] = std::move(label);
+    if (id < roadmap_.edgeCount()) {
+      roadmap_labels_[id] = std::move(label);
+      roadmap_state_[id] = kFine;
+    } else {
+      local_labels_[id] = {kFine, std::move(label)};
+    }
     return changed;
   }
 
@@ -286,7 +315,10 @@ class SearchGraph {
   std::unordered_map<int, std::vector<LocalEdge>> roadmap_links_;
   std::unordered_map<int, const std::vector<Eigen::VectorXd>*> approaches_;
   std::unordered_map<int, bool> terminals_;  // few: one per goal
-  std::unordered_map<int, EdgeLabel> fine_labels_;
+  enum : char { kUnknown = 0, kCoarse = 1, kFine = 2 };
+  std::vector<char> roadmap_state_;
+  std::vector<EdgeLabel> roadmap_labels_;
+  std::unordered_map<int, std::pair<char, EdgeLabel>> local_labels_;
   std::vector<std::optional<ObjectSet>> vertex_labels_;
   std::vector<char> vertex_known_;
   std::vector<double> heuristic_;
@@ -307,10 +339,10 @@ SearchResult search(SearchGraph& graph, int start, const ObjectSet& start_obstac
                     const Termination& termination) {
   auto heuristic = [&](int v) { return graph.distanceToGoals(v, goal_configurations); };
   std::vector<Label> labels;
-  std::vector<std::vector<int>> at_vertex(graph.vertexCount());
+  std::vector<int> at_vertex(graph.vertexCount(), -1);  // newest label at each vertex
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>> open;
-  labels.push_back(Label{start, -1, -1, 0.0, start_obstacles, start_obstacles.size(), false});
-  at_vertex[start].push_back(0);
+  labels.push_back(Label{start, -1, -1, 0.0, start_obstacles, start_obstacles.size(), false, -1});
+  at_vertex[start] = 0;
   open.push(QueueEntry{labels[0].size, heuristic(start), 0});
   long pops = 0;
   SearchResult result;
@@ -339,13 +371,13 @@ SearchResult search(SearchGraph& graph, int start, const ObjectSet& start_obstac
       return result;
     }
     graph.forEachEdge(v, [&](int w, int id, double length) {
-      const EdgeLabel edge = graph.edgeLabel(id, v, w);
+      const EdgeLabel& edge = graph.edgeLabel(id, v, w);
       if (!edge.valid) return;
       ObjectSet obstacles = labels[current].obstacles;
       obstacles |= edge.obstacles;
       const double total = labels[current].length + length;
       const int size = obstacles.size();
-      std::vector<int>& here = at_vertex[w];
+      int& here = at_vertex[w];
       // A subset of obstacles dominates whatever its length: every way on
       // from here costs it no more removals. Equal sets compare by length.
       auto dominates = [](const ObjectSet& a, double a_length, int a_size, const ObjectSet& b, double b_length,
@@ -353,21 +385,21 @@ SearchResult search(SearchGraph& graph, int start, const ObjectSet& start_obstac
         if (!a.isSubsetOf(b)) return false;
         return a_size < b_size || a_length <= b_length;
       };
-      for (int other : here) {
+      for (int other = here; other >= 0; other = labels[other].next_here) {
         const Label& old = labels[other];
         if (old.dead) continue;
         if (exact ? dominates(old.obstacles, old.length, old.size, obstacles, total, size)
                   : (old.size < size || (old.size == size && old.length <= total)))
           return;
       }
-      for (int other : here) {
+      for (int other = here; other >= 0; other = labels[other].next_here) {
         Label& old = labels[other];
         if (!old.dead && (!exact || dominates(obstacles, total, size, old.obstacles, old.length, old.size)))
           old.dead = true;
       }
-      labels.push_back(Label{w, current, id, total, std::move(obstacles), size, false});
+      labels.push_back(Label{w, current, id, total, std::move(obstacles), size, false, here});
       const int index = static_cast<int>(labels.size()) - 1;
-      here.push_back(index);
+      here = index;
       open.push(QueueEntry{size, total + heuristic(w), index});
     });
   }

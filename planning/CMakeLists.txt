@@ -17,6 +17,7 @@ add_library(reachgraph_planning
   motion/path_shortcut.cc
   motion/grasp_goals.cc
   motion/roadmap.cc
+  motion/rrt_connect_bridge.cc
   motion/rrt_connect_planner.cc
   motion/min_removal_planner.cc
   motion/motion_planner.cc

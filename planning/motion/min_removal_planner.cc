@@ -11,6 +11,7 @@
 
 #include "planning/motion/path_checks.h"
 #include "planning/motion/path_shortcut.h"
+#include "planning/motion/rrt_connect_bridge.h"
 
 namespace reachgraph {
 
@@ -429,6 +430,45 @@ std::shared_ptr<const Roadmap> MinRemovalPlanner::roadmap(int robot, bool* built
   return roadmaps_[robot];
 }
 
+namespace {
+
+constexpr int kBridgedGoals = 6;          // goals nearest the start that get a bridge
+constexpr double kBridgeSeconds = 0.05;   // per bridge
+
+// Adds RRT-Connect paths (clear of fixed geometry, never touching the
+// target) from the start to the goals nearest it as chains of local
+// vertices: completeness where the roadmap has a gap the growth missed.
+void bridgeToGoals(SearchGraph& graph, int start, const std::vector<int>& anchors,
+                   const std::vector<Eigen::VectorXd>& goals, const MotionRequest& request,
+                   const Termination& termination, MinRemovalPlanner::ContactMemo& memo, const KinematicChain& chain,
+                   const RobotCheckOptions& options, MotionResult* result) {
+  RrtConnectBridge bridge(
+      chain,
+      [&](const Eigen::VectorXd& q) {
+        return labelFor(memo.segment(q, q, kMotionResolution), options, false).has_value();
+      },
+      request.seed);
+  std::vector<std::size_t> order(goals.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return (goals[a] - request.start).norm() < (goals[b] - request.start).norm();
+  });
+  for (std::size_t k = 0; k < order.size() && k < static_cast<std::size_t>(kBridgedGoals); ++k) {
+    const auto path = bridge.connect(request.start, goals[order[k]], kBridgeSeconds, termination);
+    if (!path) continue;
+    int previous = start;
+    for (std::size_t i = 1; i + 1 < path->size(); ++i) {
+      const int v = graph.addVertex((*path)[i]);
+      graph.link(previous, v);
+      previous = v;
+    }
+    graph.link(previous, anchors[order[k] + 1]);  // anchors: the start, then each goal's pre-grasp
+  }
+  result->stats.validity_checks += bridge.checks();
+}
+
+}  // namespace
+
 MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termination& termination) {
   const auto started = std::chrono::steady_clock::now();
   validateMotionRequest(request, cell_, world_);
@@ -507,6 +547,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   bool exact = removable <= options_.removable_limit;
   std::mt19937_64 rng(request.seed);
   SearchResult found;
+  bool bridged = false;
   for (int round = 0;; ++round) {
     found = search(graph, start, *at_start, goal_configurations, exact, options_.max_labels, termination);
     ++result.stats.searches;
@@ -528,7 +569,16 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       }
       break;
     }
-    if (found.outcome != SearchOutcome::kExhausted || round >= options_.grow_rounds) break;
+    if (found.outcome != SearchOutcome::kExhausted) break;
+    if (round == options_.grow_rounds && !bridged) {
+      // Growing did not reach a goal either: throw RRT-Connect bridges from
+      // the start to the nearest goals and search once more over them.
+      bridged = true;
+      bridgeToGoals(graph, start, anchors, goal_configurations, request, termination, memo, model.chain, options,
+                    &result);
+      continue;
+    }
+    if (round >= options_.grow_rounds) break;
     // The roadmap reaches no goal: grow it around the goals (and the start).
     // Narrow passages first: the valid neighbourhood of a goal in a slot is
     // small, so start close and widen each round.

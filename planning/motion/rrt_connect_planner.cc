@@ -3,38 +3,16 @@
 #include <chrono>
 #include <limits>
 
-#include <ompl/base/ProblemDefinition.h>
-#include <ompl/util/Console.h>
-#include <ompl/base/SpaceInformation.h>
-#include <ompl/base/samplers/UniformValidStateSampler.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
 
 #include "planning/motion/grasp_goals.h"
 #include "planning/motion/path_checks.h"
 #include "planning/motion/path_shortcut.h"
+#include "planning/motion/rrt_connect_bridge.h"
 
-namespace ob = ompl::base;
-namespace og = ompl::geometric;
 
 namespace reachgraph {
 
 namespace {
-
-// A uniform sampler seeded by the request: OMPL's own samplers draw from a
-// process-wide seed, which would make results depend on what ran before.
-class SeededSampler : public ob::RealVectorStateSampler {
- public:
-  SeededSampler(const ob::StateSpace* space, std::uint32_t seed) : ob::RealVectorStateSampler(space) {
-    rng_.setLocalSeed(seed);
-  }
-};
-
-Eigen::VectorXd toVector(const ob::State* state, int dof) {
-  const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
-  return Eigen::Map<const Eigen::VectorXd>(values, dof);
-}
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -62,8 +40,6 @@ std::vector<const GraspGoal*> nearestGoalPerGrasp(const GraspGoalSet& goals, con
 }  // namespace
 
 RrtConnectPlanner::RrtConnectPlanner(const Cell& cell, const CollisionWorld& world) : cell_(cell), world_(world) {
-  // OMPL logs every solve at info level; a service logs its own way.
-  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   for (const RobotModel& robot : cell.robots) ik_.push_back(makeInverseKinematics(robot.chain));
 }
 
@@ -76,7 +52,6 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
     stopped.status = MotionStatus::kTimeLimit;
     return stopped;
   }
-  const int dof = model.chain.dof();
 
   MotionResult result;
   result.mode = "rrt_connect";
@@ -85,7 +60,6 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
   options.present = request.present;
   options.grasp_object = request.object;
 
-  // The object is looked up by index in the world; its pose comes from the goals' caller.
   const GraspGoalSet goals = computeGraspGoals(world_, request.robot, model, *ik_[request.robot],
                                                world_.object(request.object), request.object, request.grasps,
                                                request.present);
@@ -97,26 +71,13 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
     return result;
   }
 
-  auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
-  ob::RealVectorBounds bounds(dof);
-  for (int i = 0; i < dof; ++i) {
-    bounds.setLow(i, model.chain.joints()[i].lower);
-    bounds.setHigh(i, model.chain.joints()[i].upper);
-  }
-  space->setBounds(bounds);
-  const std::uint32_t seed = static_cast<std::uint32_t>(request.seed ^ (request.seed >> 32));
-  space->setStateSamplerAllocator(
-      [seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed); });
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  long checks = 0;
-  si->setStateValidityChecker([&](const ob::State* state) {
-    ++checks;
-    const RobotContacts contacts = world_.checkRobot(request.robot, toVector(state, dof), options);
-    return contacts.valid() && !contacts.grasp_object_by_arm && !contacts.grasp_object_by_hand;
-  });
-  // The L2 step bounds every joint's step too.
-  si->setStateValidityCheckingResolution(kMotionResolution / space->getMaximumExtent());
-  si->setup();
+  RrtConnectBridge bridge(
+      model.chain,
+      [&](const Eigen::VectorXd& q) {
+        const RobotContacts contacts = world_.checkRobot(request.robot, q, options);
+        return contacts.valid() && !contacts.grasp_object_by_arm && !contacts.grasp_object_by_hand;
+      },
+      request.seed);
 
   const SegmentCheck at_start = checkSegment(world_, request.robot, request.start, request.start, options,
                                              GraspObjectRule::kUntouchable, kMotionResolution);
@@ -135,24 +96,10 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
       stopped = true;
       break;
     }
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    ob::ScopedState<> start(space), target(space);
-    for (int i = 0; i < dof; ++i) start[i] = request.start[i], target[i] = goal.q_pre[i];
-    pdef->setStartAndGoalStates(start, target);
-    og::RRTConnect planner(si);
-    planner.setProblemDefinition(pdef);
-    planner.setup();
-    const auto goal_started = std::chrono::steady_clock::now();
-    const ob::PlannerTerminationCondition ptc([&] {
-      return termination.shouldStop() || secondsSince(goal_started) > kPerGoalSeconds;
-    });
-    const ob::PlannerStatus status = planner.solve(ptc);
+    const auto connected = bridge.connect(request.start, goal.q_pre, kPerGoalSeconds, termination);
     ++result.stats.paths;
-    // An approximate solution is never a path.
-    if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) continue;
-    const auto& geometric = *pdef->getSolutionPath()->as<og::PathGeometric>();
-    std::vector<Eigen::VectorXd> path;
-    for (std::size_t i = 0; i < geometric.getStateCount(); ++i) path.push_back(toVector(geometric.getState(i), dof));
+    if (!connected) continue;
+    std::vector<Eigen::VectorXd> path = *connected;
 
     SegmentCheck swept = checkPath(world_, request.robot, path, options, GraspObjectRule::kUntouchable,
                                    kMotionResolution);
@@ -187,7 +134,7 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
       result.path.insert(result.path.end(), goal.approach.begin() + 1, goal.approach.end());
     }
   }
-  result.stats.validity_checks += checks;
+  result.stats.validity_checks += bridge.checks();
   result.stats.time_s = secondsSince(started);
   if (result.grasp >= 0) {
     result.status = MotionStatus::kFound;

@@ -1,0 +1,93 @@
+#include "planning/motion/rrt_connect_bridge.h"
+
+#include <chrono>
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
+#include "planning/motion/path_checks.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace reachgraph {
+
+namespace {
+
+// A uniform sampler seeded by the request: OMPL's own samplers draw from a
+// process-wide seed, which would make results depend on what ran before.
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint32_t seed) : ob::RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+Eigen::VectorXd toVector(const ob::State* state, int dof) {
+  return Eigen::Map<const Eigen::VectorXd>(state->as<ob::RealVectorStateSpace::StateType>()->values, dof);
+}
+
+}  // namespace
+
+struct RrtConnectBridge::Impl {
+  int dof = 0;
+  std::shared_ptr<ob::RealVectorStateSpace> space;
+  std::shared_ptr<ob::SpaceInformation> si;
+};
+
+RrtConnectBridge::RrtConnectBridge(const KinematicChain& chain, Validity valid, std::uint64_t seed)
+    : impl_(std::make_unique<Impl>()) {
+  // OMPL logs every solve at info level; a service logs its own way.
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  impl_->dof = chain.dof();
+  impl_->space = std::make_shared<ob::RealVectorStateSpace>(impl_->dof);
+  ob::RealVectorBounds bounds(impl_->dof);
+  for (int i = 0; i < impl_->dof; ++i) {
+    bounds.setLow(i, chain.joints()[i].lower);
+    bounds.setHigh(i, chain.joints()[i].upper);
+  }
+  impl_->space->setBounds(bounds);
+  const auto sampler_seed = static_cast<std::uint32_t>(seed ^ (seed >> 32));
+  impl_->space->setStateSamplerAllocator(
+      [sampler_seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, sampler_seed); });
+  impl_->si = std::make_shared<ob::SpaceInformation>(impl_->space);
+  const int dof = impl_->dof;
+  impl_->si->setStateValidityChecker([this, dof, valid = std::move(valid)](const ob::State* state) {
+    ++checks_;
+    return valid(toVector(state, dof));
+  });
+  // The L2 step bounds every joint's step too.
+  impl_->si->setStateValidityCheckingResolution(kMotionResolution / impl_->space->getMaximumExtent());
+  impl_->si->setup();
+}
+
+RrtConnectBridge::~RrtConnectBridge() = default;
+
+std::optional<std::vector<Eigen::VectorXd>> RrtConnectBridge::connect(const Eigen::VectorXd& start,
+                                                                      const Eigen::VectorXd& goal, double seconds,
+                                                                      const Termination& termination) {
+  auto pdef = std::make_shared<ob::ProblemDefinition>(impl_->si);
+  ob::ScopedState<> from(impl_->space), to(impl_->space);
+  for (int i = 0; i < impl_->dof; ++i) from[i] = start[i], to[i] = goal[i];
+  pdef->setStartAndGoalStates(from, to);
+  og::RRTConnect planner(impl_->si);
+  planner.setProblemDefinition(pdef);
+  planner.setup();
+  const auto started = std::chrono::steady_clock::now();
+  const ob::PlannerTerminationCondition ptc([&] {
+    return termination.shouldStop() ||
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > seconds;
+  });
+  const ob::PlannerStatus status = planner.solve(ptc);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) return std::nullopt;
+  const auto& geometric = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  std::vector<Eigen::VectorXd> path;
+  for (std::size_t i = 0; i < geometric.getStateCount(); ++i) path.push_back(toVector(geometric.getState(i), impl_->dof));
+  return path;
+}
+
+}  // namespace reachgraph

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/kinematics/kinematic_chain.h"
+#include "planning/motion/termination.h"
+
+namespace reachgraph {
+
+/// OMPL RRT-Connect in an arm's joint space, set up once and asked many
+/// times: the paper's planner for `rrt_connect`, and the bridge
+/// `min_removal` throws to a goal its roadmap does not reach.
+class RrtConnectBridge {
+ public:
+  using Validity = std::function<bool(const Eigen::VectorXd&)>;
+
+  /// `valid` decides single configurations; motions are checked at
+  /// kMotionResolution. Sampling is seeded by `seed` alone.
+  RrtConnectBridge(const KinematicChain& chain, Validity valid, std::uint64_t seed);
+  ~RrtConnectBridge();
+
+  /// Waypoints from `start` to `goal`, both included, or nullopt when no exact
+  /// solution came within `seconds` (or before `termination`). An approximate
+  /// OMPL solution is never returned.
+  std::optional<std::vector<Eigen::VectorXd>> connect(const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                                                      double seconds, const Termination& termination);
+
+  /// States checked so far.
+  long checks() const { return checks_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  long checks_ = 0;
+};
+
+}  // namespace reachgraph

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <string>
 #include <vector>
@@ -61,8 +62,12 @@ void runScene(const std::string& name, const PlanRequest& request, int* larger, 
   for (int r = 0; r < 2; ++r) {
     bool built = false;
     const auto started = std::chrono::steady_clock::now();
-    min_removal.roadmap(r, &built);
-    if (built) build_ms += 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const auto map = min_removal.roadmap(r, &built);
+    if (built) {
+      build_ms += 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      std::printf("  (cold roadmap %s: %d vertices, %d edges, %.2f MiB)\n", cell.robots[r].name.c_str(),
+                  map->vertexCount(), map->edgeCount(), map->memoryBytes() / 1048576.0);
+    }
   }
   Row fast, baseline;
   std::vector<MotionRequest> queries;
@@ -84,6 +89,10 @@ void runScene(const std::string& name, const PlanRequest& request, int* larger, 
     for (auto [result, row] : {std::pair<const MotionResult*, Row*>{&a, &fast}, {&b, &baseline}}) {
       if (result->status != MotionStatus::kFound) {
         ++row->missed;
+        if (std::getenv("REACHGRAPH_BENCH_VERBOSE")) {
+          std::printf("  miss: %s %s %s: %s (%d goals)\n", name.c_str(), request.objects[query.object].id.c_str(),
+                      cell.robots[query.robot].name.c_str(), motionStatusName(result->status), result->stats.goals);
+        }
         continue;
       }
       row->ms.push_back(1e3 * result->stats.time_s);
@@ -141,6 +150,44 @@ int main(int argc, char** argv) {
   for (const char* scene : {"experiment1", "experiment2"}) {
     const auto read = api::parsePlanRequest(slurp(examples + "/" + scene + ".json"));
     runScene(scene, read.request, &larger, &smaller, &compared);
+  }
+  {
+    // The two-ways scene of the motion tests: one cylinder on R1's side,
+    // three across the front, tall walls elsewhere.
+    PlanRequest request;
+    request.cell = builtinCell("dual_ur5");
+    auto cylinder = [](const char* id, double x, double y) {
+      SceneObject object;
+      object.id = id;
+      object.shape = Cylinder{0.03, 0.12};
+      object.X_WO = makePose(Eigen::Vector3d(x, y, 0.06));
+      return object;
+    };
+    auto wall = [](const char* id, Eigen::Vector3d centre, Eigen::Vector3d size) {
+      SceneObject object;
+      object.id = id;
+      object.movable = false;
+      object.shape = Box{size};
+      object.X_WO = makePose(centre);
+      return object;
+    };
+    request.objects = {cylinder("T", 0.55, 0.0), cylinder("F1", 0.45, -0.065), cylinder("F2", 0.45, 0.0),
+                       cylinder("F3", 0.45, 0.065), cylinder("S", 0.56, 0.10),
+                       wall("wall_right", {0.55, -0.12, 0.225}, {0.26, 0.02, 0.45}),
+                       wall("wall_back", {0.68, 0.0, 0.225}, {0.02, 0.26, 0.45})};
+    const CollisionWorld world(*request.cell, request.objects);
+    MinRemovalPlanner min_removal(*request.cell, world);
+    RrtConnectPlanner rrt_connect(*request.cell, world);
+    MotionRequest query;
+    query.robot = 0;
+    query.start = request.cell->robots[0].home;
+    query.object = 0;
+    query.grasps = graspsOf(request.objects[0]);
+    query.seed = 1;
+    const MotionResult a = min_removal.plan(query, Termination::after(30));
+    const MotionResult b = rrt_connect.plan(query, Termination::after(30));
+    std::printf("two-ways (T for R1): min_removal |SO| %d in %.2f ms, rrt_connect |SO| %d in %.2f ms\n",
+                a.obstacles.size(), 1e3 * a.stats.time_s, b.obstacles.size(), 1e3 * b.stats.time_s);
   }
   for (int count : {10, 20, 40, 80}) {
     PlanRequest request;

@@ -280,6 +280,20 @@ class SearchGraph {
     return changed;
   }
 
+  // Strikes an edge out for this query: it failed the dense check.
+  void forbid(int id) {
+    if (id < roadmap_.edgeCount()) {
+      if (roadmap_state_.empty()) {
+        roadmap_state_.assign(roadmap_.edgeCount(), kUnknown);
+        roadmap_labels_.resize(roadmap_.edgeCount());
+      }
+      roadmap_labels_[id] = EdgeLabel{};
+      roadmap_state_[id] = kFine;
+    } else {
+      local_labels_[id] = {kFine, EdgeLabel{}};
+    }
+  }
+
   // The A* heuristic: joint-space distance to the nearest goal, kept across
   // the searches of one query (the goals do not change).
   double distanceToGoals(int v, const std::vector<Eigen::VectorXd>& goals) {
@@ -433,6 +447,7 @@ std::shared_ptr<const Roadmap> MinRemovalPlanner::roadmap(int robot, bool* built
 namespace {
 
 constexpr int kBridgedGoals = 6;          // goals nearest the start that get a bridge
+constexpr int kVerifyAttempts = 20;       // searches again after a path fails the dense check
 constexpr double kBridgeSeconds = 0.05;   // per bridge
 
 // Adds RRT-Connect paths (clear of fixed geometry, never touching the
@@ -548,7 +563,9 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   std::mt19937_64 rng(request.seed);
   SearchResult found;
   bool bridged = false;
-  for (int round = 0;; ++round) {
+  int round = 0;
+  for (int attempt = 0;; ++attempt) {
+  for (;; ++round) {
     found = search(graph, start, *at_start, goal_configurations, exact, options_.max_labels, termination);
     ++result.stats.searches;
     if (found.outcome == SearchOutcome::kOverBudget) {
@@ -613,36 +630,43 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   std::vector<Eigen::VectorXd> path;
   for (std::size_t i = 0; i + 1 < found.vertices.size(); ++i) path.push_back(graph.vertex(found.vertices[i]));
   ObjectSet obstacles = found.obstacles;
+  // The final check, twice as fine as the search's: an edge or approach
+  // that clips something between the search's steps is struck out for this
+  // query and the search runs again.
+  int failed_edge = -1;
+  for (std::size_t i = 0; i + 1 < path.size() && failed_edge < 0; ++i) {
+    const auto dense = segmentLabel(path[i], path[i + 1], kDenseResolution, false);
+    if (!dense) failed_edge = found.edges[i];
+    else obstacles |= *dense;
+  }
+  const auto approach = pathLabel(goal.approach, kDenseResolution, true);
+  if (failed_edge < 0 && !approach) failed_edge = found.edges.back();
+  if (failed_edge >= 0) {
+    if (attempt >= kVerifyAttempts) return finish(MotionStatus::kBlockedByFixed);
+    graph.forbid(failed_edge);
+    continue;
+  }
+  obstacles |= *approach;
   // Shorten greedily without adding any object to SO: from each kept
-  // waypoint jump to the farthest one a straight segment reaches.
+  // waypoint jump to the farthest one a straight segment reaches, checked
+  // at the dense resolution.
   std::vector<Eigen::VectorXd> shortened = {path.front()};
   for (std::size_t from = 0; from + 1 < path.size();) {
     std::size_t to = path.size() - 1;
     for (; to > from + 1; --to) {
-      const auto direct = segmentLabel(path[from], path[to], kMotionResolution, false);
+      const auto direct = segmentLabel(path[from], path[to], kDenseResolution, false);
       if (direct && direct->isSubsetOf(obstacles)) break;
     }
     shortened.push_back(path[to]);
     from = to;
   }
-  // The final check, twice as fine; keep the search's path if the shorter
-  // one fails it.
-  auto dense = pathLabel(shortened, kDenseResolution, false);
-  if (!dense || !dense->isSubsetOf(obstacles)) {
-    shortened = path;
-    dense = pathLabel(shortened, kDenseResolution, false);
-    if (!dense) return finish(MotionStatus::kBlockedByFixed);
-    obstacles |= *dense;
-  }
-  const auto approach = pathLabel(goal.approach, kDenseResolution, true);
-  if (!approach) return finish(MotionStatus::kBlockedByFixed);
-  obstacles |= *approach;
   result.path = std::move(shortened);
   result.path.insert(result.path.end(), goal.approach.begin() + 1, goal.approach.end());
   result.obstacles = obstacles;
   result.grasp = goal.grasp;
   result.optimal = exact && obstacles == found.obstacles;
   return finish(MotionStatus::kFound);
+  }
 }
 
 const char* motionStatusName(MotionStatus status) {

@@ -21,6 +21,9 @@ add_library(reachgraph_planning
   motion/rrt_connect_planner.cc
   motion/min_removal_planner.cc
   motion/motion_planner.cc
+  task/task_graph.cc
+  task/task_planner.cc
+  task/task_distribution.cc
 )
 target_include_directories(reachgraph_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachgraph_planning

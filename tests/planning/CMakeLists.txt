@@ -8,5 +8,7 @@ reachgraph_add_tests(reachgraph_planning_tests
   builtin_cells_test.cc
   reachability_test.cc
   motion_planner_test.cc
+  task_planner_test.cc
+  task_distribution_test.cc
 )
 target_link_libraries(reachgraph_planning_tests PRIVATE fcl)

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planning/task/task_planner.h"
+
+namespace reachgraph {
+
+/// One step of the task sequence: per robot the index of the action it
+/// takes (into TaskPlan::actions), or -1 when it waits.
+struct TaskStep {
+  std::vector<int> action;
+};
+
+struct TaskSequence {
+  std::vector<TaskStep> steps;
+  std::vector<int> robot_of_action;  ///< the arm each action went to
+  std::string scheduler;             ///< "exact" or "greedy"
+  bool optimal = false;              ///< fewest steps, proven
+};
+
+struct DistributionOptions {
+  int exact_max_actions = 16;      ///< larger instances go to the greedy
+  long exact_max_states = 500000;  ///< budget of the exact search
+};
+
+/// The paper's taskDistribution: per step, each arm takes a ready removal,
+/// the one that unlocks the most others first; a target's grasp is its
+/// arm's last action. Never fails on a consistent plan.
+TaskSequence greedyDistribution(const TaskPlan& plan, int robots);
+
+/// Fewest steps, by breadth-first search over which actions are done; the
+/// arm of each action is free among those capable of it. Returns nullopt
+/// beyond the options' budget.
+std::optional<TaskSequence> exactDistribution(const TaskPlan& plan, int robots, const DistributionOptions& options = {});
+
+/// The exact schedule when the instance fits the budget, else the greedy.
+TaskSequence distributeTasks(const TaskPlan& plan, int robots, const DistributionOptions& options = {});
+
+}  // namespace reachgraph

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/motion/motion_planner.h"
+#include "planning/task/task_graph.h"
+
+namespace reachgraph {
+
+/// One action of the set SA: `robot` removes `object`, or grasps it when it
+/// is a target (and then holds it to the end).
+struct TaskAction {
+  int object = -1;
+  int robot = 0;
+  bool grasp_target = false;
+  std::vector<int> capable;  ///< robots that could take it (the scheduler may move it)
+  /// Per robot: the objects that must be gone before that robot's path is
+  /// free (its SO); meaningful for the capable robots.
+  std::vector<std::vector<int>> after;
+};
+
+struct TargetOutcome {
+  int object = -1;
+  bool solved = false;
+  std::string reason;  ///< when unsolved: unreachable, blocked_by_fixed, loop or time_limit
+};
+
+/// What Algorithm 1 asks the motion planner with.
+struct TaskQuery {
+  std::vector<Eigen::VectorXd> starts;         ///< per robot
+  std::vector<std::vector<Grasp>> grasps;      ///< per scene object
+  std::vector<int> target_objects;             ///< scene indices, in request order
+  std::vector<int> target_robots;              ///< per target: a robot index, or -1 for either
+  std::uint64_t seed = 0;
+};
+
+struct TaskPlan {
+  TaskGraph graph{2};
+  std::vector<TaskAction> actions;  ///< SA, targets last
+  std::vector<TargetOutcome> targets;
+  std::vector<int> paths;            ///< per robot: motion plans computed (Table I)
+  std::vector<double> planning_time_s;  ///< per robot
+  long collision_checks = 0;
+  bool solved() const {
+    for (const auto& target : targets)
+      if (!target.solved) return false;
+    return !targets.empty();
+  }
+};
+
+/// Algorithm 1 of the paper: grows the manipulation task graph from the
+/// targets, exploring the unexplored node of least root cost, asking the
+/// planner for each arm, until a backtracking search finds every obstacle
+/// of a target removable; then the next target. Talks to the motion
+/// planner only through MotionPlanner, so tests can script it.
+TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, const Termination& termination);
+
+}  // namespace reachgraph

@@ -1,0 +1,250 @@
+#include "planning/task/task_planner.h"
+
+#include <map>
+#include <set>
+
+#include <catch2/catch.hpp>
+
+#include "planning/task/task_distribution.h"
+
+namespace reachgraph {
+namespace {
+
+// A motion planner that answers from a script: (robot, object) -> the
+// obstacle set, or no path. Objects are named O1.. as in the paper (scene
+// index = number - 1), robots R1 = 0 and R2 = 1.
+class ScriptedPlanner : public MotionPlanner {
+ public:
+  void free(int robot, int object) { script_[{robot, object - 1}] = std::vector<int>{}; }
+  void blocked(int robot, int object, std::vector<int> obstacles) { script_[{robot, object - 1}] = obstacles; }
+  MotionResult plan(const MotionRequest& request, const Termination&) override {
+    ++calls;
+    MotionResult result;
+    result.obstacles = ObjectSet(16);
+    auto found = script_.find({request.robot, request.object});
+    if (found == script_.end()) {
+      result.status = MotionStatus::kUnreachable;
+      return result;
+    }
+    result.status = MotionStatus::kFound;
+    for (int object : found->second) result.obstacles.insert(object - 1);
+    result.stats.paths = 1;
+    return result;
+  }
+  std::string name() const override { return "scripted"; }
+  int calls = 0;
+
+ private:
+  std::map<std::pair<int, int>, std::vector<int>> script_;
+};
+
+TaskQuery query(std::vector<int> targets, std::vector<int> robots = {}) {
+  TaskQuery q;
+  q.starts = {Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)};
+  q.grasps.assign(16, {});
+  for (int t : targets) q.target_objects.push_back(t - 1);
+  q.target_robots = robots.empty() ? std::vector<int>(targets.size(), -1) : robots;
+  return q;
+}
+
+const TaskNode& node(const TaskPlan& plan, int object) {
+  const int index = plan.graph.nodeOf(object - 1);
+  REQUIRE(index >= 0);
+  return plan.graph.nodes()[index];
+}
+
+std::vector<int> names(const std::vector<int>& objects) {
+  std::vector<int> out;
+  for (int o : objects) out.push_back(o + 1);
+  return out;
+}
+
+// Which arm ends up doing what, by object number.
+std::map<int, int> assignment(const TaskPlan& plan, const TaskSequence& sequence) {
+  std::map<int, int> out;
+  for (std::size_t i = 0; i < plan.actions.size(); ++i) out[plan.actions[i].object + 1] = sequence.robot_of_action[i];
+  return out;
+}
+
+// Every action after the obstacles its arm's path needs gone, each once, a
+// grasp the last action of its arm.
+void checkSequenceConsistent(const TaskPlan& plan, const TaskSequence& sequence) {
+  std::set<int> removed;
+  std::vector<char> holding(2, 0);
+  std::size_t taken = 0;
+  for (const TaskStep& step : sequence.steps) {
+    std::set<int> this_step;
+    for (int r = 0; r < 2; ++r) {
+      const int a = step.action[r];
+      if (a < 0) continue;
+      ++taken;
+      CHECK_FALSE(holding[r]);
+      const TaskAction& action = plan.actions[a];
+      for (int needed : action.after[r]) CHECK(removed.count(needed));
+      this_step.insert(action.object);
+      if (action.grasp_target) holding[r] = 1;
+    }
+    removed.insert(this_step.begin(), this_step.end());
+  }
+  CHECK(taken == plan.actions.size());
+}
+
+TEST_CASE("paper experiment 1: the graph of Fig. 2(b) and a sequence as Fig. 4(a)", "[task]") {
+  ScriptedPlanner planner;
+  planner.blocked(0, 1, {2, 6, 7});  // R1 to O1: O2, O6, O7
+  planner.blocked(1, 1, {4, 5});     // R2 to O1: O4, O5
+  planner.free(1, 4);                // O4, O5: free for R2, out of R1's reach
+  planner.free(1, 5);
+  planner.blocked(0, 2, {3, 7});     // R1 to O2: O3, O7
+  planner.blocked(1, 2, {1});        // R2 to O2: O1 -- the O1-O2 loop
+  planner.blocked(0, 3, {7});        // R1 to O3: O7
+  planner.blocked(1, 3, {2});        // R2 to O3: a loop again (O2 is above O3)
+  planner.free(1, 7);                // O7: free for R2 ...
+  planner.free(0, 7);                // ... and, as Fig. 4(b) shows R1 taking it, for R1
+  const TaskPlan plan = planTasks(query({1, 2}), planner, 2, Termination());
+  REQUIRE(plan.solved());
+  // Fig. 2(b): O1 blocked for both; O4, O5 free for R2 only; O2's R2 state
+  // null through the loop; O3 blocked for R1 by O7, null for R2 (loop).
+  CHECK(node(plan, 1).state == std::vector<ArmState>{ArmState::kBlocked, ArmState::kBlocked});
+  CHECK(node(plan, 4).state == std::vector<ArmState>{ArmState::kUnreachable, ArmState::kFree});
+  CHECK(node(plan, 5).state == std::vector<ArmState>{ArmState::kUnreachable, ArmState::kFree});
+  CHECK(node(plan, 2).state[1] == ArmState::kUnreachable);
+  CHECK(node(plan, 2).reason[1] == UnreachableReason::kLoop);
+  CHECK(node(plan, 3).state == std::vector<ArmState>{ArmState::kBlocked, ArmState::kUnreachable});
+  CHECK(node(plan, 3).reason[1] == UnreachableReason::kLoop);
+  CHECK(names(node(plan, 1).obstacles[0]) == std::vector<int>{2, 6, 7});
+  // O6 sits in R1's branch of O1, which was never needed: left unexplored.
+  CHECK(node(plan, 6).state == std::vector<ArmState>{ArmState::kUnexplored, ArmState::kUnexplored});
+  // AND arcs from O1 (three for R1, two for R2), O2's pair for R1 too.
+  int and_arcs = 0;
+  for (const TaskArc& arc : plan.graph.arcs()) and_arcs += arc.is_and ? 1 : 0;
+  CHECK(and_arcs == 7);
+
+  const TaskSequence sequence = distributeTasks(plan, 2);
+  checkSequenceConsistent(plan, sequence);
+  CHECK(sequence.scheduler == "exact");
+  CHECK(sequence.optimal);
+  // Fig. 4: R2 removes O4 and O5 and grasps O1; R1 takes O7 and O3 and grasps O2.
+  const auto arms = assignment(plan, sequence);
+  CHECK(arms.at(4) == 1);
+  CHECK(arms.at(5) == 1);
+  CHECK(arms.at(1) == 1);
+  CHECK(arms.at(3) == 0);
+  CHECK(arms.at(2) == 0);
+  // Our reading of Fig. 4(a): step 1 <O7, O4>, step 2 <O3, O5>, then the
+  // grasps; the caption has R2 "waiting to grasp O1" while R1 grasps O2, which
+  // the exact scheduler does in the same third step.
+  CHECK(sequence.steps.size() == 3);
+  CHECK(plan.actions[sequence.steps[0].action[0]].object + 1 == 7);
+  CHECK(plan.actions[sequence.steps[0].action[1]].object + 1 == 4);
+}
+
+TEST_CASE("paper experiment 2: the graph of Fig. 3(b) and a sequence as Fig. 5(a)", "[task]") {
+  ScriptedPlanner planner;
+  planner.blocked(0, 1, {2, 6});  // R1 to O1: O2, O6
+  planner.blocked(1, 1, {4});     // R2 to O1: O4
+  planner.free(1, 4);             // O4 free for R2
+  planner.blocked(0, 2, {6});     // R1 to O2: O6
+  planner.free(0, 6);             // O6 free for R1 ...
+  planner.blocked(1, 6, {2});     // ... and for R2 blocked by O2: the O2-O6 loop
+  const TaskPlan plan = planTasks(query({1, 2}), planner, 2, Termination());
+  REQUIRE(plan.solved());
+  CHECK(node(plan, 4).state[1] == ArmState::kFree);
+  CHECK(node(plan, 6).state == std::vector<ArmState>{ArmState::kFree, ArmState::kUnreachable});
+  CHECK(node(plan, 6).reason[1] == UnreachableReason::kLoop);
+  const TaskSequence sequence = distributeTasks(plan, 2);
+  checkSequenceConsistent(plan, sequence);
+  const auto arms = assignment(plan, sequence);
+  // Fig. 5: R1 removes O6 while R2 removes O4; R2 then takes O1, R1 O2.
+  CHECK(arms.at(6) == 0);
+  CHECK(arms.at(4) == 1);
+  CHECK(arms.at(1) == 1);
+  CHECK(arms.at(2) == 0);
+  CHECK(plan.actions[sequence.steps[0].action[0]].object + 1 == 6);
+  CHECK(plan.actions[sequence.steps[0].action[1]].object + 1 == 4);
+  // The caption shows three steps (R1 waiting while R2 moves O1); both
+  // grasps fit the second step, so the exact schedule has two.
+  CHECK(sequence.steps.size() == 2);
+}
+
+TEST_CASE("Section IV.B's example (Fig. 1): O4 serves both targets, removed once", "[task]") {
+  ScriptedPlanner planner;
+  planner.blocked(0, 1, {4});     // R1 to O1: O4
+  planner.blocked(1, 1, {5, 7});  // R2 to O1: O5, O7
+  planner.free(0, 4);
+  planner.free(1, 4);
+  planner.blocked(0, 2, {6});     // R1 to O2: O6
+  planner.blocked(1, 2, {4});     // R2 to O2: O4, already in G with a free path
+  const TaskPlan plan = planTasks(query({1, 2}), planner, 2, Termination());
+  REQUIRE(plan.solved());
+  int removals_of_o4 = 0;
+  for (const TaskAction& action : plan.actions) removals_of_o4 += action.object == 3 ? 1 : 0;
+  CHECK(removals_of_o4 == 1);
+  CHECK(node(plan, 4).parents.size() == 2);
+  const TaskSequence sequence = distributeTasks(plan, 2);
+  checkSequenceConsistent(plan, sequence);
+  const auto arms = assignment(plan, sequence);
+  CHECK(arms.at(1) == 0);  // Fig. 1(c): R1 grasps O1, R2 grasps O2, after O4 goes
+  CHECK(arms.at(2) == 1);
+  CHECK(sequence.steps.size() == 2);
+}
+
+TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[task]") {
+  SECTION("an AND arc: both obstacles must go") {
+    ScriptedPlanner planner;
+    planner.blocked(0, 1, {2, 3});
+    planner.free(0, 2);
+    planner.free(0, 3);
+    const TaskPlan plan = planTasks(query({1}), planner, 2, Termination());
+    REQUIRE(plan.solved());
+    CHECK(plan.actions.size() == 3);
+    CHECK(plan.graph.arcs().size() == 2);
+    for (const TaskArc& arc : plan.graph.arcs()) CHECK(arc.is_and);
+  }
+  SECTION("a loop makes the branch unreachable and the target unsolved") {
+    ScriptedPlanner planner;
+    planner.blocked(0, 1, {2});
+    planner.blocked(0, 2, {1});
+    const TaskPlan plan = planTasks(query({1}), planner, 2, Termination());
+    CHECK_FALSE(plan.solved());
+    REQUIRE(plan.targets.size() == 1);
+    CHECK(plan.targets[0].reason == "loop");
+    CHECK(node(plan, 2).reason[0] == UnreachableReason::kLoop);
+  }
+  SECTION("a target no arm can reach: unsolved with a reason, the other solved") {
+    ScriptedPlanner planner;
+    planner.free(1, 2);
+    const TaskPlan plan = planTasks(query({1, 2}), planner, 2, Termination());
+    CHECK_FALSE(plan.solved());
+    CHECK_FALSE(plan.targets[0].solved);
+    CHECK(plan.targets[0].reason == "unreachable");
+    CHECK(plan.targets[1].solved);
+    CHECK(node(plan, 1).state == std::vector<ArmState>{ArmState::kUnreachable, ArmState::kUnreachable});
+  }
+  SECTION("a target fixed to an arm stays with it") {
+    ScriptedPlanner planner;
+    planner.free(0, 1);
+    planner.blocked(1, 1, {3});
+    planner.free(1, 3);
+    planner.free(0, 3);
+    const TaskPlan plan = planTasks(query({1}, {1}), planner, 2, Termination());
+    REQUIRE(plan.solved());
+    CHECK(node(plan, 1).state[0] == ArmState::kUnreachable);  // R1 not asked: the target is R2's
+    const TaskSequence sequence = distributeTasks(plan, 2);
+    checkSequenceConsistent(plan, sequence);
+    CHECK(assignment(plan, sequence).at(1) == 1);
+  }
+  SECTION("an unreachable obstacle takes its parent's branch with it") {
+    ScriptedPlanner planner;
+    planner.blocked(0, 1, {2});
+    planner.blocked(1, 1, {3});
+    planner.free(1, 3);
+    const TaskPlan plan = planTasks(query({1}), planner, 2, Termination());
+    REQUIRE(plan.solved());
+    CHECK(node(plan, 1).state[0] == ArmState::kUnreachable);
+    CHECK(node(plan, 1).reason[0] == UnreachableReason::kChildUnreachable);
+  }
+}
+
+}  // namespace
+}  // namespace reachgraph

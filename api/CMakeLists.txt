@@ -6,6 +6,7 @@ add_library(reachgraph_api
   reachability_writer.cc
   request_error.cc
   request_reader.cc
+  result_writer.cc
   scene_json.cc
   strict_json.cc
 )

@@ -10,6 +10,8 @@
 #include "api/reachability_writer.h"
 #include "api/request_error.h"
 #include "api/request_reader.h"
+#include "api/result_writer.h"
+#include "planning/plan_solver.h"
 #include "planning/reach/reachability.h"
 #include "planning/robot/builtin_cells.h"
 
@@ -53,6 +55,30 @@ int runCheck(const std::string& path, std::ostream& out, std::ostream& err) {
     err << "warning: " << warning.pointer << ": " << warning.message << "\n";
   }
   out << api::reachabilityJson(checkReachability(read.request)).dump(2) << "\n";
+  return kExitOk;
+}
+
+int runPlan(const std::string& path, const PlanCommandOptions& options, std::ostream& out, std::ostream& err) {
+  api::ReadRequest read;
+  try {
+    read = api::parsePlanRequest(readInput(path));
+  } catch (const api::RequestError& error) {
+    out << api::problemJson(error).dump(2) << "\n";
+    err << "reachgraph plan: " << path << ": " << error.what() << "\n";
+    return kExitBadRequest;
+  }
+  for (const auto& warning : read.warnings) err << "warning: " << warning.pointer << ": " << warning.message << "\n";
+  PlanRequest& request = read.request;
+  if (options.planner == "rrt_connect") request.options.planner = PlannerKind::kRrtConnect;
+  if (options.planner == "min_removal") request.options.planner = PlannerKind::kMinRemoval;
+  if (options.seed >= 0) request.options.seed = static_cast<std::uint64_t>(options.seed);
+  const PlanResult result = solvePlan(request, Termination::after(request.options.time_limit_s));
+  if (result.timed_out) {
+    err << "reachgraph plan: the time limit of " << request.options.time_limit_s << " s ran out\n";
+    return kExitInternal;
+  }
+  if (options.format == "dot") out << api::graphDot(request, result);
+  else out << api::resultJson(request, result).dump(2) << "\n";
   return kExitOk;
 }
 

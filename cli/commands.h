@@ -19,6 +19,15 @@ int runCells(const std::string& name, bool with_urdf, std::ostream& out, std::os
 /// `reachgraph check FILE`: reachability of each target by each arm.
 int runCheck(const std::string& path, std::ostream& out, std::ostream& err);
 
+/// `reachgraph plan FILE`: the task graph and sequence, as JSON or DOT.
+/// `planner` and `seed` override the request's options when set.
+struct PlanCommandOptions {
+  std::string planner;  ///< "", "min_removal" or "rrt_connect"
+  long long seed = -1;  ///< < 0: the request's
+  std::string format = "json";
+};
+int runPlan(const std::string& path, const PlanCommandOptions& options, std::ostream& out, std::ostream& err);
+
 /// The bytes of a file, or of standard input for "-". Throws std::runtime_error.
 std::string readInput(const std::string& path);
 

@@ -19,6 +19,15 @@ int main(int argc, char** argv) {
   std::string check_file;
   check->add_option("FILE", check_file, "plan request (JSON), or - for standard input")->required();
 
+  CLI::App* plan = app.add_subcommand("plan", "the task graph and task sequence for a plan request");
+  std::string plan_file;
+  PlanCommandOptions plan_options;
+  plan->add_option("FILE", plan_file, "plan request (JSON), or - for standard input")->required();
+  plan->add_option("--planner", plan_options.planner, "min_removal (default) or rrt_connect")
+      ->check(CLI::IsMember({"min_removal", "rrt_connect"}));
+  plan->add_option("--seed", plan_options.seed, "overrides options.seed")->check(CLI::NonNegativeNumber);
+  plan->add_option("--format", plan_options.format, "json (default) or dot")->check(CLI::IsMember({"json", "dot"}));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -27,6 +36,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("cells")) return runCells(cell_name, with_urdf, std::cout, std::cerr);
     if (app.got_subcommand("check")) return runCheck(check_file, std::cout, std::cerr);
+    if (app.got_subcommand("plan")) return runPlan(plan_file, plan_options, std::cout, std::cerr);
   } catch (const std::exception& error) {
     std::cerr << "reachgraph: " << error.what() << "\n";
     return kExitInternal;

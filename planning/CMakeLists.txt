@@ -24,6 +24,7 @@ add_library(reachgraph_planning
   task/task_graph.cc
   task/task_planner.cc
   task/task_distribution.cc
+  plan_solver.cc
 )
 target_include_directories(reachgraph_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachgraph_planning

@@ -661,6 +661,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     from = to;
   }
   result.path = std::move(shortened);
+  result.approach_start = static_cast<int>(result.path.size()) - 1;
   result.path.insert(result.path.end(), goal.approach.begin() + 1, goal.approach.end());
   result.obstacles = obstacles;
   result.grasp = goal.grasp;

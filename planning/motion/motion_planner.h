@@ -47,6 +47,7 @@ struct MotionStats {
 struct MotionResult {
   MotionStatus status = MotionStatus::kUnreachable;
   std::vector<Eigen::VectorXd> path;  ///< start ... pre-grasp, grasp; joint waypoints
+  int approach_start = 0;             ///< index of the pre-grasp in `path`: the straight approach follows
   ObjectSet obstacles;                ///< SO: removable objects the path passes through
   int grasp = -1;                     ///< index into the request's grasps
   std::string mode;                   ///< how the answer was found ("exact", "greedy", "rrt_connect")

@@ -131,6 +131,7 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
       result.obstacles = obstacles;
       best_length = length;
       result.path = path;
+      result.approach_start = static_cast<int>(result.path.size()) - 1;
       result.path.insert(result.path.end(), goal.approach.begin() + 1, goal.approach.end());
     }
   }

@@ -55,5 +55,30 @@ expect "check negative radius" 2 $? "$work/out" '/objects/0/shape/radius'
 "$reachgraph" check "$work/does-not-exist.json" >"$work/out" 2>"$work/err"
 expect "check missing file" 1 $? "$work/err" "cannot open"
 
+for scene in experiment1 experiment2; do
+  "$reachgraph" plan "$examples/$scene.json" >"$work/plan-$scene.json" 2>"$work/err"
+  expect "plan $scene" 0 $? "$work/plan-$scene.json" '"solved": true' "$work/plan-$scene.json" '"sequence"'
+done
+"$reachgraph" plan "$examples/experiment1.json" --planner rrt_connect --seed 3 >"$work/plan-rrt.json" 2>"$work/err"
+expect "plan --planner rrt_connect" 0 $? "$work/plan-rrt.json" '"planner": "rrt_connect"'
+"$reachgraph" plan "$examples/experiment1.json" --format dot >"$work/graph.dot" 2>"$work/err"
+expect "plan --format dot" 0 $? "$work/graph.dot" 'digraph task_graph' "$work/graph.dot" 'AND'
+if command -v dot >/dev/null 2>&1; then
+  dot -Tsvg "$work/graph.dot" >"$work/graph.svg" 2>"$work/err"
+  expect "dot -Tsvg reads the graph" 0 $? "$work/graph.svg" '<svg'
+fi
+cat >"$work/far.json" <<'JSON'
+{"cell": "dual_ur5",
+ "objects": [{"id": "far", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
+              "pose": {"position": {"x": 2.5, "y": 0.0, "z": 0.06}}}],
+ "targets": [{"object": "far"}]}
+JSON
+"$reachgraph" plan "$work/far.json" >"$work/out" 2>"$work/err"
+expect "plan with an unreachable target answers" 0 $? "$work/out" '"solved": false' "$work/out" '"reason"'
+"$reachgraph" plan "$work/empty.json" >"$work/out" 2>"$work/err"
+expect "plan {}" 2 $? "$work/out" '"/targets"'
+"$reachgraph" plan "$examples/experiment1.json" --planner fastest >"$work/out" 2>"$work/err"
+expect "plan --planner unknown" 2 $?
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" = 0 ]

@@ -1,0 +1,157 @@
+#include "api/result_writer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "api/scene_json.h"
+
+namespace reachgraph::api {
+
+namespace {
+
+// Until the execution issue times trajectories within velocity and
+// acceleration limits, points are timed at this share of each joint's
+// speed limit, at constant speed between waypoints.
+constexpr double kSpeedShare = 0.5;
+
+// Waypoints [begin, end) of a path as timed points, `*t` carried on from
+// the segment before.
+nlohmann::json pointsJson(const RobotModel& robot, const std::vector<Eigen::VectorXd>& path, std::size_t begin,
+                          std::size_t end, double* t) {
+  nlohmann::json points = nlohmann::json::array();
+  for (std::size_t i = begin; i < end; ++i) {
+    if (i > begin) {
+      double duration = 0.0;
+      for (int j = 0; j < path[i].size(); ++j) {
+        const double speed = kSpeedShare * robot.chain.joints()[j].velocity;
+        duration = std::max(duration, std::abs(path[i][j] - path[i - 1][j]) / speed);
+      }
+      *t += duration;
+    }
+    points.push_back({{"t", numberJson(*t)}, {"q", vectorJson(path[i])}});
+  }
+  return points;
+}
+
+nlohmann::json actionJson(const PlanRequest& request, const PlanResult& result, int action_index, int robot) {
+  const TaskAction& action = result.tasks.actions[action_index];
+  const TaskNode& node = result.tasks.graph.nodes()[result.tasks.graph.nodeOf(action.object)];
+  const MotionResult& motion = node.motion[robot];
+  const RobotModel& model = request.cell->robots[robot];
+  double t = 0.0;
+  const std::size_t pre = static_cast<std::size_t>(motion.approach_start);
+  nlohmann::json segments = nlohmann::json::array();
+  segments.push_back({{"kind", "approach"}, {"points", pointsJson(model, motion.path, 0, pre + 1, &t)}});
+  nlohmann::json grasp_points = pointsJson(model, motion.path, pre, motion.path.size(), &t);
+  segments.push_back({{"kind", "grasp"}, {"points", std::move(grasp_points)}});
+  return {{"action", action.grasp_target ? "grasp" : "remove"},
+          {"object", request.objects[action.object].id},
+          {"grasp", motion.grasp},
+          {"obstacles_cleared", [&] {
+             nlohmann::json ids = nlohmann::json::array();
+             for (int o : action.after[robot]) ids.push_back(request.objects[o].id);
+             return ids;
+           }()},
+          {"trajectory", {{"joint_names", model.jointNames()}, {"segments", std::move(segments)}}}};
+}
+
+}  // namespace
+
+nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) {
+  const Cell& cell = *request.cell;
+  const TaskGraph& graph = result.tasks.graph;
+  auto id = [&](int object) { return request.objects[object].id; };
+
+  nlohmann::json unsolved = nlohmann::json::array();
+  for (const TargetOutcome& target : result.tasks.targets)
+    if (!target.solved) unsolved.push_back({{"object", id(target.object)}, {"reason", target.reason}});
+
+  nlohmann::json nodes = nlohmann::json::array();
+  for (const TaskNode& node : graph.nodes()) {
+    nlohmann::json state = nlohmann::json::object(), obstacles = nlohmann::json::object(),
+                   local_cost = nlohmann::json::object();
+    for (std::size_t r = 0; r < cell.robots.size(); ++r) {
+      const std::string& name = cell.robots[r].name;
+      state[name] = armStateName(node.state[r]);
+      nlohmann::json so = nlohmann::json::array();
+      for (int o : node.obstacles[r]) so.push_back(id(o));
+      obstacles[name] = std::move(so);
+      local_cost[name] = node.obstacles[r].size();
+    }
+    nodes.push_back({{"object", id(node.object)}, {"target", node.target}, {"root", id(node.root)},
+                     {"root_cost", node.root_cost}, {"local_cost", std::move(local_cost)},
+                     {"state", std::move(state)}, {"obstacles", std::move(obstacles)}});
+  }
+  nlohmann::json arcs = nlohmann::json::array();
+  for (const TaskArc& arc : graph.arcs()) {
+    arcs.push_back({{"parent", id(graph.nodes()[arc.parent].object)},
+                    {"child", id(graph.nodes()[arc.child].object)},
+                    {"robot", cell.robots[arc.robot].name},
+                    {"kind", arc.is_and ? "and" : "or"}});
+  }
+
+  nlohmann::json sequence = nlohmann::json::array();
+  for (std::size_t s = 0; s < result.sequence.steps.size(); ++s) {
+    nlohmann::json step = {{"step", s + 1}};
+    for (std::size_t r = 0; r < cell.robots.size(); ++r) {
+      const int a = result.sequence.steps[s].action[r];
+      step[cell.robots[r].name] = a < 0 ? nlohmann::json(nullptr) : actionJson(request, result, a, static_cast<int>(r));
+    }
+    sequence.push_back(std::move(step));
+  }
+
+  nlohmann::json paths = nlohmann::json::object(), times = nlohmann::json::object(),
+                 average = nlohmann::json::object();
+  for (std::size_t r = 0; r < cell.robots.size(); ++r) {
+    const std::string& name = cell.robots[r].name;
+    const int count = result.tasks.paths[r];
+    paths[name] = count;
+    times[name] = numberJson(result.tasks.planning_time_s[r]);
+    average[name] = numberJson(count > 0 ? result.tasks.planning_time_s[r] / count : 0.0);
+  }
+  nlohmann::json stats = {{"paths", std::move(paths)},
+                          {"planning_time_s", std::move(times)},
+                          {"average_time_per_path_s", std::move(average)},
+                          {"collision_checks", result.tasks.collision_checks},
+                          {"total_time_s", numberJson(result.total_time_s)},
+                          {"planner", result.planner}};
+  if (result.solved()) {
+    stats["scheduler"] = result.sequence.scheduler;
+    stats["scheduler_optimal"] = result.sequence.optimal;
+  }
+  return {{"solved", result.solved()},
+          {"unsolved", std::move(unsolved)},
+          {"graph", {{"nodes", std::move(nodes)}, {"arcs", std::move(arcs)}}},
+          {"sequence", std::move(sequence)},
+          {"stats", std::move(stats)}};
+}
+
+std::string graphDot(const PlanRequest& request, const PlanResult& result) {
+  const Cell& cell = *request.cell;
+  const TaskGraph& graph = result.tasks.graph;
+  std::ostringstream dot;
+  dot << "digraph task_graph {\n  rankdir=TB;\n  node [shape=box, style=filled, fontname=\"Helvetica\"];\n";
+  for (std::size_t i = 0; i < graph.nodes().size(); ++i) {
+    const TaskNode& node = graph.nodes()[i];
+    bool free = false, blocked = false, explored = false;
+    std::string label = request.objects[node.object].id;
+    for (std::size_t r = 0; r < cell.robots.size(); ++r) {
+      free = free || node.state[r] == ArmState::kFree;
+      blocked = blocked || node.state[r] == ArmState::kBlocked;
+      explored = explored || node.state[r] != ArmState::kUnexplored;
+      label += "\\n" + cell.robots[r].name + ": " + armStateName(node.state[r]);
+    }
+    const char* colour = free ? "palegreen" : blocked ? "orange" : explored ? "lightgrey" : "white";
+    dot << "  n" << i << " [label=\"" << label << "\", fillcolor=" << colour
+        << (node.target ? ", shape=doubleoctagon, penwidth=2" : "") << "];\n";
+  }
+  for (const TaskArc& arc : graph.arcs()) {
+    dot << "  n" << arc.parent << " -> n" << arc.child << " [label=\"" << cell.robots[arc.robot].name << " "
+        << (arc.is_and ? "AND" : "OR") << "\"" << (arc.robot == 0 ? "" : ", style=dashed") << "];\n";
+  }
+  dot << "}\n";
+  return dot.str();
+}
+
+}  // namespace reachgraph::api

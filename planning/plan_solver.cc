@@ -1,0 +1,43 @@
+#include "planning/plan_solver.h"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "planning/collision/collision_world.h"
+#include "planning/motion/motion_planner.h"
+#include "planning/scene/grasps.h"
+
+namespace reachgraph {
+
+PlanResult solvePlan(const PlanRequest& request, const Termination& termination) {
+  const auto started = std::chrono::steady_clock::now();
+  if (!request.cell) throw std::invalid_argument("plan request without a cell");
+  const Cell& cell = *request.cell;
+  const CollisionWorld world(cell, request.objects);
+  auto planner = makeMotionPlanner(request.options.planner, cell, world);
+
+  TaskQuery query;
+  for (const RobotModel& robot : cell.robots) query.starts.push_back(robot.home);
+  AutoGraspOptions grasp_options;
+  grasp_options.count = request.options.grasps_per_object;
+  for (const SceneObject& object : request.objects) query.grasps.push_back(graspsOf(object, grasp_options));
+  for (const Target& target : request.targets) {
+    const int object = request.objectIndex(target.object);
+    if (object < 0) throw std::invalid_argument("target names unknown object " + target.object);
+    query.target_objects.push_back(object);
+    query.target_robots.push_back(target.robot ? cell.robotIndex(*target.robot) : -1);
+  }
+  query.seed = request.options.seed;
+
+  PlanResult result;
+  result.planner = planner->name();
+  const int robots = static_cast<int>(cell.robots.size());
+  result.tasks = planTasks(query, *planner, robots, termination);
+  for (const TargetOutcome& target : result.tasks.targets)
+    if (!target.solved && target.reason == "time_limit") result.timed_out = true;
+  if (result.solved()) result.sequence = distributeTasks(result.tasks, robots);
+  result.total_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return result;
+}
+
+}  // namespace reachgraph

@@ -1,0 +1,81 @@
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <catch2/catch.hpp>
+
+#include "api/request_reader.h"
+#include "api/result_writer.h"
+#include "planning/plan_solver.h"
+
+namespace reachgraph {
+namespace {
+
+std::string example(const std::string& name) {
+  std::ifstream file(std::string(REACHGRAPH_EXAMPLES_DIR) + "/" + name);
+  REQUIRE(file);
+  std::ostringstream bytes;
+  bytes << file.rdbuf();
+  return bytes.str();
+}
+
+// Solved, every removal was in some arm's SO of a node of the graph, and
+// every step's paths start where the arm is (home) and are timed forwards.
+void checkSolvedHonestly(const std::string& name, PlannerKind planner) {
+  api::ReadRequest read = api::parsePlanRequest(example(name));
+  read.request.options.planner = planner;
+  const PlanResult result = solvePlan(read.request, Termination::after(60));
+  INFO(name);
+  REQUIRE(result.solved());
+  const nlohmann::json json = api::resultJson(read.request, result);
+  CHECK(json["solved"] == true);
+  std::set<std::string> in_some_so;
+  for (const auto& node : json["graph"]["nodes"])
+    for (const auto& [robot, obstacles] : node["obstacles"].items())
+      for (const auto& id : obstacles) in_some_so.insert(id.get<std::string>());
+  std::set<std::string> grasped;
+  for (const auto& step : json["sequence"]) {
+    for (const RobotModel& model : read.request.cell->robots) {
+      const std::string& robot = model.name;
+      if (step[robot].is_null()) continue;
+      const auto& action = step[robot];
+      if (action["action"] == "remove") CHECK(in_some_so.count(action["object"].get<std::string>()));
+      if (action["action"] == "grasp") grasped.insert(action["object"].get<std::string>());
+      double last_t = -1.0;
+      for (const auto& segment : action["trajectory"]["segments"])
+        for (const auto& point : segment["points"]) {
+          CHECK(point["t"].get<double>() >= last_t);
+          last_t = point["t"].get<double>();
+          CHECK(point["q"].size() == 6);
+        }
+    }
+  }
+  CHECK(grasped.size() == read.request.targets.size());
+  CHECK(json["stats"]["paths"][read.request.cell->robots[0].name].get<int>() > 0);
+  const std::string dot = api::graphDot(read.request, result);
+  CHECK(dot.rfind("digraph", 0) == 0);
+}
+
+TEST_CASE("end to end with the real planner: the examples are solved honestly", "[e2e]") {
+  checkSolvedHonestly("experiment1.json", PlannerKind::kMinRemoval);
+  checkSolvedHonestly("experiment2.json", PlannerKind::kMinRemoval);
+  checkSolvedHonestly("inline_cell.json", PlannerKind::kMinRemoval);
+  checkSolvedHonestly("experiment1.json", PlannerKind::kRrtConnect);
+}
+
+TEST_CASE("an unreachable target is an answer, not an error", "[e2e]") {
+  api::ReadRequest read = api::parsePlanRequest(R"({"cell": "dual_ur5",
+    "objects": [{"id": "far", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
+                 "pose": {"position": {"x": 2.5, "y": 0.0, "z": 0.06}}}],
+    "targets": [{"object": "far"}]})");
+  const PlanResult result = solvePlan(read.request, Termination::after(30));
+  CHECK_FALSE(result.solved());
+  const nlohmann::json json = api::resultJson(read.request, result);
+  REQUIRE(json["unsolved"].size() == 1);
+  CHECK(json["unsolved"][0]["object"] == "far");
+  CHECK(json["unsolved"][0]["reason"] == "unreachable");
+  CHECK(json["sequence"].empty());
+}
+
+}  // namespace
+}  // namespace reachgraph

@@ -7,3 +7,6 @@ target_link_libraries(reach_region PRIVATE reachgraph_planning reachgraph_warnin
 
 add_executable(motion_bench motion_bench.cc)
 target_link_libraries(motion_bench PRIVATE reachgraph_api reachgraph_warnings)
+
+add_executable(table1_bench table1_bench.cc)
+target_link_libraries(table1_bench PRIVATE reachgraph_api reachgraph_warnings)

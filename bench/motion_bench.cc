@@ -101,7 +101,13 @@ void runScene(const std::string& name, const PlanRequest& request, int* larger, 
     }
     if (a.status == MotionStatus::kFound && b.status == MotionStatus::kFound) {
       ++*compared;
-      if (a.obstacles.size() > b.obstacles.size()) ++*larger;
+      if (a.obstacles.size() > b.obstacles.size()) {
+        ++*larger;
+        std::printf("  larger: %s %s %s: min_removal %d (%s%s, %d searches) vs rrt_connect %d\n", name.c_str(),
+                    request.objects[query.object].id.c_str(), cell.robots[query.robot].name.c_str(),
+                    a.obstacles.size(), a.mode.c_str(), a.optimal ? ", optimal" : "", a.stats.searches,
+                    b.obstacles.size());
+      }
       if (a.obstacles.size() < b.obstacles.size()) ++*smaller;
     }
   }

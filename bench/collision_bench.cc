@@ -9,25 +9,13 @@
 #include <random>
 #include <vector>
 
+#include "bench/bench_scenes.h"
 #include "planning/collision/collision_world.h"
 #include "planning/robot/builtin_cells.h"
 
 using namespace reachgraph;
 
 namespace {
-
-std::vector<SceneObject> clutter(int count, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> x(0.25, 0.95), y(-0.55, 0.55);
-  std::vector<SceneObject> objects;
-  for (int i = 0; i < count; ++i) {
-    SceneObject object;
-    object.id = "C" + std::to_string(i);
-    object.shape = Cylinder{0.03, 0.12};
-    object.X_WO = makePose(Eigen::Vector3d(x(rng), y(rng), 0.06));
-    objects.push_back(object);
-  }
-  return objects;
-}
 
 // Configurations around the work region: uniform within +-pi of home on each
 // joint, so most reach over the table rather than into the floor.
@@ -60,7 +48,7 @@ int main(int argc, char** argv) {
               "mean |SO|", "us/arm-vs-arm");
   for (int cylinders : {10, 40, 100}) {
     std::mt19937_64 rng(42);
-    const CollisionWorld world(*cell, clutter(cylinders, rng));
+    const CollisionWorld world(*cell, bench::randomClutter(cylinders, rng, 0.25, 0.95, 0.55));
     const auto qs = configurations(cell->robots[0], count, rng);
     const auto others = configurations(cell->robots[1], count, rng);
 

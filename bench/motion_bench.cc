@@ -11,13 +11,12 @@
 #include <vector>
 
 #include "api/request_reader.h"
+#include "bench/bench_scenes.h"
 #include "planning/motion/min_removal_planner.h"
 #include "planning/motion/rrt_connect_planner.h"
 #include "planning/robot/builtin_cells.h"
 #include "planning/scene/grasps.h"
 
-#include <fstream>
-#include <sstream>
 
 using namespace reachgraph;
 
@@ -122,27 +121,6 @@ void runScene(const std::string& name, const PlanRequest& request, int* larger, 
   printRow(name, "rrt_connect", baseline, 0.0, 0.0);
 }
 
-std::vector<SceneObject> clutter(int count, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> x(0.35, 0.85), y(-0.35, 0.35);
-  std::vector<SceneObject> objects;
-  for (int i = 0; i < count; ++i) {
-    SceneObject object;
-    object.id = "C" + std::to_string(i);
-    object.shape = Cylinder{0.03, 0.12};
-    object.X_WO = makePose(Eigen::Vector3d(x(rng), y(rng), 0.06));
-    objects.push_back(object);
-  }
-  return objects;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream file(path);
-  std::ostringstream out;
-  out << file.rdbuf();
-  return out.str();
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -154,7 +132,7 @@ int main(int argc, char** argv) {
               "warm ms", "checks", "|SO|", "missed", "build ms");
   int larger = 0, smaller = 0, compared = 0;
   for (const char* scene : {"experiment1", "experiment2"}) {
-    const auto read = api::parsePlanRequest(slurp(examples + "/" + scene + ".json"));
+    const auto read = api::parsePlanRequest(bench::readFile(examples + "/" + scene + ".json"));
     runScene(scene, read.request, &larger, &smaller, &compared);
   }
   {
@@ -198,7 +176,8 @@ int main(int argc, char** argv) {
   for (int count : {10, 20, 40, 80}) {
     PlanRequest request;
     request.cell = builtinCell("dual_ur5");
-    request.objects = clutter(count, 100 + count);
+    std::mt19937_64 rng(100 + count);
+    request.objects = bench::randomClutter(count, rng, 0.35, 0.85, 0.35);
     runScene("clutter" + std::to_string(count), request, &larger, &smaller, &compared);
   }
   std::printf("|SO| min_removal vs rrt_connect on %d queries both solved: larger %d, smaller %d\n", compared, larger,

@@ -2,11 +2,10 @@
 // beside the paper's Table I (paths computed, total time, time per path).
 //   build/bench/table1_bench [examples_dir]      (or bench/table1.sh)
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "api/request_reader.h"
+#include "bench/bench_scenes.h"
 #include "planning/plan_solver.h"
 
 using namespace reachgraph;
@@ -23,13 +22,6 @@ struct PaperRow {
 constexpr PaperRow kPaper[] = {{"experiment1", {29, 18}, {2.785142, 3.407077}},
                                {"experiment2", {17, 16}, {3.742668, 2.028555}}};
 
-std::string slurp(const std::string& path) {
-  std::ifstream file(path);
-  std::ostringstream out;
-  out << file.rdbuf();
-  return out.str();
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -38,7 +30,7 @@ int main(int argc, char** argv) {
               "s per path", "paper: paths, total s, s/path", "plan");
   for (const PaperRow& paper : kPaper) {
     for (PlannerKind kind : {PlannerKind::kMinRemoval, PlannerKind::kRrtConnect}) {
-      api::ReadRequest read = api::parsePlanRequest(slurp(examples + "/" + paper.experiment + ".json"));
+      api::ReadRequest read = api::parsePlanRequest(bench::readFile(examples + "/" + paper.experiment + ".json"));
       read.request.options.planner = kind;
       const PlanResult result = solvePlan(read.request, Termination::after(read.request.options.time_limit_s));
       for (int r = 0; r < 2; ++r) {

@@ -5,6 +5,7 @@ include(Catch)
 add_library(reachgraph_test_support STATIC
   support/test_main.cc
   support/test_scenes.cc
+  support/ur5_chain.cc
 )
 target_include_directories(reachgraph_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachgraph_test_support PUBLIC reachgraph_planning Catch2::Catch2

@@ -34,6 +34,16 @@ inline double rotationDistance(const Pose& a, const Pose& b) {
   return Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
 }
 
+/// The 6-vector that moves pose X towards X_goal: translation difference,
+/// then the rotation X_goal * X^-1 as axis times angle (both in the common frame).
+inline Eigen::Matrix<double, 6, 1> poseError(const Pose& X_goal, const Pose& X) {
+  Eigen::Matrix<double, 6, 1> error;
+  error.head<3>() = X_goal.translation() - X.translation();
+  const Eigen::AngleAxisd rotation(X_goal.linear() * X.linear().transpose());
+  error.tail<3>() = rotation.angle() * rotation.axis();
+  return error;
+}
+
 /// The distance (metres) between two poses' origins.
 inline double translationDistance(const Pose& a, const Pose& b) {
   return (a.translation() - b.translation()).norm();

@@ -25,14 +25,6 @@ constexpr double kMaxStep = 0.5;
 // Random starts cover two turns of a joint at most, however wide its limits.
 constexpr double kSampleRange = kTwoPi;
 
-Vector6d poseError(const Pose& X_BT_goal, const Pose& X_BT) {
-  Vector6d error;
-  error.head<3>() = X_BT_goal.translation() - X_BT.translation();
-  const Eigen::AngleAxisd rotation(X_BT_goal.linear() * X_BT.linear().transpose());
-  error.tail<3>() = rotation.angle() * rotation.axis();
-  return error;
-}
-
 // Uniform in [0, 1) from the top 53 bits: the same on every standard library,
 // unlike std::uniform_real_distribution.
 double unitUniform(std::mt19937_64* rng) {

@@ -306,14 +306,6 @@ std::vector<Angles> closedForm(const UrDhParameters& dh, const Pose& X_06) {
   return solutions;
 }
 
-Vector6d poseError(const Pose& X_BT_goal, const Pose& X_BT) {
-  Vector6d error;
-  error.head<3>() = X_BT_goal.translation() - X_BT.translation();
-  const Eigen::AngleAxisd rotation(X_BT_goal.linear() * X_BT.linear().transpose());
-  error.tail<3>() = rotation.angle() * rotation.axis();
-  return error;
-}
-
 bool sameModuloTurns(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   for (int i = 0; i < a.size(); ++i) {
     if (std::abs(wrapAngle(a[i] - b[i])) > kDuplicateTolerance) return false;

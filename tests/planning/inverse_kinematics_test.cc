@@ -18,6 +18,8 @@
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
 
+#include "tests/support/ur5_chain.h"
+
 namespace reachgraph {
 namespace {
 
@@ -25,35 +27,8 @@ constexpr double kPositionTolerance = 1e-6;  // m: what the tests demand of ever
 constexpr double kRotationTolerance = 1e-6;  // rad
 constexpr double kSameJoint = 1e-6;          // rad: "the source configuration is among them"
 
-ChainJoint revolute(const std::string& name, const Pose& X_PJ, const Eigen::Vector3d& axis,
-                    double limit) {
-  ChainJoint joint;
-  joint.name = name;
-  joint.X_PJ = X_PJ;
-  joint.axis = axis;
-  joint.lower = -limit;
-  joint.upper = limit;
-  joint.velocity = 3.15;
-  return joint;
-}
-
-// The classic ur_description UR5 (shared/ur5.md), limits +-2 pi and the elbow
-// +-pi, with an optional base pose folded into the first joint's origin and
-// an optional TCP below tool0. `elbow_axis` lets a test break the structure.
-KinematicChain ur5Chain(const Pose& X_WB = Pose::Identity(), const Pose& X_FT = Pose::Identity(),
-                        const Eigen::Vector3d& elbow_axis = Eigen::Vector3d::UnitY()) {
-  const Eigen::Vector3d y = Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
-  std::vector<ChainJoint> joints = {
-      revolute("shoulder_pan_joint", X_WB * makePoseRpy({0, 0, 0.089159}, 0, 0, 0), z, 2 * M_PI),
-      revolute("shoulder_lift_joint", makePoseRpy({0, 0.13585, 0}, 0, M_PI / 2, 0), y, 2 * M_PI),
-      revolute("elbow_joint", makePoseRpy({0, -0.1197, 0.425}, 0, 0, 0), elbow_axis, M_PI),
-      revolute("wrist_1_joint", makePoseRpy({0, 0, 0.39225}, 0, M_PI / 2, 0), y, 2 * M_PI),
-      revolute("wrist_2_joint", makePoseRpy({0, 0.093, 0}, 0, 0, 0), z, 2 * M_PI),
-      revolute("wrist_3_joint", makePoseRpy({0, 0, 0.09465}, 0, 0, 0), y, 2 * M_PI),
-  };
-  return KinematicChain(std::move(joints), makePoseRpy({0, 0.0823, 0}, -M_PI / 2, 0, 0) * X_FT);
-}
+using testing::revolute;
+using testing::ur5Chain;
 
 // A UR arm laid out as its DH table (every axis z, like the ROS 2
 // ur_description): joint i's origin is DH link i-1's Tz(d) Tx(a) Rx(alpha).

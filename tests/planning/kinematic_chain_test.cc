@@ -11,35 +11,12 @@
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 
+#include "tests/support/ur5_chain.h"
+
 namespace reachgraph {
 namespace {
 
-// The classic ur_description UR5, straight from the joint origins in
-// shared/ur5.md: arm stretched along +x at q = 0, tool0 (the flange) as the tip.
-KinematicChain ur5Chain() {
-  const auto joint = [](const std::string& name, const Pose& X_PJ, const Eigen::Vector3d& axis,
-                        double limit) {
-    ChainJoint j;
-    j.name = name;
-    j.X_PJ = X_PJ;
-    j.axis = axis;
-    j.lower = -limit;
-    j.upper = limit;
-    j.velocity = 3.15;
-    return j;
-  };
-  const Eigen::Vector3d y = Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
-  std::vector<ChainJoint> joints = {
-      joint("shoulder_pan_joint", makePoseRpy({0, 0, 0.089159}, 0, 0, 0), z, 2 * M_PI),
-      joint("shoulder_lift_joint", makePoseRpy({0, 0.13585, 0}, 0, M_PI / 2, 0), y, 2 * M_PI),
-      joint("elbow_joint", makePoseRpy({0, -0.1197, 0.425}, 0, 0, 0), y, M_PI),
-      joint("wrist_1_joint", makePoseRpy({0, 0, 0.39225}, 0, M_PI / 2, 0), y, 2 * M_PI),
-      joint("wrist_2_joint", makePoseRpy({0, 0.093, 0}, 0, 0, 0), z, 2 * M_PI),
-      joint("wrist_3_joint", makePoseRpy({0, 0, 0.09465}, 0, 0, 0), y, 2 * M_PI),
-  };
-  return KinematicChain(std::move(joints), makePoseRpy({0, 0.0823, 0}, -M_PI / 2, 0, 0));
-}
+using testing::ur5Chain;
 
 // Universal Robots' published DH model: the flange in DH frame 0.
 Pose publishedDhFlange(const Eigen::VectorXd& q) {

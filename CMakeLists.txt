@@ -33,6 +33,7 @@ target_link_libraries(reachgraph_ompl INTERFACE ${OMPL_LIBRARIES})
 add_subdirectory(planning)
 add_subdirectory(api)
 add_subdirectory(cli)
+add_subdirectory(server)
 
 if(REACHGRAPH_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,97 @@
+#include "server/worker_pool.h"
+
+#include <chrono>
+#include <thread>
+
+#include <catch2/catch.hpp>
+
+namespace reachgraph::server {
+namespace {
+
+// A runner that succeeds at once unless the request says "block", in which
+// case it waits (like a long plan) until cancelled.
+JobOutcome fakeRun(const JobRecord& job, const std::atomic<bool>* cancel) {
+  if (job.request_json == "block") {
+    while (!cancel->load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    return {"failed", "", R"({"title":"cancelled"})"};
+  }
+  if (job.request_json == "throw") throw std::runtime_error("secret internal detail");
+  return {"succeeded", "{\"echo\":" + std::to_string(job.seed) + "}", ""};
+}
+
+TEST_CASE("workers run stored jobs to a final state", "[server]") {
+  JobStore store(":memory:");
+  WorkerPool dut(store, fakeRun, 2, 16);
+  std::vector<std::string> ids;
+  for (int i = 0; i < 10; ++i) {
+    ids.push_back(store.insert("{}", "d", static_cast<std::uint64_t>(i), ""));
+    REQUIRE(dut.enqueue(ids.back()));
+  }
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    REQUIRE(dut.waitFor(ids[i], 10.0));
+    const auto job = store.get(ids[i]);
+    CHECK(job->status == "succeeded");
+    CHECK(job->result_json == "{\"echo\":" + std::to_string(i) + "}");
+  }
+}
+
+TEST_CASE("the queue is bounded", "[server]") {
+  JobStore store(":memory:");
+  WorkerPool dut(store, fakeRun, 1, 2);
+  const std::string blocker = store.insert("block", "d", 0, "");
+  REQUIRE(dut.enqueue(blocker));
+  while (dut.running() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  CHECK(dut.enqueue(store.insert("{}", "d", 0, "")));
+  CHECK(dut.enqueue(store.insert("{}", "d", 0, "")));
+  const std::string refused = store.insert("{}", "d", 0, "");
+  CHECK_FALSE(dut.enqueue(refused));  // full: the server answers 429
+  CHECK(dut.depth() == 2);
+  CHECK(dut.cancel(blocker));
+}
+
+TEST_CASE("cancelling a running job stops it promptly", "[server]") {
+  JobStore store(":memory:");
+  WorkerPool dut(store, fakeRun, 1, 4);
+  const std::string id = store.insert("block", "d", 0, "");
+  REQUIRE(dut.enqueue(id));
+  while (dut.running() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  const auto started = std::chrono::steady_clock::now();
+  CHECK(dut.cancel(id));
+  REQUIRE(dut.waitFor(id, 5.0));
+  while (dut.running() != 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  CHECK(std::chrono::steady_clock::now() - started < std::chrono::seconds(2));
+  CHECK(store.get(id)->status == "cancelled");
+}
+
+TEST_CASE("a runner that throws fails its job without leaking the text", "[server]") {
+  JobStore store(":memory:");
+  WorkerPool dut(store, fakeRun, 1, 4);
+  const std::string id = store.insert("throw", "d", 0, "");
+  REQUIRE(dut.enqueue(id));
+  REQUIRE(dut.waitFor(id, 5.0));
+  const auto job = store.get(id);
+  CHECK(job->status == "failed");
+  CHECK_THAT(job->error_json, !Catch::Contains("secret"));
+}
+
+TEST_CASE("shutdown leaves running and queued jobs queued for the next start", "[server]") {
+  JobStore store(":memory:");
+  std::string running, waiting;
+  {
+    WorkerPool dut(store, fakeRun, 1, 4);
+    running = store.insert("block", "d", 0, "");
+    waiting = store.insert("{}", "d", 0, "");
+    REQUIRE(dut.enqueue(running));
+    while (dut.running() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    REQUIRE(dut.enqueue(waiting));
+    dut.shutdown(0.05);
+    CHECK_FALSE(dut.enqueue(store.insert("{}", "d", 0, "")));  // stopping: no new work
+  }
+  CHECK(store.get(running)->status == "queued");
+  CHECK(store.get(waiting)->status == "queued");
+  const auto queued = store.recover(3);
+  CHECK(queued.size() == 3);
+}
+
+}  // namespace
+}  // namespace reachgraph::server

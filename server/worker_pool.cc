@@ -12,10 +12,10 @@ WorkerPool::WorkerPool(JobStore& store, JobRunner runner, int workers, std::size
 
 WorkerPool::~WorkerPool() { shutdown(0.0); }
 
-bool WorkerPool::enqueue(const std::string& id) {
+bool WorkerPool::enqueue(const std::string& id, bool over_capacity) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (stopping_ || queue_.size() >= capacity_) return false;
+    if (stopping_ || (!over_capacity && queue_.size() >= capacity_)) return false;
     queue_.push_back(id);
   }
   wake_.notify_one();

@@ -35,8 +35,10 @@ class WorkerPool {
   /// Stops at once: running jobs are cancelled and go back to the queue.
   ~WorkerPool();
 
-  /// Queues a stored job; false when the queue is full (the caller answers 429).
-  bool enqueue(const std::string& id);
+  /// Queues a stored job; false when the queue is full (the caller answers
+  /// 429). `over_capacity` is for jobs recovered at start: they were
+  /// accepted once and must run, however many there are.
+  bool enqueue(const std::string& id, bool over_capacity = false);
   /// Cancels a queued or running job (a running one through its flag); false
   /// when the job was not queued or running.
   bool cancel(const std::string& id);

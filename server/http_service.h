@@ -1,0 +1,45 @@
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+
+namespace reachgraph::server {
+
+class JobStore;
+class WorkerPool;
+
+/// The HTTP limits and switches of the service (../docs/api-v1.md).
+struct HttpOptions {
+  std::string bind = "127.0.0.1";  ///< loopback unless told otherwise
+  int port = 8080;                 ///< 0 picks a free port
+  std::size_t max_body_bytes = 8 * 1024 * 1024;
+  int http_threads = 8;
+  int read_timeout_s = 5;
+  int write_timeout_s = 5;
+  int keep_alive_max = 100;
+  int keep_alive_timeout_s = 5;
+  std::string api_key;  ///< empty: no authentication
+  int retry_after_s = 2;
+};
+
+/// cpp-httplib behind our routes, with the hardening Debian's 0.11.4 needs.
+/// httplib stays inside this one translation unit (its resolv.h breaks Eigen).
+class HttpService {
+ public:
+  HttpService(JobStore& store, WorkerPool& pool, HttpOptions options);
+  ~HttpService();
+
+  /// Binds; returns the port (the free one for port 0). Throws std::runtime_error.
+  int bind();
+  /// Serves until stop(); call after bind().
+  void serve();
+  /// Starts answering 503 to new work (graceful shutdown), then stops listening.
+  void stop();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace reachgraph::server

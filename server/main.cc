@@ -1,0 +1,92 @@
+// reachgraph-server: the HTTP service over the job store and the workers.
+#include <csignal>
+#include <cstdlib>
+#include <iostream>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "server/http_service.h"
+#include "server/job_store.h"
+#include "server/plan_runner.h"
+#include "server/worker_pool.h"
+
+namespace {
+
+// A flag's value from REACHGRAPH_<NAME> when the flag itself is absent.
+template <class T>
+void fromEnvironment(CLI::Option* option, const char* name) {
+  option->envname(std::string("REACHGRAPH_") + name);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace reachgraph::server;
+  HttpOptions http;
+  std::string db = "reachgraph.db";
+  int workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::size_t queue_size = 64;
+  double shutdown_grace_s = 10.0;
+  long retention = 10000;
+
+  CLI::App app{"reachgraph-server: the plan service of ../docs/api-v1.md"};
+  fromEnvironment<int>(app.add_option("--port", http.port, "TCP port; 0 picks a free one"), "PORT");
+  fromEnvironment<std::string>(app.add_option("--bind", http.bind, "address to listen on"), "BIND");
+  fromEnvironment<std::string>(app.add_option("--db", db, "SQLite job store file"), "DB");
+  fromEnvironment<int>(app.add_option("--workers", workers, "planning threads")->check(CLI::Range(1, 256)), "WORKERS");
+  fromEnvironment<std::size_t>(
+      app.add_option("--queue-size", queue_size, "jobs waiting before 429")->check(CLI::Range(1, 100000)),
+      "QUEUE_SIZE");
+  fromEnvironment<std::string>(app.add_option("--api-key", http.api_key, "require Authorization: Bearer KEY"),
+                               "API_KEY");
+  fromEnvironment<std::size_t>(app.add_option("--max-body-bytes", http.max_body_bytes, "request body limit"),
+                               "MAX_BODY_BYTES");
+  fromEnvironment<int>(app.add_option("--http-threads", http.http_threads, "HTTP threads")->check(CLI::Range(1, 256)),
+                       "HTTP_THREADS");
+  fromEnvironment<double>(app.add_option("--shutdown-grace", shutdown_grace_s, "seconds running jobs get at SIGTERM"),
+                          "SHUTDOWN_GRACE");
+  fromEnvironment<long>(app.add_option("--retention", retention, "finished jobs kept"), "RETENTION");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error);
+  }
+
+  // Signals go to one thread, which shuts down in order.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  try {
+    JobStore store(db);
+    store.purgeFinished(retention);
+    const std::vector<std::string> recovered = store.recover(3);
+    WorkerPool pool(store, runPlanJob, workers, queue_size);
+    for (const std::string& id : recovered) pool.enqueue(id, /*over_capacity=*/true);
+    HttpService service(store, pool, http);
+    const int port = service.bind();
+    spdlog::info("reachgraph-server: db={} workers={} queue_size={} http_threads={} max_body_bytes={} api_key={} "
+                 "recovered_jobs={}",
+                 db, workers, queue_size, http.http_threads, http.max_body_bytes, http.api_key.empty() ? "off" : "on",
+                 recovered.size());
+    std::cout << "listening on http://" << http.bind << ":" << port << std::endl;
+    std::thread stopper([&] {
+      int signal = 0;
+      sigwait(&signals, &signal);
+      spdlog::info("signal {}: draining (grace {} s)", signal, shutdown_grace_s);
+      service.stop();
+      pool.shutdown(shutdown_grace_s);
+    });
+    service.serve();
+    stopper.join();
+    spdlog::info("stopped; unfinished jobs stay queued in {}", db);
+  } catch (const std::exception& error) {
+    std::cerr << "reachgraph-server: " << error.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

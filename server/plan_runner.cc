@@ -1,0 +1,46 @@
+#include "server/plan_runner.h"
+
+#include <cstdio>
+
+#include "api/request_error.h"
+#include "api/request_reader.h"
+#include "api/result_writer.h"
+#include "planning/plan_solver.h"
+
+namespace reachgraph::server {
+
+std::string requestDigest(const std::string& body) {
+  std::uint64_t hash = 1469598103934665603ull;
+  for (unsigned char c : body) hash = (hash ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return hex;
+}
+
+JobOutcome runPlanJob(const JobRecord& job, const std::atomic<bool>* cancel) {
+  // Requests were validated when accepted; a stored request that no longer
+  // reads (a newer server with stricter rules) fails as invalid.
+  api::ReadRequest read;
+  try {
+    read = api::parsePlanRequest(job.request_json);
+  } catch (const api::RequestError& error) {
+    nlohmann::json problem = api::problemJson(error);
+    problem["status"] = 422;
+    return {"failed", "", problem.dump()};
+  }
+  const Termination termination = Termination::after(read.request.options.time_limit_s).withCancelFlag(cancel);
+  const PlanResult result = solvePlan(read.request, termination);
+  if (result.timed_out && !termination.cancelled()) {
+    const nlohmann::json problem = {
+        {"type", "urn:reachgraph:problem:time-limit"},
+        {"title", "The time limit ran out"},
+        {"status", 500},
+        {"detail", "planning stopped after " + std::to_string(read.request.options.time_limit_s) +
+                       " s; seed " + std::to_string(read.request.options.seed) + ", request digest " +
+                       job.request_digest}};
+    return {"failed", "", problem.dump()};
+  }
+  return {"succeeded", api::resultJson(read.request, result).dump(), ""};
+}
+
+}  // namespace reachgraph::server

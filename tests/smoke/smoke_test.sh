@@ -1,0 +1,130 @@
+#!/usr/bin/env bash
+# Usage: smoke_test.sh REACHGRAPH_SERVER EXAMPLES_DIR
+# curl against a real reachgraph-server on a free loopback port: submit and
+# wait, poll, list, cancel, bad input of every kind, auth, idempotency, and a
+# kill -9 in the middle of work followed by a restart on the same database.
+set -uo pipefail
+server=$1
+examples=$2
+work=$(mktemp -d)
+pids=()
+cleanup() {
+  for pid in "${pids[@]}"; do kill -9 "$pid" 2>/dev/null; done
+  rm -rf "$work"
+}
+trap cleanup EXIT
+passed=0
+failed=0
+check() {  # check NAME CONDITION-RESULT(0/1) [DETAIL]
+  if [ "$2" = 0 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL $1 ${3:-}"; fi
+}
+
+start() {  # start NAME ARGS... -> sets $port, appends to pids
+  local log="$work/$1.log"
+  shift
+  "$server" --port 0 "$@" >"$log" 2>&1 &
+  pids+=($!)
+  disown $!  # no "Killed" notice when the test kills it
+  for _ in $(seq 1 100); do
+    port=$(grep -o '127.0.0.1:[0-9]*' "$log" | head -1 | cut -d: -f2)
+    [ -n "$port" ] && return 0
+    sleep 0.05
+  done
+  echo "server did not start: $(cat "$log")"
+  exit 1
+}
+
+status() {  # status METHOD PATH [curl args...] -> HTTP status; body in $work/body
+  local method=$1 path=$2
+  shift 2
+  curl -s -o "$work/body" -w '%{http_code}' -X "$method" "$@" "http://127.0.0.1:$port$path"
+}
+json_post() { status POST "$1" -H 'Content-Type: application/json' --data-binary "$2" "${@:3}"; }
+body_has() { grep -q -- "$1" "$work/body"; echo $?; }
+
+start main --db "$work/jobs.db" --max-body-bytes 200000 --workers 2 --queue-size 8
+[ "$(status GET /healthz)" = 200 ]; check healthz $?
+[ "$(status GET /readyz)" = 200 ]; check readyz $?
+
+code=$(json_post '/v1/plans?wait=30' "@$examples/experiment1.json")
+[ "$code" = 201 ]; check "submit and wait: 201" $? "got $code"
+check "submit and wait: solved" "$(body_has '"solved":true')"
+id=$(grep -o '"id":"[0-9a-f]*"' "$work/body" | head -1 | cut -d'"' -f4)
+[ "$(status GET "/v1/plans/$id")" = 200 ]; check "poll" $?
+check "poll: succeeded" "$(body_has '"status":"succeeded"')"
+[ "$(status DELETE "/v1/plans/$id")" = 409 ]; check "cancel finished: 409" $?
+[ "$(status GET /v1/plans?limit=5)" = 200 ]; check "list" $?
+check "list holds the job" "$(body_has "$id")"
+[ "$(status GET /v1/plans?limit=0)" = 400 ]; check "list: bad limit 400" $?
+[ "$(status GET /v1/plans/0123456789abcdef0123456789abcdef)" = 404 ]; check "unknown job 404" $?
+[ "$(status GET /v1/plans/not-an-id)" = 404 ]; check "malformed id 404" $?
+[ "$(status GET "/v1/plans/$id?wait=99")" = 400 ]; check "bad wait 400" $?
+
+code=$(json_post /v1/plans "@$examples/experiment2.json" -H 'Prefer: wait=0')
+[ "$code" = 202 ] || [ "$code" = 201 ]; check "submit without waiting: 202" $? "got $code"
+second=$(grep -o '"id":"[0-9a-f]*"' "$work/body" | head -1 | cut -d'"' -f4)
+[ "$(status GET "/v1/plans/$second" -H 'Prefer: wait=30')" = 200 ]; check "prefer wait" $?
+grep -q 'succeeded' "$work/body"; check "prefer wait: finished" $?
+
+[ "$(json_post /v1/validate "@$examples/experiment1.json")" = 200 ]; check "validate ok" $?
+[ "$(json_post /v1/validate '{}')" = 422 ]; check "validate {}: 422" $?
+check "validate {}: /cell named" "$(body_has '"/cell"')"
+[ "$(json_post /v1/plans '{"cell": "dual_ur5",')" = 400 ]; check "malformed JSON 400" $?
+[ "$(json_post /v1/plans '{"a": NaN}')" = 400 ]; check "NaN 400" $?
+[ "$(json_post /v1/plans '{"a": 1, "a": 2}')" = 400 ]; check "duplicate member 400" $?
+[ "$(json_post /v1/plans '{"cell": "dual_ur5", "objects": [], "targets": [], "optoins": {}}')" = 422 ]
+check "unknown member 422" $?
+check "unknown member named" "$(body_has '/optoins')"
+[ "$(status POST /v1/plans -H 'Content-Type: text/plain' --data-binary '{}')" = 415 ]; check "not JSON 415" $?
+[ "$(json_post /v1/plans '{}' -H 'Content-Encoding: gzip')" = 415 ]; check "Content-Encoding 415" $?
+[ "$(json_post /v1/plans '{}' -H 'Transfer-Encoding: chunked')" = 400 ]; check "chunked 400" $?
+head -c 300000 /dev/zero | tr '\0' ' ' >"$work/big.json"
+[ "$(json_post /v1/plans "@$work/big.json")" = 413 ]; check "over the limit 413" $?
+# A POST without Content-Length, written by hand.
+exec 3<>"/dev/tcp/127.0.0.1/$port"
+printf 'POST /v1/plans HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nConnection: close\r\n\r\n' >&3
+reply=$(head -1 <&3)
+exec 3>&-
+[[ "$reply" == *411* ]]; check "no Content-Length 411" $? "$reply"
+
+# Idempotency: the same key and body give the same job; another body is a 422.
+json_post /v1/plans "@$examples/experiment1.json" -H 'Idempotency-Key: smoke-1' >/dev/null
+first_id=$(grep -o '"id":"[0-9a-f]*"' "$work/body" | head -1 | cut -d'"' -f4)
+json_post /v1/plans "@$examples/experiment1.json" -H 'Idempotency-Key: smoke-1' >/dev/null
+again_id=$(grep -o '"id":"[0-9a-f]*"' "$work/body" | head -1 | cut -d'"' -f4)
+[ -n "$first_id" ] && [ "$first_id" = "$again_id" ]; check "idempotent resubmit" $?
+[ "$(json_post /v1/plans "@$examples/experiment2.json" -H 'Idempotency-Key: smoke-1')" = 422 ]
+check "idempotency key with another body 422" $?
+
+[ "$(status GET /v1/cells)" = 200 ]; check cells $?
+[ "$(status GET /v1/cells/dual_ur5)" = 200 ]; check "cell" $?
+check "cell has its URDF" "$(body_has 'robot name')"
+[ "$(status GET /v1/cells/nope)" = 404 ]; check "unknown cell 404" $?
+[ "$(status GET /metrics)" = 200 ]; check metrics $?
+check "metrics: jobs by status" "$(body_has 'reachgraph_jobs{status="succeeded"}')"
+
+# kill -9 while jobs run; a restart on the same database finishes them all.
+ids=()
+for _ in 1 2 3 4; do
+  json_post /v1/plans "@$examples/clutter25.json" >/dev/null
+  ids+=("$(grep -o '"id":"[0-9a-f]*"' "$work/body" | head -1 | cut -d'"' -f4)")
+done
+kill -9 "${pids[0]}"
+while kill -0 "${pids[0]}" 2>/dev/null; do sleep 0.05; done
+start restarted --db "$work/jobs.db" --workers 2
+all_final=0
+for job in "${ids[@]}"; do
+  code=$(status GET "/v1/plans/$job?wait=60")
+  if [ "$code" != 200 ] || grep -q '"status":"queued"\|"status":"running"' "$work/body"; then all_final=1; fi
+done
+check "every job accepted before kill -9 reaches a final state" $all_final
+
+# With an API key, /v1/ needs it; the probes stay open.
+start keyed --db "$work/keyed.db" --api-key s3cret
+[ "$(status GET /v1/cells)" = 401 ]; check "no key 401" $?
+[ "$(status GET /v1/cells -H 'Authorization: Bearer wrong')" = 401 ]; check "wrong key 401" $?
+[ "$(status GET /v1/cells -H 'Authorization: Bearer s3cret')" = 200 ]; check "right key 200" $?
+[ "$(status GET /healthz)" = 200 ]; check "probes open" $?
+
+echo "smoke: $passed passed, $failed failed"
+[ "$failed" = 0 ]

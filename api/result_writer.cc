@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "api/scene_json.h"
@@ -127,31 +128,67 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
           {"stats", std::move(stats)}};
 }
 
-std::string graphDot(const PlanRequest& request, const PlanResult& result) {
-  const Cell& cell = *request.cell;
-  const TaskGraph& graph = result.tasks.graph;
+std::string graphDot(const nlohmann::json& graph) {
   std::ostringstream dot;
   dot << "digraph task_graph {\n  rankdir=TB;\n  node [shape=box, style=filled, fontname=\"Helvetica\"];\n";
-  for (std::size_t i = 0; i < graph.nodes().size(); ++i) {
-    const TaskNode& node = graph.nodes()[i];
+  std::map<std::string, int> index;
+  std::map<std::string, int> robot_index;
+  for (const auto& node : graph["nodes"]) {
+    const std::string id = node["object"];
+    const int n = static_cast<int>(index.size());
+    index[id] = n;
     bool free = false, blocked = false, explored = false;
-    std::string label = request.objects[node.object].id;
-    for (std::size_t r = 0; r < cell.robots.size(); ++r) {
-      free = free || node.state[r] == ArmState::kFree;
-      blocked = blocked || node.state[r] == ArmState::kBlocked;
-      explored = explored || node.state[r] != ArmState::kUnexplored;
-      label += "\\n" + cell.robots[r].name + ": " + armStateName(node.state[r]);
+    std::string label = id;
+    for (const auto& [robot, state] : node["state"].items()) {
+      robot_index.emplace(robot, static_cast<int>(robot_index.size()));
+      free = free || state == "free";
+      blocked = blocked || state == "blocked";
+      explored = explored || state != "unexplored";
+      label += "\\n" + robot + ": " + state.get<std::string>();
     }
     const char* colour = free ? "palegreen" : blocked ? "orange" : explored ? "lightgrey" : "white";
-    dot << "  n" << i << " [label=\"" << label << "\", fillcolor=" << colour
-        << (node.target ? ", shape=doubleoctagon, penwidth=2" : "") << "];\n";
+    dot << "  n" << n << " [label=\"" << label << "\", fillcolor=" << colour
+        << (node["target"].get<bool>() ? ", shape=doubleoctagon, penwidth=2" : "") << "];\n";
   }
-  for (const TaskArc& arc : graph.arcs()) {
-    dot << "  n" << arc.parent << " -> n" << arc.child << " [label=\"" << cell.robots[arc.robot].name << " "
-        << (arc.is_and ? "AND" : "OR") << "\"" << (arc.robot == 0 ? "" : ", style=dashed") << "];\n";
+  for (const auto& arc : graph["arcs"]) {
+    const std::string robot = arc["robot"];
+    dot << "  n" << index.at(arc["parent"]) << " -> n" << index.at(arc["child"]) << " [label=\"" << robot << " "
+        << (arc["kind"] == "and" ? "AND" : "OR") << "\"" << (robot_index[robot] == 0 ? "" : ", style=dashed")
+        << "];\n";
   }
   dot << "}\n";
   return dot.str();
+}
+
+nlohmann::json sequenceRows(const nlohmann::json& result) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& step : result["sequence"]) {
+    for (const auto& [robot, action] : step.items()) {
+      if (robot == "step" || action.is_null()) continue;
+      double duration = 0.0;
+      std::size_t points = 0;
+      for (const auto& segment : action["trajectory"]["segments"]) {
+        points += segment["points"].size();
+        if (!segment["points"].empty()) duration = std::max(duration, segment["points"].back()["t"].get<double>());
+      }
+      rows.push_back({{"step", step["step"]}, {"robot", robot}, {"action", action["action"]},
+                      {"object", action["object"]}, {"grasp", action["grasp"]}, {"duration_s", duration},
+                      {"points", points}});
+    }
+  }
+  return rows;
+}
+
+std::string sequenceCsv(const nlohmann::json& result) {
+  std::ostringstream csv;
+  csv << "step,robot,action,object,grasp,duration_s,points\r\n";
+  // Ids and names are [A-Za-z0-9_.-]: nothing to quote.
+  for (const auto& row : sequenceRows(result)) {
+    csv << row["step"].get<int>() << "," << row["robot"].get<std::string>() << "," << row["action"].get<std::string>()
+        << "," << row["object"].get<std::string>() << "," << row["grasp"].get<int>() << ","
+        << row["duration_s"].get<double>() << "," << row["points"].get<std::size_t>() << "\r\n";
+  }
+  return csv.str();
 }
 
 }  // namespace reachgraph::api

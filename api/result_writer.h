@@ -14,8 +14,15 @@ namespace reachgraph::api {
 /// the statistics of the paper's Table I.
 nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result);
 
-/// The task graph in Graphviz DOT: nodes coloured by state, targets marked,
-/// arcs labelled by arm and AND/OR.
-std::string graphDot(const PlanRequest& request, const PlanResult& result);
+/// The task graph (the "graph" member of a result document) in Graphviz
+/// DOT: nodes coloured by state, targets marked, arcs labelled by arm and
+/// AND/OR. Built from the document so the CLI and a stored job agree.
+std::string graphDot(const nlohmann::json& graph);
+
+/// The sequence flat, one row per arm action, for gateways: step, robot,
+/// action, object, grasp, duration_s and the number of trajectory points.
+nlohmann::json sequenceRows(const nlohmann::json& result);
+/// The same rows as CSV with a header line.
+std::string sequenceCsv(const nlohmann::json& result);
 
 }  // namespace reachgraph::api

@@ -77,7 +77,7 @@ int runPlan(const std::string& path, const PlanCommandOptions& options, std::ost
     err << "reachgraph plan: the time limit of " << request.options.time_limit_s << " s ran out\n";
     return kExitInternal;
   }
-  if (options.format == "dot") out << api::graphDot(request, result);
+  if (options.format == "dot") out << api::graphDot(api::resultJson(request, result)["graph"]);
   else out << api::resultJson(request, result).dump(2) << "\n";
   return kExitOk;
 }

@@ -5,14 +5,21 @@
 #include <deque>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <regex>
+#include <set>
 #include <thread>
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "api/cell_writer.h"
 #include "api/request_error.h"
 #include "api/request_reader.h"
+#include "api/result_writer.h"
 #include "planning/robot/builtin_cells.h"
 #include "server/job_store.h"
 #include "server/plan_runner.h"
@@ -107,6 +114,53 @@ json jobJson(const JobRecord& job) {
 }
 
 bool finished(const std::string& status) { return status != "queued" && status != "running"; }
+
+// Graphviz's dot turns our own DOT text into SVG; false when it is not
+// installed or fails. Only our generated text reaches it, never a request.
+bool renderSvg(const std::string& dot_text, std::string* svg) {
+  int input[2], output[2];
+  if (pipe(input) != 0) return false;
+  if (pipe(output) != 0) {
+    close(input[0]);
+    close(input[1]);
+    return false;
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, input[0], 0);
+  posix_spawn_file_actions_adddup2(&actions, output[1], 1);
+  posix_spawn_file_actions_addclose(&actions, input[1]);
+  posix_spawn_file_actions_addclose(&actions, output[0]);
+  char dot[] = "dot", format[] = "-Tsvg";
+  char* argv[] = {dot, format, nullptr};
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, "dot", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(input[0]);
+  close(output[1]);
+  if (spawned != 0) {
+    close(input[1]);
+    close(output[0]);
+    return false;
+  }
+  std::thread writer([&] {
+    std::size_t written = 0;
+    while (written < dot_text.size()) {
+      const ssize_t n = write(input[1], dot_text.data() + written, dot_text.size() - written);
+      if (n <= 0) break;
+      written += static_cast<std::size_t>(n);
+    }
+    close(input[1]);
+  });
+  char buffer[65536];
+  ssize_t n;
+  while ((n = read(output[0], buffer, sizeof buffer)) > 0) svg->append(buffer, static_cast<std::size_t>(n));
+  close(output[0]);
+  writer.join();
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 && !svg->empty();
+}
 
 // `?wait=S` or `Prefer: wait=S`: seconds to hold the answer (0-60), or -1
 // for none; `bad` is set when the value is not a number in range.
@@ -243,6 +297,70 @@ void HttpService::Impl::routes() {
     }
     response.set_content(jobJson(*store.get(id)).dump(), "application/json");
   });
+  // The graph and the sequence of a succeeded job, in several forms.
+  auto resultOf = [this](const httplib::Request& request, httplib::Response& response) -> std::optional<json> {
+    const std::string id = request.matches[1];
+    const auto job = store.get(id);
+    if (!job) {
+      sendProblem(response, 404, "not-found", "Unknown job", "no job " + id);
+      return std::nullopt;
+    }
+    if (job->status != "succeeded") {
+      sendProblem(response, 409, "no-result", "No result", "job " + id + " is " + job->status);
+      return std::nullopt;
+    }
+    return json::parse(job->result_json);
+  };
+  http.Get(R"(/v1/plans/([0-9a-f]{32})/graph)", [this, resultOf](const httplib::Request& request, httplib::Response& response) {
+    const std::string format = request.has_param("format") ? request.get_param_value("format") : "json";
+    if (format != "json" && format != "dot" && format != "svg") {
+      return sendProblem(response, 400, "bad-query", "Bad format", "format must be json, dot or svg");
+    }
+    const auto result = resultOf(request, response);
+    if (!result) return;
+    if (format == "json") return response.set_content((*result)["graph"].dump(), "application/json");
+    const std::string dot = api::graphDot((*result)["graph"]);
+    if (format == "dot") return response.set_content(dot, "text/vnd.graphviz");
+    std::string svg;
+    if (!renderSvg(dot, &svg)) {
+      return sendProblem(response, 501, "no-graphviz", "SVG unavailable",
+                         "Graphviz's dot is not installed on the server; ask for format=dot");
+    }
+    response.set_content(svg, "image/svg+xml");
+  });
+  http.Get(R"(/v1/plans/([0-9a-f]{32})/sequence)", [this, resultOf](const httplib::Request& request, httplib::Response& response) {
+    const std::string format = request.has_param("format") ? request.get_param_value("format") : "json";
+    if (format != "json" && format != "csv") {
+      return sendProblem(response, 400, "bad-query", "Bad format", "format must be json or csv");
+    }
+    const auto result = resultOf(request, response);
+    if (!result) return;
+    if (format == "csv") return response.set_content(api::sequenceCsv(*result), "text/csv");
+    response.set_content(json{{"rows", api::sequenceRows(*result)}}.dump(), "application/json");
+  });
+  // A known route with the wrong method: 405 and what is allowed.
+  const std::vector<std::pair<std::string, std::set<std::string>>> known = {
+      {"/v1/plans", {"GET", "POST"}},
+      {R"(/v1/plans/[0-9a-f]{32})", {"GET", "DELETE"}},
+      {R"(/v1/plans/[0-9a-f]{32}/graph)", {"GET"}},
+      {R"(/v1/plans/[0-9a-f]{32}/sequence)", {"GET"}},
+      {"/v1/validate", {"POST"}},
+      {"/v1/cells", {"GET"}},
+      {R"(/v1/cells/[A-Za-z0-9_.-]{1,64})", {"GET"}},
+      {"/healthz", {"GET"}}, {"/readyz", {"GET"}}, {"/metrics", {"GET"}}};
+  for (const auto& [pattern, allowed] : known) {
+    std::string allow;
+    for (const auto& method : allowed) allow += (allow.empty() ? "" : ", ") + method;
+    const auto refuse = [allow](const httplib::Request& request, httplib::Response& response) {
+      response.set_header("Allow", allow);
+      sendProblem(response, 405, "method-not-allowed", "Method not allowed", request.method + " is not one of " + allow);
+    };
+    if (!allowed.count("GET")) http.Get(pattern, refuse);
+    if (!allowed.count("POST")) http.Post(pattern, refuse);
+    if (!allowed.count("DELETE")) http.Delete(pattern, refuse);
+    http.Put(pattern, refuse);
+    http.Patch(pattern, refuse);
+  }
   http.Post("/v1/validate", [](const httplib::Request& request, httplib::Response& response) {
     try {
       const api::ReadRequest read = api::parsePlanRequest(request.body);

@@ -52,7 +52,7 @@ void checkSolvedHonestly(const std::string& name, PlannerKind planner) {
   }
   CHECK(grasped.size() == read.request.targets.size());
   CHECK(json["stats"]["paths"][read.request.cell->robots[0].name].get<int>() > 0);
-  const std::string dot = api::graphDot(read.request, result);
+  const std::string dot = api::graphDot(json["graph"]);
   CHECK(dot.rfind("digraph", 0) == 0);
 }
 

@@ -53,6 +53,22 @@ id=$(grep -o '"id":"[0-9a-f]*"' "$work/body" | head -1 | cut -d'"' -f4)
 [ "$(status GET "/v1/plans/$id")" = 200 ]; check "poll" $?
 check "poll: succeeded" "$(body_has '"status":"succeeded"')"
 [ "$(status DELETE "/v1/plans/$id")" = 409 ]; check "cancel finished: 409" $?
+[ "$(status GET "/v1/plans/$id/graph")" = 200 ]; check "graph json" $?
+check "graph json: nodes" "$(body_has '"nodes"')"
+[ "$(status GET "/v1/plans/$id/graph?format=dot")" = 200 ]; check "graph dot" $?
+check "graph dot: digraph" "$(body_has 'digraph task_graph')"
+if command -v dot >/dev/null 2>&1; then
+  [ "$(status GET "/v1/plans/$id/graph?format=svg")" = 200 ]; check "graph svg" $?
+  check "graph svg: <svg" "$(body_has '<svg')"
+fi
+[ "$(status GET "/v1/plans/$id/graph?format=png")" = 400 ]; check "graph bad format 400" $?
+[ "$(status GET "/v1/plans/$id/sequence?format=csv")" = 200 ]; check "sequence csv" $?
+check "sequence csv header" "$(body_has 'step,robot,action,object')"
+[ "$(status GET "/v1/plans/$id/sequence")" = 200 ]; check "sequence json" $?
+check "sequence json rows" "$(body_has '"rows"')"
+code=$(curl -s -o "$work/body" -D "$work/headers" -w "%{http_code}" -X POST --data "" "http://127.0.0.1:$port/v1/plans/$id")
+[ "$code" = 405 ]; check "wrong method 405" $? "got $code"
+grep -qi '^Allow: DELETE, GET' "$work/headers"; check "405 names what is allowed" $?
 [ "$(status GET /v1/plans?limit=5)" = 200 ]; check "list" $?
 check "list holds the job" "$(body_has "$id")"
 [ "$(status GET /v1/plans?limit=0)" = 400 ]; check "list: bad limit 400" $?

@@ -77,8 +77,10 @@ int runPlan(const std::string& path, const PlanCommandOptions& options, std::ost
     err << "reachgraph plan: the time limit of " << request.options.time_limit_s << " s ran out\n";
     return kExitInternal;
   }
-  if (options.format == "dot") out << api::graphDot(api::resultJson(request, result)["graph"]);
-  else out << api::resultJson(request, result).dump(2) << "\n";
+  const nlohmann::json document = api::resultJson(request, result);
+  if (options.format == "dot") out << api::graphDot(document["graph"]);
+  else if (options.format == "csv") out << api::sequenceCsv(document);
+  else out << document.dump(2) << "\n";
   return kExitOk;
 }
 

@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
   plan->add_option("--planner", plan_options.planner, "min_removal (default) or rrt_connect")
       ->check(CLI::IsMember({"min_removal", "rrt_connect"}));
   plan->add_option("--seed", plan_options.seed, "overrides options.seed")->check(CLI::NonNegativeNumber);
-  plan->add_option("--format", plan_options.format, "json (default) or dot")->check(CLI::IsMember({"json", "dot"}));
+  plan->add_option("--format", plan_options.format, "json (default), dot (the graph) or csv (the sequence)")
+      ->check(CLI::IsMember({"json", "dot", "csv"}));
 
   try {
     app.parse(argc, argv);

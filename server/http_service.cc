@@ -23,6 +23,7 @@
 #include "planning/robot/builtin_cells.h"
 #include "server/job_store.h"
 #include "server/plan_runner.h"
+#include "server/service_metrics.h"
 #include "server/worker_pool.h"
 
 // Last: httplib.h includes <resolv.h>, whose macros break Eigen headers.
@@ -194,12 +195,14 @@ double waitSeconds(const httplib::Request& request, bool* bad, bool* from_prefer
 struct HttpService::Impl {
   JobStore& store;
   WorkerPool& pool;
+  ServiceMetrics& metrics;
   HttpOptions options;
   httplib::Server http;
   std::atomic<bool> draining{false};
   std::mutex submit_mutex;  // one submission at a time decides idempotency
 
-  Impl(JobStore& s, WorkerPool& p, HttpOptions o) : store(s), pool(p), options(std::move(o)) {}
+  Impl(JobStore& s, WorkerPool& p, ServiceMetrics& m, HttpOptions o)
+      : store(s), pool(p), metrics(m), options(std::move(o)) {}
 
   void routes();
   void submit(const httplib::Request& request, httplib::Response& response);
@@ -348,6 +351,19 @@ void HttpService::Impl::routes() {
       {"/v1/cells", {"GET"}},
       {R"(/v1/cells/[A-Za-z0-9_.-]{1,64})", {"GET"}},
       {"/healthz", {"GET"}}, {"/readyz", {"GET"}}, {"/metrics", {"GET"}}};
+  // Requests are counted by route template, never by job id.
+  auto templates = std::make_shared<std::vector<std::pair<std::regex, std::string>>>();
+  for (const auto& [pattern, allowed] : known) {
+    std::string name = std::regex_replace(pattern, std::regex(R"(\[0-9a-f\]\{32\})"), "{id}");
+    name = std::regex_replace(name, std::regex(R"(\[A-Za-z0-9_\.-\]\{1,64\})"), "{name}");
+    templates->emplace_back(std::regex(pattern), name);
+  }
+  http.set_logger([this, templates](const httplib::Request& request, const httplib::Response& response) {
+    std::string route = "other";
+    for (const auto& [regex, name] : *templates)
+      if (std::regex_match(request.path, regex)) route = name;
+    metrics.countRequest(route, response.status);
+  });
   for (const auto& [pattern, allowed] : known) {
     std::string allow;
     for (const auto& method : allowed) allow += (allow.empty() ? "" : ", ") + method;
@@ -397,6 +413,7 @@ void HttpService::Impl::routes() {
     out += "reachgraph_queue_depth " + std::to_string(pool.depth()) + "\n";
     out += "# HELP reachgraph_jobs_running Jobs a worker is planning.\n# TYPE reachgraph_jobs_running gauge\n";
     out += "reachgraph_jobs_running " + std::to_string(pool.running()) + "\n";
+    out += metrics.text();
     response.set_content(out, "text/plain; version=0.0.4");
   });
 }
@@ -464,8 +481,8 @@ void HttpService::Impl::getJob(const httplib::Request& request, httplib::Respons
   response.set_content(jobJson(*store.get(id)).dump(), "application/json");
 }
 
-HttpService::HttpService(JobStore& store, WorkerPool& pool, HttpOptions options)
-    : impl_(std::make_unique<Impl>(store, pool, std::move(options))) {
+HttpService::HttpService(JobStore& store, WorkerPool& pool, ServiceMetrics& metrics, HttpOptions options)
+    : impl_(std::make_unique<Impl>(store, pool, metrics, std::move(options))) {
   impl_->routes();
 }
 

@@ -8,6 +8,7 @@ namespace reachgraph::server {
 
 class JobStore;
 class WorkerPool;
+class ServiceMetrics;
 
 /// The HTTP limits and switches of the service (../docs/api-v1.md).
 struct HttpOptions {
@@ -27,7 +28,7 @@ struct HttpOptions {
 /// httplib stays inside this one translation unit (its resolv.h breaks Eigen).
 class HttpService {
  public:
-  HttpService(JobStore& store, WorkerPool& pool, HttpOptions options);
+  HttpService(JobStore& store, WorkerPool& pool, ServiceMetrics& metrics, HttpOptions options);
   ~HttpService();
 
   /// Binds; returns the port (the free one for port 0). Throws std::runtime_error.

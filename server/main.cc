@@ -1,4 +1,5 @@
 // reachgraph-server: the HTTP service over the job store and the workers.
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "server/http_service.h"
 #include "server/job_store.h"
 #include "server/plan_runner.h"
+#include "server/service_metrics.h"
 #include "server/worker_pool.h"
 
 namespace {
@@ -65,9 +67,28 @@ int main(int argc, char** argv) {
     JobStore store(db);
     store.purgeFinished(retention);
     const std::vector<std::string> recovered = store.recover(3);
-    WorkerPool pool(store, runPlanJob, workers, queue_size);
+    ServiceMetrics metrics;
+    // Each job's log lines carry its id, seed and request digest: enough to
+    // reproduce a failure with `reachgraph plan --seed`.
+    const JobRunner runner = [&metrics](const JobRecord& job, const std::atomic<bool>* cancel) {
+      spdlog::info("job {} started: seed={} digest={} attempt={}", job.id, job.seed, job.request_digest, job.attempts);
+      const auto started = std::chrono::steady_clock::now();
+      JobOutcome outcome;
+      try {
+        outcome = runPlanJob(job, cancel);
+      } catch (const std::exception& error) {
+        spdlog::error("job {} failed: seed={} digest={}: {}", job.id, job.seed, job.request_digest, error.what());
+        throw;
+      }
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      metrics.observePlanning(seconds);
+      spdlog::info("job {} {}: seed={} digest={} {:.3f} s", job.id, outcome.status, job.seed, job.request_digest,
+                   seconds);
+      return outcome;
+    };
+    WorkerPool pool(store, runner, workers, queue_size);
     for (const std::string& id : recovered) pool.enqueue(id, /*over_capacity=*/true);
-    HttpService service(store, pool, http);
+    HttpService service(store, pool, metrics, http);
     const int port = service.bind();
     spdlog::info("reachgraph-server: db={} workers={} queue_size={} http_threads={} max_body_bytes={} api_key={} "
                  "recovered_jobs={}",

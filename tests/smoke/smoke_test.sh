@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Usage: smoke_test.sh REACHGRAPH_SERVER EXAMPLES_DIR
+# Usage: smoke_test.sh REACHGRAPH_SERVER EXAMPLES_DIR REACHGRAPH
 # curl against a real reachgraph-server on a free loopback port: submit and
 # wait, poll, list, cancel, bad input of every kind, auth, idempotency, and a
 # kill -9 in the middle of work followed by a restart on the same database.
 set -uo pipefail
 server=$1
 examples=$2
+cli=$3
 work=$(mktemp -d)
 pids=()
 cleanup() {
@@ -118,6 +119,39 @@ check "cell has its URDF" "$(body_has 'robot name')"
 [ "$(status GET /v1/cells/nope)" = 404 ]; check "unknown cell 404" $?
 [ "$(status GET /metrics)" = 200 ]; check metrics $?
 check "metrics: jobs by status" "$(body_has 'reachgraph_jobs{status="succeeded"}')"
+check "metrics: requests by route template" "$(body_has 'reachgraph_http_requests_total{route="/v1/plans/{id}",status="200"}')"
+check "metrics: planning-time histogram" "$(body_has 'reachgraph_planning_seconds_bucket{le="+Inf"}')"
+if grep -q 'route="/v1/plans/[0-9a-f]' "$work/body"; then check "metrics: no job id as a label" 1; else check "metrics: no job id as a label" 0; fi
+
+# 50 submissions from 5 clients at once (retrying on 429 as told): all
+# finish, none lost, each the same sequence as the command line gives for
+# the same request and seed.
+"$cli" plan "$examples/experiment1.json" --format csv >"$work/cli.csv"
+for client in 1 2 3 4 5; do
+  (
+    for n in $(seq 1 10); do
+      # A client that honours 429: wait and send again (bounded).
+      for _ in $(seq 1 300); do
+        job=$(curl -s -X POST -H 'Content-Type: application/json' --data-binary "@$examples/experiment1.json" \
+          "http://127.0.0.1:$port/v1/plans" | grep -o '"id":"[0-9a-f]*"' | head -1 | cut -d'"' -f4)
+        [ -n "$job" ] && break
+        sleep 0.1
+      done
+      echo "$job"
+    done
+  ) >"$work/ids-$client" &
+done
+wait
+cat "$work"/ids-* >"$work/ids"
+[ "$(wc -l <"$work/ids")" = 50 ]; check "50 concurrent submissions accepted" $? "$(wc -l <"$work/ids")"
+same=0
+while read -r job; do
+  status GET "/v1/plans/$job?wait=60" >/dev/null
+  grep -q '"status":"succeeded"' "$work/body" || same=1
+  status GET "/v1/plans/$job/sequence?format=csv" >/dev/null
+  cmp -s "$work/body" "$work/cli.csv" || same=1
+done <"$work/ids"
+check "50 jobs succeeded with the CLI's sequence" $same
 
 # kill -9 while jobs run; a restart on the same database finishes them all.
 ids=()
@@ -134,6 +168,18 @@ for job in "${ids[@]}"; do
   if [ "$code" != 200 ] || grep -q '"status":"queued"\|"status":"running"' "$work/body"; then all_final=1; fi
 done
 check "every job accepted before kill -9 reaches a final state" $all_final
+
+# A full queue: 429 with Retry-After, and health checks still answer.
+start small --db "$work/small.db" --workers 1 --queue-size 1
+refused=1
+for _ in 1 2 3 4 5 6; do
+  code=$(curl -s -o "$work/body" -D "$work/headers" -w '%{http_code}' -X POST -H 'Content-Type: application/json' \
+    --data-binary "@$examples/clutter25.json" "http://127.0.0.1:$port/v1/plans")
+  if [ "$code" = 429 ]; then refused=0; break; fi
+done
+check "queue full: 429" $refused
+grep -qi '^Retry-After:' "$work/headers"; check "429 carries Retry-After" $?
+[ "$(status GET /healthz)" = 200 ]; check "healthz while full" $?
 
 # With an API key, /v1/ needs it; the probes stay open.
 start keyed --db "$work/keyed.db" --api-key s3cret

@@ -13,6 +13,12 @@ packages=(
   graphviz curl
 )
 
+# Node.js runs the schema tests (ajv from npm); any node will do, so Debian's
+# is installed only where none is on the PATH.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
+
 missing=()
 for package in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then

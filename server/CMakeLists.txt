@@ -8,11 +8,24 @@ find_package(PkgConfig REQUIRED)
 # the header's layout must agree with.
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
+# The schemas go into the binary: a request never makes the server read a file.
+foreach(name openapi request job result problem)
+  string(TOUPPER ${name} upper)
+  set(schema_file ${PROJECT_SOURCE_DIR}/schemas/${name}.json)
+  if(NOT name STREQUAL "openapi")
+    set(schema_file ${PROJECT_SOURCE_DIR}/schemas/${name}.schema.json)
+  endif()
+  file(READ ${schema_file} ${upper}_JSON)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${schema_file})
+endforeach()
+configure_file(openapi_document.cc.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cc @ONLY)
+
 add_library(reachgraph_server
   job_store.cc
   worker_pool.cc
   plan_runner.cc
   http_service.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cc
 )
 target_include_directories(reachgraph_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachgraph_server

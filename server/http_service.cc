@@ -22,6 +22,7 @@
 #include "api/result_writer.h"
 #include "planning/robot/builtin_cells.h"
 #include "server/job_store.h"
+#include "server/openapi_document.h"
 #include "server/plan_runner.h"
 #include "server/service_metrics.h"
 #include "server/worker_pool.h"
@@ -350,7 +351,7 @@ void HttpService::Impl::routes() {
       {"/v1/validate", {"POST"}},
       {"/v1/cells", {"GET"}},
       {R"(/v1/cells/[A-Za-z0-9_.-]{1,64})", {"GET"}},
-      {"/healthz", {"GET"}}, {"/readyz", {"GET"}}, {"/metrics", {"GET"}}};
+      {"/v1/openapi.json", {"GET"}}, {"/healthz", {"GET"}}, {"/readyz", {"GET"}}, {"/metrics", {"GET"}}};
   // Requests are counted by route template, never by job id.
   auto templates = std::make_shared<std::vector<std::pair<std::regex, std::string>>>();
   for (const auto& [pattern, allowed] : known) {
@@ -394,6 +395,9 @@ void HttpService::Impl::routes() {
     const auto cell = builtinCell(request.matches[1]);
     if (!cell) return sendProblem(response, 404, "not-found", "Unknown cell", "no built-in cell " + std::string(request.matches[1]));
     response.set_content(api::cellJson(*cell, true).dump(), "application/json");
+  });
+  http.Get("/v1/openapi.json", [](const httplib::Request&, httplib::Response& response) {
+    response.set_content(openApiDocument(), "application/json");
   });
   http.Get("/healthz", [](const httplib::Request&, httplib::Response& response) {
     response.set_content(R"({"status":"ok"})", "application/json");

@@ -6,7 +6,7 @@ find_package(spdlog REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Debian builds cpp-httplib as a shared library: its .pc carries the defines
 # the header's layout must agree with.
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 
 # The schemas go into the binary: a request never makes the server read a file.
 foreach(name openapi request job result problem)

@@ -1,4 +1,5 @@
 // reachgraph-server: the HTTP service over the job store and the workers.
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -68,9 +69,13 @@ int main(int argc, char** argv) {
     store.purgeFinished(retention);
     const std::vector<std::string> recovered = store.recover(3);
     ServiceMetrics metrics;
+    std::atomic<long> finished_jobs{0};
     // Each job's log lines carry its id, seed and request digest: enough to
     // reproduce a failure with `reachgraph plan --seed`.
-    const JobRunner runner = [&metrics](const JobRecord& job, const std::atomic<bool>* cancel) {
+    const JobRunner runner = [&metrics, &store, &finished_jobs, retention](const JobRecord& job,
+                                                                            const std::atomic<bool>* cancel) {
+      // The retention limit holds while running, not only at start.
+      if (++finished_jobs % 100 == 0) store.purgeFinished(retention);
       spdlog::info("job {} started: seed={} digest={} attempt={}", job.id, job.seed, job.request_digest, job.attempts);
       const auto started = std::chrono::steady_clock::now();
       JobOutcome outcome;

@@ -54,6 +54,10 @@ id=$(grep -o '"id":"[0-9a-f]*"' "$work/body" | head -1 | cut -d'"' -f4)
 [ "$(status GET "/v1/plans/$id")" = 200 ]; check "poll" $?
 check "poll: succeeded" "$(body_has '"status":"succeeded"')"
 [ "$(status DELETE "/v1/plans/$id")" = 409 ]; check "cancel finished: 409" $?
+json_post /v1/plans "@$examples/clutter25.json" >/dev/null
+pending=$(grep -o '"id":"[0-9a-f]*"' "$work/body" | head -1 | cut -d'"' -f4)
+[ "$(status DELETE "/v1/plans/$pending")" = 200 ]; check "cancel a queued or running job: 200" $?
+check "cancelled" "$(body_has '"status":"cancelled"')"
 [ "$(status GET "/v1/plans/$id/graph")" = 200 ]; check "graph json" $?
 check "graph json: nodes" "$(body_has '"nodes"')"
 [ "$(status GET "/v1/plans/$id/graph?format=dot")" = 200 ]; check "graph dot" $?
@@ -93,6 +97,24 @@ check "validate {}: /cell named" "$(body_has '"/cell"')"
 check "unknown member 422" $?
 check "unknown member named" "$(body_has '/optoins')"
 [ "$(status POST /v1/plans -H 'Content-Type: text/plain' --data-binary '{}')" = 415 ]; check "not JSON 415" $?
+cylinder='{"type": "cylinder", "radius": 0.03, "height": 0.12}'
+at='{"position": {"x": 0.5, "y": 0, "z": 0.06}}'
+bad_inputs=(
+  "wrong type|{\"cell\": 7, \"objects\": [], \"targets\": [{\"object\": \"A\"}]}|/cell"
+  "negative size|{\"cell\": \"dual_ur5\", \"objects\": [{\"id\": \"A\", \"shape\": {\"type\": \"cylinder\", \"radius\": -1, \"height\": 0.1}, \"pose\": $at}], \"targets\": [{\"object\": \"A\"}]}|/objects/0/shape/radius"
+  "duplicate ids|{\"cell\": \"dual_ur5\", \"objects\": [{\"id\": \"A\", \"shape\": $cylinder, \"pose\": $at}, {\"id\": \"A\", \"shape\": $cylinder, \"pose\": $at}], \"targets\": [{\"object\": \"A\"}]}|/objects/1/id"
+  "unknown target|{\"cell\": \"dual_ur5\", \"objects\": [{\"id\": \"A\", \"shape\": $cylinder, \"pose\": $at}], \"targets\": [{\"object\": \"B\"}]}|/targets/0/object"
+  "infinity|{\"cell\": \"dual_ur5\", \"objects\": [{\"id\": \"A\", \"shape\": {\"type\": \"sphere\", \"radius\": 1e999}, \"pose\": $at}], \"targets\": [{\"object\": \"A\"}]}|invalid-json"
+  "mesh that is not a mesh|{\"cell\": \"dual_ur5\", \"objects\": [{\"id\": \"A\", \"shape\": {\"type\": \"mesh\", \"format\": \"stl\", \"data_base64\": \"bm90IGEgbWVzaA==\"}, \"pose\": $at}], \"targets\": [{\"object\": \"A\"}]}|/objects/0/shape/data_base64"
+  "URDF that does not parse|{\"cell\": {\"robots\": [{\"name\": \"a\", \"urdf\": \"<robot\", \"base_link\": \"b\", \"tip_link\": \"t\", \"base_pose\": $at, \"home\": [0]}, {\"name\": \"b\", \"urdf\": \"<robot\", \"base_link\": \"b\", \"tip_link\": \"t\", \"base_pose\": $at, \"home\": [0]}]}, \"objects\": [{\"id\": \"A\", \"shape\": $cylinder, \"pose\": $at}], \"targets\": [{\"object\": \"A\"}]}|/cell/robots/0/urdf"
+)
+for entry in "${bad_inputs[@]}"; do
+  IFS='|' read -r name body pointer <<<"$entry"
+  code=$(json_post /v1/plans "$body")
+  [ "${code:0:1}" = 4 ]; check "bad input, $name: 4xx" $? "got $code"
+  check "bad input, $name: names $pointer" "$(body_has "$pointer")"
+done
+[ "$(status GET /healthz)" = 200 ]; check "still serving after bad input" $?
 [ "$(json_post /v1/plans '{}' -H 'Content-Encoding: gzip')" = 415 ]; check "Content-Encoding 415" $?
 [ "$(json_post /v1/plans '{}' -H 'Transfer-Encoding: chunked')" = 400 ]; check "chunked 400" $?
 head -c 300000 /dev/zero | tr '\0' ' ' >"$work/big.json"

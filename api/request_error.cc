@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "api/detail/utf8.h"
+
 namespace reachgraph::api {
 
 namespace {
@@ -13,29 +15,8 @@ std::string validUtf8(std::string_view text) {
   out.reserve(text.size());
   std::size_t i = 0;
   while (i < text.size()) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    std::size_t length = 0;
-    unsigned char low = 0x80;
-    unsigned char high = 0xBF;
-    if (c < 0x80) {
-      length = 1;
-    } else if (c >= 0xC2 && c <= 0xDF) {
-      length = 2;
-    } else if (c >= 0xE0 && c <= 0xEF) {
-      length = 3;
-      if (c == 0xE0) low = 0xA0;
-      if (c == 0xED) high = 0x9F;
-    } else if (c >= 0xF0 && c <= 0xF4) {
-      length = 4;
-      if (c == 0xF0) low = 0x90;
-      if (c == 0xF4) high = 0x8F;
-    }
-    bool valid = length > 0 && i + length <= text.size();
-    for (std::size_t k = 1; valid && k < length; ++k) {
-      const auto ck = static_cast<unsigned char>(text[i + k]);
-      valid = k == 1 ? (ck >= low && ck <= high) : (ck >= 0x80 && ck <= 0xBF);
-    }
-    if (valid) {
+    const std::size_t length = detail::utf8SequenceLength(text, i);
+    if (length > 0) {
       out.append(text.substr(i, length));
       i += length;
     } else {

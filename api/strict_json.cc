@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "api/detail/utf8.h"
+
 namespace reachgraph::api {
 
 namespace {
@@ -15,34 +17,9 @@ using Json = nlohmann::json;
 // The first byte that does not start a well-formed UTF-8 sequence (RFC 3629: no overlong forms,
 // no surrogates, nothing above U+10FFFF), or nullopt.
 std::optional<std::size_t> firstInvalidUtf8(std::string_view text) {
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    if (c < 0x80) {
-      ++i;
-      continue;
-    }
-    std::size_t length = 0;
-    unsigned char low = 0x80;
-    unsigned char high = 0xBF;
-    if (c >= 0xC2 && c <= 0xDF) {
-      length = 2;
-    } else if (c >= 0xE0 && c <= 0xEF) {
-      length = 3;
-      if (c == 0xE0) low = 0xA0;
-      if (c == 0xED) high = 0x9F;
-    } else if (c >= 0xF0 && c <= 0xF4) {
-      length = 4;
-      if (c == 0xF0) low = 0x90;
-      if (c == 0xF4) high = 0x8F;
-    } else {
-      return i;
-    }
-    if (i + length > text.size()) return i;
-    for (std::size_t k = 1; k < length; ++k) {
-      const auto ck = static_cast<unsigned char>(text[i + k]);
-      if (k == 1 ? (ck < low || ck > high) : (ck < 0x80 || ck > 0xBF)) return i;
-    }
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t length = detail::utf8SequenceLength(text, i);
+    if (length == 0) return i;
     i += length;
   }
   return std::nullopt;

@@ -3,18 +3,9 @@
 #include <cmath>
 #include <variant>
 
+#include "planning/detail/overloaded.h"
+
 namespace reachgraph::api {
-
-namespace {
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
-
-}  // namespace
 
 nlohmann::json numberJson(double value) {
   if (!std::isfinite(value)) return nullptr;
@@ -45,7 +36,7 @@ nlohmann::json poseJson(const Pose& X) {
 
 nlohmann::json shapeJson(const Shape& shape) {
   return std::visit(
-      Overloaded{
+      reachgraph::detail::Overloaded{
           [](const Cylinder& c) -> nlohmann::json {
             return {{"type", "cylinder"},
                     {"radius", numberJson(c.radius)},

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -42,33 +43,37 @@ int runCells(const std::string& name, bool with_urdf, std::ostream& out, std::os
   return kExitOk;
 }
 
-int runCheck(const std::string& path, std::ostream& out, std::ostream& err) {
+namespace {
+
+// Reads the request of `command`; on a bad one prints the problem document
+// on `out` and a line on `err`, and gives nullopt. Warnings go to `err`.
+std::optional<api::ReadRequest> readRequest(const char* command, const std::string& path, std::ostream& out,
+                                            std::ostream& err) {
   api::ReadRequest read;
   try {
     read = api::parsePlanRequest(readInput(path));
   } catch (const api::RequestError& error) {
     out << api::problemJson(error).dump(2) << "\n";
-    err << "reachgraph check: " << path << ": " << error.what() << "\n";
-    return kExitBadRequest;
+    err << "reachgraph " << command << ": " << path << ": " << error.what() << "\n";
+    return std::nullopt;
   }
-  for (const auto& warning : read.warnings) {
-    err << "warning: " << warning.pointer << ": " << warning.message << "\n";
-  }
-  out << api::reachabilityJson(checkReachability(read.request)).dump(2) << "\n";
+  for (const auto& warning : read.warnings) err << "warning: " << warning.pointer << ": " << warning.message << "\n";
+  return read;
+}
+
+}  // namespace
+
+int runCheck(const std::string& path, std::ostream& out, std::ostream& err) {
+  const auto read = readRequest("check", path, out, err);
+  if (!read) return kExitBadRequest;
+  out << api::reachabilityJson(checkReachability(read->request)).dump(2) << "\n";
   return kExitOk;
 }
 
 int runPlan(const std::string& path, const PlanCommandOptions& options, std::ostream& out, std::ostream& err) {
-  api::ReadRequest read;
-  try {
-    read = api::parsePlanRequest(readInput(path));
-  } catch (const api::RequestError& error) {
-    out << api::problemJson(error).dump(2) << "\n";
-    err << "reachgraph plan: " << path << ": " << error.what() << "\n";
-    return kExitBadRequest;
-  }
-  for (const auto& warning : read.warnings) err << "warning: " << warning.pointer << ": " << warning.message << "\n";
-  PlanRequest& request = read.request;
+  auto read = readRequest("plan", path, out, err);
+  if (!read) return kExitBadRequest;
+  PlanRequest& request = read->request;
   if (options.planner == "rrt_connect") request.options.planner = PlannerKind::kRrtConnect;
   if (options.planner == "min_removal") request.options.planner = PlannerKind::kMinRemoval;
   if (options.seed >= 0) request.options.seed = static_cast<std::uint64_t>(options.seed);

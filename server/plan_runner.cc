@@ -5,15 +5,16 @@
 #include "api/request_error.h"
 #include "api/request_reader.h"
 #include "api/result_writer.h"
+#include "planning/detail/fnv1a.h"
 #include "planning/plan_solver.h"
 
 namespace reachgraph::server {
 
 std::string requestDigest(const std::string& body) {
-  std::uint64_t hash = 1469598103934665603ull;
-  for (unsigned char c : body) hash = (hash ^ c) * 1099511628211ull;
+  detail::Fnv1a hash;
+  hash.add(body);
   char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash.value()));
   return hex;
 }
 

@@ -9,6 +9,7 @@
 #include <random>
 #include <unordered_map>
 
+#include "planning/detail/fnv1a.h"
 #include "planning/motion/path_checks.h"
 #include "planning/motion/path_shortcut.h"
 #include "planning/motion/rrt_connect_bridge.h"
@@ -69,15 +70,11 @@ class MinRemovalPlanner::ContactMemo {
     return Contact{check.valid, check.by_hand, check.by_arm};
   }
   static std::uint64_t hash(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) {
-    std::uint64_t h = 1469598103934665603ull;
-    auto add = [&h](const void* data, std::size_t size) {
-      const auto* bytes = static_cast<const unsigned char*>(data);
-      for (std::size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
-    };
-    add(a.data(), a.size() * sizeof(double));
-    add(b.data(), b.size() * sizeof(double));
-    add(&resolution, sizeof resolution);
-    return h;
+    detail::Fnv1a h;
+    h.add(a.data(), a.size() * sizeof(double));
+    h.add(b.data(), b.size() * sizeof(double));
+    h.add(&resolution, sizeof resolution);
+    return h.value();
   }
 
   const CollisionWorld& world_;

@@ -15,19 +15,19 @@
 
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 
+#include "planning/detail/fnv1a.h"
+
 namespace reachgraph {
 
 namespace {
 
-class Fnv1a {
+// The digest's fields, each added with its size so field boundaries count.
+class DigestBuilder {
  public:
-  void add(const void* data, std::size_t size) {
-    const auto* bytes = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i) hash_ = (hash_ ^ bytes[i]) * 1099511628211ull;
-  }
-  void add(double value) { add(&value, sizeof value); }
+  void add(const void* data, std::size_t size) { hash_.add(data, size); }
+  void add(double value) { hash_.add(&value, sizeof value); }
   void add(const std::string& text) {
-    add(text.data(), text.size());
+    hash_.add(text);
     add(static_cast<double>(text.size()));
   }
   void add(const Pose& pose) {
@@ -44,16 +44,16 @@ class Fnv1a {
       add(extent.data(), 3 * sizeof(double));
     }
   }
-  std::uint64_t value() const { return hash_; }
+  std::uint64_t value() const { return hash_.value(); }
 
  private:
-  std::uint64_t hash_ = 1469598103934665603ull;
+  detail::Fnv1a hash_;
 };
 
 }  // namespace
 
 std::uint64_t roadmapDigest(const RobotModel& model, const std::vector<const SceneObject*>& fixed) {
-  Fnv1a hash;
+  DigestBuilder hash;
   hash.add(model.urdf);
   hash.add(model.base_link);
   hash.add(model.tip_link);
@@ -154,7 +154,7 @@ std::shared_ptr<const Roadmap> cachedRoadmap(std::uint64_t digest, const Collisi
   constexpr std::size_t kCapacity = 16;
   static std::mutex mutex;
   static std::list<std::pair<std::uint64_t, std::shared_ptr<const Roadmap>>> recent;  // most recent first
-  Fnv1a key;
+  DigestBuilder key;
   key.add(&digest, sizeof digest);
   key.add(static_cast<double>(options.vertices));
   key.add(static_cast<double>(options.neighbours));

@@ -28,6 +28,7 @@ constexpr double kRotationTolerance = 1e-6;  // rad
 constexpr double kSameJoint = 1e-6;          // rad: "the source configuration is among them"
 
 using testing::revolute;
+using testing::configuration;
 using testing::ur5Chain;
 
 // A UR arm laid out as its DH table (every axis z, like the ROS 2
@@ -85,13 +86,6 @@ Eigen::VectorXd randomConfiguration(std::mt19937_64* rng, const KinematicChain& 
   for (int i = 0; i < chain.dof(); ++i) {
     q[i] = uniform(rng, chain.joints()[i].lower, chain.joints()[i].upper);
   }
-  return q;
-}
-
-Eigen::VectorXd configuration(std::initializer_list<double> values) {
-  Eigen::VectorXd q(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index i = 0;
-  for (const double v : values) q[i++] = v;
   return q;
 }
 

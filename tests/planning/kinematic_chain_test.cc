@@ -16,6 +16,7 @@
 namespace reachgraph {
 namespace {
 
+using testing::configuration;
 using testing::ur5Chain;
 
 // Universal Robots' published DH model: the flange in DH frame 0.
@@ -39,13 +40,6 @@ Eigen::VectorXd randomConfiguration(std::mt19937_64* rng, const KinematicChain& 
     q[i] =
         chain.joints()[i].lower + (chain.joints()[i].upper - chain.joints()[i].lower) * unit(*rng);
   }
-  return q;
-}
-
-Eigen::VectorXd configuration(std::initializer_list<double> values) {
-  Eigen::VectorXd q(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index i = 0;
-  for (const double v : values) q[i++] = v;
   return q;
 }
 

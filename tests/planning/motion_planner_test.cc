@@ -67,6 +67,18 @@ void checkPathIsHonest(const Fixture& fixture, const MotionRequest& request, con
   CHECK_FALSE(result.obstacles.contains(request.object));
 }
 
+// Both planners, arm R1, grasping `target`: an honest path whose SO is `expected`.
+void checkBothPlannersFind(const Fixture& fixture, const std::string& target, const std::vector<std::string>& expected) {
+  for (PlannerKind kind : {PlannerKind::kMinRemoval, PlannerKind::kRrtConnect}) {
+    auto dut = makeMotionPlanner(kind, *fixture.cell, fixture.world);
+    const MotionRequest request = fixture.request(0, target);
+    const MotionResult result = dut->plan(request, Termination::after(30));
+    INFO(dut->name());
+    checkPathIsHonest(fixture, request, result);
+    CHECK(fixture.ids(result.obstacles) == expected);
+  }
+}
+
 TEST_CASE("a target in the open: SO is empty for both planners", "[motion]") {
   const Fixture fixture({standingCylinder("T", 0.55, 0.0)});
   for (PlannerKind kind : {PlannerKind::kMinRemoval, PlannerKind::kRrtConnect}) {
@@ -85,14 +97,7 @@ TEST_CASE("a target behind one removable cylinder inside fixed walls: SO is that
   std::vector<SceneObject> scene = {standingCylinder("T", 0.55, 0.10), standingCylinder("B", 0.45, 0.10)};
   addEnclosure(&scene, 0.55, 0.10, 0.42);
   const Fixture fixture(scene);
-  for (PlannerKind kind : {PlannerKind::kMinRemoval, PlannerKind::kRrtConnect}) {
-    auto dut = makeMotionPlanner(kind, *fixture.cell, fixture.world);
-    const MotionRequest request = fixture.request(0, "T");
-    const MotionResult result = dut->plan(request, Termination::after(30));
-    INFO(dut->name());
-    checkPathIsHonest(fixture, request, result);
-    CHECK(fixture.ids(result.obstacles) == std::vector<std::string>{"B"});
-  }
+  checkBothPlannersFind(fixture, "T", {"B"});
 }
 
 TEST_CASE("a corridor of k removable cylinders in front of a walled target: SO is all k", "[motion]") {
@@ -106,14 +111,7 @@ TEST_CASE("a corridor of k removable cylinders in front of a walled target: SO i
   scene.push_back(fixedBox("wall_right", {0.535, 0.01, 0.225}, {0.27, 0.02, 0.45}));
   scene.push_back(fixedBox("wall_back", {0.68, 0.10, 0.225}, {0.02, 0.20, 0.45}));
   const Fixture fixture(scene);
-  for (PlannerKind kind : {PlannerKind::kMinRemoval, PlannerKind::kRrtConnect}) {
-    auto dut = makeMotionPlanner(kind, *fixture.cell, fixture.world);
-    const MotionRequest request = fixture.request(0, "T");
-    const MotionResult result = dut->plan(request, Termination::after(30));
-    INFO(dut->name());
-    checkPathIsHonest(fixture, request, result);
-    CHECK(fixture.ids(result.obstacles) == std::vector<std::string>{"K1", "K2", "K3"});
-  }
+  checkBothPlannersFind(fixture, "T", {"K1", "K2", "K3"});
 }
 
 TEST_CASE("two ways in, through 1 object or through 3: min_removal takes the one", "[motion]") {

@@ -4,6 +4,13 @@
 
 namespace reachgraph::testing {
 
+Eigen::VectorXd configuration(std::initializer_list<double> values) {
+  Eigen::VectorXd q(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index i = 0;
+  for (const double v : values) q[i++] = v;
+  return q;
+}
+
 ChainJoint revolute(const std::string& name, const Pose& X_PJ, const Eigen::Vector3d& axis, double limit) {
   ChainJoint joint;
   joint.name = name;

@@ -1,10 +1,14 @@
 #pragma once
 
+#include <initializer_list>
 #include <string>
 
 #include "planning/kinematics/kinematic_chain.h"
 
 namespace reachgraph::testing {
+
+/// Joint values written out, e.g. configuration({0, -1.57, 1.57, 0, 0, 0}).
+Eigen::VectorXd configuration(std::initializer_list<double> values);
 
 /// A revolute joint with limits +-limit and the UR5's 3.15 rad/s.
 ChainJoint revolute(const std::string& name, const Pose& X_PJ, const Eigen::Vector3d& axis, double limit);

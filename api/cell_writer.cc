@@ -31,6 +31,7 @@ nlohmann::json robotJson(const RobotModel& robot, bool include_urdf) {
       {"base_pose", poseJson(robot.X_WB)},
       {"home", vectorJson(robot.home)},
       {"disposal_pose", poseJson(robot.X_W_disposal)},
+      {"acceleration_limit", numberJson(robot.max_joint_acceleration)},
       {"collision_bodies", robot.bodies.size()},
       {"hand_bodies", hand_bodies},
   };

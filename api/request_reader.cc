@@ -792,7 +792,8 @@ class Reader {
     if (!expectObject(value, pointer)) return out;
     const std::size_t before = errors_.count();
     onlyMembers(value, pointer,
-                {"name", "urdf", "base_link", "tip_link", "base_pose", "home", "hand", "meshes"});
+                {"name", "urdf", "base_link", "tip_link", "base_pose", "home", "hand", "meshes",
+                 "acceleration_limit"});
     RobotDescription description;
     if (const Json* name = required(value, pointer, "name")) {
       out.name = identifier(*name, member(pointer, "name"));
@@ -827,6 +828,11 @@ class Reader {
     }
     if (const Json* hand = optional(value, "hand")) {
       readHand(*hand, member(pointer, "hand"), &description.hand);
+    }
+    if (const Json* limit = optional(value, "acceleration_limit")) {
+      if (const auto a = positive(*limit, member(pointer, "acceleration_limit"))) {
+        description.max_joint_acceleration = *a;
+      }
     }
     if (const Json* meshes = optional(value, "meshes")) {
       readMeshResources(*meshes, member(pointer, "meshes"), &description.meshes);

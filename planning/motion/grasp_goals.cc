@@ -1,6 +1,11 @@
 #include "planning/motion/grasp_goals.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
+
+#include "planning/motion/path_checks.h"
+#include "planning/scene/grasps.h"
 
 namespace reachgraph {
 
@@ -82,10 +87,54 @@ GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const Rob
       goal.q_pre = *q_pre;
       goal.approach.push_back(*q_pre);
       if (!straightLine(model.chain, ik, *q_pre, X_BPre, q_grasp, X_BG, 0, &goal.approach)) continue;
+      // The lift: straight up in the world, whatever the base's tilt.
+      Pose X_BLift = X_BG;
+      X_BLift.translation() += X_BW.linear() * Eigen::Vector3d(0.0, 0.0, kLiftHeight);
+      const std::vector<Eigen::VectorXd> lift_solutions = ik.solve(X_BLift);
+      const Eigen::VectorXd* q_lift = nearest(lift_solutions, q_grasp);
+      if (!q_lift) continue;
+      goal.lift.push_back(q_grasp);
+      if (!straightLine(model.chain, ik, q_grasp, X_BG, *q_lift, X_BLift, 0, &goal.lift)) continue;
       out.goals.push_back(std::move(goal));
     }
   }
   return out;
+}
+
+HeldObject heldAtGrasp(const RobotModel& model, const SceneObject& object, int object_index, const GraspGoal& goal) {
+  const Pose X_WT = model.X_WB * model.chain.tipPose(goal.approach.back());
+  return HeldObject{object_index, X_WT.inverse() * object.X_WO};
+}
+
+std::optional<ObjectSet> checkLift(const CollisionWorld& world, int robot, const RobotModel& model,
+                                   const SceneObject& object, int object_index, const GraspGoal& goal,
+                                   long* checks) {
+  ObjectSet touched(world.objectCount());
+  if (goal.lift.empty()) return std::nullopt;
+  const double z_grasp = (model.X_WB * model.chain.tipPose(goal.lift.front())).translation().z();
+  RobotCheckOptions leaving;  // still on its support: the hand alone may touch it
+  leaving.grasp_object = object_index;
+  RobotCheckOptions carried;
+  carried.held = heldAtGrasp(model, object, object_index, goal);
+  auto check = [&](const Eigen::VectorXd& q) {
+    const double rise = (model.X_WB * model.chain.tipPose(q)).translation().z() - z_grasp;
+    const RobotContacts contacts = world.checkRobot(robot, q, rise < kLiftOffHeight ? leaving : carried);
+    ++*checks;
+    if (!contacts.valid() || contacts.grasp_object_by_arm) return false;
+    touched |= contacts.removable;
+    return true;
+  };
+  if (!check(goal.lift.front())) return std::nullopt;
+  for (std::size_t i = 1; i < goal.lift.size(); ++i) {
+    const Eigen::VectorXd& a = goal.lift[i - 1];
+    const Eigen::VectorXd& b = goal.lift[i];
+    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / kDenseResolution)));
+    for (int k = 1; k <= steps; ++k) {
+      if (!check(a + (b - a) * (static_cast<double>(k) / steps))) return std::nullopt;
+    }
+  }
+  touched.erase(object_index);
+  return touched;
 }
 
 }  // namespace reachgraph

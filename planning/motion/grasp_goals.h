@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -17,6 +18,7 @@ struct GraspGoal {
   int grasp = -1;                        ///< index into the grasp list
   Eigen::VectorXd q_pre;                 ///< the arm at the pre-grasp
   std::vector<Eigen::VectorXd> approach; ///< q_pre ... q_grasp, the tip on a straight line
+  std::vector<Eigen::VectorXd> lift;     ///< q_grasp ... the tip kLiftHeight straight up
 };
 
 struct GraspGoalSet {
@@ -33,5 +35,17 @@ struct GraspGoalSet {
 GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const RobotModel& model,
                                const InverseKinematics& ik, const SceneObject& object, int object_index,
                                const std::vector<Grasp>& grasps, const ObjectSet* present);
+
+/// The object held in the hand as `goal` grasps it.
+HeldObject heldAtGrasp(const RobotModel& model, const SceneObject& object, int object_index, const GraspGoal& goal);
+
+/// What the lift of `goal` passes through: every removable object the arm or
+/// the held object touches (all objects present), or nullopt when the lift
+/// hits something fixed, the arm itself, or the object with another body
+/// than the hand. Checked at kDenseResolution; below kLiftOffHeight the
+/// object still stands where it was.
+std::optional<ObjectSet> checkLift(const CollisionWorld& world, int robot, const RobotModel& model,
+                                   const SceneObject& object, int object_index, const GraspGoal& goal,
+                                   long* checks);
 
 }  // namespace reachgraph

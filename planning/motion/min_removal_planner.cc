@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <queue>
@@ -153,11 +154,15 @@ class SearchGraph {
     local_adjacency_.emplace_back();
     return roadmap_.vertexCount() + static_cast<int>(local_vertices_.size()) - 1;
   }
-  // A terminal: reached from `from` through a fixed waypoint path (the approach).
-  int addTerminal(int from, const std::vector<Eigen::VectorXd>* approach) {
+  // What the lift after a grasp touches (nullopt: it cannot be lifted),
+  // all objects present; asked only when the search reaches the terminal.
+  using LiftLabel = std::function<std::optional<ObjectSet>()>;
+  // A terminal: reached from `from` through a fixed waypoint path (the
+  // approach), the lift after it counted in the same label.
+  int addTerminal(int from, const std::vector<Eigen::VectorXd>* approach, LiftLabel lift) {
     const int terminal = addVertex(approach->back());
     const int id = next_edge_id_++;
-    approaches_[id] = approach;
+    approaches_[id] = {approach, std::move(lift)};
     terminals_.emplace(terminal, true);
     addLocalEdge(from, terminal, id, pathLength(*approach), /*both_ways=*/false);
     return terminal;
@@ -258,11 +263,19 @@ class SearchGraph {
       label = fromContact(labelFor(memo_->roadmapEdge(id, from, to), query_, false));
     } else if (auto approach = approaches_.find(id); approach != approaches_.end()) {
       label.valid = true;
-      const std::vector<Eigen::VectorXd>& way = *approach->second;
+      const std::vector<Eigen::VectorXd>& way = *approach->second.first;
       for (std::size_t i = 0; i + 1 < way.size() && label.valid; ++i) {
         const auto part = labelFor(memo_->segment(way[i], way[i + 1], kMotionResolution), query_, true);
         if (part) label.obstacles |= *part;
         else label.valid = false;
+      }
+      if (label.valid) {
+        if (auto lifted = approach->second.second()) {
+          if (query_.present) *lifted &= *query_.present;
+          label.obstacles |= *lifted;
+        } else {
+          label.valid = false;
+        }
       }
     } else {
       label = fromContact(labelFor(memo_->segment(vertex(from), vertex(to), kMotionResolution), query_, false));
@@ -325,7 +338,7 @@ class SearchGraph {
   std::vector<Eigen::VectorXd> local_vertices_;
   std::vector<std::vector<LocalEdge>> local_adjacency_;
   std::unordered_map<int, std::vector<LocalEdge>> roadmap_links_;
-  std::unordered_map<int, const std::vector<Eigen::VectorXd>*> approaches_;
+  std::unordered_map<int, std::pair<const std::vector<Eigen::VectorXd>*, LiftLabel>> approaches_;
   std::unordered_map<int, bool> terminals_;  // few: one per goal
   enum : char { kUnknown = 0, kCoarse = 1, kFine = 2 };
   std::vector<char> roadmap_state_;
@@ -499,24 +512,27 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   RobotCheckOptions options;
   options.present = request.present;
   options.grasp_object = request.object;
+  long lift_checks = 0;
   auto finish = [&](MotionStatus status) {
     result.status = status;
-    result.stats.validity_checks += memo.checks() - checks_before;
+    result.stats.validity_checks += memo.checks() - checks_before + lift_checks;
     result.stats.time_s = secondsSince(started);
     return result;
   };
 
   auto& cached = goal_cache_[{request.robot, request.object}];
-  if (cached.first.size() != request.grasps.size() || cached.second.goals.empty() ||
-      !std::equal(cached.first.begin(), cached.first.end(), request.grasps.begin(), [](const Grasp& a, const Grasp& b) {
+  if (cached.grasps.size() != request.grasps.size() || cached.set.goals.empty() ||
+      !std::equal(cached.grasps.begin(), cached.grasps.end(), request.grasps.begin(), [](const Grasp& a, const Grasp& b) {
         return a.X_OG.isApprox(b.X_OG, 0.0) && a.X_OPre.isApprox(b.X_OPre, 0.0);
       })) {
-    cached.first = request.grasps;
-    cached.second = computeGraspGoals(world_, request.robot, model, *ik_[request.robot], world_.object(request.object),
-                                      request.object, request.grasps, nullptr);
-    result.stats.validity_checks += cached.second.checks;
+    cached.grasps = request.grasps;
+    cached.set = computeGraspGoals(world_, request.robot, model, *ik_[request.robot], world_.object(request.object),
+                                   request.object, request.grasps, nullptr);
+    cached.lifts.assign(cached.set.goals.size(), std::nullopt);
+    result.stats.validity_checks += cached.set.checks;
   }
-  const GraspGoalSet& goals = cached.second;
+  const GraspGoalSet& goals = cached.set;
+  auto& lifts = cached.lifts;
   result.stats.goals = static_cast<int>(goals.goals.size());
   if (goals.goals.empty()) return finish(MotionStatus::kUnreachable);
 
@@ -550,7 +566,16 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     anchors.push_back(pre);
     graph.linkToRoadmap(pre, options_.goal_neighbours);
     graph.link(start, pre);  // often the direct way is free
-    goal_of_terminal[graph.addTerminal(pre, &goals.goals[g].approach)] = static_cast<int>(g);
+    auto lift = [this, &request, &model, &lifts, &lift_checks, g, &goals]() -> std::optional<ObjectSet> {
+      if (!lifts[g]) {
+        long checks = 0;
+        lifts[g] = checkLift(world_, request.robot, model, world_.object(request.object), request.object,
+                             goals.goals[g], &checks);
+        lift_checks += checks;
+      }
+      return *lifts[g];
+    };
+    goal_of_terminal[graph.addTerminal(pre, &goals.goals[g].approach, lift)] = static_cast<int>(g);
     goal_configurations.push_back(goals.goals[g].q_pre);
   }
 
@@ -644,6 +669,13 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     continue;
   }
   obstacles |= *approach;
+  {
+    const std::size_t g = static_cast<std::size_t>(goal_of_terminal.at(found.vertices.back()));
+    if (!lifts[g] || !*lifts[g]) return finish(MotionStatus::kBlockedByFixed);  // the search never picks such a goal
+    ObjectSet lifted = **lifts[g];
+    if (request.present) lifted &= *request.present;
+    obstacles |= lifted;
+  }
   // Shorten greedily without adding any object to SO: from each kept
   // waypoint jump to the farthest one a straight segment reaches, checked
   // at the dense resolution.
@@ -660,6 +692,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   result.path = std::move(shortened);
   result.approach_start = static_cast<int>(result.path.size()) - 1;
   result.path.insert(result.path.end(), goal.approach.begin() + 1, goal.approach.end());
+  result.lift = goal.lift;
   result.obstacles = obstacles;
   result.grasp = goal.grasp;
   result.optimal = exact && obstacles == found.obstacles;

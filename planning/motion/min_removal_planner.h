@@ -45,7 +45,13 @@ class MinRemovalPlanner : public MotionPlanner {
   std::vector<std::shared_ptr<const Roadmap>> roadmaps_;
   // Goals depend on the arm, the object and its grasps, never on which
   // removable objects are left: Algorithm 1 asks again after each removal.
-  std::map<std::pair<int, int>, std::pair<std::vector<Grasp>, GraspGoalSet>> goal_cache_;
+  struct CachedGoals {
+    std::vector<Grasp> grasps;
+    GraspGoalSet set;
+    /// Per goal, once asked: what its lift touches (nullopt: it cannot lift).
+    std::vector<std::optional<std::optional<ObjectSet>>> lifts;
+  };
+  std::map<std::pair<int, int>, CachedGoals> goal_cache_;
 
  public:
   ~MinRemovalPlanner() override;

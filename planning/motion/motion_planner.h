@@ -48,6 +48,7 @@ struct MotionResult {
   MotionStatus status = MotionStatus::kUnreachable;
   std::vector<Eigen::VectorXd> path;  ///< start ... pre-grasp, grasp; joint waypoints
   int approach_start = 0;             ///< index of the pre-grasp in `path`: the straight approach follows
+  std::vector<Eigen::VectorXd> lift;  ///< grasp ... lifted: the tip straight up with the object in hand
   ObjectSet obstacles;                ///< SO: removable objects the path passes through
   int grasp = -1;                     ///< index into the request's grasps
   std::string mode;                   ///< how the answer was found ("exact", "greedy", "rrt_connect")

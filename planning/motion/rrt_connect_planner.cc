@@ -107,8 +107,15 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
                                             GraspObjectRule::kHandOnly, kMotionResolution);
     result.stats.validity_checks += swept.checks + approach.checks;
     if (!swept.valid || !approach.valid) continue;
+    long lift_checks = 0;
+    std::optional<ObjectSet> lifted = checkLift(world_, request.robot, model, world_.object(request.object),
+                                                request.object, goal, &lift_checks);
+    result.stats.validity_checks += lift_checks;
+    if (!lifted) continue;
+    if (request.present) *lifted &= *request.present;
     ObjectSet obstacles = swept.obstacles;
     obstacles |= approach.obstacles;
+    obstacles |= *lifted;
     // Shorten without adding any object to SO, then check densely.
     std::vector<Eigen::VectorXd> shortened = path;
     result.stats.validity_checks += shortcutPath(world_, request.robot, options, obstacles, &shortened);
@@ -133,6 +140,7 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
       result.path = path;
       result.approach_start = static_cast<int>(result.path.size()) - 1;
       result.path.insert(result.path.end(), goal.approach.begin() + 1, goal.approach.end());
+      result.lift = goal.lift;
     }
   }
   result.stats.validity_checks += bridge.checks();

@@ -297,6 +297,7 @@ RobotModel loadRobotModel(const RobotDescription& description) {
     }
   }
   robot.home = description.home;
+  robot.max_joint_acceleration = description.max_joint_acceleration;
   robot.X_W_disposal = description.X_W_disposal ? *description.X_W_disposal
                                                  : robot.X_WB * robot.chain.tipPose(robot.home);
   return robot;

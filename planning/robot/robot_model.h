@@ -27,6 +27,9 @@ struct MeshResource {
   std::string bytes;
 };
 
+/// URScript's default `movej` acceleration (rad/s²): a cell's limit unless it sets one.
+constexpr double kDefaultJointAcceleration = 1.4;
+
 /// Everything needed to build one arm: what a request's inline cell holds.
 struct RobotDescription {
   std::string name;
@@ -39,6 +42,9 @@ struct RobotDescription {
   std::map<std::string, MeshResource> meshes;  ///< keyed by the URDF's mesh filename
   /// Where the tip releases removed objects; nullopt: the tip pose at home.
   std::optional<Pose> X_W_disposal;
+  /// Every joint's acceleration limit (rad/s²) for timing trajectories;
+  /// URScript's default movej acceleration.
+  double max_joint_acceleration = kDefaultJointAcceleration;
 };
 
 /// A collision shape of the robot, fixed to one frame of the chain.
@@ -76,6 +82,7 @@ struct RobotModel {
   Pose X_WB = Pose::Identity();
   Eigen::VectorXd home;
   Pose X_W_disposal = Pose::Identity();
+  double max_joint_acceleration = kDefaultJointAcceleration;  ///< rad/s², every joint
 
   std::vector<std::string> jointNames() const;
 };

@@ -6,6 +6,13 @@
 
 namespace reachgraph {
 
+/// How far a grasped object is lifted straight up before it is carried.
+constexpr double kLiftHeight = 0.10;  // m
+/// Below this rise a lifted object is still leaving its support: only the
+/// hand may touch it there, and its own contacts (with the table it stood
+/// on) do not count.
+constexpr double kLiftOffHeight = 0.005;  // m
+
 /// How automatic side grasps are laid out.
 struct AutoGraspOptions {
   int count = 35;                ///< grasps per object, as in the paper's experiments

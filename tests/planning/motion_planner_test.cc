@@ -24,10 +24,11 @@ void addEnclosure(std::vector<SceneObject>* objects, double x, double y, double 
   const double back = x + 0.12;
   const double depth = back - front_x;
   const double centre = 0.5 * (back + front_x);
-  objects->push_back(fixedBox("wall_left", {centre, y + 0.12, 0.11}, {depth, 0.02, 0.22}));
-  objects->push_back(fixedBox("wall_right", {centre, y - 0.12, 0.11}, {depth, 0.02, 0.22}));
-  objects->push_back(fixedBox("wall_back", {back + 0.01, y, 0.11}, {0.02, 0.26, 0.22}));
-  objects->push_back(fixedBox("roof", {centre, y, 0.23}, {depth + 0.02, 0.26, 0.02}));
+  // The roof leaves room to lift a 12 cm object by kLiftHeight, no more.
+  objects->push_back(fixedBox("wall_left", {centre, y + 0.12, 0.13}, {depth, 0.02, 0.26}));
+  objects->push_back(fixedBox("wall_right", {centre, y - 0.12, 0.13}, {depth, 0.02, 0.26}));
+  objects->push_back(fixedBox("wall_back", {back + 0.01, y, 0.13}, {0.02, 0.26, 0.26}));
+  objects->push_back(fixedBox("roof", {centre, y, 0.27}, {depth + 0.02, 0.26, 0.02}));
 }
 
 struct Fixture {

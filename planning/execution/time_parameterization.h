@@ -1,0 +1,39 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/execution/trajectory.h"
+#include "planning/robot/robot_model.h"
+
+namespace reachgraph {
+
+/// What an arm's joints may do: per joint a speed (rad/s), one acceleration
+/// for all (rad/s²).
+struct JointLimits {
+  Eigen::VectorXd velocity;
+  double acceleration = kDefaultJointAcceleration;
+};
+
+/// The URDF's velocity limits and the cell's acceleration limit.
+JointLimits jointLimitsOf(const RobotModel& robot);
+
+/// The time between trajectory points: UR controllers servo at 125 Hz; a
+/// point every 5 periods keeps results small and is fine enough to follow.
+constexpr double kSampleInterval = 0.04;
+
+/// Times a waypoint path so it runs within `limits`: each straight piece is a
+/// trapezoidal (or triangular) speed profile from rest to rest, all joints in
+/// step, so velocity is continuous and acceleration bounded everywhere,
+/// including at the waypoints. Points come every `sample_dt` or closer, and
+/// at every waypoint; the first is `path.front()` at `t0`. Repeated
+/// waypoints are dropped.
+std::vector<TrajectoryPoint> timePath(const std::vector<Eigen::VectorXd>& path, const JointLimits& limits,
+                                      double t0, double sample_dt = kSampleInterval);
+
+/// The arm standing still at `q` from `t0` for `duration` (the gripper
+/// closing or opening): two points.
+std::vector<TrajectoryPoint> holdStill(const Eigen::VectorXd& q, double t0, double duration);
+
+}  // namespace reachgraph

@@ -7,6 +7,7 @@ add_library(reachgraph_api
   request_error.cc
   request_reader.cc
   result_writer.cc
+  result_reader.cc
   scene_json.cc
   strict_json.cc
 )

@@ -797,6 +797,11 @@ class Reader {
     RobotDescription description;
     if (const Json* name = required(value, pointer, "name")) {
       out.name = identifier(*name, member(pointer, "name"));
+      // A result's steps name their arms beside these members.
+      if (out.name && (*out.name == "step" || *out.name == "duration_s" || *out.name == "split")) {
+        error(member(pointer, "name"), "\"" + *out.name + "\" is reserved: a result's steps use it");
+        out.name.reset();
+      }
       if (out.name) description.name = *out.name;
     }
     if (const auto urdf = requiredString(value, pointer, "urdf")) {

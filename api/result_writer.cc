@@ -11,49 +11,21 @@ namespace reachgraph::api {
 
 namespace {
 
-// Until the execution issue times trajectories within velocity and
-// acceleration limits, points are timed at this share of each joint's
-// speed limit, at constant speed between waypoints.
-constexpr double kSpeedShare = 0.5;
-
-// Waypoints [begin, end) of a path as timed points, `*t` carried on from
-// the segment before.
-nlohmann::json pointsJson(const RobotModel& robot, const std::vector<Eigen::VectorXd>& path, std::size_t begin,
-                          std::size_t end, double* t) {
-  nlohmann::json points = nlohmann::json::array();
-  for (std::size_t i = begin; i < end; ++i) {
-    if (i > begin) {
-      double duration = 0.0;
-      for (int j = 0; j < path[i].size(); ++j) {
-        const double speed = kSpeedShare * robot.chain.joints()[j].velocity;
-        duration = std::max(duration, std::abs(path[i][j] - path[i - 1][j]) / speed);
-      }
-      *t += duration;
-    }
-    points.push_back({{"t", numberJson(*t)}, {"q", vectorJson(path[i])}});
-  }
-  return points;
-}
-
-nlohmann::json actionJson(const PlanRequest& request, const PlanResult& result, int action_index, int robot) {
-  const TaskAction& action = result.tasks.actions[action_index];
-  const TaskNode& node = result.tasks.graph.nodes()[result.tasks.graph.nodeOf(action.object)];
-  const MotionResult& motion = node.motion[robot];
+nlohmann::json actionJson(const PlanRequest& request, const ArmAction& action, int robot) {
   const RobotModel& model = request.cell->robots[robot];
-  double t = 0.0;
-  const std::size_t pre = static_cast<std::size_t>(motion.approach_start);
   nlohmann::json segments = nlohmann::json::array();
-  segments.push_back({{"kind", "approach"}, {"points", pointsJson(model, motion.path, 0, pre + 1, &t)}});
-  nlohmann::json grasp_points = pointsJson(model, motion.path, pre, motion.path.size(), &t);
-  segments.push_back({{"kind", "grasp"}, {"points", std::move(grasp_points)}});
-  return {{"action", action.grasp_target ? "grasp" : "remove"},
+  for (const TrajectorySegment& segment : action.segments) {
+    nlohmann::json points = nlohmann::json::array();
+    for (const TrajectoryPoint& point : segment.points)
+      points.push_back({{"t", numberJson(point.t)}, {"q", vectorJson(point.q)}});
+    segments.push_back({{"kind", segmentKindName(segment.kind)}, {"points", std::move(points)}});
+  }
+  nlohmann::json cleared = nlohmann::json::array();
+  for (int o : action.obstacles_cleared) cleared.push_back(request.objects[o].id);
+  return {{"action", action.kind == ActionKind::kGrasp ? "grasp" : "remove"},
           {"object", request.objects[action.object].id},
-          {"grasp", motion.grasp},
-          {"obstacles_cleared", [&] {
-             nlohmann::json ids = nlohmann::json::array();
-             for (int o : action.after[robot]) ids.push_back(request.objects[o].id);
-             return ids;
-           }()},
+          {"grasp", action.grasp},
+          {"obstacles_cleared", std::move(cleared)},
           {"trajectory", {{"joint_names", model.jointNames()}, {"segments", std::move(segments)}}}};
 }
 
@@ -67,6 +39,13 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
   nlohmann::json unsolved = nlohmann::json::array();
   for (const TargetOutcome& target : result.tasks.targets)
     if (!target.solved) unsolved.push_back({{"object", id(target.object)}, {"reason", target.reason}});
+  const ExecutionOutcome& execution = result.execution;
+  if (result.tasks.solved() && !execution.executable) {
+    // Every target was reached in the graph, but some action cannot run.
+    nlohmann::json failed = {{"reason", execution.reason}, {"detail", execution.detail}};
+    failed["object"] = execution.failed_object >= 0 ? id(execution.failed_object) : id(result.tasks.targets[0].object);
+    unsolved.push_back(std::move(failed));
+  }
 
   nlohmann::json nodes = nlohmann::json::array();
   for (const TaskNode& node : graph.nodes()) {
@@ -93,11 +72,13 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
   }
 
   nlohmann::json sequence = nlohmann::json::array();
-  for (std::size_t s = 0; s < result.sequence.steps.size(); ++s) {
-    nlohmann::json step = {{"step", s + 1}};
+  const std::vector<PlanStep>& steps = execution.plan.steps;
+  for (std::size_t s = 0; s < steps.size(); ++s) {
+    nlohmann::json step = {{"step", s + 1}, {"duration_s", numberJson(steps[s].duration_s)}};
+    if (steps[s].split) step["split"] = true;
     for (std::size_t r = 0; r < cell.robots.size(); ++r) {
-      const int a = result.sequence.steps[s].action[r];
-      step[cell.robots[r].name] = a < 0 ? nlohmann::json(nullptr) : actionJson(request, result, a, static_cast<int>(r));
+      const auto& action = steps[s].arms[r];
+      step[cell.robots[r].name] = action ? actionJson(request, *action, static_cast<int>(r)) : nlohmann::json(nullptr);
     }
     sequence.push_back(std::move(step));
   }
@@ -117,10 +98,16 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
                           {"collision_checks", result.tasks.collision_checks},
                           {"total_time_s", numberJson(result.total_time_s)},
                           {"planner", result.planner}};
-  if (result.solved()) {
+  if (result.tasks.solved()) {
     stats["scheduler"] = result.sequence.scheduler;
     stats["scheduler_optimal"] = result.sequence.optimal;
+    stats["execution"] = {{"segments_s", numberJson(execution.stats.segments_s)},
+                          {"timing_s", numberJson(execution.stats.timing_s)},
+                          {"coordination_s", numberJson(execution.stats.coordination_s)},
+                          {"split_steps", execution.stats.split_steps},
+                          {"collision_checks", execution.stats.checks}};
   }
+  if (result.solved()) stats["sequence_duration_s"] = numberJson(result.sequenceDuration());
   return {{"solved", result.solved()},
           {"unsolved", std::move(unsolved)},
           {"graph", {{"nodes", std::move(nodes)}, {"arcs", std::move(arcs)}}},
@@ -164,7 +151,7 @@ nlohmann::json sequenceRows(const nlohmann::json& result) {
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& step : result["sequence"]) {
     for (const auto& [robot, action] : step.items()) {
-      if (robot == "step" || action.is_null()) continue;
+      if (robot == "step" || robot == "duration_s" || robot == "split" || action.is_null()) continue;
       double duration = 0.0;
       std::size_t points = 0;
       for (const auto& segment : action["trajectory"]["segments"]) {

@@ -11,10 +11,13 @@
 #include "api/reachability_writer.h"
 #include "api/request_error.h"
 #include "api/request_reader.h"
+#include "api/result_reader.h"
 #include "api/result_writer.h"
+#include "api/strict_json.h"
 #include "planning/plan_solver.h"
 #include "planning/reach/reachability.h"
 #include "planning/robot/builtin_cells.h"
+#include "planning/verify/plan_checker.h"
 
 namespace reachgraph::cli {
 
@@ -87,6 +90,37 @@ int runPlan(const std::string& path, const PlanCommandOptions& options, std::ost
   else if (options.format == "csv") out << api::sequenceCsv(document);
   else out << document.dump(2) << "\n";
   return kExitOk;
+}
+
+int runVerify(const std::string& request_path, const std::string& result_path, std::ostream& out,
+              std::ostream& err) {
+  const auto read = readRequest("verify", request_path, out, err);
+  if (!read) return kExitBadRequest;
+  ExecutablePlan plan;
+  try {
+    const nlohmann::json result = api::parseStrictJson(readInput(result_path));
+    plan = api::readExecutablePlan(result, read->request);
+  } catch (const api::RequestError& error) {
+    out << api::problemJson(error).dump(2) << "\n";
+    err << "reachgraph verify: " << result_path << ": " << error.what() << "\n";
+    return kExitBadRequest;
+  }
+  const PlanCheckReport report = checkPlan(read->request, plan);
+  for (const PlanViolation& v : report.violations) {
+    out << (v.step > 0 ? "step " + std::to_string(v.step) : std::string("plan")) << (v.robot.empty() ? "" : " " + v.robot)
+        << " t=" << v.t << " s";
+    if (v.until > v.t) out << " to " << v.until << " s";
+    out << ": " << v.kind << ": " << v.message;
+    if (!v.objects.empty()) {
+      out << " (";
+      for (std::size_t i = 0; i < v.objects.size(); ++i) out << (i ? ", " : "") << v.objects[i];
+      out << ")";
+    }
+    out << "\n";
+  }
+  out << (report.ok() ? "ok" : "FAILED") << ": " << plan.steps.size() << " steps, " << plan.duration() << " s, "
+      << report.collision_checks << " collision checks, " << report.violations.size() << " violations\n";
+  return report.ok() ? kExitOk : kExitViolations;
 }
 
 }  // namespace reachgraph::cli

@@ -10,6 +10,7 @@ enum ExitStatus : int {
   kExitOk = 0,
   kExitInternal = 1,    ///< an internal failure or the time limit
   kExitBadRequest = 2,  ///< the request breaks the contract; the errors were printed
+  kExitViolations = 3,  ///< `verify`: the plan would go wrong in the cell
 };
 
 /// `reachgraph cells [NAME] [--urdf]`: the built-in cells as JSON, or one
@@ -27,6 +28,11 @@ struct PlanCommandOptions {
   std::string format = "json";
 };
 int runPlan(const std::string& path, const PlanCommandOptions& options, std::ostream& out, std::ostream& err);
+
+/// `reachgraph verify REQUEST RESULT`: replays the result's sequence over
+/// the request's scene (checkPlan) and prints each violation with its step,
+/// arm, time and objects, then a summary line.
+int runVerify(const std::string& request_path, const std::string& result_path, std::ostream& out, std::ostream& err);
 
 /// The bytes of a file, or of standard input for "-". Throws std::runtime_error.
 std::string readInput(const std::string& path);

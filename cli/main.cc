@@ -29,6 +29,11 @@ int main(int argc, char** argv) {
   plan->add_option("--format", plan_options.format, "json (default), dot (the graph) or csv (the sequence)")
       ->check(CLI::IsMember({"json", "dot", "csv"}));
 
+  CLI::App* verify = app.add_subcommand("verify", "replay a result over its request's scene and report what would go wrong");
+  std::string verify_request, verify_result;
+  verify->add_option("REQUEST", verify_request, "the plan request (JSON)")->required();
+  verify->add_option("RESULT", verify_result, "a result document for it (JSON), or - for standard input")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -37,6 +42,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("cells")) return runCells(cell_name, with_urdf, std::cout, std::cerr);
     if (app.got_subcommand("check")) return runCheck(check_file, std::cout, std::cerr);
+    if (app.got_subcommand("verify")) return runVerify(verify_request, verify_result, std::cout, std::cerr);
     if (app.got_subcommand("plan")) return runPlan(plan_file, plan_options, std::cout, std::cerr);
   } catch (const std::exception& error) {
     std::cerr << "reachgraph: " << error.what() << "\n";

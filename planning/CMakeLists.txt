@@ -21,9 +21,15 @@ add_library(reachgraph_planning
   motion/rrt_connect_planner.cc
   motion/min_removal_planner.cc
   motion/motion_planner.cc
+  motion/free_motion.cc
   task/task_graph.cc
   task/task_planner.cc
   task/task_distribution.cc
+  execution/trajectory.cc
+  execution/time_parameterization.cc
+  execution/arm_coordination.cc
+  execution/executable_plan_builder.cc
+  verify/plan_checker.cc
   plan_solver.cc
 )
 target_include_directories(reachgraph_planning PUBLIC ${PROJECT_SOURCE_DIR})

@@ -37,6 +37,14 @@ struct PlanRequest {
   std::vector<Target> targets;
   PlanOptions options;
 
+  /// Where robot `robot` releases removed objects: the options' pose for it,
+  /// else the cell's.
+  Pose disposalPose(int robot) const {
+    const RobotModel& model = cell->robots.at(static_cast<std::size_t>(robot));
+    const auto option = options.disposal.find(model.name);
+    return option != options.disposal.end() ? option->second : model.X_W_disposal;
+  }
+
   /// The index of the object with this id in `objects`, or -1.
   int objectIndex(const std::string& id) const {
     for (std::size_t i = 0; i < objects.size(); ++i)

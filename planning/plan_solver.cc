@@ -35,7 +35,11 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
   result.tasks = planTasks(query, *planner, robots, termination);
   for (const TargetOutcome& target : result.tasks.targets)
     if (!target.solved && target.reason == "time_limit") result.timed_out = true;
-  if (result.solved()) result.sequence = distributeTasks(result.tasks, robots);
+  if (result.tasks.solved()) {
+    result.sequence = distributeTasks(result.tasks, robots);
+    result.execution = buildExecutablePlan(request, world, result.tasks, result.sequence, termination);
+    if (result.execution.reason == "time_limit") result.timed_out = true;
+  }
   result.total_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }

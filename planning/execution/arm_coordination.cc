@@ -1,0 +1,85 @@
+#include "planning/execution/arm_coordination.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <tuple>
+
+namespace reachgraph {
+
+ArmMotion ArmMotion::still(const Eigen::VectorXd& q, std::optional<HeldObject> held) {
+  return ArmMotion({TrajectoryPoint{0.0, q}}, std::move(held), 0.0);
+}
+
+ArmMotion::ArmMotion(std::vector<TrajectoryPoint> points, std::optional<HeldObject> held, double held_from,
+                     double held_until)
+    : points_(std::move(points)), held_(std::move(held)), held_from_(held_from), held_until_(held_until) {
+  if (points_.empty()) throw std::invalid_argument("ArmMotion without points");
+}
+
+Eigen::VectorXd ArmMotion::at(double t, double delay) const {
+  const double local = t - delay;
+  if (local <= points_.front().t) return points_.front().q;
+  if (local >= points_.back().t) return points_.back().q;
+  const auto after = std::upper_bound(points_.begin(), points_.end(), local,
+                                      [](double value, const TrajectoryPoint& p) { return value < p.t; });
+  const TrajectoryPoint& b = *after;
+  const TrajectoryPoint& a = *(after - 1);
+  const double span = b.t - a.t;
+  if (span <= 0.0) return b.q;
+  return a.q + (b.q - a.q) * ((local - a.t) / span);
+}
+
+std::optional<HeldObject> ArmMotion::heldAt(double t, double delay) const {
+  const double local = t - delay;
+  if (!held_ || local < held_from_ || local >= held_until_) return std::nullopt;
+  return held_;
+}
+
+bool armsStayApart(const CollisionWorld& world, const ArmMotion& arm0, double delay0, const ArmMotion& arm1,
+                   double delay1, double resolution_s, long* checks) {
+  const double end = std::max(arm0.duration() + delay0, arm1.duration() + delay1);
+  const int samples = std::max(1, static_cast<int>(std::ceil(end / resolution_s)));
+  for (int k = 0; k <= samples; ++k) {
+    const double t = end * k / samples;
+    ++*checks;
+    if (world.robotsCollide(arm0.at(t, delay0), arm1.at(t, delay1), arm0.heldAt(t, delay0), arm1.heldAt(t, delay1)))
+      return false;
+  }
+  return true;
+}
+
+Coordination coordinateArms(const CollisionWorld& world, const ArmMotion& arm0, const ArmMotion& arm1,
+                            const CoordinationOptions& options) {
+  Coordination out;
+  const double fine = options.joint_resolution / options.max_joint_speed;
+  const double coarse = 8.0 * fine;
+  // (step length, delay, delayed robot): every timing worth trying, shortest first.
+  std::vector<std::tuple<double, double, int>> candidates = {
+      {std::max(arm0.duration(), arm1.duration()), 0.0, -1}};
+  const ArmMotion* arms[2] = {&arm0, &arm1};
+  for (int delayed = 0; delayed < 2; ++delayed) {
+    const ArmMotion& late = *arms[delayed];
+    const ArmMotion& other = *arms[1 - delayed];
+    if (!late.moves() || !other.moves()) continue;  // a still arm gains nothing from waiting
+    for (int k = 1; k * options.delay_step_s < other.duration(); ++k) {
+      const double delay = k * options.delay_step_s;
+      candidates.emplace_back(std::max(other.duration(), late.duration() + delay), delay, delayed);
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end());
+  for (const auto& [duration, delay, delayed] : candidates) {
+    const double delay0 = delayed == 0 ? delay : 0.0;
+    const double delay1 = delayed == 1 ? delay : 0.0;
+    if (!armsStayApart(world, arm0, delay0, arm1, delay1, coarse, &out.checks)) continue;
+    if (!armsStayApart(world, arm0, delay0, arm1, delay1, fine, &out.checks)) continue;
+    out.feasible = true;
+    out.delayed = delayed;
+    out.delay_s = delay;
+    out.duration_s = duration;
+    return out;
+  }
+  return out;
+}
+
+}  // namespace reachgraph

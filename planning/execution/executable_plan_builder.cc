@@ -1,0 +1,305 @@
+#include "planning/execution/executable_plan_builder.h"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+#include "planning/kinematics/inverse_kinematics.h"
+#include "planning/motion/free_motion.h"
+
+namespace reachgraph {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+struct ArmState {
+  Eigen::VectorXd q;
+  std::optional<HeldObject> held;  // a target it grasped
+};
+
+// An action in space, before it is timed.
+struct ActionWaypoints {
+  std::vector<std::pair<SegmentKind, std::vector<Eigen::VectorXd>>> segments;
+  HeldObject held;
+};
+
+// An action timed from t = 0, with what its arm holds when.
+struct TimedAction {
+  ArmAction action;
+  HeldObject held;
+  double held_from = 0.0;
+  double held_until = std::numeric_limits<double>::infinity();
+
+  std::vector<TrajectoryPoint> points() const {
+    std::vector<TrajectoryPoint> all;
+    for (const TrajectorySegment& segment : action.segments)
+      all.insert(all.end(), segment.points.begin(), segment.points.end());
+    return all;
+  }
+  ArmMotion motion() const { return ArmMotion(points(), held, held_from, held_until); }
+  void delay(double seconds) {
+    for (TrajectorySegment& segment : action.segments)
+      for (TrajectoryPoint& point : segment.points) point.t += seconds;
+  }
+};
+
+class Builder {
+ public:
+  Builder(const PlanRequest& request, const CollisionWorld& world, const TaskPlan& tasks,
+          const Termination& termination, const ExecutionOptions& options, ExecutionOutcome* out)
+      : request_(request), cell_(*request.cell), world_(world), tasks_(tasks), termination_(termination),
+        options_(options), out_(out), present_(world.objectCount()) {
+    options_.coordination.max_joint_speed = 0.0;
+    for (int i = 0; i < world.objectCount(); ++i)
+      if (world.object(i).movable) present_.insert(i);
+    for (std::size_t r = 0; r < cell_.robots.size(); ++r) {
+      const RobotModel& model = cell_.robots[r];
+      arms_.push_back({model.home, std::nullopt});
+      ik_.push_back(makeInverseKinematics(model.chain));
+      limits_.push_back(jointLimitsOf(model));
+      options_.coordination.max_joint_speed =
+          std::max(options_.coordination.max_joint_speed, limits_.back().velocity.maxCoeff());
+    }
+  }
+
+  bool run(const TaskSequence& sequence) {
+    for (const TaskStep& step : sequence.steps) {
+      if (termination_.shouldStop()) return fail(-1, "time_limit", "the time limit came while making the plan executable");
+      if (!runStep(step)) return false;
+    }
+    return true;
+  }
+
+ private:
+  bool fail(int object, const std::string& reason, const std::string& detail) {
+    out_->failed_object = object;
+    out_->reason = reason;
+    out_->detail = detail;
+    return false;
+  }
+
+  const std::string& idOf(int object) const { return world_.object(object).id; }
+
+  std::optional<ActionWaypoints> waypoints(int robot, const TaskAction& action) {
+    const RobotModel& model = cell_.robots[robot];
+    const TaskNode& node = tasks_.graph.nodes()[tasks_.graph.nodeOf(action.object)];
+    const MotionResult& motion = node.motion[robot];
+    if (motion.path.empty() || motion.lift.empty()) throw std::logic_error("an action without its path");
+    if ((motion.path.front() - arms_[robot].q).cwiseAbs().maxCoeff() > 1e-9)
+      throw std::logic_error("an action planned from another start than where its arm is");
+    ActionWaypoints out;
+    const auto pre = motion.path.begin() + motion.approach_start;
+    out.segments.emplace_back(SegmentKind::kApproach, std::vector<Eigen::VectorXd>(motion.path.begin(), pre + 1));
+    out.segments.emplace_back(SegmentKind::kGrasp, std::vector<Eigen::VectorXd>(pre, motion.path.end()));
+    out.segments.emplace_back(SegmentKind::kLift, motion.lift);
+    const Pose X_WT = model.X_WB * model.chain.tipPose(motion.path.back());
+    out.held = HeldObject{action.object, X_WT.inverse() * world_.object(action.object).X_WO};
+    if (action.grasp_target) return out;
+
+    // Carry it to the disposal pose among what is still on the table (an
+    // object the other arm takes this step counts as there), then go home.
+    ObjectSet around = present_;
+    around.erase(action.object);
+    FreeMotionRequest transport;
+    transport.robot = robot;
+    transport.start = motion.lift.back();
+    transport.goals = ik_[robot]->solve(model.X_WB.inverse() * request_.disposalPose(robot));
+    std::stable_sort(transport.goals.begin(), transport.goals.end(), [&](const auto& a, const auto& b) {
+      return (a - transport.start).cwiseAbs().maxCoeff() < (b - transport.start).cwiseAbs().maxCoeff();
+    });
+    transport.present = &around;
+    transport.held = out.held;
+    transport.seed = request_.options.seed ^ (static_cast<std::uint64_t>(action.object) << 8) ^ robot;
+    transport.seconds_per_goal = options_.free_motion_seconds;
+    const auto carried = planFreeMotion(world_, model, transport, termination_, &out_->stats.checks);
+    if (!carried) {
+      if (termination_.shouldStop()) return fail(action.object, "time_limit", "the time limit came"), std::nullopt;
+      fail(action.object, "no_transport",
+           model.name + " finds no clear way to its disposal pose carrying " + idOf(action.object));
+      return std::nullopt;
+    }
+    out.segments.emplace_back(SegmentKind::kTransport, carried->path);
+    out.segments.emplace_back(SegmentKind::kRelease, std::vector<Eigen::VectorXd>{carried->path.back()});
+    FreeMotionRequest retreat;
+    retreat.robot = robot;
+    retreat.start = carried->path.back();
+    retreat.goals = {model.home};
+    retreat.present = &around;
+    retreat.seed = transport.seed + 1;
+    retreat.seconds_per_goal = options_.free_motion_seconds;
+    const auto back = planFreeMotion(world_, model, retreat, termination_, &out_->stats.checks);
+    if (!back) {
+      if (termination_.shouldStop()) return fail(action.object, "time_limit", "the time limit came"), std::nullopt;
+      fail(action.object, "no_retreat", model.name + " finds no clear way home after releasing " + idOf(action.object));
+      return std::nullopt;
+    }
+    out.segments.emplace_back(SegmentKind::kRetreat, back->path);
+    return out;
+  }
+
+  TimedAction timed(int robot, int action_index, const ActionWaypoints& way) const {
+    const TaskAction& action = tasks_.actions[action_index];
+    const MotionResult& motion = tasks_.graph.nodes()[tasks_.graph.nodeOf(action.object)].motion[robot];
+    TimedAction out;
+    out.action.kind = action.grasp_target ? ActionKind::kGrasp : ActionKind::kRemove;
+    out.action.object = action.object;
+    out.action.grasp = motion.grasp;
+    out.action.obstacles_cleared = action.after[robot];
+    out.held = way.held;
+    double t = 0.0;
+    for (const auto& [kind, path] : way.segments) {
+      TrajectorySegment segment{kind, {}};
+      if (kind == SegmentKind::kRelease) {
+        segment.points = holdStill(path.front(), t, options_.gripper_seconds);
+      } else {
+        segment.points = timePath(path, limits_[robot], t, options_.sample_dt);
+        // The hand closes at the grasp before anything moves on.
+        if (kind == SegmentKind::kGrasp) segment.points.push_back({segment.points.back().t + options_.gripper_seconds, path.back()});
+      }
+      t = segment.points.back().t;
+      if (kind == SegmentKind::kGrasp) out.held_from = t;
+      if (kind == SegmentKind::kRelease) out.held_until = t;
+      out.action.segments.push_back(std::move(segment));
+    }
+    return out;
+  }
+
+  ArmMotion stillArm(int robot) const { return ArmMotion::still(arms_[robot].q, arms_[robot].held); }
+
+  // After `action` ran: where its arm stands, and what it holds.
+  ArmMotion endOf(const TimedAction& action) const {
+    const bool holds = action.action.kind == ActionKind::kGrasp;
+    return ArmMotion::still(action.action.segments.back().points.back().q,
+                            holds ? std::optional<HeldObject>(action.held) : std::nullopt);
+  }
+
+  bool apart(const ArmMotion& arm0, const ArmMotion& arm1) {
+    const double resolution = options_.coordination.joint_resolution / options_.coordination.max_joint_speed;
+    return armsStayApart(world_, arm0, 0.0, arm1, 0.0, resolution, &out_->stats.checks);
+  }
+
+  void finish(const TimedAction& timed, int robot) {
+    present_.erase(timed.action.object);
+    arms_[robot].q = timed.action.segments.back().points.back().q;
+    if (timed.action.kind == ActionKind::kGrasp) arms_[robot].held = timed.held;
+  }
+
+  PlanStep stepWith(std::vector<std::pair<int, const TimedAction*>> acting, double duration, bool split) const {
+    PlanStep step;
+    step.arms.resize(cell_.robots.size());
+    for (const auto& [robot, action] : acting) step.arms[robot] = action->action;
+    step.duration_s = duration;
+    step.split = split;
+    return step;
+  }
+
+  bool runStep(const TaskStep& step) {
+    const int robots = static_cast<int>(cell_.robots.size());
+    std::vector<std::optional<TimedAction>> actions(robots);
+    for (int r = 0; r < robots; ++r) {
+      const int a = step.action[r];
+      if (a < 0) continue;
+      auto started = Clock::now();
+      const auto way = waypoints(r, tasks_.actions[a]);
+      out_->stats.segments_s += secondsSince(started);
+      if (!way) return false;
+      started = Clock::now();
+      actions[r] = timed(r, a, *way);
+      out_->stats.timing_s += secondsSince(started);
+    }
+    const auto started = Clock::now();
+    const bool ok = robots == 2 ? coordinate(&actions) : placeAlone(&actions);
+    out_->stats.coordination_s += secondsSince(started);
+    return ok;
+  }
+
+  bool placeAlone(std::vector<std::optional<TimedAction>>* actions) {
+    for (std::size_t r = 0; r < actions->size(); ++r) {
+      if (!(*actions)[r]) continue;
+      const TimedAction& action = *(*actions)[r];
+      out_->plan.steps.push_back(stepWith({{static_cast<int>(r), &action}}, action.action.endTime(), false));
+      finish(action, static_cast<int>(r));
+    }
+    return true;
+  }
+
+  bool coordinate(std::vector<std::optional<TimedAction>>* actions) {
+    auto& first = (*actions)[0];
+    auto& second = (*actions)[1];
+    if (!first && !second) return true;
+    if (first && second) {
+      const Coordination timing = coordinateArms(world_, first->motion(), second->motion(), options_.coordination);
+      out_->stats.checks += timing.checks;
+      if (timing.feasible) {
+        if (timing.delayed >= 0) (*actions)[timing.delayed]->delay(timing.delay_s);
+        out_->plan.steps.push_back(stepWith({{0, &*first}, {1, &*second}}, timing.duration_s, false));
+        finish(*first, 0);
+        finish(*second, 1);
+        return true;
+      }
+      // No timing keeps them apart: one after the other, in the order that works.
+      for (const int lead : {0, 1}) {
+        const TimedAction& a = *(*actions)[lead];
+        const TimedAction& b = *(*actions)[1 - lead];
+        const ArmMotion a_moving = a.motion(), b_moving = b.motion(), a_done = endOf(a), b_waiting = stillArm(1 - lead);
+        const bool a_clear = lead == 0 ? apart(a_moving, b_waiting) : apart(b_waiting, a_moving);
+        const bool b_clear = a_clear && (lead == 0 ? apart(a_done, b_moving) : apart(b_moving, a_done));
+        if (!b_clear) continue;
+        out_->plan.steps.push_back(stepWith({{lead, &a}}, a.action.endTime(), true));
+        out_->plan.steps.push_back(stepWith({{1 - lead, &b}}, b.action.endTime(), true));
+        ++out_->stats.split_steps;
+        finish(a, lead);
+        finish(b, 1 - lead);
+        return true;
+      }
+      return fail(first->action.object, "arm_conflict",
+                  "no timing or order of " + cell_.robots[0].name + " taking " + idOf(first->action.object) +
+                      " and " + cell_.robots[1].name + " taking " + idOf(second->action.object) +
+                      " keeps the arms apart");
+    }
+    const int mover = first ? 0 : 1;
+    const TimedAction& action = first ? *first : *second;
+    const ArmMotion moving = action.motion(), waiting = stillArm(1 - mover);
+    if (!(mover == 0 ? apart(moving, waiting) : apart(waiting, moving))) {
+      return fail(action.action.object, "arm_conflict",
+                  cell_.robots[mover].name + " taking " + idOf(action.action.object) + " runs into " +
+                      cell_.robots[1 - mover].name + " standing still");
+    }
+    out_->plan.steps.push_back(stepWith({{mover, &action}}, action.action.endTime(), false));
+    finish(action, mover);
+    return true;
+  }
+
+  const PlanRequest& request_;
+  const Cell& cell_;
+  const CollisionWorld& world_;
+  const TaskPlan& tasks_;
+  const Termination& termination_;
+  ExecutionOptions options_;
+  ExecutionOutcome* out_;
+  ObjectSet present_;
+  std::vector<ArmState> arms_;
+  std::vector<std::unique_ptr<InverseKinematics>> ik_;
+  std::vector<JointLimits> limits_;
+};
+
+}  // namespace
+
+ExecutionOutcome buildExecutablePlan(const PlanRequest& request, const CollisionWorld& world,
+                                     const TaskPlan& tasks, const TaskSequence& sequence,
+                                     const Termination& termination, const ExecutionOptions& options) {
+  ExecutionOutcome out;
+  Builder builder(request, world, tasks, termination, options, &out);
+  out.executable = builder.run(sequence);
+  if (!out.executable) out.plan.steps.clear();
+  return out;
+}
+
+}  // namespace reachgraph

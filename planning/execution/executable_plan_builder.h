@@ -1,0 +1,56 @@
+#pragma once
+
+#include <string>
+
+#include "planning/collision/collision_world.h"
+#include "planning/execution/arm_coordination.h"
+#include "planning/execution/time_parameterization.h"
+#include "planning/execution/trajectory.h"
+#include "planning/motion/termination.h"
+#include "planning/plan_request.h"
+#include "planning/task/task_distribution.h"
+#include "planning/task/task_planner.h"
+
+namespace reachgraph {
+
+struct ExecutionOptions {
+  double gripper_seconds = 0.5;      ///< closing on a grasp, opening at the disposal pose
+  double sample_dt = kSampleInterval;
+  double free_motion_seconds = 1.0;  ///< per goal, for a transport or retreat path
+  CoordinationOptions coordination;
+};
+
+/// Where the time of making a plan executable went.
+struct ExecutionStats {
+  double segments_s = 0.0;      ///< transport and retreat paths, disposal IK
+  double timing_s = 0.0;        ///< time parameterisation
+  double coordination_s = 0.0;  ///< the arms against each other
+  int split_steps = 0;          ///< scheduled steps that had to run as two
+  long checks = 0;
+};
+
+struct ExecutionOutcome {
+  ExecutablePlan plan;
+  bool executable = false;
+  /// When not executable: the object whose action failed, and why:
+  /// "no_transport" (no clear way to the disposal pose with it in hand),
+  /// "no_retreat", "arm_conflict" (no timing or order keeps the arms
+  /// apart) or "time_limit".
+  int failed_object = -1;
+  std::string reason;
+  std::string detail;  ///< a sentence for people
+  ExecutionStats stats;
+};
+
+/// Turns the task sequence into what a cell runs. Each action becomes its
+/// segments: approach and grasp (the planner's path), lift (straight up,
+/// object in hand), and for a removal transport to the arm's disposal pose,
+/// release and retreat home; the transport and retreat touch nothing still
+/// on the table. Every segment is timed within the arm's limits. In a step
+/// where both arms act they are coordinated (see coordinateArms), else the
+/// step runs as two; a still arm is checked against the one that moves.
+ExecutionOutcome buildExecutablePlan(const PlanRequest& request, const CollisionWorld& world,
+                                     const TaskPlan& tasks, const TaskSequence& sequence,
+                                     const Termination& termination, const ExecutionOptions& options = {});
+
+}  // namespace reachgraph

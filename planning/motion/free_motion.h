@@ -1,0 +1,41 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/collision/collision_world.h"
+#include "planning/motion/termination.h"
+#include "planning/robot/robot_model.h"
+
+namespace reachgraph {
+
+/// A motion that must touch nothing: the transport with an object in hand
+/// and the retreat, which run among the objects still on the table.
+struct FreeMotionRequest {
+  int robot = 0;
+  Eigen::VectorXd start;
+  std::vector<Eigen::VectorXd> goals;  ///< any will do; tried in this order
+  const ObjectSet* present = nullptr;  ///< objects on the table; nullptr: all
+  std::optional<HeldObject> held;      ///< carried in the hand, checked with the arm
+  std::uint64_t seed = 0;
+  double seconds_per_goal = 1.0;
+};
+
+struct FreeMotion {
+  std::vector<Eigen::VectorXd> path;  ///< start ... the goal reached, checked at kDenseResolution
+  int goal = -1;                      ///< index into the request's goals
+};
+
+/// A path from the start to one of the goals that touches no fixed or
+/// present object, not the arm itself, and (with `held`) nothing with the
+/// held object either: a straight line when one is clear, else OMPL
+/// RRT-Connect, shortened. nullopt when the start or every goal is in
+/// collision, or no path came in time.
+std::optional<FreeMotion> planFreeMotion(const CollisionWorld& world, const RobotModel& model,
+                                         const FreeMotionRequest& request, const Termination& termination,
+                                         long* checks);
+
+}  // namespace reachgraph

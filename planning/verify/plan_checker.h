@@ -1,0 +1,58 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "planning/execution/trajectory.h"
+#include "planning/plan_request.h"
+
+namespace reachgraph {
+
+/// One thing wrong with a plan: where (step, robot, time from the step's
+/// start), what kind, and the objects involved.
+struct PlanViolation {
+  int step = 0;           ///< 1-based; 0: the plan as a whole
+  std::string robot;      ///< empty when it concerns no arm or both
+  double t = 0.0;         ///< first moment it happens, from the step's start
+  double until = 0.0;     ///< last moment it was seen (the same for an instant)
+  /// "fixed", "self", "object", "grasped_object", "arms", "joint_limit",
+  /// "velocity_limit", "acceleration_limit", "not_at_rest", "discontinuity",
+  /// "malformed", "absent_object", "not_a_target", "wrong_robot",
+  /// "wrong_grasp", "wrong_disposal", "step_duration", "target_not_held".
+  std::string kind;
+  std::vector<std::string> objects;
+  std::string message;
+};
+
+struct PlanCheckOptions {
+  double joint_resolution = 0.01;  ///< rad of any joint between collision checks, at most
+  double tool_resolution = 0.01;   ///< m of tool (TCP) motion between collision checks, at most
+  double pose_tolerance = 1e-3;    ///< m (and 10× that in rad) between a grasp or release and its pose
+  double limit_tolerance = 1e-6;   ///< relative slack on velocity and acceleration limits
+};
+
+struct PlanCheckReport {
+  std::vector<PlanViolation> violations;
+  long collision_checks = 0;
+  bool ok() const { return violations.empty(); }
+};
+
+/// Replays `plan` over the request's scene and reports everything that
+/// would go wrong in the cell. Objects are on the table until lifted
+/// (kLiftOffHeight above where they were grasped), then move with the hand
+/// that lifted them, and are gone once released; a target stays in its
+/// hand. Between trajectory points the arms move as a controller servoing
+/// through them moves them, linearly in time; that motion is checked for
+/// collisions at `options`' resolution: the arm (and what it holds) against
+/// fixed objects, itself and the objects on the table (only the hand may
+/// touch the object it grasps, and only on the grasp and lift), and the two
+/// arms against each other. Also checks joint positions, velocities and
+/// accelerations (from the points by finite differences) against the
+/// limits, that each action starts where its arm stands and starts and ends
+/// at rest, that each grasp is the object's grasp it names, each release is
+/// at the arm's disposal pose, and that every target ends in a hand.
+/// Shares with the planners only the collision world and the kinematics.
+PlanCheckReport checkPlan(const PlanRequest& request, const ExecutablePlan& plan,
+                          const PlanCheckOptions& options = {});
+
+}  // namespace reachgraph

@@ -8,6 +8,7 @@ add_library(reachgraph_api
   request_reader.cc
   result_writer.cc
   result_reader.cc
+  urscript_writer.cc
   scene_json.cc
   strict_json.cc
 )

@@ -13,6 +13,7 @@
 #include "api/request_reader.h"
 #include "api/result_reader.h"
 #include "api/result_writer.h"
+#include "api/urscript_writer.h"
 #include "api/strict_json.h"
 #include "planning/plan_solver.h"
 #include "planning/reach/reachability.h"
@@ -86,6 +87,16 @@ int runPlan(const std::string& path, const PlanCommandOptions& options, std::ost
     return kExitInternal;
   }
   const nlohmann::json document = api::resultJson(request, result);
+  if (!options.urscript.empty()) {
+    const auto program = api::urscriptProgram(document, options.urscript);
+    if (!program) {
+      err << "reachgraph plan: the cell has no robot named '" << options.urscript << "'\n";
+      return kExitBadRequest;
+    }
+    if (!result.solved()) err << "reachgraph plan: the plan is not solved; the program does nothing\n";
+    out << *program;
+    return kExitOk;
+  }
   if (options.format == "dot") out << api::graphDot(document["graph"]);
   else if (options.format == "csv") out << api::sequenceCsv(document);
   else out << document.dump(2) << "\n";

@@ -26,6 +26,7 @@ struct PlanCommandOptions {
   std::string planner;  ///< "", "min_removal" or "rrt_connect"
   long long seed = -1;  ///< < 0: the request's
   std::string format = "json";
+  std::string urscript;  ///< a robot's name: print its URScript program instead
 };
 int runPlan(const std::string& path, const PlanCommandOptions& options, std::ostream& out, std::ostream& err);
 

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   plan->add_option("--seed", plan_options.seed, "overrides options.seed")->check(CLI::NonNegativeNumber);
   plan->add_option("--format", plan_options.format, "json (default), dot (the graph) or csv (the sequence)")
       ->check(CLI::IsMember({"json", "dot", "csv"}));
+  plan->add_option("--urscript", plan_options.urscript, "print ROBOT's URScript program instead (e.g. R1)");
 
   CLI::App* verify = app.add_subcommand("verify", "replay a result over its request's scene and report what would go wrong");
   std::string verify_request, verify_result;

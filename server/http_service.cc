@@ -20,6 +20,7 @@
 #include "api/request_error.h"
 #include "api/request_reader.h"
 #include "api/result_writer.h"
+#include "api/urscript_writer.h"
 #include "planning/robot/builtin_cells.h"
 #include "server/job_store.h"
 #include "server/openapi_document.h"
@@ -342,12 +343,27 @@ void HttpService::Impl::routes() {
     if (format == "csv") return response.set_content(api::sequenceCsv(*result), "text/csv");
     response.set_content(json{{"rows", api::sequenceRows(*result)}}.dump(), "application/json");
   });
+  http.Get(R"(/v1/plans/([0-9a-f]{32})/urscript)", [this, resultOf](const httplib::Request& request, httplib::Response& response) {
+    if (!request.has_param("robot") || request.get_param_value("robot").empty()) {
+      return sendProblem(response, 400, "bad-query", "Bad robot", "robot is required: the arm whose program to send");
+    }
+    const std::string robot = request.get_param_value("robot");
+    const auto result = resultOf(request, response);
+    if (!result) return;
+    if (!result->value("solved", false)) {
+      return sendProblem(response, 409, "unsolved", "Plan not solved", "the plan is not solved: there is no program to run");
+    }
+    const auto program = api::urscriptProgram(*result, robot);
+    if (!program) return sendProblem(response, 400, "bad-query", "Bad robot", "the plan has no robot named " + robot);
+    response.set_content(*program, "text/plain; charset=utf-8");
+  });
   // A known route with the wrong method: 405 and what is allowed.
   const std::vector<std::pair<std::string, std::set<std::string>>> known = {
       {"/v1/plans", {"GET", "POST"}},
       {R"(/v1/plans/[0-9a-f]{32})", {"GET", "DELETE"}},
       {R"(/v1/plans/[0-9a-f]{32}/graph)", {"GET"}},
       {R"(/v1/plans/[0-9a-f]{32}/sequence)", {"GET"}},
+      {R"(/v1/plans/[0-9a-f]{32}/urscript)", {"GET"}},
       {"/v1/validate", {"POST"}},
       {"/v1/cells", {"GET"}},
       {R"(/v1/cells/[A-Za-z0-9_.-]{1,64})", {"GET"}},

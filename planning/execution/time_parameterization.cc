@@ -62,9 +62,10 @@ std::vector<TrajectoryPoint> timePath(const std::vector<Eigen::VectorXd>& path, 
   }
   std::vector<TrajectoryPoint> points{{t0, path.front()}};
   for (std::size_t i = 1; i < path.size(); ++i) {
+    if (path[i].size() != limits.velocity.size() || path[0].size() != limits.velocity.size())
+      throw std::invalid_argument("timePath: waypoint of the wrong size");
     const Eigen::VectorXd a = points.back().q;
     const Eigen::VectorXd delta = path[i] - a;
-    if (delta.size() != limits.velocity.size()) throw std::invalid_argument("timePath: waypoint of the wrong size");
     // The joint that needs longest sets the pace; the others follow in step.
     double v_max = std::numeric_limits<double>::infinity();
     double a_max = std::numeric_limits<double>::infinity();

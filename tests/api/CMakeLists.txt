@@ -3,6 +3,7 @@ reachgraph_add_tests(reachgraph_api_tests
   request_reader_test.cc
   writers_test.cc
   plan_end_to_end_test.cc
+  plan_verify_test.cc
 )
 target_link_libraries(reachgraph_api_tests PRIVATE reachgraph_api)
 target_compile_definitions(reachgraph_api_tests PRIVATE REACHGRAPH_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -80,5 +80,28 @@ expect "plan {}" 2 $? "$work/out" '"/targets"'
 "$reachgraph" plan "$examples/experiment1.json" --planner fastest >"$work/out" 2>"$work/err"
 expect "plan --planner unknown" 2 $?
 
+# verify: a plan the planner made passes; the same plan over another scene,
+# or a broken document, does not.
+for scene in experiment1 experiment2; do
+  "$reachgraph" verify "$examples/$scene.json" "$work/plan-$scene.json" >"$work/out" 2>"$work/err"
+  expect "verify $scene" 0 $? "$work/out" '^ok: 2 steps' "$work/out" ' 0 violations'
+done
+"$reachgraph" verify "$examples/experiment1.json" "$work/plan-rrt.json" >"$work/out" 2>"$work/err"
+expect "verify rrt_connect's plan" 0 $? "$work/out" '^ok:'
+"$reachgraph" verify "$examples/experiment2.json" "$work/plan-experiment1.json" >"$work/out" 2>"$work/err"
+expect "verify a plan over another scene" 3 $? "$work/out" '^step 1 R2 t=' "$work/out" '^FAILED:'
+sed 's/"kind": "transport"/"kind": "fly"/' "$work/plan-experiment1.json" >"$work/broken.json"
+"$reachgraph" verify "$examples/experiment1.json" "$work/broken.json" >"$work/out" 2>"$work/err"
+expect "verify a broken result" 2 $? "$work/out" '/trajectory/segments/3/kind'
+"$reachgraph" verify "$examples/experiment1.json" - <"$work/plan-experiment1.json" >"$work/out" 2>"$work/err"
+expect "verify from standard input" 0 $? "$work/out" '^ok:'
+
+# URScript for one arm.
+"$reachgraph" plan "$examples/experiment1.json" --urscript R1 >"$work/r1.script" 2>"$work/err"
+expect "plan --urscript R1" 0 $? "$work/r1.script" '^def reachgraph_R1():' "$work/r1.script" 'servoj(\[' \
+  "$work/r1.script" '# grasp O' "$work/r1.script" '^reachgraph_R1()$'
+"$reachgraph" plan "$examples/experiment1.json" --urscript R9 >"$work/out" 2>"$work/err"
+expect "plan --urscript unknown robot" 2 $? "$work/err" "no robot named 'R9'"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" = 0 ]

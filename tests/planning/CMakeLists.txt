@@ -10,5 +10,7 @@ reachgraph_add_tests(reachgraph_planning_tests
   motion_planner_test.cc
   task_planner_test.cc
   task_distribution_test.cc
+  time_parameterization_test.cc
+  arm_coordination_test.cc
 )
 target_link_libraries(reachgraph_planning_tests PRIVATE fcl)

@@ -71,6 +71,11 @@ fi
 check "sequence csv header" "$(body_has 'step,robot,action,object')"
 [ "$(status GET "/v1/plans/$id/sequence")" = 200 ]; check "sequence json" $?
 check "sequence json rows" "$(body_has '"rows"')"
+[ "$(status GET "/v1/plans/$id/urscript?robot=R1")" = 200 ]; check "urscript R1" $?
+check "urscript R1: a program" "$(body_has 'def reachgraph_R1():')"
+[ "$(status GET "/v1/plans/$id/urscript")" = 400 ]; check "urscript without robot 400" $?
+check "urscript without robot: says so" "$(body_has 'robot is required')"
+[ "$(status GET "/v1/plans/$id/urscript?robot=R9")" = 400 ]; check "urscript unknown robot 400" $?
 code=$(curl -s -o "$work/body" -D "$work/headers" -w "%{http_code}" -X POST --data "" "http://127.0.0.1:$port/v1/plans/$id")
 [ "$code" = 405 ]; check "wrong method 405" $? "got $code"
 grep -qi '^Allow: DELETE, GET' "$work/headers"; check "405 names what is allowed" $?

@@ -1,0 +1,277 @@
+#include <algorithm>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <catch2/catch.hpp>
+
+#include "api/request_error.h"
+#include "api/request_reader.h"
+#include "api/result_reader.h"
+#include "api/result_writer.h"
+#include "api/urscript_writer.h"
+#include "planning/collision/collision_world.h"
+#include "planning/plan_solver.h"
+#include "planning/verify/plan_checker.h"
+
+namespace reachgraph {
+namespace {
+
+std::string example(const std::string& name) {
+  std::ifstream file(std::string(REACHGRAPH_EXAMPLES_DIR) + "/" + name);
+  REQUIRE(file);
+  std::ostringstream bytes;
+  bytes << file.rdbuf();
+  return bytes.str();
+}
+
+struct Planned {
+  PlanRequest request;
+  nlohmann::json result;
+  ExecutablePlan plan;  // read back from the result document, as `reachgraph verify` does
+};
+
+Planned planned(const std::string& request_text, PlannerKind planner = PlannerKind::kMinRemoval) {
+  Planned out;
+  out.request = api::parsePlanRequest(request_text).request;
+  out.request.options.planner = planner;
+  const PlanResult result = solvePlan(out.request, Termination::after(60));
+  REQUIRE(result.solved());
+  out.result = api::resultJson(out.request, result);
+  out.plan = api::readExecutablePlan(out.result, out.request);
+  return out;
+}
+
+std::string describe(const PlanCheckReport& report) {
+  std::string text;
+  for (const PlanViolation& v : report.violations)
+    text += "step " + std::to_string(v.step) + " " + v.robot + " t=" + std::to_string(v.t) + " " + v.kind + ": " +
+            v.message + "\n";
+  return text;
+}
+
+const PlanViolation* find(const PlanCheckReport& report, const std::string& kind) {
+  for (const PlanViolation& v : report.violations)
+    if (v.kind == kind) return &v;
+  return nullptr;
+}
+
+// The first step in which `robot` acts, and its action.
+std::pair<int, ArmAction*> firstAction(ExecutablePlan* plan, int robot) {
+  for (std::size_t s = 0; s < plan->steps.size(); ++s)
+    if (plan->steps[s].arms[robot]) return {static_cast<int>(s), &*plan->steps[s].arms[robot]};
+  FAIL("the robot never acts");
+  return {-1, nullptr};
+}
+
+TEST_CASE("every plan the planners make verifies: segments, timing, coordination", "[verify]") {
+  for (const auto& [name, planner] : std::vector<std::pair<std::string, PlannerKind>>{
+           {"experiment1.json", PlannerKind::kMinRemoval},
+           {"experiment2.json", PlannerKind::kMinRemoval},
+           {"inline_cell.json", PlannerKind::kMinRemoval},
+           {"experiment1.json", PlannerKind::kRrtConnect}}) {
+    INFO(name);
+    const Planned p = planned(example(name), planner);
+    const PlanCheckReport report = checkPlan(p.request, p.plan);
+    INFO(describe(report));
+    CHECK(report.ok());
+    CHECK(report.collision_checks > 100);
+    // The document states the durations the checker replayed.
+    double total = 0.0;
+    for (const auto& step : p.result["sequence"]) total += step["duration_s"].get<double>();
+    CHECK(p.result["stats"]["sequence_duration_s"].get<double>() == Approx(total));
+    CHECK(total == Approx(p.plan.duration()));
+    // Removals run all six segments, grasps three.
+    for (const PlanStep& step : p.plan.steps)
+      for (const auto& action : step.arms)
+        if (action) CHECK(action->segments.size() == (action->kind == ActionKind::kRemove ? 6u : 3u));
+  }
+}
+
+TEST_CASE("two arms whose paths cross in the middle of the table: one waits, and the plan verifies", "[verify]") {
+  // R1 (at y = +0.35) must take A on R2's side, R2 must take B far out on
+  // R1's side: both reach across the middle at once.
+  const Planned p = planned(R"({"cell": "dual_ur5",
+    "objects": [{"id": "A", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
+                 "pose": {"position": {"x": 0.30, "y": -0.05, "z": 0.06}}},
+                {"id": "B", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
+                 "pose": {"position": {"x": 0.80, "y": 0.05, "z": 0.06}}}],
+    "targets": [{"object": "A", "robot": "R1"}, {"object": "B", "robot": "R2"}],
+    "options": {"seed": 1}})");
+  REQUIRE(p.plan.steps.size() == 1);
+  const PlanStep& step = p.plan.steps[0];
+  REQUIRE(step.arms[0]);
+  REQUIRE(step.arms[1]);
+  // Without the delay they would collide; with it they do not.
+  const double delay = std::max(step.arms[0]->startTime(), step.arms[1]->startTime());
+  CHECK(delay > 0.0);
+  CHECK(std::min(step.arms[0]->startTime(), step.arms[1]->startTime()) == 0.0);
+  const PlanCheckReport report = checkPlan(p.request, p.plan);
+  INFO(describe(report));
+  CHECK(report.ok());
+  ExecutablePlan together = p.plan;
+  const int late = step.arms[0]->startTime() > 0.0 ? 0 : 1;
+  for (auto& segment : together.steps[0].arms[late]->segments)
+    for (auto& point : segment.points) point.t -= delay;
+  CHECK(find(checkPlan(p.request, together), "arms") != nullptr);
+}
+
+TEST_CASE("verify catches corrupted plans", "[verify]") {
+  const Planned p = planned(example("experiment1.json"));
+  REQUIRE(checkPlan(p.request, p.plan).ok());
+  const CollisionWorld world(*p.request.cell, p.request.objects);
+
+  SECTION("a point moved into a fixed object") {
+    ExecutablePlan bad = p.plan;
+    auto [step, action] = firstAction(&bad, 1);
+    auto& points = action->segments[0].points;  // the approach
+    Eigen::VectorXd into_table = points[points.size() / 2].q;
+    // Lower the shoulder until the arm is in the table or a pedestal.
+    for (int k = 1; k <= 30 && !world.checkRobot(1, into_table).fixed; ++k) into_table[1] += 0.1;
+    REQUIRE(world.checkRobot(1, into_table).fixed);
+    points[points.size() / 2].q = into_table;
+    const PlanCheckReport report = checkPlan(p.request, bad);
+    const PlanViolation* v = find(report, "fixed");
+    REQUIRE(v != nullptr);
+    CHECK(v->step == step + 1);
+    CHECK(v->robot == "R2");
+    CHECK_FALSE(v->objects.empty());
+  }
+
+  SECTION("two steps swapped: an obstacle is passed before it is removed") {
+    ExecutablePlan bad = p.plan;
+    REQUIRE(bad.steps.size() == 2);
+    std::swap(bad.steps[0], bad.steps[1]);
+    std::string cleared;
+    for (const auto& action : bad.steps[0].arms)
+      if (action && !action->obstacles_cleared.empty()) cleared = p.request.objects[action->obstacles_cleared[0]].id;
+    REQUIRE_FALSE(cleared.empty());
+    const PlanCheckReport report = checkPlan(p.request, bad);
+    bool passes_it = false;
+    for (const PlanViolation& v : report.violations)
+      if (v.step == 1 && v.kind == "object" && std::count(v.objects.begin(), v.objects.end(), cleared)) passes_it = true;
+    INFO(describe(report));
+    CHECK(passes_it);
+    CHECK(find(report, "discontinuity") != nullptr);  // the removal starts where its arm no longer is
+  }
+
+  SECTION("a segment sped up past its limits") {
+    ExecutablePlan bad = p.plan;
+    auto [step, action] = firstAction(&bad, 1);
+    for (auto& segment : action->segments)
+      for (auto& point : segment.points) point.t *= 0.5;
+    const PlanCheckReport report = checkPlan(p.request, bad);
+    INFO(describe(report));
+    CHECK(find(report, "acceleration_limit") != nullptr);
+    CHECK(find(report, "not_at_rest") != nullptr);
+  }
+
+  SECTION("both arms put into each other") {
+    ExecutablePlan bad = p.plan;
+    auto [step, action] = firstAction(&bad, 0);
+    auto& points = action->segments[0].points;
+    const Eigen::VectorXd other = bad.steps[step].arms[1] ? bad.steps[step].arms[1]->segments[0].points.front().q
+                                                          : p.request.cell->robots[1].home;
+    // R1's base turned towards R2, the arm stretched out over it.
+    Eigen::VectorXd reach = p.request.cell->robots[0].home;
+    bool found = false;
+    for (int i = 0; i <= 16 && !found; ++i) {
+      for (int j = 0; j <= 10 && !found; ++j) {
+        reach[0] = -1.0 - 0.05 * i;
+        reach[2] = 1.5 - 0.15 * j;
+        found = world.robotsCollide(reach, other) && !world.checkRobot(0, reach).fixed;
+      }
+    }
+    REQUIRE(found);
+    points.front().q = reach;  // held at the start of the step, when R2 stands at `other`
+    const PlanCheckReport report = checkPlan(p.request, bad);
+    INFO(describe(report));
+    const PlanViolation* v = find(report, "arms");
+    REQUIRE(v != nullptr);
+    CHECK(v->step == step + 1);
+  }
+
+  SECTION("a target never grasped, an object removed twice") {
+    ExecutablePlan bad = p.plan;
+    bad.steps.pop_back();
+    bad.steps.push_back(p.plan.steps[0]);
+    const PlanCheckReport report = checkPlan(p.request, bad);
+    CHECK(find(report, "target_not_held") != nullptr);
+    CHECK(find(report, "absent_object") != nullptr);
+  }
+
+  SECTION("released somewhere else than the disposal pose") {
+    PlanRequest moved = p.request;
+    moved.options.disposal["R2"] = makePose(Eigen::Vector3d(0.3, -0.9, 0.4));
+    const PlanCheckReport report = checkPlan(moved, p.plan);
+    const PlanViolation* v = find(report, "wrong_disposal");
+    REQUIRE(v != nullptr);
+    CHECK(v->robot == "R2");
+  }
+}
+
+TEST_CASE("a malformed result is refused with the pointer of each broken field", "[verify]") {
+  const Planned p = planned(example("experiment1.json"));
+  nlohmann::json broken = p.result;
+  broken["sequence"][0]["R2"]["trajectory"]["segments"][0]["kind"] = "fly";
+  broken["sequence"][0]["R2"]["trajectory"]["segments"][1]["points"][0]["q"] = {1, 2};
+  broken["sequence"][0]["R3"] = nullptr;
+  try {
+    api::readExecutablePlan(broken, p.request);
+    FAIL("accepted");
+  } catch (const api::RequestError& error) {
+    std::vector<std::string> pointers;
+    for (const auto& e : error.errors()) pointers.push_back(e.pointer);
+    CHECK(std::count(pointers.begin(), pointers.end(), "/sequence/0/R2/trajectory/segments/0/kind"));
+    CHECK(std::count(pointers.begin(), pointers.end(), "/sequence/0/R2/trajectory/segments/1/points/0"));
+    CHECK(std::count(pointers.begin(), pointers.end(), "/sequence/0/R3"));
+  }
+}
+
+// The time a URScript program takes: its servo times and waits.
+double programSeconds(const std::string& program, int* servos, int* grips, int* releases) {
+  double total = 0.0;
+  std::istringstream lines(program);
+  std::string line;
+  const std::regex servo(R"(^  servoj\(\[[^\]]*\], t=([0-9.]+), lookahead_time)"), wait(R"(^  sleep\(([0-9.]+)\))");
+  std::smatch match;
+  while (std::getline(lines, line)) {
+    if (std::regex_search(line, match, servo)) total += std::stod(match[1]), ++*servos;
+    else if (std::regex_search(line, match, wait)) total += std::stod(match[1]);
+    if (line == "  reachgraph_grip()") ++*grips;
+    if (line == "  reachgraph_release()") ++*releases;
+  }
+  return total;
+}
+
+TEST_CASE("URScript programs follow each arm's points and stay in step at every boundary", "[urscript]") {
+  const Planned p = planned(example("experiment1.json"));
+  const double total = p.result["stats"]["sequence_duration_s"].get<double>();
+  for (int robot = 0; robot < 2; ++robot) {
+    const std::string& name = p.request.cell->robots[robot].name;
+    const auto program = api::urscriptProgram(p.result, name);
+    REQUIRE(program);
+    CHECK(program->find("def reachgraph_" + name + "():") != std::string::npos);
+    CHECK(program->rfind("reachgraph_" + name + "()\n") == program->size() - name.size() - 14);
+    int servos = 0, grips = 0, releases = 0, actions = 0, removals = 0;
+    std::size_t moving_intervals = 0;
+    for (const PlanStep& step : p.plan.steps) {
+      if (!step.arms[robot]) continue;
+      ++actions;
+      removals += step.arms[robot]->kind == ActionKind::kRemove;
+      std::vector<TrajectoryPoint> all;
+      for (const auto& segment : step.arms[robot]->segments) all.insert(all.end(), segment.points.begin(), segment.points.end());
+      for (std::size_t i = 1; i < all.size(); ++i)
+        if (all[i].t > all[i - 1].t && all[i].q != all[i - 1].q) ++moving_intervals;
+    }
+    // Both programs last the whole sequence, to the 0.1 ms they are written in.
+    CHECK(programSeconds(*program, &servos, &grips, &releases) == Approx(total).margin(1e-3));
+    CHECK(servos == static_cast<int>(moving_intervals));
+    CHECK(grips == actions);
+    CHECK(releases == removals);
+  }
+  CHECK_FALSE(api::urscriptProgram(p.result, "R9"));
+}
+
+}  // namespace
+}  // namespace reachgraph

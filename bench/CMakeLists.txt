@@ -13,3 +13,6 @@ target_link_libraries(table1_bench PRIVATE reachgraph_api reachgraph_warnings)
 
 add_executable(server_bench server_bench.cc)
 target_link_libraries(server_bench PRIVATE reachgraph_server PkgConfig::HTTPLIB reachgraph_warnings)
+
+add_executable(execution_bench execution_bench.cc)
+target_link_libraries(execution_bench PRIVATE reachgraph_api reachgraph_warnings)

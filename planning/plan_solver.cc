@@ -37,7 +37,22 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
     if (!target.solved && target.reason == "time_limit") result.timed_out = true;
   if (result.tasks.solved()) {
     result.sequence = distributeTasks(result.tasks, robots);
-    result.execution = buildExecutablePlan(request, world, result.tasks, result.sequence, termination);
+    if (result.sequence.complete) {
+      result.execution = buildExecutablePlan(request, world, result.tasks, result.sequence, termination);
+    } else {
+      result.execution.reason = "no_free_arm";
+      std::vector<char> scheduled(result.tasks.actions.size(), 0);
+      for (const TaskStep& step : result.sequence.steps)
+        for (int a : step.action)
+          if (a >= 0) scheduled[a] = 1;
+      for (std::size_t a = 0; a < scheduled.size(); ++a) {
+        if (scheduled[a] || !result.tasks.actions[a].grasp_target) continue;
+        result.execution.failed_object = result.tasks.actions[a].object;
+        result.execution.detail = "each arm holds one target, and the arm that can reach " +
+                                  request.objects[result.tasks.actions[a].object].id + " holds another";
+        break;
+      }
+    }
     if (result.execution.reason == "time_limit") result.timed_out = true;
   }
   result.total_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <set>
 #include <stdexcept>
 #include <utility>
 
@@ -53,9 +54,10 @@ struct TimedAction {
 class Builder {
  public:
   Builder(const PlanRequest& request, const CollisionWorld& world, const TaskPlan& tasks,
-          const Termination& termination, const ExecutionOptions& options, ExecutionOutcome* out)
+          const Termination& termination, const ExecutionOptions& options, const std::set<int>& carry_home,
+          ExecutionOutcome* out)
       : request_(request), cell_(*request.cell), world_(world), tasks_(tasks), termination_(termination),
-        options_(options), out_(out), present_(world.objectCount()) {
+        options_(options), carry_home_(carry_home), out_(out), present_(world.objectCount()) {
     options_.coordination.max_joint_speed = 0.0;
     for (int i = 0; i < world.objectCount(); ++i)
       if (world.object(i).movable) present_.insert(i);
@@ -76,6 +78,10 @@ class Builder {
     }
     return true;
   }
+
+  /// Targets whose holding arm stood in the way when the arms conflicted:
+  /// carried home after their lift, they may not.
+  const std::set<int>& conflictingTargets() const { return conflicting_targets_; }
 
  private:
   bool fail(int object, const std::string& reason, const std::string& detail) {
@@ -101,12 +107,27 @@ class Builder {
     out.segments.emplace_back(SegmentKind::kLift, motion.lift);
     const Pose X_WT = model.X_WB * model.chain.tipPose(motion.path.back());
     out.held = HeldObject{action.object, X_WT.inverse() * world_.object(action.object).X_WO};
-    if (action.grasp_target) return out;
+    ObjectSet around = present_;
+    around.erase(action.object);
+    if (action.grasp_target) {
+      if (carry_home_.count(action.object) == 0) return out;
+      // Held where it was lifted, the target was in the other arm's way:
+      // carry it home instead (if there is no way, it stays lifted).
+      FreeMotionRequest carry;
+      carry.robot = robot;
+      carry.start = motion.lift.back();
+      carry.goals = {model.home};
+      carry.present = &around;
+      carry.held = out.held;
+      carry.seed = request_.options.seed ^ (static_cast<std::uint64_t>(action.object) << 8) ^ robot;
+      carry.seconds_per_goal = options_.free_motion_seconds;
+      if (const auto home = planFreeMotion(world_, model, carry, termination_, &out_->stats.checks))
+        out.segments.emplace_back(SegmentKind::kTransport, home->path);
+      return out;
+    }
 
     // Carry it to the disposal pose among what is still on the table (an
     // object the other arm takes this step counts as there), then go home.
-    ObjectSet around = present_;
-    around.erase(action.object);
     FreeMotionRequest transport;
     transport.robot = robot;
     transport.start = motion.lift.back();
@@ -259,6 +280,10 @@ class Builder {
         finish(b, 1 - lead);
         return true;
       }
+      for (const TimedAction* action : {&*first, &*second})
+        if (action->action.kind == ActionKind::kGrasp) conflicting_targets_.insert(action->action.object);
+      for (const ArmState& arm : arms_)
+        if (arm.held) conflicting_targets_.insert(arm.held->object);
       return fail(first->action.object, "arm_conflict",
                   "no timing or order of " + cell_.robots[0].name + " taking " + idOf(first->action.object) +
                       " and " + cell_.robots[1].name + " taking " + idOf(second->action.object) +
@@ -268,6 +293,8 @@ class Builder {
     const TimedAction& action = first ? *first : *second;
     const ArmMotion moving = action.motion(), waiting = stillArm(1 - mover);
     if (!(mover == 0 ? apart(moving, waiting) : apart(waiting, moving))) {
+      if (arms_[1 - mover].held) conflicting_targets_.insert(arms_[1 - mover].held->object);
+      if (action.action.kind == ActionKind::kGrasp) conflicting_targets_.insert(action.action.object);
       return fail(action.action.object, "arm_conflict",
                   cell_.robots[mover].name + " taking " + idOf(action.action.object) + " runs into " +
                       cell_.robots[1 - mover].name + " standing still");
@@ -283,7 +310,9 @@ class Builder {
   const TaskPlan& tasks_;
   const Termination& termination_;
   ExecutionOptions options_;
+  const std::set<int>& carry_home_;
   ExecutionOutcome* out_;
+  std::set<int> conflicting_targets_;
   ObjectSet present_;
   std::vector<ArmState> arms_;
   std::vector<std::unique_ptr<InverseKinematics>> ik_;
@@ -295,11 +324,28 @@ class Builder {
 ExecutionOutcome buildExecutablePlan(const PlanRequest& request, const CollisionWorld& world,
                                      const TaskPlan& tasks, const TaskSequence& sequence,
                                      const Termination& termination, const ExecutionOptions& options) {
-  ExecutionOutcome out;
-  Builder builder(request, world, tasks, termination, options, &out);
-  out.executable = builder.run(sequence);
-  if (!out.executable) out.plan.steps.clear();
-  return out;
+  // Targets are held where they were lifted unless that is in the other
+  // arm's way; then the plan is built again with them carried home.
+  std::set<int> carry_home;
+  ExecutionStats spent;
+  for (;;) {
+    ExecutionOutcome out;
+    Builder builder(request, world, tasks, termination, options, carry_home, &out);
+    out.executable = builder.run(sequence);
+    spent.segments_s += out.stats.segments_s;
+    spent.timing_s += out.stats.timing_s;
+    spent.coordination_s += out.stats.coordination_s;
+    spent.checks += out.stats.checks;
+    const std::size_t before = carry_home.size();
+    if (!out.executable && out.reason == "arm_conflict")
+      carry_home.insert(builder.conflictingTargets().begin(), builder.conflictingTargets().end());
+    if (out.executable || carry_home.size() == before) {
+      spent.split_steps = out.stats.split_steps;
+      out.stats = spent;
+      if (!out.executable) out.plan.steps.clear();
+      return out;
+    }
+  }
 }
 
 }  // namespace reachgraph

@@ -35,7 +35,8 @@ struct ExecutionOutcome {
   /// When not executable: the object whose action failed, and why:
   /// "no_transport" (no clear way to the disposal pose with it in hand),
   /// "no_retreat", "arm_conflict" (no timing or order keeps the arms
-  /// apart) or "time_limit".
+  /// apart), "time_limit", or (set by solvePlan when no schedule holds
+  /// every target) "no_free_arm".
   int failed_object = -1;
   std::string reason;
   std::string detail;  ///< a sentence for people

@@ -98,6 +98,7 @@ TaskSequence greedyDistribution(const TaskPlan& plan, int robots) {
     if (std::all_of(step.action.begin(), step.action.end(), [](int a) { return a < 0; })) break;  // stuck
     sequence.steps.push_back(step);
   }
+  sequence.complete = remaining == 0;
   return sequence;
 }
 

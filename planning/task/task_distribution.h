@@ -19,6 +19,9 @@ struct TaskSequence {
   std::vector<int> robot_of_action;  ///< the arm each action went to
   std::string scheduler;             ///< "exact" or "greedy"
   bool optimal = false;              ///< fewest steps, proven
+  /// Every action has a step. False when none can: each arm holds at most
+  /// one target, and two targets only one arm can reach cannot both be held.
+  bool complete = true;
 };
 
 struct DistributionOptions {
@@ -28,7 +31,8 @@ struct DistributionOptions {
 
 /// The paper's taskDistribution: per step, each arm takes a ready removal,
 /// the one that unlocks the most others first; a target's grasp is its
-/// arm's last action. Never fails on a consistent plan.
+/// arm's last action. Stops when no arm can take what is left
+/// (`complete` false).
 TaskSequence greedyDistribution(const TaskPlan& plan, int robots);
 
 /// Fewest steps, by breadth-first search over which actions are done; the

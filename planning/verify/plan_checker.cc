@@ -134,12 +134,16 @@ class Checker {
             ? std::vector<SegmentKind>{SegmentKind::kApproach, SegmentKind::kGrasp, SegmentKind::kLift}
             : std::vector<SegmentKind>{SegmentKind::kApproach, SegmentKind::kGrasp,    SegmentKind::kLift,
                                        SegmentKind::kTransport, SegmentKind::kRelease, SegmentKind::kRetreat};
-    bool same = action.segments.size() == expected.size();
-    for (std::size_t i = 0; same && i < expected.size(); ++i) same = action.segments[i].kind == expected[i];
+    // A target may be carried home after its lift, out of the other arm's way.
+    std::vector<SegmentKind> wanted = expected;
+    if (action.kind == ActionKind::kGrasp && action.segments.size() == 4) wanted.push_back(SegmentKind::kTransport);
+    bool same = action.segments.size() == wanted.size();
+    for (std::size_t i = 0; same && i < wanted.size(); ++i) same = action.segments[i].kind == wanted[i];
     if (!same) {
       std::string names;
       for (SegmentKind kind : expected) names += std::string(names.empty() ? "" : ", ") + segmentKindName(kind);
-      add(step, arm, 0.0, "malformed", {object.id}, "the segments must be " + names);
+      add(step, arm, 0.0, "malformed", {object.id},
+          "the segments must be " + names + (action.kind == ActionKind::kGrasp ? " (and may end with transport)" : ""));
       return false;
     }
     const int dof = cell_.robots[robot].chain.dof();

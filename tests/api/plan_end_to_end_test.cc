@@ -77,6 +77,23 @@ TEST_CASE("an unreachable target is an answer, not an error", "[e2e]") {
   CHECK(json["sequence"].empty());
 }
 
+TEST_CASE("two targets only one arm reaches: unsolved, no_free_arm", "[e2e]") {
+  // Both far out on R2's side, beyond R1's reach: R2 can hold only one.
+  api::ReadRequest read = api::parsePlanRequest(R"({"cell": "dual_ur5",
+    "objects": [{"id": "A", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
+                 "pose": {"position": {"x": 0.45, "y": -0.52, "z": 0.06}}},
+                {"id": "B", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
+                 "pose": {"position": {"x": 0.62, "y": -0.52, "z": 0.06}}}],
+    "targets": [{"object": "A"}, {"object": "B"}]})");
+  const PlanResult result = solvePlan(read.request, Termination::after(30));
+  REQUIRE(result.tasks.solved());
+  CHECK_FALSE(result.solved());
+  const nlohmann::json json = api::resultJson(read.request, result);
+  REQUIRE(json["unsolved"].size() == 1);
+  CHECK(json["unsolved"][0]["reason"] == "no_free_arm");
+  CHECK(json["sequence"].empty());
+}
+
 }  // namespace
 }  // namespace reachgraph
 

@@ -123,6 +123,24 @@ TEST_CASE("over the exact budget the greedy runs and says so", "[task]") {
   CHECK(sequence.scheduler == "greedy");
   CHECK_FALSE(sequence.optimal);
   CHECK(sequence.steps.size() == 10);
+  CHECK(sequence.complete);
+}
+
+TEST_CASE("two targets only one arm can reach: no schedule holds both, and the sequence says so", "[task]") {
+  TaskPlan plan;
+  for (int i = 0; i < 2; ++i) {
+    TaskAction action;
+    action.object = i;
+    action.grasp_target = true;
+    action.robot = 1;
+    action.capable = {1};
+    action.after.assign(2, {});
+    plan.actions.push_back(action);
+  }
+  CHECK_FALSE(exactDistribution(plan, 2));
+  const TaskSequence sequence = distributeTasks(plan, 2);
+  CHECK_FALSE(sequence.complete);
+  CHECK(sequence.steps.size() == 1);
 }
 
 }  // namespace

@@ -96,30 +96,3 @@ TEST_CASE("two targets only one arm reaches: unsolved, no_free_arm", "[e2e]") {
 
 }  // namespace
 }  // namespace reachgraph
-
-namespace reachgraph {
-namespace {
-
-TEST_CASE("targets whose holding arms would cross are unsolved: arm_conflict, with a sentence", "[e2e]") {
-  // Each arm must end holding an object on the other's side: at the end
-  // the two arms lie across each other, whatever the timing or order.
-  api::ReadRequest read = api::parsePlanRequest(R"({"cell": "dual_ur5",
-    "objects": [{"id": "A", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
-                 "pose": {"position": {"x": 0.45, "y": -0.15, "z": 0.06}}},
-                {"id": "B", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
-                 "pose": {"position": {"x": 0.45, "y": 0.15, "z": 0.06}}}],
-    "targets": [{"object": "A", "robot": "R1"}, {"object": "B", "robot": "R2"}],
-    "options": {"seed": 1}})");
-  const PlanResult result = solvePlan(read.request, Termination::after(30));
-  CHECK(result.tasks.solved());
-  CHECK_FALSE(result.solved());
-  const nlohmann::json json = api::resultJson(read.request, result);
-  CHECK(json["solved"] == false);
-  REQUIRE(json["unsolved"].size() == 1);
-  CHECK(json["unsolved"][0]["reason"] == "arm_conflict");
-  CHECK(json["unsolved"][0]["detail"].get<std::string>().find("keeps the arms apart") != std::string::npos);
-  CHECK(json["sequence"].empty());
-}
-
-}  // namespace
-}  // namespace reachgraph

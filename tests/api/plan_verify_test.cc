@@ -116,6 +116,29 @@ TEST_CASE("two arms whose paths cross in the middle of the table: one waits, and
   CHECK(find(checkPlan(p.request, together), "arms") != nullptr);
 }
 
+TEST_CASE("targets whose holding arms would lie across each other are carried home, and the plan verifies", "[verify]") {
+  // Each arm must end holding an object on the other's side: held where
+  // they were lifted, the two arms would lie across each other.
+  const Planned p = planned(R"({"cell": "dual_ur5",
+    "objects": [{"id": "A", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
+                 "pose": {"position": {"x": 0.45, "y": -0.15, "z": 0.06}}},
+                {"id": "B", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
+                 "pose": {"position": {"x": 0.45, "y": 0.15, "z": 0.06}}}],
+    "targets": [{"object": "A", "robot": "R1"}, {"object": "B", "robot": "R2"}],
+    "options": {"seed": 1}})");
+  int carried = 0;
+  for (const PlanStep& step : p.plan.steps)
+    for (const auto& action : step.arms)
+      if (action && action->kind == ActionKind::kGrasp && action->segments.size() == 4) {
+        CHECK(action->segments.back().kind == SegmentKind::kTransport);
+        ++carried;
+      }
+  CHECK(carried >= 1);
+  const PlanCheckReport report = checkPlan(p.request, p.plan);
+  INFO(describe(report));
+  CHECK(report.ok());
+}
+
 TEST_CASE("verify catches corrupted plans", "[verify]") {
   const Planned p = planned(example("experiment1.json"));
   REQUIRE(checkPlan(p.request, p.plan).ok());

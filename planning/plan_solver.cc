@@ -13,7 +13,10 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
   const auto started = std::chrono::steady_clock::now();
   if (!request.cell) throw std::invalid_argument("plan request without a cell");
   const Cell& cell = *request.cell;
-  const CollisionWorld world(cell, request.objects);
+  // Each arm plans around the other standing at home, where it waits.
+  CollisionWorldOptions world_options;
+  world_options.park_other_robots = true;
+  const CollisionWorld world(cell, request.objects, world_options);
   auto planner = makeMotionPlanner(request.options.planner, cell, world);
 
   TaskQuery query;

@@ -122,6 +122,11 @@ struct CollisionWorld::Impl {
   std::vector<ObjectTag> object_tags;
   fcl::DynamicAABBTreeCollisionManagerd fixed_manager;
   fcl::DynamicAABBTreeCollisionManagerd removable_manager;
+  // Per robot: the other robots' bodies at home, when they count as fixed.
+  bool parked = false;
+  std::vector<std::unique_ptr<CollisionObjectd>> parked_objects;
+  std::vector<ObjectTag> parked_tags;
+  std::vector<std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd>> parked_managers;
   int object_count = 0;
   std::vector<SceneObject> objects;
 
@@ -171,7 +176,8 @@ struct CollisionWorld::Impl {
   }
 };
 
-CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>& objects)
+CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>& objects,
+                               const CollisionWorldOptions& options)
     : impl_(std::make_unique<Impl>()) {
   for (const RobotModel& model : cell.robots) {
     RobotGeometry geometry;
@@ -220,7 +226,39 @@ CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>&
   for (auto& object : impl_->removable_objects) impl_->removable_manager.registerObject(object.get());
   impl_->fixed_manager.setup();
   impl_->removable_manager.setup();
+
+  if (!options.park_other_robots || cell.robots.size() < 2) return;
+  impl_->parked = true;
+  std::size_t parked_count = 0;
+  for (const RobotGeometry& geometry : impl_->robots) parked_count += geometry.bodies.size();
+  impl_->parked_tags.reserve(parked_count);
+  std::vector<std::vector<CollisionObjectd*>> at_home(cell.robots.size());
+  for (std::size_t o = 0; o < cell.robots.size(); ++o) {
+    const RobotGeometry& geometry = impl_->robots[o];
+    std::vector<Pose> X_BF;
+    geometry.chain.framePoses(cell.robots[o].home, &X_BF);
+    const int id = static_cast<int>(impl_->fixed_ids.size());
+    impl_->fixed_ids.push_back(cell.robots[o].name + " at home");
+    impl_->parked_tags.push_back(ObjectTag{true, id});
+    for (const BodyGeometry& body : geometry.bodies) {
+      auto fcl_object = std::make_unique<CollisionObjectd>(body.geometry, geometry.X_WB * X_BF[body.frame] * body.X_FS);
+      fcl_object->computeAABB();
+      fcl_object->setUserData(&impl_->parked_tags.back());
+      at_home[o].push_back(fcl_object.get());
+      impl_->parked_objects.push_back(std::move(fcl_object));
+    }
+  }
+  for (std::size_t r = 0; r < cell.robots.size(); ++r) {
+    auto manager = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
+    for (std::size_t o = 0; o < cell.robots.size(); ++o)
+      if (o != r)
+        for (CollisionObjectd* object : at_home[o]) manager->registerObject(object);
+    manager->setup();
+    impl_->parked_managers.push_back(std::move(manager));
+  }
 }
+
+bool CollisionWorld::parksOtherRobots() const { return impl_->parked; }
 
 CollisionWorld::~CollisionWorld() = default;
 CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
@@ -247,6 +285,10 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
   for (PosedBody& body : posed) {
     impl_->fixed_manager.collide(&body.object, &fixed_query, fixedCallback);
     if (fixed_query.hit && !options.collect_fixed) break;
+    if (impl_->parked) {
+      impl_->parked_managers[robot]->collide(&body.object, &fixed_query, fixedCallback);
+      if (fixed_query.hit && !options.collect_fixed) break;
+    }
   }
   contacts.fixed = fixed_query.hit;
   if (contacts.fixed && !options.collect_fixed) return contacts;

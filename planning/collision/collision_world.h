@@ -52,6 +52,14 @@ struct RobotContacts {
   bool valid() const { return !fixed && !self; }
 };
 
+struct CollisionWorldOptions {
+  /// Each robot is checked against the others standing at home, as if they
+  /// were fixed: what the planners use, so that an arm's paths leave room
+  /// for the other arm where it waits. (Arm against arm in motion is
+  /// robotsCollide's question.)
+  bool park_other_robots = false;
+};
+
 /// The collision model of a cell with a table of objects, built on FCL with a
 /// broad phase over the scene. Const after construction and safe to query
 /// from several threads at once.
@@ -60,12 +68,15 @@ class CollisionWorld {
   /// `objects` are the request's objects; the movable ones are indexed 0..n-1
   /// in that order (their index is their bit in ObjectSet), the fixed ones
   /// join the cell's fixed furniture.
-  CollisionWorld(const Cell& cell, const std::vector<SceneObject>& objects);
+  CollisionWorld(const Cell& cell, const std::vector<SceneObject>& objects,
+                 const CollisionWorldOptions& options = {});
   ~CollisionWorld();
   CollisionWorld(CollisionWorld&&) noexcept;
   CollisionWorld& operator=(CollisionWorld&&) noexcept;
 
   int robotCount() const;
+  /// Whether the other robots at home count as fixed (CollisionWorldOptions).
+  bool parksOtherRobots() const;
   int objectCount() const;  ///< the request's objects, fixed and movable
   /// The request's object with this index.
   const SceneObject& object(int index) const;

@@ -447,7 +447,20 @@ std::shared_ptr<const Roadmap> MinRemovalPlanner::roadmap(int robot, bool* built
     for (const SceneObject& object : cell_.fixed) fixed.push_back(&object);
     for (int i = 0; i < world_.objectCount(); ++i)
       if (!world_.object(i).movable) fixed.push_back(&world_.object(i));
-    const std::uint64_t digest = roadmapDigest(cell_.robots[robot], fixed);
+    std::uint64_t digest = roadmapDigest(cell_.robots[robot], fixed);
+    if (world_.parksOtherRobots()) {  // the other arms at home are fixed too
+      detail::Fnv1a parked;
+      parked.add(&digest, sizeof digest);
+      for (std::size_t o = 0; o < cell_.robots.size(); ++o) {
+        if (static_cast<int>(o) == robot) continue;
+        const RobotModel& other = cell_.robots[o];
+        parked.add(other.urdf);
+        parked.add(other.X_WB.matrix().data(), sizeof(double) * 16);
+        parked.add(other.home.data(), sizeof(double) * static_cast<std::size_t>(other.home.size()));
+        for (const CollisionBody& body : other.bodies) parked.add(&body.X_FS, sizeof body.X_FS);
+      }
+      digest = parked.value();
+    }
     roadmaps_[robot] = cachedRoadmap(digest, world_, robot, cell_.robots[robot], options_.roadmap, built);
     memos_[robot] = std::make_unique<ContactMemo>(world_, robot, *roadmaps_[robot]);
   }

@@ -106,6 +106,30 @@ TEST_CASE("fixed objects make a configuration invalid and are named") {
   CHECK(dut.checkRobot(0, down).fixed);
 }
 
+TEST_CASE("with the other arms parked, reaching into the other arm's home is a fixed contact that names it") {
+  const auto cell = builtinCell("dual_ur5");
+  const CollisionWorld plain(*cell, {});
+  CollisionWorldOptions options;
+  options.park_other_robots = true;
+  const CollisionWorld parked(*cell, {}, options);
+  CHECK(parked.parksOtherRobots());
+  CHECK_FALSE(plain.parksOtherRobots());
+  // R1 turned towards R2 until its arm meets R2 standing at home.
+  Eigen::VectorXd q = cell->robots[0].home;
+  while (q[0] > -2.0 && !plain.robotsCollide(q, cell->robots[1].home)) q[0] -= 0.05;
+  REQUIRE(plain.robotsCollide(q, cell->robots[1].home));
+  REQUIRE_FALSE(plain.checkRobot(0, q).fixed);
+  RobotCheckOptions collect;
+  collect.collect_fixed = true;
+  const RobotContacts contacts = parked.checkRobot(0, q, collect);
+  CHECK(contacts.fixed);
+  REQUIRE(contacts.fixed_hits.size() == 1);
+  CHECK(parked.fixedId(contacts.fixed_hits[0]) == "R2 at home");
+  // Home itself stays free for both.
+  CHECK(parked.checkRobot(0, cell->robots[0].home).valid());
+  CHECK(parked.checkRobot(1, cell->robots[1].home).valid());
+}
+
 TEST_CASE("self-collision: the forearm folded onto the shoulder") {
   const auto cell = builtinCell("dual_ur5");
   const CollisionWorld dut(*cell, {});

@@ -1,6 +1,7 @@
 #include "planning/execution/time_parameterization.h"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -54,18 +55,19 @@ JointLimits jointLimitsOf(const RobotModel& robot) {
   return limits;
 }
 
-std::vector<TrajectoryPoint> timePath(const std::vector<Eigen::VectorXd>& path, const JointLimits& limits,
-                                      double t0, double sample_dt) {
-  if (path.empty()) return {};
-  if (!(limits.acceleration > 0) || !(sample_dt > 0) || (limits.velocity.array() <= 0).any()) {
-    throw std::invalid_argument("timePath: limits and sample interval must be > 0");
-  }
-  std::vector<TrajectoryPoint> points{{t0, path.front()}};
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    if (path[i].size() != limits.velocity.size() || path[0].size() != limits.velocity.size())
-      throw std::invalid_argument("timePath: waypoint of the wrong size");
+namespace {
+
+// Corners sharper than this always stop the arm; gentler ones (the small
+// bends of a Cartesian line in joint space) may be taken moving.
+constexpr double kBlendAngle = 0.15;  // rad
+
+// Each piece rest to rest: within the limits by construction.
+std::vector<TrajectoryPoint> stopAtEachWaypoint(const std::vector<Eigen::VectorXd>& run, const JointLimits& limits,
+                                                double t0, double sample_dt) {
+  std::vector<TrajectoryPoint> points{{t0, run.front()}};
+  for (std::size_t i = 1; i < run.size(); ++i) {
     const Eigen::VectorXd a = points.back().q;
-    const Eigen::VectorXd delta = path[i] - a;
+    const Eigen::VectorXd delta = run[i] - a;
     // The joint that needs longest sets the pace; the others follow in step.
     double v_max = std::numeric_limits<double>::infinity();
     double a_max = std::numeric_limits<double>::infinity();
@@ -75,15 +77,138 @@ std::vector<TrajectoryPoint> timePath(const std::vector<Eigen::VectorXd>& path, 
       v_max = std::min(v_max, limits.velocity[j] / d);
       a_max = std::min(a_max, limits.acceleration / d);
     }
-    if (!std::isfinite(a_max)) continue;  // the same waypoint again
     const Profile profile = Profile::of(v_max, a_max);
     const int samples = std::max(1, static_cast<int>(std::ceil(profile.total / sample_dt - 1e-9)));
     const double start = points.back().t;
     for (int k = 1; k <= samples; ++k) {
       const double tau = profile.total * k / samples;
       const double s = k == samples ? 1.0 : profile.at(tau);
-      points.push_back({start + tau, k == samples ? Eigen::VectorXd(path[i]) : Eigen::VectorXd(a + s * delta)});
+      points.push_back({start + tau, k == samples ? Eigen::VectorXd(run[i]) : Eigen::VectorXd(a + s * delta)});
     }
+  }
+  return points;
+}
+
+// How far the points exceed the limits as a servoing controller sees them
+// (finite differences, as the plan checker computes them): the factor by
+// which time must stretch to bring them within, 1 when they are.
+double stretchNeeded(const std::vector<TrajectoryPoint>& p, const JointLimits& limits) {
+  double stretch = 1.0;
+  Eigen::VectorXd previous;
+  double previous_dt = 0.0;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    const double dt = p[i].t - p[i - 1].t;
+    const Eigen::VectorXd v = (p[i].q - p[i - 1].q) / dt;
+    stretch = std::max(stretch, (v.cwiseAbs().array() / limits.velocity.array()).maxCoeff());  // v ~ 1/k
+    // Accelerations (and the rest at each end) scale as 1/k².
+    const double a = i == 1 ? v.cwiseAbs().maxCoeff() / (0.5 * dt)
+                            : ((v - previous) / (0.5 * (dt + previous_dt))).cwiseAbs().maxCoeff();
+    stretch = std::max(stretch, std::sqrt(a / limits.acceleration));
+    previous = v;
+    previous_dt = dt;
+  }
+  if (p.size() > 1) stretch = std::max(stretch, std::sqrt(previous.cwiseAbs().maxCoeff() / (0.5 * previous_dt) / limits.acceleration));
+  return stretch;
+}
+
+// The whole run as one rest-to-rest profile along its arc length, through
+// every waypoint (each is a point), stretched in time until the bends are
+// within the acceleration limit.
+std::vector<TrajectoryPoint> blendRun(const std::vector<Eigen::VectorXd>& run, const JointLimits& limits, double t0,
+                                      double sample_dt) {
+  std::vector<double> at_waypoint = {0.0};  // arc length
+  double v_max = std::numeric_limits<double>::infinity();
+  double a_max = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < run.size(); ++i) {
+    const Eigen::VectorXd delta = run[i] - run[i - 1];
+    const double length = delta.norm();
+    at_waypoint.push_back(at_waypoint.back() + length);
+    for (Eigen::Index j = 0; j < delta.size(); ++j) {
+      const double share = std::abs(delta[j]) / length;
+      if (share == 0.0) continue;
+      v_max = std::min(v_max, limits.velocity[j] / share);
+      a_max = std::min(a_max, limits.acceleration / share);
+    }
+  }
+  const double total = at_waypoint.back();
+  const Profile profile = Profile::of(v_max / total, a_max / total);
+  auto timeAt = [&](double s) {  // the profile is monotone: bisect
+    double lo = 0.0, hi = profile.total;
+    for (int k = 0; k < 60; ++k) (profile.at(0.5 * (lo + hi)) < s ? lo : hi) = 0.5 * (lo + hi);
+    return 0.5 * (lo + hi);
+  };
+  // A regular grid, with each waypoint's moment in it (replacing a grid
+  // moment too close to it).
+  const int samples = std::max(1, static_cast<int>(std::ceil(profile.total / sample_dt - 1e-9)));
+  std::vector<std::pair<double, int>> moments;  // (time, waypoint or -1)
+  for (int k = 0; k <= samples; ++k) moments.emplace_back(profile.total * k / samples, k == 0 ? 0 : k == samples ? static_cast<int>(run.size()) - 1 : -1);
+  const double step = profile.total / samples;
+  for (std::size_t w = 1; w + 1 < run.size(); ++w) {
+    const double t = timeAt(at_waypoint[w] / total);
+    const auto nearest = std::min_element(moments.begin(), moments.end(), [t](const auto& a, const auto& b) {
+      return std::abs(a.first - t) < std::abs(b.first - t);
+    });
+    if (std::abs(nearest->first - t) < step / 3 && nearest->second < 0) *nearest = {t, static_cast<int>(w)};
+    else moments.emplace_back(t, static_cast<int>(w));
+  }
+  std::sort(moments.begin(), moments.end());
+  std::vector<TrajectoryPoint> points;
+  std::size_t piece = 1;
+  for (const auto& [t, waypoint] : moments) {
+    if (waypoint >= 0) {
+      points.push_back({t, run[waypoint]});
+      continue;
+    }
+    const double s = profile.at(t) * total;
+    while (piece + 1 < at_waypoint.size() && at_waypoint[piece] < s) ++piece;
+    const double span = at_waypoint[piece] - at_waypoint[piece - 1];
+    const double u = span > 0 ? (s - at_waypoint[piece - 1]) / span : 1.0;
+    points.push_back({t, run[piece - 1] + (run[piece] - run[piece - 1]) * std::clamp(u, 0.0, 1.0)});
+  }
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    const double stretch = stretchNeeded(points, limits);
+    if (stretch <= 1.0) break;
+    for (TrajectoryPoint& point : points) point.t *= stretch * (1 + 1e-9);
+  }
+  for (TrajectoryPoint& point : points) point.t += t0;
+  return points;
+}
+
+double angleBetween(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
+}
+
+}  // namespace
+
+std::vector<TrajectoryPoint> timePath(const std::vector<Eigen::VectorXd>& path, const JointLimits& limits,
+                                      double t0, double sample_dt) {
+  if (path.empty()) return {};
+  if (!(limits.acceleration > 0) || !(sample_dt > 0) || (limits.velocity.array() <= 0).any()) {
+    throw std::invalid_argument("timePath: limits and sample interval must be > 0");
+  }
+  std::vector<Eigen::VectorXd> waypoints;
+  for (const Eigen::VectorXd& q : path) {
+    if (q.size() != limits.velocity.size()) throw std::invalid_argument("timePath: waypoint of the wrong size");
+    if (waypoints.empty() || q != waypoints.back()) waypoints.push_back(q);
+  }
+  std::vector<TrajectoryPoint> points{{t0, waypoints.front()}};
+  // Runs between sharp corners; each the faster of stopping at every
+  // waypoint and blending through them.
+  std::size_t begin = 0;
+  while (begin + 1 < waypoints.size()) {
+    std::size_t end = begin + 1;
+    while (end + 1 < waypoints.size() &&
+           angleBetween(waypoints[end] - waypoints[end - 1], waypoints[end + 1] - waypoints[end]) <= kBlendAngle)
+      ++end;
+    const std::vector<Eigen::VectorXd> run(waypoints.begin() + begin, waypoints.begin() + end + 1);
+    const double start = points.back().t;
+    std::vector<TrajectoryPoint> timed = stopAtEachWaypoint(run, limits, start, sample_dt);
+    if (run.size() > 2) {
+      std::vector<TrajectoryPoint> blended = blendRun(run, limits, start, sample_dt);
+      if (blended.back().t < timed.back().t) timed = std::move(blended);
+    }
+    points.insert(points.end(), timed.begin() + 1, timed.end());
+    begin = end;
   }
   return points;
 }

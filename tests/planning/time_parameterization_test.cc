@@ -71,6 +71,33 @@ TEST_CASE("timed paths stay within velocity and acceleration limits and start an
   CHECK(points.back().t - 2.0 > long_piece);
 }
 
+TEST_CASE("gentle bends (a Cartesian line in joint space) are taken moving: faster, still within limits", "[timing]") {
+  const JointLimits limits = ur5Limits();
+  // Twelve pieces of 0.03 rad, each turned 0.02 rad from the last.
+  std::vector<Eigen::VectorXd> path = {Eigen::VectorXd::Zero(6)};
+  for (int i = 0; i < 12; ++i) {
+    Eigen::VectorXd step = Eigen::VectorXd::Zero(6);
+    step[1] = 0.03 * std::cos(0.02 * i);
+    step[2] = 0.03 * std::sin(0.02 * i);
+    path.push_back(path.back() + step);
+  }
+  const std::vector<TrajectoryPoint> points = timePath(path, limits, 0.0);
+  double stopping = 0.0;  // rest to rest on each piece: 2 sqrt(d / a)
+  for (std::size_t i = 1; i < path.size(); ++i) stopping += 2 * std::sqrt((path[i] - path[i - 1]).norm() / limits.acceleration);
+  CHECK(points.back().t < 0.5 * stopping);
+  const Derivatives d = derivativesOf(points, limits);
+  CHECK(d.max_speed_share <= 1.0 + 1e-9);
+  CHECK(d.max_acceleration <= limits.acceleration * (1 + 1e-6));
+  CHECK(d.first_speed <= 0.5 * limits.acceleration * d.first_dt * (1 + 1e-6));
+  CHECK(d.last_speed <= 0.5 * limits.acceleration * d.last_dt * (1 + 1e-6));
+  // Through every waypoint: the controller follows the checked path exactly.
+  for (const Eigen::VectorXd& waypoint : path) {
+    bool hit = false;
+    for (const TrajectoryPoint& point : points) hit = hit || point.q == waypoint;
+    CHECK(hit);
+  }
+}
+
 TEST_CASE("a repeated waypoint adds no time, and a single point is a still trajectory", "[timing]") {
   const JointLimits limits = ur5Limits();
   const Eigen::VectorXd a = Eigen::VectorXd::Constant(6, 0.3);

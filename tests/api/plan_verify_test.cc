@@ -93,9 +93,9 @@ TEST_CASE("two arms whose paths cross in the middle of the table: one waits, and
   // R1's side: both reach across the middle at once.
   const Planned p = planned(R"({"cell": "dual_ur5",
     "objects": [{"id": "A", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
-                 "pose": {"position": {"x": 0.30, "y": -0.05, "z": 0.06}}},
+                 "pose": {"position": {"x": 0.30, "y": -0.10, "z": 0.06}}},
                 {"id": "B", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
-                 "pose": {"position": {"x": 0.80, "y": 0.05, "z": 0.06}}}],
+                 "pose": {"position": {"x": 0.80, "y": 0.10, "z": 0.06}}}],
     "targets": [{"object": "A", "robot": "R1"}, {"object": "B", "robot": "R2"}],
     "options": {"seed": 1}})");
   REQUIRE(p.plan.steps.size() == 1);

@@ -109,7 +109,9 @@ int runVerify(const std::string& request_path, const std::string& result_path, s
   if (!read) return kExitBadRequest;
   ExecutablePlan plan;
   try {
-    const nlohmann::json result = api::parseStrictJson(readInput(result_path));
+    nlohmann::json result = api::parseStrictJson(readInput(result_path));
+    // A job document from the service holds its result.
+    if (result.is_object() && !result.contains("sequence") && result.contains("result")) result = result["result"];
     plan = api::readExecutablePlan(result, read->request);
   } catch (const api::RequestError& error) {
     out << api::problemJson(error).dump(2) << "\n";

@@ -32,7 +32,8 @@ int runPlan(const std::string& path, const PlanCommandOptions& options, std::ost
 
 /// `reachgraph verify REQUEST RESULT`: replays the result's sequence over
 /// the request's scene (checkPlan) and prints each violation with its step,
-/// arm, time and objects, then a summary line.
+/// arm, time and objects, then a summary line. RESULT may be a result
+/// document or a job document of the service that holds one.
 int runVerify(const std::string& request_path, const std::string& result_path, std::ostream& out, std::ostream& err);
 
 /// The bytes of a file, or of standard input for "-". Throws std::runtime_error.

@@ -206,11 +206,13 @@ class Checker {
     }
     replay->z_grasp = X_WT.translation().z();
     replay->held = HeldObject{action.object, X_WT.inverse() * object.X_WO};
-    checkLimits(step, robot, *replay);
-    return true;
+    // An arm sent outside its joint limits is not replayed: the points may
+    // be anywhere, and sampling between them at 0.01 rad could take forever.
+    return checkLimits(step, robot, *replay);
   }
 
-  void checkLimits(int step, int robot, const Replay& replay) {
+  // False when a point is outside the joint limits.
+  bool checkLimits(int step, int robot, const Replay& replay) {
     const KinematicChain& chain = cell_.robots[robot].chain;
     const double accel = cell_.robots[robot].max_joint_acceleration * (1 + options_.limit_tolerance) + 1e-9;
     const std::string& arm = name(robot);
@@ -266,6 +268,7 @@ class Checker {
     }
     if (!first && (previous_v.cwiseAbs().array() > 0.5 * accel * previous_dt).any())
       once("not_at_rest", p.back().t, "the action does not end at rest");
+    return reported.count("joint_limit") == 0;
   }
 
   void runStep(int step, const PlanStep& plan_step) {

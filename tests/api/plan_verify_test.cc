@@ -214,6 +214,16 @@ TEST_CASE("verify catches corrupted plans", "[verify]") {
     CHECK(v->step == step + 1);
   }
 
+  SECTION("a point far outside the joint limits is reported, not sampled for ever") {
+    ExecutablePlan bad = p.plan;
+    auto [step, action] = firstAction(&bad, 1);
+    action->segments[3].points[1].q[0] = 1e9;
+    const PlanCheckReport report = checkPlan(p.request, bad);
+    const PlanViolation* v = find(report, "joint_limit");
+    REQUIRE(v != nullptr);
+    CHECK(v->step == step + 1);
+  }
+
   SECTION("a target never grasped, an object removed twice") {
     ExecutablePlan bad = p.plan;
     bad.steps.pop_back();

@@ -53,6 +53,8 @@ check "submit and wait: solved" "$(body_has '"solved":true')"
 id=$(grep -o '"id":"[0-9a-f]*"' "$work/body" | head -1 | cut -d'"' -f4)
 [ "$(status GET "/v1/plans/$id")" = 200 ]; check "poll" $?
 check "poll: succeeded" "$(body_has '"status":"succeeded"')"
+"$cli" verify "$examples/experiment1.json" "$work/body" >"$work/verify" 2>&1
+check "the service's plan verifies" $? "$(tail -1 "$work/verify")"
 [ "$(status DELETE "/v1/plans/$id")" = 409 ]; check "cancel finished: 409" $?
 json_post /v1/plans "@$examples/clutter25.json" >/dev/null
 pending=$(grep -o '"id":"[0-9a-f]*"' "$work/body" | head -1 | cut -d'"' -f4)

@@ -72,9 +72,9 @@ class Builder {
   }
 
   bool run(const TaskSequence& sequence) {
-    for (const TaskStep& step : sequence.steps) {
+    for (std::size_t s = 0; s < sequence.steps.size(); ++s) {
       if (termination_.shouldStop()) return fail(-1, "time_limit", "the time limit came while making the plan executable");
-      if (!runStep(step)) return false;
+      if (!runStep(sequence, s)) return false;
     }
     return true;
   }
@@ -221,7 +221,52 @@ class Builder {
     return step;
   }
 
-  bool runStep(const TaskStep& step) {
+  // The step as scheduled, else with its actions handed to the other arm
+  // (the scheduler counts steps, not where the arms stand): the first
+  // assignment that runs wins; when none does, the first one's failure.
+  bool runStep(const TaskSequence& sequence, std::size_t index) {
+    const TaskStep& step = sequence.steps[index];
+    if (tryStep(step)) return true;
+    if (cell_.robots.size() != 2 || out_->reason == "time_limit") return false;
+    TaskStep swapped;
+    swapped.action = {step.action[1], step.action[0]};
+    if (!assignable(swapped, sequence, index)) return false;
+    const ExecutionOutcome failed = *out_;
+    if (tryStep(swapped)) {
+      out_->failed_object = -1;
+      out_->reason.clear();
+      out_->detail.clear();
+      return true;
+    }
+    if (out_->reason == "time_limit") return false;
+    out_->failed_object = failed.failed_object;
+    out_->reason = failed.reason;
+    out_->detail = failed.detail;
+    return false;
+  }
+
+  // Can each arm take the action `step` gives it, now?
+  bool assignable(const TaskStep& step, const TaskSequence& sequence, std::size_t index) const {
+    for (std::size_t r = 0; r < step.action.size(); ++r) {
+      const int a = step.action[r];
+      if (a < 0) continue;
+      const TaskAction& action = tasks_.actions[a];
+      const int robot = static_cast<int>(r);
+      if (std::find(action.capable.begin(), action.capable.end(), robot) == action.capable.end()) return false;
+      if (arms_[r].held) return false;  // done: it holds its target
+      const MotionResult& motion = tasks_.graph.nodes()[tasks_.graph.nodeOf(action.object)].motion[r];
+      if (motion.path.empty() || motion.lift.empty()) return false;
+      for (int o : action.after[r])
+        if (present_.contains(o)) return false;  // its way is not clear yet
+      if (action.grasp_target) {  // a grasp ends the arm's work
+        for (std::size_t k = index + 1; k < sequence.steps.size(); ++k)
+          if (sequence.steps[k].action[r] >= 0) return false;
+      }
+    }
+    return true;
+  }
+
+  bool tryStep(const TaskStep& step) {
     const int robots = static_cast<int>(cell_.robots.size());
     std::vector<std::optional<TimedAction>> actions(robots);
     for (int r = 0; r < robots; ++r) {

@@ -50,7 +50,8 @@ class PlanReader {
         continue;
       }
       if (key == "split") {
-        out.split = member.is_boolean() && member.get<bool>();
+        if (!member.is_boolean()) fail(at, "must be true or false");
+        else out.split = member.get<bool>();
         continue;
       }
       const int robot = cell.robotIndex(key);
@@ -79,8 +80,10 @@ class PlanReader {
       out.object = request_.objectIndex(object->get<std::string>());
     }
     const auto grasp = value.find("grasp");
-    if (grasp == value.end() || !grasp->is_number_integer()) fail(pointer + "/grasp", "must be an integer");
-    else out.grasp = grasp->get<int>();
+    if (grasp == value.end() || !grasp->is_number_integer() || grasp->get<long long>() < 0 ||
+        grasp->get<long long>() > 1000000)
+      fail(pointer + "/grasp", "must be an integer >= 0: an index into the object's grasps");
+    else out.grasp = static_cast<int>(grasp->get<long long>());
     if (const auto cleared = value.find("obstacles_cleared"); cleared != value.end() && cleared->is_array()) {
       for (const Json& id : *cleared)
         if (id.is_string() && request_.objectIndex(id.get<std::string>()) >= 0)

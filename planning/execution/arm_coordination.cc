@@ -1,6 +1,7 @@
 #include "planning/execution/arm_coordination.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <stdexcept>
 #include <tuple>
@@ -8,7 +9,8 @@
 namespace reachgraph {
 
 ArmMotion ArmMotion::still(const Eigen::VectorXd& q, std::optional<HeldObject> held) {
-  return ArmMotion({TrajectoryPoint{0.0, q}}, std::move(held), 0.0);
+  // Held all along, however late the step makes it "start".
+  return ArmMotion({TrajectoryPoint{0.0, q}}, std::move(held), -std::numeric_limits<double>::infinity());
 }
 
 ArmMotion::ArmMotion(std::vector<TrajectoryPoint> points, std::optional<HeldObject> held, double held_from,

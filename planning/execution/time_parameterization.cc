@@ -205,7 +205,10 @@ std::vector<TrajectoryPoint> timePath(const std::vector<Eigen::VectorXd>& path, 
     std::vector<TrajectoryPoint> timed = stopAtEachWaypoint(run, limits, start, sample_dt);
     if (run.size() > 2) {
       std::vector<TrajectoryPoint> blended = blendRun(run, limits, start, sample_dt);
-      if (blended.back().t < timed.back().t) timed = std::move(blended);
+      // Stretched far, its points would be too sparse to say what the arm does.
+      double widest = 0.0;
+      for (std::size_t i = 1; i < blended.size(); ++i) widest = std::max(widest, blended[i].t - blended[i - 1].t);
+      if (blended.back().t < timed.back().t && widest <= kMaxPointInterval) timed = std::move(blended);
     }
     points.insert(points.end(), timed.begin() + 1, timed.end());
     begin = end;

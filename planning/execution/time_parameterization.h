@@ -22,13 +22,19 @@ JointLimits jointLimitsOf(const RobotModel& robot);
 /// The time between trajectory points: UR controllers servo at 125 Hz; a
 /// point every 5 periods keeps results small and is fine enough to follow.
 constexpr double kSampleInterval = 0.04;
+/// The most time between two moving points: about servoj's lookahead, the
+/// horizon over which a controller smooths what it is sent.
+constexpr double kMaxPointInterval = 0.1;
 
-/// Times a waypoint path so it runs within `limits`: each straight piece is a
-/// trapezoidal (or triangular) speed profile from rest to rest, all joints in
-/// step, so velocity is continuous and acceleration bounded everywhere,
-/// including at the waypoints. Points come every `sample_dt` or closer, and
-/// at every waypoint; the first is `path.front()` at `t0`. Repeated
-/// waypoints are dropped.
+/// Times a waypoint path so it runs within `limits`, starting and ending at
+/// rest: between corners sharper than 0.15 rad the faster of a trapezoidal
+/// (or triangular) profile from rest to rest on each straight piece, all
+/// joints in step, and one profile along the run's arc length that passes
+/// its gentle bends moving, stretched until the finite-difference speeds and
+/// accelerations of the points (what a servoing controller follows, and
+/// what the plan checker measures) are within the limits. Points come every
+/// `sample_dt` or closer, and at every waypoint; the first is `path.front()`
+/// at `t0`. Repeated waypoints are dropped.
 std::vector<TrajectoryPoint> timePath(const std::vector<Eigen::VectorXd>& path, const JointLimits& limits,
                                       double t0, double sample_dt = kSampleInterval);
 

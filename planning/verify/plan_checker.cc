@@ -49,17 +49,18 @@ struct Replay {
   Eigen::VectorXd at(double t) const {
     if (t <= points.front().t) return points.front().q;
     if (t >= points.back().t) return points.back().q;
-    std::size_t i = 1;
-    while (points[i].t < t) ++i;
+    const std::size_t i = static_cast<std::size_t>(
+        std::lower_bound(points.begin(), points.end(), t, [](const TrajectoryPoint& p, double v) { return p.t < v; }) -
+        points.begin());
     const double span = points[i].t - points[i - 1].t;
     if (span <= 0.0) return points[i].q;
     return points[i - 1].q + (points[i].q - points[i - 1].q) * ((t - points[i - 1].t) / span);
   }
   // The segment running at t; at a boundary, the one that begins there.
   SegmentKind kindAt(double t) const {
-    std::size_t found = 0;
-    for (std::size_t i = 0; i < points.size() && points[i].t <= t; ++i) found = i;
-    return kinds[found];
+    const auto after = std::upper_bound(points.begin(), points.end(), t,
+                                        [](double v, const TrajectoryPoint& p) { return v < p.t; });
+    return kinds[after == points.begin() ? 0 : static_cast<std::size_t>(after - points.begin()) - 1];
   }
 };
 
@@ -116,6 +117,13 @@ class Checker {
     if (objects_[action.object].place != Place::kOnTable) {
       add(step, arm, 0.0, "absent_object", {object.id}, object.id + " is no longer on the table");
       return false;
+    }
+    for (const ObjectState& other : objects_) {
+      if (other.place == Place::kHeld && other.robot == robot) {
+        add(step, arm, 0.0, "hand_occupied", {object.id, id(other.held.object)},
+            arm + " still holds " + id(other.held.object) + " and cannot take " + object.id);
+        return false;
+      }
     }
     bool is_target = false;
     for (const Target& target : request_.targets) {
@@ -205,6 +213,10 @@ class Checker {
                 "'s disposal pose");
     }
     replay->z_grasp = X_WT.translation().z();
+    const double rise = tipPose(robot, action.segments[2].points.back().q).translation().z() - replay->z_grasp;
+    if (rise < kLiftHeight - options_.pose_tolerance)
+      add(step, arm, action.segments[2].points.back().t, "not_lifted", {object.id},
+          object.id + " is lifted " + fixed3(100 * rise) + " cm, not " + fixed3(100 * kLiftHeight));
     replay->held = HeldObject{action.object, X_WT.inverse() * object.X_WO};
     // An arm sent outside its joint limits is not replayed: the points may
     // be anywhere, and sampling between them at 0.01 rad could take forever.
@@ -245,6 +257,9 @@ class Checker {
         if (dq.cwiseAbs().maxCoeff() > kSameConfiguration) once("discontinuity", p[i].t, "the arm jumps with no time to move");
         continue;
       }
+      if (dt > options_.max_point_interval && dq.cwiseAbs().maxCoeff() > kSameConfiguration)
+        once("sparse_points", p[i - 1].t,
+             "points " + fixed3(dt) + " s apart while moving: speeds and accelerations between them are not known");
       const Eigen::VectorXd v = dq / dt;
       for (int j = 0; j < chain.dof(); ++j) {
         if (std::abs(v[j]) > chain.joints()[j].velocity * (1 + options_.limit_tolerance) + 1e-9)
@@ -281,7 +296,8 @@ class Checker {
     std::set<int> taken;
     for (int r = 0; r < robots; ++r) {
       if (!plan_step.arms[r]) continue;
-      if (!taken.insert(plan_step.arms[r]->object).second) {
+      const int object = plan_step.arms[r]->object;
+      if (object >= 0 && object < static_cast<int>(request_.objects.size()) && !taken.insert(object).second) {
         add(step, name(r), 0.0, "absent_object", {id(plan_step.arms[r]->object)}, "both arms take the same object");
         continue;
       }
@@ -299,8 +315,10 @@ class Checker {
       if (!replays[r]) continue;
       const Replay& replay = *replays[r];
       arms_[r] = replay.points.back().q;
+      // Taken only if it was lifted off the table; else it stays there.
       ObjectState& state = objects_[replay.action->object];
-      if (replay.action->kind == ActionKind::kRemove) state.place = Place::kGone;
+      if (!replay.lifted) state.place = Place::kOnTable;
+      else if (replay.action->kind == ActionKind::kRemove) state.place = Place::kGone;
       else state = ObjectState{Place::kHeld, r, replay.held};
     }
   }

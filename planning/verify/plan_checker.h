@@ -17,8 +17,9 @@ struct PlanViolation {
   double until = 0.0;     ///< last moment it was seen (the same for an instant)
   /// "fixed", "self", "object", "grasped_object", "arms", "joint_limit",
   /// "velocity_limit", "acceleration_limit", "not_at_rest", "discontinuity",
-  /// "malformed", "absent_object", "not_a_target", "wrong_robot",
-  /// "wrong_grasp", "wrong_disposal", "step_duration", "target_not_held".
+  /// "sparse_points", "malformed", "absent_object", "hand_occupied",
+  /// "not_a_target", "wrong_robot", "wrong_grasp", "not_lifted",
+  /// "wrong_disposal", "step_duration", "target_not_held".
   std::string kind;
   std::vector<std::string> objects;
   std::string message;
@@ -29,6 +30,10 @@ struct PlanCheckOptions {
   double tool_resolution = 0.01;   ///< m of tool (TCP) motion between collision checks, at most
   double pose_tolerance = 1e-3;    ///< m (and 10× that in rad) between a grasp or release and its pose
   double limit_tolerance = 1e-6;   ///< relative slack on velocity and acceleration limits
+  /// The most time between two points while the arm moves: about a
+  /// controller's smoothing horizon (servoj's lookahead), so that finite
+  /// differences say what the arm does.
+  double max_point_interval = 0.1;
 };
 
 struct PlanCheckReport {

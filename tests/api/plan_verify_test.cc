@@ -81,10 +81,13 @@ TEST_CASE("every plan the planners make verifies: segments, timing, coordination
     for (const auto& step : p.result["sequence"]) total += step["duration_s"].get<double>();
     CHECK(p.result["stats"]["sequence_duration_s"].get<double>() == Approx(total));
     CHECK(total == Approx(p.plan.duration()));
-    // Removals run all six segments, grasps three.
+    // Removals run all six segments, grasps three (four when carried home).
     for (const PlanStep& step : p.plan.steps)
-      for (const auto& action : step.arms)
-        if (action) CHECK(action->segments.size() == (action->kind == ActionKind::kRemove ? 6u : 3u));
+      for (const auto& action : step.arms) {
+        if (!action) continue;
+        if (action->kind == ActionKind::kRemove) CHECK(action->segments.size() == 6u);
+        else CHECK((action->segments.size() == 3u || action->segments.size() == 4u));
+      }
   }
 }
 
@@ -175,7 +178,7 @@ TEST_CASE("verify catches corrupted plans", "[verify]") {
       if (v.step == 1 && v.kind == "object" && std::count(v.objects.begin(), v.objects.end(), cleared)) passes_it = true;
     INFO(describe(report));
     CHECK(passes_it);
-    CHECK(find(report, "discontinuity") != nullptr);  // the removal starts where its arm no longer is
+    CHECK(find(report, "hand_occupied") != nullptr);  // R2, holding its target, is sent to remove an obstacle
   }
 
   SECTION("a segment sped up past its limits") {
@@ -222,6 +225,19 @@ TEST_CASE("verify catches corrupted plans", "[verify]") {
     const PlanViolation* v = find(report, "joint_limit");
     REQUIRE(v != nullptr);
     CHECK(v->step == step + 1);
+  }
+
+  SECTION("a lift that does not rise, a transport with its points thinned out") {
+    ExecutablePlan bad = p.plan;
+    auto [step, action] = firstAction(&bad, 1);
+    for (auto& point : action->segments[2].points) point.q = action->segments[2].points.front().q;
+    auto& transport = action->segments[3].points;
+    transport = {transport.front(), transport.back()};
+    const PlanCheckReport report = checkPlan(p.request, bad);
+    INFO(describe(report));
+    CHECK(find(report, "not_lifted") != nullptr);
+    CHECK(find(report, "sparse_points") != nullptr);
+    CHECK(find(report, "discontinuity") != nullptr);  // the lift no longer ends where the transport begins
   }
 
   SECTION("a target never grasped, an object removed twice") {

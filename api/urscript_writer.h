@@ -21,7 +21,11 @@ struct UrscriptOptions {
 /// gripper closed at each grasp and opened at each release, and `sleep`s
 /// wherever the arm waits (a start delay, the other arm's longer step, a
 /// step it sits out), so that two programs started together stay in step
-/// at every step boundary. Comments name each step, action and segment.
+/// at every step boundary: the plan's times are whole 8 ms control cycles,
+/// so the controller runs each servo and wait for exactly as long as
+/// planned. (servoj's lookahead smooths the corners the plan passes
+/// moving; the programs are open-loop in time: start them together.)
+/// Comments name each step, action and segment.
 /// nullopt when the document has no robot of that name.
 std::optional<std::string> urscriptProgram(const nlohmann::json& result, const std::string& robot,
                                            const UrscriptOptions& options = {});

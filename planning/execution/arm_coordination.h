@@ -37,7 +37,7 @@ class ArmMotion {
 };
 
 struct CoordinationOptions {
-  double delay_step_s = 0.1;            ///< delays tried: multiples of this
+  double delay_step_s = 0.096;          ///< delays tried: multiples of this (12 UR control cycles)
   double joint_resolution = 0.01;       ///< rad of joint motion between two checks, at most
   double max_joint_speed = 3.15;        ///< rad/s: with the resolution, the time between checks
 };

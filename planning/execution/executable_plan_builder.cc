@@ -177,12 +177,13 @@ class Builder {
     double t = 0.0;
     for (const auto& [kind, path] : way.segments) {
       TrajectorySegment segment{kind, {}};
+      const double gripper = ceilToControlPeriod(options_.gripper_seconds);
       if (kind == SegmentKind::kRelease) {
-        segment.points = holdStill(path.front(), t, options_.gripper_seconds);
+        segment.points = holdStill(path.front(), t, gripper);
       } else {
         segment.points = timePath(path, limits_[robot], t, options_.sample_dt);
         // The hand closes at the grasp before anything moves on.
-        if (kind == SegmentKind::kGrasp) segment.points.push_back({segment.points.back().t + options_.gripper_seconds, path.back()});
+        if (kind == SegmentKind::kGrasp) segment.points.push_back({segment.points.back().t + gripper, path.back()});
       }
       t = segment.points.back().t;
       if (kind == SegmentKind::kGrasp) out.held_from = t;

@@ -46,6 +46,14 @@ struct Profile {
 
 }  // namespace
 
+double ceilToControlPeriod(double seconds) {
+  return std::ceil(seconds / kControlPeriod - 1e-9) * kControlPeriod;
+}
+
+namespace {
+double roundToControlPeriod(double seconds) { return std::round(seconds / kControlPeriod) * kControlPeriod; }
+}  // namespace
+
 JointLimits jointLimitsOf(const RobotModel& robot) {
   JointLimits limits;
   const auto& joints = robot.chain.joints();
@@ -78,11 +86,13 @@ std::vector<TrajectoryPoint> stopAtEachWaypoint(const std::vector<Eigen::VectorX
       a_max = std::min(a_max, limits.acceleration / d);
     }
     const Profile profile = Profile::of(v_max, a_max);
-    const int samples = std::max(1, static_cast<int>(std::ceil(profile.total / sample_dt - 1e-9)));
+    // Slowed to last whole control periods, sampled on them.
+    const double total = ceilToControlPeriod(profile.total);
+    const int samples = std::max(1, static_cast<int>(std::ceil(total / sample_dt - 1e-9)));
     const double start = points.back().t;
     for (int k = 1; k <= samples; ++k) {
-      const double tau = profile.total * k / samples;
-      const double s = k == samples ? 1.0 : profile.at(tau);
+      const double tau = k == samples ? total : roundToControlPeriod(total * k / samples);
+      const double s = k == samples ? 1.0 : profile.at(tau * profile.total / total);
       points.push_back({start + tau, k == samples ? Eigen::VectorXd(run[i]) : Eigen::VectorXd(a + s * delta)});
     }
   }
@@ -137,41 +147,59 @@ std::vector<TrajectoryPoint> blendRun(const std::vector<Eigen::VectorXd>& run, c
     for (int k = 0; k < 60; ++k) (profile.at(0.5 * (lo + hi)) < s ? lo : hi) = 0.5 * (lo + hi);
     return 0.5 * (lo + hi);
   };
-  // A regular grid, with each waypoint's moment in it (replacing a grid
-  // moment too close to it).
-  const int samples = std::max(1, static_cast<int>(std::ceil(profile.total / sample_dt - 1e-9)));
-  std::vector<std::pair<double, int>> moments;  // (time, waypoint or -1)
-  for (int k = 0; k <= samples; ++k) moments.emplace_back(profile.total * k / samples, k == 0 ? 0 : k == samples ? static_cast<int>(run.size()) - 1 : -1);
-  const double step = profile.total / samples;
-  for (std::size_t w = 1; w + 1 < run.size(); ++w) {
-    const double t = timeAt(at_waypoint[w] / total);
-    const auto nearest = std::min_element(moments.begin(), moments.end(), [t](const auto& a, const auto& b) {
-      return std::abs(a.first - t) < std::abs(b.first - t);
-    });
-    if (std::abs(nearest->first - t) < step / 3 && nearest->second < 0) *nearest = {t, static_cast<int>(w)};
-    else moments.emplace_back(t, static_cast<int>(w));
-  }
-  std::sort(moments.begin(), moments.end());
-  std::vector<TrajectoryPoint> points;
-  std::size_t piece = 1;
-  for (const auto& [t, waypoint] : moments) {
-    if (waypoint >= 0) {
-      points.push_back({t, run[waypoint]});
-      continue;
+  std::vector<double> waypoint_time;  // on the unstretched profile
+  for (std::size_t w = 0; w < run.size(); ++w) waypoint_time.push_back(w == 0 ? 0.0 : timeAt(at_waypoint[w] / total));
+  waypoint_time.back() = profile.total;
+  const long long grid = std::max(1LL, std::llround(sample_dt / kControlPeriod));  // periods between grid points
+
+  // The profile slowed by `stretch`, on whole control periods: every
+  // waypoint at its nearest period (at least one after the one before),
+  // grid points between them, none closer
+  // to a waypoint than half the grid (the finite differences there would
+  // see a bend over too short a time).
+  auto timed = [&](double stretch) {
+    const long long end = std::max(1LL, static_cast<long long>(std::ceil(profile.total * stretch / kControlPeriod - 1e-9)));
+    const double scale = profile.total / (static_cast<double>(end) * kControlPeriod);  // profile time per real second
+    std::vector<std::pair<long long, int>> ticks;  // (period, waypoint or -1)
+    for (std::size_t w = 0; w < run.size(); ++w) {
+      long long tick = w + 1 == run.size() ? end : std::llround(waypoint_time[w] / scale / kControlPeriod);
+      if (!ticks.empty()) tick = std::max(tick, ticks.back().first + 1);  // waypoints close together: a period each
+      ticks.emplace_back(tick, static_cast<int>(w));
     }
-    const double s = profile.at(t) * total;
-    while (piece + 1 < at_waypoint.size() && at_waypoint[piece] < s) ++piece;
-    const double span = at_waypoint[piece] - at_waypoint[piece - 1];
-    const double u = span > 0 ? (s - at_waypoint[piece - 1]) / span : 1.0;
-    points.push_back({t, run[piece - 1] + (run[piece] - run[piece - 1]) * std::clamp(u, 0.0, 1.0)});
+    std::vector<std::pair<long long, int>> all;
+    for (std::size_t w = 0; w + 1 < ticks.size(); ++w) {
+      all.push_back(ticks[w]);
+      for (long long tick = ticks[w].first + grid; tick + grid / 2 < ticks[w + 1].first; tick += grid) all.emplace_back(tick, -1);
+    }
+    all.push_back(ticks.back());
+    std::vector<TrajectoryPoint> points;
+    std::size_t piece = 1;
+    for (const auto& [tick, waypoint] : all) {
+      const double t = static_cast<double>(tick) * kControlPeriod;
+      if (waypoint >= 0) {
+        points.push_back({t, run[waypoint]});
+        continue;
+      }
+      const double s = profile.at(t * scale) * total;
+      while (piece + 1 < at_waypoint.size() && at_waypoint[piece] < s) ++piece;
+      const double span = at_waypoint[piece] - at_waypoint[piece - 1];
+      const double u = span > 0 ? (s - at_waypoint[piece - 1]) / span : 1.0;
+      points.push_back({t, run[piece - 1] + (run[piece] - run[piece - 1]) * std::clamp(u, 0.0, 1.0)});
+    }
+    return points;
+  };
+  double stretch = 1.0;
+  for (int attempt = 0; attempt < 12; ++attempt) {
+    std::vector<TrajectoryPoint> points = timed(stretch);
+    if (points.empty()) return {};
+    const double needed = stretchNeeded(points, limits);
+    if (needed <= 1.0) {
+      for (TrajectoryPoint& point : points) point.t += t0;
+      return points;
+    }
+    stretch *= std::max(needed, 1.01);
   }
-  for (int attempt = 0; attempt < 4; ++attempt) {
-    const double stretch = stretchNeeded(points, limits);
-    if (stretch <= 1.0) break;
-    for (TrajectoryPoint& point : points) point.t *= stretch * (1 + 1e-9);
-  }
-  for (TrajectoryPoint& point : points) point.t += t0;
-  return points;
+  return {};  // no luck: the caller stops at each waypoint
 }
 
 double angleBetween(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
@@ -208,7 +236,8 @@ std::vector<TrajectoryPoint> timePath(const std::vector<Eigen::VectorXd>& path, 
       // Stretched far, its points would be too sparse to say what the arm does.
       double widest = 0.0;
       for (std::size_t i = 1; i < blended.size(); ++i) widest = std::max(widest, blended[i].t - blended[i - 1].t);
-      if (blended.back().t < timed.back().t && widest <= kMaxPointInterval) timed = std::move(blended);
+      if (!blended.empty() && blended.back().t < timed.back().t && widest <= kMaxPointInterval)
+        timed = std::move(blended);
     }
     points.insert(points.end(), timed.begin() + 1, timed.end());
     begin = end;

@@ -22,6 +22,13 @@ JointLimits jointLimitsOf(const RobotModel& robot);
 /// The time between trajectory points: UR controllers servo at 125 Hz; a
 /// point every 5 periods keeps results small and is fine enough to follow.
 constexpr double kSampleInterval = 0.04;
+/// Every point's time is a whole number of these: a UR controller's cycle
+/// (125 Hz; e-Series controllers run 500 Hz, which divides it), so that
+/// servo and wait times add up on the controller exactly as planned and two
+/// arms' programs stay in step.
+constexpr double kControlPeriod = 0.008;
+/// `seconds` rounded up to a whole number of control periods.
+double ceilToControlPeriod(double seconds);
 /// The most time between two moving points: about servoj's lookahead, the
 /// horizon over which a controller smooths what it is sent.
 constexpr double kMaxPointInterval = 0.1;

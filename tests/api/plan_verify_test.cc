@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -81,6 +82,16 @@ TEST_CASE("every plan the planners make verifies: segments, timing, coordination
     for (const auto& step : p.result["sequence"]) total += step["duration_s"].get<double>();
     CHECK(p.result["stats"]["sequence_duration_s"].get<double>() == Approx(total));
     CHECK(total == Approx(p.plan.duration()));
+    // Every point on a whole UR control cycle (8 ms), so both arms'
+    // programs add up on the controller exactly as planned.
+    for (const PlanStep& step : p.plan.steps)
+      for (const auto& action : step.arms)
+        if (action)
+          for (const auto& segment : action->segments)
+            for (const auto& point : segment.points) {
+              const double cycles = point.t / 0.008;
+              CHECK(std::abs(cycles - std::round(cycles)) < 1e-6);
+            }
     // Removals run all six segments, grasps three (four when carried home).
     for (const PlanStep& step : p.plan.steps)
       for (const auto& action : step.arms) {
@@ -285,8 +296,14 @@ double programSeconds(const std::string& program, int* servos, int* grips, int* 
   const std::regex servo(R"(^  servoj\(\[[^\]]*\], t=([0-9.]+), lookahead_time)"), wait(R"(^  sleep\(([0-9.]+)\))");
   std::smatch match;
   while (std::getline(lines, line)) {
-    if (std::regex_search(line, match, servo)) total += std::stod(match[1]), ++*servos;
-    else if (std::regex_search(line, match, wait)) total += std::stod(match[1]);
+    double seconds = -1.0;
+    if (std::regex_search(line, match, servo)) seconds = std::stod(match[1]), ++*servos;
+    else if (std::regex_search(line, match, wait)) seconds = std::stod(match[1]);
+    if (seconds >= 0) {
+      total += seconds;
+      const double cycles = seconds / 0.008;  // whole controller cycles, or the arms drift apart
+      CHECK(std::abs(cycles - std::round(cycles)) < 1e-6);
+    }
     if (line == "  reachgraph_grip()") ++*grips;
     if (line == "  reachgraph_release()") ++*releases;
   }

@@ -7,17 +7,12 @@
 #include "api/request_reader.h"
 #include "api/result_writer.h"
 #include "planning/plan_solver.h"
+#include "tests/support/example_file.h"
 
 namespace reachgraph {
 namespace {
 
-std::string example(const std::string& name) {
-  std::ifstream file(std::string(REACHGRAPH_EXAMPLES_DIR) + "/" + name);
-  REQUIRE(file);
-  std::ostringstream bytes;
-  bytes << file.rdbuf();
-  return bytes.str();
-}
+std::string example(const std::string& name) { return testing::exampleFile(name); }
 
 // Solved, every removal was in some arm's SO of a node of the graph, and
 // every step's paths start where the arm is (home) and are timed forwards.

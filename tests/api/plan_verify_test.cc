@@ -13,18 +13,13 @@
 #include "api/urscript_writer.h"
 #include "planning/collision/collision_world.h"
 #include "planning/plan_solver.h"
+#include "tests/support/example_file.h"
 #include "planning/verify/plan_checker.h"
 
 namespace reachgraph {
 namespace {
 
-std::string example(const std::string& name) {
-  std::ifstream file(std::string(REACHGRAPH_EXAMPLES_DIR) + "/" + name);
-  REQUIRE(file);
-  std::ostringstream bytes;
-  bytes << file.rdbuf();
-  return bytes.str();
-}
+std::string example(const std::string& name) { return testing::exampleFile(name); }
 
 struct Planned {
   PlanRequest request;
@@ -41,6 +36,20 @@ Planned planned(const std::string& request_text, PlannerKind planner = PlannerKi
   out.result = api::resultJson(out.request, result);
   out.plan = api::readExecutablePlan(out.result, out.request);
   return out;
+}
+
+// Two cylinders on the built-in cell, A for R1 and B for R2.
+std::string pinnedPair(double ax, double ay, double bx, double by) {
+  auto cylinder = [](const char* id, double x, double y) {
+    return nlohmann::json{{"id", id},
+                          {"shape", {{"type", "cylinder"}, {"radius", 0.03}, {"height", 0.12}}},
+                          {"pose", {{"position", {{"x", x}, {"y", y}, {"z", 0.06}}}}}};
+  };
+  return nlohmann::json{{"cell", "dual_ur5"},
+                        {"objects", {cylinder("A", ax, ay), cylinder("B", bx, by)}},
+                        {"targets", {{{"object", "A"}, {"robot", "R1"}}, {{"object", "B"}, {"robot", "R2"}}}},
+                        {"options", {{"seed", 1}}}}
+      .dump();
 }
 
 std::string describe(const PlanCheckReport& report) {
@@ -105,13 +114,7 @@ TEST_CASE("every plan the planners make verifies: segments, timing, coordination
 TEST_CASE("two arms whose paths cross in the middle of the table: one waits, and the plan verifies", "[verify]") {
   // R1 (at y = +0.35) must take A on R2's side, R2 must take B far out on
   // R1's side: both reach across the middle at once.
-  const Planned p = planned(R"({"cell": "dual_ur5",
-    "objects": [{"id": "A", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
-                 "pose": {"position": {"x": 0.30, "y": -0.10, "z": 0.06}}},
-                {"id": "B", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
-                 "pose": {"position": {"x": 0.80, "y": 0.10, "z": 0.06}}}],
-    "targets": [{"object": "A", "robot": "R1"}, {"object": "B", "robot": "R2"}],
-    "options": {"seed": 1}})");
+  const Planned p = planned(pinnedPair(0.30, -0.10, 0.80, 0.10));
   REQUIRE(p.plan.steps.size() == 1);
   const PlanStep& step = p.plan.steps[0];
   REQUIRE(step.arms[0]);
@@ -133,13 +136,7 @@ TEST_CASE("two arms whose paths cross in the middle of the table: one waits, and
 TEST_CASE("targets whose holding arms would lie across each other are carried home, and the plan verifies", "[verify]") {
   // Each arm must end holding an object on the other's side: held where
   // they were lifted, the two arms would lie across each other.
-  const Planned p = planned(R"({"cell": "dual_ur5",
-    "objects": [{"id": "A", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
-                 "pose": {"position": {"x": 0.45, "y": -0.15, "z": 0.06}}},
-                {"id": "B", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
-                 "pose": {"position": {"x": 0.45, "y": 0.15, "z": 0.06}}}],
-    "targets": [{"object": "A", "robot": "R1"}, {"object": "B", "robot": "R2"}],
-    "options": {"seed": 1}})");
+  const Planned p = planned(pinnedPair(0.45, -0.15, 0.45, 0.15));
   int carried = 0;
   for (const PlanStep& step : p.plan.steps)
     for (const auto& action : step.arms)

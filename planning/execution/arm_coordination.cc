@@ -1,6 +1,7 @@
 #include "planning/execution/arm_coordination.h"
 
 #include <algorithm>
+#include <optional>
 #include <limits>
 #include <cmath>
 #include <stdexcept>
@@ -38,17 +39,31 @@ std::optional<HeldObject> ArmMotion::heldAt(double t, double delay) const {
   return held_;
 }
 
-bool armsStayApart(const CollisionWorld& world, const ArmMotion& arm0, double delay0, const ArmMotion& arm1,
-                   double delay1, double resolution_s, long* checks) {
+namespace {
+
+bool collideAt(const CollisionWorld& world, const ArmMotion& arm0, double delay0, const ArmMotion& arm1,
+               double delay1, double t, long* checks) {
+  ++*checks;
+  return world.robotsCollide(arm0.at(t, delay0), arm1.at(t, delay1), arm0.heldAt(t, delay0), arm1.heldAt(t, delay1));
+}
+
+// The first moment (of a sweep at `resolution_s`) the arms touch, or nullopt.
+std::optional<double> firstContact(const CollisionWorld& world, const ArmMotion& arm0, double delay0,
+                                   const ArmMotion& arm1, double delay1, double resolution_s, long* checks) {
   const double end = std::max(arm0.duration() + delay0, arm1.duration() + delay1);
   const int samples = std::max(1, static_cast<int>(std::ceil(end / resolution_s)));
   for (int k = 0; k <= samples; ++k) {
     const double t = end * k / samples;
-    ++*checks;
-    if (world.robotsCollide(arm0.at(t, delay0), arm1.at(t, delay1), arm0.heldAt(t, delay0), arm1.heldAt(t, delay1)))
-      return false;
+    if (collideAt(world, arm0, delay0, arm1, delay1, t, checks)) return t;
   }
-  return true;
+  return std::nullopt;
+}
+
+}  // namespace
+
+bool armsStayApart(const CollisionWorld& world, const ArmMotion& arm0, double delay0, const ArmMotion& arm1,
+                   double delay1, double resolution_s, long* checks) {
+  return !firstContact(world, arm0, delay0, arm1, delay1, resolution_s, checks);
 }
 
 Coordination coordinateArms(const CollisionWorld& world, const ArmMotion& arm0, const ArmMotion& arm1,
@@ -70,11 +85,26 @@ Coordination coordinateArms(const CollisionWorld& world, const ArmMotion& arm0, 
     }
   }
   std::stable_sort(candidates.begin(), candidates.end());
+  // Where the arms met, in each arm's own time: a timing close to one that
+  // failed mostly fails there again, so those moments are tried first.
+  std::vector<std::pair<double, double>> contacts;
   for (const auto& [duration, delay, delayed] : candidates) {
     const double delay0 = delayed == 0 ? delay : 0.0;
     const double delay1 = delayed == 1 ? delay : 0.0;
-    if (!armsStayApart(world, arm0, delay0, arm1, delay1, coarse, &out.checks)) continue;
-    if (!armsStayApart(world, arm0, delay0, arm1, delay1, fine, &out.checks)) continue;
+    bool met = false;
+    for (const auto& [own0, own1] : contacts) {
+      met = collideAt(world, arm0, delay0, arm1, delay1, own0 + delay0, &out.checks) ||
+            collideAt(world, arm0, delay0, arm1, delay1, own1 + delay1, &out.checks);
+      if (met) break;
+    }
+    if (met) continue;
+    std::optional<double> contact = firstContact(world, arm0, delay0, arm1, delay1, coarse, &out.checks);
+    if (!contact) contact = firstContact(world, arm0, delay0, arm1, delay1, fine, &out.checks);
+    if (contact) {
+      if (contacts.size() >= 16) contacts.erase(contacts.begin());
+      contacts.emplace_back(*contact - delay0, *contact - delay1);
+      continue;
+    }
     out.feasible = true;
     out.delayed = delayed;
     out.delay_s = delay;

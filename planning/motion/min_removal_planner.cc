@@ -417,10 +417,16 @@ SearchResult search(SearchGraph& graph, int start, const ObjectSet& start_obstac
                   : (old.size < size || (old.size == size && old.length <= total)))
           return;
       }
-      for (int other = here; other >= 0; other = labels[other].next_here) {
-        Label& old = labels[other];
-        if (!old.dead && (!exact || dominates(obstacles, total, size, old.obstacles, old.length, old.size)))
-          old.dead = true;
+      // Labels the new one dominates die and leave the vertex's list, so
+      // later arrivals compare against the living only.
+      for (int* link = &here; *link >= 0;) {
+        Label& old = labels[*link];
+        if (!old.dead && exact && !dominates(obstacles, total, size, old.obstacles, old.length, old.size)) {
+          link = &old.next_here;
+          continue;
+        }
+        old.dead = true;
+        *link = old.next_here;
       }
       labels.push_back(Label{w, current, id, total, std::move(obstacles), size, false, here});
       const int index = static_cast<int>(labels.size()) - 1;

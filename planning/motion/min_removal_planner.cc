@@ -46,6 +46,16 @@ class MinRemovalPlanner::ContactMemo {
     roadmap_.setEdgeState(id, contact.valid ? Roadmap::EdgeState::kFree : Roadmap::EdgeState::kBlocked);
     return edges_.emplace(id, std::move(contact)).first->second;
   }
+  // A segment swept before (either way: the same configurations), or nullptr.
+  const Contact* knownSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) const {
+    for (const auto& [from, to] : {std::pair<const Eigen::VectorXd*, const Eigen::VectorXd*>{&a, &b}, {&b, &a}}) {
+      const auto bucket = segments_.find(hash(*from, *to, resolution));
+      if (bucket == segments_.end()) continue;
+      for (const Segment& entry : bucket->second)
+        if (entry.resolution == resolution && entry.a == *from && entry.b == *to) return &entry.contact;
+    }
+    return nullptr;
+  }
   const Contact& segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) {
     std::vector<Segment>& bucket = segments_[hash(a, b, resolution)];
     for (const Segment& entry : bucket) {
@@ -234,6 +244,13 @@ class SearchGraph {
     } else {
       auto found = local_labels_.find(id);
       if (found != local_labels_.end()) return found->second.second;
+      // Swept by an earlier question (Algorithm 1 asks again after each
+      // removal): exact at once, no search round spent finding that out.
+      if (knownLocally(id, from, to)) {
+        auto& entry = local_labels_[id];
+        entry = {kFine, exactLabel(id, from, to)};
+        return entry.second;
+      }
       slot = &local_labels_[id].second;
       local_labels_[id].first = kCoarse;
     }
@@ -248,6 +265,17 @@ class SearchGraph {
     return *slot;
   }
 
+  // Whether every sweep the local edge's label needs is in the memo.
+  bool knownLocally(int id, int from, int to) const {
+    if (auto approach = approaches_.find(id); approach != approaches_.end()) {
+      const std::vector<Eigen::VectorXd>& way = *approach->second.first;
+      for (std::size_t i = 0; i + 1 < way.size(); ++i)
+        if (!memo_->knownSegment(way[i], way[i + 1], kMotionResolution)) return false;
+      return true;  // the lift is the planner's, cached per goal
+    }
+    return memo_->knownSegment(vertex(from), vertex(to), kMotionResolution) != nullptr;
+  }
+
   bool refined(int id) const {
     if (id < roadmap_.edgeCount())
       return (!roadmap_state_.empty() && roadmap_state_[id] == kFine) || memo_->knownRoadmapEdge(id) != nullptr;
@@ -258,6 +286,19 @@ class SearchGraph {
   // Sweeps the edge; true when that changed its label.
   bool refine(int id, int from, int to) {
     const EdgeLabel before = edgeLabel(id, from, to);  // a copy: the slot is overwritten below
+    EdgeLabel label = exactLabel(id, from, to);
+    const bool changed = label.valid != before.valid || (label.valid && label.obstacles != before.obstacles);
+    if (id < roadmap_.edgeCount()) {
+      roadmap_labels_[id] = std::move(label);
+      roadmap_state_[id] = kFine;
+    } else {
+      local_labels_[id] = {kFine, std::move(label)};
+    }
+    return changed;
+  }
+
+  // The edge's label from its sweeps (made now if the memo lacks them).
+  EdgeLabel exactLabel(int id, int from, int to) {
     EdgeLabel label;
     if (id < roadmap_.edgeCount()) {
       label = fromContact(labelFor(memo_->roadmapEdge(id, from, to), query_, false));
@@ -278,16 +319,11 @@ class SearchGraph {
         }
       }
     } else {
-      label = fromContact(labelFor(memo_->segment(vertex(from), vertex(to), kMotionResolution), query_, false));
+      const Contact* known = memo_->knownSegment(vertex(from), vertex(to), kMotionResolution);
+      label = fromContact(
+          labelFor(known ? *known : memo_->segment(vertex(from), vertex(to), kMotionResolution), query_, false));
     }
-    const bool changed = label.valid != before.valid || (label.valid && label.obstacles != before.obstacles);
-    if (id < roadmap_.edgeCount()) {
-      roadmap_labels_[id] = std::move(label);
-      roadmap_state_[id] = kFine;
-    } else {
-      local_labels_[id] = {kFine, std::move(label)};
-    }
-    return changed;
+    return label;
   }
 
   // Strikes an edge out for this query: it failed the dense check.

@@ -108,7 +108,7 @@ HeldObject heldAtGrasp(const RobotModel& model, const SceneObject& object, int o
 
 std::optional<ObjectSet> checkLift(const CollisionWorld& world, int robot, const RobotModel& model,
                                    const SceneObject& object, int object_index, const GraspGoal& goal,
-                                   long* checks) {
+                                   double resolution, long* checks) {
   ObjectSet touched(world.objectCount());
   if (goal.lift.empty()) return std::nullopt;
   const double z_grasp = (model.X_WB * model.chain.tipPose(goal.lift.front())).translation().z();
@@ -128,7 +128,7 @@ std::optional<ObjectSet> checkLift(const CollisionWorld& world, int robot, const
   for (std::size_t i = 1; i < goal.lift.size(); ++i) {
     const Eigen::VectorXd& a = goal.lift[i - 1];
     const Eigen::VectorXd& b = goal.lift[i];
-    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / kDenseResolution)));
+    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / resolution)));
     for (int k = 1; k <= steps; ++k) {
       if (!check(a + (b - a) * (static_cast<double>(k) / steps))) return std::nullopt;
     }

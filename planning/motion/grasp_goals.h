@@ -42,10 +42,10 @@ HeldObject heldAtGrasp(const RobotModel& model, const SceneObject& object, int o
 /// What the lift of `goal` passes through: every removable object the arm or
 /// the held object touches (all objects present), or nullopt when the lift
 /// hits something fixed, the arm itself, or the object with another body
-/// than the hand. Checked at kDenseResolution; below kLiftOffHeight the
+/// than the hand. Checked every `resolution` rad; below kLiftOffHeight the
 /// object still stands where it was.
 std::optional<ObjectSet> checkLift(const CollisionWorld& world, int robot, const RobotModel& model,
                                    const SceneObject& object, int object_index, const GraspGoal& goal,
-                                   long* checks);
+                                   double resolution, long* checks);
 
 }  // namespace reachgraph

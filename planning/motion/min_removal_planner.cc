@@ -625,7 +625,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       if (!lifts[g]) {
         long checks = 0;
         lifts[g] = checkLift(world_, request.robot, model, world_.object(request.object), request.object,
-                             goals.goals[g], &checks);
+                             goals.goals[g], kMotionResolution, &checks);
         lift_checks += checks;
       }
       return *lifts[g];
@@ -725,11 +725,19 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   }
   obstacles |= *approach;
   {
-    const std::size_t g = static_cast<std::size_t>(goal_of_terminal.at(found.vertices.back()));
-    if (!lifts[g] || !*lifts[g]) return finish(MotionStatus::kBlockedByFixed);  // the search never picks such a goal
-    ObjectSet lifted = **lifts[g];
-    if (request.present) lifted &= *request.present;
-    obstacles |= lifted;
+    // The lift too, as finely as the approach: the search labelled it at
+    // the search's resolution.
+    long checks = 0;
+    std::optional<ObjectSet> lifted = checkLift(world_, request.robot, model, world_.object(request.object),
+                                                request.object, goal, kDenseResolution, &checks);
+    lift_checks += checks;
+    if (!lifted) {
+      if (attempt >= kVerifyAttempts) return finish(MotionStatus::kBlockedByFixed);
+      graph.forbid(found.edges.back());
+      continue;
+    }
+    if (request.present) *lifted &= *request.present;
+    obstacles |= *lifted;
   }
   // Shorten greedily without adding any object to SO: from each kept
   // waypoint jump to the farthest one a straight segment reaches, checked

@@ -109,7 +109,7 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
     if (!swept.valid || !approach.valid) continue;
     long lift_checks = 0;
     std::optional<ObjectSet> lifted = checkLift(world_, request.robot, model, world_.object(request.object),
-                                                request.object, goal, &lift_checks);
+                                                request.object, goal, kDenseResolution, &lift_checks);
     result.stats.validity_checks += lift_checks;
     if (!lifted) continue;
     if (request.present) *lifted &= *request.present;

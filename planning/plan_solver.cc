@@ -42,6 +42,19 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
     result.sequence = distributeTasks(result.tasks, robots);
     if (result.sequence.complete) {
       result.execution = buildExecutablePlan(request, world, result.tasks, result.sequence, termination);
+      if (!result.execution.executable && result.execution.reason == "arm_conflict") {
+        // Compacting moved a grasp before the other arm's last removals; the
+        // arm holding its target may be what is in the way. Try the
+        // schedule as the scheduler made it.
+        DistributionOptions as_scheduled;
+        as_scheduled.compact = false;
+        TaskSequence plain = distributeTasks(result.tasks, robots, as_scheduled);
+        ExecutionOutcome second = buildExecutablePlan(request, world, result.tasks, plain, termination);
+        if (second.executable) {
+          result.sequence = std::move(plain);
+          result.execution = std::move(second);
+        }
+      }
     } else {
       result.execution.reason = "no_free_arm";
       std::vector<char> scheduled(result.tasks.actions.size(), 0);

@@ -187,9 +187,44 @@ std::optional<TaskSequence> exactDistribution(const TaskPlan& plan, int robots, 
   return sequence;
 }
 
+TaskSequence compactSequence(const TaskPlan& plan, TaskSequence sequence) {
+  const int n = static_cast<int>(plan.actions.size());
+  std::map<int, int> action_of_object;
+  for (int i = 0; i < n; ++i) action_of_object[plan.actions[i].object] = i;
+  std::vector<TaskStep>& steps = sequence.steps;
+  const int robots = steps.empty() ? 0 : static_cast<int>(steps.front().action.size());
+  for (std::size_t s = 1; s < steps.size(); ++s) {
+    for (int r = 0; r < robots; ++r) {
+      const int a = steps[s].action[r];
+      if (a < 0) continue;
+      // The earliest step from which the arm is idle until now, and by
+      // which everything the action needs gone is gone.
+      std::size_t target = s;
+      while (target > 0 && steps[target - 1].action[r] < 0) {
+        std::vector<char> done(n, 0);
+        for (std::size_t k = 0; k + 1 < target; ++k)
+          for (int b : steps[k].action)
+            if (b >= 0) done[b] = 1;
+        if (!ready(plan.actions[a], r, done, action_of_object)) break;
+        --target;
+      }
+      if (target == s) continue;
+      steps[target].action[r] = a;
+      steps[s].action[r] = -1;
+    }
+  }
+  steps.erase(std::remove_if(steps.begin(), steps.end(),
+                             [](const TaskStep& step) {
+                               return std::all_of(step.action.begin(), step.action.end(), [](int a) { return a < 0; });
+                             }),
+              steps.end());
+  return sequence;
+}
+
 TaskSequence distributeTasks(const TaskPlan& plan, int robots, const DistributionOptions& options) {
-  if (auto exact = exactDistribution(plan, robots, options)) return *exact;
-  return greedyDistribution(plan, robots);
+  auto exact = exactDistribution(plan, robots, options);
+  TaskSequence sequence = exact ? std::move(*exact) : greedyDistribution(plan, robots);
+  return options.compact ? compactSequence(plan, std::move(sequence)) : sequence;
 }
 
 }  // namespace reachgraph

@@ -27,6 +27,7 @@ struct TaskSequence {
 struct DistributionOptions {
   int exact_max_actions = 16;      ///< larger instances go to the greedy
   long exact_max_states = 500000;  ///< budget of the exact search
+  bool compact = true;             ///< compactSequence the result
 };
 
 /// The paper's taskDistribution: per step, each arm takes a ready removal,
@@ -40,7 +41,14 @@ TaskSequence greedyDistribution(const TaskPlan& plan, int robots);
 /// beyond the options' budget.
 std::optional<TaskSequence> exactDistribution(const TaskPlan& plan, int robots, const DistributionOptions& options = {});
 
-/// The exact schedule when the instance fits the budget, else the greedy.
+/// Moves each action to the earliest step from which its arm has nothing
+/// else to do and everything its path needs gone is gone, keeping each
+/// arm's own order (a grasp stays its arm's last action), and drops empty
+/// steps: never more steps, and arms that waited work beside the other.
+TaskSequence compactSequence(const TaskPlan& plan, TaskSequence sequence);
+
+/// The exact schedule when the instance fits the budget, else the greedy;
+/// compacted unless the options say not.
 TaskSequence distributeTasks(const TaskPlan& plan, int robots, const DistributionOptions& options = {});
 
 }  // namespace reachgraph

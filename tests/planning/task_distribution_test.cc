@@ -126,6 +126,48 @@ TEST_CASE("over the exact budget the greedy runs and says so", "[task]") {
   CHECK(sequence.complete);
 }
 
+TEST_CASE("compacting: an arm that waited takes its grasp beside the other arm's removal", "[task]") {
+  // R2 must remove X before grasping G2; R1's grasp of G1 needs nothing.
+  TaskPlan plan;
+  auto action = [&](int object, bool grasp, int robot, std::vector<int> after) {
+    TaskAction a;
+    a.object = object;
+    a.grasp_target = grasp;
+    a.robot = robot;
+    a.capable = {robot};
+    a.after.assign(2, {});
+    a.after[robot] = std::move(after);
+    plan.actions.push_back(a);
+  };
+  action(0, false, 1, {});  // X
+  action(1, true, 0, {});   // G1
+  action(2, true, 1, {0});  // G2 after X
+  auto step = [](int r1, int r2) {
+    TaskStep out;
+    out.action.push_back(r1);
+    out.action.push_back(r2);
+    return out;
+  };
+  TaskSequence late;
+  late.steps.push_back(step(-1, 0));
+  late.steps.push_back(step(1, 2));
+  const TaskSequence compact = compactSequence(plan, late);
+  REQUIRE(compact.steps.size() == 2);
+  CHECK(compact.steps[0].action == std::vector<int>{1, 0});
+  CHECK(compact.steps[1].action == std::vector<int>{-1, 2});
+  // A removal whose way is not clear yet stays where it is, and so does
+  // everything after it on its arm; an emptied step goes.
+  TaskSequence spread;
+  for (const TaskStep& s : {step(-1, 0), step(-1, -1), step(-1, 2)}) spread.steps.push_back(s);
+  const TaskSequence tight = compactSequence(plan, spread);
+  REQUIRE(tight.steps.size() == 2);
+  CHECK(tight.steps[1].action == std::vector<int>{-1, 2});
+  DistributionOptions plain;
+  plain.compact = false;
+  CHECK(distributeTasks(plan, 2, plain).steps.size() == 2);
+  CHECK(distributeTasks(plan, 2).steps[0].action[0] == 1);
+}
+
 TEST_CASE("two targets only one arm can reach: no schedule holds both, and the sequence says so", "[task]") {
   TaskPlan plan;
   for (int i = 0; i < 2; ++i) {

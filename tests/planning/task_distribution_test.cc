@@ -134,7 +134,7 @@ TEST_CASE("compacting: an arm that waited takes its grasp beside the other arm's
     a.object = object;
     a.grasp_target = grasp;
     a.robot = robot;
-    a.capable = {robot};
+    a.capable.push_back(robot);
     a.after.assign(2, {});
     a.after[robot] = std::move(after);
     plan.actions.push_back(a);

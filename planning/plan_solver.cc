@@ -39,16 +39,22 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
   for (const TargetOutcome& target : result.tasks.targets)
     if (!target.solved && target.reason == "time_limit") result.timed_out = true;
   if (result.tasks.solved()) {
-    result.sequence = distributeTasks(result.tasks, robots);
+    DistributionOptions as_scheduled;
+    as_scheduled.compact = false;
+    TaskSequence plain = distributeTasks(result.tasks, robots, as_scheduled);
+    result.sequence = compactSequence(result.tasks, plain);
     if (result.sequence.complete) {
       result.execution = buildExecutablePlan(request, world, result.tasks, result.sequence, termination);
-      if (!result.execution.executable && result.execution.reason == "arm_conflict") {
-        // Compacting moved a grasp before the other arm's last removals; the
-        // arm holding its target may be what is in the way. Try the
-        // schedule as the scheduler made it.
-        DistributionOptions as_scheduled;
-        as_scheduled.compact = false;
-        TaskSequence plain = distributeTasks(result.tasks, robots, as_scheduled);
+      auto same = [](const TaskSequence& a, const TaskSequence& b) {
+        if (a.steps.size() != b.steps.size()) return false;
+        for (std::size_t s = 0; s < a.steps.size(); ++s)
+          if (a.steps[s].action != b.steps[s].action) return false;
+        return true;
+      };
+      if (!result.execution.executable && result.execution.reason != "time_limit" && !same(plain, result.sequence)) {
+        // Compacting moved an action beside the other arm's: with objects
+        // still on the table that the schedule had removed first, or a
+        // target held in the way. Try the schedule as the scheduler made it.
         ExecutionOutcome second = buildExecutablePlan(request, world, result.tasks, plain, termination);
         if (second.executable) {
           result.sequence = std::move(plain);

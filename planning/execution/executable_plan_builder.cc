@@ -227,22 +227,29 @@ class Builder {
   // assignment that runs wins; when none does, the first one's failure.
   bool runStep(const TaskSequence& sequence, std::size_t index) {
     const TaskStep& step = sequence.steps[index];
+    const std::set<int> conflicting_before = conflicting_targets_;
     if (tryStep(step)) return true;
     if (cell_.robots.size() != 2 || out_->reason == "time_limit") return false;
     TaskStep swapped;
     swapped.action = {step.action[1], step.action[0]};
     if (!assignable(swapped, sequence, index)) return false;
-    const ExecutionOutcome failed = *out_;
-    if (tryStep(swapped)) {
+    const int failed_object = out_->failed_object;
+    const std::string reason = out_->reason, detail = out_->detail;
+    const std::set<int> conflicting_first = conflicting_targets_;
+    conflicting_targets_ = conflicting_before;
+    if (tryStep(swapped)) {  // what the first try blamed was not in the way after all
       out_->failed_object = -1;
       out_->reason.clear();
       out_->detail.clear();
       return true;
     }
     if (out_->reason == "time_limit") return false;
-    out_->failed_object = failed.failed_object;
-    out_->reason = failed.reason;
-    out_->detail = failed.detail;
+    // Both failed: report the scheduled one, and carry home what either blamed.
+    if (out_->reason == "arm_conflict" && reason != "arm_conflict") return false;
+    conflicting_targets_.insert(conflicting_first.begin(), conflicting_first.end());
+    out_->failed_object = failed_object;
+    out_->reason = reason;
+    out_->detail = detail;
     return false;
   }
 

@@ -211,8 +211,8 @@ double angleBetween(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 std::vector<TrajectoryPoint> timePath(const std::vector<Eigen::VectorXd>& path, const JointLimits& limits,
                                       double t0, double sample_dt) {
   if (path.empty()) return {};
-  if (!(limits.acceleration > 0) || !(sample_dt > 0) || (limits.velocity.array() <= 0).any()) {
-    throw std::invalid_argument("timePath: limits and sample interval must be > 0");
+  if (!(limits.acceleration > 0) || !(sample_dt >= kControlPeriod) || (limits.velocity.array() <= 0).any()) {
+    throw std::invalid_argument("timePath: limits must be > 0 and the sample interval at least one control period");
   }
   std::vector<Eigen::VectorXd> waypoints;
   for (const Eigen::VectorXd& q : path) {

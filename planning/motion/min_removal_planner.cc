@@ -165,7 +165,7 @@ class SearchGraph {
     return roadmap_.vertexCount() + static_cast<int>(local_vertices_.size()) - 1;
   }
   // What the lift after a grasp touches (nullopt: it cannot be lifted),
-  // all objects present; asked only when the search reaches the terminal.
+  // all objects present; asked when the search first labels the terminal.
   using LiftLabel = std::function<std::optional<ObjectSet>()>;
   // A terminal: reached from `from` through a fixed waypoint path (the
   // approach), the lift after it counted in the same label.
@@ -306,7 +306,9 @@ class SearchGraph {
       label.valid = true;
       const std::vector<Eigen::VectorXd>& way = *approach->second.first;
       for (std::size_t i = 0; i + 1 < way.size() && label.valid; ++i) {
-        const auto part = labelFor(memo_->segment(way[i], way[i + 1], kMotionResolution), query_, true);
+        const Contact* known = memo_->knownSegment(way[i], way[i + 1], kMotionResolution);
+        const auto part =
+            labelFor(known ? *known : memo_->segment(way[i], way[i + 1], kMotionResolution), query_, true);
         if (part) label.obstacles |= *part;
         else label.valid = false;
       }
@@ -325,6 +327,9 @@ class SearchGraph {
     }
     return label;
   }
+
+  // Forgets a local edge's label: what it is made of changed.
+  void relabel(int id) { local_labels_.erase(id); }
 
   // Strikes an edge out for this query: it failed the dense check.
   void forbid(int id) {
@@ -584,6 +589,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     cached.set = computeGraspGoals(world_, request.robot, model, *ik_[request.robot], world_.object(request.object),
                                    request.object, request.grasps, nullptr);
     cached.lifts.assign(cached.set.goals.size(), std::nullopt);
+    cached.lift_dense.assign(cached.set.goals.size(), 0);
     result.stats.validity_checks += cached.set.checks;
   }
   const GraspGoalSet& goals = cached.set;
@@ -726,18 +732,31 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   obstacles |= *approach;
   {
     // The lift too, as finely as the approach: the search labelled it at
-    // the search's resolution.
-    long checks = 0;
-    std::optional<ObjectSet> lifted = checkLift(world_, request.robot, model, world_.object(request.object),
-                                                request.object, goal, kDenseResolution, &checks);
-    lift_checks += checks;
-    if (!lifted) {
-      if (attempt >= kVerifyAttempts) return finish(MotionStatus::kBlockedByFixed);
-      graph.forbid(found.edges.back());
-      continue;
+    // its own resolution. What the dense check adds goes into the goal's
+    // lift label, for this search and every later question.
+    const std::size_t g = static_cast<std::size_t>(goal_of_terminal.at(found.vertices.back()));
+    if (!cached.lift_dense[g]) {
+      cached.lift_dense[g] = 1;
+      long checks = 0;
+      std::optional<ObjectSet> dense = checkLift(world_, request.robot, model, world_.object(request.object),
+                                                 request.object, goal, kDenseResolution, &checks);
+      lift_checks += checks;
+      std::optional<ObjectSet> merged;
+      if (dense && lifts[g] && *lifts[g]) {
+        merged = **lifts[g];
+        *merged |= *dense;
+      }
+      if (!merged || *merged != **lifts[g]) {
+        lifts[g] = merged;
+        graph.relabel(found.edges.back());
+        if (attempt >= kVerifyAttempts) return finish(MotionStatus::kBlockedByFixed);
+        continue;
+      }
     }
-    if (request.present) *lifted &= *request.present;
-    obstacles |= *lifted;
+    if (!lifts[g] || !*lifts[g]) return finish(MotionStatus::kBlockedByFixed);  // never chosen so
+    ObjectSet lifted = **lifts[g];
+    if (request.present) lifted &= *request.present;
+    obstacles |= lifted;
   }
   // Shorten greedily without adding any object to SO: from each kept
   // waypoint jump to the farthest one a straight segment reaches, checked

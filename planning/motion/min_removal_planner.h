@@ -50,6 +50,8 @@ class MinRemovalPlanner : public MotionPlanner {
     GraspGoalSet set;
     /// Per goal, once asked: what its lift touches (nullopt: it cannot lift).
     std::vector<std::optional<std::optional<ObjectSet>>> lifts;
+    /// Per goal: the lift was also checked at kDenseResolution (and `lifts` holds both).
+    std::vector<char> lift_dense;
   };
   std::map<std::pair<int, int>, CachedGoals> goal_cache_;
 

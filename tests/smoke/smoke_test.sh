@@ -78,6 +78,13 @@ check "urscript R1: a program" "$(body_has 'def reachgraph_R1():')"
 [ "$(status GET "/v1/plans/$id/urscript")" = 400 ]; check "urscript without robot 400" $?
 check "urscript without robot: says so" "$(body_has 'robot is required')"
 [ "$(status GET "/v1/plans/$id/urscript?robot=R9")" = 400 ]; check "urscript unknown robot 400" $?
+far='{"cell": "dual_ur5", "objects": [{"id": "far", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
+  "pose": {"position": {"x": 2.5, "y": 0.0, "z": 0.06}}}], "targets": [{"object": "far"}]}'
+code=$(json_post '/v1/plans?wait=30' "$far")
+unsolved=$(grep -o '"id":"[0-9a-f]*"' "$work/body" | head -1 | cut -d'"' -f4)
+[ "$code" = 201 ]; check "an unsolvable plan succeeds" $? "got $code"
+[ "$(status GET "/v1/plans/$unsolved/urscript?robot=R1")" = 409 ]; check "urscript of an unsolved plan 409" $?
+check "urscript of an unsolved plan: says so" "$(body_has 'not solved')"
 code=$(curl -s -o "$work/body" -D "$work/headers" -w "%{http_code}" -X POST --data "" "http://127.0.0.1:$port/v1/plans/$id")
 [ "$code" = 405 ]; check "wrong method 405" $? "got $code"
 grep -qi '^Allow: DELETE, GET' "$work/headers"; check "405 names what is allowed" $?

@@ -173,6 +173,40 @@ int main(int argc, char** argv) {
     std::printf("two-ways (T for R1): min_removal |SO| %d in %.2f ms, rrt_connect |SO| %d in %.2f ms\n",
                 a.obstacles.size(), 1e3 * a.stats.time_s, b.obstacles.size(), 1e3 * b.stats.time_s);
   }
+  {
+    // Two ways to one grasp (the motion tests' scene): the IK solution
+    // nearest home approaches over three cylinders, the other over one.
+    PlanRequest request;
+    request.cell = builtinCell("dual_ur5");
+    auto cylinder = [](const char* id, double x, double y) {
+      SceneObject object;
+      object.id = id;
+      object.shape = Cylinder{0.03, 0.12};
+      object.X_WO = makePose(Eigen::Vector3d(x, y, 0.06));
+      return object;
+    };
+    SceneObject target = cylinder("T", 0.55, 0.35);
+    Eigen::Matrix3d R_OG;
+    R_OG.col(2) = Eigen::Vector3d::UnitX();
+    R_OG.col(1) = Eigen::Vector3d::UnitZ();
+    R_OG.col(0) = R_OG.col(1).cross(R_OG.col(2));
+    target.grasps = std::vector<Grasp>{graspWithPreGrasp(makePose(Eigen::Vector3d::Zero(), Eigen::Quaterniond(R_OG)), 0.10)};
+    request.objects = {target, cylinder("F1", 0.20, 0.20), cylinder("F2", 0.30, 0.20), cylinder("F3", 0.35, 0.27),
+                       cylinder("S", 0.30, 0.50)};
+    const CollisionWorld world(*request.cell, request.objects);
+    MinRemovalPlanner min_removal(*request.cell, world);
+    RrtConnectPlanner rrt_connect(*request.cell, world);
+    MotionRequest query;
+    query.robot = 0;
+    query.start = request.cell->robots[0].home;
+    query.object = 0;
+    query.grasps = *target.grasps;
+    query.seed = 1;
+    const MotionResult a = min_removal.plan(query, Termination::after(30));
+    const MotionResult b = rrt_connect.plan(query, Termination::after(30));
+    std::printf("two ways, one grasp (T for R1): min_removal |SO| %d in %.2f ms, rrt_connect |SO| %d in %.2f ms\n",
+                a.obstacles.size(), 1e3 * a.stats.time_s, b.obstacles.size(), 1e3 * b.stats.time_s);
+  }
   for (int count : {10, 20, 40, 80}) {
     PlanRequest request;
     request.cell = builtinCell("dual_ur5");

@@ -1,5 +1,6 @@
 #include "planning/motion/motion_planner.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <thread>
@@ -136,6 +137,36 @@ TEST_CASE("two ways in, through 1 object or through 3: min_removal takes the one
                                     ->plan(request, Termination::after(30));
   INFO("min_removal " << result.obstacles.size() << ", rrt_connect " << baseline.obstacles.size());
   CHECK(result.obstacles.size() <= baseline.obstacles.size());
+}
+
+// One grasp of T (from the arm's side, approach along +x) with two IK
+// solutions: the one nearest home approaches over F1-F3, the other (the
+// shoulder turned the other way) over S alone.
+std::vector<SceneObject> oneGraspTwoWays() {
+  SceneObject target = standingCylinder("T", 0.55, 0.35);
+  Eigen::Matrix3d R_OG;
+  R_OG.col(2) = Eigen::Vector3d::UnitX();  // approach
+  R_OG.col(1) = Eigen::Vector3d::UnitZ();  // along the cylinder's axis
+  R_OG.col(0) = R_OG.col(1).cross(R_OG.col(2));
+  target.grasps = std::vector<Grasp>{graspWithPreGrasp(makePose(Eigen::Vector3d::Zero(), Eigen::Quaterniond(R_OG)), 0.10)};
+  return {target, standingCylinder("F1", 0.20, 0.20), standingCylinder("F2", 0.30, 0.20),
+          standingCylinder("F3", 0.35, 0.27), standingCylinder("S", 0.30, 0.50)};
+}
+
+TEST_CASE("two ways to one grasp, through 3 objects or 1: min_removal takes the one, the paper's planner the three", "[motion]") {
+  const Fixture fixture(oneGraspTwoWays());
+  const MotionRequest request = fixture.request(0, "T");
+  MinRemovalPlanner fewest(*fixture.cell, fixture.world);
+  const MotionResult best = fewest.plan(request, Termination::after(30));
+  checkPathIsHonest(fixture, request, best);
+  CHECK(fixture.ids(best.obstacles) == std::vector<std::string>{"S"});
+  // rrt_connect plans to one IK solution per grasp, as the paper does: the
+  // one nearest the start.
+  auto paper = makeMotionPlanner(PlannerKind::kRrtConnect, *fixture.cell, fixture.world);
+  const MotionResult baseline = paper->plan(request, Termination::after(30));
+  checkPathIsHonest(fixture, request, baseline);
+  const std::vector<std::string> swept = fixture.ids(baseline.obstacles);
+  for (const char* id : {"F1", "F2", "F3"}) CHECK(std::count(swept.begin(), swept.end(), id) == 1);
 }
 
 TEST_CASE("out of reach and walled in: the right status, fast", "[motion]") {

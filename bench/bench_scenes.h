@@ -12,6 +12,15 @@
 
 namespace reachgraph::bench {
 
+/// A removable cylinder (r 3 cm, h 12 cm) standing on the table at (x, y).
+inline SceneObject standingCylinder(const std::string& id, double x, double y) {
+  SceneObject object;
+  object.id = id;
+  object.shape = Cylinder{0.03, 0.12};
+  object.X_WO = makePose(Eigen::Vector3d(x, y, 0.06));
+  return object;
+}
+
 /// `count` standing cylinders (r 3 cm, h 12 cm) uniform over a rectangle of
 /// the table, named C0, C1, ...; overlaps are allowed, as in real clutter.
 inline std::vector<SceneObject> randomClutter(int count, std::mt19937_64& rng, double x_min, double x_max,
@@ -19,11 +28,11 @@ inline std::vector<SceneObject> randomClutter(int count, std::mt19937_64& rng, d
   std::uniform_real_distribution<double> x(x_min, x_max), y(-y_half_width, y_half_width);
   std::vector<SceneObject> objects;
   for (int i = 0; i < count; ++i) {
-    SceneObject object;
-    object.id = "C" + std::to_string(i);
-    object.shape = Cylinder{0.03, 0.12};
-    object.X_WO = makePose(Eigen::Vector3d(x(rng), y(rng), 0.06));
-    objects.push_back(object);
+    // y is drawn first: the order GCC gave the arguments of the call this
+    // was once, so the benchmark scenes stay the ones measured before.
+    const double at_y = y(rng);
+    const double at_x = x(rng);
+    objects.push_back(standingCylinder("C" + std::to_string(i), at_x, at_y));
   }
   return objects;
 }
@@ -40,11 +49,7 @@ inline std::vector<SceneObject> spacedClutter(int count, std::mt19937_64& rng, d
     for (const SceneObject& other : objects)
       clear = clear && (other.X_WO.translation() - at).head<2>().norm() >= spacing;
     if (!clear) continue;
-    SceneObject object;
-    object.id = "C" + std::to_string(objects.size());
-    object.shape = Cylinder{0.03, 0.12};
-    object.X_WO = makePose(at);
-    objects.push_back(object);
+    objects.push_back(standingCylinder("C" + std::to_string(objects.size()), at.x(), at.y()));
   }
   return objects;
 }

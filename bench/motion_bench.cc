@@ -121,6 +121,24 @@ void runScene(const std::string& name, const PlanRequest& request, int* larger, 
   printRow(name, "rrt_connect", baseline, 0.0, 0.0);
 }
 
+// Both planners once, R1 from home to the request's first object: |SO| and time.
+void compareOnFirstObject(const char* scene, const PlanRequest& request) {
+  const CollisionWorld world(*request.cell, request.objects);
+  MinRemovalPlanner min_removal(*request.cell, world);
+  RrtConnectPlanner rrt_connect(*request.cell, world);
+  MotionRequest query;
+  query.robot = 0;
+  query.start = request.cell->robots[0].home;
+  query.object = 0;
+  query.grasps = graspsOf(request.objects[0]);  // the object's own grasps when it has them
+  query.seed = 1;
+  const MotionResult a = min_removal.plan(query, Termination::after(30));
+  const MotionResult b = rrt_connect.plan(query, Termination::after(30));
+  std::printf("%s (%s for R1): min_removal |SO| %d in %.2f ms, rrt_connect |SO| %d in %.2f ms\n", scene,
+              request.objects[0].id.c_str(), a.obstacles.size(), 1e3 * a.stats.time_s, b.obstacles.size(),
+              1e3 * b.stats.time_s);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -140,13 +158,7 @@ int main(int argc, char** argv) {
     // three across the front, tall walls elsewhere.
     PlanRequest request;
     request.cell = builtinCell("dual_ur5");
-    auto cylinder = [](const char* id, double x, double y) {
-      SceneObject object;
-      object.id = id;
-      object.shape = Cylinder{0.03, 0.12};
-      object.X_WO = makePose(Eigen::Vector3d(x, y, 0.06));
-      return object;
-    };
+    const auto cylinder = bench::standingCylinder;
     auto wall = [](const char* id, Eigen::Vector3d centre, Eigen::Vector3d size) {
       SceneObject object;
       object.id = id;
@@ -159,32 +171,14 @@ int main(int argc, char** argv) {
                        cylinder("F3", 0.45, 0.065), cylinder("S", 0.56, 0.10),
                        wall("wall_right", {0.55, -0.12, 0.225}, {0.26, 0.02, 0.45}),
                        wall("wall_back", {0.68, 0.0, 0.225}, {0.02, 0.26, 0.45})};
-    const CollisionWorld world(*request.cell, request.objects);
-    MinRemovalPlanner min_removal(*request.cell, world);
-    RrtConnectPlanner rrt_connect(*request.cell, world);
-    MotionRequest query;
-    query.robot = 0;
-    query.start = request.cell->robots[0].home;
-    query.object = 0;
-    query.grasps = graspsOf(request.objects[0]);
-    query.seed = 1;
-    const MotionResult a = min_removal.plan(query, Termination::after(30));
-    const MotionResult b = rrt_connect.plan(query, Termination::after(30));
-    std::printf("two-ways (T for R1): min_removal |SO| %d in %.2f ms, rrt_connect |SO| %d in %.2f ms\n",
-                a.obstacles.size(), 1e3 * a.stats.time_s, b.obstacles.size(), 1e3 * b.stats.time_s);
+    compareOnFirstObject("two-ways", request);
   }
   {
     // Two ways to one grasp (the motion tests' scene): the IK solution
     // nearest home approaches over three cylinders, the other over one.
     PlanRequest request;
     request.cell = builtinCell("dual_ur5");
-    auto cylinder = [](const char* id, double x, double y) {
-      SceneObject object;
-      object.id = id;
-      object.shape = Cylinder{0.03, 0.12};
-      object.X_WO = makePose(Eigen::Vector3d(x, y, 0.06));
-      return object;
-    };
+    const auto cylinder = bench::standingCylinder;
     SceneObject target = cylinder("T", 0.55, 0.35);
     Eigen::Matrix3d R_OG;
     R_OG.col(2) = Eigen::Vector3d::UnitX();
@@ -193,19 +187,7 @@ int main(int argc, char** argv) {
     target.grasps = std::vector<Grasp>{graspWithPreGrasp(makePose(Eigen::Vector3d::Zero(), Eigen::Quaterniond(R_OG)), 0.10)};
     request.objects = {target, cylinder("F1", 0.20, 0.20), cylinder("F2", 0.30, 0.20), cylinder("F3", 0.35, 0.27),
                        cylinder("S", 0.30, 0.50)};
-    const CollisionWorld world(*request.cell, request.objects);
-    MinRemovalPlanner min_removal(*request.cell, world);
-    RrtConnectPlanner rrt_connect(*request.cell, world);
-    MotionRequest query;
-    query.robot = 0;
-    query.start = request.cell->robots[0].home;
-    query.object = 0;
-    query.grasps = *target.grasps;
-    query.seed = 1;
-    const MotionResult a = min_removal.plan(query, Termination::after(30));
-    const MotionResult b = rrt_connect.plan(query, Termination::after(30));
-    std::printf("two ways, one grasp (T for R1): min_removal |SO| %d in %.2f ms, rrt_connect |SO| %d in %.2f ms\n",
-                a.obstacles.size(), 1e3 * a.stats.time_s, b.obstacles.size(), 1e3 * b.stats.time_s);
+    compareOnFirstObject("two ways, one grasp", request);
   }
   for (int count : {10, 20, 40, 80}) {
     PlanRequest request;

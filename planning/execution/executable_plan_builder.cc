@@ -8,7 +8,9 @@
 #include <utility>
 
 #include "planning/kinematics/inverse_kinematics.h"
+#include "planning/detail/seconds_since.h"
 #include "planning/motion/free_motion.h"
+#include "planning/motion/grasp_goals.h"
 
 namespace reachgraph {
 
@@ -16,9 +18,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using detail::secondsSince;
 
 struct ArmState {
   Eigen::VectorXd q;
@@ -105,41 +105,40 @@ class Builder {
     out.segments.emplace_back(SegmentKind::kApproach, std::vector<Eigen::VectorXd>(motion.path.begin(), pre + 1));
     out.segments.emplace_back(SegmentKind::kGrasp, std::vector<Eigen::VectorXd>(pre, motion.path.end()));
     out.segments.emplace_back(SegmentKind::kLift, motion.lift);
-    const Pose X_WT = model.X_WB * model.chain.tipPose(motion.path.back());
-    out.held = HeldObject{action.object, X_WT.inverse() * world_.object(action.object).X_WO};
+    out.held = heldAtGrasp(model, world_.object(action.object), action.object, motion.path.back());
+    // Every motion after the lift runs among what is still on the table (an
+    // object the other arm takes this step counts as there).
     ObjectSet around = present_;
     around.erase(action.object);
+    const std::uint64_t seed = request_.options.seed ^ (static_cast<std::uint64_t>(action.object) << 8) ^ robot;
+    auto moveClear = [&](const Eigen::VectorXd& start, std::vector<Eigen::VectorXd> goals,
+                         std::optional<HeldObject> held, std::uint64_t motion_seed) {
+      FreeMotionRequest free;
+      free.robot = robot;
+      free.start = start;
+      free.goals = std::move(goals);
+      free.present = &around;
+      free.held = std::move(held);
+      free.seed = motion_seed;
+      free.seconds_per_goal = options_.free_motion_seconds;
+      return planFreeMotion(world_, model, free, termination_, &out_->stats.checks);
+    };
     if (action.grasp_target) {
       if (carry_home_.count(action.object) == 0) return out;
       // Held where it was lifted, the target was in the other arm's way:
       // carry it home instead (if there is no way, it stays lifted).
-      FreeMotionRequest carry;
-      carry.robot = robot;
-      carry.start = motion.lift.back();
-      carry.goals = {model.home};
-      carry.present = &around;
-      carry.held = out.held;
-      carry.seed = request_.options.seed ^ (static_cast<std::uint64_t>(action.object) << 8) ^ robot;
-      carry.seconds_per_goal = options_.free_motion_seconds;
-      if (const auto home = planFreeMotion(world_, model, carry, termination_, &out_->stats.checks))
+      if (const auto home = moveClear(motion.lift.back(), {model.home}, out.held, seed))
         out.segments.emplace_back(SegmentKind::kTransport, home->path);
       return out;
     }
 
-    // Carry it to the disposal pose among what is still on the table (an
-    // object the other arm takes this step counts as there), then go home.
-    FreeMotionRequest transport;
-    transport.robot = robot;
-    transport.start = motion.lift.back();
-    transport.goals = ik_[robot]->solve(model.X_WB.inverse() * request_.disposalPose(robot));
-    std::stable_sort(transport.goals.begin(), transport.goals.end(), [&](const auto& a, const auto& b) {
-      return (a - transport.start).cwiseAbs().maxCoeff() < (b - transport.start).cwiseAbs().maxCoeff();
+    // Carry it to the disposal pose, then go home.
+    const Eigen::VectorXd& lifted = motion.lift.back();
+    std::vector<Eigen::VectorXd> disposal = ik_[robot]->solve(model.X_WB.inverse() * request_.disposalPose(robot));
+    std::stable_sort(disposal.begin(), disposal.end(), [&](const auto& a, const auto& b) {
+      return (a - lifted).cwiseAbs().maxCoeff() < (b - lifted).cwiseAbs().maxCoeff();
     });
-    transport.present = &around;
-    transport.held = out.held;
-    transport.seed = request_.options.seed ^ (static_cast<std::uint64_t>(action.object) << 8) ^ robot;
-    transport.seconds_per_goal = options_.free_motion_seconds;
-    const auto carried = planFreeMotion(world_, model, transport, termination_, &out_->stats.checks);
+    const auto carried = moveClear(lifted, std::move(disposal), out.held, seed);
     if (!carried) {
       if (termination_.shouldStop()) return fail(action.object, "time_limit", "the time limit came"), std::nullopt;
       fail(action.object, "no_transport",
@@ -148,14 +147,7 @@ class Builder {
     }
     out.segments.emplace_back(SegmentKind::kTransport, carried->path);
     out.segments.emplace_back(SegmentKind::kRelease, std::vector<Eigen::VectorXd>{carried->path.back()});
-    FreeMotionRequest retreat;
-    retreat.robot = robot;
-    retreat.start = carried->path.back();
-    retreat.goals = {model.home};
-    retreat.present = &around;
-    retreat.seed = transport.seed + 1;
-    retreat.seconds_per_goal = options_.free_motion_seconds;
-    const auto back = planFreeMotion(world_, model, retreat, termination_, &out_->stats.checks);
+    const auto back = moveClear(carried->path.back(), {model.home}, std::nullopt, seed + 1);
     if (!back) {
       if (termination_.shouldStop()) return fail(action.object, "time_limit", "the time limit came"), std::nullopt;
       fail(action.object, "no_retreat", model.name + " finds no clear way home after releasing " + idOf(action.object));

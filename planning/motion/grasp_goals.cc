@@ -101,8 +101,9 @@ GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const Rob
   return out;
 }
 
-HeldObject heldAtGrasp(const RobotModel& model, const SceneObject& object, int object_index, const GraspGoal& goal) {
-  const Pose X_WT = model.X_WB * model.chain.tipPose(goal.approach.back());
+HeldObject heldAtGrasp(const RobotModel& model, const SceneObject& object, int object_index,
+                       const Eigen::VectorXd& q_grasp) {
+  const Pose X_WT = model.X_WB * model.chain.tipPose(q_grasp);
   return HeldObject{object_index, X_WT.inverse() * object.X_WO};
 }
 
@@ -115,7 +116,7 @@ std::optional<ObjectSet> checkLift(const CollisionWorld& world, int robot, const
   RobotCheckOptions leaving;  // still on its support: the hand alone may touch it
   leaving.grasp_object = object_index;
   RobotCheckOptions carried;
-  carried.held = heldAtGrasp(model, object, object_index, goal);
+  carried.held = heldAtGrasp(model, object, object_index, goal.approach.back());
   auto check = [&](const Eigen::VectorXd& q) {
     const double rise = (model.X_WB * model.chain.tipPose(q)).translation().z() - z_grasp;
     const RobotContacts contacts = world.checkRobot(robot, q, rise < kLiftOffHeight ? leaving : carried);

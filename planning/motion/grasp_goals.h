@@ -36,8 +36,9 @@ GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const Rob
                                const InverseKinematics& ik, const SceneObject& object, int object_index,
                                const std::vector<Grasp>& grasps, const ObjectSet* present);
 
-/// The object held in the hand as `goal` grasps it.
-HeldObject heldAtGrasp(const RobotModel& model, const SceneObject& object, int object_index, const GraspGoal& goal);
+/// The object held in the hand as the arm grasps it at `q_grasp`.
+HeldObject heldAtGrasp(const RobotModel& model, const SceneObject& object, int object_index,
+                       const Eigen::VectorXd& q_grasp);
 
 /// What the lift of `goal` passes through: every removable object the arm or
 /// the held object touches (all objects present), or nullopt when the lift

@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "planning/detail/fnv1a.h"
+#include "planning/detail/seconds_since.h"
 #include "planning/motion/path_checks.h"
 #include "planning/motion/path_shortcut.h"
 #include "planning/motion/rrt_connect_bridge.h"
@@ -100,9 +101,7 @@ class MinRemovalPlanner::ContactMemo {
 
 namespace {
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+using detail::secondsSince;
 
 // A memoised contact as one query sees it: only objects still present, the
 // target never an obstacle, touching the target (with the arm, or with the

@@ -5,6 +5,7 @@
 
 
 #include "planning/motion/grasp_goals.h"
+#include "planning/detail/seconds_since.h"
 #include "planning/motion/path_checks.h"
 #include "planning/motion/path_shortcut.h"
 #include "planning/motion/rrt_connect_bridge.h"
@@ -14,9 +15,7 @@ namespace reachgraph {
 
 namespace {
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+using detail::secondsSince;
 
 // Bounds one goal's RRT-Connect solve: the paper ran each to completion;
 // a goal that does not connect within this is skipped.

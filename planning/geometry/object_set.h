@@ -32,7 +32,16 @@ class ObjectSet {
   }
   int size() const {
     int count = 0;
-    for (int i = 0; i < words_; ++i) count += __builtin_popcountll(data()[i]);
+    for (int i = 0; i < words_; ++i) count += popcount(data()[i]);
+    return count;
+  }
+  /// The size of the union with `other`, without making it.
+  int unionSize(const ObjectSet& other) const {
+    const int common = std::min(words_, other.words_);
+    int count = 0;
+    for (int i = 0; i < common; ++i) count += popcount(data()[i] | other.data()[i]);
+    for (int i = common; i < words_; ++i) count += popcount(data()[i]);
+    for (int i = common; i < other.words_; ++i) count += popcount(other.data()[i]);
     return count;
   }
   ObjectSet& operator|=(const ObjectSet& other) {
@@ -65,6 +74,18 @@ class ObjectSet {
   }
 
  private:
+  // Inline where the target has no popcnt instruction: the search counts
+  // label sizes in its inner loop, and libgcc's routine is a call each time.
+  static int popcount(std::uint64_t x) {
+#if defined(__POPCNT__)
+    return __builtin_popcountll(x);
+#else
+    x -= (x >> 1) & 0x5555555555555555ULL;
+    x = (x & 0x3333333333333333ULL) + ((x >> 2) & 0x3333333333333333ULL);
+    x = (x + (x >> 4)) & 0x0F0F0F0F0F0F0F0FULL;
+    return static_cast<int>((x * 0x0101010101010101ULL) >> 56);
+#endif
+  }
   static constexpr int kInlineWords = 4;
   std::uint64_t* data() { return words_ <= kInlineWords ? inline_ : heap_.data(); }
   const std::uint64_t* data() const { return words_ <= kInlineWords ? inline_ : heap_.data(); }

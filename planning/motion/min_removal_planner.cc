@@ -141,11 +141,11 @@ struct Label {
 };
 
 struct QueueEntry {
-  int size;
-  double f;  // length so far plus the distance to the nearest goal
+  int removals;  // at least this many at any goal (the label's own, with a goal's bound)
+  double f;      // length so far plus the distance to the nearest goal
   int label;
   bool operator>(const QueueEntry& other) const {
-    if (size != other.size) return size > other.size;
+    if (removals != other.removals) return removals > other.removals;
     if (f != other.f) return f > other.f;
     return label > other.label;  // deterministic among equals
   }
@@ -172,7 +172,10 @@ class SearchGraph {
     const int terminal = addVertex(approach->back());
     const int id = next_edge_id_++;
     approaches_[id] = {approach, std::move(lift)};
-    terminals_.emplace(terminal, true);
+    terminal_edges_.push_back({from, terminal, id});
+    const int local = terminal - roadmap_.vertexCount();
+    if (static_cast<int>(terminal_flags_.size()) <= local) terminal_flags_.resize(local + 1, 0);
+    terminal_flags_[local] = 1;
     addLocalEdge(from, terminal, id, pathLength(*approach), /*both_ways=*/false);
     return terminal;
   }
@@ -184,7 +187,10 @@ class SearchGraph {
   const Eigen::VectorXd& vertex(int v) const {
     return v < roadmap_.vertexCount() ? roadmap_.vertex(v) : local_vertices_[v - roadmap_.vertexCount()];
   }
-  bool isTerminal(int v) const { return terminals_.count(v) > 0; }
+  bool isTerminal(int v) const {
+    const int local = v - roadmap_.vertexCount();
+    return local >= 0 && local < static_cast<int>(terminal_flags_.size()) && terminal_flags_[local];
+  }
   int vertexCount() const { return roadmap_.vertexCount() + static_cast<int>(local_vertices_.size()); }
 
   template <class Visit>
@@ -225,6 +231,7 @@ class SearchGraph {
     if (id < roadmap_.edgeCount()) {
       if (roadmap_state_.empty()) {
         roadmap_state_.assign(roadmap_.edgeCount(), kUnknown);
+        roadmap_shape_.assign(roadmap_.edgeCount(), kShapeUnknown);
         roadmap_labels_.resize(roadmap_.edgeCount());
       }
       slot = &roadmap_labels_[id];
@@ -235,8 +242,8 @@ class SearchGraph {
         roadmap_state_[id] = kFine;
         return *slot;
       }
-      if (const Contact* known = memo_->knownRoadmapEdge(id)) {
-        *slot = fromContact(labelFor(*known, query_, false));
+      if (memo_->knownRoadmapEdge(id)) {
+        *slot = exactLabel(id, from, to);
         roadmap_state_[id] = kFine;
         return *slot;
       }
@@ -262,6 +269,50 @@ class SearchGraph {
       slot->obstacles |= *b;
     }
     return *slot;
+  }
+
+  // An edge's label as the search's inner loop reads it: whether it may be
+  // crossed, and what it adds (nullptr: nothing). Roadmap edges answer from
+  // a byte each once known, so a search round over the whole roadmap
+  // touches the full labels only where they hold objects.
+  struct EdgeView {
+    bool valid = false;
+    const ObjectSet* obstacles = nullptr;
+  };
+  EdgeView edgeView(int id, int from, int to) {
+    const bool on_roadmap = id < roadmap_.edgeCount();
+    if (on_roadmap && !roadmap_state_.empty() && roadmap_state_[id] != kUnknown) {
+      switch (roadmap_shape_[id]) {
+        case kNoObjects: return {true, nullptr};
+        case kSomeObjects: return {true, &roadmap_labels_[id].obstacles};
+        case kCrossingForbidden: return {false, nullptr};
+        default: break;
+      }
+    }
+    const EdgeLabel& label = edgeLabel(id, from, to);
+    const bool touches = label.valid && !label.obstacles.empty();
+    if (on_roadmap) roadmap_shape_[id] = !label.valid ? kCrossingForbidden : touches ? kSomeObjects : kNoObjects;
+    return {label.valid, touches ? &label.obstacles : nullptr};
+  }
+
+  // Lower bounds on what the last edge into each goal adds, as far as the
+  // labels are known now, without the supersets: whatever the way to a
+  // goal, its obstacles include one of these. They make the search's
+  // heuristic on the number of removals.
+  std::vector<ObjectSet> terminalBounds() {
+    std::vector<ObjectSet> bounds;
+    for (const TerminalEdge& edge : terminal_edges_) {
+      const EdgeLabel& label = edgeLabel(edge.id, edge.from, edge.terminal);
+      if (!label.valid) continue;
+      bool covered = false;
+      for (auto kept = bounds.begin(); kept != bounds.end() && !covered;) {
+        if (kept->isSubsetOf(label.obstacles)) covered = true;
+        else if (label.obstacles.isSubsetOf(*kept)) kept = bounds.erase(kept);
+        else ++kept;
+      }
+      if (!covered) bounds.push_back(label.obstacles);
+    }
+    return bounds;
   }
 
   // Whether every sweep the local edge's label needs is in the memo.
@@ -290,17 +341,20 @@ class SearchGraph {
     if (id < roadmap_.edgeCount()) {
       roadmap_labels_[id] = std::move(label);
       roadmap_state_[id] = kFine;
+      roadmap_shape_[id] = kShapeUnknown;
     } else {
       local_labels_[id] = {kFine, std::move(label)};
     }
     return changed;
   }
 
-  // The edge's label from its sweeps (made now if the memo lacks them).
+  // The edge's label from its sweeps (made now if the memo lacks them),
+  // with what a final check found sweeping it more finely, once it has.
   EdgeLabel exactLabel(int id, int from, int to) {
     EdgeLabel label;
     if (id < roadmap_.edgeCount()) {
       label = fromContact(labelFor(memo_->roadmapEdge(id, from, to), query_, false));
+      addDense(&label, vertex(from), vertex(to), false);
     } else if (auto approach = approaches_.find(id); approach != approaches_.end()) {
       label.valid = true;
       const std::vector<Eigen::VectorXd>& way = *approach->second.first;
@@ -310,6 +364,7 @@ class SearchGraph {
             labelFor(known ? *known : memo_->segment(way[i], way[i + 1], kMotionResolution), query_, true);
         if (part) label.obstacles |= *part;
         else label.valid = false;
+        addDense(&label, way[i], way[i + 1], true);
       }
       if (label.valid) {
         if (auto lifted = approach->second.second()) {
@@ -323,22 +378,32 @@ class SearchGraph {
       const Contact* known = memo_->knownSegment(vertex(from), vertex(to), kMotionResolution);
       label = fromContact(
           labelFor(known ? *known : memo_->segment(vertex(from), vertex(to), kMotionResolution), query_, false));
+      addDense(&label, vertex(from), vertex(to), false);
     }
     return label;
   }
 
-  // Forgets a local edge's label: what it is made of changed.
-  void relabel(int id) { local_labels_.erase(id); }
+  // Forgets an edge's label: what it is made of changed (a lift checked
+  // again, a denser sweep in the memo). The next use derives it anew.
+  void relabel(int id) {
+    if (id < roadmap_.edgeCount()) {
+      if (!roadmap_state_.empty()) roadmap_state_[id] = kUnknown, roadmap_shape_[id] = kShapeUnknown;
+    } else {
+      local_labels_.erase(id);
+    }
+  }
 
   // Strikes an edge out for this query: it failed the dense check.
   void forbid(int id) {
     if (id < roadmap_.edgeCount()) {
       if (roadmap_state_.empty()) {
         roadmap_state_.assign(roadmap_.edgeCount(), kUnknown);
+        roadmap_shape_.assign(roadmap_.edgeCount(), kShapeUnknown);
         roadmap_labels_.resize(roadmap_.edgeCount());
       }
       roadmap_labels_[id] = EdgeLabel{};
       roadmap_state_[id] = kFine;
+      roadmap_shape_[id] = kShapeUnknown;
     } else {
       local_labels_[id] = {kFine, EdgeLabel{}};
     }
@@ -357,6 +422,16 @@ class SearchGraph {
   }
 
  private:
+  // A sweep at the final check's resolution sees what the search's may
+  // step over: it can only add to a label, or take its validity away.
+  void addDense(EdgeLabel* label, const Eigen::VectorXd& a, const Eigen::VectorXd& b, bool hand_may_touch) const {
+    if (!label->valid) return;
+    const Contact* dense = memo_->knownSegment(a, b, kDenseResolution);
+    if (!dense) return;
+    const auto part = labelFor(*dense, query_, hand_may_touch);
+    if (part) label->obstacles |= *part;
+    else *label = EdgeLabel{};
+  }
   static EdgeLabel fromContact(std::optional<ObjectSet> derived) {
     EdgeLabel label;
     label.valid = derived.has_value();
@@ -379,9 +454,15 @@ class SearchGraph {
   std::vector<std::vector<LocalEdge>> local_adjacency_;
   std::unordered_map<int, std::vector<LocalEdge>> roadmap_links_;
   std::unordered_map<int, std::pair<const std::vector<Eigen::VectorXd>*, LiftLabel>> approaches_;
-  std::unordered_map<int, bool> terminals_;  // few: one per goal
+  std::vector<char> terminal_flags_;  // per local vertex: a goal's terminal
+  struct TerminalEdge {
+    int from, terminal, id;
+  };
+  std::vector<TerminalEdge> terminal_edges_;
   enum : char { kUnknown = 0, kCoarse = 1, kFine = 2 };
   std::vector<char> roadmap_state_;
+  enum : char { kShapeUnknown = 0, kNoObjects = 1, kSomeObjects = 2, kCrossingForbidden = 3 };
+  std::vector<char> roadmap_shape_;  // per roadmap edge, read where roadmap_state_ is known
   std::vector<EdgeLabel> roadmap_labels_;
   std::unordered_map<int, std::pair<char, EdgeLabel>> local_labels_;
   std::vector<std::optional<ObjectSet>> vertex_labels_;
@@ -403,13 +484,23 @@ SearchResult search(SearchGraph& graph, int start, const ObjectSet& start_obstac
                     const std::vector<Eigen::VectorXd>& goal_configurations, bool exact, std::size_t max_labels,
                     const Termination& termination) {
   auto heuristic = [&](int v) { return graph.distanceToGoals(v, goal_configurations); };
+  // Removals first: the label's obstacles with the cheapest goal's bound.
+  // Admissible, and exact at a terminal (its label already holds its bound).
+  const std::vector<ObjectSet> bounds = graph.terminalBounds();
+  auto removals = [&](const ObjectSet& obstacles, int size) {
+    if (bounds.empty()) return size;
+    int fewest = std::numeric_limits<int>::max();
+    for (const ObjectSet& bound : bounds) fewest = std::min(fewest, obstacles.unionSize(bound));
+    return fewest;
+  };
   std::vector<Label> labels;
   std::vector<int> at_vertex(graph.vertexCount(), -1);  // newest label at each vertex
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>> open;
   labels.push_back(Label{start, -1, -1, 0.0, start_obstacles, start_obstacles.size(), false, -1});
   at_vertex[start] = 0;
-  open.push(QueueEntry{labels[0].size, heuristic(start), 0});
+  open.push(QueueEntry{removals(labels[0].obstacles, labels[0].size), heuristic(start), 0});
   long pops = 0;
+  ObjectSet scratch;  // the union an edge makes, reused across relaxations
   SearchResult result;
   while (!open.empty()) {
     if ((++pops & 63) == 0 && termination.shouldStop()) {
@@ -436,19 +527,26 @@ SearchResult search(SearchGraph& graph, int start, const ObjectSet& start_obstac
       return result;
     }
     graph.forEachEdge(v, [&](int w, int id, double length) {
-      const EdgeLabel& edge = graph.edgeLabel(id, v, w);
+      const auto edge = graph.edgeView(id, v, w);
       if (!edge.valid) return;
-      ObjectSet obstacles = labels[current].obstacles;
-      obstacles |= edge.obstacles;
-      const double total = labels[current].length + length;
-      const int size = obstacles.size();
+      const Label& from = labels[current];
+      const ObjectSet* reached = &from.obstacles;
+      int size = from.size;
+      if (edge.obstacles && !edge.obstacles->isSubsetOf(from.obstacles)) {
+        scratch = from.obstacles;
+        scratch |= *edge.obstacles;
+        reached = &scratch;
+        size = scratch.size();
+      }
+      const ObjectSet& obstacles = *reached;
+      const double total = from.length + length;
       int& here = at_vertex[w];
       // A subset of obstacles dominates whatever its length: every way on
       // from here costs it no more removals. Equal sets compare by length.
       auto dominates = [](const ObjectSet& a, double a_length, int a_size, const ObjectSet& b, double b_length,
                           int b_size) {
-        if (!a.isSubsetOf(b)) return false;
-        return a_size < b_size || a_length <= b_length;
+        if (a_size > b_size || (a_size == b_size && a_length > b_length)) return false;  // cheap test first
+        return a.isSubsetOf(b);
       };
       for (int other = here; other >= 0; other = labels[other].next_here) {
         const Label& old = labels[other];
@@ -468,10 +566,11 @@ SearchResult search(SearchGraph& graph, int start, const ObjectSet& start_obstac
         old.dead = true;
         *link = old.next_here;
       }
-      labels.push_back(Label{w, current, id, total, std::move(obstacles), size, false, here});
+      Label reaching{w, current, id, total, obstacles, size, false, here};  // copied before labels may move
+      labels.push_back(std::move(reaching));
       const int index = static_cast<int>(labels.size()) - 1;
       here = index;
-      open.push(QueueEntry{size, total + heuristic(w), index});
+      open.push(QueueEntry{removals(labels[index].obstacles, size), total + heuristic(w), index});
     });
   }
   return result;
@@ -516,7 +615,7 @@ std::shared_ptr<const Roadmap> MinRemovalPlanner::roadmap(int robot, bool* built
 namespace {
 
 constexpr int kBridgedGoals = 6;          // goals nearest the start that get a bridge
-constexpr int kVerifyAttempts = 20;       // searches again after a path fails the dense check
+constexpr int kVerifyAttempts = 20;       // searches again after the dense check changed a label
 constexpr double kBridgeSeconds = 0.05;   // per bridge
 
 // Adds RRT-Connect paths (clear of fixed geometry, never touching the
@@ -713,13 +812,21 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   for (std::size_t i = 0; i + 1 < found.vertices.size(); ++i) path.push_back(graph.vertex(found.vertices[i]));
   ObjectSet obstacles = found.obstacles;
   // The final check, twice as fine as the search's: an edge or approach
-  // that clips something between the search's steps is struck out for this
-  // query and the search runs again.
+  // that clips something fixed between the search's steps is struck out
+  // for this query; one that touches more than the search knew gets the
+  // denser label (the memo keeps the sweep). Either way the search runs
+  // again, so the answer stays the fewest over what was checked densely.
   int failed_edge = -1;
+  bool grew = false;
   for (std::size_t i = 0; i + 1 < path.size() && failed_edge < 0; ++i) {
     const auto dense = segmentLabel(path[i], path[i + 1], kDenseResolution, false);
-    if (!dense) failed_edge = found.edges[i];
-    else obstacles |= *dense;
+    if (!dense) {
+      failed_edge = found.edges[i];
+    } else if (!dense->isSubsetOf(obstacles)) {
+      obstacles |= *dense;
+      graph.relabel(found.edges[i]);
+      grew = true;
+    }
   }
   const auto approach = pathLabel(goal.approach, kDenseResolution, true);
   if (failed_edge < 0 && !approach) failed_edge = found.edges.back();
@@ -728,7 +835,12 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     graph.forbid(failed_edge);
     continue;
   }
-  obstacles |= *approach;
+  if (!approach->isSubsetOf(obstacles)) {
+    obstacles |= *approach;
+    graph.relabel(found.edges.back());
+    grew = true;
+  }
+  if (grew && attempt < kVerifyAttempts) continue;
   {
     // The lift too, as finely as the approach: the search labelled it at
     // its own resolution. What the dense check adds goes into the goal's

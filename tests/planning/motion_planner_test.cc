@@ -12,6 +12,8 @@
 #include "planning/robot/builtin_cells.h"
 #include "planning/scene/grasps.h"
 #include "tests/support/test_scenes.h"
+// The benchmark's clutter generator, for a scene where a regression was found.
+#include "bench/bench_scenes.h"
 
 namespace reachgraph {
 namespace {
@@ -167,6 +169,26 @@ TEST_CASE("two ways to one grasp, through 3 objects or 1: min_removal takes the 
   checkPathIsHonest(fixture, request, baseline);
   const std::vector<std::string> swept = fixture.ids(baseline.obstacles);
   for (const char* id : {"F1", "F2", "F3"}) CHECK(std::count(swept.begin(), swept.end(), id) == 1);
+}
+
+TEST_CASE("a contact the search steps over, found by the final check, sends the search another way", "[motion]") {
+  // motion_bench's clutter of 10: R2's direct move to the pre-grasp nearest
+  // home grazes C7 between the search's 0.02 rad steps. The dense check
+  // used to add C7 and return; now the denser label goes back into the
+  // search, which finds the neighbouring grasp's clear way in.
+  std::mt19937_64 rng(110);
+  const Fixture fixture(bench::randomClutter(10, rng, 0.35, 0.85, 0.35));
+  const MotionRequest request = fixture.request(1, "C8", 1);
+  MinRemovalPlanner fewest(*fixture.cell, fixture.world);
+  const MotionResult result = fewest.plan(request, Termination::after(30));
+  checkPathIsHonest(fixture, request, result);
+  CHECK(result.obstacles.empty());
+  CHECK(result.optimal);
+  // Asked again (Algorithm 1 does, after removals), the memo's dense sweep
+  // is part of the label at once.
+  const MotionResult again = fewest.plan(request, Termination::after(30));
+  CHECK(again.obstacles.empty());
+  CHECK(again.path == result.path);
 }
 
 TEST_CASE("out of reach and walled in: the right status, fast", "[motion]") {

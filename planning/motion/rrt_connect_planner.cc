@@ -102,8 +102,9 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
 
     SegmentCheck swept = checkPath(world_, request.robot, path, options, GraspObjectRule::kUntouchable,
                                    kMotionResolution);
+    // The approach is short and final: checked densely at once.
     const SegmentCheck approach = checkPath(world_, request.robot, goal.approach, options,
-                                            GraspObjectRule::kHandOnly, kMotionResolution);
+                                            GraspObjectRule::kHandOnly, kDenseResolution);
     result.stats.validity_checks += swept.checks + approach.checks;
     if (!swept.valid || !approach.valid) continue;
     long lift_checks = 0;

@@ -1,7 +1,8 @@
 // Both motion planners on the example scenes and on clutter of 10-80
 // cylinders: per-path time, validity checks, |SO|, roadmap build, against
 // the paper's Table I. Prints a table; run from a Release build:
-//   build/bench/motion_bench [examples_dir]
+//   build/bench/motion_bench [examples_dir [scene ...]]
+// With scene names (experiment1, two-ways, clutter80, ...) only those run.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include "api/request_reader.h"
 #include "bench/bench_scenes.h"
 #include "planning/motion/min_removal_planner.h"
+#include "planning/motion/path_checks.h"
 #include "planning/motion/rrt_connect_planner.h"
 #include "planning/robot/builtin_cells.h"
 #include "planning/scene/grasps.h"
@@ -50,9 +52,42 @@ void printRow(const std::string& scene, const char* planner, const Row& row, dou
               row.so.empty() ? 0.0 : so / row.so.size(), row.missed, build_ms);
 }
 
+// What a found path really passes through, checked the same way for both
+// planners and four times as finely as the search: the way to the
+// pre-grasp, the approach (the hand may touch the target) and the lift.
+// -1 when the path is not valid at this resolution.
+int recheckedObstacles(const CollisionWorld& world, const Cell& cell, const MotionRequest& query,
+                       const MotionResult& result) {
+  constexpr double kRecheck = 0.005;
+  RobotCheckOptions options;
+  options.present = query.present;
+  options.grasp_object = query.object;
+  const std::vector<Eigen::VectorXd> way(result.path.begin(), result.path.begin() + result.approach_start + 1);
+  GraspGoal goal;
+  goal.approach.assign(result.path.begin() + result.approach_start, result.path.end());
+  goal.lift = result.lift;
+  const SegmentCheck to_pre = checkPath(world, query.robot, way, options, GraspObjectRule::kUntouchable, kRecheck);
+  const SegmentCheck approach =
+      checkPath(world, query.robot, goal.approach, options, GraspObjectRule::kHandOnly, kRecheck);
+  long checks = 0;
+  const auto lifted = checkLift(world, query.robot, cell.robots[query.robot], world.object(query.object),
+                                query.object, goal, kRecheck, &checks);
+  if (!to_pre.valid || !approach.valid || !lifted) return -1;
+  ObjectSet all = to_pre.obstacles;
+  all |= approach.obstacles;
+  all |= *lifted;
+  return all.size();
+}
+
 // Every movable object of the scene grasped by each arm from home — the
 // queries Algorithm 1 asks first — by both planners on the same queries.
-void runScene(const std::string& name, const PlanRequest& request, int* larger, int* smaller, int* compared) {
+struct Tally {
+  int compared = 0, larger = 0, smaller = 0;
+  int larger_rechecked = 0;  // larger when both paths are checked at 0.005 rad
+  int invalid_rechecked[2] = {0, 0};  // paths of each planner a 0.005 rad check rejects
+};
+
+void runScene(const std::string& name, const PlanRequest& request, Tally* tally) {
   const Cell& cell = *request.cell;
   const CollisionWorld world(cell, request.objects);
   MinRemovalPlanner min_removal(cell, world);
@@ -99,15 +134,24 @@ void runScene(const std::string& name, const PlanRequest& request, int* larger, 
       row->so.push_back(result->obstacles.size());
     }
     if (a.status == MotionStatus::kFound && b.status == MotionStatus::kFound) {
-      ++*compared;
+      ++tally->compared;
+      const int a_checked = recheckedObstacles(world, cell, query, a);
+      const int b_checked = recheckedObstacles(world, cell, query, b);
+      if (a_checked != a.obstacles.size() || b_checked != b.obstacles.size())
+        std::printf("  recheck: %s %s %s: min_removal %d -> %d, rrt_connect %d -> %d\n", name.c_str(),
+                    request.objects[query.object].id.c_str(), cell.robots[query.robot].name.c_str(),
+                    a.obstacles.size(), a_checked, b.obstacles.size(), b_checked);
+      if (a_checked < 0) ++tally->invalid_rechecked[0];
+      if (b_checked < 0) ++tally->invalid_rechecked[1];
+      if (a_checked >= 0 && b_checked >= 0 && a_checked > b_checked) ++tally->larger_rechecked;
       if (a.obstacles.size() > b.obstacles.size()) {
-        ++*larger;
+        ++tally->larger;
         std::printf("  larger: %s %s %s: min_removal %d (%s%s, %d searches) vs rrt_connect %d\n", name.c_str(),
                     request.objects[query.object].id.c_str(), cell.robots[query.robot].name.c_str(),
                     a.obstacles.size(), a.mode.c_str(), a.optimal ? ", optimal" : "", a.stats.searches,
                     b.obstacles.size());
       }
-      if (a.obstacles.size() < b.obstacles.size()) ++*smaller;
+      if (a.obstacles.size() < b.obstacles.size()) ++tally->smaller;
     }
   }
   // Warm: the same queries again on the same planner (roadmap, goals and
@@ -143,17 +187,22 @@ void compareOnFirstObject(const char* scene, const PlanRequest& request) {
 
 int main(int argc, char** argv) {
   const std::string examples = argc > 1 ? argv[1] : "examples";
+  const std::vector<std::string> only(argv + std::min(argc, 2), argv + argc);
+  auto wanted = [&](const std::string& scene) {
+    return only.empty() || std::find(only.begin(), only.end(), scene) != only.end();
+  };
   std::setvbuf(stdout, nullptr, _IONBF, 0);  // rows appear as they finish
   std::printf("motion planning per path (object x arm queries from home), dual_ur5\n");
   std::printf("paper (Table I, 2.3 GHz i7, RRT-Connect): 96-234 ms per path, 16-29 paths per arm per experiment\n");
   std::printf("%-12s %-12s %5s %8s %8s %8s %9s %6s %6s %9s\n", "scene", "planner", "paths", "med ms", "p95 ms",
               "warm ms", "checks", "|SO|", "missed", "build ms");
-  int larger = 0, smaller = 0, compared = 0;
+  Tally tally;
   for (const char* scene : {"experiment1", "experiment2"}) {
+    if (!wanted(scene)) continue;
     const auto read = api::parsePlanRequest(bench::readFile(examples + "/" + scene + ".json"));
-    runScene(scene, read.request, &larger, &smaller, &compared);
+    runScene(scene, read.request, &tally);
   }
-  {
+  if (wanted("two-ways")) {
     // The two-ways scene of the motion tests: one cylinder on R1's side,
     // three across the front, tall walls elsewhere.
     PlanRequest request;
@@ -173,7 +222,7 @@ int main(int argc, char** argv) {
                        wall("wall_back", {0.68, 0.0, 0.225}, {0.02, 0.26, 0.45})};
     compareOnFirstObject("two-ways", request);
   }
-  {
+  if (wanted("two-ways-one-grasp")) {
     // Two ways to one grasp (the motion tests' scene): the IK solution
     // nearest home approaches over three cylinders, the other over one.
     PlanRequest request;
@@ -190,14 +239,17 @@ int main(int argc, char** argv) {
     compareOnFirstObject("two ways, one grasp", request);
   }
   for (int count : {10, 20, 40, 80}) {
+    if (!wanted("clutter" + std::to_string(count))) continue;
     PlanRequest request;
     request.cell = builtinCell("dual_ur5");
     std::mt19937_64 rng(100 + count);
     request.objects = bench::randomClutter(count, rng, 0.35, 0.85, 0.35);
-    runScene("clutter" + std::to_string(count), request, &larger, &smaller, &compared);
+    runScene("clutter" + std::to_string(count), request, &tally);
   }
-  std::printf("|SO| min_removal vs rrt_connect on %d queries both solved: larger %d, smaller %d\n", compared, larger,
-              smaller);
+  std::printf("|SO| min_removal vs rrt_connect on %d queries both solved: larger %d, smaller %d\n", tally.compared,
+              tally.larger, tally.smaller);
+  std::printf("rechecked at 0.005 rad: larger %d; paths that fail it: min_removal %d, rrt_connect %d\n",
+              tally.larger_rechecked, tally.invalid_rechecked[0], tally.invalid_rechecked[1]);
   std::printf("(build ms: cold roadmaps of both arms, 1500 vertices each; warm ms: median of the same queries again)\n");
   return 0;
 }

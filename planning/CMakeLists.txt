@@ -5,6 +5,7 @@ add_library(reachgraph_planning
   geometry/mesh_loader.cc
   scene/grasps.cc
   kinematics/kinematic_chain.cc
+  kinematics/newton_steps.cc
   kinematics/inverse_kinematics.cc
   kinematics/ur_inverse_kinematics.cc
   kinematics/numeric_inverse_kinematics.cc

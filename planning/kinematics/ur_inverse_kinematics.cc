@@ -8,6 +8,8 @@
 
 #include <Eigen/Dense>
 
+#include "planning/kinematics/newton_steps.h"
+
 namespace reachgraph {
 
 namespace {
@@ -371,18 +373,7 @@ bool UrInverseKinematics::reproduces(const Eigen::VectorXd& q, const Pose& X_BT)
 // A few damped Newton steps on the chain itself: they remove what the closed
 // form loses to rounding near singularities and any model residue.
 void UrInverseKinematics::polish(const Pose& X_BT, Eigen::VectorXd* q) const {
-  Vector6d error = poseError(X_BT, chain_.tipPose(*q));
-  for (int step = 0; step < kPolishSteps && error.norm() > kPolishThreshold; ++step) {
-    const Eigen::MatrixXd J = chain_.jacobian(*q);
-    const Eigen::Matrix<double, 6, 6> JJt =
-        J * J.transpose() +
-        kPolishDamping * kPolishDamping * Eigen::Matrix<double, 6, 6>::Identity();
-    const Eigen::VectorXd candidate = *q + J.transpose() * JJt.ldlt().solve(error);
-    const Vector6d candidate_error = poseError(X_BT, chain_.tipPose(candidate));
-    if (!candidate.allFinite() || !(candidate_error.norm() < error.norm())) return;
-    *q = candidate;
-    error = candidate_error;
-  }
+  newtonSteps(chain_, X_BT, kPolishSteps, q, kPolishDamping, kPolishThreshold);
 }
 
 void UrInverseKinematics::appendTurns(const Eigen::VectorXd& q, const Pose& X_BT,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "planning/kinematics/newton_steps.h"
 #include "planning/motion/path_checks.h"
 #include "planning/scene/grasps.h"
 
@@ -17,6 +18,8 @@ constexpr double kLineTolerance = 0.001;      // m
 constexpr double kAngleTolerance = 0.005;     // rad
 constexpr double kSameBranchJump = 0.5;       // rad: a larger jump is another IK branch
 constexpr int kMaxDepth = 6;
+constexpr int kNewtonSteps = 4;
+constexpr double kOnLinePrecision = 1e-10;  // pose error norm (m and rad) a waypoint must reach
 
 Pose interpolate(const Pose& a, const Pose& b, double t) {
   Pose out = Pose::Identity();
@@ -35,6 +38,22 @@ const Eigen::VectorXd* nearest(const std::vector<Eigen::VectorXd>& solutions, co
   return best_distance <= kSameBranchJump ? best : nullptr;
 }
 
+// The solution for X_BT on the branch of `seed`, a configuration that
+// nearly reaches it (a line's midpoint, a grasp 10 cm below a lift): Newton
+// steps from the seed land there at a fraction of a closed-form solve,
+// which is the fallback.
+std::optional<Eigen::VectorXd> solveOnBranch(const KinematicChain& chain, const InverseKinematics& ik,
+                                             const Pose& X_BT, const Eigen::VectorXd& seed) {
+  Eigen::VectorXd q = seed;
+  if (newtonSteps(chain, X_BT, kNewtonSteps, &q) <= kOnLinePrecision && chain.withinLimits(q) &&
+      (q - seed).cwiseAbs().maxCoeff() <= kSameBranchJump)
+    return q;
+  const std::vector<Eigen::VectorXd> solutions = ik.solve(X_BT);
+  const Eigen::VectorXd* solution = nearest(solutions, seed);
+  if (!solution) return std::nullopt;
+  return *solution;
+}
+
 // Appends waypoints after qa up to and including qb so the tip follows the
 // line X_a -> X_b. False when the line leaves the IK branch.
 bool straightLine(const KinematicChain& chain, const InverseKinematics& ik, const Eigen::VectorXd& qa,
@@ -48,8 +67,7 @@ bool straightLine(const KinematicChain& chain, const InverseKinematics& ik, cons
     return true;
   }
   if (depth >= kMaxDepth) return false;
-  const std::vector<Eigen::VectorXd> solutions = ik.solve(X_m);
-  const Eigen::VectorXd* on_line = nearest(solutions, qm);
+  const std::optional<Eigen::VectorXd> on_line = solveOnBranch(chain, ik, X_m, qm);
   if (!on_line) return false;
   const Eigen::VectorXd q_line = *on_line;
   return straightLine(chain, ik, qa, X_a, q_line, X_m, depth + 1, out) &&
@@ -90,8 +108,7 @@ GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const Rob
       // The lift: straight up in the world, whatever the base's tilt.
       Pose X_BLift = X_BG;
       X_BLift.translation() += X_BW.linear() * Eigen::Vector3d(0.0, 0.0, kLiftHeight);
-      const std::vector<Eigen::VectorXd> lift_solutions = ik.solve(X_BLift);
-      const Eigen::VectorXd* q_lift = nearest(lift_solutions, q_grasp);
+      const std::optional<Eigen::VectorXd> q_lift = solveOnBranch(model.chain, ik, X_BLift, q_grasp);
       if (!q_lift) continue;
       goal.lift.push_back(q_grasp);
       if (!straightLine(model.chain, ik, q_grasp, X_BG, *q_lift, X_BLift, 0, &goal.lift)) continue;

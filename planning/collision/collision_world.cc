@@ -283,6 +283,7 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
   fixed_query.collect = options.collect_fixed;
   fixed_query.hits = &contacts.fixed_hits;
   for (PosedBody& body : posed) {
+    if (!options.check_fixed) break;
     impl_->fixed_manager.collide(&body.object, &fixed_query, fixedCallback);
     if (fixed_query.hit && !options.collect_fixed) break;
     if (impl_->parked) {

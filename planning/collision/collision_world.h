@@ -31,6 +31,9 @@ struct RobotCheckOptions {
   /// An object in this robot's hand, moving with it.
   std::optional<HeldObject> held;
   bool check_self = true;
+  /// Whether to check fixed geometry (and parked robots). Off only where q
+  /// is known clear of them, as a roadmap vertex is: `fixed` is then false.
+  bool check_fixed = true;
   /// Keep looking after the first fixed contact and list every fixed object
   /// hit (slower; for reports). Otherwise a fixed contact ends the check, and
   /// `self` and `removable` are left unset: the configuration is invalid anyway.

@@ -28,9 +28,16 @@ class MinRemovalPlanner::ContactMemo {
       : world_(world), robot_(robot), roadmap_(roadmap), vertex_known_(roadmap.vertexCount(), 0),
         vertices_(roadmap.vertexCount()) {}
 
+  // A roadmap vertex was checked against fixed geometry and the arm itself
+  // when sampled: only the removable objects are asked, a third of a check.
   const Contact& roadmapVertex(int v) {
     if (!vertex_known_[v]) {
-      vertices_[v] = sweep(roadmap_.vertex(v), roadmap_.vertex(v), kMotionResolution);
+      RobotCheckOptions removable_only;
+      removable_only.check_fixed = false;
+      removable_only.check_self = false;
+      const RobotContacts contacts = world_.checkRobot(robot_, roadmap_.vertex(v), removable_only);
+      ++checks_;
+      vertices_[v] = Contact{true, contacts.removable_by_hand, contacts.removable_by_arm};
       vertex_known_[v] = 1;
     }
     return vertices_[v];
@@ -57,12 +64,27 @@ class MinRemovalPlanner::ContactMemo {
     }
     return nullptr;
   }
+  // A dense sweep is the search's sweep (made now if new) and the samples
+  // halfway between its own: each configuration is checked once.
   const Contact& segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) {
-    std::vector<Segment>& bucket = segments_[hash(a, b, resolution)];
-    for (const Segment& entry : bucket) {
-      if (entry.resolution == resolution && entry.a == a && entry.b == b) return entry.contact;
+    static_assert(kDenseResolution * 2 == kMotionResolution, "dense sweeps reuse the search's samples");
+    if (const Contact* known = knownSegment(a, b, resolution)) return *known;
+    Contact contact;
+    if (resolution == kDenseResolution) {
+      contact = segment(a, b, kMotionResolution);
+      if (contact.valid) {
+        const SegmentCheck between = checkSegmentMidpoints(world_, robot_, a, b, RobotCheckOptions{},
+                                                           GraspObjectRule::kUntouchable, kMotionResolution);
+        checks_ += between.checks;
+        contact.valid = between.valid;
+        contact.by_hand |= between.by_hand;
+        contact.by_arm |= between.by_arm;
+      }
+    } else {
+      contact = sweep(a, b, resolution);
     }
-    bucket.push_back(Segment{a, b, resolution, sweep(a, b, resolution)});
+    std::vector<Segment>& bucket = segments_[hash(a, b, resolution)];
+    bucket.push_back(Segment{a, b, resolution, std::move(contact)});
     return bucket.back().contact;
   }
   long checks() const { return checks_; }
@@ -876,6 +898,8 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   for (std::size_t from = 0; from + 1 < path.size();) {
     std::size_t to = path.size() - 1;
     for (; to > from + 1; --to) {
+      const auto coarse = segmentLabel(path[from], path[to], kMotionResolution, false);
+      if (!coarse || !coarse->isSubsetOf(obstacles)) continue;  // the dense sweep would fail too
       const auto direct = segmentLabel(path[from], path[to], kDenseResolution, false);
       if (direct && direct->isSubsetOf(obstacles)) break;
     }

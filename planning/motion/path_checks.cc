@@ -5,34 +5,64 @@
 
 namespace reachgraph {
 
+namespace {
+
+// Intervals of at most `resolution` in every joint; none for a == b.
+int stepsOf(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) {
+  const double span = (b - a).cwiseAbs().maxCoeff();
+  return span > 0.0 ? std::max(1, static_cast<int>(std::ceil(span / resolution))) : 0;
+}
+
+// Checks a + (b - a) * t for each t of `at`, in order, into `out`.
+template <class Parameters>
+void sweepAt(const CollisionWorld& world, int robot, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+             const RobotCheckOptions& options, GraspObjectRule rule, const ObjectSet* allowed, int count,
+             Parameters&& at, SegmentCheck* out) {
+  out->obstacles = ObjectSet(world.objectCount());
+  out->by_hand = ObjectSet(world.objectCount());
+  out->by_arm = ObjectSet(world.objectCount());
+  for (int i = 0; i < count; ++i) {
+    const double t = at(i);
+    const Eigen::VectorXd q = t == 0.0 ? a : Eigen::VectorXd(a + (b - a) * t);
+    const RobotContacts contacts = world.checkRobot(robot, q, options);
+    ++out->checks;
+    const bool target_violation =
+        contacts.grasp_object_by_arm || (rule == GraspObjectRule::kUntouchable && contacts.grasp_object_by_hand);
+    if (!contacts.valid() || target_violation) {
+      out->valid = false;
+      out->blocked_by_fixed = !contacts.valid();
+      return;
+    }
+    out->obstacles |= contacts.removable;
+    out->by_hand |= contacts.removable_by_hand;
+    out->by_arm |= contacts.removable_by_arm;
+    if (allowed && !out->obstacles.isSubsetOf(*allowed)) {
+      out->valid = false;
+      return;
+    }
+  }
+}
+
+}  // namespace
+
 SegmentCheck checkSegment(const CollisionWorld& world, int robot, const Eigen::VectorXd& a,
                           const Eigen::VectorXd& b, const RobotCheckOptions& options,
                           GraspObjectRule rule, double resolution, const ObjectSet* allowed) {
   SegmentCheck out;
-  out.obstacles = ObjectSet(world.objectCount());
-  out.by_hand = ObjectSet(world.objectCount());
-  out.by_arm = ObjectSet(world.objectCount());
-  const double span = (b - a).cwiseAbs().maxCoeff();
-  const int steps = std::max(1, static_cast<int>(std::ceil(span / resolution)));
-  for (int i = 0; i <= steps; ++i) {
-    const Eigen::VectorXd q = a + (b - a) * (static_cast<double>(i) / steps);
-    const RobotContacts contacts = world.checkRobot(robot, q, options);
-    ++out.checks;
-    const bool target_violation =
-        contacts.grasp_object_by_arm || (rule == GraspObjectRule::kUntouchable && contacts.grasp_object_by_hand);
-    if (!contacts.valid() || target_violation) {
-      out.valid = false;
-      out.blocked_by_fixed = !contacts.valid();
-      return out;
-    }
-    out.obstacles |= contacts.removable;
-    out.by_hand |= contacts.removable_by_hand;
-    out.by_arm |= contacts.removable_by_arm;
-    if (allowed && !out.obstacles.isSubsetOf(*allowed)) {
-      out.valid = false;
-      return out;
-    }
-  }
+  // Both ends included; a single configuration (a == b) is one check.
+  const int steps = stepsOf(a, b, resolution);
+  sweepAt(world, robot, a, b, options, rule, allowed, steps + 1,
+          [steps](int i) { return steps == 0 ? 0.0 : static_cast<double>(i) / steps; }, &out);
+  return out;
+}
+
+SegmentCheck checkSegmentMidpoints(const CollisionWorld& world, int robot, const Eigen::VectorXd& a,
+                                   const Eigen::VectorXd& b, const RobotCheckOptions& options, GraspObjectRule rule,
+                                   double resolution) {
+  SegmentCheck out;
+  const int steps = stepsOf(a, b, resolution);
+  sweepAt(world, robot, a, b, options, rule, nullptr, steps,
+          [steps](int i) { return (i + 0.5) / steps; }, &out);
   return out;
 }
 

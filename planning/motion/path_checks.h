@@ -40,6 +40,13 @@ SegmentCheck checkSegment(const CollisionWorld& world, int robot, const Eigen::V
                           GraspObjectRule rule, double resolution,
                           const ObjectSet* allowed = nullptr);
 
+/// The samples halfway between those checkSegment takes at `resolution`:
+/// with them, the segment is checked at half that step, and a sweep made at
+/// `resolution` before is not paid twice.
+SegmentCheck checkSegmentMidpoints(const CollisionWorld& world, int robot, const Eigen::VectorXd& a,
+                                   const Eigen::VectorXd& b, const RobotCheckOptions& options, GraspObjectRule rule,
+                                   double resolution);
+
 /// The same over a whole waypoint path.
 SegmentCheck checkPath(const CollisionWorld& world, int robot, const std::vector<Eigen::VectorXd>& path,
                        const RobotCheckOptions& options, GraspObjectRule rule, double resolution,

@@ -118,6 +118,7 @@ struct CollisionWorld::Impl {
   std::vector<std::unique_ptr<CollisionObjectd>> fixed_objects;
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> object_geometry;  // per request object
   std::vector<std::unique_ptr<CollisionObjectd>> removable_objects;
+  std::vector<const CollisionObjectd*> removable_by_index;  // per request object; nullptr for fixed ones
   std::vector<ObjectTag> fixed_tags;
   std::vector<ObjectTag> object_tags;
   fcl::DynamicAABBTreeCollisionManagerd fixed_manager;
@@ -210,6 +211,7 @@ CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>&
   };
   for (const auto& object : cell.fixed) add_fixed(object);
   impl_->object_count = static_cast<int>(objects.size());
+  impl_->removable_by_index.assign(objects.size(), nullptr);
   impl_->objects = objects;
   for (std::size_t i = 0; i < objects.size(); ++i) {
     impl_->object_geometry.push_back(detail::makeFclGeometry(objects[i].shape));
@@ -220,6 +222,7 @@ CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>&
     }
     auto fcl_object = std::make_unique<CollisionObjectd>(impl_->object_geometry.back(), objects[i].X_WO);
     fcl_object->setUserData(&impl_->object_tags.back());
+    impl_->removable_by_index[i] = fcl_object.get();
     impl_->removable_objects.push_back(std::move(fcl_object));
   }
   for (auto& object : impl_->fixed_objects) impl_->fixed_manager.registerObject(object.get());
@@ -309,6 +312,21 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
         }
       }
     }
+  }
+
+  if (!options.list_removable) {
+    const CollisionObjectd* target =
+        options.grasp_object >= 0 && options.grasp_object < impl_->object_count &&
+                (!options.present || options.present->contains(options.grasp_object))
+            ? impl_->removable_by_index[options.grasp_object]
+            : nullptr;
+    if (!target) return contacts;
+    for (PosedBody& body : posed) {
+      if (body.is_held) continue;
+      bool& flag = body.is_hand ? contacts.grasp_object_by_hand : contacts.grasp_object_by_arm;
+      if (!flag && body.object.getAABB().overlap(target->getAABB()) && narrowPhase(&body.object, target)) flag = true;
+    }
+    return contacts;
   }
 
   RemovableQuery removable_query;

@@ -34,6 +34,10 @@ struct RobotCheckOptions {
   /// Whether to check fixed geometry (and parked robots). Off only where q
   /// is known clear of them, as a roadmap vertex is: `fixed` is then false.
   bool check_fixed = true;
+  /// Whether to list the removable objects touched. Off, only the grasp
+  /// object is asked (its by-hand and by-arm flags): all a caller needs that
+  /// only wants to know whether a configuration may be used.
+  bool list_removable = true;
   /// Keep looking after the first fixed contact and list every fixed object
   /// hit (slower; for reports). Otherwise a fixed contact ends the check, and
   /// `self` and `removable` are left unset: the configuration is invalid anyway.

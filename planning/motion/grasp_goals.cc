@@ -84,6 +84,7 @@ GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const Rob
   RobotCheckOptions options;
   options.present = present;
   options.grasp_object = object_index;
+  options.list_removable = false;  // what else they touch is the planner's question, asked later
   for (std::size_t g = 0; g < grasps.size(); ++g) {
     const Pose X_BG = X_BW * object.X_WO * grasps[g].X_OG;
     const Pose X_BPre = X_BW * object.X_WO * grasps[g].X_OPre;

@@ -508,11 +508,17 @@ SearchResult search(SearchGraph& graph, int start, const ObjectSet& start_obstac
   auto heuristic = [&](int v) { return graph.distanceToGoals(v, goal_configurations); };
   // Removals first: the label's obstacles with the cheapest goal's bound.
   // Admissible, and exact at a terminal (its label already holds its bound).
-  const std::vector<ObjectSet> bounds = graph.terminalBounds();
+  // Bounds smallest first: the union is at least as large as either part,
+  // so the scan stops at a bound as large as the best union so far.
+  std::vector<ObjectSet> bounds = graph.terminalBounds();
+  std::vector<int> bound_sizes;
+  std::sort(bounds.begin(), bounds.end(), [](const ObjectSet& a, const ObjectSet& b) { return a.size() < b.size(); });
+  for (const ObjectSet& bound : bounds) bound_sizes.push_back(bound.size());
   auto removals = [&](const ObjectSet& obstacles, int size) {
     if (bounds.empty()) return size;
     int fewest = std::numeric_limits<int>::max();
-    for (const ObjectSet& bound : bounds) fewest = std::min(fewest, obstacles.unionSize(bound));
+    for (std::size_t i = 0; i < bounds.size() && bound_sizes[i] < fewest && fewest > size; ++i)
+      fewest = std::min(fewest, obstacles.unionSize(bounds[i]));
     return fewest;
   };
   std::vector<Label> labels;

@@ -12,6 +12,7 @@ add_library(reachgraph_planning
   robot/robot_model.cc
   robot/builtin_cells.cc
   collision/collision_world.cc
+  collision/self_collision_filter.cc
   collision/detail/fcl_geometry.cc
   reach/reachability.cc
   motion/path_checks.cc

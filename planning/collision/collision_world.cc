@@ -7,6 +7,7 @@
 #include <fcl/fcl.h>
 
 #include "planning/collision/detail/fcl_geometry.h"
+#include "planning/collision/self_collision_filter.h"
 
 namespace reachgraph {
 
@@ -191,6 +192,11 @@ CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>&
     const std::size_t n = geometry.bodies.size();
     geometry.allowed.assign(n, std::vector<char>(n, 0));
     for (const auto& [i, j] : model.allowed_pairs) {
+      geometry.allowed[i][j] = geometry.allowed[j][i] = 1;
+    }
+    // Pairs proven apart at every joint value cost nothing to skip, and were
+    // half the narrow-phase calls of a UR5's self check.
+    for (const auto& [i, j] : cachedPairsThatNeverTouch(model)) {
       geometry.allowed[i][j] = geometry.allowed[j][i] = 1;
     }
     impl_->robots.push_back(std::move(geometry));

@@ -163,6 +163,9 @@ void runScene(const std::string& name, const PlanRequest& request, Tally* tally)
   }
   printRow(name, "min_removal", fast, build_ms, median(warm));
   printRow(name, "rrt_connect", baseline, 0.0, 0.0);
+  if (!fast.ms.empty() && median(fast.ms) > 0)
+    std::printf("  %s: min_removal %.1fx faster per path cold (medians), %.0fx warm\n", name.c_str(),
+                median(baseline.ms) / median(fast.ms), median(warm) > 0 ? median(baseline.ms) / median(warm) : 0.0);
 }
 
 // Both planners once, R1 from home to the request's first object: |SO| and time.

@@ -337,6 +337,25 @@ class SearchGraph {
     return bounds;
   }
 
+  // Sweeps the last edge into the goal whose bound is the smallest, until
+  // that smallest is exact: a goal then never looks cheaper to the search
+  // than its approach and lift make it. Each sweep is one the search would
+  // otherwise have made a round at a time, one goal per round.
+  void refineCheapestTerminals() {
+    for (;;) {
+      const TerminalEdge* cheapest = nullptr;
+      int fewest = std::numeric_limits<int>::max();
+      for (const TerminalEdge& edge : terminal_edges_) {
+        const EdgeLabel& label = edgeLabel(edge.id, edge.from, edge.terminal);
+        if (!label.valid) continue;
+        const int size = label.obstacles.size();
+        if (size < fewest || (size == fewest && !refined(edge.id))) fewest = size, cheapest = &edge;
+      }
+      if (!cheapest || refined(cheapest->id)) return;
+      refine(cheapest->id, cheapest->from, cheapest->terminal);
+    }
+  }
+
   // Whether every sweep the local edge's label needs is in the memo.
   bool knownLocally(int id, int from, int to) const {
     if (auto approach = approaches_.find(id); approach != approaches_.end()) {
@@ -643,6 +662,7 @@ std::shared_ptr<const Roadmap> MinRemovalPlanner::roadmap(int robot, bool* built
 namespace {
 
 constexpr int kBridgedGoals = 6;          // goals nearest the start that get a bridge
+constexpr int kLooseBound = 2;           // objects a goal's swept last edge adds beyond its bound
 constexpr int kVerifyAttempts = 20;       // searches again after the dense check changed a label
 constexpr double kBridgeSeconds = 0.05;   // per bridge
 
@@ -784,10 +804,22 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     }
     if (found.outcome == SearchOutcome::kFound) {
       // Sweep the path's edges; search again until none of them changes.
+      // What an edge of the path adds as the graph knows it now (-1: may not be crossed).
+      auto adds = [&](std::size_t e) {
+        const auto view = graph.edgeView(found.edges[e], found.vertices[e], found.vertices[e + 1]);
+        return !view.valid ? -1 : view.obstacles ? view.obstacles->size() : 0;
+      };
       bool changed = false;
       for (std::size_t e = 0; e < found.edges.size(); ++e) {
-        if (!graph.refined(found.edges[e]))
-          changed = graph.refine(found.edges[e], found.vertices[e], found.vertices[e + 1]) || changed;
+        if (graph.refined(found.edges[e])) continue;
+        const bool last = e + 1 == found.edges.size();
+        const int bound = last ? adds(e) : 0;
+        const bool grew = graph.refine(found.edges[e], found.vertices[e], found.vertices[e + 1]);
+        changed = grew || changed;
+        // The goal's approach and lift held two objects or more beyond its
+        // bound (or cannot be used): in clutter the other goals' bounds are
+        // as loose, so make them exact now rather than one search round each.
+        if (last && grew && (adds(e) < 0 || adds(e) - bound >= kLooseBound)) graph.refineCheapestTerminals();
       }
       if (changed) {
         --round;

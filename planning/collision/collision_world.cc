@@ -44,7 +44,19 @@ struct PosedBody {
   int frame;
 };
 
+// The object's shape's local box, posed: as tight as the shape for a box
+// and around a cylinder, unlike the world-axis box the broad phase uses.
+fcl::OBBd orientedBox(const CollisionObjectd& object) {
+  const fcl::AABBd& local = object.collisionGeometry()->aabb_local;
+  const Pose& X = object.getTransform();
+  return fcl::OBBd(X.linear(), X * local.center(), 0.5 * (local.max_ - local.min_));
+}
+
 bool narrowPhase(const CollisionObjectd* a, const CollisionObjectd* b) {
+  // Separate oriented boxes are the common answer where the world boxes
+  // overlap (an arm link at an angle, a cylinder beside the hand), and a
+  // separating-axis test costs a fraction of GJK.
+  if (!orientedBox(*a).overlap(orientedBox(*b))) return false;
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
   return fcl::collide(a, b, request, result) > 0;

@@ -349,9 +349,12 @@ std::vector<Eigen::VectorXd> UrInverseKinematics::solve(const Pose& X_BT) const 
     Eigen::VectorXd q(6);
     for (int i = 0; i < 6; ++i) q[i] = wrapAngle(dh_.sign[i] * (theta[i] - dh_.offset[i]));
     if (!q.allFinite()) continue;
-    polish(X_BT, &q);
+    const double error = polish(X_BT, &q);
     for (int i = 0; i < 6; ++i) q[i] = wrapAngle(q[i]);
-    if (!reproduces(q, X_BT)) continue;
+    // Whole turns change the pose by rounding only: an error well inside
+    // the tolerances needs no second forward kinematics to confirm it.
+    const double sure = 0.5 * std::min(options_.position_tolerance, options_.rotation_tolerance);
+    if (!(error <= sure) && !reproduces(q, X_BT)) continue;
     const bool duplicate =
         std::any_of(principal.begin(), principal.end(),
                     [&](const Eigen::VectorXd& p) { return sameModuloTurns(p, q); });
@@ -372,8 +375,8 @@ bool UrInverseKinematics::reproduces(const Eigen::VectorXd& q, const Pose& X_BT)
 
 // A few damped Newton steps on the chain itself: they remove what the closed
 // form loses to rounding near singularities and any model residue.
-void UrInverseKinematics::polish(const Pose& X_BT, Eigen::VectorXd* q) const {
-  newtonSteps(chain_, X_BT, kPolishSteps, q, kPolishDamping, kPolishThreshold);
+double UrInverseKinematics::polish(const Pose& X_BT, Eigen::VectorXd* q) const {
+  return newtonSteps(chain_, X_BT, kPolishSteps, q, kPolishDamping, kPolishThreshold);
 }
 
 void UrInverseKinematics::appendTurns(const Eigen::VectorXd& q, const Pose& X_BT,
@@ -399,7 +402,7 @@ void UrInverseKinematics::appendTurns(const Eigen::VectorXd& q, const Pose& X_BT
   Eigen::VectorXd copy(6);
   while (true) {
     for (int i = 0; i < 6; ++i) copy[i] = values[i][index[i]];
-    if (reproduces(copy, X_BT)) solutions->push_back(copy);
+    if (copy == q || reproduces(copy, X_BT)) solutions->push_back(copy);  // q itself reproduces the pose
     int i = 5;
     while (i >= 0 && ++index[i] == values[i].size()) index[i--] = 0;
     if (i < 0) return;

@@ -56,7 +56,7 @@ class UrInverseKinematics : public InverseKinematics {
                       const UrDhParameters& dh);
 
   bool reproduces(const Eigen::VectorXd& q, const Pose& X_BT) const;
-  void polish(const Pose& X_BT, Eigen::VectorXd* q) const;
+  double polish(const Pose& X_BT, Eigen::VectorXd* q) const;
   void appendTurns(const Eigen::VectorXd& q, const Pose& X_BT,
                    std::vector<Eigen::VectorXd>* solutions) const;
 

@@ -169,14 +169,17 @@ struct CollisionWorld::Impl {
       cache->robot = robot;
     }
     while (posed.size() > geometry.bodies.size()) posed.pop_back();  // last call's held object
+    thread_local std::vector<Pose> X_WF;
+    X_WF.resize(X_BF.size());
+    for (std::size_t f = 0; f < X_BF.size(); ++f) X_WF[f] = geometry.X_WB * X_BF[f];
     for (std::size_t i = 0; i < geometry.bodies.size(); ++i) {
       const BodyGeometry& body = geometry.bodies[i];
-      posed[i].object.setTransform(geometry.X_WB * X_BF[body.frame] * body.X_FS);
+      posed[i].object.setTransform(X_WF[body.frame] * body.X_FS);
       posed[i].object.computeAABB();
     }
     if (held) {
       if (held->object < 0 || held->object >= object_count) throw std::invalid_argument("held object out of range");
-      const Pose X_WT = geometry.X_WB * X_BF.back() * geometry.chain.tipOffset();
+      const Pose X_WT = X_WF.back() * geometry.chain.tipOffset();
       posed.push_back(PosedBody{CollisionObjectd(object_geometry[held->object], X_WT * held->X_TO), false, true,
                                 geometry.chain.dof()});
     }

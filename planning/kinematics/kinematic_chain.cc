@@ -1,5 +1,6 @@
 #include "planning/kinematics/kinematic_chain.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace reachgraph {
@@ -8,7 +9,14 @@ namespace {
 Pose jointMotion(const ChainJoint& joint, double value) {
   Pose motion = Pose::Identity();
   if (joint.type == JointType::kRevolute) {
-    motion.linear() = Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
+    if (joint.axis.x() == 0.0 && joint.axis.y() == 0.0) {
+      // About z, as every UR joint is in its own frame: no general
+      // axis-angle conversion in the innermost loop of every check.
+      const double c = std::cos(value), s = std::sin(value) * (joint.axis.z() > 0 ? 1.0 : -1.0);
+      motion.linear() << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+    } else {
+      motion.linear() = Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
+    }
   } else {
     motion.translation() = joint.axis * value;
   }

@@ -42,6 +42,19 @@ struct PosedBody {
   bool is_hand;
   bool is_held;
   int frame;
+  // The world box, copied out of FCL after posing: the self and arm-to-arm
+  // loops test it inline, hundreds of times a check.
+  Eigen::Vector3d box_min = Eigen::Vector3d::Zero(), box_max = Eigen::Vector3d::Zero();
+
+  void pose(const Pose& X_WS) {
+    object.setTransform(X_WS);
+    object.computeAABB();
+    box_min = object.getAABB().min_;
+    box_max = object.getAABB().max_;
+  }
+  bool boxesOverlap(const PosedBody& other) const {
+    return (box_min.array() <= other.box_max.array()).all() && (other.box_min.array() <= box_max.array()).all();
+  }
 };
 
 // The object's shape's local box, posed: as tight as the shape for a box
@@ -174,14 +187,13 @@ struct CollisionWorld::Impl {
     for (std::size_t f = 0; f < X_BF.size(); ++f) X_WF[f] = geometry.X_WB * X_BF[f];
     for (std::size_t i = 0; i < geometry.bodies.size(); ++i) {
       const BodyGeometry& body = geometry.bodies[i];
-      posed[i].object.setTransform(X_WF[body.frame] * body.X_FS);
-      posed[i].object.computeAABB();
+      posed[i].pose(X_WF[body.frame] * body.X_FS);
     }
     if (held) {
       if (held->object < 0 || held->object >= object_count) throw std::invalid_argument("held object out of range");
       const Pose X_WT = X_WF.back() * geometry.chain.tipOffset();
-      posed.push_back(PosedBody{CollisionObjectd(object_geometry[held->object], X_WT * held->X_TO), false, true,
-                                geometry.chain.dof()});
+      posed.push_back(PosedBody{CollisionObjectd(object_geometry[held->object]), false, true, geometry.chain.dof()});
+      posed.back().pose(X_WT * held->X_TO);
     }
   }
 
@@ -326,7 +338,7 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
         const bool allowed =
             posed[j].is_held ? (posed[i].is_hand || posed[i].frame == last_frame)
                              : geometry.allowed[i][j] != 0;
-        if (allowed || !posed[i].object.getAABB().overlap(posed[j].object.getAABB())) continue;
+        if (allowed || !posed[i].boxesOverlap(posed[j])) continue;
         if (narrowPhase(&posed[i].object, &posed[j].object)) {
           contacts.self = true;
           break;
@@ -373,7 +385,7 @@ bool CollisionWorld::robotsCollide(const Eigen::VectorXd& q0, const Eigen::Vecto
   std::vector<PosedBody>& second = second_cache.bodies;
   for (PosedBody& a : first) {
     for (PosedBody& b : second) {
-      if (a.object.getAABB().overlap(b.object.getAABB()) && narrowPhase(&a.object, &b.object)) return true;
+      if (a.boxesOverlap(b) && narrowPhase(&a.object, &b.object)) return true;
     }
   }
   return false;

@@ -93,6 +93,9 @@ std::shared_ptr<Roadmap> Roadmap::build(const CollisionWorld& world, int robot, 
     if (world.checkRobot(robot, q, check).valid()) roadmap->vertices_.push_back(q);
   }
 
+  for (const Eigen::VectorXd& q : roadmap->vertices_)
+    roadmap->packed_.insert(roadmap->packed_.end(), q.data(), q.data() + q.size());
+
   ompl::NearestNeighborsGNATNoThreadSafety<int> nn;
   const auto& vertices = roadmap->vertices_;
   nn.setDistanceFunction([&vertices](const int& a, const int& b) { return (vertices[a] - vertices[b]).norm(); });
@@ -131,20 +134,35 @@ std::shared_ptr<Roadmap> Roadmap::build(const CollisionWorld& world, int robot, 
 }
 
 std::vector<int> Roadmap::nearest(const Eigen::VectorXd& q, int count) const {
-  // A linear scan: a request asks this for a handful of configurations only.
-  std::vector<std::pair<double, int>> distances;
-  distances.reserve(vertices_.size());
-  for (int v = 0; v < vertexCount(); ++v) distances.emplace_back((vertices_[v] - q).squaredNorm(), v);
-  const int k = std::min<int>(count, static_cast<int>(distances.size()));
-  std::partial_sort(distances.begin(), distances.begin() + k, distances.end());
+  // A linear scan over the packed vertices, keeping the best k in a heap: a
+  // query asks this once for its start and once per goal.
+  const int dof = static_cast<int>(q.size());
+  const int k = std::min(count, vertexCount());
+  std::vector<std::pair<double, int>> best;  // a max-heap on distance
+  best.reserve(k + 1);
+  const double* x = packed_.data();
+  for (int v = 0; v < vertexCount(); ++v, x += dof) {
+    double distance = 0.0;
+    for (int i = 0; i < dof; ++i) distance += (x[i] - q[i]) * (x[i] - q[i]);
+    if (static_cast<int>(best.size()) == k) {
+      if (k == 0 || !(std::make_pair(distance, v) < best.front())) continue;
+      std::pop_heap(best.begin(), best.end());
+      best.back() = {distance, v};
+    } else {
+      best.emplace_back(distance, v);
+    }
+    std::push_heap(best.begin(), best.end());
+  }
+  std::sort_heap(best.begin(), best.end());
   std::vector<int> out;
-  for (int i = 0; i < k; ++i) out.push_back(distances[i].second);
+  for (const auto& [distance, v] : best) out.push_back(v);
   return out;
 }
 
 std::size_t Roadmap::memoryBytes() const {
   std::size_t bytes = sizeof(*this);
   for (const auto& v : vertices_) bytes += sizeof(v) + v.size() * sizeof(double);
+  bytes += packed_.capacity() * sizeof(double);
   for (const auto& edges : adjacency_) bytes += sizeof(edges) + edges.capacity() * sizeof(RoadmapEdge);
   return bytes + edge_count_;
 }

@@ -803,23 +803,26 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       continue;
     }
     if (found.outcome == SearchOutcome::kFound) {
-      // Sweep the path's edges; search again until none of them changes.
       // What an edge of the path adds as the graph knows it now (-1: may not be crossed).
       auto adds = [&](std::size_t e) {
         const auto view = graph.edgeView(found.edges[e], found.vertices[e], found.vertices[e + 1]);
         return !view.valid ? -1 : view.obstacles ? view.obstacles->size() : 0;
       };
+      // Sweep the path's unknown edges from the goal back, and stop at the
+      // first that changes (the search then runs again; a path none of whose
+      // edges changes is the answer): the goal's end is where the clutter is, and a
+      // changed edge sends the search another way, where sweeping the rest
+      // of this one would often be wasted.
       bool changed = false;
-      for (std::size_t e = 0; e < found.edges.size(); ++e) {
+      for (std::size_t e = found.edges.size(); e-- > 0 && !changed;) {
         if (graph.refined(found.edges[e])) continue;
         const bool last = e + 1 == found.edges.size();
         const int bound = last ? adds(e) : 0;
-        const bool grew = graph.refine(found.edges[e], found.vertices[e], found.vertices[e + 1]);
-        changed = grew || changed;
+        changed = graph.refine(found.edges[e], found.vertices[e], found.vertices[e + 1]);
         // The goal's approach and lift held two objects or more beyond its
         // bound (or cannot be used): in clutter the other goals' bounds are
         // as loose, so make them exact now rather than one search round each.
-        if (last && grew && (adds(e) < 0 || adds(e) - bound >= kLooseBound)) graph.refineCheapestTerminals();
+        if (last && changed && (adds(e) < 0 || adds(e) - bound >= kLooseBound)) graph.refineCheapestTerminals();
       }
       if (changed) {
         --round;

@@ -91,12 +91,13 @@ GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const Rob
     const std::vector<Eigen::VectorXd> grasp_solutions = ik.solve(X_BG);
     out.ik_solutions += static_cast<int>(grasp_solutions.size());
     if (grasp_solutions.empty()) continue;
-    const std::vector<Eigen::VectorXd> pre_solutions = ik.solve(X_BPre);
     for (const Eigen::VectorXd& q_grasp : grasp_solutions) {
       const RobotContacts at_grasp = world.checkRobot(robot, q_grasp, options);
       ++out.checks;
       if (!at_grasp.valid() || at_grasp.grasp_object_by_arm) continue;
-      const Eigen::VectorXd* q_pre = nearest(pre_solutions, q_grasp);
+      // The pre-grasp on the grasp's branch, 10 cm back: asked only of a
+      // grasp that can be used.
+      const std::optional<Eigen::VectorXd> q_pre = solveOnBranch(model.chain, ik, X_BPre, q_grasp);
       if (!q_pre) continue;
       const RobotContacts at_pre = world.checkRobot(robot, *q_pre, options);
       ++out.checks;

@@ -145,6 +145,7 @@ struct CollisionWorld::Impl {
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> object_geometry;  // per request object
   std::vector<std::unique_ptr<CollisionObjectd>> removable_objects;
   std::vector<const CollisionObjectd*> removable_by_index;  // per request object; nullptr for fixed ones
+  std::vector<std::unique_ptr<CollisionObjectd>> held_templates;  // per request object, as a hand would hold it
   std::vector<ObjectTag> fixed_tags;
   std::vector<ObjectTag> object_tags;
   fcl::DynamicAABBTreeCollisionManagerd fixed_manager;
@@ -192,7 +193,9 @@ struct CollisionWorld::Impl {
     if (held) {
       if (held->object < 0 || held->object >= object_count) throw std::invalid_argument("held object out of range");
       const Pose X_WT = X_WF.back() * geometry.chain.tipOffset();
-      posed.push_back(PosedBody{CollisionObjectd(object_geometry[held->object]), false, true, geometry.chain.dof()});
+      // Copied from a template: constructing one would recompute the shared
+      // geometry's local box while other threads read it.
+      posed.push_back(PosedBody{*held_templates[held->object], false, true, geometry.chain.dof()});
       posed.back().pose(X_WT * held->X_TO);
     }
   }
@@ -248,6 +251,7 @@ CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>&
   impl_->objects = objects;
   for (std::size_t i = 0; i < objects.size(); ++i) {
     impl_->object_geometry.push_back(detail::makeFclGeometry(objects[i].shape));
+    impl_->held_templates.push_back(std::make_unique<CollisionObjectd>(impl_->object_geometry.back()));
     impl_->object_tags.push_back(ObjectTag{false, static_cast<int>(i)});
     if (!objects[i].movable) {
       add_fixed(objects[i]);
@@ -347,7 +351,7 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
     }
   }
 
-  if (!options.list_removable) {
+  if (!options.list_removable && !options.held) {  // with a held object, the full scan below
     const CollisionObjectd* target =
         options.grasp_object >= 0 && options.grasp_object < impl_->object_count &&
                 (!options.present || options.present->contains(options.grasp_object))

@@ -36,7 +36,8 @@ struct RobotCheckOptions {
   bool check_fixed = true;
   /// Whether to list the removable objects touched. Off, only the grasp
   /// object is asked (its by-hand and by-arm flags): all a caller needs that
-  /// only wants to know whether a configuration may be used.
+  /// only wants to know whether a configuration may be used. Ignored when
+  /// something is held.
   bool list_removable = true;
   /// Keep looking after the first fixed contact and list every fixed object
   /// hit (slower; for reports). Otherwise a fixed contact ends the check, and

@@ -14,9 +14,8 @@ namespace reachgraph {
 
 namespace {
 
-constexpr double kTwoPi = 2.0 * M_PI;
 constexpr double kSmallestCell = 1e-3;     // rad: half-width below which a cell is not split again
-constexpr int kDistanceBudget = 4000;      // distance queries per pair before giving up (the pair stays checked)
+constexpr int kQueryBudget = 4000;         // collision queries per pair before giving up (the pair stays checked)
 constexpr double kMargin = 1e-4;           // m: clearance kept beyond the motion bound
 
 // A body's farthest point from its frame's origin.
@@ -24,15 +23,23 @@ double reachFromFrameOrigin(const fcl::CollisionGeometryd& geometry, const Pose&
   return (X_FS * geometry.aabb_center).norm() + geometry.aabb_radius;
 }
 
-struct JointRange {
-  double lower, upper;
-};
-
-// The range a joint's value matters over: one turn when it can make one.
-JointRange effectiveRange(const ChainJoint& joint) {
-  if (joint.upper - joint.lower >= kTwoPi) return {-M_PI, M_PI};
-  return {joint.lower, joint.upper};
+// The shape grown by `by` in every direction, or a shape containing that:
+// a box by its half-extents, a cylinder by its radius and both ends, a
+// sphere by its radius. If the grown far body misses the near one, the two
+// are more than `by` apart. (Collision tests answer this soundly; FCL's GJK
+// distances can overestimate.)
+Shape grown(const Shape& shape, double by) {
+  if (const auto* box = std::get_if<Box>(&shape)) return Box{box->size + Eigen::Vector3d::Constant(2.0 * by)};
+  if (const auto* cylinder = std::get_if<Cylinder>(&shape))
+    return Cylinder{cylinder->radius + by, cylinder->height + 2.0 * by};
+  if (const auto* sphere = std::get_if<Sphere>(&shape)) return Sphere{sphere->radius + by};
+  return shape;  // meshes are never certified
 }
+
+// Every joint value matters over one turn: q and q + 2 pi pose the arm alike,
+// and a check may be asked of any q, within the limits or not.
+constexpr double kRangeLower = -M_PI;
+constexpr double kRangeUpper = M_PI;
 
 class PairCertifier {
  public:
@@ -56,22 +63,21 @@ class PairCertifier {
   }
 
   bool certified() {
-    const JointRange a = effectiveRange(chain_.joints()[first_joint_]);
-    const JointRange b = effectiveRange(chain_.joints()[second_joint_]);
     struct Cell {
       double a0, a1, b0, b1;
     };
-    std::vector<Cell> open = {{a.lower, a.upper, b.lower, b.upper}};
+    std::vector<Cell> open = {{kRangeLower, kRangeUpper, kRangeLower, kRangeUpper}};
     int queries = 0;
     while (!open.empty()) {
       const Cell cell = open.back();
       open.pop_back();
-      if (++queries > kDistanceBudget) return false;
+      if (++queries > kQueryBudget) return false;
       const double ha = 0.5 * (cell.a1 - cell.a0), hb = 0.5 * (cell.b1 - cell.b0);
-      const double distance = distanceAt(cell.a0 + ha, cell.b0 + hb);
-      if (distance <= 0.0) return false;  // they touch here
-      if (distance > ha * first_arm_ + hb * second_arm_ + kMargin) continue;
-      if (std::max(ha, hb) < kSmallestCell) return false;
+      // Clear of the far body grown by how far it can move within the cell:
+      // clear at every joint value of the cell.
+      const double reach = ha * first_arm_ + hb * second_arm_ + kMargin;
+      if (!touchAt(cell.a0 + ha, cell.b0 + hb, reach)) continue;
+      if (std::max(ha, hb) < kSmallestCell || touchAt(cell.a0 + ha, cell.b0 + hb, 0.0)) return false;
       if (ha * first_arm_ >= hb * second_arm_) {
         open.push_back({cell.a0, cell.a0 + ha, cell.b0, cell.b1});
         open.push_back({cell.a0 + ha, cell.a1, cell.b0, cell.b1});
@@ -84,19 +90,20 @@ class PairCertifier {
   }
 
  private:
-  // Distance between the bodies with the two joints at (qa, qb), in the
-  // near body's frame (the other joints do not change it).
-  double distanceAt(double qa, double qb) {
+  // Whether the near body touches the far one grown by `by`, with the two
+  // joints at (qa, qb), in the near body's frame (the other joints do not
+  // change it).
+  bool touchAt(double qa, double qb, double by) {
     Eigen::VectorXd q = Eigen::VectorXd::Zero(chain_.dof());
     q[first_joint_] = qa;
     q[second_joint_] = qb;
     chain_.framePoses(q, &X_BF_);
     const Pose X_NF = X_BF_[near_.frame].inverse(Eigen::Isometry) * X_BF_[far_.frame];
     const fcl::CollisionObjectd near(near_geometry_, near_.X_FS);
-    const fcl::CollisionObjectd far(far_geometry_, X_NF * far_.X_FS);
-    fcl::DistanceRequestd request;
-    fcl::DistanceResultd result;
-    return fcl::distance(&near, &far, request, result);
+    const fcl::CollisionObjectd far(detail::makeFclGeometry(grown(far_.shape, by)), X_NF * far_.X_FS);
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    return fcl::collide(&near, &far, request, result) > 0;
   }
 
   const KinematicChain& chain_;
@@ -112,6 +119,8 @@ std::uint64_t robotDigest(const RobotModel& model) {
   detail::Fnv1a hash;
   hash.add(model.urdf);
   for (const ChainJoint& joint : model.chain.joints()) {
+    const int type = joint.type == JointType::kRevolute ? 0 : 1;
+    hash.add(&type, sizeof type);
     hash.add(joint.X_PJ.matrix().data(), sizeof(double) * 16);
     hash.add(joint.axis.data(), sizeof(double) * 3);
     hash.add(&joint.lower, sizeof joint.lower);
@@ -147,7 +156,7 @@ std::vector<std::pair<int, int>> pairsThatNeverTouch(const RobotModel& model) {
   return pairs;
 }
 
-const std::vector<std::pair<int, int>>& cachedPairsThatNeverTouch(const RobotModel& model) {
+std::vector<std::pair<int, int>> cachedPairsThatNeverTouch(const RobotModel& model) {
   static std::mutex mutex;
   static std::map<std::uint64_t, std::unique_ptr<std::vector<std::pair<int, int>>>> cache;
   const std::uint64_t digest = robotDigest(model);

@@ -52,6 +52,9 @@ class MinRemovalPlanner::ContactMemo {
     if (found != edges_.end()) return found->second;
     Contact contact = sweep(roadmap_.vertex(from), roadmap_.vertex(to), kMotionResolution);
     roadmap_.setEdgeState(id, contact.valid ? Roadmap::EdgeState::kFree : Roadmap::EdgeState::kBlocked);
+    // Also as a segment, so a dense sweep of the edge adds only its midpoints.
+    segments_[hash(roadmap_.vertex(from), roadmap_.vertex(to), kMotionResolution)].push_back(
+        Segment{roadmap_.vertex(from), roadmap_.vertex(to), kMotionResolution, contact});
     return edges_.emplace(id, std::move(contact)).first->second;
   }
   // A segment swept before (either way: the same configurations), or nullptr.
@@ -791,6 +794,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   bool exact = removable <= options_.removable_limit;
   std::mt19937_64 rng(request.seed);
   SearchResult found;
+  int relabels = 0;  // searches run again because the dense check added objects
   bool bridged = false;
   int round = 0;
   for (int attempt = 0;; ++attempt) {
@@ -885,9 +889,15 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     const auto dense = segmentLabel(path[i], path[i + 1], kDenseResolution, false);
     if (!dense) {
       failed_edge = found.edges[i];
-    } else if (!dense->isSubsetOf(obstacles)) {
+      continue;
+    }
+    // The edge learns what the dense sweep found even where the path
+    // already has it from another edge; the search reruns only if the
+    // path's own set grew.
+    const auto known = graph.edgeView(found.edges[i], found.vertices[i], found.vertices[i + 1]);
+    if (!known.obstacles ? !dense->empty() : !dense->isSubsetOf(*known.obstacles)) graph.relabel(found.edges[i]);
+    if (!dense->isSubsetOf(obstacles)) {
       obstacles |= *dense;
-      graph.relabel(found.edges[i]);
       grew = true;
     }
   }
@@ -903,7 +913,11 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     graph.relabel(found.edges.back());
     grew = true;
   }
-  if (grew && attempt < kVerifyAttempts) continue;
+  if (grew && relabels < kVerifyAttempts) {  // its own budget: running out of it costs optimality, not the path
+    ++relabels;
+    --attempt;
+    continue;
+  }
   {
     // The lift too, as finely as the approach: the search labelled it at
     // its own resolution. What the dense check adds goes into the goal's
@@ -923,8 +937,9 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       if (!merged || *merged != **lifts[g]) {
         lifts[g] = merged;
         graph.relabel(found.edges.back());
-        if (attempt >= kVerifyAttempts) return finish(MotionStatus::kBlockedByFixed);
-        continue;
+        if (attempt < kVerifyAttempts) continue;
+        if (!merged) return finish(MotionStatus::kBlockedByFixed);
+        // Out of attempts: the path stands, with the denser lift's objects.
       }
     }
     if (!lifts[g] || !*lifts[g]) return finish(MotionStatus::kBlockedByFixed);  // never chosen so

@@ -23,7 +23,8 @@ void sweepAt(const CollisionWorld& world, int robot, const Eigen::VectorXd& a, c
   out->by_arm = ObjectSet(world.objectCount());
   for (int i = 0; i < count; ++i) {
     const double t = at(i);
-    const Eigen::VectorXd q = t == 0.0 ? a : Eigen::VectorXd(a + (b - a) * t);
+    // The ends exactly: a segment's sweep then always holds its ends' contacts.
+    const Eigen::VectorXd q = t == 0.0 ? a : t == 1.0 ? b : Eigen::VectorXd(a + (b - a) * t);
     const RobotContacts contacts = world.checkRobot(robot, q, options);
     ++out->checks;
     const bool target_violation =

@@ -74,11 +74,30 @@ bool straightLine(const KinematicChain& chain, const InverseKinematics& ik, cons
          straightLine(chain, ik, q_line, X_m, qb, X_b, depth + 1, out);
 }
 
+// The lift from the grasp at X_BG (the base frame), appended to goal->lift.
+bool planLiftFrom(const RobotModel& model, const InverseKinematics& ik, const Pose& X_BG, GraspGoal* goal) {
+  const Eigen::VectorXd& q_grasp = goal->approach.back();
+  // Straight up in the world, whatever the base's tilt.
+  Pose X_BLift = X_BG;
+  X_BLift.translation() += model.X_WB.inverse().linear() * Eigen::Vector3d(0.0, 0.0, kLiftHeight);
+  const std::optional<Eigen::VectorXd> q_lift = solveOnBranch(model.chain, ik, X_BLift, q_grasp);
+  if (!q_lift) return false;
+  goal->lift = {q_grasp};
+  if (straightLine(model.chain, ik, q_grasp, X_BG, *q_lift, X_BLift, 0, &goal->lift)) return true;
+  goal->lift.clear();
+  return false;
+}
+
 }  // namespace
+
+bool planLift(const RobotModel& model, const InverseKinematics& ik, GraspGoal* goal) {
+  if (goal->approach.empty()) return false;
+  return planLiftFrom(model, ik, model.chain.tipPose(goal->approach.back()), goal);
+}
 
 GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const RobotModel& model,
                                const InverseKinematics& ik, const SceneObject& object, int object_index,
-                               const std::vector<Grasp>& grasps, const ObjectSet* present) {
+                               const std::vector<Grasp>& grasps, const ObjectSet* present, bool lifts) {
   GraspGoalSet out;
   const Pose X_BW = model.X_WB.inverse();
   RobotCheckOptions options;
@@ -107,13 +126,7 @@ GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const Rob
       goal.q_pre = *q_pre;
       goal.approach.push_back(*q_pre);
       if (!straightLine(model.chain, ik, *q_pre, X_BPre, q_grasp, X_BG, 0, &goal.approach)) continue;
-      // The lift: straight up in the world, whatever the base's tilt.
-      Pose X_BLift = X_BG;
-      X_BLift.translation() += X_BW.linear() * Eigen::Vector3d(0.0, 0.0, kLiftHeight);
-      const std::optional<Eigen::VectorXd> q_lift = solveOnBranch(model.chain, ik, X_BLift, q_grasp);
-      if (!q_lift) continue;
-      goal.lift.push_back(q_grasp);
-      if (!straightLine(model.chain, ik, q_grasp, X_BG, *q_lift, X_BLift, 0, &goal.lift)) continue;
+      if (lifts && !planLiftFrom(model, ik, X_BG, &goal)) continue;
       out.goals.push_back(std::move(goal));
     }
   }

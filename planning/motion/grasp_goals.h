@@ -32,9 +32,16 @@ struct GraspGoalSet {
 /// are clear of fixed geometry and of the arm itself, where no arm body but
 /// the hand touches the object, and the pre-grasp touches it not at all.
 /// The approach is checked against removable objects later, by the planner.
+/// With `lifts` false, each goal's lift is left empty for planLift to make
+/// when a planner first needs it; a goal whose lift cannot be made is then
+/// unusable, as it would have been left out.
 GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const RobotModel& model,
                                const InverseKinematics& ik, const SceneObject& object, int object_index,
-                               const std::vector<Grasp>& grasps, const ObjectSet* present);
+                               const std::vector<Grasp>& grasps, const ObjectSet* present, bool lifts = true);
+
+/// Makes goal->lift: the tip kLiftHeight straight up in the world from the
+/// grasp, on the grasp's IK branch. False when there is no such line.
+bool planLift(const RobotModel& model, const InverseKinematics& ik, GraspGoal* goal);
 
 /// The object held in the hand as the arm grasps it at `q_grasp`.
 HeldObject heldAtGrasp(const RobotModel& model, const SceneObject& object, int object_index,

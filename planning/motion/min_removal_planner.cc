@@ -736,7 +736,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       })) {
     cached.grasps = request.grasps;
     cached.set = computeGraspGoals(world_, request.robot, model, *ik_[request.robot], world_.object(request.object),
-                                   request.object, request.grasps, nullptr);
+                                   request.object, request.grasps, nullptr, /*lifts=*/false);
     cached.lifts.assign(cached.set.goals.size(), std::nullopt);
     cached.lift_dense.assign(cached.set.goals.size(), 0);
     result.stats.validity_checks += cached.set.checks;
@@ -776,12 +776,19 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     anchors.push_back(pre);
     graph.linkToRoadmap(pre, options_.goal_neighbours);
     graph.link(start, pre);  // often the direct way is free
-    auto lift = [this, &request, &model, &lifts, &lift_checks, g, &goals]() -> std::optional<ObjectSet> {
+    // Made and checked when the search first labels the goal's last edge:
+    // most goals are never the answer's.
+    auto lift = [this, &request, &model, &lifts, &lift_checks, g, &cached]() -> std::optional<ObjectSet> {
       if (!lifts[g]) {
-        long checks = 0;
-        lifts[g] = checkLift(world_, request.robot, model, world_.object(request.object), request.object,
-                             goals.goals[g], kMotionResolution, &checks);
-        lift_checks += checks;
+        GraspGoal& goal = cached.set.goals[g];
+        if (goal.lift.empty() && !planLift(model, *ik_[request.robot], &goal)) {
+          lifts[g].emplace(std::nullopt);  // no straight lift from this grasp
+        } else {
+          long checks = 0;
+          lifts[g] = checkLift(world_, request.robot, model, world_.object(request.object), request.object, goal,
+                               kMotionResolution, &checks);
+          lift_checks += checks;
+        }
       }
       return *lifts[g];
     };

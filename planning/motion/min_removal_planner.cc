@@ -819,21 +819,23 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
         const auto view = graph.edgeView(found.edges[e], found.vertices[e], found.vertices[e + 1]);
         return !view.valid ? -1 : view.obstacles ? view.obstacles->size() : 0;
       };
-      // Sweep the path's unknown edges from the goal back, and stop at the
-      // first that changes (the search then runs again; a path none of whose
-      // edges changes is the answer): the goal's end is where the clutter is, and a
-      // changed edge sends the search another way, where sweeping the rest
-      // of this one would often be wasted.
+      // Sweep the path's unknown edges from the goal back and stop at the
+      // first that changes; the search then runs again, and a path none of
+      // whose edges changes is the answer. The goal's end is where the
+      // clutter is, and a changed edge sends the search another way, where
+      // sweeping the rest of this path would often be wasted.
       bool changed = false;
       for (std::size_t e = found.edges.size(); e-- > 0 && !changed;) {
         if (graph.refined(found.edges[e])) continue;
         const bool last = e + 1 == found.edges.size();
         const int bound = last ? adds(e) : 0;
         changed = graph.refine(found.edges[e], found.vertices[e], found.vertices[e + 1]);
+        if (!last || !changed) continue;
         // The goal's approach and lift held two objects or more beyond its
         // bound (or cannot be used): in clutter the other goals' bounds are
         // as loose, so make them exact now rather than one search round each.
-        if (last && changed && (adds(e) < 0 || adds(e) - bound >= kLooseBound)) graph.refineCheapestTerminals();
+        const int swept = adds(e);
+        if (swept < 0 || swept - bound >= kLooseBound) graph.refineCheapestTerminals();
       }
       if (changed) {
         --round;
@@ -892,21 +894,21 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   // again, so the answer stays the fewest over what was checked densely.
   int failed_edge = -1;
   bool grew = false;
-  for (std::size_t i = 0; i + 1 < path.size() && failed_edge < 0; ++i) {
-    const auto dense = segmentLabel(path[i], path[i + 1], kDenseResolution, false);
-    if (!dense) {
-      failed_edge = found.edges[i];
-      continue;
-    }
-    // The edge learns what the dense sweep found even where the path
-    // already has it from another edge; the search reruns only if the
-    // path's own set grew.
-    const auto known = graph.edgeView(found.edges[i], found.vertices[i], found.vertices[i + 1]);
-    if (!known.obstacles ? !dense->empty() : !dense->isSubsetOf(*known.obstacles)) graph.relabel(found.edges[i]);
-    if (!dense->isSubsetOf(obstacles)) {
-      obstacles |= *dense;
+  // The edge `e` of the path learns what its dense sweep found, even where
+  // the path already has it from another edge; the search reruns only if
+  // the path's own set grew.
+  auto learn = [&](std::size_t e, const ObjectSet& dense) {
+    const auto known = graph.edgeView(found.edges[e], found.vertices[e], found.vertices[e + 1]);
+    if (known.obstacles ? !dense.isSubsetOf(*known.obstacles) : !dense.empty()) graph.relabel(found.edges[e]);
+    if (!dense.isSubsetOf(obstacles)) {
+      obstacles |= dense;
       grew = true;
     }
+  };
+  for (std::size_t i = 0; i + 1 < path.size() && failed_edge < 0; ++i) {
+    const auto dense = segmentLabel(path[i], path[i + 1], kDenseResolution, false);
+    if (dense) learn(i, *dense);
+    else failed_edge = found.edges[i];
   }
   const auto approach = pathLabel(goal.approach, kDenseResolution, true);
   if (failed_edge < 0 && !approach) failed_edge = found.edges.back();
@@ -915,11 +917,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     graph.forbid(failed_edge);
     continue;
   }
-  if (!approach->isSubsetOf(obstacles)) {
-    obstacles |= *approach;
-    graph.relabel(found.edges.back());
-    grew = true;
-  }
+  learn(found.edges.size() - 1, *approach);
   if (grew && relabels < kVerifyAttempts) {  // its own budget: running out of it costs optimality, not the path
     ++relabels;
     --attempt;

@@ -158,13 +158,12 @@ std::vector<std::pair<int, int>> pairsThatNeverTouch(const RobotModel& model) {
 
 std::vector<std::pair<int, int>> cachedPairsThatNeverTouch(const RobotModel& model) {
   static std::mutex mutex;
-  static std::map<std::uint64_t, std::unique_ptr<std::vector<std::pair<int, int>>>> cache;
+  static std::map<std::uint64_t, std::vector<std::pair<int, int>>> cache;
   const std::uint64_t digest = robotDigest(model);
   std::lock_guard<std::mutex> lock(mutex);
-  if (cache.size() >= 64 && !cache.count(digest)) cache.clear();  // inline robots vary; keep it small
-  auto& slot = cache[digest];
-  if (!slot) slot = std::make_unique<std::vector<std::pair<int, int>>>(pairsThatNeverTouch(model));
-  return *slot;
+  if (const auto known = cache.find(digest); known != cache.end()) return known->second;
+  if (cache.size() >= 64) cache.clear();  // inline robots vary; keep it small
+  return cache.emplace(digest, pairsThatNeverTouch(model)).first->second;
 }
 
 }  // namespace reachgraph

@@ -67,11 +67,57 @@ class MinRemovalPlanner::ContactMemo {
     }
     return nullptr;
   }
+  // What the samples of a segment swept in part have touched (either way),
+  // or nullptr: a lower bound on its whole sweep, whatever the query.
+  const Contact* partialSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
+    const PartialSweep* partial = const_cast<ContactMemo*>(this)->findPartial(a, b);
+    return partial ? &partial->contact : nullptr;
+  }
+  // Sweeps a -> b at the search's resolution from b back toward a, a sample
+  // at a time, until `settled(sample)` says the caller has learnt enough or
+  // the segment ends; a later call resumes where this one stopped. True when
+  // the whole segment is swept, and then memoised as a segment.
+  template <class Settled>
+  bool sweepFromEnd(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Settled&& settled) {
+    if (knownSegment(a, b, kMotionResolution)) return true;
+    PartialSweep* partial = findPartial(a, b);
+    if (!partial) {
+      std::vector<PartialSweep>& bucket = partials_[hash(a, b, kMotionResolution)];
+      const int steps = segmentSteps(a, b, kMotionResolution);
+      bucket.push_back(PartialSweep{a, b, steps, steps, Contact{true, ObjectSet(), ObjectSet()}});
+      partial = &bucket.back();
+    }
+    const RobotCheckOptions everything;  // every object present, no target
+    while (partial->next >= 0) {
+      const RobotContacts contacts =
+          world_.checkRobot(robot_, segmentSample(partial->a, partial->b, partial->next, partial->steps), everything);
+      ++checks_;
+      --partial->next;
+      if (!contacts.valid()) {
+        partial->contact.valid = false;
+        partial->next = -1;
+        break;
+      }
+      partial->contact.by_hand |= contacts.removable_by_hand;
+      partial->contact.by_arm |= contacts.removable_by_arm;
+      if (settled(Contact{true, contacts.removable_by_hand, contacts.removable_by_arm})) break;
+    }
+    if (partial->next >= 0) return false;
+    const std::uint64_t key = hash(partial->a, partial->b, kMotionResolution);
+    segments_[key].push_back(Segment{partial->a, partial->b, kMotionResolution, std::move(partial->contact)});
+    std::vector<PartialSweep>& bucket = partials_[key];
+    bucket.erase(bucket.begin() + (partial - bucket.data()));
+    return true;
+  }
   // A dense sweep is the search's sweep (made now if new) and the samples
   // halfway between its own: each configuration is checked once.
   const Contact& segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) {
     static_assert(kDenseResolution * 2 == kMotionResolution, "dense sweeps reuse the search's samples");
     if (const Contact* known = knownSegment(a, b, resolution)) return *known;
+    if (resolution == kMotionResolution && findPartial(a, b)) {  // begun: finish it
+      sweepFromEnd(a, b, [](const Contact&) { return false; });
+      return *knownSegment(a, b, resolution);
+    }
     Contact contact;
     if (resolution == kDenseResolution) {
       contact = segment(a, b, kMotionResolution);
@@ -98,6 +144,22 @@ class MinRemovalPlanner::ContactMemo {
     double resolution;
     Contact contact;
   };
+  struct PartialSweep {
+    Eigen::VectorXd a, b;
+    int steps;
+    int next;         // the sample to check next, counting down from `steps` (at b) to 0 (at a)
+    Contact contact;  // what the samples after `next` touch
+  };
+
+  PartialSweep* findPartial(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    for (const auto& [from, to] : {std::pair<const Eigen::VectorXd*, const Eigen::VectorXd*>{&a, &b}, {&b, &a}}) {
+      const auto bucket = partials_.find(hash(*from, *to, kMotionResolution));
+      if (bucket == partials_.end()) continue;
+      for (PartialSweep& entry : bucket->second)
+        if (entry.a == *from && entry.b == *to) return &entry;
+    }
+    return nullptr;
+  }
 
   Contact sweep(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) {
     RobotCheckOptions everything;  // every object present, no target
@@ -121,6 +183,7 @@ class MinRemovalPlanner::ContactMemo {
   std::vector<Contact> vertices_;
   std::unordered_map<int, Contact> edges_;
   std::unordered_map<std::uint64_t, std::vector<Segment>> segments_;
+  std::unordered_map<std::uint64_t, std::vector<PartialSweep>> partials_;
   long checks_ = 0;
 };
 
@@ -293,7 +356,31 @@ class SearchGraph {
       slot->obstacles = *a;
       slot->obstacles |= *b;
     }
+    if (id >= roadmap_.edgeCount() && slot->valid) addPartial(id, from, to);
     return *slot;
+  }
+
+  // Sweeps a local edge from its end nearer the goal (`to`) and stops at the
+  // first sample that adds to `allowed` (the path's obstacles as the search
+  // found them) or forbids the edge. In clutter that sample is a few steps
+  // from the goal's end, and the search, sent another way, seldom comes back
+  // for the rest; what was swept keeps the edge's bound tighter meanwhile.
+  // True when the path's obstacles grow.
+  bool refineWithin(int id, int from, int to, const ObjectSet& allowed) {
+    if (id >= roadmap_.edgeCount() && !approaches_.count(id)) {
+      const bool swept = memo_->sweepFromEnd(vertex(from), vertex(to), [&](const Contact& sample) {
+        const auto label = labelFor(sample, query_, false);
+        return !label || !label->isSubsetOf(allowed);
+      });
+      if (!swept) {
+        local_labels_.erase(id);
+        const EdgeLabel& bound = edgeLabel(id, from, to);  // the ends with what the sweep saw
+        return !bound.valid || !bound.obstacles.isSubsetOf(allowed);
+      }
+    }
+    refine(id, from, to);
+    const EdgeLabel& label = edgeLabel(id, from, to);
+    return !label.valid || !label.obstacles.isSubsetOf(allowed);
   }
 
   // An edge's label as the search's inner loop reads it: whether it may be
@@ -475,6 +562,16 @@ class SearchGraph {
     const auto part = labelFor(*dense, query_, hand_may_touch);
     if (part) label->obstacles |= *part;
     else *label = EdgeLabel{};
+  }
+  // A local edge swept in part: its bound holds what was swept, and is
+  // exact when that already forbids the edge for this query.
+  void addPartial(int id, int from, int to) {
+    const Contact* partial = memo_->partialSegment(vertex(from), vertex(to));
+    if (!partial) return;
+    auto& entry = local_labels_[id];
+    const auto seen = labelFor(*partial, query_, false);
+    if (!seen) entry = {kFine, EdgeLabel{}};
+    else entry.second.obstacles |= *seen;
   }
   static EdgeLabel fromContact(std::optional<ObjectSet> derived) {
     EdgeLabel label;
@@ -824,20 +921,26 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       // whose edges changes is the answer. The goal's end is where the
       // clutter is, and a changed edge sends the search another way, where
       // sweeping the rest of this path would often be wasted.
-      bool changed = false;
-      for (std::size_t e = found.edges.size(); e-- > 0 && !changed;) {
+      // An edge whose sweep adds nothing beyond the path's obstacles leaves
+      // the path the fewest (labels only grow): the sweeping goes on.
+      bool grew = false;
+      for (std::size_t e = found.edges.size(); e-- > 0 && !grew;) {
         if (graph.refined(found.edges[e])) continue;
-        const bool last = e + 1 == found.edges.size();
-        const int bound = last ? adds(e) : 0;
-        changed = graph.refine(found.edges[e], found.vertices[e], found.vertices[e + 1]);
-        if (!last || !changed) continue;
+        if (e + 1 < found.edges.size()) {
+          grew = graph.refineWithin(found.edges[e], found.vertices[e], found.vertices[e + 1], found.obstacles);
+          continue;
+        }
+        const int bound = adds(e);
+        if (!graph.refine(found.edges[e], found.vertices[e], found.vertices[e + 1])) continue;
+        const int swept = adds(e);
+        const auto view = graph.edgeView(found.edges[e], found.vertices[e], found.vertices[e + 1]);
+        grew = !view.valid || (view.obstacles && !view.obstacles->isSubsetOf(found.obstacles));
         // The goal's approach and lift held two objects or more beyond its
         // bound (or cannot be used): in clutter the other goals' bounds are
         // as loose, so make them exact now rather than one search round each.
-        const int swept = adds(e);
         if (swept < 0 || swept - bound >= kLooseBound) graph.refineCheapestTerminals();
       }
-      if (changed) {
+      if (grew) {
         --round;
         continue;
       }

@@ -7,12 +7,6 @@ namespace reachgraph {
 
 namespace {
 
-// Intervals of at most `resolution` in every joint; none for a == b.
-int stepsOf(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) {
-  const double span = (b - a).cwiseAbs().maxCoeff();
-  return span > 0.0 ? std::max(1, static_cast<int>(std::ceil(span / resolution))) : 0;
-}
-
 // Checks a + (b - a) * t for each t of `at`, in order, into `out`.
 template <class Parameters>
 void sweepAt(const CollisionWorld& world, int robot, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
@@ -22,10 +16,7 @@ void sweepAt(const CollisionWorld& world, int robot, const Eigen::VectorXd& a, c
   out->by_hand = ObjectSet(world.objectCount());
   out->by_arm = ObjectSet(world.objectCount());
   for (int i = 0; i < count; ++i) {
-    const double t = at(i);
-    // The ends exactly: a segment's sweep then always holds its ends' contacts.
-    const Eigen::VectorXd q = t == 0.0 ? a : t == 1.0 ? b : Eigen::VectorXd(a + (b - a) * t);
-    const RobotContacts contacts = world.checkRobot(robot, q, options);
+    const RobotContacts contacts = world.checkRobot(robot, segmentPoint(a, b, at(i)), options);
     ++out->checks;
     const bool target_violation =
         contacts.grasp_object_by_arm || (rule == GraspObjectRule::kUntouchable && contacts.grasp_object_by_hand);
@@ -46,12 +37,26 @@ void sweepAt(const CollisionWorld& world, int robot, const Eigen::VectorXd& a, c
 
 }  // namespace
 
+int segmentSteps(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) {
+  const double span = (b - a).cwiseAbs().maxCoeff();
+  return span > 0.0 ? std::max(1, static_cast<int>(std::ceil(span / resolution))) : 0;
+}
+
+Eigen::VectorXd segmentPoint(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double t) {
+  // The ends exactly: a segment's sweep then always holds its ends' contacts.
+  return t == 0.0 ? a : t == 1.0 ? b : Eigen::VectorXd(a + (b - a) * t);
+}
+
+Eigen::VectorXd segmentSample(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int i, int steps) {
+  return segmentPoint(a, b, steps == 0 ? 0.0 : static_cast<double>(i) / steps);
+}
+
 SegmentCheck checkSegment(const CollisionWorld& world, int robot, const Eigen::VectorXd& a,
                           const Eigen::VectorXd& b, const RobotCheckOptions& options,
                           GraspObjectRule rule, double resolution, const ObjectSet* allowed) {
   SegmentCheck out;
   // Both ends included; a single configuration (a == b) is one check.
-  const int steps = stepsOf(a, b, resolution);
+  const int steps = segmentSteps(a, b, resolution);
   sweepAt(world, robot, a, b, options, rule, allowed, steps + 1,
           [steps](int i) { return steps == 0 ? 0.0 : static_cast<double>(i) / steps; }, &out);
   return out;
@@ -61,7 +66,7 @@ SegmentCheck checkSegmentMidpoints(const CollisionWorld& world, int robot, const
                                    const Eigen::VectorXd& b, const RobotCheckOptions& options, GraspObjectRule rule,
                                    double resolution) {
   SegmentCheck out;
-  const int steps = stepsOf(a, b, resolution);
+  const int steps = segmentSteps(a, b, resolution);
   sweepAt(world, robot, a, b, options, rule, nullptr, steps,
           [steps](int i) { return (i + 0.5) / steps; }, &out);
   return out;

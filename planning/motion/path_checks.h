@@ -32,6 +32,15 @@ enum class GraspObjectRule {
   kHandOnly,     ///< the hand may touch it (the final approach)
 };
 
+/// The intervals checkSegment splits a -> b into at `resolution`: at most
+/// `resolution` in every joint, none for a == b.
+int segmentSteps(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution);
+/// a + (b - a) * t, exactly a at t = 0 and exactly b at t = 1.
+Eigen::VectorXd segmentPoint(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double t);
+/// The `i`th of the steps + 1 samples checkSegment takes of a -> b: those
+/// who sweep a segment a piece at a time see the same configurations.
+Eigen::VectorXd segmentSample(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int i, int steps);
+
 /// Sweeps the segment a -> b at `resolution`, both ends included.
 /// `options.grasp_object` is the object the rule protects. With `allowed`,
 /// stops (invalid) as soon as an obstacle outside `allowed` is touched.

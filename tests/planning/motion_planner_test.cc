@@ -191,6 +191,31 @@ TEST_CASE("a contact the search steps over, found by the final check, sends the 
   CHECK(again.path == result.path);
 }
 
+TEST_CASE("min_removal's answer does not depend on what it was asked before", "[motion]") {
+  // One planner keeps every sweep across questions, some of them only begun
+  // (swept from the goal's end until the path's set grew). Asked in a row,
+  // it must find as few removals as a new planner asked each question alone.
+  std::mt19937_64 rng(120);
+  const Fixture fixture(bench::randomClutter(20, rng, 0.35, 0.85, 0.35));
+  MinRemovalPlanner asked_in_a_row(*fixture.cell, fixture.world);
+  int compared = 0;
+  for (const char* id : {"C3", "C7", "C11", "C15", "C19"}) {
+    for (int robot : {0, 1}) {
+      const MotionRequest request = fixture.request(robot, id, 1);
+      const MotionResult in_a_row = asked_in_a_row.plan(request, Termination::after(30));
+      MinRemovalPlanner alone(*fixture.cell, fixture.world);
+      const MotionResult fresh = alone.plan(request, Termination::after(30));
+      INFO(id << " for robot " << robot);
+      REQUIRE(in_a_row.status == fresh.status);
+      if (fresh.status != MotionStatus::kFound) continue;
+      checkPathIsHonest(fixture, request, in_a_row);
+      CHECK(in_a_row.obstacles.size() == fresh.obstacles.size());
+      ++compared;
+    }
+  }
+  CHECK(compared >= 6);
+}
+
 TEST_CASE("out of reach and walled in: the right status, fast", "[motion]") {
   std::vector<SceneObject> scene = {standingCylinder("far", 2.0, 0.0), standingCylinder("boxed", 0.55, 0.0)};
   addEnclosure(&scene, 0.55, 0.0, 0.42);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <deque>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -21,7 +22,9 @@ namespace reachgraph {
 using Contact = MinRemovalPlanner::Contact;
 
 // Sweeps memoised for one planner (one world) and one arm: roadmap vertices
-// and edges by index, any other segment by its two ends and resolution.
+// and edges by index, any other segment by its two ends and resolution. A
+// sweep given its ends' contacts (a vertex the search already labelled)
+// checks only the samples between them.
 class MinRemovalPlanner::ContactMemo {
  public:
   ContactMemo(const CollisionWorld& world, int robot, const Roadmap& roadmap)
@@ -32,15 +35,16 @@ class MinRemovalPlanner::ContactMemo {
   // when sampled: only the removable objects are asked, a third of a check.
   const Contact& roadmapVertex(int v) {
     if (!vertex_known_[v]) {
-      RobotCheckOptions removable_only;
-      removable_only.check_fixed = false;
-      removable_only.check_self = false;
-      const RobotContacts contacts = world_.checkRobot(robot_, roadmap_.vertex(v), removable_only);
-      ++checks_;
-      vertices_[v] = Contact{true, contacts.removable_by_hand, contacts.removable_by_arm};
+      vertices_[v] = removableContact(roadmap_.vertex(v));
       vertex_known_[v] = 1;
     }
     return vertices_[v];
+  }
+  // Any other configuration. One proven clear of fixed geometry and of the
+  // arm itself (a goal's pre-grasp and grasp) asks only the removable objects.
+  const Contact& configuration(const Eigen::VectorXd& q, bool proven_valid = false) {
+    if (const Contact* known = knownSegment(q, q, kMotionResolution)) return *known;
+    return store(q, q, kMotionResolution, proven_valid ? removableContact(q) : sweep(q, q, nullptr, nullptr));
   }
   const Contact* knownRoadmapEdge(int id) const {
     auto found = edges_.find(id);
@@ -50,11 +54,10 @@ class MinRemovalPlanner::ContactMemo {
   const Contact& roadmapEdge(int id, int from, int to) {
     auto found = edges_.find(id);
     if (found != edges_.end()) return found->second;
-    Contact contact = sweep(roadmap_.vertex(from), roadmap_.vertex(to), kMotionResolution);
+    Contact contact = sweep(roadmap_.vertex(from), roadmap_.vertex(to), &roadmapVertex(from), &roadmapVertex(to));
     roadmap_.setEdgeState(id, contact.valid ? Roadmap::EdgeState::kFree : Roadmap::EdgeState::kBlocked);
     // Also as a segment, so a dense sweep of the edge adds only its midpoints.
-    segments_[hash(roadmap_.vertex(from), roadmap_.vertex(to), kMotionResolution)].push_back(
-        Segment{roadmap_.vertex(from), roadmap_.vertex(to), kMotionResolution, contact});
+    store(roadmap_.vertex(from), roadmap_.vertex(to), kMotionResolution, contact);
     return edges_.emplace(id, std::move(contact)).first->second;
   }
   // A segment swept before (either way: the same configurations), or nullptr.
@@ -62,8 +65,8 @@ class MinRemovalPlanner::ContactMemo {
     for (const auto& [from, to] : {std::pair<const Eigen::VectorXd*, const Eigen::VectorXd*>{&a, &b}, {&b, &a}}) {
       const auto bucket = segments_.find(hash(*from, *to, resolution));
       if (bucket == segments_.end()) continue;
-      for (const Segment& entry : bucket->second)
-        if (entry.resolution == resolution && entry.a == *from && entry.b == *to) return &entry.contact;
+      for (const Segment* entry : bucket->second)
+        if (entry->resolution == resolution && entry->a == *from && entry->b == *to) return &entry->contact;
     }
     return nullptr;
   }
@@ -78,63 +81,69 @@ class MinRemovalPlanner::ContactMemo {
   // the segment ends; a later call resumes where this one stopped. True when
   // the whole segment is swept, and then memoised as a segment.
   template <class Settled>
-  bool sweepFromEnd(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Settled&& settled) {
+  bool sweepFromEnd(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Contact* at_a, const Contact* at_b,
+                    Settled&& settled) {
     if (knownSegment(a, b, kMotionResolution)) return true;
     PartialSweep* partial = findPartial(a, b);
     if (!partial) {
       std::vector<PartialSweep>& bucket = partials_[hash(a, b, kMotionResolution)];
       const int steps = segmentSteps(a, b, kMotionResolution);
-      bucket.push_back(PartialSweep{a, b, steps, steps, Contact{true, ObjectSet(), ObjectSet()}});
+      bucket.push_back(PartialSweep{a, b, steps, steps, at_a ? 1 : 0, Contact{true, ObjectSet(), ObjectSet()}});
       partial = &bucket.back();
+      for (const Contact* end : {at_a, at_b}) {
+        if (end) partial->contact = merged(partial->contact, *end);
+      }
+      if (at_b) --partial->next;
+      if (!partial->contact.valid) partial->next = partial->last - 1;
     }
     const RobotCheckOptions everything;  // every object present, no target
-    while (partial->next >= 0) {
+    while (partial->next >= partial->last) {
       const RobotContacts contacts =
           world_.checkRobot(robot_, segmentSample(partial->a, partial->b, partial->next, partial->steps), everything);
       ++checks_;
       --partial->next;
       if (!contacts.valid()) {
         partial->contact.valid = false;
-        partial->next = -1;
+        partial->next = partial->last - 1;
         break;
       }
       partial->contact.by_hand |= contacts.removable_by_hand;
       partial->contact.by_arm |= contacts.removable_by_arm;
       if (settled(Contact{true, contacts.removable_by_hand, contacts.removable_by_arm})) break;
     }
-    if (partial->next >= 0) return false;
-    const std::uint64_t key = hash(partial->a, partial->b, kMotionResolution);
-    segments_[key].push_back(Segment{partial->a, partial->b, kMotionResolution, std::move(partial->contact)});
-    std::vector<PartialSweep>& bucket = partials_[key];
+    if (partial->next >= partial->last) return false;
+    store(partial->a, partial->b, kMotionResolution, std::move(partial->contact));
+    std::vector<PartialSweep>& bucket = partials_[hash(partial->a, partial->b, kMotionResolution)];
     bucket.erase(bucket.begin() + (partial - bucket.data()));
     return true;
   }
-  // A dense sweep is the search's sweep (made now if new) and the samples
-  // halfway between its own: each configuration is checked once.
-  const Contact& segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) {
+  // A segment's sweep at `resolution`. A dense sweep is the search's sweep
+  // (made now if new) and the samples halfway between its own: each
+  // configuration is checked once. Ends not given are looked up among the
+  // configurations checked before.
+  const Contact& segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution,
+                         const Contact* at_a = nullptr, const Contact* at_b = nullptr) {
     static_assert(kDenseResolution * 2 == kMotionResolution, "dense sweeps reuse the search's samples");
     if (const Contact* known = knownSegment(a, b, resolution)) return *known;
-    if (resolution == kMotionResolution && findPartial(a, b)) {  // begun: finish it
-      sweepFromEnd(a, b, [](const Contact&) { return false; });
-      return *knownSegment(a, b, resolution);
-    }
-    Contact contact;
-    if (resolution == kDenseResolution) {
-      contact = segment(a, b, kMotionResolution);
-      if (contact.valid) {
-        const SegmentCheck between = checkSegmentMidpoints(world_, robot_, a, b, RobotCheckOptions{},
-                                                           GraspObjectRule::kUntouchable, kMotionResolution);
-        checks_ += between.checks;
-        contact.valid = between.valid;
-        contact.by_hand |= between.by_hand;
-        contact.by_arm |= between.by_arm;
+    if (!at_a) at_a = knownSegment(a, a, kMotionResolution);
+    if (!at_b) at_b = knownSegment(b, b, kMotionResolution);
+    if (resolution == kMotionResolution) {
+      if (findPartial(a, b)) {  // begun: finish it
+        sweepFromEnd(a, b, at_a, at_b, [](const Contact&) { return false; });
+        return *knownSegment(a, b, resolution);
       }
-    } else {
-      contact = sweep(a, b, resolution);
+      return store(a, b, resolution, sweep(a, b, at_a, at_b));
     }
-    std::vector<Segment>& bucket = segments_[hash(a, b, resolution)];
-    bucket.push_back(Segment{a, b, resolution, std::move(contact)});
-    return bucket.back().contact;
+    Contact contact = segment(a, b, kMotionResolution, at_a, at_b);
+    if (contact.valid) {
+      const SegmentCheck between = checkSegmentMidpoints(world_, robot_, a, b, RobotCheckOptions{},
+                                                         GraspObjectRule::kUntouchable, kMotionResolution);
+      checks_ += between.checks;
+      contact.valid = between.valid;
+      contact.by_hand |= between.by_hand;
+      contact.by_arm |= between.by_arm;
+    }
+    return store(a, b, resolution, std::move(contact));
   }
   long checks() const { return checks_; }
 
@@ -147,8 +156,9 @@ class MinRemovalPlanner::ContactMemo {
   struct PartialSweep {
     Eigen::VectorXd a, b;
     int steps;
-    int next;         // the sample to check next, counting down from `steps` (at b) to 0 (at a)
-    Contact contact;  // what the samples after `next` touch
+    int next;         // the sample to check next, counting down from b's end
+    int last;         // the last sample to check: 1 when a's contact was given, else 0
+    Contact contact;  // what the samples after `next` (and the given ends) touch
   };
 
   PartialSweep* findPartial(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
@@ -161,12 +171,46 @@ class MinRemovalPlanner::ContactMemo {
     return nullptr;
   }
 
-  Contact sweep(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) {
-    RobotCheckOptions everything;  // every object present, no target
-    const SegmentCheck check =
-        checkSegment(world_, robot_, a, b, everything, GraspObjectRule::kUntouchable, resolution);
-    checks_ += check.checks;
-    return Contact{check.valid, check.by_hand, check.by_arm};
+  // Kept where no later insertion moves it: callers hold a sweep's contact
+  // while they ask for the next.
+  const Contact& store(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution, Contact contact) {
+    store_.push_back(Segment{a, b, resolution, std::move(contact)});
+    segments_[hash(a, b, resolution)].push_back(&store_.back());
+    return store_.back().contact;
+  }
+  static Contact merged(Contact into, const Contact& other) {
+    if (!other.valid) return Contact{};
+    into.by_hand |= other.by_hand;
+    into.by_arm |= other.by_arm;
+    return into;
+  }
+  Contact removableContact(const Eigen::VectorXd& q) {
+    RobotCheckOptions removable_only;
+    removable_only.check_fixed = false;
+    removable_only.check_self = false;
+    const RobotContacts contacts = world_.checkRobot(robot_, q, removable_only);
+    ++checks_;
+    return Contact{true, contacts.removable_by_hand, contacts.removable_by_arm};
+  }
+  // The samples checkSegment takes of a -> b at the search's resolution,
+  // every object present and no target; an end whose contact is given is
+  // not checked again.
+  Contact sweep(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Contact* at_a, const Contact* at_b) {
+    Contact contact{true, ObjectSet(world_.objectCount()), ObjectSet(world_.objectCount())};
+    for (const Contact* end : {at_a, at_b}) {
+      if (end) contact = merged(std::move(contact), *end);
+    }
+    if (!contact.valid) return contact;
+    const int steps = segmentSteps(a, b, kMotionResolution);
+    const RobotCheckOptions everything;
+    for (int i = at_a ? 1 : 0; i <= (at_b ? steps - 1 : steps); ++i) {
+      const RobotContacts contacts = world_.checkRobot(robot_, segmentSample(a, b, i, steps), everything);
+      ++checks_;
+      if (!contacts.valid()) return Contact{};
+      contact.by_hand |= contacts.removable_by_hand;
+      contact.by_arm |= contacts.removable_by_arm;
+    }
+    return contact;
   }
   static std::uint64_t hash(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) {
     detail::Fnv1a h;
@@ -182,7 +226,8 @@ class MinRemovalPlanner::ContactMemo {
   std::vector<char> vertex_known_;
   std::vector<Contact> vertices_;
   std::unordered_map<int, Contact> edges_;
-  std::unordered_map<std::uint64_t, std::vector<Segment>> segments_;
+  std::deque<Segment> store_;
+  std::unordered_map<std::uint64_t, std::vector<const Segment*>> segments_;
   std::unordered_map<std::uint64_t, std::vector<PartialSweep>> partials_;
   long checks_ = 0;
 };
@@ -246,9 +291,12 @@ class SearchGraph {
   SearchGraph(const Roadmap& roadmap, MinRemovalPlanner::ContactMemo* memo, const RobotCheckOptions& query)
       : roadmap_(roadmap), memo_(memo), query_(query) {}
 
-  int addVertex(const Eigen::VectorXd& q) {
+  // `proven_valid`: the configuration is known clear of fixed geometry and
+  // of the arm itself (a goal's), so its label asks only removable objects.
+  int addVertex(const Eigen::VectorXd& q, bool proven_valid = false) {
     local_vertices_.push_back(q);
     local_adjacency_.emplace_back();
+    proven_valid_.push_back(proven_valid ? 1 : 0);
     return roadmap_.vertexCount() + static_cast<int>(local_vertices_.size()) - 1;
   }
   // What the lift after a grasp touches (nullopt: it cannot be lifted),
@@ -257,7 +305,7 @@ class SearchGraph {
   // A terminal: reached from `from` through a fixed waypoint path (the
   // approach), the lift after it counted in the same label.
   int addTerminal(int from, const std::vector<Eigen::VectorXd>* approach, LiftLabel lift) {
-    const int terminal = addVertex(approach->back());
+    const int terminal = addVertex(approach->back(), /*proven_valid=*/true);
     const int id = next_edge_id_++;
     approaches_[id] = {approach, std::move(lift)};
     terminal_edges_.push_back({from, terminal, id});
@@ -301,13 +349,16 @@ class SearchGraph {
       vertex_known_.resize(vertexCount(), 0);
     }
     if (!vertex_known_[v]) {
-      const Contact& contact = v < roadmap_.vertexCount()
-                                   ? memo_->roadmapVertex(v)
-                                   : memo_->segment(vertex(v), vertex(v), kMotionResolution);
-      vertex_labels_[v] = labelFor(contact, query_, isTerminal(v));
+      vertex_labels_[v] = labelFor(vertexContact(v), query_, isTerminal(v));
       vertex_known_[v] = 1;
     }
     return vertex_labels_[v];
+  }
+
+  // What the arm touches at a vertex, every object present and no target.
+  const Contact& vertexContact(int v) {
+    if (v < roadmap_.vertexCount()) return memo_->roadmapVertex(v);
+    return memo_->configuration(vertex(v), proven_valid_[v - roadmap_.vertexCount()] != 0);
   }
 
   // The edge's label as far as it is known: swept once refined (or swept
@@ -368,7 +419,9 @@ class SearchGraph {
   // True when the path's obstacles grow.
   bool refineWithin(int id, int from, int to, const ObjectSet& allowed) {
     if (id >= roadmap_.edgeCount() && !approaches_.count(id)) {
-      const bool swept = memo_->sweepFromEnd(vertex(from), vertex(to), [&](const Contact& sample) {
+      const Contact& at_from = vertexContact(from);
+      const Contact& at_to = vertexContact(to);
+      const bool swept = memo_->sweepFromEnd(vertex(from), vertex(to), &at_from, &at_to, [&](const Contact& sample) {
         const auto label = labelFor(sample, query_, false);
         return !label || !label->isSubsetOf(allowed);
       });
@@ -489,10 +542,15 @@ class SearchGraph {
     } else if (auto approach = approaches_.find(id); approach != approaches_.end()) {
       label.valid = true;
       const std::vector<Eigen::VectorXd>& way = *approach->second.first;
+      // The waypoints once each: every one but the ends begins one segment
+      // and ends another.
+      auto at = [&](std::size_t i) -> const Contact& {
+        return i == 0 ? vertexContact(from) : i + 1 == way.size() ? vertexContact(to) : memo_->configuration(way[i]);
+      };
       for (std::size_t i = 0; i + 1 < way.size() && label.valid; ++i) {
         const Contact* known = memo_->knownSegment(way[i], way[i + 1], kMotionResolution);
-        const auto part =
-            labelFor(known ? *known : memo_->segment(way[i], way[i + 1], kMotionResolution), query_, true);
+        const auto part = labelFor(known ? *known : memo_->segment(way[i], way[i + 1], kMotionResolution, &at(i), &at(i + 1)),
+                                   query_, true);
         if (part) label.obstacles |= *part;
         else label.valid = false;
         addDense(&label, way[i], way[i + 1], true);
@@ -507,8 +565,10 @@ class SearchGraph {
       }
     } else {
       const Contact* known = memo_->knownSegment(vertex(from), vertex(to), kMotionResolution);
-      label = fromContact(
-          labelFor(known ? *known : memo_->segment(vertex(from), vertex(to), kMotionResolution), query_, false));
+      label = fromContact(labelFor(
+          known ? *known
+                : memo_->segment(vertex(from), vertex(to), kMotionResolution, &vertexContact(from), &vertexContact(to)),
+          query_, false));
       addDense(&label, vertex(from), vertex(to), false);
     }
     return label;
@@ -593,6 +653,7 @@ class SearchGraph {
   RobotCheckOptions query_;
   std::vector<Eigen::VectorXd> local_vertices_;
   std::vector<std::vector<LocalEdge>> local_adjacency_;
+  std::vector<char> proven_valid_;  // per local vertex
   std::unordered_map<int, std::vector<LocalEdge>> roadmap_links_;
   std::unordered_map<int, std::pair<const std::vector<Eigen::VectorXd>*, LiftLabel>> approaches_;
   std::vector<char> terminal_flags_;  // per local vertex: a goal's terminal
@@ -869,7 +930,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   std::vector<int> anchors = {start};  // the query's own vertices grown samples link to
   std::unordered_map<int, int> goal_of_terminal;
   for (std::size_t g = 0; g < goals.goals.size(); ++g) {
-    const int pre = graph.addVertex(goals.goals[g].q_pre);
+    const int pre = graph.addVertex(goals.goals[g].q_pre, /*proven_valid=*/true);  // checked with the goal
     anchors.push_back(pre);
     graph.linkToRoadmap(pre, options_.goal_neighbours);
     graph.link(start, pre);  // often the direct way is free

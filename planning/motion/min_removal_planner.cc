@@ -299,9 +299,13 @@ class SearchGraph {
     proven_valid_.push_back(proven_valid ? 1 : 0);
     return roadmap_.vertexCount() + static_cast<int>(local_vertices_.size()) - 1;
   }
-  // What the lift after a grasp touches (nullopt: it cannot be lifted),
-  // all objects present; asked when the search first labels the terminal.
-  using LiftLabel = std::function<std::optional<ObjectSet>()>;
+  // What the lift after a grasp touches (nullopt: it cannot be lifted), all
+  // objects present: whether it was checked already, and the check, made
+  // when the search first needs the goal's label whole.
+  struct LiftLabel {
+    std::function<bool()> known;
+    std::function<std::optional<ObjectSet>()> label;
+  };
   // A terminal: reached from `from` through a fixed waypoint path (the
   // approach), the lift after it counted in the same label.
   int addTerminal(int from, const std::vector<Eigen::VectorXd>* approach, LiftLabel lift) {
@@ -394,6 +398,11 @@ class SearchGraph {
       if (knownLocally(id, from, to)) {
         auto& entry = local_labels_[id];
         entry = {kFine, exactLabel(id, from, to)};
+        return entry.second;
+      }
+      if (approachKnown(id)) {  // a goal asked before, its lift not yet
+        auto& entry = local_labels_[id];
+        entry = {kApproachOnly, approachLabel(id, from, to)};
         return entry.second;
       }
       slot = &local_labels_[id].second;
@@ -495,19 +504,24 @@ class SearchGraph {
         if (size < fewest || (size == fewest && !refined(edge.id))) fewest = size, cheapest = &edge;
       }
       if (!cheapest || refined(cheapest->id)) return;
-      refine(cheapest->id, cheapest->from, cheapest->terminal);
+      refineStep(cheapest->id, cheapest->from, cheapest->terminal);
     }
   }
 
   // Whether every sweep the local edge's label needs is in the memo.
   bool knownLocally(int id, int from, int to) const {
-    if (auto approach = approaches_.find(id); approach != approaches_.end()) {
-      const std::vector<Eigen::VectorXd>& way = *approach->second.first;
-      for (std::size_t i = 0; i + 1 < way.size(); ++i)
-        if (!memo_->knownSegment(way[i], way[i + 1], kMotionResolution)) return false;
-      return true;  // the lift is the planner's, cached per goal
-    }
+    if (auto approach = approaches_.find(id); approach != approaches_.end())
+      return approachKnown(id) && approach->second.second.known();
     return memo_->knownSegment(vertex(from), vertex(to), kMotionResolution) != nullptr;
+  }
+  // Whether a goal's approach is swept (its lift may not be).
+  bool approachKnown(int id) const {
+    auto approach = approaches_.find(id);
+    if (approach == approaches_.end()) return false;
+    const std::vector<Eigen::VectorXd>& way = *approach->second.first;
+    for (std::size_t i = 0; i + 1 < way.size(); ++i)
+      if (!memo_->knownSegment(way[i], way[i + 1], kMotionResolution)) return false;
+    return true;
   }
 
   bool refined(int id) const {
@@ -515,6 +529,20 @@ class SearchGraph {
       return (!roadmap_state_.empty() && roadmap_state_[id] == kFine) || memo_->knownRoadmapEdge(id) != nullptr;
     auto found = local_labels_.find(id);
     return found != local_labels_.end() && found->second.first == kFine;
+  }
+
+  // Makes the edge's label more exact by a step; true when that changed it.
+  // A goal's last edge takes two: its approach, then its lift, the costlier
+  // (the object in the hand), which a goal whose approach already makes it
+  // dearer than another's bound is never asked.
+  bool refineStep(int id, int from, int to) {
+    if (!approaches_.count(id)) return refine(id, from, to);
+    const EdgeLabel before = edgeLabel(id, from, to);  // a copy: the entry is overwritten below
+    auto& entry = local_labels_[id];
+    if (entry.first == kCoarse) entry = {kApproachOnly, approachLabel(id, from, to)};
+    else entry = {kFine, exactLabel(id, from, to)};
+    const EdgeLabel& label = entry.second;
+    return label.valid != before.valid || (label.valid && label.obstacles != before.obstacles);
   }
 
   // Sweeps the edge; true when that changed its label.
@@ -540,23 +568,9 @@ class SearchGraph {
       label = fromContact(labelFor(memo_->roadmapEdge(id, from, to), query_, false));
       addDense(&label, vertex(from), vertex(to), false);
     } else if (auto approach = approaches_.find(id); approach != approaches_.end()) {
-      label.valid = true;
-      const std::vector<Eigen::VectorXd>& way = *approach->second.first;
-      // The waypoints once each: every one but the ends begins one segment
-      // and ends another.
-      auto at = [&](std::size_t i) -> const Contact& {
-        return i == 0 ? vertexContact(from) : i + 1 == way.size() ? vertexContact(to) : memo_->configuration(way[i]);
-      };
-      for (std::size_t i = 0; i + 1 < way.size() && label.valid; ++i) {
-        const Contact* known = memo_->knownSegment(way[i], way[i + 1], kMotionResolution);
-        const auto part = labelFor(known ? *known : memo_->segment(way[i], way[i + 1], kMotionResolution, &at(i), &at(i + 1)),
-                                   query_, true);
-        if (part) label.obstacles |= *part;
-        else label.valid = false;
-        addDense(&label, way[i], way[i + 1], true);
-      }
+      label = approachLabel(id, from, to);
       if (label.valid) {
-        if (auto lifted = approach->second.second()) {
+        if (auto lifted = approach->second.second.label()) {
           if (query_.present) *lifted &= *query_.present;
           label.obstacles |= *lifted;
         } else {
@@ -570,6 +584,30 @@ class SearchGraph {
                 : memo_->segment(vertex(from), vertex(to), kMotionResolution, &vertexContact(from), &vertexContact(to)),
           query_, false));
       addDense(&label, vertex(from), vertex(to), false);
+    }
+    return label;
+  }
+
+  // A goal's last edge without its lift: the approach's sweeps (made now if
+  // the memo lacks them), a lower bound on the whole.
+  EdgeLabel approachLabel(int id, int from, int to) {
+    EdgeLabel label;
+    label.valid = true;
+    {
+      const std::vector<Eigen::VectorXd>& way = *approaches_.at(id).first;
+      // The waypoints once each: every one but the ends begins one segment
+      // and ends another.
+      auto at = [&](std::size_t i) -> const Contact& {
+        return i == 0 ? vertexContact(from) : i + 1 == way.size() ? vertexContact(to) : memo_->configuration(way[i]);
+      };
+      for (std::size_t i = 0; i + 1 < way.size() && label.valid; ++i) {
+        const Contact* known = memo_->knownSegment(way[i], way[i + 1], kMotionResolution);
+        const auto part = labelFor(known ? *known : memo_->segment(way[i], way[i + 1], kMotionResolution, &at(i), &at(i + 1)),
+                                   query_, true);
+        if (part) label.obstacles |= *part;
+        else label.valid = false;
+        addDense(&label, way[i], way[i + 1], true);
+      }
     }
     return label;
   }
@@ -661,7 +699,7 @@ class SearchGraph {
     int from, terminal, id;
   };
   std::vector<TerminalEdge> terminal_edges_;
-  enum : char { kUnknown = 0, kCoarse = 1, kFine = 2 };
+  enum : char { kUnknown = 0, kCoarse = 1, kFine = 2, kApproachOnly = 3 };  // the last: a goal's, lift not yet
   std::vector<char> roadmap_state_;
   enum : char { kShapeUnknown = 0, kNoObjects = 1, kSomeObjects = 2, kCrossingForbidden = 3 };
   std::vector<char> roadmap_shape_;  // per roadmap edge, read where roadmap_state_ is known
@@ -950,7 +988,8 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       }
       return *lifts[g];
     };
-    goal_of_terminal[graph.addTerminal(pre, &goals.goals[g].approach, lift)] = static_cast<int>(g);
+    auto known = [&lifts, g] { return lifts[g].has_value(); };
+    goal_of_terminal[graph.addTerminal(pre, &goals.goals[g].approach, {known, lift})] = static_cast<int>(g);
     goal_configurations.push_back(goals.goals[g].q_pre);
   }
 
@@ -991,14 +1030,23 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
           grew = graph.refineWithin(found.edges[e], found.vertices[e], found.vertices[e + 1], found.obstacles);
           continue;
         }
+        // The goal's last edge: its approach, then (if the path is still the
+        // fewest) its lift.
         const int bound = adds(e);
-        if (!graph.refine(found.edges[e], found.vertices[e], found.vertices[e + 1])) continue;
-        const int swept = adds(e);
-        const auto view = graph.edgeView(found.edges[e], found.vertices[e], found.vertices[e + 1]);
-        grew = !view.valid || (view.obstacles && !view.obstacles->isSubsetOf(found.obstacles));
+        bool changed = false;
+        auto grows = [&] {
+          const auto view = graph.edgeView(found.edges[e], found.vertices[e], found.vertices[e + 1]);
+          return !view.valid || (view.obstacles && !view.obstacles->isSubsetOf(found.obstacles));
+        };
+        while (!grew && !graph.refined(found.edges[e])) {
+          changed = graph.refineStep(found.edges[e], found.vertices[e], found.vertices[e + 1]) || changed;
+          grew = grows();
+        }
+        if (!changed) continue;
         // The goal's approach and lift held two objects or more beyond its
         // bound (or cannot be used): in clutter the other goals' bounds are
         // as loose, so make them exact now rather than one search round each.
+        const int swept = adds(e);
         if (swept < 0 || swept - bound >= kLooseBound) graph.refineCheapestTerminals();
       }
       if (grew) {

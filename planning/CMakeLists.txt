@@ -14,6 +14,7 @@ add_library(reachgraph_planning
   collision/collision_world.cc
   collision/self_collision_filter.cc
   collision/detail/fcl_geometry.cc
+  collision/detail/inscribed_capsule.cc
   reach/reachability.cc
   motion/path_checks.cc
   motion/path_shortcut.cc

@@ -7,6 +7,7 @@
 #include <fcl/fcl.h>
 
 #include "planning/collision/detail/fcl_geometry.h"
+#include "planning/collision/detail/inscribed_capsule.h"
 #include "planning/collision/self_collision_filter.h"
 
 namespace reachgraph {
@@ -70,6 +71,14 @@ bool narrowPhase(const CollisionObjectd* a, const CollisionObjectd* b) {
   // overlap (an arm link at an angle, a cylinder beside the hand), and a
   // separating-axis test costs a fraction of GJK.
   if (!orientedBox(*a).overlap(orientedBox(*b))) return false;
+  // Touching is the common answer past that in clutter (a hand among
+  // cylinders): capsules inside both shapes that meet prove it at a
+  // fraction of GJK.
+  const std::optional<detail::Capsule> inside_a = detail::inscribedCapsule(*a);
+  if (inside_a) {
+    const std::optional<detail::Capsule> inside_b = detail::inscribedCapsule(*b);
+    if (inside_b && detail::capsulesOverlap(*inside_a, *inside_b)) return true;
+  }
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
   return fcl::collide(a, b, request, result) > 0;

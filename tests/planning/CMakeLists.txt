@@ -6,6 +6,7 @@ reachgraph_add_tests(reachgraph_planning_tests
   grasps_test.cc
   collision_world_test.cc
   self_collision_filter_test.cc
+  inscribed_capsule_test.cc
   builtin_cells_test.cc
   reachability_test.cc
   motion_planner_test.cc

@@ -420,6 +420,21 @@ class SearchGraph {
     return *slot;
   }
 
+  // Whether the straight segment between two vertices is clear of fixed
+  // geometry and touches nothing outside `allowed`, at the search's
+  // resolution. The sweep, from `b` back, stops at the first sample that
+  // says no: a shortcut through clutter is refused within a few checks.
+  bool segmentWithin(int a, int b, const ObjectSet& allowed) {
+    auto outside = [&](const Contact& sample) {
+      const auto label = labelFor(sample, query_, false);
+      return !label || !label->isSubsetOf(allowed);
+    };
+    const Contact& at_a = vertexContact(a);
+    const Contact& at_b = vertexContact(b);
+    if (!memo_->sweepFromEnd(vertex(a), vertex(b), &at_a, &at_b, outside)) return false;
+    return !outside(*memo_->knownSegment(vertex(a), vertex(b), kMotionResolution));
+  }
+
   // Sweeps a local edge from its end nearer the goal (`to`) and stops at the
   // first sample that adds to `allowed` (the path's obstacles as the search
   // found them) or forbids the edge. In clutter that sample is a few steps
@@ -1171,8 +1186,8 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   for (std::size_t from = 0; from + 1 < path.size();) {
     std::size_t to = path.size() - 1;
     for (; to > from + 1; --to) {
-      const auto coarse = segmentLabel(path[from], path[to], kMotionResolution, false);
-      if (!coarse || !coarse->isSubsetOf(obstacles)) continue;  // the dense sweep would fail too
+      // The dense sweep would fail where the search's does.
+      if (!graph.segmentWithin(found.vertices[from], found.vertices[to], obstacles)) continue;
       const auto direct = segmentLabel(path[from], path[to], kDenseResolution, false);
       if (direct && direct->isSubsetOf(obstacles)) break;
     }

@@ -320,8 +320,9 @@ class SearchGraph {
     return terminal;
   }
   void link(int a, int b) { addLocalEdge(a, b, next_edge_id_++, (vertex(a) - vertex(b)).norm(), true); }
-  void linkToRoadmap(int local, int count) {
-    for (int v : roadmap_.nearest(vertex(local), count)) link(local, v);
+  void linkToRoadmap(int local, int count) { linkTo(local, roadmap_.nearest(vertex(local), count)); }
+  void linkTo(int local, const std::vector<int>& vertices) {
+    for (int v : vertices) link(local, v);
   }
 
   const Eigen::VectorXd& vertex(int v) const {
@@ -950,6 +951,9 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
                                    request.object, request.grasps, nullptr, /*lifts=*/false);
     cached.lifts.assign(cached.set.goals.size(), std::nullopt);
     cached.lift_dense.assign(cached.set.goals.size(), 0);
+    cached.pre_neighbours.clear();
+    for (const GraspGoal& goal : cached.set.goals)
+      cached.pre_neighbours.push_back(map->nearest(goal.q_pre, options_.goal_neighbours));
     result.stats.validity_checks += cached.set.checks;
   }
   const GraspGoalSet& goals = cached.set;
@@ -985,7 +989,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   for (std::size_t g = 0; g < goals.goals.size(); ++g) {
     const int pre = graph.addVertex(goals.goals[g].q_pre, /*proven_valid=*/true);  // checked with the goal
     anchors.push_back(pre);
-    graph.linkToRoadmap(pre, options_.goal_neighbours);
+    graph.linkTo(pre, cached.pre_neighbours[g]);
     graph.link(start, pre);  // often the direct way is free
     // Made and checked when the search first labels the goal's last edge:
     // most goals are never the answer's.

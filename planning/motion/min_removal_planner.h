@@ -52,6 +52,9 @@ class MinRemovalPlanner : public MotionPlanner {
     std::vector<std::optional<std::optional<ObjectSet>>> lifts;
     /// Per goal: the lift was also checked at kDenseResolution (and `lifts` holds both).
     std::vector<char> lift_dense;
+    /// Per goal: the roadmap vertices its pre-grasp links to (found once: a
+    /// warm query spent half its time finding them again).
+    std::vector<std::vector<int>> pre_neighbours;
   };
   std::map<std::pair<int, int>, CachedGoals> goal_cache_;
 

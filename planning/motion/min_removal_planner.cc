@@ -10,6 +10,7 @@
 #include <queue>
 #include <random>
 #include <unordered_map>
+#include <utility>
 
 #include "planning/detail/fnv1a.h"
 #include "planning/detail/seconds_since.h"
@@ -44,7 +45,8 @@ class MinRemovalPlanner::ContactMemo {
   // arm itself (a goal's pre-grasp and grasp) asks only the removable objects.
   const Contact& configuration(const Eigen::VectorXd& q, bool proven_valid = false) {
     if (const Contact* known = knownSegment(q, q, kMotionResolution)) return *known;
-    return store(q, q, kMotionResolution, proven_valid ? removableContact(q) : sweep(q, q, nullptr, nullptr));
+    if (!proven_valid) return segment(q, q, kMotionResolution);
+    return store(q, q, kMotionResolution, removableContact(q));
   }
   const Contact* knownRoadmapEdge(int id) const {
     auto found = edges_.find(id);
@@ -54,11 +56,13 @@ class MinRemovalPlanner::ContactMemo {
   const Contact& roadmapEdge(int id, int from, int to) {
     auto found = edges_.find(id);
     if (found != edges_.end()) return found->second;
-    Contact contact = sweep(roadmap_.vertex(from), roadmap_.vertex(to), &roadmapVertex(from), &roadmapVertex(to));
+    // Kept as a segment too, so a dense sweep of the edge adds only its
+    // midpoints, and a sweep a shortcut began along it is finished, not redone.
+    const Eigen::VectorXd& a = roadmap_.vertex(from);
+    const Eigen::VectorXd& b = roadmap_.vertex(to);
+    const Contact& contact = segment(a, b, kMotionResolution, &roadmapVertex(from), &roadmapVertex(to));
     roadmap_.setEdgeState(id, contact.valid ? Roadmap::EdgeState::kFree : Roadmap::EdgeState::kBlocked);
-    // Also as a segment, so a dense sweep of the edge adds only its midpoints.
-    store(roadmap_.vertex(from), roadmap_.vertex(to), kMotionResolution, contact);
-    return edges_.emplace(id, std::move(contact)).first->second;
+    return edges_.emplace(id, contact).first->second;
   }
   // A segment swept before (either way: the same configurations), or nullptr.
   const Contact* knownSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) const {
@@ -73,13 +77,14 @@ class MinRemovalPlanner::ContactMemo {
   // What the samples of a segment swept in part have touched (either way),
   // or nullptr: a lower bound on its whole sweep, whatever the query.
   const Contact* partialSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
-    const PartialSweep* partial = const_cast<ContactMemo*>(this)->findPartial(a, b);
+    const PartialSweep* partial = findPartial(a, b);
     return partial ? &partial->contact : nullptr;
   }
   // Sweeps a -> b at the search's resolution from b back toward a, a sample
   // at a time, until `settled(sample)` says the caller has learnt enough or
-  // the segment ends; a later call resumes where this one stopped. True when
-  // the whole segment is swept, and then memoised as a segment.
+  // the segment ends; a later call resumes where this one stopped (the ends'
+  // contacts, given or not, were counted when it began). True when the
+  // whole segment is swept, and then memoised as a segment.
   template <class Settled>
   bool sweepFromEnd(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Contact* at_a, const Contact* at_b,
                     Settled&& settled) {
@@ -88,7 +93,8 @@ class MinRemovalPlanner::ContactMemo {
     if (!partial) {
       std::vector<PartialSweep>& bucket = partials_[hash(a, b, kMotionResolution)];
       const int steps = segmentSteps(a, b, kMotionResolution);
-      bucket.push_back(PartialSweep{a, b, steps, steps, at_a ? 1 : 0, Contact{true, ObjectSet(), ObjectSet()}});
+      const Contact nothing{true, ObjectSet(world_.objectCount()), ObjectSet(world_.objectCount())};
+      bucket.push_back(PartialSweep{a, b, steps, steps, at_a ? 1 : 0, nothing});
       partial = &bucket.back();
       for (const Contact* end : {at_a, at_b}) {
         if (end) partial->contact = merged(partial->contact, *end);
@@ -113,8 +119,9 @@ class MinRemovalPlanner::ContactMemo {
     }
     if (partial->next >= partial->last) return false;
     store(partial->a, partial->b, kMotionResolution, std::move(partial->contact));
-    std::vector<PartialSweep>& bucket = partials_[hash(partial->a, partial->b, kMotionResolution)];
-    bucket.erase(bucket.begin() + (partial - bucket.data()));
+    const auto bucket = partials_.find(hash(partial->a, partial->b, kMotionResolution));
+    bucket->second.erase(bucket->second.begin() + (partial - bucket->second.data()));
+    if (bucket->second.empty()) partials_.erase(bucket);
     return true;
   }
   // A segment's sweep at `resolution`. A dense sweep is the search's sweep
@@ -127,12 +134,9 @@ class MinRemovalPlanner::ContactMemo {
     if (const Contact* known = knownSegment(a, b, resolution)) return *known;
     if (!at_a) at_a = knownSegment(a, a, kMotionResolution);
     if (!at_b) at_b = knownSegment(b, b, kMotionResolution);
-    if (resolution == kMotionResolution) {
-      if (findPartial(a, b)) {  // begun: finish it
-        sweepFromEnd(a, b, at_a, at_b, [](const Contact&) { return false; });
-        return *knownSegment(a, b, resolution);
-      }
-      return store(a, b, resolution, sweep(a, b, at_a, at_b));
+    if (resolution == kMotionResolution) {  // begun or not, swept to the end
+      sweepFromEnd(a, b, at_a, at_b, [](const Contact&) { return false; });
+      return *knownSegment(a, b, resolution);
     }
     Contact contact = segment(a, b, kMotionResolution, at_a, at_b);
     if (contact.valid) {
@@ -161,14 +165,17 @@ class MinRemovalPlanner::ContactMemo {
     Contact contact;  // what the samples after `next` (and the given ends) touch
   };
 
-  PartialSweep* findPartial(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  const PartialSweep* findPartial(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
     for (const auto& [from, to] : {std::pair<const Eigen::VectorXd*, const Eigen::VectorXd*>{&a, &b}, {&b, &a}}) {
       const auto bucket = partials_.find(hash(*from, *to, kMotionResolution));
       if (bucket == partials_.end()) continue;
-      for (PartialSweep& entry : bucket->second)
+      for (const PartialSweep& entry : bucket->second)
         if (entry.a == *from && entry.b == *to) return &entry;
     }
     return nullptr;
+  }
+  PartialSweep* findPartial(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    return const_cast<PartialSweep*>(std::as_const(*this).findPartial(a, b));
   }
 
   // Kept where no later insertion moves it: callers hold a sweep's contact
@@ -191,26 +198,6 @@ class MinRemovalPlanner::ContactMemo {
     const RobotContacts contacts = world_.checkRobot(robot_, q, removable_only);
     ++checks_;
     return Contact{true, contacts.removable_by_hand, contacts.removable_by_arm};
-  }
-  // The samples checkSegment takes of a -> b at the search's resolution,
-  // every object present and no target; an end whose contact is given is
-  // not checked again.
-  Contact sweep(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Contact* at_a, const Contact* at_b) {
-    Contact contact{true, ObjectSet(world_.objectCount()), ObjectSet(world_.objectCount())};
-    for (const Contact* end : {at_a, at_b}) {
-      if (end) contact = merged(std::move(contact), *end);
-    }
-    if (!contact.valid) return contact;
-    const int steps = segmentSteps(a, b, kMotionResolution);
-    const RobotCheckOptions everything;
-    for (int i = at_a ? 1 : 0; i <= (at_b ? steps - 1 : steps); ++i) {
-      const RobotContacts contacts = world_.checkRobot(robot_, segmentSample(a, b, i, steps), everything);
-      ++checks_;
-      if (!contacts.valid()) return Contact{};
-      contact.by_hand |= contacts.removable_by_hand;
-      contact.by_arm |= contacts.removable_by_arm;
-    }
-    return contact;
   }
   static std::uint64_t hash(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) {
     detail::Fnv1a h;
@@ -417,7 +404,7 @@ class SearchGraph {
       slot->obstacles = *a;
       slot->obstacles |= *b;
     }
-    if (id >= roadmap_.edgeCount() && slot->valid) addPartial(id, from, to);
+    if (id >= roadmap_.edgeCount() && slot->valid && !approaches_.count(id)) addPartial(id, from, to);
     return *slot;
   }
 
@@ -426,14 +413,17 @@ class SearchGraph {
   // resolution. The sweep, from `b` back, stops at the first sample that
   // says no: a shortcut through clutter is refused within a few checks.
   bool segmentWithin(int a, int b, const ObjectSet& allowed) {
-    auto outside = [&](const Contact& sample) {
-      const auto label = labelFor(sample, query_, false);
-      return !label || !label->isSubsetOf(allowed);
-    };
+    auto outside = [&](const Contact& sample) { return leaves(sample, allowed); };
     const Contact& at_a = vertexContact(a);
     const Contact& at_b = vertexContact(b);
     if (!memo_->sweepFromEnd(vertex(a), vertex(b), &at_a, &at_b, outside)) return false;
     return !outside(*memo_->knownSegment(vertex(a), vertex(b), kMotionResolution));
+  }
+  // Whether the edge, as far as its label is known, may not be crossed or
+  // adds an object outside `allowed`.
+  bool grows(int id, int from, int to, const ObjectSet& allowed) {
+    const EdgeLabel& label = edgeLabel(id, from, to);
+    return !label.valid || !label.obstacles.isSubsetOf(allowed);
   }
 
   // Sweeps a local edge from its end nearer the goal (`to`) and stops at the
@@ -446,19 +436,14 @@ class SearchGraph {
     if (id >= roadmap_.edgeCount() && !approaches_.count(id)) {
       const Contact& at_from = vertexContact(from);
       const Contact& at_to = vertexContact(to);
-      const bool swept = memo_->sweepFromEnd(vertex(from), vertex(to), &at_from, &at_to, [&](const Contact& sample) {
-        const auto label = labelFor(sample, query_, false);
-        return !label || !label->isSubsetOf(allowed);
-      });
-      if (!swept) {
-        local_labels_.erase(id);
-        const EdgeLabel& bound = edgeLabel(id, from, to);  // the ends with what the sweep saw
-        return !bound.valid || !bound.obstacles.isSubsetOf(allowed);
+      auto outside = [&](const Contact& sample) { return leaves(sample, allowed); };
+      if (!memo_->sweepFromEnd(vertex(from), vertex(to), &at_from, &at_to, outside)) {
+        local_labels_.erase(id);  // derived anew: the ends with what the sweep saw
+        return grows(id, from, to, allowed);
       }
     }
     refine(id, from, to);
-    const EdgeLabel& label = edgeLabel(id, from, to);
-    return !label.valid || !label.obstacles.isSubsetOf(allowed);
+    return grows(id, from, to, allowed);
   }
 
   // An edge's label as the search's inner loop reads it: whether it may be
@@ -547,18 +532,19 @@ class SearchGraph {
     return found != local_labels_.end() && found->second.first == kFine;
   }
 
-  // Makes the edge's label more exact by a step; true when that changed it.
-  // A goal's last edge takes two: its approach, then its lift, the costlier
-  // (the object in the hand), which a goal whose approach already makes it
-  // dearer than another's bound is never asked.
-  bool refineStep(int id, int from, int to) {
-    if (!approaches_.count(id)) return refine(id, from, to);
-    const EdgeLabel before = edgeLabel(id, from, to);  // a copy: the entry is overwritten below
+  // Makes the edge's label more exact by a step. A goal's last edge takes
+  // two: its approach, then its lift, the costlier (the object in the
+  // hand), which a goal whose approach already makes it dearer than another
+  // goal's bound is never asked.
+  void refineStep(int id, int from, int to) {
+    if (!approaches_.count(id)) {
+      refine(id, from, to);
+      return;
+    }
+    edgeLabel(id, from, to);  // the entry exists
     auto& entry = local_labels_[id];
     if (entry.first == kCoarse) entry = {kApproachOnly, approachLabel(id, from, to)};
     else entry = {kFine, exactLabel(id, from, to)};
-    const EdgeLabel& label = entry.second;
-    return label.valid != before.valid || (label.valid && label.obstacles != before.obstacles);
   }
 
   // Sweeps the edge; true when that changed its label.
@@ -595,10 +581,10 @@ class SearchGraph {
       }
     } else {
       const Contact* known = memo_->knownSegment(vertex(from), vertex(to), kMotionResolution);
-      label = fromContact(labelFor(
+      const Contact& swept =
           known ? *known
-                : memo_->segment(vertex(from), vertex(to), kMotionResolution, &vertexContact(from), &vertexContact(to)),
-          query_, false));
+                : memo_->segment(vertex(from), vertex(to), kMotionResolution, &vertexContact(from), &vertexContact(to));
+      label = fromContact(labelFor(swept, query_, false));
       addDense(&label, vertex(from), vertex(to), false);
     }
     return label;
@@ -609,21 +595,21 @@ class SearchGraph {
   EdgeLabel approachLabel(int id, int from, int to) {
     EdgeLabel label;
     label.valid = true;
-    {
-      const std::vector<Eigen::VectorXd>& way = *approaches_.at(id).first;
-      // The waypoints once each: every one but the ends begins one segment
-      // and ends another.
-      auto at = [&](std::size_t i) -> const Contact& {
-        return i == 0 ? vertexContact(from) : i + 1 == way.size() ? vertexContact(to) : memo_->configuration(way[i]);
-      };
-      for (std::size_t i = 0; i + 1 < way.size() && label.valid; ++i) {
-        const Contact* known = memo_->knownSegment(way[i], way[i + 1], kMotionResolution);
-        const auto part = labelFor(known ? *known : memo_->segment(way[i], way[i + 1], kMotionResolution, &at(i), &at(i + 1)),
-                                   query_, true);
-        if (part) label.obstacles |= *part;
-        else label.valid = false;
-        addDense(&label, way[i], way[i + 1], true);
-      }
+    const std::vector<Eigen::VectorXd>& way = *approaches_.at(id).first;
+    // The waypoints once each: every one but the ends begins one segment
+    // and ends another.
+    auto at = [&](std::size_t i) -> const Contact& {
+      return i == 0 ? vertexContact(from) : i + 1 == way.size() ? vertexContact(to) : memo_->configuration(way[i]);
+    };
+    for (std::size_t i = 0; i + 1 < way.size() && label.valid; ++i) {
+      // A segment in the memo needs no contact at its waypoints (asking
+      // for one would check it).
+      const Contact* known = memo_->knownSegment(way[i], way[i + 1], kMotionResolution);
+      const Contact& swept = known ? *known : memo_->segment(way[i], way[i + 1], kMotionResolution, &at(i), &at(i + 1));
+      const auto part = labelFor(swept, query_, true);
+      if (part) label.obstacles |= *part;
+      else label.valid = false;
+      addDense(&label, way[i], way[i + 1], true);
     }
     return label;
   }
@@ -677,6 +663,12 @@ class SearchGraph {
     if (part) label->obstacles |= *part;
     else *label = EdgeLabel{};
   }
+  // Whether a sample away from the goal's hand (the target untouchable)
+  // may not be crossed or touches an object outside `allowed`.
+  bool leaves(const Contact& sample, const ObjectSet& allowed) const {
+    const auto label = labelFor(sample, query_, false);
+    return !label || !label->isSubsetOf(allowed);
+  }
   // A local edge swept in part: its bound holds what was swept, and is
   // exact when that already forbids the edge for this query.
   void addPartial(int id, int from, int to) {
@@ -715,7 +707,9 @@ class SearchGraph {
     int from, terminal, id;
   };
   std::vector<TerminalEdge> terminal_edges_;
-  enum : char { kUnknown = 0, kCoarse = 1, kFine = 2, kApproachOnly = 3 };  // the last: a goal's, lift not yet
+  // kApproachOnly: a goal's last edge with its approach swept and its lift
+  // not yet, a lower bound like kCoarse.
+  enum : char { kUnknown = 0, kCoarse = 1, kFine = 2, kApproachOnly = 3 };
   std::vector<char> roadmap_state_;
   enum : char { kShapeUnknown = 0, kNoObjects = 1, kSomeObjects = 2, kCrossingForbidden = 3 };
   std::vector<char> roadmap_shape_;  // per roadmap edge, read where roadmap_state_ is known
@@ -1036,12 +1030,12 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
         return !view.valid ? -1 : view.obstacles ? view.obstacles->size() : 0;
       };
       // Sweep the path's unknown edges from the goal back and stop at the
-      // first that changes; the search then runs again, and a path none of
-      // whose edges changes is the answer. The goal's end is where the
-      // clutter is, and a changed edge sends the search another way, where
-      // sweeping the rest of this path would often be wasted.
-      // An edge whose sweep adds nothing beyond the path's obstacles leaves
-      // the path the fewest (labels only grow): the sweeping goes on.
+      // first that adds an object beyond the path's set (or forbids it); the
+      // search then runs again, and a path whose edges all keep within its
+      // set is the answer (labels only grow: it is still the fewest). The
+      // goal's end is where the clutter is, and a grown edge sends the
+      // search another way, where sweeping the rest of this path would
+      // often be wasted.
       bool grew = false;
       for (std::size_t e = found.edges.size(); e-- > 0 && !grew;) {
         if (graph.refined(found.edges[e])) continue;
@@ -1052,16 +1046,11 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
         // The goal's last edge: its approach, then (if the path is still the
         // fewest) its lift.
         const int bound = adds(e);
-        bool changed = false;
-        auto grows = [&] {
-          const auto view = graph.edgeView(found.edges[e], found.vertices[e], found.vertices[e + 1]);
-          return !view.valid || (view.obstacles && !view.obstacles->isSubsetOf(found.obstacles));
-        };
         while (!grew && !graph.refined(found.edges[e])) {
-          changed = graph.refineStep(found.edges[e], found.vertices[e], found.vertices[e + 1]) || changed;
-          grew = grows();
+          graph.refineStep(found.edges[e], found.vertices[e], found.vertices[e + 1]);
+          grew = graph.grows(found.edges[e], found.vertices[e], found.vertices[e + 1], found.obstacles);
         }
-        if (!changed) continue;
+        if (!grew) continue;
         // The goal's approach and lift held two objects or more beyond its
         // bound (or cannot be used): in clutter the other goals' bounds are
         // as loose, so make them exact now rather than one search round each.

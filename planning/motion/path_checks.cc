@@ -7,6 +7,15 @@ namespace reachgraph {
 
 namespace {
 
+// a + (b - a) * t, exactly a at t = 0 and exactly b at t = 1: a segment's
+// sweep then always holds its ends' contacts.
+Eigen::VectorXd segmentPoint(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double t) {
+  return t == 0.0 ? a : t == 1.0 ? b : Eigen::VectorXd(a + (b - a) * t);
+}
+
+// Where checkSegment's sample i of `steps` intervals lies on the segment.
+double sampleParameter(int i, int steps) { return steps == 0 ? 0.0 : static_cast<double>(i) / steps; }
+
 // Checks a + (b - a) * t for each t of `at`, in order, into `out`.
 template <class Parameters>
 void sweepAt(const CollisionWorld& world, int robot, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
@@ -42,13 +51,8 @@ int segmentSteps(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double reso
   return span > 0.0 ? std::max(1, static_cast<int>(std::ceil(span / resolution))) : 0;
 }
 
-Eigen::VectorXd segmentPoint(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double t) {
-  // The ends exactly: a segment's sweep then always holds its ends' contacts.
-  return t == 0.0 ? a : t == 1.0 ? b : Eigen::VectorXd(a + (b - a) * t);
-}
-
 Eigen::VectorXd segmentSample(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int i, int steps) {
-  return segmentPoint(a, b, steps == 0 ? 0.0 : static_cast<double>(i) / steps);
+  return segmentPoint(a, b, sampleParameter(i, steps));
 }
 
 SegmentCheck checkSegment(const CollisionWorld& world, int robot, const Eigen::VectorXd& a,
@@ -58,7 +62,7 @@ SegmentCheck checkSegment(const CollisionWorld& world, int robot, const Eigen::V
   // Both ends included; a single configuration (a == b) is one check.
   const int steps = segmentSteps(a, b, resolution);
   sweepAt(world, robot, a, b, options, rule, allowed, steps + 1,
-          [steps](int i) { return steps == 0 ? 0.0 : static_cast<double>(i) / steps; }, &out);
+          [steps](int i) { return sampleParameter(i, steps); }, &out);
   return out;
 }
 

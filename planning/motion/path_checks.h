@@ -35,8 +35,6 @@ enum class GraspObjectRule {
 /// The intervals checkSegment splits a -> b into at `resolution`: at most
 /// `resolution` in every joint, none for a == b.
 int segmentSteps(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution);
-/// a + (b - a) * t, exactly a at t = 0 and exactly b at t = 1.
-Eigen::VectorXd segmentPoint(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double t);
 /// The `i`th of the steps + 1 samples checkSegment takes of a -> b: those
 /// who sweep a segment a piece at a time see the same configurations.
 Eigen::VectorXd segmentSample(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int i, int steps);

@@ -27,11 +27,10 @@ TEST_CASE("segment distance: crossing, parallel, skew, and degenerate segments",
 TEST_CASE("the inscribed capsule lies inside its shape", "[collision]") {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  for (const Shape& shape : {Shape{Cylinder{0.03, 0.12}}, Shape{Cylinder{0.05, 0.04}}, Shape{Box{{0.02, 0.024, 0.10}}},
-                             Shape{Box{{0.10, 0.10, 0.04}}}, Shape{Sphere{0.04}}}) {
-    const fcl::CollisionObjectd object(makeFclGeometry(shape),
-                                       makePose(Eigen::Vector3d(0.3, -0.2, 0.5),
-                                                Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()))));
+  const Eigen::Quaterniond tilted(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  for (const Shape& shape : {Shape{Cylinder{0.03, 0.12}}, Shape{Cylinder{0.05, 0.04}},
+                             Shape{Box{{0.02, 0.024, 0.10}}}, Shape{Box{{0.10, 0.10, 0.04}}}, Shape{Sphere{0.04}}}) {
+    const fcl::CollisionObjectd object(makeFclGeometry(shape), makePose(Eigen::Vector3d(0.3, -0.2, 0.5), tilted));
     const auto capsule = inscribedCapsule(object);
     REQUIRE(capsule);
     CHECK(capsule->radius > 0.0);
@@ -61,7 +60,7 @@ TEST_CASE("where inscribed capsules meet, FCL finds the shapes touching", "[coll
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const std::vector<Shape> shapes = {Cylinder{0.03, 0.12}, Box{{0.02, 0.024, 0.10}}, Cylinder{0.06, 0.4},
-                                     Box{{0.10, 0.10, 0.04}}};
+                                     Box{{0.10, 0.10, 0.04}}, Sphere{0.03}};
   int met = 0;
   for (int i = 0; i < 4000; ++i) {
     auto random_pose = [&] {

@@ -362,7 +362,7 @@ std::vector<Eigen::VectorXd> UrInverseKinematics::solve(const Pose& X_BT) const 
   }
   // Principal solutions differ modulo 2 pi, so their shifted copies are distinct too.
   std::vector<Eigen::VectorXd> solutions;
-  for (const Eigen::VectorXd& q : principal) appendTurns(q, X_BT, &solutions);
+  for (const Eigen::VectorXd& q : principal) appendTurns(q, &solutions);
   return solutions;
 }
 
@@ -379,8 +379,7 @@ double UrInverseKinematics::polish(const Pose& X_BT, Eigen::VectorXd* q) const {
   return newtonSteps(chain_, X_BT, kPolishSteps, q, kPolishDamping, kPolishThreshold);
 }
 
-void UrInverseKinematics::appendTurns(const Eigen::VectorXd& q, const Pose& X_BT,
-                                      std::vector<Eigen::VectorXd>* solutions) const {
+void UrInverseKinematics::appendTurns(const Eigen::VectorXd& q, std::vector<Eigen::VectorXd>* solutions) const {
   std::array<std::vector<double>, 6> values;
   for (int i = 0; i < 6; ++i) {
     const ChainJoint& joint = chain_.joints()[i];
@@ -402,7 +401,9 @@ void UrInverseKinematics::appendTurns(const Eigen::VectorXd& q, const Pose& X_BT
   Eigen::VectorXd copy(6);
   while (true) {
     for (int i = 0; i < 6; ++i) copy[i] = values[i][index[i]];
-    if (copy == q || reproduces(copy, X_BT)) solutions->push_back(copy);  // q itself reproduces the pose
+    // Every joint is revolute (the chain was refused otherwise): a whole turn
+    // reaches the pose q reaches, and forward kinematics would only say so.
+    solutions->push_back(copy);
     int i = 5;
     while (i >= 0 && ++index[i] == values[i].size()) index[i--] = 0;
     if (i < 0) return;

@@ -57,8 +57,7 @@ class UrInverseKinematics : public InverseKinematics {
 
   bool reproduces(const Eigen::VectorXd& q, const Pose& X_BT) const;
   double polish(const Pose& X_BT, Eigen::VectorXd* q) const;
-  void appendTurns(const Eigen::VectorXd& q, const Pose& X_BT,
-                   std::vector<Eigen::VectorXd>* solutions) const;
+  void appendTurns(const Eigen::VectorXd& q, std::vector<Eigen::VectorXd>* solutions) const;
 
   KinematicChain chain_;
   IkOptions options_;

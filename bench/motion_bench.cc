@@ -65,6 +65,7 @@ int recheckedObstacles(const CollisionWorld& world, const Cell& cell, const Moti
   const std::vector<Eigen::VectorXd> way(result.path.begin(), result.path.begin() + result.approach_start + 1);
   GraspGoal goal;
   goal.approach.assign(result.path.begin() + result.approach_start, result.path.end());
+  goal.q_grasp = result.path.back();
   goal.lift = result.lift;
   const SegmentCheck to_pre = checkPath(world, query.robot, way, options, GraspObjectRule::kUntouchable, kRecheck);
   const SegmentCheck approach =

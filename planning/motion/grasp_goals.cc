@@ -76,7 +76,7 @@ bool straightLine(const KinematicChain& chain, const InverseKinematics& ik, cons
 
 // The lift from the grasp at X_BG (the base frame), appended to goal->lift.
 bool planLiftFrom(const RobotModel& model, const InverseKinematics& ik, const Pose& X_BG, GraspGoal* goal) {
-  const Eigen::VectorXd& q_grasp = goal->approach.back();
+  const Eigen::VectorXd& q_grasp = goal->q_grasp;
   // Straight up in the world, whatever the base's tilt.
   Pose X_BLift = X_BG;
   X_BLift.translation() += model.X_WB.inverse().linear() * Eigen::Vector3d(0.0, 0.0, kLiftHeight);
@@ -90,14 +90,25 @@ bool planLiftFrom(const RobotModel& model, const InverseKinematics& ik, const Po
 
 }  // namespace
 
+bool planApproach(const RobotModel& model, const InverseKinematics& ik, const SceneObject& object,
+                  const Grasp& grasp, GraspGoal* goal) {
+  const Pose X_BW = model.X_WB.inverse();
+  goal->approach = {goal->q_pre};
+  if (straightLine(model.chain, ik, goal->q_pre, X_BW * object.X_WO * grasp.X_OPre, goal->q_grasp,
+                   X_BW * object.X_WO * grasp.X_OG, 0, &goal->approach))
+    return true;
+  goal->approach.clear();
+  return false;
+}
+
 bool planLift(const RobotModel& model, const InverseKinematics& ik, GraspGoal* goal) {
-  if (goal->approach.empty()) return false;
-  return planLiftFrom(model, ik, model.chain.tipPose(goal->approach.back()), goal);
+  if (goal->q_grasp.size() == 0) return false;
+  return planLiftFrom(model, ik, model.chain.tipPose(goal->q_grasp), goal);
 }
 
 GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const RobotModel& model,
                                const InverseKinematics& ik, const SceneObject& object, int object_index,
-                               const std::vector<Grasp>& grasps, const ObjectSet* present, bool lifts) {
+                               const std::vector<Grasp>& grasps, const ObjectSet* present, bool lines) {
   GraspGoalSet out;
   const Pose X_BW = model.X_WB.inverse();
   RobotCheckOptions options;
@@ -124,9 +135,12 @@ GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const Rob
       GraspGoal goal;
       goal.grasp = static_cast<int>(g);
       goal.q_pre = *q_pre;
-      goal.approach.push_back(*q_pre);
-      if (!straightLine(model.chain, ik, *q_pre, X_BPre, q_grasp, X_BG, 0, &goal.approach)) continue;
-      if (lifts && !planLiftFrom(model, ik, X_BG, &goal)) continue;
+      goal.q_grasp = q_grasp;
+      if (lines) {
+        goal.approach.push_back(*q_pre);
+        if (!straightLine(model.chain, ik, *q_pre, X_BPre, q_grasp, X_BG, 0, &goal.approach)) continue;
+        if (!planLiftFrom(model, ik, X_BG, &goal)) continue;
+      }
       out.goals.push_back(std::move(goal));
     }
   }
@@ -148,7 +162,7 @@ std::optional<ObjectSet> checkLift(const CollisionWorld& world, int robot, const
   RobotCheckOptions leaving;  // still on its support: the hand alone may touch it
   leaving.grasp_object = object_index;
   RobotCheckOptions carried;
-  carried.held = heldAtGrasp(model, object, object_index, goal.approach.back());
+  carried.held = heldAtGrasp(model, object, object_index, goal.q_grasp);
   auto check = [&](const Eigen::VectorXd& q) {
     const double rise = (model.X_WB * model.chain.tipPose(q)).translation().z() - z_grasp;
     const RobotContacts contacts = world.checkRobot(robot, q, rise < kLiftOffHeight ? leaving : carried);

@@ -17,6 +17,7 @@ namespace reachgraph {
 struct GraspGoal {
   int grasp = -1;                        ///< index into the grasp list
   Eigen::VectorXd q_pre;                 ///< the arm at the pre-grasp
+  Eigen::VectorXd q_grasp;               ///< the arm at the grasp
   std::vector<Eigen::VectorXd> approach; ///< q_pre ... q_grasp, the tip on a straight line
   std::vector<Eigen::VectorXd> lift;     ///< q_grasp ... the tip kLiftHeight straight up
 };
@@ -32,12 +33,19 @@ struct GraspGoalSet {
 /// are clear of fixed geometry and of the arm itself, where no arm body but
 /// the hand touches the object, and the pre-grasp touches it not at all.
 /// The approach is checked against removable objects later, by the planner.
-/// With `lifts` false, each goal's lift is left empty for planLift to make
-/// when a planner first needs it; a goal whose lift cannot be made is then
-/// unusable, as it would have been left out.
+/// With `lines` false, each goal's approach and lift are left empty for
+/// planApproach and planLift to make when a planner first needs them; a
+/// goal whose line cannot be made is then unusable, as it would have been
+/// left out.
 GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const RobotModel& model,
                                const InverseKinematics& ik, const SceneObject& object, int object_index,
-                               const std::vector<Grasp>& grasps, const ObjectSet* present, bool lifts = true);
+                               const std::vector<Grasp>& grasps, const ObjectSet* present, bool lines = true);
+
+/// Makes goal->approach: the tip on the straight line from the pre-grasp to
+/// the grasp of `grasp` on `object`, on the grasp's IK branch. False when
+/// there is no such line.
+bool planApproach(const RobotModel& model, const InverseKinematics& ik, const SceneObject& object,
+                  const Grasp& grasp, GraspGoal* goal);
 
 /// Makes goal->lift: the tip kLiftHeight straight up in the world from the
 /// grasp, on the grasp's IK branch. False when there is no such line.

@@ -293,17 +293,27 @@ class SearchGraph {
     std::function<bool()> known;
     std::function<std::optional<ObjectSet>()> label;
   };
-  // A terminal: reached from `from` through a fixed waypoint path (the
-  // approach), the lift after it counted in the same label.
-  int addTerminal(int from, const std::vector<Eigen::VectorXd>* approach, LiftLabel lift) {
-    const int terminal = addVertex(approach->back(), /*proven_valid=*/true);
+  // A goal's last edge: the approach, a fixed waypoint path from the
+  // pre-grasp to the grasp, made when the edge is first swept (most goals
+  // never are), and the lift after it, counted in the same label.
+  struct Approach {
+    const std::vector<Eigen::VectorXd>* way;  // empty until made
+    std::function<bool()> make;               // fills *way; false when the line cannot be made
+    LiftLabel lift;
+  };
+  // A terminal at `q_grasp`, reached from `from` (the pre-grasp) by
+  // `approach`. The edge's length is the straight joint distance, which the
+  // approach's waypoints barely exceed: the goal is ordered alike whether
+  // its approach has been made or not.
+  int addTerminal(int from, const Eigen::VectorXd& q_grasp, Approach approach) {
+    const int terminal = addVertex(q_grasp, /*proven_valid=*/true);
     const int id = next_edge_id_++;
-    approaches_[id] = {approach, std::move(lift)};
+    approaches_[id] = std::move(approach);
     terminal_edges_.push_back({from, terminal, id});
     const int local = terminal - roadmap_.vertexCount();
     if (static_cast<int>(terminal_flags_.size()) <= local) terminal_flags_.resize(local + 1, 0);
     terminal_flags_[local] = 1;
-    addLocalEdge(from, terminal, id, pathLength(*approach), /*both_ways=*/false);
+    addLocalEdge(from, terminal, id, (vertex(from) - q_grasp).norm(), /*both_ways=*/false);
     return terminal;
   }
   void link(int a, int b) { addLocalEdge(a, b, next_edge_id_++, (vertex(a) - vertex(b)).norm(), true); }
@@ -512,14 +522,15 @@ class SearchGraph {
   // Whether every sweep the local edge's label needs is in the memo.
   bool knownLocally(int id, int from, int to) const {
     if (auto approach = approaches_.find(id); approach != approaches_.end())
-      return approachKnown(id) && approach->second.second.known();
+      return approachKnown(id) && approach->second.lift.known();
     return memo_->knownSegment(vertex(from), vertex(to), kMotionResolution) != nullptr;
   }
   // Whether a goal's approach is swept (its lift may not be).
   bool approachKnown(int id) const {
     auto approach = approaches_.find(id);
     if (approach == approaches_.end()) return false;
-    const std::vector<Eigen::VectorXd>& way = *approach->second.first;
+    const std::vector<Eigen::VectorXd>& way = *approach->second.way;
+    if (way.empty()) return false;
     for (std::size_t i = 0; i + 1 < way.size(); ++i)
       if (!memo_->knownSegment(way[i], way[i + 1], kMotionResolution)) return false;
     return true;
@@ -572,7 +583,7 @@ class SearchGraph {
     } else if (auto approach = approaches_.find(id); approach != approaches_.end()) {
       label = approachLabel(id, from, to);
       if (label.valid) {
-        if (auto lifted = approach->second.second.label()) {
+        if (auto lifted = approach->second.lift.label()) {
           if (query_.present) *lifted &= *query_.present;
           label.obstacles |= *lifted;
         } else {
@@ -593,9 +604,11 @@ class SearchGraph {
   // A goal's last edge without its lift: the approach's sweeps (made now if
   // the memo lacks them), a lower bound on the whole.
   EdgeLabel approachLabel(int id, int from, int to) {
+    const Approach& approach = approaches_.at(id);
+    if (approach.way->empty() && !approach.make()) return EdgeLabel{};  // no straight line in
     EdgeLabel label;
     label.valid = true;
-    const std::vector<Eigen::VectorXd>& way = *approaches_.at(id).first;
+    const std::vector<Eigen::VectorXd>& way = *approach.way;
     // The waypoints once each: every one but the ends begins one segment
     // and ends another.
     auto at = [&](std::size_t i) -> const Contact& {
@@ -701,7 +714,7 @@ class SearchGraph {
   std::vector<std::vector<LocalEdge>> local_adjacency_;
   std::vector<char> proven_valid_;  // per local vertex
   std::unordered_map<int, std::vector<LocalEdge>> roadmap_links_;
-  std::unordered_map<int, std::pair<const std::vector<Eigen::VectorXd>*, LiftLabel>> approaches_;
+  std::unordered_map<int, Approach> approaches_;
   std::vector<char> terminal_flags_;  // per local vertex: a goal's terminal
   struct TerminalEdge {
     int from, terminal, id;
@@ -942,7 +955,8 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       })) {
     cached.grasps = request.grasps;
     cached.set = computeGraspGoals(world_, request.robot, model, *ik_[request.robot], world_.object(request.object),
-                                   request.object, request.grasps, nullptr, /*lifts=*/false);
+                                   request.object, request.grasps, nullptr, /*lines=*/false);
+    cached.no_approach.assign(cached.set.goals.size(), 0);
     cached.lifts.assign(cached.set.goals.size(), std::nullopt);
     cached.lift_dense.assign(cached.set.goals.size(), 0);
     cached.pre_neighbours.clear();
@@ -1002,7 +1016,18 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       return *lifts[g];
     };
     auto known = [&lifts, g] { return lifts[g].has_value(); };
-    goal_of_terminal[graph.addTerminal(pre, &goals.goals[g].approach, {known, lift})] = static_cast<int>(g);
+    auto approach = [this, &request, &model, &cached, g] {
+      GraspGoal& goal = cached.set.goals[g];
+      if (!goal.approach.empty()) return true;
+      if (cached.no_approach[g]) return false;
+      const bool made = planApproach(model, *ik_[request.robot], world_.object(request.object),
+                                     cached.grasps[goal.grasp], &goal);
+      cached.no_approach[g] = made ? 0 : 1;
+      return made;
+    };
+    const GraspGoal& goal = goals.goals[g];
+    goal_of_terminal[graph.addTerminal(pre, goal.q_grasp, {&goal.approach, approach, {known, lift}})] =
+        static_cast<int>(g);
     goal_configurations.push_back(goals.goals[g].q_pre);
   }
 

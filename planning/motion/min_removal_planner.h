@@ -48,6 +48,8 @@ class MinRemovalPlanner : public MotionPlanner {
   struct CachedGoals {
     std::vector<Grasp> grasps;
     GraspGoalSet set;
+    /// Per goal: its approach was asked for and cannot be made.
+    std::vector<char> no_approach;
     /// Per goal, once asked: what its lift touches (nullopt: it cannot lift).
     std::vector<std::optional<std::optional<ObjectSet>>> lifts;
     /// Per goal: the lift was also checked at kDenseResolution (and `lifts` holds both).

@@ -4,6 +4,7 @@ reachgraph_add_tests(reachgraph_planning_tests
   robot_model_test.cc
   mesh_loader_test.cc
   grasps_test.cc
+  grasp_goals_test.cc
   collision_world_test.cc
   self_collision_filter_test.cc
   inscribed_capsule_test.cc

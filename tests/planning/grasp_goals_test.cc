@@ -1,0 +1,51 @@
+#include "planning/motion/grasp_goals.h"
+
+#include <catch2/catch.hpp>
+
+#include "planning/robot/builtin_cells.h"
+#include "planning/scene/grasps.h"
+#include "tests/support/test_scenes.h"
+
+namespace reachgraph {
+namespace {
+
+TEST_CASE("goals made without their lines get, on request, the lines made with them", "[motion]") {
+  // min_removal asks for the approach and the lift only of the goals its
+  // search reaches: they must be the waypoints of the eager goals.
+  const auto cell = builtinCell("dual_ur5");
+  const std::vector<SceneObject> objects = {testing::standingCylinder("T", 0.50, 0.10),
+                                            testing::standingCylinder("N", 0.45, 0.05)};
+  const CollisionWorld world(*cell, objects);
+  for (int robot : {0, 1}) {
+    const RobotModel& model = cell->robots[robot];
+    const auto ik = makeInverseKinematics(model.chain);
+    const std::vector<Grasp> grasps = graspsOf(objects[0]);
+    const GraspGoalSet eager = computeGraspGoals(world, robot, model, *ik, objects[0], 0, grasps, nullptr);
+    GraspGoalSet lazy = computeGraspGoals(world, robot, model, *ik, objects[0], 0, grasps, nullptr, /*lines=*/false);
+    REQUIRE_FALSE(eager.goals.empty());
+    CHECK(lazy.checks == eager.checks);
+    std::size_t matched = 0;
+    for (GraspGoal& goal : lazy.goals) {
+      CHECK(goal.approach.empty());
+      CHECK(goal.lift.empty());
+      if (!planApproach(model, *ik, objects[0], grasps[goal.grasp], &goal) || !planLift(model, *ik, &goal)) continue;
+      // The eager set holds exactly the goals whose lines could be made, in order.
+      REQUIRE(matched < eager.goals.size());
+      const GraspGoal& same = eager.goals[matched++];
+      CHECK(goal.grasp == same.grasp);
+      CHECK(goal.q_pre == same.q_pre);
+      CHECK(goal.q_grasp == same.q_grasp);
+      CHECK(goal.approach == same.approach);
+      // The lift starts from the pose the grasp reaches rather than the one
+      // asked for: the same line, to rounding.
+      REQUIRE(goal.lift.size() == same.lift.size());
+      for (std::size_t i = 0; i < goal.lift.size(); ++i) CHECK((goal.lift[i] - same.lift[i]).norm() < 1e-9);
+      CHECK(goal.approach.front() == goal.q_pre);
+      CHECK(goal.approach.back() == goal.q_grasp);
+    }
+    CHECK(matched == eager.goals.size());
+  }
+}
+
+}  // namespace
+}  // namespace reachgraph

@@ -990,7 +990,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
 
   SearchGraph graph(*map, &memo, options);
   const int start = graph.addVertex(request.start);
-  graph.linkToRoadmap(start, options_.goal_neighbours);
+  graph.linkToRoadmap(start, options_.start_neighbours);
   std::vector<Eigen::VectorXd> goal_configurations;
   std::vector<int> anchors = {start};  // the query's own vertices grown samples link to
   std::unordered_map<int, int> goal_of_terminal;
@@ -1114,7 +1114,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       }
     }
     for (std::size_t a = 0; a < added.size(); ++a) {
-      graph.linkToRoadmap(added[a], options_.goal_neighbours);
+      graph.linkToRoadmap(added[a], options_.start_neighbours);
       for (std::size_t b = a + 1; b < added.size(); ++b)
         if ((graph.vertex(added[a]) - graph.vertex(added[b])).norm() < 1.0) graph.link(added[a], added[b]);
     }

@@ -1,13 +1,17 @@
 // Both motion planners on the example scenes and on clutter of 10-80
 // cylinders: per-path time, validity checks, |SO|, roadmap build, against
 // the paper's Table I. Prints a table; run from a Release build:
-//   build/bench/motion_bench [examples_dir [scene ...]]
+//   build/bench/motion_bench [examples_dir [--clutter-seeds 100,300,...] [scene ...]]
 // With scene names (experiment1, two-ways, clutter80, ...) only those run.
+// Clutter of n cylinders is drawn with seed base + n, base 100 unless
+// --clutter-seeds names others: each base makes its own scenes (labelled
+// clutter80/s300), and the tally at the end covers them all.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -47,7 +51,7 @@ void printRow(const std::string& scene, const char* planner, const Row& row, dou
   for (long c : row.checks) checks += c;
   double so = 0;
   for (int s : row.so) so += s;
-  std::printf("%-12s %-12s %5zu %8.2f %8.2f %8.2f %9.0f %6.2f %6d %9.1f\n", scene.c_str(), planner, row.ms.size(),
+  std::printf("%-15s %-12s %5zu %8.2f %8.2f %8.2f %9.0f %6.2f %6d %9.1f\n", scene.c_str(), planner, row.ms.size(),
               median(row.ms), p95(row.ms), warm_ms, row.checks.empty() ? 0.0 : double(checks) / row.checks.size(),
               row.so.empty() ? 0.0 : so / row.so.size(), row.missed, build_ms);
 }
@@ -197,14 +201,24 @@ void compareOnFirstObject(const char* scene, const PlanRequest& request) {
 
 int main(int argc, char** argv) {
   const std::string examples = argc > 1 ? argv[1] : "examples";
-  const std::vector<std::string> only(argv + std::min(argc, 2), argv + argc);
+  std::vector<std::string> only;
+  std::vector<int> seed_bases;
+  for (int i = 2; i < argc; ++i) {
+    if (std::string(argv[i]) == "--clutter-seeds" && i + 1 < argc) {
+      std::stringstream list(argv[++i]);
+      for (std::string base; std::getline(list, base, ',');) seed_bases.push_back(std::stoi(base));
+    } else {
+      only.push_back(argv[i]);
+    }
+  }
+  if (seed_bases.empty()) seed_bases = {100};
   auto wanted = [&](const std::string& scene) {
     return only.empty() || std::find(only.begin(), only.end(), scene) != only.end();
   };
   std::setvbuf(stdout, nullptr, _IONBF, 0);  // rows appear as they finish
   std::printf("motion planning per path (object x arm queries from home), dual_ur5\n");
   std::printf("paper (Table I, 2.3 GHz i7, RRT-Connect): 96-234 ms per path, 16-29 paths per arm per experiment\n");
-  std::printf("%-12s %-12s %5s %8s %8s %8s %9s %6s %6s %9s\n", "scene", "planner", "paths", "med ms", "p95 ms",
+  std::printf("%-15s %-12s %5s %8s %8s %8s %9s %6s %6s %9s\n", "scene", "planner", "paths", "med ms", "p95 ms",
               "warm ms", "checks", "|SO|", "missed", "build ms");
   Tally tally;
   for (const char* scene : {"experiment1", "experiment2"}) {
@@ -248,13 +262,16 @@ int main(int argc, char** argv) {
                        cylinder("S", 0.30, 0.50)};
     compareOnFirstObject("two ways, one grasp", request);
   }
-  for (int count : {10, 20, 40, 80}) {
-    if (!wanted("clutter" + std::to_string(count))) continue;
-    PlanRequest request;
-    request.cell = builtinCell("dual_ur5");
-    std::mt19937_64 rng(100 + count);
-    request.objects = bench::randomClutter(count, rng, 0.35, 0.85, 0.35);
-    runScene("clutter" + std::to_string(count), request, &tally);
+  for (int base : seed_bases) {
+    for (int count : {10, 20, 40, 80}) {
+      const std::string scene = "clutter" + std::to_string(count);
+      if (!wanted(scene)) continue;
+      PlanRequest request;
+      request.cell = builtinCell("dual_ur5");
+      std::mt19937_64 rng(base + count);
+      request.objects = bench::randomClutter(count, rng, 0.35, 0.85, 0.35);
+      runScene(base == 100 ? scene : scene + "/s" + std::to_string(base), request, &tally);
+    }
   }
   std::printf("|SO| min_removal vs rrt_connect on %d queries both solved: larger %d, smaller %d\n", tally.compared,
               tally.larger, tally.smaller);

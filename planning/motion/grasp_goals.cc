@@ -136,11 +136,8 @@ GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const Rob
       goal.grasp = static_cast<int>(g);
       goal.q_pre = *q_pre;
       goal.q_grasp = q_grasp;
-      if (lines) {
-        goal.approach.push_back(*q_pre);
-        if (!straightLine(model.chain, ik, *q_pre, X_BPre, q_grasp, X_BG, 0, &goal.approach)) continue;
-        if (!planLiftFrom(model, ik, X_BG, &goal)) continue;
-      }
+      if (lines && (!planApproach(model, ik, object, grasps[g], &goal) || !planLiftFrom(model, ik, X_BG, &goal)))
+        continue;
       out.goals.push_back(std::move(goal));
     }
   }

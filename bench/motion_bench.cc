@@ -206,7 +206,16 @@ int main(int argc, char** argv) {
   for (int i = 2; i < argc; ++i) {
     if (std::string(argv[i]) == "--clutter-seeds" && i + 1 < argc) {
       std::stringstream list(argv[++i]);
-      for (std::string base; std::getline(list, base, ',');) seed_bases.push_back(std::stoi(base));
+      for (std::string base; std::getline(list, base, ',');) {
+        char* end = nullptr;
+        const long value = std::strtol(base.c_str(), &end, 10);
+        if (base.empty() || *end != '\0' || value < 0 || value > 1000000) {
+          std::fprintf(stderr, "--clutter-seeds: \"%s\" is not a seed base (a whole number, 0-1000000)\n",
+                       base.c_str());
+          return 2;
+        }
+        seed_bases.push_back(static_cast<int>(value));
+      }
     } else {
       only.push_back(argv[i]);
     }

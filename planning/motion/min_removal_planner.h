@@ -24,6 +24,10 @@ struct MinRemovalOptions {
   int removable_limit = 256;    ///< more removable objects than this: greedy from the start
   int grow_rounds = 3;          ///< rounds of extra samples around goals the roadmap misses (sigma 0.1, 0.2, 0.4 rad)
   int grow_samples = 40;        ///< samples per goal per round
+  /// After a round whose path touched more than the search knew, repair that
+  /// search (only what crossed the changed edges is searched again) rather
+  /// than start it over. The answer is the same either way.
+  bool repair_search = true;
 };
 
 /// The fewest-removals planner: a lazy roadmap of the arm against fixed

@@ -216,6 +216,33 @@ TEST_CASE("min_removal's answer does not depend on what it was asked before", "[
   CHECK(compared >= 6);
 }
 
+TEST_CASE("min_removal's repaired search answers as one started over", "[motion]") {
+  // Each round after the first repairs the last one's search; started over
+  // every round, the search must find the same removals by the same path.
+  std::mt19937_64 rng(140);
+  const Fixture fixture(bench::randomClutter(40, rng, 0.35, 0.85, 0.35));
+  MinRemovalPlanner repaired(*fixture.cell, fixture.world);
+  MinRemovalOptions over;
+  over.repair_search = false;
+  MinRemovalPlanner started_over(*fixture.cell, fixture.world, over);
+  int rounds_repaired = 0;
+  for (const char* id : {"C1", "C5", "C9", "C13", "C17", "C21", "C25", "C29"}) {
+    for (int robot : {0, 1}) {
+      const MotionRequest request = fixture.request(robot, id, 1);
+      const MotionResult a = repaired.plan(request, Termination::after(30));
+      const MotionResult b = started_over.plan(request, Termination::after(30));
+      INFO(id << " for robot " << robot);
+      REQUIRE(a.status == b.status);
+      if (a.status != MotionStatus::kFound) continue;
+      CHECK(a.obstacles == b.obstacles);
+      CHECK(a.path == b.path);
+      CHECK(a.stats.searches == b.stats.searches);
+      rounds_repaired += a.stats.searches - 1;
+    }
+  }
+  CHECK(rounds_repaired >= 10);  // the repair was exercised
+}
+
 TEST_CASE("out of reach and walled in: the right status, fast", "[motion]") {
   std::vector<SceneObject> scene = {standingCylinder("far", 2.0, 0.0), standingCylinder("boxed", 0.55, 0.0)};
   addEnclosure(&scene, 0.55, 0.0, 0.42);

@@ -108,13 +108,14 @@ bool planLift(const RobotModel& model, const InverseKinematics& ik, GraspGoal* g
 
 GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const RobotModel& model,
                                const InverseKinematics& ik, const SceneObject& object, int object_index,
-                               const std::vector<Grasp>& grasps, const ObjectSet* present, bool lines) {
+                               const std::vector<Grasp>& grasps, const ObjectSet* present,
+                               const GraspGoalOptions& goal_options) {
   GraspGoalSet out;
   const Pose X_BW = model.X_WB.inverse();
   RobotCheckOptions options;
   options.present = present;
   options.grasp_object = object_index;
-  options.list_removable = false;  // what else they touch is the planner's question, asked later
+  options.list_removable = goal_options.list_removable;  // else the planner's question, asked later
   for (std::size_t g = 0; g < grasps.size(); ++g) {
     const Pose X_BG = X_BW * object.X_WO * grasps[g].X_OG;
     const Pose X_BPre = X_BW * object.X_WO * grasps[g].X_OPre;
@@ -122,21 +123,23 @@ GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const Rob
     out.ik_solutions += static_cast<int>(grasp_solutions.size());
     if (grasp_solutions.empty()) continue;
     for (const Eigen::VectorXd& q_grasp : grasp_solutions) {
-      const RobotContacts at_grasp = world.checkRobot(robot, q_grasp, options);
+      RobotContacts at_grasp = world.checkRobot(robot, q_grasp, options);
       ++out.checks;
       if (!at_grasp.valid() || at_grasp.grasp_object_by_arm) continue;
       // The pre-grasp on the grasp's branch, 10 cm back: asked only of a
       // grasp that can be used.
       const std::optional<Eigen::VectorXd> q_pre = solveOnBranch(model.chain, ik, X_BPre, q_grasp);
       if (!q_pre) continue;
-      const RobotContacts at_pre = world.checkRobot(robot, *q_pre, options);
+      RobotContacts at_pre = world.checkRobot(robot, *q_pre, options);
       ++out.checks;
       if (!at_pre.valid() || at_pre.grasp_object_by_arm || at_pre.grasp_object_by_hand) continue;
       GraspGoal goal;
       goal.grasp = static_cast<int>(g);
       goal.q_pre = *q_pre;
       goal.q_grasp = q_grasp;
-      if (lines && (!planApproach(model, ik, object, grasps[g], &goal) || !planLiftFrom(model, ik, X_BG, &goal)))
+      goal.at_pre = std::move(at_pre);
+      goal.at_grasp = std::move(at_grasp);
+      if (goal_options.lines && (!planApproach(model, ik, object, grasps[g], &goal) || !planLiftFrom(model, ik, X_BG, &goal)))
         continue;
       out.goals.push_back(std::move(goal));
     }

@@ -20,6 +20,9 @@ struct GraspGoal {
   Eigen::VectorXd q_grasp;               ///< the arm at the grasp
   std::vector<Eigen::VectorXd> approach; ///< q_pre ... q_grasp, the tip on a straight line
   std::vector<Eigen::VectorXd> lift;     ///< q_grasp ... the tip kLiftHeight straight up
+  /// With GraspGoalOptions::list_removable: what the arm touches at each
+  /// end, every removable object listed (the target in its own flags).
+  RobotContacts at_pre, at_grasp;
 };
 
 struct GraspGoalSet {
@@ -33,13 +36,21 @@ struct GraspGoalSet {
 /// are clear of fixed geometry and of the arm itself, where no arm body but
 /// the hand touches the object, and the pre-grasp touches it not at all.
 /// The approach is checked against removable objects later, by the planner.
-/// With `lines` false, each goal's approach and lift are left empty for
-/// planApproach and planLift to make when a planner first needs them; a
-/// goal whose line cannot be made is then unusable, as it would have been
-/// left out.
+struct GraspGoalOptions {
+  /// Make each goal's approach and lift now. False leaves them empty for
+  /// planApproach and planLift to make when a planner first needs them; a
+  /// goal whose line cannot be made is then unusable, as it would have been
+  /// left out.
+  bool lines = true;
+  /// List the removable objects each goal's ends touch (GraspGoal::at_pre
+  /// and at_grasp), for a planner that labels its goals with them: the
+  /// same checks then answer both questions.
+  bool list_removable = false;
+};
 GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const RobotModel& model,
                                const InverseKinematics& ik, const SceneObject& object, int object_index,
-                               const std::vector<Grasp>& grasps, const ObjectSet* present, bool lines = true);
+                               const std::vector<Grasp>& grasps, const ObjectSet* present,
+                               const GraspGoalOptions& goal_options = {});
 
 /// Makes goal->approach: the tip on the straight line from the pre-grasp to
 /// the grasp of `grasp` on `object`, on the grasp's IK branch. False when

@@ -48,6 +48,15 @@ class MinRemovalPlanner::ContactMemo {
     if (!proven_valid) return segment(q, q, kMotionResolution);
     return store(q, q, kMotionResolution, removableContact(q));
   }
+  // A configuration checked elsewhere against every object (`target` in
+  // the grasp flags): kept as if checked here.
+  void learnConfiguration(const Eigen::VectorXd& q, const RobotContacts& contacts, int target) {
+    if (knownSegment(q, q, kMotionResolution)) return;
+    Contact contact{contacts.valid(), contacts.removable_by_hand, contacts.removable_by_arm};
+    if (contacts.grasp_object_by_hand) contact.by_hand.insert(target);
+    if (contacts.grasp_object_by_arm) contact.by_arm.insert(target);
+    store(q, q, kMotionResolution, std::move(contact));
+  }
   const Contact* knownRoadmapEdge(int id) const {
     auto found = edges_.find(id);
     return found == edges_.end() ? nullptr : &found->second;
@@ -1070,7 +1079,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       })) {
     cached.grasps = request.grasps;
     cached.set = computeGraspGoals(world_, request.robot, model, *ik_[request.robot], world_.object(request.object),
-                                   request.object, request.grasps, nullptr, /*lines=*/false);
+                                   request.object, request.grasps, nullptr, {/*lines=*/false, /*list_removable=*/true});
     cached.no_approach.assign(cached.set.goals.size(), 0);
     cached.lifts.assign(cached.set.goals.size(), std::nullopt);
     cached.lift_dense.assign(cached.set.goals.size(), 0);
@@ -1078,6 +1087,10 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     for (const GraspGoal& goal : cached.set.goals)
       cached.pre_neighbours.push_back(map->nearest(goal.q_pre, options_.goal_neighbours));
     result.stats.validity_checks += cached.set.checks;
+    for (const GraspGoal& goal : cached.set.goals) {  // labelled by the checks that found them
+      memo.learnConfiguration(goal.q_pre, goal.at_pre, request.object);
+      memo.learnConfiguration(goal.q_grasp, goal.at_grasp, request.object);
+    }
   }
   const GraspGoalSet& goals = cached.set;
   auto& lifts = cached.lifts;

@@ -21,7 +21,7 @@ TEST_CASE("goals made without their lines get, on request, the lines made with t
     const auto ik = makeInverseKinematics(model.chain);
     const std::vector<Grasp> grasps = graspsOf(objects[0]);
     const GraspGoalSet eager = computeGraspGoals(world, robot, model, *ik, objects[0], 0, grasps, nullptr);
-    GraspGoalSet lazy = computeGraspGoals(world, robot, model, *ik, objects[0], 0, grasps, nullptr, /*lines=*/false);
+    GraspGoalSet lazy = computeGraspGoals(world, robot, model, *ik, objects[0], 0, grasps, nullptr, {/*lines=*/false});
     REQUIRE_FALSE(eager.goals.empty());
     CHECK(lazy.checks == eager.checks);
     std::size_t matched = 0;
@@ -45,6 +45,41 @@ TEST_CASE("goals made without their lines get, on request, the lines made with t
     }
     CHECK(matched == eager.goals.size());
   }
+}
+
+TEST_CASE("goals asked to list what their ends touch list what a check of them finds", "[motion]") {
+  // min_removal labels its goals with these contacts instead of checking
+  // the pre-grasp and the grasp again: they must be the whole answer.
+  const auto cell = builtinCell("dual_ur5");
+  const std::vector<SceneObject> objects = {testing::standingCylinder("T", 0.50, 0.10),
+                                            testing::standingCylinder("N", 0.47, 0.03),
+                                            testing::standingCylinder("M", 0.53, 0.17)};
+  const CollisionWorld world(*cell, objects);
+  int touching = 0;
+  for (int robot : {0, 1}) {
+    const RobotModel& model = cell->robots[robot];
+    const auto ik = makeInverseKinematics(model.chain);
+    GraspGoalOptions listing;
+    listing.list_removable = true;
+    const GraspGoalSet goals = computeGraspGoals(world, robot, model, *ik, objects[0], 0, graspsOf(objects[0]),
+                                                 nullptr, listing);
+    REQUIRE_FALSE(goals.goals.empty());
+    RobotCheckOptions all;
+    all.grasp_object = 0;
+    for (const GraspGoal& goal : goals.goals) {
+      for (const auto& [q, listed] : {std::pair{&goal.q_pre, &goal.at_pre}, {&goal.q_grasp, &goal.at_grasp}}) {
+        const RobotContacts checked = world.checkRobot(robot, *q, all);
+        CHECK(listed->valid());
+        CHECK(listed->removable == checked.removable);
+        CHECK(listed->removable_by_hand == checked.removable_by_hand);
+        CHECK(listed->removable_by_arm == checked.removable_by_arm);
+        CHECK(listed->grasp_object_by_hand == checked.grasp_object_by_hand);
+        CHECK(listed->grasp_object_by_arm == checked.grasp_object_by_arm);
+        touching += listed->removable.empty() ? 0 : 1;
+      }
+    }
+  }
+  CHECK(touching > 0);  // the neighbours are close enough to be listed somewhere
 }
 
 }  // namespace

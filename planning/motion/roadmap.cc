@@ -93,8 +93,8 @@ std::shared_ptr<Roadmap> Roadmap::build(const CollisionWorld& world, int robot, 
     if (world.checkRobot(robot, q, check).valid()) roadmap->vertices_.push_back(q);
   }
 
-  for (const Eigen::VectorXd& q : roadmap->vertices_)
-    roadmap->packed_.insert(roadmap->packed_.end(), q.data(), q.data() + q.size());
+  for (int i = 0; i < dof; ++i)
+    for (const Eigen::VectorXd& q : roadmap->vertices_) roadmap->packed_.push_back(q[i]);
 
   ompl::NearestNeighborsGNATNoThreadSafety<int> nn;
   const auto& vertices = roadmap->vertices_;
@@ -134,23 +134,29 @@ std::shared_ptr<Roadmap> Roadmap::build(const CollisionWorld& world, int robot, 
 }
 
 std::vector<int> Roadmap::nearest(const Eigen::VectorXd& q, int count) const {
-  // A linear scan over the packed vertices, keeping the best k in a heap: a
-  // query asks this once for its start and once per goal.
+  // A linear scan: the distances first, a joint at a time over all the
+  // vertices (a loop the compiler vectorises), then the best k kept in a
+  // heap, which the scan seldom touches once it holds k near ones.
   const int dof = static_cast<int>(q.size());
-  const int k = std::min(count, vertexCount());
+  const int n = vertexCount();
+  const int k = std::min(count, n);
+  if (k <= 0) return {};
+  thread_local std::vector<double> distances;
+  distances.assign(n, 0.0);
+  for (int i = 0; i < dof; ++i) {
+    const double qi = q[i];
+    const double* x = packed_.data() + static_cast<std::size_t>(i) * n;
+    double* d = distances.data();
+    for (int v = 0; v < n; ++v) d[v] += (x[v] - qi) * (x[v] - qi);
+  }
   std::vector<std::pair<double, int>> best;  // a max-heap on distance
   best.reserve(k + 1);
-  const double* x = packed_.data();
-  for (int v = 0; v < vertexCount(); ++v, x += dof) {
-    double distance = 0.0;
-    for (int i = 0; i < dof; ++i) distance += (x[i] - q[i]) * (x[i] - q[i]);
-    if (static_cast<int>(best.size()) == k) {
-      if (k == 0 || !(std::make_pair(distance, v) < best.front())) continue;
-      std::pop_heap(best.begin(), best.end());
-      best.back() = {distance, v};
-    } else {
-      best.emplace_back(distance, v);
-    }
+  for (int v = 0; v < n && static_cast<int>(best.size()) < k; ++v) best.emplace_back(distances[v], v);
+  std::make_heap(best.begin(), best.end());
+  for (int v = k; v < n; ++v) {
+    if (!(std::make_pair(distances[v], v) < best.front())) continue;
+    std::pop_heap(best.begin(), best.end());
+    best.back() = {distances[v], v};
     std::push_heap(best.begin(), best.end());
   }
   std::sort_heap(best.begin(), best.end());

@@ -55,7 +55,7 @@ class Roadmap {
 
  private:
   std::vector<Eigen::VectorXd> vertices_;
-  std::vector<double> packed_;  // the vertices one after another, for nearest()'s scan
+  std::vector<double> packed_;  // joint by joint, every vertex's value of it: nearest()'s scan
   std::vector<std::vector<RoadmapEdge>> adjacency_;
   int edge_count_ = 0;
   std::unique_ptr<std::atomic<std::int8_t>[]> edge_state_;

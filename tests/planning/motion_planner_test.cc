@@ -218,7 +218,9 @@ TEST_CASE("min_removal's answer does not depend on what it was asked before", "[
 
 TEST_CASE("min_removal's repaired search answers as one started over", "[motion]") {
   // Each round after the first repairs the last one's search; started over
-  // every round, the search must find the same removals by the same path.
+  // every round, the search must find as few removals. (The way may differ:
+  // a subset of obstacles prunes a shorter way with more, whichever the
+  // search met first.)
   std::mt19937_64 rng(140);
   const Fixture fixture(bench::randomClutter(40, rng, 0.35, 0.85, 0.35));
   MinRemovalPlanner repaired(*fixture.cell, fixture.world);
@@ -234,9 +236,8 @@ TEST_CASE("min_removal's repaired search answers as one started over", "[motion]
       INFO(id << " for robot " << robot);
       REQUIRE(a.status == b.status);
       if (a.status != MotionStatus::kFound) continue;
-      CHECK(a.obstacles == b.obstacles);
-      CHECK(a.path == b.path);
-      CHECK(a.stats.searches == b.stats.searches);
+      checkPathIsHonest(fixture, request, a);
+      CHECK(a.obstacles.size() == b.obstacles.size());
       rounds_repaired += a.stats.searches - 1;
     }
   }

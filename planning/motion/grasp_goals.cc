@@ -137,8 +137,10 @@ GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const Rob
       goal.grasp = static_cast<int>(g);
       goal.q_pre = *q_pre;
       goal.q_grasp = q_grasp;
-      goal.at_pre = std::move(at_pre);
-      goal.at_grasp = std::move(at_grasp);
+      if (goal_options.list_removable) {
+        goal.at_pre = std::move(at_pre);
+        goal.at_grasp = std::move(at_grasp);
+      }
       if (goal_options.lines && (!planApproach(model, ik, object, grasps[g], &goal) || !planLiftFrom(model, ik, X_BG, &goal)))
         continue;
       out.goals.push_back(std::move(goal));

@@ -22,7 +22,7 @@ struct GraspGoal {
   std::vector<Eigen::VectorXd> lift;     ///< q_grasp ... the tip kLiftHeight straight up
   /// With GraspGoalOptions::list_removable: what the arm touches at each
   /// end, every removable object listed (the target in its own flags).
-  RobotContacts at_pre, at_grasp;
+  std::optional<RobotContacts> at_pre, at_grasp;
 };
 
 struct GraspGoalSet {

@@ -138,10 +138,12 @@ GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const Rob
       goal.q_pre = *q_pre;
       goal.q_grasp = q_grasp;
       if (goal_options.list_removable) {
+        goal.listed = true;
         goal.at_pre = std::move(at_pre);
         goal.at_grasp = std::move(at_grasp);
       }
-      if (goal_options.lines && (!planApproach(model, ik, object, grasps[g], &goal) || !planLiftFrom(model, ik, X_BG, &goal)))
+      if (goal_options.lines &&
+          (!planApproach(model, ik, object, grasps[g], &goal) || !planLiftFrom(model, ik, X_BG, &goal)))
         continue;
       out.goals.push_back(std::move(goal));
     }

@@ -20,9 +20,11 @@ struct GraspGoal {
   Eigen::VectorXd q_grasp;               ///< the arm at the grasp
   std::vector<Eigen::VectorXd> approach; ///< q_pre ... q_grasp, the tip on a straight line
   std::vector<Eigen::VectorXd> lift;     ///< q_grasp ... the tip kLiftHeight straight up
-  /// With GraspGoalOptions::list_removable: what the arm touches at each
-  /// end, every removable object listed (the target in its own flags).
-  std::optional<RobotContacts> at_pre, at_grasp;
+  /// With GraspGoalOptions::list_removable, `listed` and what the arm
+  /// touches at each end, every removable object in the lists (the target
+  /// in its own flags). Unlisted, they are left empty, and say nothing.
+  bool listed = false;
+  RobotContacts at_pre, at_grasp;
 };
 
 struct GraspGoalSet {

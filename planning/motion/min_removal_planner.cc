@@ -854,8 +854,11 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
         return a.X_OG.isApprox(b.X_OG, 0.0) && a.X_OPre.isApprox(b.X_OPre, 0.0);
       })) {
     cached.grasps = request.grasps;
+    GraspGoalOptions lazy_and_listed;
+    lazy_and_listed.lines = false;
+    lazy_and_listed.list_removable = true;
     cached.set = computeGraspGoals(world_, request.robot, model, *ik_[request.robot], world_.object(request.object),
-                                   request.object, request.grasps, nullptr, {/*lines=*/false, /*list_removable=*/false});
+                                   request.object, request.grasps, nullptr, lazy_and_listed);
     cached.no_approach.assign(cached.set.goals.size(), 0);
     cached.lifts.assign(cached.set.goals.size(), std::nullopt);
     cached.lift_dense.assign(cached.set.goals.size(), 0);
@@ -864,8 +867,9 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       cached.pre_neighbours.push_back(map->nearest(goal.q_pre, options_.goal_neighbours));
     result.stats.validity_checks += cached.set.checks;
     for (const GraspGoal& goal : cached.set.goals) {  // labelled by the checks that found them
-      if (goal.at_pre) memo.learnConfiguration(goal.q_pre, *goal.at_pre, request.object);
-      if (goal.at_grasp) memo.learnConfiguration(goal.q_grasp, *goal.at_grasp, request.object);
+      if (!goal.listed) continue;
+      memo.learnConfiguration(goal.q_pre, goal.at_pre, request.object);
+      memo.learnConfiguration(goal.q_grasp, goal.at_grasp, request.object);
     }
   }
   const GraspGoalSet& goals = cached.set;

@@ -67,9 +67,8 @@ TEST_CASE("goals asked to list what their ends touch list what a check of them f
     RobotCheckOptions all;
     all.grasp_object = 0;
     for (const GraspGoal& goal : goals.goals) {
-      for (const auto& [q, maybe] : {std::pair{&goal.q_pre, &goal.at_pre}, {&goal.q_grasp, &goal.at_grasp}}) {
-        REQUIRE(maybe->has_value());
-        const RobotContacts* listed = &**maybe;
+      REQUIRE(goal.listed);
+      for (const auto& [q, listed] : {std::pair{&goal.q_pre, &goal.at_pre}, {&goal.q_grasp, &goal.at_grasp}}) {
         const RobotContacts checked = world.checkRobot(robot, *q, all);
         CHECK(listed->valid());
         CHECK(listed->removable == checked.removable);

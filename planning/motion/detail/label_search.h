@@ -23,9 +23,11 @@ struct SearchResult {
 
 /// The label-setting search over obstacle sets of Hauser's minimum
 /// constraint removal: from a start to the terminal reachable with the
-/// fewest obstacles, ties broken by length, exactly (a label is pruned only
-/// by one at the same vertex whose obstacles are a subset and that is no
-/// longer) or, greedy, keeping per vertex only the fewest.
+/// fewest obstacles, shorter ways first among equally few. Exact, a label
+/// is pruned only by one at the same vertex whose obstacles are a strict
+/// subset, or the same set by a way no longer (so a shorter way with more
+/// obstacles may go that would have ended with no more). Greedy, a vertex
+/// keeps only its fewest.
 ///
 /// Kept across the rounds of one query. A round ends at the cheapest
 /// terminal as the edges' labels are known; learning more of them can only
@@ -175,7 +177,8 @@ class LabelSearch {
   // so the scan stops at a bound as large as the best union so far.
   void refreshBounds() {
     bounds_ = graph_.terminalBounds();
-    std::sort(bounds_.begin(), bounds_.end(), [](const ObjectSet& a, const ObjectSet& b) { return a.size() < b.size(); });
+    std::sort(bounds_.begin(), bounds_.end(),
+              [](const ObjectSet& a, const ObjectSet& b) { return a.size() < b.size(); });
     bound_sizes_.clear();
     for (const ObjectSet& bound : bounds_) bound_sizes_.push_back(bound.size());
     ++bounds_epoch_;

@@ -10,6 +10,7 @@ add_library(reachgraph_planning
   kinematics/ur_inverse_kinematics.cc
   kinematics/numeric_inverse_kinematics.cc
   robot/robot_model.cc
+  robot/robot_digest.cc
   robot/builtin_cells.cc
   collision/collision_world.cc
   collision/self_collision_filter.cc

@@ -8,7 +8,7 @@
 #include <fcl/fcl.h>
 
 #include "planning/collision/detail/fcl_geometry.h"
-#include "planning/detail/fnv1a.h"
+#include "planning/robot/robot_digest.h"
 
 namespace reachgraph {
 
@@ -114,27 +114,6 @@ class PairCertifier {
   double first_arm_ = 0.0, second_arm_ = 0.0;
   std::vector<Pose> X_BF_;
 };
-
-std::uint64_t robotDigest(const RobotModel& model) {
-  detail::Fnv1a hash;
-  hash.add(model.urdf);
-  for (const ChainJoint& joint : model.chain.joints()) {
-    const int type = joint.type == JointType::kRevolute ? 0 : 1;
-    hash.add(&type, sizeof type);
-    hash.add(joint.X_PJ.matrix().data(), sizeof(double) * 16);
-    hash.add(joint.axis.data(), sizeof(double) * 3);
-    hash.add(&joint.lower, sizeof joint.lower);
-    hash.add(&joint.upper, sizeof joint.upper);
-  }
-  for (const CollisionBody& body : model.bodies) {
-    hash.add(&body.frame, sizeof body.frame);
-    hash.add(body.X_FS.matrix().data(), sizeof(double) * 16);
-    const Eigen::Vector3d extent = localHalfExtents(body.shape);
-    hash.add(extent.data(), sizeof(double) * 3);
-    hash.add(shapeTypeName(body.shape));
-  }
-  return hash.value();
-}
 
 }  // namespace
 

@@ -15,55 +15,15 @@
 
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 
-#include "planning/detail/fnv1a.h"
+#include "planning/detail/digest_builder.h"
+#include "planning/robot/robot_digest.h"
 
 namespace reachgraph {
 
-namespace {
-
-// The digest's fields, each added with its size so field boundaries count.
-class DigestBuilder {
- public:
-  void add(const void* data, std::size_t size) { hash_.add(data, size); }
-  void add(double value) { hash_.add(&value, sizeof value); }
-  void add(const std::string& text) {
-    hash_.add(text);
-    add(static_cast<double>(text.size()));
-  }
-  void add(const Pose& pose) {
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 4; ++c) add(pose.matrix()(r, c));
-  }
-  void add(const Shape& shape) {
-    add(shapeTypeName(shape));
-    if (const auto* mesh = std::get_if<Mesh>(&shape)) {
-      for (const auto& v : mesh->triangles->vertices) add(v.data(), 3 * sizeof(double));
-      for (const auto& t : mesh->triangles->triangles) add(t.data(), 3 * sizeof(int));
-    } else {
-      const Eigen::Vector3d extent = localHalfExtents(shape);
-      add(extent.data(), 3 * sizeof(double));
-    }
-  }
-  std::uint64_t value() const { return hash_.value(); }
-
- private:
-  detail::Fnv1a hash_;
-};
-
-}  // namespace
-
 std::uint64_t roadmapDigest(const RobotModel& model, const std::vector<const SceneObject*>& fixed) {
-  DigestBuilder hash;
-  hash.add(model.urdf);
-  hash.add(model.base_link);
-  hash.add(model.tip_link);
+  detail::DigestBuilder hash;
+  hash.add(robotDigest(model));
   hash.add(model.X_WB);
-  for (const auto& joint : model.chain.joints()) hash.add(joint.lower), hash.add(joint.upper);
-  for (const auto& body : model.bodies) {
-    hash.add(static_cast<double>(body.frame));
-    hash.add(body.X_FS);
-    hash.add(body.shape);
-  }
   for (const SceneObject* object : fixed) {
     hash.add(object->id);
     hash.add(object->X_WO);
@@ -178,11 +138,11 @@ std::shared_ptr<const Roadmap> cachedRoadmap(std::uint64_t digest, const Collisi
   constexpr std::size_t kCapacity = 16;
   static std::mutex mutex;
   static std::list<std::pair<std::uint64_t, std::shared_ptr<const Roadmap>>> recent;  // most recent first
-  DigestBuilder key;
-  key.add(&digest, sizeof digest);
+  detail::DigestBuilder key;
+  key.add(digest);
   key.add(static_cast<double>(options.vertices));
   key.add(static_cast<double>(options.neighbours));
-  key.add(static_cast<double>(options.seed));
+  key.add(options.seed);
   std::lock_guard<std::mutex> lock(mutex);
   for (auto it = recent.begin(); it != recent.end(); ++it) {
     if (it->first == key.value()) {

@@ -10,6 +10,7 @@ reachgraph_add_tests(reachgraph_planning_tests
   inscribed_capsule_test.cc
   label_search_test.cc
   builtin_cells_test.cc
+  robot_digest_test.cc
   reachability_test.cc
   motion_planner_test.cc
   task_planner_test.cc

@@ -57,31 +57,13 @@ void printRow(const std::string& scene, const char* planner, const Row& row, dou
 }
 
 // What a found path really passes through, checked the same way for both
-// planners and four times as finely as the search: the way to the
-// pre-grasp, the approach (the hand may touch the target) and the lift.
-// -1 when the path is not valid at this resolution.
+// planners and four times as finely as the search; -1 when the path is not
+// valid at this resolution.
 int recheckedObstacles(const CollisionWorld& world, const Cell& cell, const MotionRequest& query,
                        const MotionResult& result) {
   constexpr double kRecheck = 0.005;
-  RobotCheckOptions options;
-  options.present = query.present;
-  options.grasp_object = query.object;
-  const std::vector<Eigen::VectorXd> way(result.path.begin(), result.path.begin() + result.approach_start + 1);
-  GraspGoal goal;
-  goal.approach.assign(result.path.begin() + result.approach_start, result.path.end());
-  goal.q_grasp = result.path.back();
-  goal.lift = result.lift;
-  const SegmentCheck to_pre = checkPath(world, query.robot, way, options, GraspObjectRule::kUntouchable, kRecheck);
-  const SegmentCheck approach =
-      checkPath(world, query.robot, goal.approach, options, GraspObjectRule::kHandOnly, kRecheck);
-  long checks = 0;
-  const auto lifted = checkLift(world, query.robot, cell.robots[query.robot], world.object(query.object),
-                                query.object, goal, kRecheck, &checks);
-  if (!to_pre.valid || !approach.valid || !lifted) return -1;
-  ObjectSet all = to_pre.obstacles;
-  all |= approach.obstacles;
-  all |= *lifted;
-  return all.size();
+  const std::optional<ObjectSet> touched = recheckMotion(world, cell, query, result, kRecheck);
+  return touched ? touched->size() : -1;
 }
 
 // Every movable object of the scene grasped by each arm from home — the

@@ -2,7 +2,9 @@
 
 #include <stdexcept>
 
+#include "planning/motion/grasp_goals.h"
 #include "planning/motion/min_removal_planner.h"
+#include "planning/motion/path_checks.h"
 #include "planning/motion/rrt_connect_planner.h"
 
 namespace reachgraph {
@@ -14,6 +16,34 @@ void validateMotionRequest(const MotionRequest& request, const Cell& cell, const
     throw std::invalid_argument("motion request for an unknown object");
   if (request.start.size() != cell.robots[request.robot].chain.dof())
     throw std::invalid_argument("start configuration has the wrong size");
+}
+
+std::optional<ObjectSet> recheckMotion(const CollisionWorld& world, const Cell& cell, const MotionRequest& request,
+                                       const MotionResult& result, double resolution) {
+  if (result.status != MotionStatus::kFound || result.path.empty() || result.approach_start < 0 ||
+      result.approach_start >= static_cast<int>(result.path.size()))
+    return std::nullopt;
+  RobotCheckOptions options;
+  options.present = request.present;
+  options.grasp_object = request.object;
+  const auto pre = result.path.begin() + result.approach_start;
+  const SegmentCheck way = checkPath(world, request.robot, std::vector<Eigen::VectorXd>(result.path.begin(), pre + 1),
+                                     options, GraspObjectRule::kUntouchable, resolution);
+  GraspGoal goal;
+  goal.approach.assign(pre, result.path.end());
+  goal.q_grasp = result.path.back();
+  goal.lift = result.lift;
+  const SegmentCheck approach =
+      checkPath(world, request.robot, goal.approach, options, GraspObjectRule::kHandOnly, resolution);
+  long checks = 0;
+  std::optional<ObjectSet> lifted = checkLift(world, request.robot, cell.robots.at(request.robot),
+                                              world.object(request.object), request.object, goal, resolution, &checks);
+  if (!way.valid || !approach.valid || !lifted) return std::nullopt;
+  if (request.present) *lifted &= *request.present;
+  ObjectSet all = way.obstacles;
+  all |= approach.obstacles;
+  all |= *lifted;
+  return all;
 }
 
 std::unique_ptr<MotionPlanner> makeMotionPlanner(PlannerKind kind, const Cell& cell, const CollisionWorld& world) {

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,15 @@ class MotionPlanner {
 /// Throws std::invalid_argument when the request names a robot or object
 /// the cell and world do not have, or its start has the wrong size.
 void validateMotionRequest(const MotionRequest& request, const Cell& cell, const CollisionWorld& world);
+
+/// What a found path really passes through, checked afresh every
+/// `resolution` rad, whoever planned it: the way to the pre-grasp (the
+/// target untouchable), the approach (the hand may touch it) and the lift
+/// (the object in hand). nullopt when a part touches something fixed, the
+/// arm itself, or the target where it may not. What tests and benchmarks
+/// hold a planner's claimed SO to.
+std::optional<ObjectSet> recheckMotion(const CollisionWorld& world, const Cell& cell, const MotionRequest& request,
+                                       const MotionResult& result, double resolution);
 
 /// The planner of `kind` for robots of `cell` over `world` (both must outlive it).
 std::unique_ptr<MotionPlanner> makeMotionPlanner(PlannerKind kind, const Cell& cell,

@@ -61,13 +61,10 @@ void checkPathIsHonest(const Fixture& fixture, const MotionRequest& request, con
   REQUIRE(result.status == MotionStatus::kFound);
   REQUIRE(result.path.size() >= 2);
   CHECK((result.path.front() - request.start).norm() < 1e-12);
-  RobotCheckOptions options;
-  options.grasp_object = request.object;
-  const std::vector<Eigen::VectorXd> way(result.path.begin(), result.path.end());
-  const SegmentCheck dense =
-      checkPath(fixture.world, request.robot, way, options, GraspObjectRule::kHandOnly, 0.005);
-  CHECK(dense.valid);
-  CHECK(dense.obstacles.isSubsetOf(result.obstacles));
+  // Twice as finely as the planners' own final check.
+  const std::optional<ObjectSet> touched = recheckMotion(fixture.world, *fixture.cell, request, result, 0.005);
+  REQUIRE(touched.has_value());
+  CHECK(touched->isSubsetOf(result.obstacles));
   CHECK_FALSE(result.obstacles.contains(request.object));
 }
 

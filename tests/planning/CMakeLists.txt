@@ -17,5 +17,6 @@ reachgraph_add_tests(reachgraph_planning_tests
   task_distribution_test.cc
   time_parameterization_test.cc
   arm_coordination_test.cc
+  executable_plan_test.cc
 )
 target_link_libraries(reachgraph_planning_tests PRIVATE fcl)

@@ -380,6 +380,24 @@ double UrInverseKinematics::polish(const Pose& X_BT, Eigen::VectorXd* q) const {
 }
 
 void UrInverseKinematics::appendTurns(const Eigen::VectorXd& q, std::vector<Eigen::VectorXd>* solutions) const {
+  if (!options_.all_turns) {
+    // The copy nearest zero in each joint: the arm's "unwound" posture for
+    // that branch. Every goal's IK asks this, so without the lists below.
+    Eigen::VectorXd copy(6);
+    for (int i = 0; i < 6; ++i) {
+      const ChainJoint& joint = chain_.joints()[i];
+      bool found = false;
+      for (int turns = -kMaxTurns; turns <= kMaxTurns; ++turns) {
+        const double value = q[i] + turns * kTwoPi;
+        if (!(value >= joint.lower - kLimitTolerance && value <= joint.upper + kLimitTolerance)) continue;
+        if (!found || std::abs(value) < std::abs(copy[i])) copy[i] = value;  // the first of equals, as min_element
+        found = true;
+      }
+      if (!found) return;
+    }
+    solutions->push_back(copy);
+    return;
+  }
   std::array<std::vector<double>, 6> values;
   for (int i = 0; i < 6; ++i) {
     const ChainJoint& joint = chain_.joints()[i];
@@ -390,12 +408,6 @@ void UrInverseKinematics::appendTurns(const Eigen::VectorXd& q, std::vector<Eige
       }
     }
     if (values[i].empty()) return;
-    if (!options_.all_turns) {
-      // The copy nearest zero: the arm's "unwound" posture for that branch.
-      const double nearest = *std::min_element(values[i].begin(), values[i].end(),
-                                               [](double a, double b) { return std::abs(a) < std::abs(b); });
-      values[i] = {nearest};
-    }
   }
   std::array<std::size_t, 6> index{};
   Eigen::VectorXd copy(6);

@@ -102,22 +102,40 @@ std::vector<int> Roadmap::nearest(const Eigen::VectorXd& q, int count) const {
   const int k = std::min(count, n);
   if (k <= 0) return {};
   thread_local std::vector<double> distances;
-  distances.assign(n, 0.0);
-  for (int i = 0; i < dof; ++i) {
-    const double qi = q[i];
-    const double* x = packed_.data() + static_cast<std::size_t>(i) * n;
-    double* d = distances.data();
-    for (int v = 0; v < n; ++v) d[v] += (x[v] - qi) * (x[v] - qi);
+  distances.resize(n);
+  // Eight vertices at a time, their sums held in registers across the joints.
+  constexpr int kBlock = 8;
+  int v0 = 0;
+  for (; v0 + kBlock <= n; v0 += kBlock) {
+    double sum[kBlock] = {};
+    for (int i = 0; i < dof; ++i) {
+      const double qi = q[i];
+      const double* x = packed_.data() + static_cast<std::size_t>(i) * n + v0;
+      for (int j = 0; j < kBlock; ++j) sum[j] += (x[j] - qi) * (x[j] - qi);
+    }
+    for (int j = 0; j < kBlock; ++j) distances[v0 + j] = sum[j];
+  }
+  for (int v = v0; v < n; ++v) {
+    double sum = 0.0;
+    for (int i = 0; i < dof; ++i) {
+      const double t = packed_[static_cast<std::size_t>(i) * n + v] - q[i];
+      sum += t * t;
+    }
+    distances[v] = sum;
   }
   std::vector<std::pair<double, int>> best;  // a max-heap on distance
   best.reserve(k + 1);
-  for (int v = 0; v < n && static_cast<int>(best.size()) < k; ++v) best.emplace_back(distances[v], v);
+  for (int v = 0; v < k; ++v) best.emplace_back(distances[v], v);
   std::make_heap(best.begin(), best.end());
+  // Later vertices have larger indices: one ties the worst kept only by
+  // being no nearer, and is not taken.
+  double worst = best.front().first;
   for (int v = k; v < n; ++v) {
-    if (!(std::make_pair(distances[v], v) < best.front())) continue;
+    if (!(distances[v] < worst)) continue;
     std::pop_heap(best.begin(), best.end());
     best.back() = {distances[v], v};
     std::push_heap(best.begin(), best.end());
+    worst = best.front().first;
   }
   std::sort_heap(best.begin(), best.end());
   std::vector<int> out;

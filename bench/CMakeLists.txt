@@ -16,9 +16,3 @@ target_link_libraries(server_bench PRIVATE reachgraph_server PkgConfig::HTTPLIB 
 
 add_executable(execution_bench execution_bench.cc)
 target_link_libraries(execution_bench PRIVATE reachgraph_api reachgraph_warnings)
-add_executable(scratch_prof scratch_prof.cc)
-target_link_libraries(scratch_prof PRIVATE reachgraph_api reachgraph_warnings)
-add_executable(scratch_nn scratch_nn.cc)
-target_link_libraries(scratch_nn PRIVATE reachgraph_api reachgraph_warnings)
-add_executable(scratch_q scratch_q.cc)
-target_link_libraries(scratch_q PRIVATE reachgraph_api reachgraph_warnings)

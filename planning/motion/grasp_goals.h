@@ -33,11 +33,6 @@ struct GraspGoalSet {
   long checks = 0;
 };
 
-/// Every usable goal for grasping `object` (scene index `object_index`):
-/// each IK solution of each grasp whose grasp and pre-grasp configurations
-/// are clear of fixed geometry and of the arm itself, where no arm body but
-/// the hand touches the object, and the pre-grasp touches it not at all.
-/// The approach is checked against removable objects later, by the planner.
 struct GraspGoalOptions {
   /// Make each goal's approach and lift now. False leaves them empty for
   /// planApproach and planLift to make when a planner first needs them; a
@@ -49,6 +44,12 @@ struct GraspGoalOptions {
   /// same checks then answer both questions.
   bool list_removable = false;
 };
+
+/// Every usable goal for grasping `object` (scene index `object_index`):
+/// each IK solution of each grasp whose grasp and pre-grasp configurations
+/// are clear of fixed geometry and of the arm itself, where no arm body but
+/// the hand touches the object, and the pre-grasp touches it not at all.
+/// The approach is checked against removable objects later, by the planner.
 GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const RobotModel& model,
                                const InverseKinematics& ik, const SceneObject& object, int object_index,
                                const std::vector<Grasp>& grasps, const ObjectSet* present,

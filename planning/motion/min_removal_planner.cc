@@ -951,8 +951,9 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   int round = 0;
   for (int attempt = 0;; ++attempt) {
   for (;; ++round) {
-    if (repair && options_.repair_search) {
+    if (repair && exact && options_.repair_search) {
       search->repair(graph.takeChangedEdges());
+      ++result.stats.repaired_searches;
     } else {
       graph.takeChangedEdges();
       search.emplace(graph, start, *at_start,
@@ -963,7 +964,9 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     found = search->run(termination);
     ++result.stats.searches;
     if (found.outcome == SearchOutcome::kOverBudget) {
-      exact = false;
+      // A repaired search holds what earlier rounds dominated: a new one
+      // may fit the budget. Only a new one over it gives way to greedy.
+      if (!search->repaired()) exact = false;
       --round;
       continue;
     }

@@ -26,7 +26,8 @@ struct MinRemovalOptions {
   int grow_samples = 40;        ///< samples per goal per round
   /// After a round whose path touched more than the search knew, repair that
   /// search (only what crossed the changed edges is searched again) rather
-  /// than start it over. The answer is the same either way.
+  /// than start it over. Exact searches only: they find as few removals
+  /// either way, though not always by the same path.
   bool repair_search = true;
 };
 

@@ -42,6 +42,7 @@ struct MotionStats {
   long validity_checks = 0;     ///< collision checks of single configurations
   int goals = 0;                ///< grasp configurations that were usable goals
   int searches = 0;             ///< min_removal: graph searches (one more per path whose labels changed)
+  int repaired_searches = 0;    ///< min_removal: of those, the ones that repaired the last instead of starting over
   double time_s = 0.0;
 };
 

@@ -1,6 +1,7 @@
 #include "planning/execution/executable_plan_builder.h"
 
 #include <algorithm>
+#include <string>
 
 #include <catch2/catch.hpp>
 
@@ -92,7 +93,9 @@ TEST_CASE("a removal its arm cannot carry away goes to the other arm", "[executi
   CHECK(armActingOn(outcome.plan, 0, o) == 1);
   CHECK(armActingOn(outcome.plan, outcome.plan.steps.size() - 1, t) == 1);
   const PlanCheckReport report = checkPlan(planned.request, outcome.plan);
-  for (const PlanViolation& violation : report.violations) INFO(violation.kind << ": " << violation.message);
+  std::string violations;
+  for (const PlanViolation& violation : report.violations) violations += violation.kind + ": " + violation.message + "\n";
+  INFO(violations);
   CHECK(report.ok());
 }
 

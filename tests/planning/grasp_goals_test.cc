@@ -49,7 +49,9 @@ TEST_CASE("goals made without their lines get, on request, the lines made with t
 
 TEST_CASE("goals asked to list what their ends touch list what a check of them finds", "[motion]") {
   // min_removal labels its goals with these contacts instead of checking
-  // the pre-grasp and the grasp again: they must be the whole answer.
+  // the pre-grasp and the grasp again: with the target put back among the
+  // objects it lists, they must be what a check of the removable objects
+  // alone, the target one of them, finds there.
   const auto cell = builtinCell("dual_ur5");
   const std::vector<SceneObject> objects = {testing::standingCylinder("T", 0.50, 0.10),
                                             testing::standingCylinder("N", 0.47, 0.03),
@@ -64,18 +66,20 @@ TEST_CASE("goals asked to list what their ends touch list what a check of them f
     const GraspGoalSet goals = computeGraspGoals(world, robot, model, *ik, objects[0], 0, graspsOf(objects[0]),
                                                  nullptr, listing);
     REQUIRE_FALSE(goals.goals.empty());
-    RobotCheckOptions all;
-    all.grasp_object = 0;
+    RobotCheckOptions removable_only;  // as the planner's memo asks: every object, no target
+    removable_only.check_fixed = false;
+    removable_only.check_self = false;
     for (const GraspGoal& goal : goals.goals) {
       REQUIRE(goal.listed);
       for (const auto& [q, listed] : {std::pair{&goal.q_pre, &goal.at_pre}, {&goal.q_grasp, &goal.at_grasp}}) {
-        const RobotContacts checked = world.checkRobot(robot, *q, all);
+        const RobotContacts checked = world.checkRobot(robot, *q, removable_only);
         CHECK(listed->valid());
-        CHECK(listed->removable == checked.removable);
-        CHECK(listed->removable_by_hand == checked.removable_by_hand);
-        CHECK(listed->removable_by_arm == checked.removable_by_arm);
-        CHECK(listed->grasp_object_by_hand == checked.grasp_object_by_hand);
-        CHECK(listed->grasp_object_by_arm == checked.grasp_object_by_arm);
+        CHECK_FALSE(listed->removable.contains(0));
+        ObjectSet by_hand = listed->removable_by_hand, by_arm = listed->removable_by_arm;
+        if (listed->grasp_object_by_hand) by_hand.insert(0);
+        if (listed->grasp_object_by_arm) by_arm.insert(0);
+        CHECK(by_hand == checked.removable_by_hand);
+        CHECK(by_arm == checked.removable_by_arm);
         touching += listed->removable.empty() ? 0 : 1;
       }
     }

@@ -235,7 +235,8 @@ TEST_CASE("min_removal's repaired search answers as one started over", "[motion]
       if (a.status != MotionStatus::kFound) continue;
       checkPathIsHonest(fixture, request, a);
       CHECK(a.obstacles.size() == b.obstacles.size());
-      rounds_repaired += a.stats.searches - 1;
+      CHECK(b.stats.repaired_searches == 0);
+      rounds_repaired += a.stats.repaired_searches;
     }
   }
   CHECK(rounds_repaired >= 10);  // the repair was exercised

@@ -57,6 +57,11 @@ class LabelSearch {
     push(0);
   }
 
+  /// Whether a repair ran since the search began: its label count then
+  /// includes labels dominated in earlier rounds, which a new search would
+  /// not hold, so a budget overrun says less.
+  bool repaired() const { return repaired_; }
+
   /// Runs on until the cheapest terminal is reached, the labels are
   /// exhausted, or the query is stopped.
   SearchResult run(const Termination& termination) {
@@ -104,8 +109,10 @@ class LabelSearch {
 
   /// Brings the search up to date with edges whose labels changed since the
   /// last round (grown or forbidden, never shrunk) and with the terminals'
-  /// bounds as they are now.
+  /// bounds as they are now. For exact searches: a greedy one, keeping one
+  /// label per vertex, has dropped ways a repair would need.
   void repair(std::vector<int> changed) {
+    repaired_ = true;
     refreshBounds();
     std::sort(changed.begin(), changed.end());
     auto crossesChanged = [&](const Label& label) {
@@ -113,8 +120,9 @@ class LabelSearch {
     };
     // Parents come before their children, so one pass finds every label
     // built on a changed edge. A vertex that held one living is reached
-    // again below; a dead one was dominated by a label still there (or by
-    // one that goes too, and marks the vertex).
+    // again below. A dead one was dominated by a label that died in turn
+    // only to one dominating it too: the chain ends at a living label,
+    // which stays, or goes and marks the vertex.
     std::vector<int> vertices;
     std::vector<char> marked(at_vertex_.size(), 0);
     for (Label& label : labels_) {
@@ -256,6 +264,7 @@ class LabelSearch {
   int bounds_epoch_ = 0;
   std::size_t removed_ = 0;
   int reached_ = -1;  // the terminal label the last round ended at
+  bool repaired_ = false;
   ObjectSet scratch_;  // the union an edge makes, reused across relaxations
 };
 

@@ -1055,11 +1055,28 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   std::vector<Eigen::VectorXd> path;
   for (std::size_t i = 0; i + 1 < found.vertices.size(); ++i) path.push_back(graph.vertex(found.vertices[i]));
   ObjectSet obstacles = found.obstacles;
-  // The final check, twice as fine as the search's: an edge or approach
-  // that clips something fixed between the search's steps is struck out
-  // for this query; one that touches more than the search knew gets the
-  // denser label (the memo keeps the sweep). Either way the search runs
-  // again, so the answer stays the fewest over what was checked densely.
+  // Shortened first, greedily, without adding any object to SO: from each
+  // kept waypoint a jump to the farthest one a straight segment reaches
+  // within the path's set, checked at the dense resolution. The edges it
+  // jumps over are not in the answer, and need no dense check below.
+  std::vector<std::size_t> kept = {0};  // indices into `path`
+  for (std::size_t from = 0; from + 1 < path.size();) {
+    std::size_t to = path.size() - 1;
+    for (; to > from + 1; --to) {
+      // The dense sweep would fail where the search's does.
+      if (!graph.segmentWithin(found.vertices[from], found.vertices[to], found.obstacles)) continue;
+      const auto direct = segmentLabel(path[from], path[to], kDenseResolution, false);
+      if (direct && direct->isSubsetOf(found.obstacles)) break;
+    }
+    kept.push_back(to);
+    from = to;
+  }
+  // The final check, twice as fine as the search's, of the path's edges
+  // the shortcut kept: an edge or approach that clips something fixed
+  // between the search's steps is struck out for this query; one that
+  // touches more than the search knew gets the denser label (the memo
+  // keeps the sweep). Either way the search runs again, so the answer
+  // stays the fewest over what was checked densely.
   int failed_edge = -1;
   bool grew = false;
   // The edge `e` of the path learns what its dense sweep found, even where
@@ -1073,7 +1090,9 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       grew = true;
     }
   };
-  for (std::size_t i = 0; i + 1 < path.size() && failed_edge < 0; ++i) {
+  for (std::size_t k = 0; k + 1 < kept.size() && failed_edge < 0; ++k) {
+    const std::size_t i = kept[k];
+    if (kept[k + 1] != i + 1) continue;  // a jump, checked densely already
     const auto dense = segmentLabel(path[i], path[i + 1], kDenseResolution, false);
     if (dense) learn(i, *dense);
     else failed_edge = found.edges[i];
@@ -1120,21 +1139,8 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     if (request.present) lifted &= *request.present;
     obstacles |= lifted;
   }
-  // Shorten greedily without adding any object to SO: from each kept
-  // waypoint jump to the farthest one a straight segment reaches, checked
-  // at the dense resolution.
-  std::vector<Eigen::VectorXd> shortened = {path.front()};
-  for (std::size_t from = 0; from + 1 < path.size();) {
-    std::size_t to = path.size() - 1;
-    for (; to > from + 1; --to) {
-      // The dense sweep would fail where the search's does.
-      if (!graph.segmentWithin(found.vertices[from], found.vertices[to], obstacles)) continue;
-      const auto direct = segmentLabel(path[from], path[to], kDenseResolution, false);
-      if (direct && direct->isSubsetOf(obstacles)) break;
-    }
-    shortened.push_back(path[to]);
-    from = to;
-  }
+  std::vector<Eigen::VectorXd> shortened;
+  for (std::size_t k : kept) shortened.push_back(path[k]);
   result.path = std::move(shortened);
   result.approach_start = static_cast<int>(result.path.size()) - 1;
   result.path.insert(result.path.end(), goal.approach.begin() + 1, goal.approach.end());

@@ -174,9 +174,29 @@ struct CollisionWorld::Impl {
     std::uint64_t generation = 0;
     int robot = -1;
     std::vector<PosedBody> bodies;
+    std::vector<Pose> X_WF;  // the chain's frames in the world, for placeBody
+    Pose X_WH = Pose::Identity();  // the held object, where it is
   };
 
+  // Every body where q puts it.
   void poseBodies(int robot, const Eigen::VectorXd& q, const std::optional<HeldObject>& held,
+                  PosedCache* cache) const {
+    poseFrames(robot, q, held, cache);
+    for (std::size_t i = 0; i < cache->bodies.size(); ++i) placeBody(robot, i, cache);
+  }
+  // The frames now, each body when placeBody is asked: a check that meets
+  // something fixed early (most goal candidates do, the arm in the table)
+  // never places the bodies after it.
+  void placeBody(int robot, std::size_t i, PosedCache* cache) const {
+    const RobotGeometry& geometry = robots[robot];
+    if (i < geometry.bodies.size()) {
+      const BodyGeometry& body = geometry.bodies[i];
+      cache->bodies[i].pose(cache->X_WF[body.frame] * body.X_FS);
+    } else {
+      cache->bodies[i].pose(cache->X_WH);
+    }
+  }
+  void poseFrames(int robot, const Eigen::VectorXd& q, const std::optional<HeldObject>& held,
                   PosedCache* cache) const {
     const RobotGeometry& geometry = robots.at(robot);
     thread_local std::vector<Pose> X_BF;
@@ -192,20 +212,16 @@ struct CollisionWorld::Impl {
       cache->robot = robot;
     }
     while (posed.size() > geometry.bodies.size()) posed.pop_back();  // last call's held object
-    thread_local std::vector<Pose> X_WF;
+    std::vector<Pose>& X_WF = cache->X_WF;
     X_WF.resize(X_BF.size());
     for (std::size_t f = 0; f < X_BF.size(); ++f) X_WF[f] = geometry.X_WB * X_BF[f];
-    for (std::size_t i = 0; i < geometry.bodies.size(); ++i) {
-      const BodyGeometry& body = geometry.bodies[i];
-      posed[i].pose(X_WF[body.frame] * body.X_FS);
-    }
     if (held) {
       if (held->object < 0 || held->object >= object_count) throw std::invalid_argument("held object out of range");
       const Pose X_WT = X_WF.back() * geometry.chain.tipOffset();
       // Copied from a template: constructing one would recompute the shared
       // geometry's local box while other threads read it.
       posed.push_back(PosedBody{*held_templates[held->object], false, true, geometry.chain.dof()});
-      posed.back().pose(X_WT * held->X_TO);
+      cache->X_WH = X_WT * held->X_TO;
     }
   }
 
@@ -321,7 +337,11 @@ const std::string& CollisionWorld::fixedId(int fixed_index) const { return impl_
 RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
                                          const RobotCheckOptions& options) const {
   thread_local Impl::PosedCache cache;
-  impl_->poseBodies(robot, q, options.held, &cache);
+  // Where the check stops at the first fixed contact, each body is placed
+  // only when its turn comes.
+  const bool stops_early = options.check_fixed && !options.collect_fixed;
+  if (stops_early) impl_->poseFrames(robot, q, options.held, &cache);
+  else impl_->poseBodies(robot, q, options.held, &cache);
   std::vector<PosedBody>& posed = cache.bodies;
   RobotContacts contacts;
   contacts.removable = ObjectSet(impl_->object_count);
@@ -331,8 +351,9 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
   FixedQuery fixed_query;
   fixed_query.collect = options.collect_fixed;
   fixed_query.hits = &contacts.fixed_hits;
-  for (PosedBody& body : posed) {
-    if (!options.check_fixed) break;
+  for (std::size_t i = 0; i < posed.size() && options.check_fixed; ++i) {
+    if (stops_early) impl_->placeBody(robot, i, &cache);
+    PosedBody& body = posed[i];
     impl_->fixed_manager.collide(&body.object, &fixed_query, fixedCallback);
     if (fixed_query.hit && !options.collect_fixed) break;
     if (impl_->parked) {

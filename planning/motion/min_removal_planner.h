@@ -13,6 +13,10 @@
 
 namespace reachgraph {
 
+namespace detail {
+class ContactMemo;
+}
+
 struct MinRemovalOptions {
   RoadmapOptions roadmap;
   int start_neighbours = 10;    ///< roadmap vertices the start (and each grown sample) links to
@@ -72,20 +76,8 @@ class MinRemovalPlanner : public MotionPlanner {
  public:
   ~MinRemovalPlanner() override;
 
-  /// What the arm touches along a segment (or at one configuration) with
-  /// every removable object present and no target. Touching one object
-  /// never depends on another, so a query's label is this intersected with
-  /// what is present, the target taken out under its touch rule: each sweep
-  /// is paid once per planner, not once per question Algorithm 1 asks.
-  struct Contact {
-    bool valid = false;  ///< clear of fixed geometry and of the arm itself
-    ObjectSet by_hand;
-    ObjectSet by_arm;
-  };
-  class ContactMemo;
-
  private:
-  std::vector<std::unique_ptr<ContactMemo>> memos_;  // per robot
+  std::vector<std::unique_ptr<detail::ContactMemo>> memos_;  // per robot: its sweeps, kept across requests
 };
 
 }  // namespace reachgraph

@@ -1,0 +1,236 @@
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/collision/collision_world.h"
+#include "planning/detail/fnv1a.h"
+#include "planning/geometry/object_set.h"
+#include "planning/motion/path_checks.h"
+#include "planning/motion/roadmap.h"
+
+namespace reachgraph::detail {
+
+/// What the arm touches along a segment (or at one configuration) with
+/// every removable object present and no target. Touching one object never
+/// depends on another, so a query's label is this intersected with what is
+/// present, the target taken out under its touch rule: each sweep is paid
+/// once per planner, not once per question Algorithm 1 asks.
+struct Contact {
+  bool valid = false;  ///< clear of fixed geometry and of the arm itself
+  ObjectSet by_hand;
+  ObjectSet by_arm;
+};
+
+/// Sweeps memoised for one min_removal planner (one world) and one arm:
+/// roadmap vertices and edges by index, any other segment by its two ends
+/// and resolution. A sweep given its ends' contacts (a vertex the search
+/// already labelled) checks only the samples between them.
+class ContactMemo {
+ public:
+  ContactMemo(const CollisionWorld& world, int robot, const Roadmap& roadmap)
+      : world_(world), robot_(robot), roadmap_(roadmap), vertex_known_(roadmap.vertexCount(), 0),
+        vertices_(roadmap.vertexCount()) {}
+
+  // A roadmap vertex was checked against fixed geometry and the arm itself
+  // when sampled: only the removable objects are asked, a third of a check.
+  const Contact& roadmapVertex(int v) {
+    if (!vertex_known_[v]) {
+      vertices_[v] = removableContact(roadmap_.vertex(v));
+      vertex_known_[v] = 1;
+    }
+    return vertices_[v];
+  }
+  // Any other configuration. One proven clear of fixed geometry and of the
+  // arm itself (a goal's pre-grasp and grasp) asks only the removable objects.
+  const Contact& configuration(const Eigen::VectorXd& q, bool proven_valid = false) {
+    if (const Contact* known = knownSegment(q, q, kMotionResolution)) return *known;
+    if (!proven_valid) return segment(q, q, kMotionResolution);
+    return store(q, q, kMotionResolution, removableContact(q));
+  }
+  // A configuration checked elsewhere against every object (`target` in
+  // the grasp flags): kept as if checked here.
+  void learnConfiguration(const Eigen::VectorXd& q, const RobotContacts& contacts, int target) {
+    if (knownSegment(q, q, kMotionResolution)) return;
+    Contact contact{contacts.valid(), contacts.removable_by_hand, contacts.removable_by_arm};
+    if (contacts.grasp_object_by_hand) contact.by_hand.insert(target);
+    if (contacts.grasp_object_by_arm) contact.by_arm.insert(target);
+    store(q, q, kMotionResolution, std::move(contact));
+  }
+  const Contact* knownRoadmapEdge(int id) const {
+    auto found = edges_.find(id);
+    return found == edges_.end() ? nullptr : &found->second;
+  }
+  // The verdict against fixed geometry goes to the shared roadmap as well.
+  const Contact& roadmapEdge(int id, int from, int to) {
+    auto found = edges_.find(id);
+    if (found != edges_.end()) return found->second;
+    // Kept as a segment too, so a dense sweep of the edge adds only its
+    // midpoints, and a sweep a shortcut began along it is finished, not redone.
+    const Eigen::VectorXd& a = roadmap_.vertex(from);
+    const Eigen::VectorXd& b = roadmap_.vertex(to);
+    const Contact& contact = segment(a, b, kMotionResolution, &roadmapVertex(from), &roadmapVertex(to));
+    roadmap_.setEdgeState(id, contact.valid ? Roadmap::EdgeState::kFree : Roadmap::EdgeState::kBlocked);
+    return edges_.emplace(id, contact).first->second;
+  }
+  // A segment swept before (either way: the same configurations), or nullptr.
+  const Contact* knownSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) const {
+    for (const auto& [from, to] : {std::pair<const Eigen::VectorXd*, const Eigen::VectorXd*>{&a, &b}, {&b, &a}}) {
+      const auto bucket = segments_.find(hash(*from, *to, resolution));
+      if (bucket == segments_.end()) continue;
+      for (const Segment* entry : bucket->second)
+        if (entry->resolution == resolution && entry->a == *from && entry->b == *to) return &entry->contact;
+    }
+    return nullptr;
+  }
+  // What the samples of a segment swept in part have touched (either way),
+  // or nullptr: a lower bound on its whole sweep, whatever the query.
+  const Contact* partialSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
+    const PartialSweep* partial = findPartial(a, b);
+    return partial ? &partial->contact : nullptr;
+  }
+  // Sweeps a -> b at the search's resolution from b back toward a, a sample
+  // at a time, until `settled(sample)` says the caller has learnt enough or
+  // the segment ends; a later call resumes where this one stopped (the ends'
+  // contacts, given or not, were counted when it began). True when the
+  // whole segment is swept, and then memoised as a segment.
+  template <class Settled>
+  bool sweepFromEnd(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Contact* at_a, const Contact* at_b,
+                    Settled&& settled) {
+    if (knownSegment(a, b, kMotionResolution)) return true;
+    PartialSweep* partial = findPartial(a, b);
+    if (!partial) {
+      std::vector<PartialSweep>& bucket = partials_[hash(a, b, kMotionResolution)];
+      const int steps = segmentSteps(a, b, kMotionResolution);
+      const Contact nothing{true, ObjectSet(world_.objectCount()), ObjectSet(world_.objectCount())};
+      bucket.push_back(PartialSweep{a, b, steps, steps, at_a ? 1 : 0, nothing});
+      partial = &bucket.back();
+      for (const Contact* end : {at_a, at_b}) {
+        if (end) partial->contact = merged(partial->contact, *end);
+      }
+      if (at_b) --partial->next;
+      if (!partial->contact.valid) partial->next = partial->last - 1;
+    }
+    const RobotCheckOptions everything;  // every object present, no target
+    while (partial->next >= partial->last) {
+      const RobotContacts contacts =
+          world_.checkRobot(robot_, segmentSample(partial->a, partial->b, partial->next, partial->steps), everything);
+      ++checks_;
+      --partial->next;
+      if (!contacts.valid()) {
+        partial->contact.valid = false;
+        partial->next = partial->last - 1;
+        break;
+      }
+      partial->contact.by_hand |= contacts.removable_by_hand;
+      partial->contact.by_arm |= contacts.removable_by_arm;
+      if (settled(Contact{true, contacts.removable_by_hand, contacts.removable_by_arm})) break;
+    }
+    if (partial->next >= partial->last) return false;
+    store(partial->a, partial->b, kMotionResolution, std::move(partial->contact));
+    const auto bucket = partials_.find(hash(partial->a, partial->b, kMotionResolution));
+    bucket->second.erase(bucket->second.begin() + (partial - bucket->second.data()));
+    if (bucket->second.empty()) partials_.erase(bucket);
+    return true;
+  }
+  // A segment's sweep at `resolution`. A dense sweep is the search's sweep
+  // (made now if new) and the samples halfway between its own: each
+  // configuration is checked once. Ends not given are looked up among the
+  // configurations checked before.
+  const Contact& segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution,
+                         const Contact* at_a = nullptr, const Contact* at_b = nullptr) {
+    static_assert(kDenseResolution * 2 == kMotionResolution, "dense sweeps reuse the search's samples");
+    if (const Contact* known = knownSegment(a, b, resolution)) return *known;
+    if (!at_a) at_a = knownSegment(a, a, kMotionResolution);
+    if (!at_b) at_b = knownSegment(b, b, kMotionResolution);
+    if (resolution == kMotionResolution) {  // begun or not, swept to the end
+      sweepFromEnd(a, b, at_a, at_b, [](const Contact&) { return false; });
+      return *knownSegment(a, b, resolution);
+    }
+    Contact contact = segment(a, b, kMotionResolution, at_a, at_b);
+    if (contact.valid) {
+      const SegmentCheck between = checkSegmentMidpoints(world_, robot_, a, b, RobotCheckOptions{},
+                                                         GraspObjectRule::kUntouchable, kMotionResolution);
+      checks_ += between.checks;
+      contact.valid = between.valid;
+      contact.by_hand |= between.by_hand;
+      contact.by_arm |= between.by_arm;
+    }
+    return store(a, b, resolution, std::move(contact));
+  }
+  long checks() const { return checks_; }
+
+ private:
+  struct Segment {
+    Eigen::VectorXd a, b;
+    double resolution;
+    Contact contact;
+  };
+  struct PartialSweep {
+    Eigen::VectorXd a, b;
+    int steps;
+    int next;         // the sample to check next, counting down from b's end
+    int last;         // the last sample to check: 1 when a's contact was given, else 0
+    Contact contact;  // what the samples after `next` (and the given ends) touch
+  };
+
+  const PartialSweep* findPartial(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
+    for (const auto& [from, to] : {std::pair<const Eigen::VectorXd*, const Eigen::VectorXd*>{&a, &b}, {&b, &a}}) {
+      const auto bucket = partials_.find(hash(*from, *to, kMotionResolution));
+      if (bucket == partials_.end()) continue;
+      for (const PartialSweep& entry : bucket->second)
+        if (entry.a == *from && entry.b == *to) return &entry;
+    }
+    return nullptr;
+  }
+  PartialSweep* findPartial(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    return const_cast<PartialSweep*>(std::as_const(*this).findPartial(a, b));
+  }
+
+  // Kept where no later insertion moves it: callers hold a sweep's contact
+  // while they ask for the next.
+  const Contact& store(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution, Contact contact) {
+    store_.push_back(Segment{a, b, resolution, std::move(contact)});
+    segments_[hash(a, b, resolution)].push_back(&store_.back());
+    return store_.back().contact;
+  }
+  static Contact merged(Contact into, const Contact& other) {
+    if (!other.valid) return Contact{};
+    into.by_hand |= other.by_hand;
+    into.by_arm |= other.by_arm;
+    return into;
+  }
+  Contact removableContact(const Eigen::VectorXd& q) {
+    RobotCheckOptions removable_only;
+    removable_only.check_fixed = false;
+    removable_only.check_self = false;
+    const RobotContacts contacts = world_.checkRobot(robot_, q, removable_only);
+    ++checks_;
+    return Contact{true, contacts.removable_by_hand, contacts.removable_by_arm};
+  }
+  static std::uint64_t hash(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) {
+    detail::Fnv1a h;
+    h.add(a.data(), a.size() * sizeof(double));
+    h.add(b.data(), b.size() * sizeof(double));
+    h.add(&resolution, sizeof resolution);
+    return h.value();
+  }
+
+  const CollisionWorld& world_;
+  int robot_;
+  const Roadmap& roadmap_;
+  std::vector<char> vertex_known_;
+  std::vector<Contact> vertices_;
+  std::unordered_map<int, Contact> edges_;
+  std::deque<Segment> store_;
+  std::unordered_map<std::uint64_t, std::vector<const Segment*>> segments_;
+  std::unordered_map<std::uint64_t, std::vector<PartialSweep>> partials_;
+  long checks_ = 0;
+};
+
+}  // namespace reachgraph::detail

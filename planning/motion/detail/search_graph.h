@@ -1,0 +1,531 @@
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <optional>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/collision/collision_world.h"
+#include "planning/geometry/object_set.h"
+#include "planning/motion/detail/contact_memo.h"
+#include "planning/motion/path_checks.h"
+#include "planning/motion/roadmap.h"
+
+namespace reachgraph::detail {
+
+/// A memoised contact as one query sees it: only objects still present, the
+/// target never an obstacle, touching the target (with the arm, or with the
+/// hand where the hand may not touch it) disqualifies.
+inline std::optional<ObjectSet> labelFor(const Contact& contact, const RobotCheckOptions& query, bool hand_may_touch) {
+  const int target = query.grasp_object;
+  if (!contact.valid || contact.by_arm.contains(target) || (!hand_may_touch && contact.by_hand.contains(target)))
+    return std::nullopt;
+  ObjectSet label = contact.by_arm;
+  label |= contact.by_hand;
+  if (query.present) label &= *query.present;
+  label.erase(target);
+  return label;
+}
+
+struct LocalEdge {
+  int to = 0;
+  int id = 0;
+  double length = 0.0;
+};
+
+struct EdgeLabel {
+  bool valid = false;
+  ObjectSet obstacles;
+};
+
+/// min_removal's graph for one query: the roadmap plus the query's own
+/// vertices (start, goals, grown samples), with the edge labels the query
+/// derived from the memo so far. It is the graph LabelSearch reads, and
+/// records which labels changed for the search's repair.
+class SearchGraph {
+ public:
+  SearchGraph(const Roadmap& roadmap, ContactMemo* memo, const RobotCheckOptions& query)
+      : roadmap_(roadmap), memo_(memo), query_(query) {}
+
+  // `proven_valid`: the configuration is known clear of fixed geometry and
+  // of the arm itself (a goal's), so its label asks only removable objects.
+  int addVertex(const Eigen::VectorXd& q, bool proven_valid = false) {
+    local_vertices_.push_back(q);
+    local_adjacency_.emplace_back();
+    proven_valid_.push_back(proven_valid ? 1 : 0);
+    return roadmap_.vertexCount() + static_cast<int>(local_vertices_.size()) - 1;
+  }
+  // What the lift after a grasp touches (nullopt: it cannot be lifted), all
+  // objects present: whether it was checked already, and the check, made
+  // when the search first needs the goal's label whole.
+  struct LiftLabel {
+    std::function<bool()> known;
+    std::function<std::optional<ObjectSet>()> label;
+  };
+  // A goal's last edge: the approach, a fixed waypoint path from the
+  // pre-grasp to the grasp, made when the edge is first swept (most goals
+  // never are), and the lift after it, counted in the same label.
+  struct Approach {
+    const std::vector<Eigen::VectorXd>* way;  // empty until made
+    std::function<bool()> make;               // fills *way; false when the line cannot be made
+    LiftLabel lift;
+  };
+  // A terminal at `q_grasp`, reached from `from` (the pre-grasp) by
+  // `approach`. The edge's length is the straight joint distance, which the
+  // approach's waypoints barely exceed: the goal is ordered alike whether
+  // its approach has been made or not.
+  int addTerminal(int from, const Eigen::VectorXd& q_grasp, Approach approach) {
+    const int terminal = addVertex(q_grasp, /*proven_valid=*/true);
+    const int id = next_edge_id_++;
+    approaches_[id] = std::move(approach);
+    terminal_edges_.push_back({from, terminal, id});
+    const int local = terminal - roadmap_.vertexCount();
+    if (static_cast<int>(terminal_flags_.size()) <= local) terminal_flags_.resize(local + 1, 0);
+    terminal_flags_[local] = static_cast<int>(terminal_edges_.size());  // its edge's place, plus one
+    addLocalEdge(from, terminal, id, (vertex(from) - q_grasp).norm(), /*both_ways=*/false);
+    return terminal;
+  }
+  void link(int a, int b) { addLocalEdge(a, b, next_edge_id_++, (vertex(a) - vertex(b)).norm(), true); }
+  void linkToRoadmap(int local, int count) { linkTo(local, roadmap_.nearest(vertex(local), count)); }
+  void linkTo(int local, const std::vector<int>& vertices) {
+    for (int v : vertices) link(local, v);
+  }
+
+  const Eigen::VectorXd& vertex(int v) const {
+    return v < roadmap_.vertexCount() ? roadmap_.vertex(v) : local_vertices_[v - roadmap_.vertexCount()];
+  }
+  bool isTerminal(int v) const {
+    const int local = v - roadmap_.vertexCount();
+    return local >= 0 && local < static_cast<int>(terminal_flags_.size()) && terminal_flags_[local];
+  }
+  int vertexCount() const { return roadmap_.vertexCount() + static_cast<int>(local_vertices_.size()); }
+
+  template <class Visit>
+  void forEachEdge(int v, Visit&& visit) const {
+    if (v < roadmap_.vertexCount()) {
+      for (const RoadmapEdge& e : roadmap_.edges(v)) visit(e.to, e.id, e.length);
+      auto extra = roadmap_links_.find(v);
+      if (extra != roadmap_links_.end())
+        for (const LocalEdge& e : extra->second) visit(e.to, e.id, e.length);
+    } else {
+      for (const LocalEdge& e : local_adjacency_[v - roadmap_.vertexCount()]) visit(e.to, e.id, e.length);
+    }
+  }
+  // The edges into `v`: its own but a goal's last (one way, out of the
+  // pre-grasp), and a terminal's from its pre-grasp.
+  template <class Visit>
+  void forEachEdgeInto(int v, Visit&& visit) const {
+    forEachEdge(v, [&](int from, int id, double length) {
+      if (id < roadmap_.edgeCount() || !approaches_.count(id)) visit(from, id, length);
+    });
+    if (!isTerminal(v)) return;
+    const TerminalEdge& edge = terminal_edges_[terminal_flags_[v - roadmap_.vertexCount()] - 1];
+    visit(edge.from, edge.id, (vertex(edge.from) - vertex(v)).norm());
+  }
+
+  // What the arm touches at a vertex for this query; nullopt where it may
+  // not be. A terminal's hand holds the target.
+  const std::optional<ObjectSet>& vertexLabel(int v) {
+    if (static_cast<int>(vertex_labels_.size()) < vertexCount()) {
+      vertex_labels_.resize(vertexCount());
+      vertex_known_.resize(vertexCount(), 0);
+    }
+    if (!vertex_known_[v]) {
+      vertex_labels_[v] = labelFor(vertexContact(v), query_, isTerminal(v));
+      vertex_known_[v] = 1;
+    }
+    return vertex_labels_[v];
+  }
+
+  // What the arm touches at a vertex, every object present and no target.
+  const Contact& vertexContact(int v) {
+    if (v < roadmap_.vertexCount()) return memo_->roadmapVertex(v);
+    return memo_->configuration(vertex(v), proven_valid_[v - roadmap_.vertexCount()] != 0);
+  }
+
+  // The edge's label as far as it is known: swept once refined (or swept
+  // for an earlier query), else the union of its ends' labels, which can
+  // only grow when swept. A search on these is a lower bound; a path whose
+  // edges are all swept is exact.
+  const EdgeLabel& edgeLabel(int id, int from, int to) {
+    EdgeLabel* slot;
+    if (id < roadmap_.edgeCount()) {
+      if (roadmap_state_.empty()) {
+        roadmap_state_.assign(roadmap_.edgeCount(), kUnknown);
+        roadmap_shape_.assign(roadmap_.edgeCount(), kShapeUnknown);
+        roadmap_labels_.resize(roadmap_.edgeCount());
+      }
+      slot = &roadmap_labels_[id];
+      if (roadmap_state_[id] != kUnknown) return *slot;
+      roadmap_state_[id] = kCoarse;
+      if (roadmap_.edgeState(id) == Roadmap::EdgeState::kBlocked) {
+        *slot = EdgeLabel{};
+        roadmap_state_[id] = kFine;
+        return *slot;
+      }
+      if (memo_->knownRoadmapEdge(id)) {
+        *slot = exactLabel(id, from, to);
+        roadmap_state_[id] = kFine;
+        return *slot;
+      }
+    } else {
+      auto found = local_labels_.find(id);
+      if (found != local_labels_.end()) return found->second.second;
+      // Swept by an earlier question (Algorithm 1 asks again after each
+      // removal): exact at once, no search round spent finding that out.
+      if (knownLocally(id, from, to)) {
+        auto& entry = local_labels_[id];
+        entry = {kFine, exactLabel(id, from, to)};
+        return entry.second;
+      }
+      if (approachKnown(id)) {  // a goal asked before, its lift not yet
+        auto& entry = local_labels_[id];
+        entry = {kApproachOnly, approachLabel(id, from, to)};
+        return entry.second;
+      }
+      slot = &local_labels_[id].second;
+      local_labels_[id].first = kCoarse;
+    }
+    const auto& a = vertexLabel(from);
+    const auto& b = vertexLabel(to);
+    *slot = EdgeLabel{};
+    if (a && b) {
+      slot->valid = true;
+      slot->obstacles = *a;
+      slot->obstacles |= *b;
+    }
+    if (id >= roadmap_.edgeCount() && slot->valid && !approaches_.count(id)) addPartial(id, from, to);
+    return *slot;
+  }
+
+  // Whether the straight segment between two vertices is clear of fixed
+  // geometry and touches nothing outside `allowed`, at the search's
+  // resolution. The sweep, from `b` back, stops at the first sample that
+  // says no: a shortcut through clutter is refused within a few checks.
+  bool segmentWithin(int a, int b, const ObjectSet& allowed) {
+    auto outside = [&](const Contact& sample) { return leaves(sample, allowed); };
+    const Contact& at_a = vertexContact(a);
+    const Contact& at_b = vertexContact(b);
+    if (!memo_->sweepFromEnd(vertex(a), vertex(b), &at_a, &at_b, outside)) return false;
+    return !outside(*memo_->knownSegment(vertex(a), vertex(b), kMotionResolution));
+  }
+  // Whether the edge, as far as its label is known, may not be crossed or
+  // adds an object outside `allowed`.
+  bool grows(int id, int from, int to, const ObjectSet& allowed) {
+    const EdgeLabel& label = edgeLabel(id, from, to);
+    return !label.valid || !label.obstacles.isSubsetOf(allowed);
+  }
+
+  // Sweeps a local edge from its end nearer the goal (`to`) and stops at the
+  // first sample that adds to `allowed` (the path's obstacles as the search
+  // found them) or forbids the edge. In clutter that sample is a few steps
+  // from the goal's end, and the search, sent another way, seldom comes back
+  // for the rest; what was swept keeps the edge's bound tighter meanwhile.
+  // True when the path's obstacles grow.
+  bool refineWithin(int id, int from, int to, const ObjectSet& allowed) {
+    if (id >= roadmap_.edgeCount() && !approaches_.count(id)) {
+      const Contact& at_from = vertexContact(from);
+      const Contact& at_to = vertexContact(to);
+      auto outside = [&](const Contact& sample) { return leaves(sample, allowed); };
+      if (!memo_->sweepFromEnd(vertex(from), vertex(to), &at_from, &at_to, outside)) {
+        local_labels_.erase(id);  // derived anew: the ends with what the sweep saw
+        changed_.push_back(id);
+        return grows(id, from, to, allowed);
+      }
+    }
+    refine(id, from, to);
+    return grows(id, from, to, allowed);
+  }
+
+  // An edge's label as the search's inner loop reads it: whether it may be
+  // crossed, and what it adds (nullptr: nothing). Roadmap edges answer from
+  // a byte each once known, so a search round over the whole roadmap
+  // touches the full labels only where they hold objects.
+  struct EdgeView {
+    bool valid = false;
+    const ObjectSet* obstacles = nullptr;
+  };
+  EdgeView edgeView(int id, int from, int to) {
+    const bool on_roadmap = id < roadmap_.edgeCount();
+    if (on_roadmap && !roadmap_state_.empty() && roadmap_state_[id] != kUnknown) {
+      switch (roadmap_shape_[id]) {
+        case kNoObjects: return {true, nullptr};
+        case kSomeObjects: return {true, &roadmap_labels_[id].obstacles};
+        case kCrossingForbidden: return {false, nullptr};
+        default: break;
+      }
+    }
+    const EdgeLabel& label = edgeLabel(id, from, to);
+    const bool touches = label.valid && !label.obstacles.empty();
+    if (on_roadmap) roadmap_shape_[id] = !label.valid ? kCrossingForbidden : touches ? kSomeObjects : kNoObjects;
+    return {label.valid, touches ? &label.obstacles : nullptr};
+  }
+
+  // Lower bounds on what the last edge into each goal adds, as far as the
+  // labels are known now, without the supersets: whatever the way to a
+  // goal, its obstacles include one of these. They make the search's
+  // heuristic on the number of removals.
+  std::vector<ObjectSet> terminalBounds() {
+    std::vector<ObjectSet> bounds;
+    for (const TerminalEdge& edge : terminal_edges_) {
+      const EdgeLabel& label = edgeLabel(edge.id, edge.from, edge.terminal);
+      if (!label.valid) continue;
+      bool covered = false;
+      for (auto kept = bounds.begin(); kept != bounds.end() && !covered;) {
+        if (kept->isSubsetOf(label.obstacles)) covered = true;
+        else if (label.obstacles.isSubsetOf(*kept)) kept = bounds.erase(kept);
+        else ++kept;
+      }
+      if (!covered) bounds.push_back(label.obstacles);
+    }
+    return bounds;
+  }
+
+  // Sweeps the last edge into the goal whose bound is the smallest, until
+  // that smallest is exact: a goal then never looks cheaper to the search
+  // than its approach and lift make it. Each sweep is one the search would
+  // otherwise have made a round at a time, one goal per round.
+  void refineCheapestTerminals() {
+    for (;;) {
+      const TerminalEdge* cheapest = nullptr;
+      int fewest = std::numeric_limits<int>::max();
+      for (const TerminalEdge& edge : terminal_edges_) {
+        const EdgeLabel& label = edgeLabel(edge.id, edge.from, edge.terminal);
+        if (!label.valid) continue;
+        const int size = label.obstacles.size();
+        if (size < fewest || (size == fewest && !refined(edge.id))) fewest = size, cheapest = &edge;
+      }
+      if (!cheapest || refined(cheapest->id)) return;
+      refineStep(cheapest->id, cheapest->from, cheapest->terminal);
+    }
+  }
+
+  // Whether every sweep the local edge's label needs is in the memo.
+  bool knownLocally(int id, int from, int to) const {
+    if (auto approach = approaches_.find(id); approach != approaches_.end())
+      return approachKnown(id) && approach->second.lift.known();
+    return memo_->knownSegment(vertex(from), vertex(to), kMotionResolution) != nullptr;
+  }
+  // Whether a goal's approach is swept (its lift may not be).
+  bool approachKnown(int id) const {
+    auto approach = approaches_.find(id);
+    if (approach == approaches_.end()) return false;
+    const std::vector<Eigen::VectorXd>& way = *approach->second.way;
+    if (way.empty()) return false;
+    for (std::size_t i = 0; i + 1 < way.size(); ++i)
+      if (!memo_->knownSegment(way[i], way[i + 1], kMotionResolution)) return false;
+    return true;
+  }
+
+  bool refined(int id) const {
+    if (id < roadmap_.edgeCount())
+      return (!roadmap_state_.empty() && roadmap_state_[id] == kFine) || memo_->knownRoadmapEdge(id) != nullptr;
+    auto found = local_labels_.find(id);
+    return found != local_labels_.end() && found->second.first == kFine;
+  }
+
+  // Makes the edge's label more exact by a step. A goal's last edge takes
+  // two: its approach, then its lift, the costlier (the object in the
+  // hand), which a goal whose approach already makes it dearer than another
+  // goal's bound is never asked.
+  void refineStep(int id, int from, int to) {
+    if (!approaches_.count(id)) {
+      refine(id, from, to);
+      return;
+    }
+    edgeLabel(id, from, to);  // the entry exists
+    changed_.push_back(id);
+    auto& entry = local_labels_[id];
+    if (entry.first == kCoarse) entry = {kApproachOnly, approachLabel(id, from, to)};
+    else entry = {kFine, exactLabel(id, from, to)};
+  }
+
+  // Sweeps the edge; true when that changed its label.
+  bool refine(int id, int from, int to) {
+    const EdgeLabel before = edgeLabel(id, from, to);  // a copy: the slot is overwritten below
+    EdgeLabel label = exactLabel(id, from, to);
+    const bool changed = label.valid != before.valid || (label.valid && label.obstacles != before.obstacles);
+    if (changed) changed_.push_back(id);
+    if (id < roadmap_.edgeCount()) {
+      roadmap_labels_[id] = std::move(label);
+      roadmap_state_[id] = kFine;
+      roadmap_shape_[id] = kShapeUnknown;
+    } else {
+      local_labels_[id] = {kFine, std::move(label)};
+    }
+    return changed;
+  }
+
+  // The edge's label from its sweeps (made now if the memo lacks them),
+  // with what a final check found sweeping it more finely, once it has.
+  EdgeLabel exactLabel(int id, int from, int to) {
+    EdgeLabel label;
+    if (id < roadmap_.edgeCount()) {
+      label = fromContact(labelFor(memo_->roadmapEdge(id, from, to), query_, false));
+      addDense(&label, vertex(from), vertex(to), false);
+    } else if (auto approach = approaches_.find(id); approach != approaches_.end()) {
+      label = approachLabel(id, from, to);
+      if (label.valid) {
+        if (auto lifted = approach->second.lift.label()) {
+          if (query_.present) *lifted &= *query_.present;
+          label.obstacles |= *lifted;
+        } else {
+          label.valid = false;
+        }
+      }
+    } else {
+      const Contact* known = memo_->knownSegment(vertex(from), vertex(to), kMotionResolution);
+      const Contact& swept =
+          known ? *known
+                : memo_->segment(vertex(from), vertex(to), kMotionResolution, &vertexContact(from), &vertexContact(to));
+      label = fromContact(labelFor(swept, query_, false));
+      addDense(&label, vertex(from), vertex(to), false);
+    }
+    return label;
+  }
+
+  // A goal's last edge without its lift: the approach's sweeps (made now if
+  // the memo lacks them), a lower bound on the whole.
+  EdgeLabel approachLabel(int id, int from, int to) {
+    const Approach& approach = approaches_.at(id);
+    if (approach.way->empty() && !approach.make()) return EdgeLabel{};  // no straight line in
+    EdgeLabel label;
+    label.valid = true;
+    const std::vector<Eigen::VectorXd>& way = *approach.way;
+    // The waypoints once each: every one but the ends begins one segment
+    // and ends another.
+    auto at = [&](std::size_t i) -> const Contact& {
+      return i == 0 ? vertexContact(from) : i + 1 == way.size() ? vertexContact(to) : memo_->configuration(way[i]);
+    };
+    for (std::size_t i = 0; i + 1 < way.size() && label.valid; ++i) {
+      // A segment in the memo needs no contact at its waypoints (asking
+      // for one would check it).
+      const Contact* known = memo_->knownSegment(way[i], way[i + 1], kMotionResolution);
+      const Contact& swept = known ? *known : memo_->segment(way[i], way[i + 1], kMotionResolution, &at(i), &at(i + 1));
+      const auto part = labelFor(swept, query_, true);
+      if (part) label.obstacles |= *part;
+      else label.valid = false;
+      addDense(&label, way[i], way[i + 1], true);
+    }
+    return label;
+  }
+
+  // Forgets an edge's label: what it is made of changed (a lift checked
+  // again, a denser sweep in the memo). The next use derives it anew.
+  void relabel(int id) {
+    changed_.push_back(id);
+    if (id < roadmap_.edgeCount()) {
+      if (!roadmap_state_.empty()) roadmap_state_[id] = kUnknown, roadmap_shape_[id] = kShapeUnknown;
+    } else {
+      local_labels_.erase(id);
+    }
+  }
+
+  // Strikes an edge out for this query: it failed the dense check.
+  void forbid(int id) {
+    changed_.push_back(id);
+    if (id < roadmap_.edgeCount()) {
+      if (roadmap_state_.empty()) {
+        roadmap_state_.assign(roadmap_.edgeCount(), kUnknown);
+        roadmap_shape_.assign(roadmap_.edgeCount(), kShapeUnknown);
+        roadmap_labels_.resize(roadmap_.edgeCount());
+      }
+      roadmap_labels_[id] = EdgeLabel{};
+      roadmap_state_[id] = kFine;
+      roadmap_shape_[id] = kShapeUnknown;
+    } else {
+      local_labels_[id] = {kFine, EdgeLabel{}};
+    }
+  }
+
+  // The edges whose labels changed since the last call: what a search kept
+  // from an earlier round must not trust.
+  std::vector<int> takeChangedEdges() { return std::exchange(changed_, {}); }
+
+  // The A* heuristic: joint-space distance to the nearest goal, kept across
+  // the searches of one query (the goals do not change).
+  double distanceToGoals(int v, const std::vector<Eigen::VectorXd>& goals) {
+    if (static_cast<int>(heuristic_.size()) < vertexCount()) heuristic_.resize(vertexCount(), -1.0);
+    double& h = heuristic_[v];
+    if (h < 0.0) {
+      h = std::numeric_limits<double>::infinity();
+      for (const auto& g : goals) h = std::min(h, (vertex(v) - g).norm());
+    }
+    return h;
+  }
+
+ private:
+  // A sweep at the final check's resolution sees what the search's may
+  // step over: it can only add to a label, or take its validity away.
+  void addDense(EdgeLabel* label, const Eigen::VectorXd& a, const Eigen::VectorXd& b, bool hand_may_touch) const {
+    if (!label->valid) return;
+    const Contact* dense = memo_->knownSegment(a, b, kDenseResolution);
+    if (!dense) return;
+    const auto part = labelFor(*dense, query_, hand_may_touch);
+    if (part) label->obstacles |= *part;
+    else *label = EdgeLabel{};
+  }
+  // Whether a sample away from the goal's hand (the target untouchable)
+  // may not be crossed or touches an object outside `allowed`.
+  bool leaves(const Contact& sample, const ObjectSet& allowed) const {
+    const auto label = labelFor(sample, query_, false);
+    return !label || !label->isSubsetOf(allowed);
+  }
+  // A local edge swept in part: its bound holds what was swept, and is
+  // exact when that already forbids the edge for this query.
+  void addPartial(int id, int from, int to) {
+    const Contact* partial = memo_->partialSegment(vertex(from), vertex(to));
+    if (!partial) return;
+    auto& entry = local_labels_[id];
+    const auto seen = labelFor(*partial, query_, false);
+    if (!seen) entry = {kFine, EdgeLabel{}};
+    else entry.second.obstacles |= *seen;
+  }
+  static EdgeLabel fromContact(std::optional<ObjectSet> derived) {
+    EdgeLabel label;
+    label.valid = derived.has_value();
+    if (derived) label.obstacles = std::move(*derived);
+    return label;
+  }
+  void addLocalEdge(int a, int b, int id, double length, bool both_ways) {
+    auto attach = [&](int from, int to) {
+      if (from < roadmap_.vertexCount()) roadmap_links_[from].push_back(LocalEdge{to, id, length});
+      else local_adjacency_[from - roadmap_.vertexCount()].push_back(LocalEdge{to, id, length});
+    };
+    attach(a, b);
+    if (both_ways) attach(b, a);
+  }
+
+  const Roadmap& roadmap_;
+  ContactMemo* memo_;
+  RobotCheckOptions query_;
+  std::vector<Eigen::VectorXd> local_vertices_;
+  std::vector<std::vector<LocalEdge>> local_adjacency_;
+  std::vector<char> proven_valid_;  // per local vertex
+  std::unordered_map<int, std::vector<LocalEdge>> roadmap_links_;
+  std::unordered_map<int, Approach> approaches_;
+  std::vector<int> terminal_flags_;  // per local vertex: a goal's terminal (its edge's place, plus one), or 0
+  struct TerminalEdge {
+    int from, terminal, id;
+  };
+  std::vector<TerminalEdge> terminal_edges_;
+  // kApproachOnly: a goal's last edge with its approach swept and its lift
+  // not yet, a lower bound like kCoarse.
+  enum : char { kUnknown = 0, kCoarse = 1, kFine = 2, kApproachOnly = 3 };
+  std::vector<char> roadmap_state_;
+  enum : char { kShapeUnknown = 0, kNoObjects = 1, kSomeObjects = 2, kCrossingForbidden = 3 };
+  std::vector<char> roadmap_shape_;  // per roadmap edge, read where roadmap_state_ is known
+  std::vector<EdgeLabel> roadmap_labels_;
+  std::unordered_map<int, std::pair<char, EdgeLabel>> local_labels_;
+  std::vector<std::optional<ObjectSet>> vertex_labels_;
+  std::vector<char> vertex_known_;
+  std::vector<double> heuristic_;
+  std::vector<int> changed_;
+  int next_edge_id_ = std::numeric_limits<int>::max() / 2;  // above every roadmap edge id
+};
+
+}  // namespace reachgraph::detail

@@ -120,6 +120,14 @@ struct RemovableQuery {
   int skip_object = -1;  // the object the robot holds
 };
 
+// Notes whether a body touches the object being grasped: asked once for the
+// hand and once for the rest of the arm, whichever bodies meet it.
+void touchGraspObject(RobotContacts* contacts, bool by_hand, const CollisionObjectd* body,
+                      const CollisionObjectd* object) {
+  bool& flag = by_hand ? contacts->grasp_object_by_hand : contacts->grasp_object_by_arm;
+  if (!flag && narrowPhase(body, object)) flag = true;
+}
+
 bool removableCallback(CollisionObjectd* a, CollisionObjectd* b, void* data) {
   auto* query = static_cast<RemovableQuery*>(data);
   CollisionObjectd* body;
@@ -130,8 +138,7 @@ bool removableCallback(CollisionObjectd* a, CollisionObjectd* b, void* data) {
   if (query->options->present && !query->options->present->contains(index)) return false;
   RobotContacts& contacts = *query->contacts;
   if (index == query->options->grasp_object) {
-    bool& flag = query->body_is_hand ? contacts.grasp_object_by_hand : contacts.grasp_object_by_arm;
-    if (!flag && narrowPhase(body, object)) flag = true;
+    touchGraspObject(&contacts, query->body_is_hand, body, object);
     return false;
   }
   // Hand and arm are told apart: a caller that caches contacts across
@@ -390,8 +397,8 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
     if (!target) return contacts;
     for (PosedBody& body : posed) {
       if (body.is_held) continue;
-      bool& flag = body.is_hand ? contacts.grasp_object_by_hand : contacts.grasp_object_by_arm;
-      if (!flag && body.object.getAABB().overlap(target->getAABB()) && narrowPhase(&body.object, target)) flag = true;
+      if (!body.object.getAABB().overlap(target->getAABB())) continue;
+      touchGraspObject(&contacts, body.is_hand, &body.object, target);
     }
     return contacts;
   }

@@ -80,13 +80,11 @@ class ContactMemo {
   }
   // A segment swept before (either way: the same configurations), or nullptr.
   const Contact* knownSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) const {
-    for (const auto& [from, to] : {std::pair<const Eigen::VectorXd*, const Eigen::VectorXd*>{&a, &b}, {&b, &a}}) {
-      const auto bucket = segments_.find(hash(*from, *to, resolution));
-      if (bucket == segments_.end()) continue;
-      for (const Segment* entry : bucket->second)
-        if (entry->resolution == resolution && entry->a == *from && entry->b == *to) return &entry->contact;
-    }
-    return nullptr;
+    auto same = [&](const Segment* entry, const Eigen::VectorXd& from, const Eigen::VectorXd& to) {
+      return entry->resolution == resolution && entry->a == from && entry->b == to;
+    };
+    const Segment* const* found = findEitherWay(segments_, a, b, resolution, same);
+    return found ? &(*found)->contact : nullptr;
   }
   // What the samples of a segment swept in part have touched (either way),
   // or nullptr: a lower bound on its whole sweep, whatever the query.
@@ -180,11 +178,23 @@ class ContactMemo {
   };
 
   const PartialSweep* findPartial(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
+    auto same = [](const PartialSweep& entry, const Eigen::VectorXd& from, const Eigen::VectorXd& to) {
+      return entry.a == from && entry.b == to;
+    };
+    return findEitherWay(partials_, a, b, kMotionResolution, same);
+  }
+  // The entry of `buckets` that `matches` a -> b or b -> a, or nullptr: a
+  // segment is the same configurations whichever way it was swept.
+  template <class Buckets, class Matches>
+  static const typename Buckets::mapped_type::value_type* findEitherWay(const Buckets& buckets,
+                                                                       const Eigen::VectorXd& a,
+                                                                       const Eigen::VectorXd& b, double resolution,
+                                                                       Matches&& matches) {
     for (const auto& [from, to] : {std::pair<const Eigen::VectorXd*, const Eigen::VectorXd*>{&a, &b}, {&b, &a}}) {
-      const auto bucket = partials_.find(hash(*from, *to, kMotionResolution));
-      if (bucket == partials_.end()) continue;
-      for (const PartialSweep& entry : bucket->second)
-        if (entry.a == *from && entry.b == *to) return &entry;
+      const auto bucket = buckets.find(hash(*from, *to, resolution));
+      if (bucket == buckets.end()) continue;
+      for (const auto& entry : bucket->second)
+        if (matches(entry, *from, *to)) return &entry;
     }
     return nullptr;
   }

@@ -1,6 +1,8 @@
 #include "planning/collision/collision_world.h"
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 
@@ -28,7 +30,32 @@ struct RobotGeometry {
   Pose X_WB = Pose::Identity();
   std::vector<BodyGeometry> bodies;
   std::vector<std::vector<char>> allowed;  // allowed[i][j]: never checked
+  // reach[b][i]: how far a point of body b can move per unit of joint i's
+  // motion, whatever the other joints do: its farthest distance from joint
+  // i's axis for a revolute joint (the links between, end to end), 1 for a
+  // prismatic one, 0 for a joint the body does not follow.
+  std::vector<std::vector<double>> reach;
 };
+
+// The bound RobotGeometry::reach holds, from the chain's fixed offsets.
+std::vector<std::vector<double>> bodyReach(const KinematicChain& chain, const std::vector<BodyGeometry>& bodies) {
+  const auto& joints = chain.joints();
+  std::vector<std::vector<double>> reach(bodies.size(), std::vector<double>(joints.size(), 0.0));
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const BodyGeometry& body = bodies[b];
+    body.geometry->computeLocalAABB();  // FCL fills it when an object first wraps the shape; none has yet
+    const fcl::AABBd& local = body.geometry->aabb_local;
+    const double radius = local.center().norm() + 0.5 * (local.max_ - local.min_).norm();
+    // Joint i turns about an axis through frame i + 1's origin; frame f's
+    // origin is the offsets of joints i + 1 .. f - 1 away from it.
+    double along = body.X_FS.translation().norm() + radius;
+    for (int i = body.frame - 1; i >= 0; --i) {
+      reach[b][i] = joints[i].type == JointType::kRevolute ? along : 1.0;
+      along += joints[i].X_PJ.translation().norm();
+    }
+  }
+  return reach;
+}
 
 // Scene objects carry their identity in FCL's user data: an index into
 // either the fixed list or the request's object list.
@@ -261,6 +288,7 @@ CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>&
     for (const auto& [i, j] : cachedPairsThatNeverTouch(model)) {
       geometry.allowed[i][j] = geometry.allowed[j][i] = 1;
     }
+    geometry.reach = bodyReach(geometry.chain, geometry.bodies);
     impl_->robots.push_back(std::move(geometry));
   }
 
@@ -430,6 +458,87 @@ bool CollisionWorld::robotsCollide(const Eigen::VectorXd& q0, const Eigen::Vecto
     }
   }
   return false;
+}
+
+namespace {
+
+// Where body and object are within this of each other by their world
+// boxes, the exact distance is asked; farther, the boxes' gap bounds it.
+constexpr double kNearGap = 0.03;             // m
+constexpr double kDistanceSlack = 1e-6;       // m taken off GJK's distance, which it nears from above
+constexpr double kShortestStretch = 1e-4;     // rad: shorter and still unproven counts as touching
+
+double boxGap(const fcl::AABBd& a, const fcl::AABBd& b) {
+  double squared = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double gap = std::max({0.0, a.min_[k] - b.max_[k], b.min_[k] - a.max_[k]});
+    squared += gap * gap;
+  }
+  return std::sqrt(squared);
+}
+
+}  // namespace
+
+bool CollisionWorld::segmentClearOf(int robot, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, int object,
+                                    long* distances) const {
+  if (object < 0 || object >= impl_->object_count || !impl_->removable_by_index[object]) return true;
+  const CollisionObjectd* target = impl_->removable_by_index[object];
+  const RobotGeometry& geometry = impl_->robots.at(robot);
+  const std::size_t bodies = geometry.bodies.size();
+  thread_local Impl::PosedCache cache;
+  // Per body, a lower bound on its distance to the target at q; false when
+  // a body touches it.
+  auto measure = [&](const Eigen::VectorXd& q, std::vector<double>* out) {
+    if (distances) ++*distances;
+    impl_->poseBodies(robot, q, std::nullopt, &cache);
+    out->resize(bodies);
+    for (std::size_t b = 0; b < bodies; ++b) {
+      const CollisionObjectd& body = cache.bodies[b].object;
+      double d = boxGap(body.getAABB(), target->getAABB());
+      if (d < kNearGap) {
+        if (narrowPhase(&body, target)) return false;
+        fcl::DistanceRequestd request;
+        fcl::DistanceResultd result;
+        fcl::distance(&body, target, request, result);
+        d = std::max(0.0, result.min_distance - kDistanceSlack);
+      }
+      (*out)[b] = d;
+    }
+    return true;
+  };
+  struct Stretch {
+    Eigen::VectorXd a, b;
+    std::vector<double> at_a, at_b;
+  };
+  std::vector<Stretch> open(1);
+  open[0].a = qa;
+  open[0].b = qb;
+  if (!measure(qa, &open[0].at_a) || !measure(qb, &open[0].at_b)) return false;
+  while (!open.empty()) {
+    Stretch stretch = std::move(open.back());
+    open.pop_back();
+    const Eigen::VectorXd step = (stretch.b - stretch.a).cwiseAbs();
+    bool proven = true;
+    for (std::size_t body = 0; body < bodies && proven; ++body) {
+      // No point of the body moves farther than this between the ends; a
+      // contact between needs it to cover both ends' distances.
+      double travel = 0.0;
+      for (int i = 0; i < step.size(); ++i) travel += geometry.reach[body][i] * step[i];
+      proven = stretch.at_a[body] + stretch.at_b[body] > travel;
+    }
+    if (proven) continue;
+    if (step.maxCoeff() < kShortestStretch) return false;
+    Stretch second;
+    second.a = 0.5 * (stretch.a + stretch.b);
+    if (!measure(second.a, &second.at_a)) return false;
+    second.b = std::move(stretch.b);
+    second.at_b = std::move(stretch.at_b);
+    stretch.b = second.a;
+    stretch.at_b = second.at_a;
+    open.push_back(std::move(stretch));
+    open.push_back(std::move(second));
+  }
+  return true;
 }
 
 }  // namespace reachgraph

@@ -94,6 +94,17 @@ class CollisionWorld {
   RobotContacts checkRobot(int robot, const Eigen::VectorXd& q,
                            const RobotCheckOptions& options = {}) const;
 
+  /// Whether robot `robot`, moving straight in joint space from qa to qb
+  /// (holding nothing), keeps clear of object `object` all the way: proven,
+  /// not sampled. Each body's distance to the object at the two ends of a
+  /// stretch, against how far the joints' motion can carry that body over
+  /// it, clears the stretch or splits it; a contact found, or a stretch
+  /// shorter than 1e-4 rad still unproven, says no. True for an object that
+  /// is not removable (fixed geometry is checkRobot's). `distances` counts
+  /// the configurations measured.
+  bool segmentClearOf(int robot, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, int object,
+                      long* distances = nullptr) const;
+
   /// True when the two robots (with what they hold) touch each other.
   bool robotsCollide(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
                      const std::optional<HeldObject>& held0 = std::nullopt,

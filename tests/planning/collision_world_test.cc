@@ -1,5 +1,8 @@
 #include "planning/collision/collision_world.h"
 
+#include <cmath>
+#include <random>
+
 #include <catch2/catch.hpp>
 
 #include "planning/robot/builtin_cells.h"
@@ -160,6 +163,89 @@ TEST_CASE("the two arms against each other") {
   across[0] = -M_PI / 2;
   CHECK(dut.robotsCollide(across, cell->robots[1].home));
   CHECK_FALSE(dut.robotsCollide(cell->robots[0].home, cell->robots[1].home));
+}
+
+}  // namespace
+}  // namespace reachgraph
+
+namespace reachgraph {
+namespace {
+
+// Whether any sample of qa -> qb, `step` rad apart at most, has the arm touch object 0.
+bool sampledTouch(const CollisionWorld& world, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, double step) {
+  RobotCheckOptions target_only;
+  target_only.grasp_object = 0;
+  target_only.check_fixed = false;
+  target_only.check_self = false;
+  target_only.list_removable = false;
+  const int steps = std::max(1, static_cast<int>(std::ceil((qb - qa).cwiseAbs().maxCoeff() / step)));
+  for (int i = 0; i <= steps; ++i) {
+    const RobotContacts contacts = world.checkRobot(0, qa + (qb - qa) * (double(i) / steps), target_only);
+    if (contacts.grasp_object_by_arm || contacts.grasp_object_by_hand) return true;
+  }
+  return false;
+}
+
+TEST_CASE("a segment is proven clear of an object, or not, whatever sampling misses") {
+  // A pin-thin cylinder where the forearm passes at home, and short random
+  // segments around home: some go through it, most miss it. Never proven
+  // clear where fine sampling finds a touch; proven clear where it does not,
+  // mostly (the proof may be cautious, never wrong).
+  const auto cell = builtinCell("dual_ur5");
+  const RobotModel& arm = cell->robots[0];
+  const CollisionWorld world(*cell, {cylinderAt("T", forearmMidpoint(arm, arm.home) + Eigen::Vector3d(0, 0, 0.08),
+                                                0.003, 0.01)});
+  std::mt19937 rng(3);
+  std::normal_distribution<double> around(0.0, 0.15);
+  int touching = 0, clear = 0, proven = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    Eigen::VectorXd middle = arm.home, direction(6);
+    for (int i = 0; i < 6; ++i) middle[i] += around(rng), direction[i] = around(rng);
+    const Eigen::VectorXd qa = middle - direction, qb = middle + direction;
+    const bool fine = sampledTouch(world, qa, qb, 0.0005);
+    const bool clear_proven = world.segmentClearOf(0, qa, qb, 0);
+    INFO("trial " << trial);
+    if (fine) CHECK_FALSE(clear_proven);
+    touching += fine ? 1 : 0;
+    clear += fine ? 0 : 1;
+    proven += clear_proven ? 1 : 0;
+  }
+  CHECK(touching > 20);
+  CHECK(proven >= 0.9 * clear);
+  CHECK(world.segmentClearOf(0, arm.home, arm.home, 5));  // not an object of the scene: nothing to keep clear of
+}
+
+TEST_CASE("a graze that samples 0.01 rad apart step over is no proof of clearance") {
+  // The arm swings by the shoulder past a pin moved out until the swing only
+  // just touches it: the touch lasts less than a 0.01 rad step. (The
+  // fine step shares no samples with the coarse one but the ends.)
+  constexpr double kFine = 0.00031;
+  const auto cell = builtinCell("dual_ur5");
+  const RobotModel& arm = cell->robots[0];
+  Eigen::VectorXd qa = arm.home, qb = arm.home;
+  qa[0] -= 0.3;
+  qb[0] += 0.3;
+  // Outward from the shoulder's axis, level with the forearm: the swing
+  // sweeps an arc whose outer edge a pin there meets for ever shorter.
+  const Eigen::Vector3d middle = forearmMidpoint(arm, arm.home);
+  Eigen::Vector3d outward = middle - arm.X_WB.translation();
+  outward.z() = 0.0;
+  outward.normalize();
+  auto worldWithPinAt = [&](double raised) {
+    return CollisionWorld(*cell, {cylinderAt("T", middle + raised * outward, 0.003, 0.01)});
+  };
+  double touches = 0.0, misses = 1.0;
+  REQUIRE(sampledTouch(worldWithPinAt(touches), qa, qb, kFine));
+  REQUIRE_FALSE(sampledTouch(worldWithPinAt(misses), qa, qb, kFine));
+  while (misses - touches > 1e-6) {
+    const double mid = 0.5 * (touches + misses);
+    (sampledTouch(worldWithPinAt(mid), qa, qb, kFine) ? touches : misses) = mid;
+  }
+  const CollisionWorld grazed = worldWithPinAt(touches);
+  REQUIRE(sampledTouch(grazed, qa, qb, kFine));
+  CHECK_FALSE(sampledTouch(grazed, qa, qb, 0.01));  // what a sweep at the planners' dense step would say
+  CHECK_FALSE(grazed.segmentClearOf(0, qa, qb, 0));
+  CHECK(worldWithPinAt(touches + 0.01).segmentClearOf(0, qa, qb, 0));  // a centimetre out, proven clear
 }
 
 }  // namespace

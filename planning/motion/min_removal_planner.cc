@@ -336,6 +336,11 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   std::vector<Eigen::VectorXd> path;
   for (std::size_t i = 0; i + 1 < found.vertices.size(); ++i) path.push_back(graph.vertex(found.vertices[i]));
   ObjectSet obstacles = found.obstacles;
+  // The way in must not touch the target at all, and sampling can step
+  // over a graze: each of its segments is proven clear of it.
+  auto clearOfTarget = [&](std::size_t from, std::size_t to) {
+    return world_.segmentClearOf(request.robot, path[from], path[to], request.object);
+  };
   // Shortened first, greedily, without adding any object to SO: from each
   // kept waypoint a jump to the farthest one a straight segment reaches
   // within the path's set, checked at the dense resolution. The edges it
@@ -347,14 +352,15 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       // The dense sweep would fail where the search's does.
       if (!graph.segmentWithin(found.vertices[from], found.vertices[to], found.obstacles)) continue;
       const auto direct = segmentLabel(path[from], path[to], kDenseResolution, false);
-      if (direct && direct->isSubsetOf(found.obstacles)) break;
+      if (direct && direct->isSubsetOf(found.obstacles) && clearOfTarget(from, to)) break;
     }
     kept.push_back(to);
     from = to;
   }
   // The final check, twice as fine as the search's, of the path's edges
   // the shortcut kept: an edge or approach that clips something fixed
-  // between the search's steps is struck out for this query; one that
+  // between the search's steps, or grazes the target, is struck out for
+  // this query; one that
   // touches more than the search knew gets the denser label (the memo
   // keeps the sweep). Either way the search runs again, so the answer
   // stays the fewest over what was checked densely.
@@ -375,7 +381,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     const std::size_t i = kept[k];
     if (kept[k + 1] != i + 1) continue;  // a jump, checked densely already
     const auto dense = segmentLabel(path[i], path[i + 1], kDenseResolution, false);
-    if (dense) learn(i, *dense);
+    if (dense && clearOfTarget(i, i + 1)) learn(i, *dense);
     else failed_edge = found.edges[i];
   }
   const auto approach = pathLabel(goal.approach, kDenseResolution, true);

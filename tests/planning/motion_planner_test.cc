@@ -242,6 +242,27 @@ TEST_CASE("min_removal's repaired search answers as one started over", "[motion]
   CHECK(rounds_repaired >= 10);  // the repair was exercised
 }
 
+TEST_CASE("min_removal's way in does not graze the target between samples", "[motion]") {
+  // Two queries of motion_bench's 80-cylinder scene whose ways in once
+  // brushed the target with the hand between the final check's samples,
+  // asked in the benchmark's order (its memo as the benchmark leaves it).
+  std::mt19937_64 rng(180);
+  const Fixture fixture(bench::randomClutter(80, rng, 0.35, 0.85, 0.35));
+  MinRemovalPlanner planner(*fixture.cell, fixture.world);
+  for (std::size_t o = 0; o < fixture.objects.size(); ++o) {
+    const std::string& id = fixture.objects[o].id;
+    if (!fixture.objects[o].movable) continue;
+    for (int robot : {0, 1}) {
+      const MotionRequest request = fixture.request(robot, id, 1);
+      const MotionResult result = planner.plan(request, Termination::after(30));
+      if ((id != "C17" && id != "C35") || robot != 0) continue;
+      INFO(id);
+      checkPathIsHonest(fixture, request, result);
+    }
+    if (id == "C35") break;
+  }
+}
+
 TEST_CASE("out of reach and walled in: the right status, fast", "[motion]") {
   std::vector<SceneObject> scene = {standingCylinder("far", 2.0, 0.0), standingCylinder("boxed", 0.55, 0.0)};
   addEnclosure(&scene, 0.55, 0.0, 0.42);

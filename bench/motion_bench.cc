@@ -186,7 +186,11 @@ int main(int argc, char** argv) {
   std::vector<std::string> only;
   std::vector<int> seed_bases;
   for (int i = 2; i < argc; ++i) {
-    if (std::string(argv[i]) == "--clutter-seeds" && i + 1 < argc) {
+    if (std::string(argv[i]) == "--clutter-seeds") {
+      if (i + 1 == argc) {
+        std::fprintf(stderr, "--clutter-seeds needs a list of seed bases, such as 100,300,500\n");
+        return 2;
+      }
       std::stringstream list(argv[++i]);
       for (std::string base; std::getline(list, base, ',');) {
         char* end = nullptr;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 
@@ -468,15 +467,6 @@ constexpr double kNearGap = 0.03;             // m
 constexpr double kDistanceSlack = 1e-6;       // m taken off GJK's distance, which it nears from above
 constexpr double kShortestStretch = 1e-4;     // rad: shorter and still unproven counts as touching
 
-double boxGap(const fcl::AABBd& a, const fcl::AABBd& b) {
-  double squared = 0.0;
-  for (int k = 0; k < 3; ++k) {
-    const double gap = std::max({0.0, a.min_[k] - b.max_[k], b.min_[k] - a.max_[k]});
-    squared += gap * gap;
-  }
-  return std::sqrt(squared);
-}
-
 }  // namespace
 
 bool CollisionWorld::segmentClearOf(int robot, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, int object,
@@ -494,7 +484,7 @@ bool CollisionWorld::segmentClearOf(int robot, const Eigen::VectorXd& qa, const 
     out->resize(bodies);
     for (std::size_t b = 0; b < bodies; ++b) {
       const CollisionObjectd& body = cache.bodies[b].object;
-      double d = boxGap(body.getAABB(), target->getAABB());
+      double d = body.getAABB().distance(target->getAABB());
       if (d < kNearGap) {
         if (narrowPhase(&body, target)) return false;
         fcl::DistanceRequestd request;

@@ -308,6 +308,16 @@ std::vector<Angles> closedForm(const UrDhParameters& dh, const Pose& X_06) {
   return solutions;
 }
 
+// Calls visit(copy) for each copy of a joint value shifted by whole turns
+// that the joint's limits allow, the most negative first.
+template <class Visit>
+void forEachTurn(const ChainJoint& joint, double value, Visit&& visit) {
+  for (int turns = -kMaxTurns; turns <= kMaxTurns; ++turns) {
+    const double copy = value + turns * kTwoPi;
+    if (copy >= joint.lower - kLimitTolerance && copy <= joint.upper + kLimitTolerance) visit(copy);
+  }
+}
+
 bool sameModuloTurns(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   for (int i = 0; i < a.size(); ++i) {
     if (std::abs(wrapAngle(a[i] - b[i])) > kDuplicateTolerance) return false;
@@ -385,14 +395,11 @@ void UrInverseKinematics::appendTurns(const Eigen::VectorXd& q, std::vector<Eige
     // that branch. Every goal's IK asks this, so without the lists below.
     Eigen::VectorXd copy(6);
     for (int i = 0; i < 6; ++i) {
-      const ChainJoint& joint = chain_.joints()[i];
       bool found = false;
-      for (int turns = -kMaxTurns; turns <= kMaxTurns; ++turns) {
-        const double value = q[i] + turns * kTwoPi;
-        if (!(value >= joint.lower - kLimitTolerance && value <= joint.upper + kLimitTolerance)) continue;
-        if (!found || std::abs(value) < std::abs(copy[i])) copy[i] = value;  // the first of equals, as min_element
+      forEachTurn(chain_.joints()[i], q[i], [&](double value) {
+        if (!found || std::abs(value) < std::abs(copy[i])) copy[i] = value;  // the first of equals
         found = true;
-      }
+      });
       if (!found) return;
     }
     solutions->push_back(copy);
@@ -400,13 +407,7 @@ void UrInverseKinematics::appendTurns(const Eigen::VectorXd& q, std::vector<Eige
   }
   std::array<std::vector<double>, 6> values;
   for (int i = 0; i < 6; ++i) {
-    const ChainJoint& joint = chain_.joints()[i];
-    for (int turns = -kMaxTurns; turns <= kMaxTurns; ++turns) {
-      const double value = q[i] + turns * kTwoPi;
-      if (value >= joint.lower - kLimitTolerance && value <= joint.upper + kLimitTolerance) {
-        values[i].push_back(value);
-      }
-    }
+    forEachTurn(chain_.joints()[i], q[i], [&](double value) { values[i].push_back(value); });
     if (values[i].empty()) return;
   }
   std::array<std::size_t, 6> index{};

@@ -144,14 +144,13 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     cached.lifts.assign(cached.set.goals.size(), std::nullopt);
     cached.lift_dense.assign(cached.set.goals.size(), 0);
     cached.pre_neighbours.clear();
-    for (const GraspGoal& goal : cached.set.goals)
+    for (const GraspGoal& goal : cached.set.goals) {
       cached.pre_neighbours.push_back(map->nearest(goal.q_pre, options_.goal_neighbours));
-    result.stats.validity_checks += cached.set.checks;
-    for (const GraspGoal& goal : cached.set.goals) {  // labelled by the checks that found them
-      if (!goal.listed) continue;
+      if (!goal.listed) continue;  // labelled by the checks that found it
       memo.learnConfiguration(goal.q_pre, goal.at_pre, request.object);
       memo.learnConfiguration(goal.q_grasp, goal.at_grasp, request.object);
     }
+    result.stats.validity_checks += cached.set.checks;
   }
   const GraspGoalSet& goals = cached.set;
   auto& lifts = cached.lifts;
@@ -360,10 +359,9 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   // The final check, twice as fine as the search's, of the path's edges
   // the shortcut kept: an edge or approach that clips something fixed
   // between the search's steps, or grazes the target, is struck out for
-  // this query; one that
-  // touches more than the search knew gets the denser label (the memo
-  // keeps the sweep). Either way the search runs again, so the answer
-  // stays the fewest over what was checked densely.
+  // this query; one that touches more than the search knew gets the denser
+  // label (the memo keeps the sweep). Either way the search runs again, so
+  // the answer stays the fewest over what was checked densely.
   int failed_edge = -1;
   bool grew = false;
   // The edge `e` of the path learns what its dense sweep found, even where

@@ -94,9 +94,8 @@ std::shared_ptr<Roadmap> Roadmap::build(const CollisionWorld& world, int robot, 
 }
 
 std::vector<int> Roadmap::nearest(const Eigen::VectorXd& q, int count) const {
-  // A linear scan: the distances first, a joint at a time over all the
-  // vertices (a loop the compiler vectorises), then the best k kept in a
-  // heap, which the scan seldom touches once it holds k near ones.
+  // A linear scan: the distances first, then the best k kept in a heap,
+  // which the scan seldom touches once it holds k near ones.
   const int dof = static_cast<int>(q.size());
   const int n = vertexCount();
   const int k = std::min(count, n);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include <catch2/catch.hpp>
 
@@ -213,6 +214,8 @@ TEST_CASE("a segment is proven clear of an object, or not, whatever sampling mis
   CHECK(touching > 20);
   CHECK(proven >= 0.9 * clear);
   CHECK(world.segmentClearOf(0, arm.home, arm.home, 5));  // not an object of the scene: nothing to keep clear of
+  CHECK_THROWS_AS(world.segmentClearOf(7, arm.home, arm.home, 0), std::out_of_range);  // no such robot
+  CHECK_THROWS_AS(world.segmentClearOf(0, Eigen::VectorXd::Zero(3), arm.home, 0), std::invalid_argument);
 }
 
 TEST_CASE("a graze that samples 0.01 rad apart step over is no proof of clearance") {

@@ -344,8 +344,8 @@ class SearchGraph {
     else entry = {kFine, exactLabel(id, from, to)};
   }
 
-  // Sweeps the edge; true when that changed its label.
-  bool refine(int id, int from, int to) {
+  // Sweeps the edge, and notes it changed when its label did.
+  void refine(int id, int from, int to) {
     const EdgeLabel before = edgeLabel(id, from, to);  // a copy: the slot is overwritten below
     EdgeLabel label = exactLabel(id, from, to);
     const bool changed = label.valid != before.valid || (label.valid && label.obstacles != before.obstacles);
@@ -357,7 +357,6 @@ class SearchGraph {
     } else {
       local_labels_[id] = {kFine, std::move(label)};
     }
-    return changed;
   }
 
   // The edge's label from its sweeps (made now if the memo lacks them),

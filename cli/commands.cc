@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "api/cell_writer.h"
+#include "api/json_text.h"
 #include "api/reachability_writer.h"
 #include "api/request_error.h"
 #include "api/request_reader.h"
@@ -35,7 +36,7 @@ std::string readInput(const std::string& path) {
 
 int runCells(const std::string& name, bool with_urdf, std::ostream& out, std::ostream& err) {
   if (name.empty()) {
-    out << api::cellsJson().dump(2) << "\n";
+    out << api::jsonText(api::cellsJson(), 2) << "\n";
     return kExitOk;
   }
   const auto cell = builtinCell(name);
@@ -43,7 +44,7 @@ int runCells(const std::string& name, bool with_urdf, std::ostream& out, std::os
     err << "reachgraph cells: no built-in cell named '" << name << "'\n";
     return kExitBadRequest;
   }
-  out << api::cellJson(*cell, with_urdf).dump(2) << "\n";
+  out << api::jsonText(api::cellJson(*cell, with_urdf), 2) << "\n";
   return kExitOk;
 }
 
@@ -57,7 +58,7 @@ std::optional<api::ReadRequest> readRequest(const char* command, const std::stri
   try {
     read = api::parsePlanRequest(readInput(path));
   } catch (const api::RequestError& error) {
-    out << api::problemJson(error).dump(2) << "\n";
+    out << api::jsonText(api::problemJson(error), 2) << "\n";
     err << "reachgraph " << command << ": " << path << ": " << error.what() << "\n";
     return std::nullopt;
   }
@@ -70,7 +71,7 @@ std::optional<api::ReadRequest> readRequest(const char* command, const std::stri
 int runCheck(const std::string& path, std::ostream& out, std::ostream& err) {
   const auto read = readRequest("check", path, out, err);
   if (!read) return kExitBadRequest;
-  out << api::reachabilityJson(checkReachability(read->request)).dump(2) << "\n";
+  out << api::jsonText(api::reachabilityJson(checkReachability(read->request)), 2) << "\n";
   return kExitOk;
 }
 
@@ -99,7 +100,7 @@ int runPlan(const std::string& path, const PlanCommandOptions& options, std::ost
   }
   if (options.format == "dot") out << api::graphDot(document["graph"]);
   else if (options.format == "csv") out << api::sequenceCsv(document);
-  else out << document.dump(2) << "\n";
+  else out << api::jsonText(document, 2) << "\n";
   return kExitOk;
 }
 
@@ -114,7 +115,7 @@ int runVerify(const std::string& request_path, const std::string& result_path, s
     if (result.is_object() && !result.contains("sequence") && result.contains("result")) result = result["result"];
     plan = api::readExecutablePlan(result, read->request);
   } catch (const api::RequestError& error) {
-    out << api::problemJson(error).dump(2) << "\n";
+    out << api::jsonText(api::problemJson(error), 2) << "\n";
     err << "reachgraph verify: " << result_path << ": " << error.what() << "\n";
     return kExitBadRequest;
   }

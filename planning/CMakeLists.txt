@@ -1,8 +1,12 @@
 # The planning library: geometry, robots, kinematics, collision, planners.
 # No JSON and no HTTP here; third parties stay PRIVATE where our headers allow.
+# SHA-256 for the keys of caches that all clients share.
+find_package(OpenSSL REQUIRED)
 add_library(reachgraph_planning
+  detail/sha256.cc
   geometry/shape.cc
   geometry/mesh_loader.cc
+  geometry/detail/assimp_import.cc
   scene/grasps.cc
   kinematics/kinematic_chain.cc
   kinematics/newton_steps.cc
@@ -39,4 +43,4 @@ add_library(reachgraph_planning
 target_include_directories(reachgraph_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachgraph_planning
   PUBLIC Eigen3::Eigen
-  PRIVATE reachgraph_warnings fcl urdfdom::urdfdom_model assimp::assimp reachgraph_ompl)
+  PRIVATE reachgraph_warnings fcl urdfdom::urdfdom_model assimp::assimp reachgraph_ompl OpenSSL::Crypto)

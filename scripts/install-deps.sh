@@ -10,6 +10,8 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   nlohmann-json3-dev libcli11-dev catch2
   libcpp-httplib-dev libsqlite3-dev libspdlog-dev
+  # SHA-256 (libcrypto) for the keys of caches shared by all clients.
+  libssl-dev
   graphviz curl
 )
 

@@ -1,6 +1,10 @@
 #include "server/http_service.h"
 
 #include <atomic>
+#include <cctype>
+#include <cerrno>
+#include <chrono>
+#include <limits>
 #include <condition_variable>
 #include <deque>
 #include <functional>
@@ -10,13 +14,18 @@
 #include <set>
 #include <thread>
 
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
 #include <spawn.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "api/cell_writer.h"
+#include "api/json_text.h"
 #include "api/request_error.h"
 #include "api/request_reader.h"
 #include "api/result_writer.h"
@@ -36,6 +45,10 @@ namespace reachgraph::server {
 namespace {
 
 using nlohmann::json;
+
+constexpr std::size_t kMaxHeaderFields = 100;
+constexpr std::size_t kMaxHeaderBytes = 64 * 1024;
+constexpr std::size_t kMaxSvgBytes = 64 * 1024 * 1024;
 
 // A fixed number of HTTP threads; a full backlog makes the accept loop
 // wait (the kernel queues connections) instead of growing without bound.
@@ -88,7 +101,7 @@ void sendProblem(httplib::Response& response, int status, const std::string& typ
   const json problem = {{"type", "urn:reachgraph:problem:" + type}, {"title", title}, {"status", status},
                         {"detail", detail}, {"errors", std::move(errors)}};
   response.status = status;
-  response.set_content(problem.dump(), "application/problem+json");
+  response.set_content(api::jsonText(problem), "application/problem+json");
 }
 
 void sendRequestError(httplib::Response& response, const api::RequestError& error) {
@@ -96,7 +109,7 @@ void sendRequestError(httplib::Response& response, const api::RequestError& erro
   const int status = error.kind() == api::RequestError::Kind::kSyntax ? 400 : 422;
   problem["status"] = status;
   response.status = status;
-  response.set_content(problem.dump(), "application/problem+json");
+  response.set_content(api::jsonText(problem), "application/problem+json");
 }
 
 // Constant-time comparison: the time taken says nothing about the key.
@@ -118,22 +131,26 @@ json jobJson(const JobRecord& job) {
 
 bool finished(const std::string& status) { return status != "queued" && status != "running"; }
 
-// Graphviz's dot turns our own DOT text into SVG; false when it is not
-// installed or fails. Only our generated text reaches it, never a request.
-bool renderSvg(const std::string& dot_text, std::string* svg) {
+enum class SvgOutcome { kRendered, kUnavailable, kTimedOut };
+
+// Graphviz's dot turns our own DOT text into SVG. Only our generated text
+// reaches it, never a request, but a large graph can still keep dot busy:
+// it is killed after `limit` or `max_bytes` of output, so an HTTP thread is
+// never held longer. Its stdin is a socket so that a dot that exits early
+// gives EPIPE (MSG_NOSIGNAL), never a SIGPIPE that would end the server.
+SvgOutcome renderSvg(const std::string& dot_text, std::string* svg, std::chrono::milliseconds limit,
+                     std::size_t max_bytes) {
   int input[2], output[2];
-  if (pipe(input) != 0) return false;
-  if (pipe(output) != 0) {
+  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, input) != 0) return SvgOutcome::kUnavailable;
+  if (pipe2(output, O_CLOEXEC) != 0) {
     close(input[0]);
     close(input[1]);
-    return false;
+    return SvgOutcome::kUnavailable;
   }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, input[0], 0);
   posix_spawn_file_actions_adddup2(&actions, output[1], 1);
-  posix_spawn_file_actions_addclose(&actions, input[1]);
-  posix_spawn_file_actions_addclose(&actions, output[0]);
   char dot[] = "dot", format[] = "-Tsvg";
   char* argv[] = {dot, format, nullptr};
   pid_t pid = 0;
@@ -144,25 +161,67 @@ bool renderSvg(const std::string& dot_text, std::string* svg) {
   if (spawned != 0) {
     close(input[1]);
     close(output[0]);
-    return false;
+    return SvgOutcome::kUnavailable;
   }
-  std::thread writer([&] {
-    std::size_t written = 0;
-    while (written < dot_text.size()) {
-      const ssize_t n = write(input[1], dot_text.data() + written, dot_text.size() - written);
-      if (n <= 0) break;
-      written += static_cast<std::size_t>(n);
+  fcntl(input[1], F_SETFL, fcntl(input[1], F_GETFL) | O_NONBLOCK);
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  std::size_t written = 0;
+  bool writing = true, timed_out = false;
+  while (true) {
+    if (writing && written == dot_text.size()) {
+      close(input[1]);
+      writing = false;
     }
-    close(input[1]);
-  });
-  char buffer[65536];
-  ssize_t n;
-  while ((n = read(output[0], buffer, sizeof buffer)) > 0) svg->append(buffer, static_cast<std::size_t>(n));
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0 || svg->size() > max_bytes) {
+      timed_out = true;
+      break;
+    }
+    pollfd fds[2] = {{output[0], POLLIN, 0}, {writing ? input[1] : -1, POLLOUT, 0}};
+    if (poll(fds, 2, static_cast<int>(left.count())) < 0 && errno != EINTR) break;
+    if (writing && (fds[1].revents & (POLLOUT | POLLERR | POLLHUP))) {
+      const ssize_t n = send(input[1], dot_text.data() + written, dot_text.size() - written, MSG_NOSIGNAL);
+      if (n > 0) written += static_cast<std::size_t>(n);
+      else if (errno != EAGAIN && errno != EINTR) written = dot_text.size();  // dot stopped reading
+    }
+    if (fds[0].revents & (POLLIN | POLLHUP | POLLERR)) {
+      char buffer[65536];
+      const ssize_t n = read(output[0], buffer, sizeof buffer);
+      if (n == 0) break;
+      if (n > 0) svg->append(buffer, static_cast<std::size_t>(n));
+      else if (errno != EINTR) break;
+    }
+  }
+  if (writing) close(input[1]);
   close(output[0]);
-  writer.join();
+  if (timed_out) kill(pid, SIGKILL);
   int status = 0;
   waitpid(pid, &status, 0);
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0 && !svg->empty();
+  if (timed_out) return SvgOutcome::kTimedOut;
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 && !svg->empty() ? SvgOutcome::kRendered
+                                                                        : SvgOutcome::kUnavailable;
+}
+
+// One value of a query parameter, or none; `repeated` is set when it is given
+// more than once (which value a client meant would be a guess).
+std::optional<std::string> queryParameter(const httplib::Request& request, const char* name, bool* repeated) {
+  const std::size_t count = request.get_param_value_count(name);
+  *repeated = count > 1;
+  if (count != 1) return std::nullopt;
+  return request.get_param_value(name);
+}
+
+// A whole number written as plain digits within [low, high]; nullopt otherwise
+// ("5abc", "+5", "1e3", "" and values past int64 alike).
+std::optional<std::int64_t> plainInteger(const std::string& text, std::int64_t low, std::int64_t high) {
+  if (text.empty() || text.size() > 18) return std::nullopt;
+  std::int64_t value = 0;
+  for (const char c : text) {
+    if (c < '0' || c > '9') return std::nullopt;
+    value = value * 10 + (c - '0');
+  }
+  if (value < low || value > high) return std::nullopt;
+  return value;
 }
 
 // `?wait=S` or `Prefer: wait=S`: seconds to hold the answer (0-60), or -1
@@ -171,8 +230,12 @@ double waitSeconds(const httplib::Request& request, bool* bad, bool* from_prefer
   *bad = false;
   *from_prefer = false;
   std::string text;
-  if (request.has_param("wait")) {
-    text = request.get_param_value("wait");
+  bool repeated = false;
+  if (const auto given = queryParameter(request, "wait", &repeated)) {
+    text = *given;
+  } else if (repeated) {
+    *bad = true;
+    return -1;
   } else if (request.has_header("Prefer")) {
     static const std::regex prefer(R"((?:^|[;,\s])wait\s*=\s*([0-9]+(?:\.[0-9]+)?))");
     std::smatch match;
@@ -183,13 +246,44 @@ double waitSeconds(const httplib::Request& request, bool* bad, bool* from_prefer
   } else {
     return -1;
   }
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !(value >= 0.0) || value > 60.0) {
+  static const std::regex number(R"([0-9]{1,3}(?:\.[0-9]{1,9})?)");
+  if (!std::regex_match(text, number)) {
+    *bad = true;
+    return -1;
+  }
+  const double value = std::strtod(text.c_str(), nullptr);
+  if (value > 60.0) {
     *bad = true;
     return -1;
   }
   return value;
+}
+
+// RFC 9112 §6.3: a Content-Length that is not plain digits, a list, or
+// repeated with another value leaves the end of the message in doubt; a
+// server that guesses is how request smuggling starts.
+bool contentLengthIsPlain(const httplib::Request& request) {
+  const auto [first, last] = request.headers.equal_range("Content-Length");
+  for (auto it = first; it != last; ++it) {
+    if (!plainInteger(it->second, 0, std::numeric_limits<std::int64_t>::max())) return false;
+    if (it->second != first->second) return false;
+  }
+  return true;
+}
+
+// httplib files the peer's and its own address among the request's headers.
+bool addedByHttplib(const std::string& name) {
+  return name == "REMOTE_ADDR" || name == "REMOTE_PORT" || name == "LOCAL_ADDR" || name == "LOCAL_PORT";
+}
+
+// application/json or any structured +json type (RFC 6839), parameters aside.
+bool isJsonMediaType(std::string type) {
+  type = type.substr(0, type.find(';'));
+  while (!type.empty() && (type.back() == ' ' || type.back() == '\t')) type.pop_back();
+  for (char& c : type) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (type == "application/json") return true;
+  static const std::regex suffixed(R"(application/[a-z0-9][a-z0-9!#$&^_.+-]*\+json)");
+  return std::regex_match(type, suffixed);
 }
 
 }  // namespace
@@ -238,6 +332,27 @@ void HttpService::Impl::routes() {
   http.set_pre_routing_handler([this](const httplib::Request& request, httplib::Response& response) {
     // Debian's 0.11.4 reads chunked and compressed bodies past the payload
     // limit: refuse them before any handler runs.
+    // Framing first: until it is sure where this request ends, nothing else
+    // about it can be trusted, and the connection is closed after the answer.
+    std::size_t header_fields = 0, header_bytes = 0;
+    for (const auto& [name, value] : request.headers) {
+      if (addedByHttplib(name)) continue;
+      ++header_fields;
+      header_bytes += name.size() + value.size() + 4;
+    }
+    if (header_fields > kMaxHeaderFields || header_bytes > kMaxHeaderBytes) {
+      response.set_header("Connection", "close");
+      sendProblem(response, 431, "headers-too-large", "Request header fields too large",
+                  "at most " + std::to_string(kMaxHeaderFields) + " header fields and " +
+                      std::to_string(kMaxHeaderBytes / 1024) + " KiB of headers");
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    if (!contentLengthIsPlain(request)) {
+      response.set_header("Connection", "close");
+      sendProblem(response, 400, "bad-content-length", "Bad Content-Length",
+                  "Content-Length must be one plain decimal number, given once");
+      return httplib::Server::HandlerResponse::Handled;
+    }
     if (request.has_header("Transfer-Encoding")) {
       sendProblem(response, 400, "transfer-encoding", "Transfer-Encoding refused",
                   "send the body with Content-Length");
@@ -261,36 +376,48 @@ void HttpService::Impl::routes() {
         return httplib::Server::HandlerResponse::Handled;
       }
     }
+    const bool takes_json = request.path == "/v1/plans" || request.path == "/v1/validate";
+    if (request.method == "POST" && takes_json && !isJsonMediaType(request.get_header_value("Content-Type"))) {
+      sendProblem(response, 415, "not-json", "Not JSON",
+                  "Content-Type must be application/json (or a +json type); the body was sent as " +
+                      (request.has_header("Content-Type") ? "'" + request.get_header_value("Content-Type") + "'"
+                                                          : std::string("no type")));
+      return httplib::Server::HandlerResponse::Handled;
+    }
     return httplib::Server::HandlerResponse::Unhandled;
   });
 
   http.Post("/v1/plans", [this](const httplib::Request& q, httplib::Response& r) { submit(q, r); });
   http.Get("/v1/plans", [this](const httplib::Request& request, httplib::Response& response) {
-    int limit = 20;
-    std::int64_t cursor = 0;
-    const std::string status = request.has_param("status") ? request.get_param_value("status") : "";
-    try {
-      if (request.has_param("limit")) limit = std::stoi(request.get_param_value("limit"));
-      if (request.has_param("cursor")) cursor = std::stoll(request.get_param_value("cursor"));
-    } catch (const std::exception&) {
-      limit = -1;
-    }
+    bool repeated = false;
+    const std::string status = queryParameter(request, "status", &repeated).value_or("");
     static const std::set<std::string> statuses = {"", "queued", "running", "succeeded", "failed", "cancelled"};
-    if (limit < 1 || limit > 100 || cursor < 0 || !statuses.count(status)) {
-      sendProblem(response, 400, "bad-query", "Bad query parameter",
-                  "status must be a job status, limit 1-100, cursor from a previous page");
-      return;
+    if (repeated || !statuses.count(status)) {
+      return sendProblem(response, 400, "bad-query", "Bad status",
+                         "status must be given once and be queued, running, succeeded, failed or cancelled");
+    }
+    const auto limit_text = queryParameter(request, "limit", &repeated);
+    const auto limit = limit_text ? plainInteger(*limit_text, 1, 100) : std::optional<std::int64_t>(20);
+    if (repeated || !limit) {
+      return sendProblem(response, 400, "bad-query", "Bad limit", "limit must be given once, a whole number 1-100");
+    }
+    const auto cursor_text = queryParameter(request, "cursor", &repeated);
+    const auto cursor = cursor_text ? plainInteger(*cursor_text, 0, std::numeric_limits<std::int64_t>::max())
+                                    : std::optional<std::int64_t>(0);
+    if (repeated || !cursor) {
+      return sendProblem(response, 400, "bad-query", "Bad cursor",
+                         "cursor must be given once, the next_cursor of a previous page");
     }
     json jobs = json::array();
-    const auto page = store.list(status, limit, cursor);
+    const auto page = store.list(status, static_cast<int>(*limit), *cursor);
     for (const JobRecord& job : page) {
       json summary = jobJson(job);
       summary.erase("result");
       jobs.push_back(std::move(summary));
     }
     json out = {{"jobs", std::move(jobs)}};
-    if (static_cast<int>(page.size()) == limit) out["next_cursor"] = std::to_string(page.back().sequence);
-    response.set_content(out.dump(), "application/json");
+    if (static_cast<std::int64_t>(page.size()) == *limit) out["next_cursor"] = std::to_string(page.back().sequence);
+    response.set_content(api::jsonText(out), "application/json");
   });
   http.Get(R"(/v1/plans/([0-9a-f]{32}))", [this](const httplib::Request& q, httplib::Response& r) { getJob(q, r); });
   http.Delete(R"(/v1/plans/([0-9a-f]{32}))", [this](const httplib::Request& request, httplib::Response& response) {
@@ -300,7 +427,7 @@ void HttpService::Impl::routes() {
     if (!pool.cancel(id)) {
       return sendProblem(response, 409, "finished", "Job already finished", "job " + id + " is " + job->status);
     }
-    response.set_content(jobJson(*store.get(id)).dump(), "application/json");
+    response.set_content(api::jsonText(jobJson(*store.get(id))), "application/json");
   });
   // The graph and the sequence of a succeeded job, in several forms.
   auto resultOf = [this](const httplib::Request& request, httplib::Response& response) -> std::optional<json> {
@@ -317,37 +444,47 @@ void HttpService::Impl::routes() {
     return json::parse(job->result_json);
   };
   http.Get(R"(/v1/plans/([0-9a-f]{32})/graph)", [this, resultOf](const httplib::Request& request, httplib::Response& response) {
-    const std::string format = request.has_param("format") ? request.get_param_value("format") : "json";
-    if (format != "json" && format != "dot" && format != "svg") {
-      return sendProblem(response, 400, "bad-query", "Bad format", "format must be json, dot or svg");
+    bool repeated = false;
+    const std::string format = queryParameter(request, "format", &repeated).value_or("json");
+    if (repeated || (format != "json" && format != "dot" && format != "svg")) {
+      return sendProblem(response, 400, "bad-query", "Bad format", "format must be given once: json, dot or svg");
     }
     const auto result = resultOf(request, response);
     if (!result) return;
-    if (format == "json") return response.set_content((*result)["graph"].dump(), "application/json");
+    if (format == "json") return response.set_content(api::jsonText((*result)["graph"]), "application/json");
     const std::string dot = api::graphDot((*result)["graph"]);
     if (format == "dot") return response.set_content(dot, "text/vnd.graphviz");
     std::string svg;
-    if (!renderSvg(dot, &svg)) {
+    const SvgOutcome rendered = renderSvg(dot, &svg, options.svg_time_limit, kMaxSvgBytes);
+    if (rendered == SvgOutcome::kTimedOut) {
+      response.set_header("Retry-After", std::to_string(options.retry_after_s));
+      return sendProblem(response, 503, "svg-timeout", "SVG took too long",
+                         "Graphviz's dot did not finish within the server's limit; ask for format=dot");
+    }
+    if (rendered != SvgOutcome::kRendered) {
       return sendProblem(response, 501, "no-graphviz", "SVG unavailable",
                          "Graphviz's dot is not installed on the server; ask for format=dot");
     }
     response.set_content(svg, "image/svg+xml");
   });
   http.Get(R"(/v1/plans/([0-9a-f]{32})/sequence)", [this, resultOf](const httplib::Request& request, httplib::Response& response) {
-    const std::string format = request.has_param("format") ? request.get_param_value("format") : "json";
-    if (format != "json" && format != "csv") {
-      return sendProblem(response, 400, "bad-query", "Bad format", "format must be json or csv");
+    bool repeated = false;
+    const std::string format = queryParameter(request, "format", &repeated).value_or("json");
+    if (repeated || (format != "json" && format != "csv")) {
+      return sendProblem(response, 400, "bad-query", "Bad format", "format must be given once: json or csv");
     }
     const auto result = resultOf(request, response);
     if (!result) return;
     if (format == "csv") return response.set_content(api::sequenceCsv(*result), "text/csv");
-    response.set_content(json{{"rows", api::sequenceRows(*result)}}.dump(), "application/json");
+    response.set_content(api::jsonText(json{{"rows", api::sequenceRows(*result)}}), "application/json");
   });
   http.Get(R"(/v1/plans/([0-9a-f]{32})/urscript)", [this, resultOf](const httplib::Request& request, httplib::Response& response) {
-    if (!request.has_param("robot") || request.get_param_value("robot").empty()) {
-      return sendProblem(response, 400, "bad-query", "Bad robot", "robot is required: the arm whose program to send");
+    bool repeated = false;
+    const std::string robot = queryParameter(request, "robot", &repeated).value_or("");
+    if (repeated || robot.empty()) {
+      return sendProblem(response, 400, "bad-query", "Bad robot",
+                         "robot is required, once: the arm whose program to send");
     }
-    const std::string robot = request.get_param_value("robot");
     const auto result = resultOf(request, response);
     if (!result) return;
     if (!result->value("solved", false)) {
@@ -399,18 +536,18 @@ void HttpService::Impl::routes() {
       const api::ReadRequest read = api::parsePlanRequest(request.body);
       json warnings = json::array();
       for (const auto& warning : read.warnings) warnings.push_back({{"pointer", warning.pointer}, {"message", warning.message}});
-      response.set_content(json{{"valid", true}, {"warnings", std::move(warnings)}}.dump(), "application/json");
+      response.set_content(api::jsonText(json{{"valid", true}, {"warnings", std::move(warnings)}}), "application/json");
     } catch (const api::RequestError& error) {
       sendRequestError(response, error);
     }
   });
   http.Get("/v1/cells", [](const httplib::Request&, httplib::Response& response) {
-    response.set_content(api::cellsJson().dump(), "application/json");
+    response.set_content(api::jsonText(api::cellsJson()), "application/json");
   });
   http.Get(R"(/v1/cells/([A-Za-z0-9_.-]{1,64}))", [](const httplib::Request& request, httplib::Response& response) {
     const auto cell = builtinCell(request.matches[1]);
     if (!cell) return sendProblem(response, 404, "not-found", "Unknown cell", "no built-in cell " + std::string(request.matches[1]));
-    response.set_content(api::cellJson(*cell, true).dump(), "application/json");
+    response.set_content(api::jsonText(api::cellJson(*cell, true)), "application/json");
   });
   http.Get("/v1/openapi.json", [](const httplib::Request&, httplib::Response& response) {
     response.set_content(openApiDocument(), "application/json");
@@ -422,7 +559,7 @@ void HttpService::Impl::routes() {
     const bool ready = !draining && !pool.stopping() && pool.depth() < pool.capacity();
     response.status = ready ? 200 : 503;
     if (!ready) response.set_header("Retry-After", std::to_string(options.retry_after_s));
-    response.set_content(json{{"ready", ready}, {"queue_depth", pool.depth()}, {"workers", pool.workers()}}.dump(),
+    response.set_content(api::jsonText(json{{"ready", ready}, {"queue_depth", pool.depth()}, {"workers", pool.workers()}}),
                          "application/json");
   });
   http.Get("/metrics", [this](const httplib::Request&, httplib::Response& response) {
@@ -442,10 +579,6 @@ void HttpService::Impl::submit(const httplib::Request& request, httplib::Respons
   if (draining || pool.stopping()) {
     response.set_header("Retry-After", std::to_string(options.retry_after_s));
     return sendProblem(response, 503, "shutting-down", "Shutting down", "the server is not accepting jobs");
-  }
-  const std::string type = request.get_header_value("Content-Type");
-  if (type.compare(0, 16, "application/json") != 0) {
-    return sendProblem(response, 415, "not-json", "Not JSON", "Content-Type must be application/json");
   }
   bool bad_wait = false, prefer = false;
   const double wait = waitSeconds(request, &bad_wait, &prefer);
@@ -487,7 +620,7 @@ void HttpService::Impl::submit(const httplib::Request& request, httplib::Respons
   const auto job = store.get(id);
   response.set_header("Location", "/v1/plans/" + id);
   response.status = finished(job->status) && wait >= 0 ? (created ? 201 : 200) : (created ? 202 : 200);
-  response.set_content(jobJson(*job).dump(), "application/json");
+  response.set_content(api::jsonText(jobJson(*job)), "application/json");
 }
 
 void HttpService::Impl::getJob(const httplib::Request& request, httplib::Response& response) {
@@ -498,7 +631,7 @@ void HttpService::Impl::getJob(const httplib::Request& request, httplib::Respons
   if (!store.get(id)) return sendProblem(response, 404, "not-found", "Unknown job", "no job " + id);
   if (wait > 0) pool.waitFor(id, wait);
   if (prefer) response.set_header("Preference-Applied", "wait=" + std::to_string(static_cast<int>(wait)));
-  response.set_content(jobJson(*store.get(id)).dump(), "application/json");
+  response.set_content(api::jsonText(jobJson(*store.get(id))), "application/json");
 }
 
 HttpService::HttpService(JobStore& store, WorkerPool& pool, ServiceMetrics& metrics, HttpOptions options)

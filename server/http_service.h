@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -22,6 +23,8 @@ struct HttpOptions {
   int keep_alive_timeout_s = 5;
   std::string api_key;  ///< empty: no authentication
   int retry_after_s = 2;
+  /// How long Graphviz's dot may take over one SVG before it is killed (503).
+  std::chrono::milliseconds svg_time_limit{10000};
 };
 
 /// cpp-httplib behind our routes, with the hardening Debian's 0.11.4 needs.

@@ -1,9 +1,12 @@
 #include "server/job_store.h"
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <ctime>
 #include <mutex>
-#include <random>
+
+#include <sys/random.h>
 
 #include <sqlite3.h>
 
@@ -71,17 +74,22 @@ JobRecord readRecord(const Statement& row) {
 }
 
 std::string newJobId() {
-  // Ids only need to be unique and unguessable, not reproducible: the
-  // planners' seeds never come from here.
-  static std::mutex mutex;
-  static std::random_device device;
-  static std::mt19937_64 rng((static_cast<std::uint64_t>(device()) << 32) ^ device());
-  std::lock_guard<std::mutex> lock(mutex);
+  // 128 bits from the kernel's random source: a job id is the only thing
+  // between a client and another client's plan, so it must not be guessable
+  // from ids seen before (as a seeded generator's are). The planners' seeds
+  // never come from here.
+  unsigned char bits[16];
+  std::size_t filled = 0;
+  while (filled < sizeof bits) {
+    const ssize_t n = getrandom(bits + filled, sizeof bits - filled, 0);
+    if (n < 0 && errno != EINTR) throw StoreError(std::string("no random bytes for a job id: ") + std::strerror(errno));
+    if (n > 0) filled += static_cast<std::size_t>(n);
+  }
   static const char* hex = "0123456789abcdef";
   std::string id;
-  for (int word = 0; word < 2; ++word) {
-    std::uint64_t bits = rng();
-    for (int i = 0; i < 16; ++i, bits >>= 4) id += hex[bits & 15];
+  for (const unsigned char byte : bits) {
+    id += hex[byte >> 4];
+    id += hex[byte & 15];
   }
   return id;
 }

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "api/request_error.h"
+#include "api/json_text.h"
 #include "api/request_reader.h"
 #include "api/result_writer.h"
 #include "planning/detail/fnv1a.h"
@@ -27,7 +28,7 @@ JobOutcome runPlanJob(const JobRecord& job, const std::atomic<bool>* cancel) {
   } catch (const api::RequestError& error) {
     nlohmann::json problem = api::problemJson(error);
     problem["status"] = 422;
-    return {"failed", "", problem.dump()};
+    return {"failed", "", api::jsonText(problem)};
   }
   const Termination termination = Termination::after(read.request.options.time_limit_s).withCancelFlag(cancel);
   const PlanResult result = solvePlan(read.request, termination);
@@ -39,9 +40,9 @@ JobOutcome runPlanJob(const JobRecord& job, const std::atomic<bool>* cancel) {
         {"detail", "planning stopped after " + std::to_string(read.request.options.time_limit_s) +
                        " s; seed " + std::to_string(read.request.options.seed) + ", request digest " +
                        job.request_digest}};
-    return {"failed", "", problem.dump()};
+    return {"failed", "", api::jsonText(problem)};
   }
-  return {"succeeded", api::resultJson(read.request, result).dump(), ""};
+  return {"succeeded", api::jsonText(api::resultJson(read.request, result)), ""};
 }
 
 }  // namespace reachgraph::server

@@ -137,8 +137,8 @@ std::vector<std::pair<int, int>> pairsThatNeverTouch(const RobotModel& model) {
 
 std::vector<std::pair<int, int>> cachedPairsThatNeverTouch(const RobotModel& model) {
   static std::mutex mutex;
-  static std::map<std::uint64_t, std::vector<std::pair<int, int>>> cache;
-  const std::uint64_t digest = robotDigest(model);
+  static std::map<Digest256, std::vector<std::pair<int, int>>> cache;
+  const Digest256 digest = robotDigest(model);
   std::lock_guard<std::mutex> lock(mutex);
   if (const auto known = cache.find(digest); known != cache.end()) return known->second;
   if (cache.size() >= 64) cache.clear();  // inline robots vary; keep it small

@@ -7,22 +7,24 @@
 
 #include <Eigen/Core>
 
-#include "planning/detail/fnv1a.h"
+#include "planning/detail/sha256.h"
 #include "planning/geometry/pose.h"
 #include "planning/geometry/shape.h"
 
 namespace reachgraph::detail {
 
-/// A digest of typed fields, each added with its size so that field
-/// boundaries count: "ab" + "c" and "a" + "bc" differ.
+/// The SHA-256 digest of typed fields, each added with its size so that
+/// field boundaries count: "ab" + "c" and "a" + "bc" differ. The fields are
+/// gathered and hashed once, at value().
 class DigestBuilder {
  public:
-  void add(const void* data, std::size_t size) { hash_.add(data, size); }
-  void add(double value) { hash_.add(&value, sizeof value); }
-  void add(std::uint64_t value) { hash_.add(&value, sizeof value); }
+  void add(const void* data, std::size_t size) { bytes_.append(static_cast<const char*>(data), size); }
+  void add(double value) { add(&value, sizeof value); }
+  void add(std::uint64_t value) { add(&value, sizeof value); }
+  void add(const Digest256& digest) { add(digest.data(), digest.size()); }
   void add(const std::string& text) {
-    hash_.add(text);
-    add(static_cast<double>(text.size()));
+    add(static_cast<std::uint64_t>(text.size()));
+    add(text.data(), text.size());
   }
   void add(const Pose& pose) {
     for (int r = 0; r < 3; ++r)
@@ -39,10 +41,10 @@ class DigestBuilder {
       add(extent.data(), 3 * sizeof(double));
     }
   }
-  std::uint64_t value() const { return hash_.value(); }
+  Digest256 value() const { return sha256(bytes_); }
 
  private:
-  Fnv1a hash_;
+  std::string bytes_;
 };
 
 }  // namespace reachgraph::detail

@@ -1,76 +1,177 @@
 #include "planning/geometry/mesh_loader.h"
 
+#include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 
-#include <assimp/IOStream.hpp>
-#include <assimp/IOSystem.hpp>
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "planning/geometry/detail/assimp_import.h"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define REACHGRAPH_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define REACHGRAPH_ASAN 1
+#endif
+#endif
 
 namespace reachgraph {
 
 namespace {
 
-constexpr const char* kMemoryFileStem = "reachgraph_mesh";
-
-// A read-only stream over the caller's bytes.
-class ByteStream : public Assimp::IOStream {
- public:
-  explicit ByteStream(std::string_view bytes) : bytes_(bytes) {}
-  size_t Read(void* buffer, size_t size, size_t count) override {
-    if (size == 0) return 0;
-    const size_t available = (bytes_.size() - position_) / size;
-    const size_t items = std::min(count, available);
-    std::memcpy(buffer, bytes_.data() + position_, items * size);
-    position_ += items * size;
-    return items;
-  }
-  size_t Write(const void*, size_t, size_t) override { return 0; }
-  aiReturn Seek(size_t offset, aiOrigin origin) override {
-    size_t base = origin == aiOrigin_SET ? 0 : origin == aiOrigin_CUR ? position_ : bytes_.size();
-    if (base + offset > bytes_.size()) return aiReturn_FAILURE;
-    position_ = base + offset;
-    return aiReturn_SUCCESS;
-  }
-  size_t Tell() const override { return position_; }
-  size_t FileSize() const override { return bytes_.size(); }
-  void Flush() override {}
-
- private:
-  std::string_view bytes_;
-  size_t position_ = 0;
+// What the child writes on its pipe: a header, then either the vertices and
+// triangles or an error message.
+struct ReplyHeader {
+  std::uint32_t ok = 0;
+  std::uint32_t message_bytes = 0;
+  std::uint64_t vertices = 0;
+  std::uint64_t triangles = 0;
 };
+constexpr std::size_t kMaxMessageBytes = 512;
 
-// Serves the one in-memory file and nothing else: an OBJ's `mtllib` or a
-// Collada's external reference can never reach the file system.
-class MemoryOnlyIoSystem : public Assimp::IOSystem {
- public:
-  MemoryOnlyIoSystem(std::string name, std::string_view bytes)
-      : name_(std::move(name)), bytes_(bytes) {}
-  bool Exists(const char* file) const override { return name_ == file; }
-  char getOsSeparator() const override { return '/'; }
-  Assimp::IOStream* Open(const char* file, const char* mode) override {
-    if (name_ != file || std::strchr(mode, 'w') != nullptr) return nullptr;
-    return new ByteStream(bytes_);
+bool writeAll(int fd, const void* data, std::size_t size) {
+  const auto* bytes = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = write(fd, bytes, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    bytes += n;
+    size -= static_cast<std::size_t>(n);
   }
-  void Close(Assimp::IOStream* stream) override { delete stream; }
+  return true;
+}
 
- private:
-  std::string name_;
-  std::string_view bytes_;
-};
+// The process's mapped size now: the child's address-space limit is this
+// plus its budget, since the child starts as a copy of a large server.
+std::size_t mappedBytes() {
+  std::FILE* statm = std::fopen("/proc/self/statm", "r");
+  if (statm == nullptr) return 0;
+  unsigned long pages = 0;
+  const int read = std::fscanf(statm, "%lu", &pages);
+  std::fclose(statm);
+  return read == 1 ? pages * static_cast<std::size_t>(sysconf(_SC_PAGESIZE)) : 0;
+}
 
-const char* extensionOf(MeshFormat format) {
-  switch (format) {
-    case MeshFormat::kStl: return "stl";
-    case MeshFormat::kObj: return "obj";
-    case MeshFormat::kPly: return "ply";
-    case MeshFormat::kCollada: return "dae";
+[[noreturn]] void runChild(int fd, std::string_view bytes, MeshFormat format, const MeshLimits& limits,
+                           std::size_t address_space) {
+  const rlimit no_core{0, 0};
+  setrlimit(RLIMIT_CORE, &no_core);
+  const auto cpu = static_cast<rlim_t>(std::ceil(limits.cpu_seconds));
+  const rlimit cpu_limit{cpu, cpu + 1};  // SIGXCPU, then SIGKILL
+  setrlimit(RLIMIT_CPU, &cpu_limit);
+#ifndef REACHGRAPH_ASAN  // ASan reserves terabytes of shadow: no address-space limit can hold it
+  if (address_space > 0) {
+    const rlimit memory{address_space, address_space};
+    setrlimit(RLIMIT_AS, &memory);
   }
-  return "stl";
+#else
+  (void)address_space;
+#endif
+  ReplyHeader header;
+  std::string message;
+  TriangleMesh mesh;
+  try {
+    mesh = detail::importMeshBytes(bytes, format, limits);
+    header.ok = 1;
+    header.vertices = mesh.vertices.size();
+    header.triangles = mesh.triangles.size();
+  } catch (const std::bad_alloc&) {
+    message = "mesh needs more memory than the limit of " + std::to_string(limits.memory_bytes >> 20) + " MiB";
+  } catch (const std::exception& error) {
+    message = error.what();
+  }
+  message.resize(std::min(message.size(), kMaxMessageBytes));
+  header.message_bytes = static_cast<std::uint32_t>(message.size());
+  bool sent = writeAll(fd, &header, sizeof header) && writeAll(fd, message.data(), message.size());
+  if (sent && header.ok) {
+    static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double), "vertices are packed");
+    sent = writeAll(fd, mesh.vertices.data(), mesh.vertices.size() * sizeof(Eigen::Vector3d)) &&
+           writeAll(fd, mesh.triangles.data(), mesh.triangles.size() * sizeof(std::array<int, 3>));
+  }
+  _exit(sent ? 0 : 1);  // never the parent's atexit handlers or stdio buffers
+}
+
+// Reads the child's whole reply, or stops at the deadline or the size bound.
+// Returns false on a timeout.
+bool readReply(int fd, std::chrono::steady_clock::time_point deadline, std::size_t max_bytes, std::string* reply) {
+  char buffer[65536];
+  while (true) {
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0) return false;
+    pollfd ready{fd, POLLIN, 0};
+    const int polled = poll(&ready, 1, static_cast<int>(left));
+    if (polled < 0 && errno == EINTR) continue;
+    if (polled <= 0) return polled == 0 ? false : true;
+    const ssize_t n = read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return true;
+    reply->append(buffer, static_cast<std::size_t>(n));
+    if (reply->size() > max_bytes) return true;  // more than any valid reply: rejected below
+  }
+}
+
+std::string secondsText(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g s", seconds);
+  return text;
+}
+
+std::string describeEnd(int status, const MeshLimits& limits) {
+  if (WIFSIGNALED(status)) {
+    const int signal = WTERMSIG(status);
+    if (signal == SIGXCPU || signal == SIGKILL) {
+      return "the mesh importer used more than " + secondsText(limits.cpu_seconds) + " of CPU time";
+    }
+    return std::string("the mesh importer crashed on these bytes (") + strsignal(signal) + ")";
+  }
+  return "the mesh importer stopped without an answer (exit status " + std::to_string(WEXITSTATUS(status)) + ")";
+}
+
+TriangleMesh decodeReply(const std::string& reply, const MeshLimits& limits) {
+  ReplyHeader header;
+  if (reply.size() < sizeof header) throw MeshError("the mesh importer sent no answer");
+  std::memcpy(&header, reply.data(), sizeof header);
+  if (header.message_bytes > kMaxMessageBytes) throw MeshError("the mesh importer sent a malformed answer");
+  std::size_t at = sizeof header;
+  if (!header.ok) {
+    if (reply.size() < at + header.message_bytes) throw MeshError("the mesh importer sent a malformed answer");
+    throw MeshError(reply.substr(at, header.message_bytes));
+  }
+  if (header.vertices > limits.max_vertices || header.triangles > limits.max_triangles || header.triangles == 0 ||
+      reply.size() != at + header.message_bytes + header.vertices * sizeof(Eigen::Vector3d) +
+                          header.triangles * sizeof(std::array<int, 3>)) {
+    throw MeshError("the mesh importer sent a malformed answer");
+  }
+  at += header.message_bytes;
+  TriangleMesh mesh;
+  mesh.vertices.resize(header.vertices);
+  mesh.triangles.resize(header.triangles);
+  std::memcpy(static_cast<void*>(mesh.vertices.data()), reply.data() + at, header.vertices * sizeof(Eigen::Vector3d));
+  at += header.vertices * sizeof(Eigen::Vector3d);
+  std::memcpy(mesh.triangles.data(), reply.data() + at, header.triangles * sizeof(std::array<int, 3>));
+  // The child is not trusted either: what it sends is checked as if a client sent it.
+  for (const Eigen::Vector3d& vertex : mesh.vertices) {
+    if (!vertex.allFinite()) throw MeshError("mesh has a vertex that is not a finite number");
+  }
+  for (const auto& triangle : mesh.triangles) {
+    for (const int index : triangle) {
+      if (index < 0 || static_cast<std::uint64_t>(index) >= header.vertices) {
+        throw MeshError("the mesh importer sent a malformed answer");
+      }
+    }
+  }
+  return mesh;
 }
 
 }  // namespace
@@ -84,39 +185,45 @@ bool parseMeshFormat(std::string_view name, MeshFormat* format) {
   return true;
 }
 
-Mesh loadMesh(std::string_view bytes, MeshFormat format, double scale) {
+Mesh loadMesh(std::string_view bytes, MeshFormat format, double scale, const MeshLimits& limits) {
   if (!(scale > 0.0) || !std::isfinite(scale)) throw MeshError("mesh scale must be a positive number");
   if (bytes.empty()) throw MeshError("mesh data is empty");
-  const std::string name = std::string(kMemoryFileStem) + "." + extensionOf(format);
-  Assimp::Importer importer;
-  importer.SetIOHandler(new MemoryOnlyIoSystem(name, bytes));  // the importer owns it
-  const aiScene* scene = importer.ReadFile(
-      name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
-                aiProcess_FindDegenerates | aiProcess_SortByPType);
-  if (scene == nullptr) {
-    throw MeshError(std::string("not a readable ") + extensionOf(format) + " mesh: " +
-                    importer.GetErrorString());
+  if (bytes.size() > limits.max_bytes) {
+    throw MeshError("mesh data is " + std::to_string(bytes.size()) + " bytes, over the limit of " +
+                    std::to_string(limits.max_bytes));
   }
-  auto triangles = std::make_shared<TriangleMesh>();
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[m];
-    const int base = static_cast<int>(triangles->vertices.size());
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      const aiVector3D& p = mesh->mVertices[v];
-      Eigen::Vector3d vertex(p.x, p.y, p.z);
-      if (!vertex.allFinite()) throw MeshError("mesh has a vertex that is not a finite number");
-      triangles->vertices.push_back(vertex * scale);
-    }
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines carry no volume
-      triangles->triangles.push_back({base + static_cast<int>(face.mIndices[0]),
-                                      base + static_cast<int>(face.mIndices[1]),
-                                      base + static_cast<int>(face.mIndices[2])});
-    }
+  int pipe_fds[2];
+  if (pipe2(pipe_fds, O_CLOEXEC) != 0) throw MeshError(std::string("cannot start the mesh importer: ") + std::strerror(errno));
+  const std::size_t address_space = mappedBytes() + limits.memory_bytes;
+  const pid_t child = fork();
+  if (child < 0) {
+    close(pipe_fds[0]);
+    close(pipe_fds[1]);
+    throw MeshError(std::string("cannot start the mesh importer: ") + std::strerror(errno));
   }
-  if (triangles->triangles.empty()) {
-    throw MeshError(std::string("the ") + extensionOf(format) + " data holds no triangles");
+  if (child == 0) {
+    close(pipe_fds[0]);
+    runChild(pipe_fds[1], bytes, format, limits, address_space);
+  }
+  close(pipe_fds[1]);
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::milliseconds(static_cast<long long>(limits.wall_seconds * 1000.0));
+  const std::size_t max_reply = sizeof(ReplyHeader) + kMaxMessageBytes + limits.max_vertices * sizeof(Eigen::Vector3d) +
+                                limits.max_triangles * sizeof(std::array<int, 3>);
+  std::string reply;
+  const bool in_time = readReply(pipe_fds[0], deadline, max_reply, &reply);
+  close(pipe_fds[0]);
+  if (!in_time) kill(child, SIGKILL);
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!in_time) {
+    throw MeshError("the mesh importer took longer than " + secondsText(limits.wall_seconds));
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw MeshError(describeEnd(status, limits));
+  auto triangles = std::make_shared<TriangleMesh>(decodeReply(reply, limits));
+  if (scale != 1.0) {
+    for (auto& vertex : triangles->vertices) vertex *= scale;
   }
   return Mesh{std::move(triangles)};
 }

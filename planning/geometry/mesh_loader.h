@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -19,9 +20,24 @@ class MeshError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// What one mesh may cost to read. Mesh bytes come from clients and the
+/// importer (assimp 5.2) has a record of endless loops and overflows on
+/// malformed files, so the bytes are parsed in a child process that is
+/// killed past these limits; the server only ever sees checked triangles.
+struct MeshLimits {
+  std::size_t max_bytes = 16u << 20;         ///< of the mesh file itself
+  std::size_t max_vertices = 250000;
+  std::size_t max_triangles = 250000;
+  double cpu_seconds = 2.0;                  ///< the child's CPU time
+  double wall_seconds = 5.0;                 ///< and its time by the clock
+  std::size_t memory_bytes = std::size_t{1} << 30;  ///< address space the child may add
+};
+
 /// Reads a triangle mesh from bytes in memory (never a path: the bytes are all
-/// the reader sees, so a mesh cannot make us open a file). Vertices are
-/// multiplied by `scale`. Throws MeshError when the bytes hold no triangles.
-Mesh loadMesh(std::string_view bytes, MeshFormat format, double scale = 1.0);
+/// the reader sees, so a mesh cannot make us open a file), in a child process
+/// held to `limits`. Vertices are multiplied by `scale`. Throws MeshError when
+/// the bytes hold no triangles, pass a limit, or make the importer fail, loop
+/// or crash; the message says which.
+Mesh loadMesh(std::string_view bytes, MeshFormat format, double scale = 1.0, const MeshLimits& limits = {});
 
 }  // namespace reachgraph

@@ -9,7 +9,7 @@
 #include <unordered_map>
 #include <utility>
 
-#include "planning/detail/fnv1a.h"
+#include "planning/detail/digest_builder.h"
 #include "planning/detail/seconds_since.h"
 #include "planning/motion/detail/contact_memo.h"
 #include "planning/motion/detail/label_search.h"
@@ -17,6 +17,7 @@
 #include "planning/motion/path_checks.h"
 #include "planning/motion/path_shortcut.h"
 #include "planning/motion/rrt_connect_bridge.h"
+#include "planning/robot/robot_digest.h"
 
 namespace reachgraph {
 
@@ -42,17 +43,16 @@ std::shared_ptr<const Roadmap> MinRemovalPlanner::roadmap(int robot, bool* built
     for (const SceneObject& object : cell_.fixed) fixed.push_back(&object);
     for (int i = 0; i < world_.objectCount(); ++i)
       if (!world_.object(i).movable) fixed.push_back(&world_.object(i));
-    std::uint64_t digest = roadmapDigest(cell_.robots[robot], fixed);
-    if (world_.parksOtherRobots()) {  // the other arms at home are fixed too
-      detail::Fnv1a parked;
-      parked.add(&digest, sizeof digest);
+    Digest256 digest = roadmapDigest(cell_.robots[robot], fixed);
+    if (world_.parksOtherRobots()) {  // the other arms at home are fixed too: all of each counts
+      detail::DigestBuilder parked;
+      parked.add(digest);
       for (std::size_t o = 0; o < cell_.robots.size(); ++o) {
         if (static_cast<int>(o) == robot) continue;
         const RobotModel& other = cell_.robots[o];
-        parked.add(other.urdf);
-        parked.add(other.X_WB.matrix().data(), sizeof(double) * 16);
+        parked.add(robotDigest(other));  // its URDF, chain and every body's shape, size and mesh
+        parked.add(other.X_WB);
         parked.add(other.home.data(), sizeof(double) * static_cast<std::size_t>(other.home.size()));
-        for (const CollisionBody& body : other.bodies) parked.add(&body.X_FS, sizeof body.X_FS);
       }
       digest = parked.value();
     }

@@ -20,7 +20,7 @@
 
 namespace reachgraph {
 
-std::uint64_t roadmapDigest(const RobotModel& model, const std::vector<const SceneObject*>& fixed) {
+Digest256 roadmapDigest(const RobotModel& model, const std::vector<const SceneObject*>& fixed) {
   detail::DigestBuilder hash;
   hash.add(robotDigest(model));
   hash.add(model.X_WB);
@@ -150,19 +150,20 @@ std::size_t Roadmap::memoryBytes() const {
   return bytes + edge_count_;
 }
 
-std::shared_ptr<const Roadmap> cachedRoadmap(std::uint64_t digest, const CollisionWorld& world, int robot,
+std::shared_ptr<const Roadmap> cachedRoadmap(const Digest256& digest, const CollisionWorld& world, int robot,
                                              const RobotModel& model, const RoadmapOptions& options, bool* built) {
   constexpr std::size_t kCapacity = 16;
   static std::mutex mutex;
-  static std::list<std::pair<std::uint64_t, std::shared_ptr<const Roadmap>>> recent;  // most recent first
+  static std::list<std::pair<Digest256, std::shared_ptr<const Roadmap>>> recent;  // most recent first
   detail::DigestBuilder key;
   key.add(digest);
   key.add(static_cast<double>(options.vertices));
   key.add(static_cast<double>(options.neighbours));
   key.add(options.seed);
+  const Digest256 wanted = key.value();
   std::lock_guard<std::mutex> lock(mutex);
   for (auto it = recent.begin(); it != recent.end(); ++it) {
-    if (it->first == key.value()) {
+    if (it->first == wanted) {
       recent.splice(recent.begin(), recent, it);
       if (built) *built = false;
       return recent.front().second;
@@ -170,7 +171,7 @@ std::shared_ptr<const Roadmap> cachedRoadmap(std::uint64_t digest, const Collisi
   }
   // Built under the lock: two requests for a new cell wait for one build.
   auto roadmap = Roadmap::build(world, robot, model, options);
-  recent.emplace_front(key.value(), roadmap);
+  recent.emplace_front(wanted, roadmap);
   if (recent.size() > kCapacity) recent.pop_back();
   if (built) *built = true;
   return roadmap;

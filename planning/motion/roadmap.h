@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "planning/collision/collision_world.h"
+#include "planning/detail/sha256.h"
 #include "planning/robot/robot_model.h"
 #include "planning/scene/scene_object.h"
 
@@ -64,11 +65,11 @@ class Roadmap {
 
 /// A digest of everything a roadmap depends on: the robot (URDF, links, base
 /// pose, hand, limits) and the fixed objects it must avoid.
-std::uint64_t roadmapDigest(const RobotModel& model, const std::vector<const SceneObject*>& fixed);
+Digest256 roadmapDigest(const RobotModel& model, const std::vector<const SceneObject*>& fixed);
 
 /// The roadmap for this digest, built once and then shared; keeps the most
 /// recently used few.
-std::shared_ptr<const Roadmap> cachedRoadmap(std::uint64_t digest, const CollisionWorld& world, int robot,
+std::shared_ptr<const Roadmap> cachedRoadmap(const Digest256& digest, const CollisionWorld& world, int robot,
                                              const RobotModel& model, const RoadmapOptions& options,
                                              bool* built = nullptr);
 

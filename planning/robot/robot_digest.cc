@@ -4,7 +4,7 @@
 
 namespace reachgraph {
 
-std::uint64_t robotDigest(const RobotModel& model) {
+Digest256 robotDigest(const RobotModel& model) {
   detail::DigestBuilder hash;
   hash.add(model.urdf);
   hash.add(model.base_link);

@@ -51,6 +51,37 @@ TEST_CASE("bytes that are not a mesh are refused with a reason") {
   CHECK_THROWS_WITH(loadMesh(kCubeObj, MeshFormat::kObj, -1.0), Catch::Contains("scale"));
 }
 
+TEST_CASE("a mesh that sends the importer into an endless loop is stopped, not waited for") {
+  // assimp 5.2.5 spins forever on a PLY header cut short; the child that
+  // parses it is ended by its CPU limit and the caller gets a reason.
+  MeshLimits limits;
+  limits.cpu_seconds = 1.0;
+  limits.wall_seconds = 30.0;  // the CPU limit, not the clock, must end it
+  CHECK_THROWS_WITH(loadMesh("ply\nformat ascii 1.0\nelement vertex 3\n", MeshFormat::kPly, 1.0, limits),
+                    Catch::Contains("CPU time"));
+  // And a child stuck without using CPU is ended by the clock.
+  limits.cpu_seconds = 30.0;
+  limits.wall_seconds = 0.5;
+  CHECK_THROWS_WITH(loadMesh("ply\nformat ascii 1.0\nelement vertex 3\n", MeshFormat::kPly, 1.0, limits),
+                    Catch::Contains("CPU time") || Catch::Contains("longer than"));
+  // The process that asked goes on reading meshes.
+  CHECK(loadMesh(kTrianglePly, MeshFormat::kPly).triangles->triangles.size() == 1);
+}
+
+TEST_CASE("a mesh over the byte, vertex or triangle limits is refused") {
+  MeshLimits limits;
+  limits.max_bytes = 64;
+  CHECK_THROWS_WITH(loadMesh(kCubeObj, MeshFormat::kObj, 1.0, limits), Catch::Contains("over the limit of 64"));
+  limits = MeshLimits{};
+  limits.max_triangles = 11;
+  CHECK_THROWS_WITH(loadMesh(kCubeObj, MeshFormat::kObj, 1.0, limits), Catch::Contains("more than 11 triangles"));
+  limits = MeshLimits{};
+  limits.max_vertices = 7;
+  CHECK_THROWS_WITH(loadMesh(kCubeObj, MeshFormat::kObj, 1.0, limits), Catch::Contains("more than 7 vertices"));
+  limits.max_vertices = 8;
+  CHECK(loadMesh(kCubeObj, MeshFormat::kObj, 1.0, limits).triangles->vertices.size() == 8);
+}
+
 TEST_CASE("mesh format names") {
   MeshFormat format;
   CHECK(parseMeshFormat("dae", &format));

@@ -14,7 +14,7 @@ TEST_CASE("a robot's digest follows what makes it move and collide, not where it
   // key on this digest: a robot that collides otherwise must miss them.
   const auto cell = builtinCell("dual_ur5");
   const RobotModel& model = cell->robots[0];
-  const std::uint64_t digest = robotDigest(model);
+  const Digest256 digest = robotDigest(model);
   CHECK(robotDigest(builtinCell("dual_ur5")->robots[0]) == digest);
 
   RobotModel elsewhere = model;

@@ -1,0 +1,254 @@
+// Hostile bytes against a real HttpService on a loopback port: framing,
+// media types, query ranges, non-UTF-8 text in every place a request can
+// carry it, and a mesh that hangs the importer. Each exchange is one raw
+// connection with a bounded receive time, so no test can hang.
+#include "server/http_service.h"
+
+#include <chrono>
+#include <cstring>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "api/base64.h"
+#include "server/job_store.h"
+#include "server/service_metrics.h"
+#include "server/worker_pool.h"
+#include "tests/support/example_file.h"
+
+namespace reachgraph::server {
+namespace {
+
+using nlohmann::json;
+
+// Jobs are not planned here: these tests are about what reaches the routes.
+JobOutcome succeedAtOnce(const JobRecord&, const std::atomic<bool>*) { return {"succeeded", "{}", ""}; }
+
+struct Reply {
+  int status = 0;
+  std::string head;
+  std::string body;
+};
+
+class LiveService {
+ public:
+  explicit LiveService(HttpOptions options = {})
+      : store_(":memory:"), pool_(store_, succeedAtOnce, 1, 16), service_(store_, pool_, metrics_, [&] {
+          options.port = 0;
+          return options;
+        }()) {
+    port_ = service_.bind();
+    thread_ = std::thread([this] { service_.serve(); });
+  }
+  ~LiveService() {
+    service_.stop();
+    thread_.join();
+    pool_.shutdown(0.0);
+  }
+
+  // Sends the bytes as they are on a new connection and reads the answer,
+  // for at most `seconds`; status 0 when none came.
+  Reply exchange(const std::string& bytes, double seconds = 10.0) const {
+    Reply reply;
+    const int fd = socket(AF_INET, SOCK_STREAM, 0);
+    REQUIRE(fd >= 0);
+    timeval timeout{static_cast<long>(seconds), static_cast<long>((seconds - static_cast<long>(seconds)) * 1e6)};
+    setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+    setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &timeout, sizeof timeout);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(static_cast<std::uint16_t>(port_));
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    REQUIRE(connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0);
+    std::size_t sent = 0;
+    while (sent < bytes.size()) {
+      const ssize_t n = send(fd, bytes.data() + sent, bytes.size() - sent, MSG_NOSIGNAL);
+      if (n <= 0) break;  // the server may refuse before reading it all
+      sent += static_cast<std::size_t>(n);
+    }
+    std::string raw;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    char buffer[65536];
+    while (std::chrono::steady_clock::now() < deadline) {
+      const ssize_t n = recv(fd, buffer, sizeof buffer, 0);
+      if (n <= 0) break;
+      raw.append(buffer, static_cast<std::size_t>(n));
+      const auto end_of_head = raw.find("\r\n\r\n");
+      if (end_of_head == std::string::npos) continue;
+      const auto length_at = raw.find("Content-Length: ");
+      if (length_at != std::string::npos && length_at < end_of_head &&
+          raw.size() >= end_of_head + 4 + std::stoul(raw.substr(length_at + 16))) {
+        break;
+      }
+    }
+    close(fd);
+    if (raw.compare(0, 9, "HTTP/1.1 ") == 0) reply.status = std::stoi(raw.substr(9, 3));
+    const auto end_of_head = raw.find("\r\n\r\n");
+    reply.head = raw.substr(0, end_of_head);
+    if (end_of_head != std::string::npos) reply.body = raw.substr(end_of_head + 4);
+    return reply;
+  }
+
+  Reply request(const std::string& method, const std::string& target, const std::string& headers = "",
+                const std::string& body = "", double seconds = 10.0) const {
+    std::string bytes = method + " " + target + " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n" + headers;
+    if (method == "POST" || !body.empty()) bytes += "Content-Length: " + std::to_string(body.size()) + "\r\n";
+    return exchange(bytes + "\r\n" + body, seconds);
+  }
+
+  bool healthy() const { return request("GET", "/healthz").status == 200; }
+
+ private:
+  JobStore store_;
+  ServiceMetrics metrics_;
+  WorkerPool pool_;
+  HttpService service_;
+  int port_ = 0;
+  std::thread thread_;
+};
+
+// A problem document: JSON that parses (so valid UTF-8) with its own status.
+void requireProblem(const Reply& reply, int status) {
+  INFO(reply.head << "\n" << reply.body);
+  REQUIRE(reply.status == status);
+  const json problem = json::parse(reply.body);
+  CHECK(problem.at("status") == status);
+  CHECK(problem.at("type").get<std::string>().rfind("urn:reachgraph:problem:", 0) == 0);
+}
+
+const std::string kJson = "Content-Type: application/json\r\n";
+
+std::string exampleBody() { return testing::exampleFile("experiment1.json"); }
+
+TEST_CASE("bytes that are not UTF-8 in a path, a query or a header never take the server down", "[server]") {
+  HttpOptions options;
+  const LiveService dut(options);
+  const std::string id = "0123456789abcdef0123456789abcdef";
+  const std::vector<std::string> targets = {
+      "/%FF", "/v1/%C3%28", "/v1/plans/%FF%FE", "/v1/cells/%ED%A0%80", "/v1/plans?status=%FF",
+      "/v1/plans?limit=%FF", "/v1/plans?cursor=%C0%AF", "/v1/plans/" + id + "?wait=%FF",
+      "/v1/plans/" + id + "/graph?format=%FF", "/v1/plans/" + id + "/sequence?format=%FE",
+      "/v1/plans/" + id + "/urscript?robot=%FF", "/v1/validate?x=%FF", "/healthz?%FF=%FF", "/\xFF\xFE"};
+  for (const std::string& target : targets) {
+    for (const std::string method : {"GET", "POST", "DELETE", "PUT", "PATCH"}) {
+      for (const std::string header : {"", "X-Junk: \xFF\xFE\r\n", "Prefer: wait=\xC3\x28\r\n",
+                                       "Idempotency-Key: \xFF\r\n", "Content-Type: \xFF/json\r\n"}) {
+        const Reply reply = dut.request(method, target, header + (method == "POST" ? kJson : ""), "{}");
+        INFO(method << " " << target << " " << header);
+        REQUIRE(reply.status >= 200);
+        REQUIRE(reply.status < 500);
+        if (reply.status >= 400) requireProblem(reply, reply.status);
+      }
+    }
+  }
+  const Reply unknown = dut.request("GET", "/%FF");
+  requireProblem(unknown, 404);
+  CHECK_THAT(json::parse(unknown.body).at("detail").get<std::string>(), Catch::Contains("\xEF\xBF\xBD"));
+  CHECK(dut.healthy());
+}
+
+TEST_CASE("a bad key's bytes are not UTF-8 either", "[server]") {
+  HttpOptions options;
+  options.api_key = "secret";
+  const LiveService dut(options);
+  requireProblem(dut.request("GET", "/v1/plans", "Authorization: Bearer \xFF\xFE\r\n"), 401);
+  CHECK(dut.request("GET", "/v1/plans", "Authorization: Bearer secret\r\n").status == 200);
+}
+
+TEST_CASE("a message whose length is in doubt is refused before routing, and the connection closes", "[server]") {
+  const LiveService dut;
+  const std::string head = "POST /v1/validate HTTP/1.1\r\nHost: x\r\n" + kJson;
+  for (const std::string lengths : {"Content-Length: +2\r\n", "Content-Length: 2, 2\r\n",
+                                    "Content-Length: 2\r\nContent-Length: 3\r\n", "Content-Length: 0x2\r\n",
+                                    "Content-Length: 2 2\r\n"}) {
+    INFO(lengths);
+    const Reply reply = dut.exchange(head + lengths + "\r\n{}");
+    requireProblem(reply, 400);
+    CHECK_THAT(reply.head, Catch::Contains("Connection: close"));
+    CHECK(json::parse(reply.body).at("type") == "urn:reachgraph:problem:bad-content-length");
+  }
+  // The same length twice is one length (RFC 9112 §6.3).
+  CHECK(dut.exchange(head + "Content-Length: 2\r\nContent-Length: 2\r\nConnection: close\r\n\r\n{}").status == 422);
+  CHECK(dut.healthy());
+}
+
+TEST_CASE("too many header fields or too many header bytes get 431", "[server]") {
+  const LiveService dut;
+  std::string many;
+  for (int i = 0; i < 5000; ++i) many += "X-Field-" + std::to_string(i) + ": y\r\n";
+  requireProblem(dut.request("GET", "/healthz", many), 431);
+  std::string hundred;
+  for (int i = 0; i < 97; ++i) hundred += "X-Field-" + std::to_string(i) + ": y\r\n";  // with Host, Connection
+  CHECK(dut.request("GET", "/healthz", hundred).status == 200);
+  std::string large;
+  for (int i = 0; i < 20; ++i) large += "X-Large-" + std::to_string(i) + ": " + std::string(4000, 'a') + "\r\n";
+  requireProblem(dut.request("GET", "/healthz", large), 431);
+  CHECK(dut.healthy());
+}
+
+TEST_CASE("a POST body that is not declared JSON gets 415", "[server]") {
+  const LiveService dut;
+  for (const std::string route : {"/v1/plans", "/v1/validate"}) {
+    for (const std::string type : {"", "Content-Type: text/plain\r\n", "Content-Type: multipart/form-data\r\n",
+                                   "Content-Type: application/jsonx\r\n", "Content-Type: application/json-seq\r\n",
+                                   "Content-Type: text/json\r\n"}) {
+      INFO(route << " " << type);
+      requireProblem(dut.request("POST", route, type, "{}"), 415);
+    }
+    for (const std::string type : {"Content-Type: application/json\r\n", "Content-Type: Application/JSON\r\n",
+                                   "Content-Type: application/json; charset=utf-8\r\n",
+                                   "Content-Type: application/vnd.cell+json\r\n"}) {
+      INFO(route << " " << type);
+      requireProblem(dut.request("POST", route, type, "{}"), 422);  // read as JSON, and found wanting
+    }
+  }
+}
+
+TEST_CASE("every query parameter is range-checked and named when wrong", "[server]") {
+  const LiveService dut;
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"/v1/plans?limit=99999999999999999999", "limit"}, {"/v1/plans?limit=5abc", "limit"},
+      {"/v1/plans?limit=", "limit"},                     {"/v1/plans?limit=0", "limit"},
+      {"/v1/plans?limit=101", "limit"},                  {"/v1/plans?limit=%2B5", "limit"},
+      {"/v1/plans?limit=5&limit=6", "limit"},            {"/v1/plans?cursor=-1", "cursor"},
+      {"/v1/plans?cursor=1e3", "cursor"},                {"/v1/plans?status=done", "status"},
+      {"/v1/plans?wait=61", "wait"},                     {"/v1/plans?wait=0x10", "wait"},
+      {"/v1/plans?wait=1e1", "wait"},                    {"/v1/plans?wait=inf", "wait"}};
+  for (const auto& [target, name] : bad) {
+    INFO(target);
+    const Reply reply = target.find("wait") != std::string::npos
+                            ? dut.request("POST", target, kJson, exampleBody())
+                            : dut.request("GET", target);
+    requireProblem(reply, 400);
+    CHECK_THAT(json::parse(reply.body).at("detail").get<std::string>(), Catch::Contains(name));
+  }
+  CHECK(dut.request("GET", "/v1/plans?limit=100&cursor=0&status=queued").status == 200);
+}
+
+TEST_CASE("a mesh that hangs the importer is a 422 at its pointer, and the server answers meanwhile", "[server]") {
+  const LiveService dut;
+  json body = json::parse(exampleBody());
+  body["objects"][0]["shape"] = {
+      {"type", "mesh"}, {"format", "ply"}, {"data_base64", api::encodeBase64("ply\nformat ascii 1.0\nelement vertex 3\n")}};
+  std::thread hostile([&] {
+    const Reply reply = dut.request("POST", "/v1/validate", kJson, body.dump(), 30.0);
+    requireProblem(reply, 422);
+    const json problem = json::parse(reply.body);
+    CHECK(problem.at("errors").at(0).at("pointer") == "/objects/0/shape/data_base64");
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  CHECK(dut.healthy());  // while the child spins
+  hostile.join();
+  CHECK(dut.healthy());
+}
+
+}  // namespace
+}  // namespace reachgraph::server

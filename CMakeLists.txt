@@ -11,6 +11,7 @@ endif()
 
 option(REACHGRAPH_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(REACHGRAPH_BUILD_BENCH "Build the benchmarks" ON)
+option(REACHGRAPH_FUZZ "Build the libFuzzer targets (clang; see scripts/sanitize.sh)" OFF)
 
 # Warnings apply to our targets only; third-party headers come in as SYSTEM.
 add_library(reachgraph_warnings INTERFACE)
@@ -41,4 +42,7 @@ if(REACHGRAPH_BUILD_TESTS)
 endif()
 if(REACHGRAPH_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(REACHGRAPH_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -671,7 +671,14 @@ class Reader {
                    std::set<std::string>* disposal_keys) {
     if (!expectObject(value, pointer)) return;
     onlyMembers(value, pointer,
-                {"seed", "time_limit_s", "planner", "grasps_per_object", "disposal"});
+                {"seed", "time_limit_s", "planner", "grasps_per_object", "disposal", "alternatives"});
+    if (const Json* alternatives = optional(value, "alternatives")) {
+      if (alternatives->is_boolean()) {
+        options->alternatives = alternatives->get<bool>();
+      } else {
+        error(member(pointer, "alternatives"), "must be true or false");
+      }
+    }
     if (const Json* seed = optional(value, "seed")) {
       if (const auto read =
               integer(*seed, member(pointer, "seed"), 0, std::numeric_limits<std::int64_t>::max(),

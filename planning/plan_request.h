@@ -28,6 +28,9 @@ struct PlanOptions {
   PlannerKind planner = PlannerKind::kMinRemoval;
   int grasps_per_object = 35;      ///< automatic grasps per object
   std::map<std::string, Pose> disposal;  ///< per robot name: where removed objects go
+  /// Another way around a dead end (TaskQuery::alternatives); false: the
+  /// paper's one way per arm and node.
+  bool alternatives = true;
 };
 
 /// A validated plan request: the cell, the objects on its table and the targets.

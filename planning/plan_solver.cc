@@ -31,6 +31,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
     query.target_robots.push_back(target.robot ? cell.robotIndex(*target.robot) : -1);
   }
   query.seed = request.options.seed;
+  query.alternatives = request.options.alternatives;
 
   PlanResult result;
   result.planner = planner->name();

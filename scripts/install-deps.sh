@@ -15,6 +15,12 @@ packages=(
   graphviz curl
 )
 
+# `--sanitizers`: also clang with its sanitizer and libFuzzer runtimes, for
+# scripts/sanitize.sh (the fuzzers and the suite under ASan and UBSan).
+if [ "${1:-}" = "--sanitizers" ]; then
+  packages+=(clang-16 libclang-rt-16-dev)
+fi
+
 # Node.js runs the schema tests (ajv from npm); any node will do, so Debian's
 # is installed only where none is on the PATH.
 if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then

@@ -162,6 +162,7 @@ bool removableCallback(CollisionObjectd* a, CollisionObjectd* b, void* data) {
   const int index = tag->index;
   if (index == query->skip_object) return false;
   if (query->options->present && !query->options->present->contains(index)) return false;
+  if (query->options->forbidden && query->options->forbidden->contains(index)) return false;  // counted as fixed
   RobotContacts& contacts = *query->contacts;
   if (index == query->options->grasp_object) {
     touchGraspObject(&contacts, query->body_is_hand, body, object);
@@ -368,6 +369,26 @@ int CollisionWorld::objectCount() const { return impl_->object_count; }
 const SceneObject& CollisionWorld::object(int index) const { return impl_->objects.at(index); }
 const std::string& CollisionWorld::fixedId(int fixed_index) const { return impl_->fixed_ids.at(fixed_index); }
 
+namespace {
+
+// Whether a posed body touches an object the check must treat as fixed.
+bool touchesForbidden(const std::vector<const CollisionObjectd*>& removable_by_index, std::vector<PosedBody>& posed,
+                      const RobotCheckOptions& options) {
+  for (const int index : options.forbidden->elements()) {
+    if (index < 0 || index >= static_cast<int>(removable_by_index.size()) || index == options.grasp_object) continue;
+    if (options.present && !options.present->contains(index)) continue;
+    if (options.held && options.held->object == index) continue;
+    const CollisionObjectd* object = removable_by_index[index];
+    if (!object) continue;
+    for (PosedBody& body : posed) {
+      if (body.object.getAABB().overlap(object->getAABB()) && narrowPhase(&body.object, object)) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
                                          const RobotCheckOptions& options) const {
   thread_local Impl::PosedCache cache;
@@ -397,6 +418,10 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
   }
   contacts.fixed = fixed_query.hit;
   if (contacts.fixed && !options.collect_fixed) return contacts;
+  if (options.forbidden && touchesForbidden(impl_->removable_by_index, posed, options)) {
+    contacts.fixed = true;
+    if (!options.collect_fixed) return contacts;
+  }
 
   if (options.check_self) {
     const RobotGeometry& geometry = impl_->robots[robot];

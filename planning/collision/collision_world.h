@@ -28,6 +28,10 @@ struct RobotCheckOptions {
   /// The object being grasped: reported apart (by hand or by arm) and never
   /// added to the removable set. -1: none.
   int grasp_object = -1;
+  /// Removable objects this check must treat as fixed: a question that may
+  /// not pass through them (they cannot be taken away first). Touching one
+  /// sets `fixed`; they are never listed as removable. nullptr: none.
+  const ObjectSet* forbidden = nullptr;
   /// An object in this robot's hand, moving with it.
   std::optional<HeldObject> held;
   bool check_self = true;

@@ -61,6 +61,13 @@ class ObjectSet {
     }
     return true;
   }
+  /// True when the two sets share an element.
+  bool intersects(const ObjectSet& other) const {
+    const int common = std::min(words_, other.words_);
+    for (int i = 0; i < common; ++i)
+      if (data()[i] & other.data()[i]) return true;
+    return false;
+  }
   bool operator==(const ObjectSet& other) const { return isSubsetOf(other) && other.isSubsetOf(*this); }
   bool operator!=(const ObjectSet& other) const { return !(*this == other); }
   /// The members in increasing order.

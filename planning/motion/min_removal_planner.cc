@@ -120,6 +120,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   result.obstacles = ObjectSet(world_.objectCount());
   RobotCheckOptions options;
   options.present = request.present;
+  options.forbidden = request.forbidden;
   options.grasp_object = request.object;
   long lift_checks = 0;
   auto finish = [&](MotionStatus status) {
@@ -422,6 +423,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     if (!lifts[g] || !*lifts[g]) return finish(MotionStatus::kBlockedByFixed);  // never chosen so
     ObjectSet lifted = **lifts[g];
     if (request.present) lifted &= *request.present;
+    if (request.forbidden && lifted.intersects(*request.forbidden)) return finish(MotionStatus::kBlockedByFixed);
     obstacles |= lifted;
   }
   std::vector<Eigen::VectorXd> shortened;

@@ -24,6 +24,10 @@ struct MotionRequest {
   int object = -1;                     ///< scene index of the object to grasp
   std::vector<Grasp> grasps;           ///< tip poses in the object frame
   const ObjectSet* present = nullptr;  ///< objects still on the table; nullptr: all
+  /// Objects this question may not pass through, to be treated as fixed: the
+  /// task graph's way around a dead end (an object above the node on its
+  /// branch, a target, one no arm can take away). nullptr: none.
+  const ObjectSet* forbidden = nullptr;
   std::uint64_t seed = 0;
 };
 

@@ -57,6 +57,7 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
   result.obstacles = ObjectSet(world_.objectCount());
   RobotCheckOptions options;
   options.present = request.present;
+  options.forbidden = request.forbidden;  // walls, like fixed geometry
   options.grasp_object = request.object;
 
   const GraspGoalSet goals = computeGraspGoals(world_, request.robot, model, *ik_[request.robot],
@@ -113,6 +114,7 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
     result.stats.validity_checks += lift_checks;
     if (!lifted) continue;
     if (request.present) *lifted &= *request.present;
+    if (request.forbidden && lifted->intersects(*request.forbidden)) continue;
     ObjectSet obstacles = swept.obstacles;
     obstacles |= approach.obstacles;
     obstacles |= *lifted;

@@ -10,6 +10,12 @@ namespace reachgraph {
 namespace {
 
 constexpr int kUnsolvable = std::numeric_limits<int>::max() / 4;
+// Questions again per arm and node around dead ends: each forbids more.
+constexpr int kMaxAlternatives = 4;
+
+bool nullForEveryArm(const TaskNode& node) {
+  return std::all_of(node.state.begin(), node.state.end(), [](ArmState s) { return s == ArmState::kUnreachable; });
+}
 
 // The backtracking search of Section IV.C: a node is solvable for an arm
 // that reaches it free, or blocked by obstacles that are all solvable in
@@ -101,6 +107,168 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
     allowed_robot[node] = query.target_robots[t];
   }
 
+  // Objects that can be in no solution of `node`: the node and every node
+  // above it (a loop), every target (each must end in a hand), and every
+  // object that no arm can take away.
+  auto deadEnds = [&](int node) {
+    ObjectSet out;
+    for (int object : query.target_objects) out.insert(object);
+    for (std::size_t i = 0; i < graph.nodes().size(); ++i) {
+      const TaskNode& n = graph.nodes()[i];
+      if (n.target || nullForEveryArm(n) || graph.isAncestor(static_cast<int>(i), node)) out.insert(n.object);
+    }
+    return out;
+  };
+  auto ask = [&](int node, int r, const ObjectSet* forbidden) {
+    MotionRequest request;
+    request.robot = r;
+    request.start = query.starts[r];
+    request.object = graph.nodes()[node].object;
+    request.grasps = query.grasps[request.object];
+    request.forbidden = forbidden;
+    request.seed = query.seed;
+    MotionResult result = planner.plan(request, termination);
+    plan.paths[r] += std::max(1, result.stats.paths);
+    plan.planning_time_s[r] += result.stats.time_s;
+    plan.collision_checks += result.stats.validity_checks;
+    if (forbidden) ++plan.alternative_queries;
+    return result;
+  };
+  // Records arm r's answer for `node` and grows the graph by its obstacles.
+  // `dead_end`: the answer to a question around dead ends (`forbidden`),
+  // whose failure is told as `dead_end_reason`. Returns true when the arm
+  // ended Null through a loop or a dead end.
+  auto adoptWay = [&](int node, int r, const MotionResult& result, bool dead_end, const ObjectSet& forbidden,
+                      UnreachableReason dead_end_reason) {
+    TaskNode& explored = graph.nodes()[node];
+    explored.motion[r] = result;
+    // A planner that cannot avoid what it was told to: no way either.
+    const bool found = result.status == MotionStatus::kFound && !result.obstacles.intersects(forbidden);
+    if (!found) {
+      explored.state[r] = ArmState::kUnreachable;
+      explored.reason[r] = dead_end                                          ? dead_end_reason
+                           : result.status == MotionStatus::kBlockedByFixed ? UnreachableReason::kBlockedByFixed
+                           : result.status == MotionStatus::kTimeLimit      ? UnreachableReason::kTimeLimit
+                                                                             : UnreachableReason::kUnreachable;
+      return dead_end;
+    }
+    const std::vector<int> so = result.obstacles.elements();
+    if (so.empty()) {
+      explored.state[r] = ArmState::kFree;
+      return false;
+    }
+    // A loop: an obstacle that is this node or above it on the branch.
+    for (int object : so) {
+      const int existing = graph.nodeOf(object);
+      if (existing >= 0 && graph.isAncestor(existing, node)) {
+        explored.state[r] = ArmState::kUnreachable;
+        explored.reason[r] = UnreachableReason::kLoop;
+        return true;
+      }
+    }
+    explored.state[r] = ArmState::kBlocked;
+    explored.obstacles[r] = so;
+    const int root = explored.root;
+    const int root_cost = explored.root_cost;
+    for (int object : so) {
+      int child = graph.nodeOf(object);
+      if (child < 0) {
+        child = graph.addNode(object, false, root, root_cost + 1);
+        allowed_robot.resize(graph.nodes().size(), -1);
+      } else {
+        graph.nodes()[child].root_cost = std::min(graph.nodes()[child].root_cost, root_cost + 1);
+      }
+      std::vector<int>& parents = graph.nodes()[child].parents;
+      if (std::find(parents.begin(), parents.end(), node) == parents.end()) parents.push_back(node);
+      graph.arcs().push_back(TaskArc{node, child, r, so.size() > 1});
+    }
+    return false;
+  };
+  // Asks arm `r` for its way to `node`. A way through a dead end is asked
+  // again with the dead ends forbidden (the paper stops at it); the arm is
+  // Null only when no way avoids them. Returns true when the arm ended Null
+  // through a loop or a dead end.
+  auto explore = [&](int node, int r) {
+    MotionResult result = ask(node, r, nullptr);
+    auto hitsDeadEnd = [&](const MotionResult& found, const ObjectSet& dead) {
+      return found.status == MotionStatus::kFound && found.obstacles.intersects(dead);
+    };
+    bool dead_end = false;
+    ObjectSet forbidden;
+    const MotionResult first = result;
+    if (result.status == MotionStatus::kFound && query.alternatives) {
+      for (int attempt = 0; attempt < kMaxAlternatives; ++attempt) {
+        const ObjectSet dead = deadEnds(node);
+        if (!hitsDeadEnd(result, dead)) break;
+        dead_end = true;
+        forbidden |= dead;
+        result = ask(node, r, &forbidden);
+      }
+    }
+    const bool avoided = result.status == MotionStatus::kFound && !result.obstacles.intersects(forbidden);
+    if (dead_end && !avoided) {
+      // No way around. A first way blocked by a target or by an object no
+      // arm can take away stays in the graph, as the paper draws it (the
+      // search cannot choose it); only a loop makes the arm Null.
+      bool loop = false;
+      for (int object : first.obstacles.elements()) {
+        const int existing = graph.nodeOf(object);
+        if (existing >= 0 && graph.isAncestor(existing, node)) loop = true;
+      }
+      if (!loop) return adoptWay(node, r, first, false, ObjectSet(), UnreachableReason::kLoop);
+    }
+    return adoptWay(node, r, result, dead_end, forbidden, UnreachableReason::kLoop);
+  };
+  // Forgets arm r's way to `node`: its arcs, and the node as a parent of
+  // children no other arc of it reaches.
+  auto dropWay = [&](int node, int r) {
+    std::vector<TaskArc>& arcs = graph.arcs();
+    std::vector<int> children;
+    for (const TaskArc& arc : arcs)
+      if (arc.parent == node && arc.robot == r) children.push_back(arc.child);
+    arcs.erase(std::remove_if(arcs.begin(), arcs.end(),
+                              [&](const TaskArc& arc) { return arc.parent == node && arc.robot == r; }),
+               arcs.end());
+    for (int child : children) {
+      const bool still = std::any_of(arcs.begin(), arcs.end(),
+                                     [&](const TaskArc& arc) { return arc.parent == node && arc.child == child; });
+      std::vector<int>& parents = graph.nodes()[child].parents;
+      if (!still) parents.erase(std::remove(parents.begin(), parents.end(), node), parents.end());
+    }
+    graph.nodes()[node].obstacles[r].clear();
+  };
+  // `dead` is Null for every arm: each way through it is asked again around
+  // it, and a parent left Null for every arm passes the question up.
+  std::map<std::pair<int, int>, int> reasked;
+  auto reaskAround = [&](int dead) {
+    bool dead_end = false;
+    std::vector<int> pending = {dead};
+    while (!pending.empty() && !termination.shouldStop()) {
+      const int current = pending.back();
+      pending.pop_back();
+      std::vector<std::pair<int, int>> ways;
+      for (const TaskArc& arc : graph.arcs())
+        if (arc.child == current) ways.emplace_back(arc.parent, arc.robot);
+      std::sort(ways.begin(), ways.end());
+      ways.erase(std::unique(ways.begin(), ways.end()), ways.end());
+      for (const auto& [parent, r] : ways) {
+        TaskNode& node = graph.nodes()[parent];
+        if (node.state[r] != ArmState::kBlocked) continue;
+        dropWay(parent, r);
+        if (++reasked[{parent, r}] > kMaxAlternatives) {
+          node.state[r] = ArmState::kUnreachable;
+          node.reason[r] = UnreachableReason::kChildUnreachable;
+        } else {
+          const ObjectSet forbidden = deadEnds(parent);
+          const MotionResult result = ask(parent, r, &forbidden);
+          if (adoptWay(parent, r, result, true, forbidden, UnreachableReason::kChildUnreachable)) dead_end = true;
+        }
+        if (nullForEveryArm(graph.nodes()[parent])) pending.push_back(parent);
+      }
+    }
+    return dead_end;
+  };
+
   std::vector<std::pair<int, int>> solution;  // (node, robot), SA in removal order
   std::set<int> in_solution;
   bool stopped = false;
@@ -152,70 +320,21 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
       if (aux < 0) break;  // line 23: no solution for this target
       // Lines 7-14: a motion plan for each arm.
       for (int r = 0; r < robots; ++r) {
-        TaskNode& node = graph.nodes()[aux];
         if (allowed_robot[aux] >= 0 && allowed_robot[aux] != r) {
-          node.state[r] = ArmState::kUnreachable;
-          node.reason[r] = UnreachableReason::kUnreachable;
+          graph.nodes()[aux].state[r] = ArmState::kUnreachable;
+          graph.nodes()[aux].reason[r] = UnreachableReason::kUnreachable;
           continue;
         }
-        MotionRequest request;
-        request.robot = r;
-        request.start = query.starts[r];
-        request.object = node.object;
-        request.grasps = query.grasps[node.object];
-        request.seed = query.seed;
-        const MotionResult result = planner.plan(request, termination);
-        plan.paths[r] += std::max(1, result.stats.paths);
-        plan.planning_time_s[r] += result.stats.time_s;
-        plan.collision_checks += result.stats.validity_checks;
-        TaskNode& explored = graph.nodes()[aux];
-        explored.motion[r] = result;
-        if (result.status != MotionStatus::kFound) {
-          explored.state[r] = ArmState::kUnreachable;
-          explored.reason[r] = result.status == MotionStatus::kBlockedByFixed ? UnreachableReason::kBlockedByFixed
-                               : result.status == MotionStatus::kTimeLimit  ? UnreachableReason::kTimeLimit
-                                                                             : UnreachableReason::kUnreachable;
-          continue;
-        }
-        const std::vector<int> so = result.obstacles.elements();
-        if (so.empty()) {
-          explored.state[r] = ArmState::kFree;
-          continue;
-        }
-        // A loop: an obstacle that is this node or above it on the branch.
-        bool loop = false;
-        for (int object : so) {
-          const int existing = graph.nodeOf(object);
-          if (existing >= 0 && graph.isAncestor(existing, aux)) loop = true;
-        }
-        if (loop) {
-          explored.state[r] = ArmState::kUnreachable;
-          explored.reason[r] = UnreachableReason::kLoop;
-          loop_seen = true;
-          continue;
-        }
-        explored.state[r] = ArmState::kBlocked;
-        explored.obstacles[r] = so;
-        const int root = explored.root;
-        const int root_cost = explored.root_cost;
-        for (int object : so) {
-          int child = graph.nodeOf(object);
-          if (child < 0) {
-            child = graph.addNode(object, false, root, root_cost + 1);
-            allowed_robot.resize(graph.nodes().size(), -1);
-          } else {
-            graph.nodes()[child].root_cost = std::min(graph.nodes()[child].root_cost, root_cost + 1);
-          }
-          std::vector<int>& parents = graph.nodes()[child].parents;
-          if (std::find(parents.begin(), parents.end(), aux) == parents.end()) parents.push_back(aux);
-          graph.arcs().push_back(TaskArc{aux, child, r, so.size() > 1});
-        }
+        if (explore(aux, r)) loop_seen = true;
       }
-      // Lines 20-21.
-      const TaskNode& explored = graph.nodes()[aux];
-      if (std::all_of(explored.state.begin(), explored.state.end(),
-                      [](ArmState s) { return s == ArmState::kUnreachable; })) {
-        propagateUnreachable(&graph, aux);
+      // Lines 20-21. Beyond the paper: a parent whose way ran through the
+      // node now known dead is asked again around it before it loses the arm.
+      if (nullForEveryArm(graph.nodes()[aux])) {
+        if (query.alternatives) {
+          if (reaskAround(aux)) loop_seen = true;
+        } else {
+          propagateUnreachable(&graph, aux);
+        }
       }
     }
     if (!outcome.solved) {

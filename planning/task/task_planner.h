@@ -37,6 +37,11 @@ struct TaskQuery {
   std::vector<int> target_objects;             ///< scene indices, in request order
   std::vector<int> target_robots;              ///< per target: a robot index, or -1 for either
   std::uint64_t seed = 0;
+  /// Ask an arm again, with the dead ends forbidden, when its way to a node
+  /// runs through an object that can be in no solution (the node or one
+  /// above it, a target, an object no arm can take away). false: the
+  /// paper's Algorithm 1, one way per arm and node, a loop ends it.
+  bool alternatives = true;
 };
 
 struct TaskPlan {
@@ -46,6 +51,7 @@ struct TaskPlan {
   std::vector<int> paths;            ///< per robot: motion plans computed (Table I)
   std::vector<double> planning_time_s;  ///< per robot
   long collision_checks = 0;
+  int alternative_queries = 0;  ///< motion questions asked again around a dead end
   bool solved() const {
     for (const auto& target : targets)
       if (!target.solved) return false;

@@ -1,5 +1,6 @@
 #include "planning/task/task_planner.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -17,8 +18,15 @@ class ScriptedPlanner : public MotionPlanner {
  public:
   void free(int robot, int object) { script_[{robot, object - 1}] = std::vector<int>{}; }
   void blocked(int robot, int object, std::vector<int> obstacles) { script_[{robot, object - 1}] = obstacles; }
+  // The way asked for when the first one is forbidden: the next one in the
+  // list whose obstacles avoid every forbidden object, as a planner that
+  // treats them as fixed would find.
+  void otherwise(int robot, int object, std::vector<int> obstacles) {
+    alternatives_[{robot, object - 1}].push_back(obstacles);
+  }
   MotionResult plan(const MotionRequest& request, const Termination&) override {
     ++calls;
+    if (request.forbidden) ++forbidden_calls;
     MotionResult result;
     result.obstacles = ObjectSet(16);
     auto found = script_.find({request.robot, request.object});
@@ -26,16 +34,29 @@ class ScriptedPlanner : public MotionPlanner {
       result.status = MotionStatus::kUnreachable;
       return result;
     }
-    result.status = MotionStatus::kFound;
-    for (int object : found->second) result.obstacles.insert(object - 1);
-    result.stats.paths = 1;
+    std::vector<std::vector<int>> ways = {found->second};
+    const auto more = alternatives_.find({request.robot, request.object});
+    if (more != alternatives_.end()) ways.insert(ways.end(), more->second.begin(), more->second.end());
+    for (const std::vector<int>& way : ways) {
+      const bool avoids = std::none_of(way.begin(), way.end(), [&](int o) {
+        return request.forbidden && request.forbidden->contains(o - 1);
+      });
+      if (!avoids) continue;
+      result.status = MotionStatus::kFound;
+      for (int object : way) result.obstacles.insert(object - 1);
+      result.stats.paths = 1;
+      return result;
+    }
+    result.status = MotionStatus::kBlockedByFixed;  // every way runs through a forbidden object
     return result;
   }
   std::string name() const override { return "scripted"; }
   int calls = 0;
+  int forbidden_calls = 0;
 
  private:
   std::map<std::pair<int, int>, std::vector<int>> script_;
+  std::map<std::pair<int, int>, std::vector<std::vector<int>>> alternatives_;
 };
 
 TaskQuery query(std::vector<int> targets, std::vector<int> robots = {}) {
@@ -233,6 +254,53 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
     const TaskSequence sequence = distributeTasks(plan, 2);
     checkSequenceConsistent(plan, sequence);
     CHECK(assignment(plan, sequence).at(1) == 1);
+  }
+  SECTION("a loop is resolved by asking the arm again with the loop forbidden") {
+    ScriptedPlanner planner;
+    planner.blocked(0, 1, {2});
+    planner.blocked(0, 2, {1});   // R1 to O2 through O1: the loop
+    planner.otherwise(0, 2, {3});  // ... or around O1, through O3
+    planner.free(0, 3);
+    const TaskPlan plan = planTasks(query({1}), planner, 2, Termination());
+    REQUIRE(plan.solved());
+    CHECK(names(node(plan, 2).obstacles[0]) == std::vector<int>{3});
+    CHECK(plan.actions.size() == 3);
+    CHECK(plan.alternative_queries == 1);
+    CHECK(planner.forbidden_calls == 1);
+  }
+  SECTION("the paper's mode keeps the loop") {
+    ScriptedPlanner planner;
+    planner.blocked(0, 1, {2});
+    planner.blocked(0, 2, {1});
+    planner.otherwise(0, 2, {3});
+    planner.free(0, 3);
+    TaskQuery paper = query({1});
+    paper.alternatives = false;
+    const TaskPlan plan = planTasks(paper, planner, 2, Termination());
+    CHECK_FALSE(plan.solved());
+    CHECK(plan.targets[0].reason == "loop");
+    CHECK(planner.forbidden_calls == 0);
+  }
+  SECTION("a target in the way is avoided, not thrown out") {
+    ScriptedPlanner planner;
+    planner.blocked(0, 1, {2});    // R1 to target O1 through target O2
+    planner.otherwise(0, 1, {3});  // ... or through O3
+    planner.free(0, 3);
+    planner.free(1, 2);
+    const TaskPlan plan = planTasks(query({1, 2}), planner, 2, Termination());
+    REQUIRE(plan.solved());
+    CHECK(names(node(plan, 1).obstacles[0]) == std::vector<int>{3});
+  }
+  SECTION("an unremovable neighbour is avoided: the parent asks again around it") {
+    ScriptedPlanner planner;
+    planner.blocked(0, 1, {2});    // O2: no arm can take it
+    planner.otherwise(0, 1, {3});  // around it, through O3
+    planner.free(0, 3);
+    const TaskPlan plan = planTasks(query({1}), planner, 2, Termination());
+    REQUIRE(plan.solved());
+    CHECK(node(plan, 1).state[0] == ArmState::kBlocked);
+    CHECK(names(node(plan, 1).obstacles[0]) == std::vector<int>{3});
+    for (const TaskArc& arc : plan.graph.arcs()) CHECK(plan.graph.nodes()[arc.child].object != 1);  // O2's arc dropped
   }
   SECTION("an unreachable obstacle takes its parent's branch with it") {
     ScriptedPlanner planner;

@@ -18,7 +18,7 @@
 namespace reachgraph::detail {
 
 /// A memoised contact as one query sees it: only objects still present, the
-/// target never an obstacle, touching the target (with the arm, or with the
+/// target never an obstacle, a forbidden object a wall, touching the target (with the arm, or with the
 /// hand where the hand may not touch it) disqualifies.
 inline std::optional<ObjectSet> labelFor(const Contact& contact, const RobotCheckOptions& query, bool hand_may_touch) {
   const int target = query.grasp_object;
@@ -28,6 +28,9 @@ inline std::optional<ObjectSet> labelFor(const Contact& contact, const RobotChec
   label |= contact.by_hand;
   if (query.present) label &= *query.present;
   label.erase(target);
+  // An object the question may not pass through walls the way like fixed
+  // geometry: the memo's contact is shared with questions that may.
+  if (query.forbidden && label.intersects(*query.forbidden)) return std::nullopt;
   return label;
 }
 
@@ -369,8 +372,9 @@ class SearchGraph {
     } else if (auto approach = approaches_.find(id); approach != approaches_.end()) {
       label = approachLabel(id, from, to);
       if (label.valid) {
-        if (auto lifted = approach->second.lift.label()) {
-          if (query_.present) *lifted &= *query_.present;
+        auto lifted = approach->second.lift.label();
+        if (lifted && query_.present) *lifted &= *query_.present;
+        if (lifted && !(query_.forbidden && lifted->intersects(*query_.forbidden))) {
           label.obstacles |= *lifted;
         } else {
           label.valid = false;

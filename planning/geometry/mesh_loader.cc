@@ -112,7 +112,8 @@ bool readReply(int fd, std::chrono::steady_clock::time_point deadline, std::size
     pollfd ready{fd, POLLIN, 0};
     const int polled = poll(&ready, 1, static_cast<int>(left));
     if (polled < 0 && errno == EINTR) continue;
-    if (polled <= 0) return polled == 0 ? false : true;
+    if (polled == 0) return false;  // the deadline
+    if (polled < 0) return true;    // nothing more can be read: what came is judged
     const ssize_t n = read(fd, buffer, sizeof buffer);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) return true;

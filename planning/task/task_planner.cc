@@ -86,9 +86,7 @@ void propagateUnreachable(TaskGraph* graph, int node) {
     if (parent.state[arc.robot] == ArmState::kUnreachable) continue;
     parent.state[arc.robot] = ArmState::kUnreachable;
     parent.reason[arc.robot] = UnreachableReason::kChildUnreachable;
-    const bool all = std::all_of(parent.state.begin(), parent.state.end(),
-                                 [](ArmState s) { return s == ArmState::kUnreachable; });
-    if (all) propagateUnreachable(graph, arc.parent);
+    if (nullForEveryArm(parent)) propagateUnreachable(graph, arc.parent);
   }
 }
 
@@ -118,6 +116,14 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
       if (n.target || nullForEveryArm(n) || graph.isAncestor(static_cast<int>(i), node)) out.insert(n.object);
     }
     return out;
+  };
+  // A loop: an obstacle that is this node or above it on the branch.
+  auto loopsBack = [&](const ObjectSet& obstacles, int node) {
+    for (int object : obstacles.elements()) {
+      const int existing = graph.nodeOf(object);
+      if (existing >= 0 && graph.isAncestor(existing, node)) return true;
+    }
+    return false;
   };
   auto ask = [&](int node, int r, const ObjectSet* forbidden) {
     MotionRequest request;
@@ -157,14 +163,10 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
       explored.state[r] = ArmState::kFree;
       return false;
     }
-    // A loop: an obstacle that is this node or above it on the branch.
-    for (int object : so) {
-      const int existing = graph.nodeOf(object);
-      if (existing >= 0 && graph.isAncestor(existing, node)) {
-        explored.state[r] = ArmState::kUnreachable;
-        explored.reason[r] = UnreachableReason::kLoop;
-        return true;
-      }
+    if (loopsBack(result.obstacles, node)) {
+      explored.state[r] = ArmState::kUnreachable;
+      explored.reason[r] = UnreachableReason::kLoop;
+      return true;
     }
     explored.state[r] = ArmState::kBlocked;
     explored.obstacles[r] = so;
@@ -189,35 +191,27 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
   // Null only when no way avoids them. Returns true when the arm ended Null
   // through a loop or a dead end.
   auto explore = [&](int node, int r) {
-    MotionResult result = ask(node, r, nullptr);
-    auto hitsDeadEnd = [&](const MotionResult& found, const ObjectSet& dead) {
-      return found.status == MotionStatus::kFound && found.obstacles.intersects(dead);
+    const MotionResult first = ask(node, r, nullptr);
+    auto throughDeadEnd = [&](const MotionResult& way) {
+      return way.status == MotionStatus::kFound && way.obstacles.intersects(deadEnds(node));
     };
-    bool dead_end = false;
-    ObjectSet forbidden;
-    const MotionResult first = result;
-    if (result.status == MotionStatus::kFound && query.alternatives) {
-      for (int attempt = 0; attempt < kMaxAlternatives; ++attempt) {
-        const ObjectSet dead = deadEnds(node);
-        if (!hitsDeadEnd(result, dead)) break;
-        dead_end = true;
-        forbidden |= dead;
-        result = ask(node, r, &forbidden);
-      }
+    if (!query.alternatives || !throughDeadEnd(first)) {
+      return adoptWay(node, r, first, false, ObjectSet(), UnreachableReason::kLoop);
+    }
+    ObjectSet forbidden = deadEnds(node);
+    MotionResult result = ask(node, r, &forbidden);
+    for (int attempt = 1; attempt < kMaxAlternatives && throughDeadEnd(result); ++attempt) {
+      forbidden |= deadEnds(node);
+      result = ask(node, r, &forbidden);
     }
     const bool avoided = result.status == MotionStatus::kFound && !result.obstacles.intersects(forbidden);
-    if (dead_end && !avoided) {
-      // No way around. A first way blocked by a target or by an object no
-      // arm can take away stays in the graph, as the paper draws it (the
-      // search cannot choose it); only a loop makes the arm Null.
-      bool loop = false;
-      for (int object : first.obstacles.elements()) {
-        const int existing = graph.nodeOf(object);
-        if (existing >= 0 && graph.isAncestor(existing, node)) loop = true;
-      }
-      if (!loop) return adoptWay(node, r, first, false, ObjectSet(), UnreachableReason::kLoop);
+    // No way around. A first way blocked by a target or by an object no arm
+    // can take away stays in the graph, as the paper draws it (the search
+    // cannot choose it); only a loop makes the arm Null.
+    if (!avoided && !loopsBack(first.obstacles, node)) {
+      return adoptWay(node, r, first, false, ObjectSet(), UnreachableReason::kLoop);
     }
-    return adoptWay(node, r, result, dead_end, forbidden, UnreachableReason::kLoop);
+    return adoptWay(node, r, result, true, forbidden, UnreachableReason::kLoop);
   };
   // Forgets arm r's way to `node`: its arcs, and the node as a parent of
   // children no other arc of it reaches.

@@ -18,7 +18,7 @@ packages=(
 # `--sanitizers`: also clang with its sanitizer and libFuzzer runtimes, for
 # scripts/sanitize.sh (the fuzzers and the suite under ASan and UBSan).
 if [ "${1:-}" = "--sanitizers" ]; then
-  packages+=(clang-16 libclang-rt-16-dev)
+  packages+=(clang-16 libclang-rt-16-dev llvm-16)  # llvm-16: the symbolizer for reports
 fi
 
 # Node.js runs the schema tests (ajv from npm); any node will do, so Debian's

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The hostile-input half of CI: builds reachgraph with clang under
 # AddressSanitizer and UndefinedBehaviorSanitizer into build-sanitize/, runs
-# the whole CTest suite there, then each libFuzzer target of fuzz/ for
+# the Catch2 suite there, then each libFuzzer target of fuzz/ for
 # FUZZ_SECONDS (default 45) from the committed seeds. Any sanitizer report,
 # crash, uncaught exception, input slower than 20 s or test failure fails
 # the run; a fuzzer's failing input is kept in build-sanitize/findings/ and
@@ -22,8 +22,18 @@ cmake --build "$build_dir" -j"$(nproc)"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0}
-echo "sanitize: the suite under ASan+UBSan"
-ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" --timeout 900
+# Reports with file and line: llvm-16's symbolizer, else any on the PATH.
+for symbolizer in /usr/lib/llvm-16/bin/llvm-symbolizer "$(command -v llvm-symbolizer || true)"; do
+  if [ -x "$symbolizer" ]; then
+    export ASAN_SYMBOLIZER_PATH=$symbolizer
+    break
+  fi
+done
+# The Catch2 suite. The CLI, curl smoke and schema scripts plan whole
+# examples against the request's time limit, which a program 5-10x slower
+# under the sanitizers runs out of; they run in the plain build.
+echo "sanitize: the Catch2 suite under ASan+UBSan"
+ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" --timeout 900 -E '^(cli|smoke|schema):'
 
 findings="$build_dir/findings"
 mkdir -p "$findings"

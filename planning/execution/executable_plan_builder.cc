@@ -120,7 +120,7 @@ class Builder {
       free.present = &around;
       free.held = std::move(held);
       free.seed = motion_seed;
-      free.seconds_per_goal = options_.free_motion_seconds;
+      free.checks_per_goal = options_.free_motion_checks;
       return planFreeMotion(world_, model, free, termination_, &out_->stats.checks);
     };
     if (action.grasp_target) {

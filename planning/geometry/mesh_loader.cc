@@ -25,6 +25,10 @@
 #endif
 #endif
 
+#ifdef REACHGRAPH_ASAN
+extern "C" void __sanitizer_set_death_callback(void (*callback)(void));
+#endif
+
 namespace reachgraph {
 
 namespace {
@@ -76,6 +80,12 @@ std::size_t mappedBytes() {
   }
 #else
   (void)address_space;
+  // The importer crashing is an outcome the parent reports, as it is
+  // without ASan: the child dies by its signal, and a report from ASan's
+  // interceptors ends the child alone (not a fuzzer's run, through the
+  // death callback it inherited).
+  for (const int fatal : {SIGSEGV, SIGBUS, SIGFPE, SIGILL}) signal(fatal, SIG_DFL);
+  __sanitizer_set_death_callback(+[] { _exit(70); });
 #endif
   ReplyHeader header;
   std::string message;

@@ -34,7 +34,7 @@ std::optional<FreeMotion> planFreeMotion(const CollisionWorld& world, const Robo
     std::vector<Eigen::VectorXd> path = {request.start, goal};
     if (!clearPath(path)) {
       if (!bridge) bridge.emplace(model.chain, clear, request.seed);
-      auto connected = bridge->connect(request.start, goal, request.seconds_per_goal, termination);
+      auto connected = bridge->connect(request.start, goal, request.checks_per_goal, termination);
       if (!connected) continue;
       path = *connected;
       *checks += shortcutPath(world, request.robot, options, nothing, &path);

@@ -67,7 +67,7 @@ namespace {
 constexpr int kBridgedGoals = 6;          // goals nearest the start that get a bridge
 constexpr int kLooseBound = 2;           // objects a goal's swept last edge adds beyond its bound
 constexpr int kVerifyAttempts = 20;       // searches again after the dense check changed a label
-constexpr double kBridgeSeconds = 0.05;   // per bridge
+constexpr long kBridgeChecks = 4000;      // validity checks per bridge (about 0.05 s)
 
 // Adds RRT-Connect paths (clear of fixed geometry, never touching the
 // target) from the start to the goals nearest it as chains of local
@@ -88,7 +88,7 @@ void bridgeToGoals(SearchGraph& graph, int start, const std::vector<int>& anchor
     return (goals[a] - request.start).norm() < (goals[b] - request.start).norm();
   });
   for (std::size_t k = 0; k < order.size() && k < static_cast<std::size_t>(kBridgedGoals); ++k) {
-    const auto path = bridge.connect(request.start, goals[order[k]], kBridgeSeconds, termination);
+    const auto path = bridge.connect(request.start, goals[order[k]], kBridgeChecks, termination);
     if (!path) continue;
     int previous = start;
     for (std::size_t i = 1; i + 1 < path->size(); ++i) {

@@ -1,7 +1,5 @@
 #include "planning/motion/rrt_connect_bridge.h"
 
-#include <chrono>
-
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -68,20 +66,21 @@ RrtConnectBridge::RrtConnectBridge(const KinematicChain& chain, Validity valid, 
 RrtConnectBridge::~RrtConnectBridge() = default;
 
 std::optional<std::vector<Eigen::VectorXd>> RrtConnectBridge::connect(const Eigen::VectorXd& start,
-                                                                      const Eigen::VectorXd& goal, double seconds,
+                                                                      const Eigen::VectorXd& goal, long max_checks,
                                                                       const Termination& termination) {
   auto pdef = std::make_shared<ob::ProblemDefinition>(impl_->si);
   ob::ScopedState<> from(impl_->space), to(impl_->space);
   for (int i = 0; i < impl_->dof; ++i) from[i] = start[i], to[i] = goal[i];
+  // OMPL waits (sleeping, checking nothing) for a valid goal to appear:
+  // with a budget of checks that wait would last until `termination`.
+  if (!impl_->si->isValid(from.get()) || !impl_->si->isValid(to.get())) return std::nullopt;
   pdef->setStartAndGoalStates(from, to);
   og::RRTConnect planner(impl_->si);
   planner.setProblemDefinition(pdef);
   planner.setup();
-  const auto started = std::chrono::steady_clock::now();
-  const ob::PlannerTerminationCondition ptc([&] {
-    return termination.shouldStop() ||
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > seconds;
-  });
+  const long checks_before = checks_;
+  const ob::PlannerTerminationCondition ptc(
+      [&] { return checks_ - checks_before > max_checks || termination.shouldStop(); });
   const ob::PlannerStatus status = planner.solve(ptc);
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) return std::nullopt;
   const auto& geometric = *pdef->getSolutionPath()->as<og::PathGeometric>();

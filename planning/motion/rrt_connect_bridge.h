@@ -26,10 +26,12 @@ class RrtConnectBridge {
   ~RrtConnectBridge();
 
   /// Waypoints from `start` to `goal`, both included, or nullopt when no exact
-  /// solution came within `seconds` (or before `termination`). An approximate
-  /// OMPL solution is never returned.
+  /// solution came within `max_checks` validity checks (or before
+  /// `termination`). A budget of checks, not seconds: the same request
+  /// gets the same answer on a loaded machine or under a sanitizer. An
+  /// approximate OMPL solution is never returned.
   std::optional<std::vector<Eigen::VectorXd>> connect(const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
-                                                      double seconds, const Termination& termination);
+                                                      long max_checks, const Termination& termination);
 
   /// States checked so far.
   long checks() const { return checks_; }

@@ -17,9 +17,10 @@ namespace {
 
 using detail::secondsSince;
 
-// Bounds one goal's RRT-Connect solve: the paper ran each to completion;
-// a goal that does not connect within this is skipped.
-constexpr double kPerGoalSeconds = 0.1;
+// Bounds one goal's RRT-Connect solve, in validity checks (about 0.1 s
+// here): the paper ran each to completion; a goal that does not connect
+// within this is skipped.
+constexpr long kPerGoalChecks = 6000;
 
 // One goal per grasp, its IK solution nearest the start (the paper's "a path
 // for each goal configuration", one per grasp): every solution of every
@@ -96,7 +97,7 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
       stopped = true;
       break;
     }
-    const auto connected = bridge.connect(request.start, goal.q_pre, kPerGoalSeconds, termination);
+    const auto connected = bridge.connect(request.start, goal.q_pre, kPerGoalChecks, termination);
     ++result.stats.paths;
     if (!connected) continue;
     std::vector<Eigen::VectorXd> path = *connected;

@@ -174,7 +174,14 @@ RobotModel loadRobotModel(const RobotDescription& description) {
 
   // The links from the tip up to the base; the tip must hang below the base.
   std::vector<urdf::LinkConstSharedPtr> path;  // base first after reversal
+  std::set<const urdf::Link*> visited;
   for (urdf::LinkConstSharedPtr link = tip; link; link = link->getParent()) {
+    // urdfdom lets a joint make a link its own ancestor: the walk up would
+    // never end, and grow without bound.
+    if (!visited.insert(link.get()).second) {
+      throw RobotModelError("urdf", "the links above '" + description.tip_link + "' form a cycle at link '" +
+                                        link->name + "'");
+    }
     path.push_back(link);
     if (link == base) break;
   }
@@ -230,9 +237,15 @@ RobotModel loadRobotModel(const RobotDescription& description) {
                                           ": the chain from '" + description.base_link + "' to '" +
                                           description.tip_link + "' must be serial");
       }
+      const urdf::LinkConstSharedPtr child_link = model->getLink(child);
+      if (!child_link) throw RobotModelError("urdf", "joint " + child_joint->name + " names no link '" + child + "'");
+      if (link_frames.count(child)) {
+        throw RobotModelError("urdf", "link '" + child + "' is reached twice below '" + description.base_link +
+                                          "': the links form a cycle");
+      }
       const auto [frame, X_FL] = link_frames.at(link->name);
       link_frames[child] = {frame, X_FL * toPose(child_joint->parent_to_joint_origin_transform)};
-      pending.push_back(model->getLink(child));
+      pending.push_back(child_link);
     }
   }
 

@@ -143,6 +143,31 @@ TEST_CASE("a bad robot description says what is wrong") {
     CHECK(fieldOfError(description, &message) == "tip_link");
     CHECK_THAT(message, Catch::Contains("not below"));
   }
+  SECTION("links that form a cycle above the tip (found by fuzzing: the walk up grew without end)") {
+    RobotDescription description = ur5Description();
+    description.urdf =
+        "<robot name=\"loop\"><link name=\"base_link\"/><link name=\"a\"/><link name=\"b\"/>"
+        "<joint name=\"ab\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
+        "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>"
+        "<joint name=\"ba\" type=\"revolute\"><parent link=\"b\"/><child link=\"a\"/>"
+        "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>";
+    description.tip_link = "b";
+    const std::string field = fieldOfError(description, &message);
+    // urdfdom may refuse it itself (no single root); either way a named error.
+    CHECK((field == "urdf" || field == "tip_link"));
+    CHECK_FALSE(message.empty());
+  }
+  SECTION("fixed links below the chain that form a cycle") {
+    RobotDescription description = ur5Description();
+    description.urdf = insertBeforeRobotEnd(
+        description.urdf,
+        "<link name=\"c1\"/><link name=\"c2\"/>"
+        "<joint name=\"fc1\" type=\"fixed\"><parent link=\"forearm_link\"/><child link=\"c1\"/></joint>"
+        "<joint name=\"c1c2\" type=\"fixed\"><parent link=\"c1\"/><child link=\"c2\"/></joint>"
+        "<joint name=\"c2c1\" type=\"fixed\"><parent link=\"c2\"/><child link=\"c1\"/></joint>");
+    CHECK(fieldOfError(description, &message) == "urdf");
+    CHECK_FALSE(message.empty());
+  }
   SECTION("a branch that moves") {
     RobotDescription description = ur5Description();
     description.urdf = insertBeforeRobotEnd(

@@ -40,11 +40,25 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
   for (const TargetOutcome& target : result.tasks.targets)
     if (!target.solved) unsolved.push_back({{"object", id(target.object)}, {"reason", target.reason}});
   const ExecutionOutcome& execution = result.execution;
-  if (result.tasks.solved() && !execution.executable) {
-    // Every target was reached in the graph, but some action cannot run.
+  const bool attempted = !result.tasks.actions.empty();  // some target was reached in the graph
+  if (attempted && !execution.executable) {
+    // Targets were reached in the graph, but some action cannot run.
     nlohmann::json failed = {{"reason", execution.reason}, {"detail", execution.detail}};
-    failed["object"] = execution.failed_object >= 0 ? id(execution.failed_object) : id(result.tasks.targets[0].object);
+    failed["object"] = execution.failed_object >= 0 ? id(execution.failed_object) : id(result.tasks.actions.back().object);
     unsolved.push_back(std::move(failed));
+  } else if (result.checked && !result.check.ok()) {
+    // Built, but the plan checker found it would not run clean: nothing goes out.
+    const PlanViolation& first = result.check.violations.front();
+    std::string object = first.objects.empty() ? id(result.tasks.actions.back().object) : first.objects.front();
+    if (first.step >= 1 && static_cast<std::size_t>(first.step) <= execution.plan.steps.size()) {
+      const int robot = first.robot.empty() ? -1 : cell.robotIndex(first.robot);
+      const auto& arm = robot >= 0 ? execution.plan.steps[first.step - 1].arms[robot] : std::nullopt;
+      if (arm) object = id(arm->object);
+    }
+    unsolved.push_back({{"object", object},
+                        {"reason", "check_failed"},
+                        {"detail", "step " + std::to_string(first.step) + (first.robot.empty() ? "" : " " + first.robot) +
+                                       ": " + first.kind + ": " + first.message}});
   }
 
   nlohmann::json nodes = nlohmann::json::array();
@@ -72,7 +86,9 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
   }
 
   nlohmann::json sequence = nlohmann::json::array();
-  const std::vector<PlanStep>& steps = execution.plan.steps;
+  // Only a plan the checker passed is given to a cell to run.
+  static const std::vector<PlanStep> kNoSteps;
+  const std::vector<PlanStep>& steps = result.executable() ? execution.plan.steps : kNoSteps;
   for (std::size_t s = 0; s < steps.size(); ++s) {
     nlohmann::json step = {{"step", s + 1}, {"duration_s", numberJson(steps[s].duration_s)}};
     if (steps[s].split) step["split"] = true;
@@ -99,7 +115,14 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
                           {"alternative_queries", result.tasks.alternative_queries},
                           {"total_time_s", numberJson(result.total_time_s)},
                           {"planner", result.planner}};
-  if (result.tasks.solved()) {
+  stats["rounds"] = result.rounds;
+  stats["memo_hits"] = result.memo_hits;
+  if (result.checked) {
+    stats["check"] = {{"time_s", numberJson(result.check_time_s)},
+                      {"violations", result.check.violations.size()},
+                      {"collision_checks", result.check.collision_checks}};
+  }
+  if (attempted) {
     stats["scheduler"] = result.sequence.scheduler;
     stats["scheduler_optimal"] = result.sequence.optimal;
     stats["execution"] = {{"segments_s", numberJson(execution.stats.segments_s)},
@@ -108,7 +131,7 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
                           {"split_steps", execution.stats.split_steps},
                           {"collision_checks", execution.stats.checks}};
   }
-  if (result.solved()) stats["sequence_duration_s"] = numberJson(result.sequenceDuration());
+  if (result.executable()) stats["sequence_duration_s"] = numberJson(result.sequenceDuration());
   return {{"solved", result.solved()},
           {"unsolved", std::move(unsolved)},
           {"graph", {{"nodes", std::move(nodes)}, {"arcs", std::move(arcs)}}},

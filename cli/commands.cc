@@ -4,6 +4,7 @@
 #include <iostream>
 #include <iterator>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -109,17 +110,31 @@ int runVerify(const std::string& request_path, const std::string& result_path, s
   const auto read = readRequest("verify", request_path, out, err);
   if (!read) return kExitBadRequest;
   ExecutablePlan plan;
+  PlanCheckOptions options;
   try {
     nlohmann::json result = api::parseStrictJson(readInput(result_path));
     // A job document from the service holds its result.
     if (result.is_object() && !result.contains("sequence") && result.contains("result")) result = result["result"];
     plan = api::readExecutablePlan(result, read->request);
+    // A partial plan answers for the targets it does not list as unsolved.
+    std::set<std::string> unsolved;
+    if (result.is_object() && result.contains("unsolved") && result["unsolved"].is_array())
+      for (const auto& entry : result["unsolved"])
+        if (entry.is_object() && entry.contains("object") && entry["object"].is_string())
+          unsolved.insert(entry["object"].get<std::string>());
+    for (const Target& target : read->request.targets)
+      if (!unsolved.count(target.object)) options.held_targets.push_back(target.object);
+    if (options.held_targets.empty()) {
+      err << "reachgraph verify: " << result_path << ": the result reaches no target\n";
+      out << "FAILED: no target reached\n";
+      return kExitViolations;
+    }
   } catch (const api::RequestError& error) {
     out << api::jsonText(api::problemJson(error), 2) << "\n";
     err << "reachgraph verify: " << result_path << ": " << error.what() << "\n";
     return kExitBadRequest;
   }
-  const PlanCheckReport report = checkPlan(read->request, plan);
+  const PlanCheckReport report = checkPlan(read->request, plan, options);
   for (const PlanViolation& v : report.violations) {
     out << (v.step > 0 ? "step " + std::to_string(v.step) : std::string("plan")) << (v.robot.empty() ? "" : " " + v.robot)
         << " t=" << v.t << " s";

@@ -29,6 +29,7 @@ add_library(reachgraph_planning
   motion/rrt_connect_planner.cc
   motion/min_removal_planner.cc
   motion/motion_planner.cc
+  motion/memoized_planner.cc
   motion/free_motion.cc
   task/task_graph.cc
   task/task_planner.cc

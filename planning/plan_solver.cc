@@ -1,13 +1,104 @@
 #include "planning/plan_solver.h"
 
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 
 #include "planning/collision/collision_world.h"
+#include "planning/detail/seconds_since.h"
+#include "planning/motion/memoized_planner.h"
 #include "planning/motion/motion_planner.h"
 #include "planning/scene/grasps.h"
 
 namespace reachgraph {
+
+namespace {
+
+using detail::secondsSince;
+
+// Rounds of the checker's findings fed back to the task graph.
+constexpr int kCheckRounds = 3;
+
+bool sameSchedule(const TaskSequence& a, const TaskSequence& b) {
+  if (a.steps.size() != b.steps.size()) return false;
+  for (std::size_t s = 0; s < a.steps.size(); ++s)
+    if (a.steps[s].action != b.steps[s].action) return false;
+  return true;
+}
+
+// The schedule and the executable plan of the task plan's actions (the
+// reached targets').
+void makeExecutable(const PlanRequest& request, const CollisionWorld& world, const Termination& termination,
+                    int robots, PlanResult* result) {
+  result->sequence = TaskSequence{};
+  result->execution = ExecutionOutcome{};
+  if (result->tasks.actions.empty()) return;
+  DistributionOptions as_scheduled;
+  as_scheduled.compact = false;
+  TaskSequence plain = distributeTasks(result->tasks, robots, as_scheduled);
+  result->sequence = compactSequence(result->tasks, plain);
+  if (!result->sequence.complete) {
+    result->execution.reason = "no_free_arm";
+    std::vector<char> scheduled(result->tasks.actions.size(), 0);
+    for (const TaskStep& step : result->sequence.steps)
+      for (int a : step.action)
+        if (a >= 0) scheduled[a] = 1;
+    for (std::size_t a = 0; a < scheduled.size(); ++a) {
+      if (scheduled[a] || !result->tasks.actions[a].grasp_target) continue;
+      result->execution.failed_object = result->tasks.actions[a].object;
+      result->execution.detail = "each arm holds one target, and the arm that can reach " +
+                                 request.objects[result->tasks.actions[a].object].id + " holds another";
+      break;
+    }
+    return;
+  }
+  result->execution = buildExecutablePlan(request, world, result->tasks, result->sequence, termination);
+  if (!result->execution.executable && result->execution.reason != "time_limit" &&
+      !sameSchedule(plain, result->sequence)) {
+    // Compacting moved an action beside the other arm's: with objects
+    // still on the table that the schedule had removed first, or a target
+    // held in the way. Try the schedule as the scheduler made it.
+    ExecutionOutcome second = buildExecutablePlan(request, world, result->tasks, plain, termination);
+    if (second.executable) {
+      result->sequence = std::move(plain);
+      result->execution = std::move(second);
+    }
+  }
+}
+
+// The action of `violation`'s step and arm: (object, robot), or nullopt.
+std::optional<std::pair<int, int>> actionOf(const PlanViolation& violation, const PlanResult& result,
+                                            const Cell& cell) {
+  if (violation.step < 1 || violation.robot.empty()) return std::nullopt;
+  const std::vector<PlanStep>& steps = result.execution.plan.steps;
+  if (static_cast<std::size_t>(violation.step) > steps.size()) return std::nullopt;
+  const int robot = cell.robotIndex(violation.robot);
+  if (robot < 0) return std::nullopt;
+  const auto& action = steps[violation.step - 1].arms[robot];
+  if (!action) return std::nullopt;
+  return std::make_pair(action->object, robot);
+}
+
+// Feeds what the checker saw an action touch back as obstacles of that
+// action's motion. Returns false when there is nothing new to learn.
+bool learnContacts(const PlanRequest& request, const PlanResult& result, TaskQuery* query) {
+  bool learned = false;
+  for (const PlanViolation& violation : result.check.violations) {
+    if (violation.kind != "object" && violation.kind != "grasped_object") continue;
+    const auto action = actionOf(violation, result, *request.cell);
+    if (!action) continue;
+    ObjectSet& known = query->known_contacts[*action];
+    for (const std::string& id : violation.objects) {
+      const int object = request.objectIndex(id);
+      if (object < 0 || object == action->first || known.contains(object)) continue;
+      known.insert(object);
+      learned = true;
+    }
+  }
+  return learned;
+}
+
+}  // namespace
 
 PlanResult solvePlan(const PlanRequest& request, const Termination& termination) {
   const auto started = std::chrono::steady_clock::now();
@@ -18,6 +109,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
   world_options.park_other_robots = true;
   const CollisionWorld world(cell, request.objects, world_options);
   auto planner = makeMotionPlanner(request.options.planner, cell, world);
+  MemoizedPlanner memo(*planner);
 
   TaskQuery query;
   for (const RobotModel& robot : cell.robots) query.starts.push_back(robot.home);
@@ -36,48 +128,47 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
   PlanResult result;
   result.planner = planner->name();
   const int robots = static_cast<int>(cell.robots.size());
-  result.tasks = planTasks(query, *planner, robots, termination);
-  for (const TargetOutcome& target : result.tasks.targets)
-    if (!target.solved && target.reason == "time_limit") result.timed_out = true;
-  if (result.tasks.solved()) {
-    DistributionOptions as_scheduled;
-    as_scheduled.compact = false;
-    TaskSequence plain = distributeTasks(result.tasks, robots, as_scheduled);
-    result.sequence = compactSequence(result.tasks, plain);
-    if (result.sequence.complete) {
-      result.execution = buildExecutablePlan(request, world, result.tasks, result.sequence, termination);
-      auto same = [](const TaskSequence& a, const TaskSequence& b) {
-        if (a.steps.size() != b.steps.size()) return false;
-        for (std::size_t s = 0; s < a.steps.size(); ++s)
-          if (a.steps[s].action != b.steps[s].action) return false;
-        return true;
-      };
-      if (!result.execution.executable && result.execution.reason != "time_limit" && !same(plain, result.sequence)) {
-        // Compacting moved an action beside the other arm's: with objects
-        // still on the table that the schedule had removed first, or a
-        // target held in the way. Try the schedule as the scheduler made it.
-        ExecutionOutcome second = buildExecutablePlan(request, world, result.tasks, plain, termination);
-        if (second.executable) {
-          result.sequence = std::move(plain);
-          result.execution = std::move(second);
-        }
-      }
-    } else {
-      result.execution.reason = "no_free_arm";
-      std::vector<char> scheduled(result.tasks.actions.size(), 0);
-      for (const TaskStep& step : result.sequence.steps)
-        for (int a : step.action)
-          if (a >= 0) scheduled[a] = 1;
-      for (std::size_t a = 0; a < scheduled.size(); ++a) {
-        if (scheduled[a] || !result.tasks.actions[a].grasp_target) continue;
-        result.execution.failed_object = result.tasks.actions[a].object;
-        result.execution.detail = "each arm holds one target, and the arm that can reach " +
-                                  request.objects[result.tasks.actions[a].object].id + " holds another";
-        break;
-      }
+  double check_time_s = 0.0;
+  // What every round's task graph cost: the last one's graph, all rounds' work.
+  std::vector<int> paths(robots, 0);
+  std::vector<double> planning_time_s(robots, 0.0);
+  long collision_checks = 0;
+  int alternative_queries = 0;
+  for (int round = 1;; ++round) {
+    result.tasks = planTasks(query, memo, robots, termination);
+    for (int r = 0; r < robots; ++r) {
+      paths[r] += result.tasks.paths[r];
+      planning_time_s[r] += result.tasks.planning_time_s[r];
     }
+    collision_checks += result.tasks.collision_checks;
+    alternative_queries += result.tasks.alternative_queries;
+    result.rounds = round;
+    result.timed_out = false;
+    for (const TargetOutcome& target : result.tasks.targets)
+      if (!target.solved && target.reason == "time_limit") result.timed_out = true;
+    makeExecutable(request, world, termination, robots, &result);
     if (result.execution.reason == "time_limit") result.timed_out = true;
+    result.checked = false;
+    result.check = PlanCheckReport{};
+    if (!result.execution.executable || result.execution.plan.steps.empty()) break;
+    // The checker shares only the collision world and the kinematics with
+    // the planners: what their sampling stepped over, it sees.
+    PlanCheckOptions check_options;
+    for (const TargetOutcome& target : result.tasks.targets)
+      if (target.solved) check_options.held_targets.push_back(request.objects[target.object].id);
+    const auto check_started = std::chrono::steady_clock::now();
+    result.check = checkPlan(request, result.execution.plan, check_options);
+    check_time_s += secondsSince(check_started);
+    result.checked = true;
+    if (result.check.ok() || round > kCheckRounds || termination.shouldStop()) break;
+    if (!learnContacts(request, result, &query)) break;
   }
+  result.tasks.paths = paths;
+  result.tasks.planning_time_s = planning_time_s;
+  result.tasks.collision_checks = collision_checks;
+  result.tasks.alternative_queries = alternative_queries;
+  result.check_time_s = check_time_s;
+  result.memo_hits = memo.hits();
   result.total_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }

@@ -48,6 +48,7 @@ struct MotionStats {
   int searches = 0;             ///< min_removal: graph searches (one more per path whose labels changed)
   int repaired_searches = 0;    ///< min_removal: of those, the ones that repaired the last instead of starting over
   double time_s = 0.0;
+  bool from_memory = false;     ///< answered by MemoizedPlanner: nothing spent
 };
 
 struct MotionResult {

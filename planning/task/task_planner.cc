@@ -23,16 +23,22 @@ bool nullForEveryArm(const TaskNode& node) {
 // actions, and the chosen arm per node.
 class Backtracking {
  public:
-  Backtracking(const TaskGraph& graph, const std::vector<int>& allowed_robot)
-      : graph_(graph), allowed_robot_(allowed_robot) {}
+  /// `done`: the nodes already in the solution of an earlier target, with
+  /// their arms; they cost nothing more.
+  Backtracking(const TaskGraph& graph, const std::vector<int>& allowed_robot, const std::map<int, int>& done)
+      : graph_(graph), allowed_robot_(allowed_robot), done_(done) {}
 
-  int cost(int node, std::vector<char>* on_branch) {
+  /// `excluded`: an arm that may not take `node` (a target in the way of
+  /// that arm's path: the arm that holds it can do nothing after).
+  int cost(int node, std::vector<char>* on_branch, int excluded = -1) {
     if ((*on_branch)[node]) return kUnsolvable;
+    if (const auto done = done_.find(node); done != done_.end()) return done->second == excluded ? kUnsolvable : 0;
     const TaskNode& n = graph_.nodes()[node];
     (*on_branch)[node] = 1;
     int best = kUnsolvable;
     for (int r = 0; r < graph_.robotCount(); ++r) {
       if (allowed_robot_[node] >= 0 && allowed_robot_[node] != r) continue;
+      if (r == excluded) continue;
       int total = kUnsolvable;
       if (n.state[r] == ArmState::kFree) {
         total = 1;
@@ -40,9 +46,11 @@ class Backtracking {
         total = 1;
         for (int object : n.obstacles[r]) {
           const int child = graph_.nodeOf(object);
-          // A target in the way cannot be thrown out: it must end in a hand.
-          const int child_cost =
-              child < 0 || graph_.nodes()[child].target ? kUnsolvable : cost(child, on_branch);
+          // A target in the way cannot be thrown out, but taken first by
+          // the other arm: its own grasp (and what that needs) clears the way.
+          const int child_cost = child < 0                       ? kUnsolvable
+                                 : graph_.nodes()[child].target ? cost(child, on_branch, r)
+                                                                 : cost(child, on_branch);
           if (child_cost >= kUnsolvable) {
             total = kUnsolvable;
             break;
@@ -61,7 +69,7 @@ class Backtracking {
 
   // The actions of the solution below `node`, children first.
   void collect(int node, std::set<int>* seen, std::vector<std::pair<int, int>>* out) {
-    if (seen->count(node)) return;
+    if (seen->count(node) || done_.count(node)) return;
     seen->insert(node);
     const int r = choice_.at(node);
     const TaskNode& n = graph_.nodes()[node];
@@ -74,6 +82,7 @@ class Backtracking {
  private:
   const TaskGraph& graph_;
   const std::vector<int>& allowed_robot_;
+  const std::map<int, int>& done_;
   std::map<int, int> choice_;
 };
 
@@ -106,15 +115,18 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
   }
 
   // Objects that can be in no solution of `node`: the node and every node
-  // above it (a loop), every target (each must end in a hand), and every
-  // object that no arm can take away.
-  auto deadEnds = [&](int node) {
+  // above it (a loop) and every object that no arm can take away; with
+  // `with_targets`, also every other target, which cannot be thrown out
+  // (only taken first, which costs the order of the targets and an arm).
+  auto deadEnds = [&](int node, bool with_targets) {
     ObjectSet out;
-    for (int object : query.target_objects) out.insert(object);
     for (std::size_t i = 0; i < graph.nodes().size(); ++i) {
       const TaskNode& n = graph.nodes()[i];
-      if (n.target || nullForEveryArm(n) || graph.isAncestor(static_cast<int>(i), node)) out.insert(n.object);
+      if ((with_targets && n.target) || nullForEveryArm(n) || graph.isAncestor(static_cast<int>(i), node))
+        out.insert(n.object);
     }
+    if (with_targets)
+      for (int object : query.target_objects) out.insert(object);
     return out;
   };
   // A loop: an obstacle that is this node or above it on the branch.
@@ -134,11 +146,42 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
     request.forbidden = forbidden;
     request.seed = query.seed;
     MotionResult result = planner.plan(request, termination);
-    plan.paths[r] += std::max(1, result.stats.paths);
+    const auto contacts = query.known_contacts.find({request.object, r});
+    if (contacts != query.known_contacts.end() && result.status == MotionStatus::kFound)
+      result.obstacles |= contacts->second;
+    if (!result.stats.from_memory) plan.paths[r] += std::max(1, result.stats.paths);
     plan.planning_time_s[r] += result.stats.time_s;
     plan.collision_checks += result.stats.validity_checks;
     if (forbidden) ++plan.alternative_queries;
     return result;
+  };
+  // Asks arm r around the dead ends of `node`, then around the hard ones
+  // alone (a way through another target can still be had by taking that
+  // target first), each again while new dead ends appear. Returns the
+  // answer and what it was asked to avoid. `first`: the arm's way asked
+  // without constraints, which serves as the second answer when it avoids
+  // the hard dead ends.
+  auto askAround = [&](int node, int r, const MotionResult* first) {
+    MotionResult result;
+    ObjectSet forbidden;
+    for (const bool with_targets : {true, false}) {
+      forbidden = deadEnds(node, with_targets);
+      if (!with_targets && first && first->status == MotionStatus::kFound &&
+          !first->obstacles.intersects(forbidden)) {
+        result = *first;
+        break;
+      }
+      result = ask(node, r, &forbidden);
+      for (int attempt = 1; attempt < kMaxAlternatives && result.status == MotionStatus::kFound &&
+                            result.obstacles.intersects(deadEnds(node, with_targets));
+           ++attempt) {
+        forbidden |= deadEnds(node, with_targets);
+        result = ask(node, r, &forbidden);
+      }
+      if (result.status == MotionStatus::kFound && !result.obstacles.intersects(forbidden)) break;
+      if (termination.shouldStop()) break;
+    }
+    return std::make_pair(std::move(result), std::move(forbidden));
   };
   // Records arm r's answer for `node` and grows the graph by its obstacles.
   // `dead_end`: the answer to a question around dead ends (`forbidden`),
@@ -192,22 +235,17 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
   // through a loop or a dead end.
   auto explore = [&](int node, int r) {
     const MotionResult first = ask(node, r, nullptr);
-    auto throughDeadEnd = [&](const MotionResult& way) {
-      return way.status == MotionStatus::kFound && way.obstacles.intersects(deadEnds(node));
-    };
-    if (!query.alternatives || !throughDeadEnd(first)) {
+    const bool through_dead_end =
+        first.status == MotionStatus::kFound && first.obstacles.intersects(deadEnds(node, true));
+    if (!query.alternatives || !through_dead_end) {
       return adoptWay(node, r, first, false, ObjectSet(), UnreachableReason::kLoop);
     }
-    ObjectSet forbidden = deadEnds(node);
-    MotionResult result = ask(node, r, &forbidden);
-    for (int attempt = 1; attempt < kMaxAlternatives && throughDeadEnd(result); ++attempt) {
-      forbidden |= deadEnds(node);
-      result = ask(node, r, &forbidden);
-    }
+    auto [result, forbidden] = askAround(node, r, &first);
     const bool avoided = result.status == MotionStatus::kFound && !result.obstacles.intersects(forbidden);
     // No way around. A first way blocked by a target or by an object no arm
     // can take away stays in the graph, as the paper draws it (the search
-    // cannot choose it); only a loop makes the arm Null.
+    // takes the target first, or cannot choose it); only a loop makes the
+    // arm Null.
     if (!avoided && !loopsBack(first.obstacles, node)) {
       return adoptWay(node, r, first, false, ObjectSet(), UnreachableReason::kLoop);
     }
@@ -253,8 +291,7 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
           node.state[r] = ArmState::kUnreachable;
           node.reason[r] = UnreachableReason::kChildUnreachable;
         } else {
-          const ObjectSet forbidden = deadEnds(parent);
-          const MotionResult result = ask(parent, r, &forbidden);
+          const auto [result, forbidden] = askAround(parent, r, nullptr);
           if (adoptWay(parent, r, result, true, forbidden, UnreachableReason::kChildUnreachable)) dead_end = true;
         }
         if (nullForEveryArm(graph.nodes()[parent])) pending.push_back(parent);
@@ -264,7 +301,7 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
   };
 
   std::vector<std::pair<int, int>> solution;  // (node, robot), SA in removal order
-  std::set<int> in_solution;
+  std::map<int, int> in_solution;              // node -> robot, the same
   bool stopped = false;
   for (std::size_t t = 0; t < query.target_objects.size(); ++t) {
     const int target_node = graph.nodeOf(query.target_objects[t]);
@@ -274,14 +311,14 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
     while (true) {
       {
         // Line 15-18: a solution from what the graph holds already?
-        Backtracking search(graph, allowed_robot);
+        Backtracking search(graph, allowed_robot, in_solution);
         std::vector<char> on_branch(graph.nodes().size(), 0);
         if (search.cost(target_node, &on_branch) < kUnsolvable) {
           std::set<int> seen;
           std::vector<std::pair<int, int>> actions;
           search.collect(target_node, &seen, &actions);
           for (const auto& action : actions) {
-            if (in_solution.insert(action.first).second) solution.push_back(action);
+            if (in_solution.insert(action).second) solution.push_back(action);
           }
           outcome.solved = true;
           break;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,6 +43,10 @@ struct TaskQuery {
   /// above it, a target, an object no arm can take away). false: the
   /// paper's Algorithm 1, one way per arm and node, a loop ends it.
   bool alternatives = true;
+  /// Per (object, robot): objects the plan checker saw that arm's action on
+  /// that object touch although its motion did not say so. Added to the
+  /// motion planner's SO, so that the plan removes them first.
+  std::map<std::pair<int, int>, ObjectSet> known_contacts;
 };
 
 struct TaskPlan {

@@ -77,6 +77,8 @@ class Checker {
   void run(const ExecutablePlan& plan) {
     for (std::size_t s = 0; s < plan.steps.size(); ++s) runStep(static_cast<int>(s) + 1, plan.steps[s]);
     for (const Target& target : request_.targets) {
+      const auto& expected = options_.held_targets;
+      if (!expected.empty() && std::find(expected.begin(), expected.end(), target.object) == expected.end()) continue;
       const int object = request_.objectIndex(target.object);
       const ObjectState& state = objects_.at(static_cast<std::size_t>(object));
       if (state.place != Place::kHeld) {

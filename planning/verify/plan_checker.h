@@ -34,6 +34,9 @@ struct PlanCheckOptions {
   /// controller's smoothing horizon (servoj's lookahead), so that finite
   /// differences say what the arm does.
   double max_point_interval = 0.1;
+  /// The targets that must end in a hand; empty: every target of the
+  /// request. A partial plan names the ones it reached.
+  std::vector<std::string> held_targets;
 };
 
 struct PlanCheckReport {

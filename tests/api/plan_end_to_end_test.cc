@@ -7,6 +7,7 @@
 #include "api/request_reader.h"
 #include "api/result_writer.h"
 #include "planning/plan_solver.h"
+#include "planning/verify/plan_checker.h"
 #include "tests/support/example_file.h"
 
 namespace reachgraph {
@@ -56,6 +57,55 @@ TEST_CASE("end to end with the real planner: the examples are solved honestly", 
   checkSolvedHonestly("experiment2.json", PlannerKind::kMinRemoval);
   checkSolvedHonestly("inline_cell.json", PlannerKind::kMinRemoval);
   checkSolvedHonestly("experiment1.json", PlannerKind::kRrtConnect);
+}
+
+TEST_CASE("clutter25: solved, the plan checker passed it before it went out", "[e2e]") {
+  // C18 is reached only through C13, the other target: C13 is taken first,
+  // by the other arm. The checker runs in the planner's loop; what it finds
+  // an action touch goes back to the task graph as that action's obstacle.
+  checkSolvedHonestly("clutter25.json", PlannerKind::kMinRemoval);
+  api::ReadRequest read = api::parsePlanRequest(example("clutter25.json"));
+  const PlanResult result = solvePlan(read.request, Termination::after(60));
+  REQUIRE(result.solved());
+  CHECK(result.checked);
+  CHECK(result.check.ok());
+  CHECK(result.rounds >= 1);
+  // The independent check, as `reachgraph verify` runs it, agrees.
+  CHECK(checkPlan(read.request, result.execution.plan).ok());
+  const nlohmann::json json = api::resultJson(read.request, result);
+  CHECK(json["stats"]["check"]["violations"] == 0);
+  CHECK(json["stats"]["rounds"] == result.rounds);
+}
+
+TEST_CASE("a target that cannot be had leaves a plan for the others", "[e2e]") {
+  api::ReadRequest read = api::parsePlanRequest(R"({"cell": "dual_ur5",
+    "objects": [{"id": "far", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
+                 "pose": {"position": {"x": 2.5, "y": 0.0, "z": 0.06}}},
+                {"id": "near", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
+                 "pose": {"position": {"x": 0.5, "y": 0.0, "z": 0.06}}}],
+    "targets": [{"object": "far"}, {"object": "near"}]})");
+  const PlanResult result = solvePlan(read.request, Termination::after(30));
+  CHECK_FALSE(result.solved());
+  CHECK(result.partial());
+  const nlohmann::json json = api::resultJson(read.request, result);
+  CHECK(json["solved"] == false);
+  REQUIRE(json["unsolved"].size() == 1);
+  CHECK(json["unsolved"][0]["object"] == "far");
+  CHECK(json["unsolved"][0]["reason"] == "unreachable");
+  REQUIRE(json["sequence"].size() == 1);
+  bool grasped_near = false;
+  for (const RobotModel& model : read.request.cell->robots) {
+    const auto& action = json["sequence"][0][model.name];
+    if (!action.is_null() && action["action"] == "grasp" && action["object"] == "near") grasped_near = true;
+  }
+  CHECK(grasped_near);
+  // Checked for the target it reached; the whole request's check names the other.
+  PlanCheckOptions reached;
+  reached.held_targets = {"near"};
+  CHECK(checkPlan(read.request, result.execution.plan, reached).ok());
+  const PlanCheckReport whole = checkPlan(read.request, result.execution.plan);
+  REQUIRE(whole.violations.size() == 1);
+  CHECK(whole.violations[0].kind == "target_not_held");
 }
 
 TEST_CASE("an unreachable target is an answer, not an error", "[e2e]") {

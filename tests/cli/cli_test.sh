@@ -55,7 +55,7 @@ expect "check negative radius" 2 $? "$work/out" '/objects/0/shape/radius'
 "$reachgraph" check "$work/does-not-exist.json" >"$work/out" 2>"$work/err"
 expect "check missing file" 1 $? "$work/err" "cannot open"
 
-for scene in experiment1 experiment2; do
+for scene in experiment1 experiment2 clutter25; do
   "$reachgraph" plan "$examples/$scene.json" >"$work/plan-$scene.json" 2>"$work/err"
   expect "plan $scene" 0 $? "$work/plan-$scene.json" '"solved": true' "$work/plan-$scene.json" '"sequence"'
 done
@@ -86,6 +86,21 @@ for scene in experiment1 experiment2; do
   "$reachgraph" verify "$examples/$scene.json" "$work/plan-$scene.json" >"$work/out" 2>"$work/err"
   expect "verify $scene" 0 $? "$work/out" '^ok: 2 steps' "$work/out" ' 0 violations'
 done
+"$reachgraph" verify "$examples/clutter25.json" "$work/plan-clutter25.json" >"$work/out" 2>"$work/err"
+expect "verify clutter25" 0 $? "$work/out" '^ok:' "$work/out" ' 0 violations'
+# A partial plan: one target out of reach, the other planned, run and verified.
+cat >"$work/partial.json" <<'JSON'
+{"cell": "dual_ur5",
+ "objects": [{"id": "far", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
+              "pose": {"position": {"x": 2.5, "y": 0.0, "z": 0.06}}},
+             {"id": "near", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
+              "pose": {"position": {"x": 0.5, "y": 0.0, "z": 0.06}}}],
+ "targets": [{"object": "far"}, {"object": "near"}]}
+JSON
+"$reachgraph" plan "$work/partial.json" >"$work/plan-partial.json" 2>"$work/err"
+expect "plan partial" 0 $? "$work/plan-partial.json" '"solved": false' "$work/plan-partial.json" '"action": "grasp"'
+"$reachgraph" verify "$work/partial.json" "$work/plan-partial.json" >"$work/out" 2>"$work/err"
+expect "verify partial: the reached target" 0 $? "$work/out" '^ok: 1 steps'
 "$reachgraph" verify "$examples/experiment1.json" "$work/plan-rrt.json" >"$work/out" 2>"$work/err"
 expect "verify rrt_connect's plan" 0 $? "$work/out" '^ok:'
 "$reachgraph" verify "$examples/experiment2.json" "$work/plan-experiment1.json" >"$work/out" 2>"$work/err"

@@ -291,6 +291,35 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
     REQUIRE(plan.solved());
     CHECK(names(node(plan, 1).obstacles[0]) == std::vector<int>{3});
   }
+  SECTION("a target that is the only way in is taken first, by the other arm") {
+    ScriptedPlanner planner;
+    planner.blocked(0, 1, {2, 3});  // R1 to target O1 only through target O2 and O3
+    planner.free(0, 3);
+    planner.free(1, 2);             // R2 takes O2; R2 cannot reach O1, R1 not O2
+    const TaskPlan plan = planTasks(query({1, 2}), planner, 2, Termination());
+    REQUIRE(plan.solved());
+    CHECK(plan.actions.size() == 3);
+    for (const bool exact : {true, false}) {
+      DistributionOptions options;
+      options.exact_max_actions = exact ? 16 : 0;
+      const TaskSequence sequence = distributeTasks(plan, 2, options);
+      INFO((exact ? "exact" : "greedy"));
+      REQUIRE(sequence.complete);
+      checkSequenceConsistent(plan, sequence);
+      const std::map<int, int> arm = assignment(plan, sequence);
+      CHECK(arm.at(1) == 0);
+      CHECK(arm.at(2) == 1);
+      CHECK(sequence.steps.size() == 2);  // O3 beside O2's grasp, then O1
+    }
+  }
+  SECTION("two targets each only through the other: no order works") {
+    ScriptedPlanner planner;
+    planner.blocked(0, 1, {2});
+    planner.blocked(1, 2, {1});
+    const TaskPlan plan = planTasks(query({1, 2}), planner, 2, Termination());
+    CHECK_FALSE(plan.targets[0].solved);
+    CHECK_FALSE(plan.targets[1].solved);
+  }
   SECTION("an unremovable neighbour is avoided: the parent asks again around it") {
     ScriptedPlanner planner;
     planner.blocked(0, 1, {2});    // O2: no arm can take it

@@ -56,6 +56,11 @@ check "poll: succeeded" "$(body_has '"status":"succeeded"')"
 "$cli" verify "$examples/experiment1.json" "$work/body" >"$work/verify" 2>&1
 check "the service's plan verifies" $? "$(tail -1 "$work/verify")"
 [ "$(status DELETE "/v1/plans/$id")" = 409 ]; check "cancel finished: 409" $?
+code=$(json_post '/v1/plans?wait=60' "@$examples/clutter25.json")
+[ "$code" = 201 ]; check "clutter25 over HTTP: 201" $? "got $code"
+check "clutter25 over HTTP: solved" "$(body_has '"solved":true')"
+"$cli" verify "$examples/clutter25.json" "$work/body" >"$work/verify" 2>&1
+check "clutter25 over HTTP verifies" $? "$(tail -1 "$work/verify")"
 json_post /v1/plans "@$examples/clutter25.json" >/dev/null
 pending=$(grep -o '"id":"[0-9a-f]*"' "$work/body" | head -1 | cut -d'"' -f4)
 [ "$(status DELETE "/v1/plans/$pending")" = 200 ]; check "cancel a queued or running job: 200" $?

@@ -16,3 +16,6 @@ target_link_libraries(server_bench PRIVATE reachgraph_server PkgConfig::HTTPLIB 
 
 add_executable(execution_bench execution_bench.cc)
 target_link_libraries(execution_bench PRIVATE reachgraph_api reachgraph_warnings)
+
+add_executable(clutter_bench clutter_bench.cc)
+target_link_libraries(clutter_bench PRIVATE reachgraph_api reachgraph_warnings)

@@ -1,5 +1,6 @@
 #include "planning/plan_solver.h"
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <stdexcept>
@@ -98,6 +99,26 @@ bool learnContacts(const PlanRequest& request, const PlanResult& result, TaskQue
   return learned;
 }
 
+// Two targets the task graph gave to the same arm (the search stops at
+// the first solution, which may use one arm for both): the one left
+// unscheduled is pinned to an arm that does not hold the other, so that
+// the graph is searched deeper for that arm. False when there is none.
+bool pinToAnotherArm(const PlanResult& result, TaskQuery* query) {
+  const int object = result.execution.failed_object;
+  for (std::size_t t = 0; t < query->target_objects.size(); ++t) {
+    if (query->target_objects[t] != object || query->target_robots[t] >= 0) continue;
+    for (const TaskAction& action : result.tasks.actions) {
+      if (action.object != object) continue;
+      for (int r = 0; r < static_cast<int>(query->starts.size()); ++r) {
+        if (std::find(action.capable.begin(), action.capable.end(), r) != action.capable.end()) continue;
+        query->target_robots[t] = r;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 PlanResult solvePlan(const PlanRequest& request, const Termination& termination) {
@@ -150,6 +171,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
     if (result.execution.reason == "time_limit") result.timed_out = true;
     result.checked = false;
     result.check = PlanCheckReport{};
+    if (result.execution.reason == "no_free_arm" && round <= kCheckRounds && pinToAnotherArm(result, &query)) continue;
     if (!result.execution.executable || result.execution.plan.steps.empty()) break;
     // The checker shares only the collision world and the kinematics with
     // the planners: what their sampling stepped over, it sees.

@@ -55,8 +55,10 @@ std::optional<std::string> urscriptProgram(const nlohmann::json& result, const s
       << "def " << name << "():\n"
       << "  def reachgraph_grip():\n    " << options.grip << "\n  end\n"
       << "  def reachgraph_release():\n    " << options.release << "\n  end\n";
-  if (!result.value("solved", false)) {
+  if (sequence.empty()) {
     out << "  # the plan is not solved: nothing to run\n";
+  } else if (!result.value("solved", false)) {
+    out << "  # a partial plan: the targets its result lists as unsolved are not reached\n";
   }
   const std::string servo_tail =
       ", lookahead_time=" + number(options.lookahead_time, 3) + ", gain=" + number(options.gain, 0) + ")\n";

@@ -95,7 +95,8 @@ int runPlan(const std::string& path, const PlanCommandOptions& options, std::ost
       err << "reachgraph plan: the cell has no robot named '" << options.urscript << "'\n";
       return kExitBadRequest;
     }
-    if (!result.solved()) err << "reachgraph plan: the plan is not solved; the program does nothing\n";
+    if (!result.executable()) err << "reachgraph plan: the plan is not solved; the program does nothing\n";
+    else if (!result.solved()) err << "reachgraph plan: a partial plan: some targets are not reached\n";
     out << *program;
     return kExitOk;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <optional>
+#include <set>
 #include <stdexcept>
 
 #include "planning/collision/collision_world.h"
@@ -103,7 +104,7 @@ bool learnContacts(const PlanRequest& request, const PlanResult& result, TaskQue
 // the first solution, which may use one arm for both): the one left
 // unscheduled is pinned to an arm that does not hold the other, so that
 // the graph is searched deeper for that arm. False when there is none.
-bool pinToAnotherArm(const PlanResult& result, TaskQuery* query) {
+bool pinToAnotherArm(const PlanResult& result, TaskQuery* query, std::set<int>* pinned) {
   const int object = result.execution.failed_object;
   for (std::size_t t = 0; t < query->target_objects.size(); ++t) {
     if (query->target_objects[t] != object || query->target_robots[t] >= 0) continue;
@@ -112,6 +113,7 @@ bool pinToAnotherArm(const PlanResult& result, TaskQuery* query) {
       for (int r = 0; r < static_cast<int>(query->starts.size()); ++r) {
         if (std::find(action.capable.begin(), action.capable.end(), r) != action.capable.end()) continue;
         query->target_robots[t] = r;
+        pinned->insert(object);
         return true;
       }
     }
@@ -150,6 +152,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
   result.planner = planner->name();
   const int robots = static_cast<int>(cell.robots.size());
   double check_time_s = 0.0;
+  std::set<int> pinned;  // targets pinned to another arm after no_free_arm
   // What every round's task graph cost: the last one's graph, all rounds' work.
   std::vector<int> paths(robots, 0);
   std::vector<double> planning_time_s(robots, 0.0);
@@ -157,6 +160,10 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
   int alternative_queries = 0;
   for (int round = 1;; ++round) {
     result.tasks = planTasks(query, memo, robots, termination);
+    // A target pinned to the other arm that it cannot have: reachable only
+    // by an arm that holds another target.
+    for (TargetOutcome& target : result.tasks.targets)
+      if (!target.solved && pinned.count(target.object) && target.reason != "time_limit") target.reason = "no_free_arm";
     for (int r = 0; r < robots; ++r) {
       paths[r] += result.tasks.paths[r];
       planning_time_s[r] += result.tasks.planning_time_s[r];
@@ -171,7 +178,16 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
     if (result.execution.reason == "time_limit") result.timed_out = true;
     result.checked = false;
     result.check = PlanCheckReport{};
-    if (result.execution.reason == "no_free_arm" && round <= kCheckRounds && pinToAnotherArm(result, &query)) continue;
+    if (result.execution.reason == "no_free_arm" && round <= kCheckRounds &&
+        pinToAnotherArm(result, &query, &pinned))
+      continue;
+    // An action the executable stage cannot realise (no transport, no
+    // retreat): that arm is ruled out for that object and the graph solved
+    // again, so the other arm or another way takes it.
+    const ExecutionOutcome& built = result.execution;
+    if ((built.reason == "no_transport" || built.reason == "no_retreat") && built.failed_robot >= 0 &&
+        round <= kCheckRounds && query.not_executable.insert({built.failed_object, built.failed_robot}).second)
+      continue;
     if (!result.execution.executable || result.execution.plan.steps.empty()) break;
     // The checker shares only the collision world and the kinematics with
     // the planners: what their sampling stepped over, it sees.

@@ -2,7 +2,7 @@
 # The hostile-input half of CI: builds reachgraph with clang under
 # AddressSanitizer and UndefinedBehaviorSanitizer into build-sanitize/, runs
 # the Catch2 suite there, then each libFuzzer target of fuzz/ for
-# FUZZ_SECONDS (default 45) from the committed seeds. Any sanitizer report,
+# FUZZ_SECONDS (default 60) from the committed seeds. Any sanitizer report,
 # crash, uncaught exception, input slower than 20 s or test failure fails
 # the run; a fuzzer's failing input is kept in build-sanitize/findings/ and
 # printed in base64, so a CI log alone is enough to reproduce it.
@@ -10,8 +10,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh --sanitizers
 build_dir=${REACHGRAPH_SANITIZE_DIR:-build-sanitize}
-fuzz_seconds=${FUZZ_SECONDS:-45}
-flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined -fsanitize=fuzzer-no-link"
+fuzz_seconds=${FUZZ_SECONDS:-60}
+# Line tables only: reports with file and line, at a fraction of -g's build time.
+flags="-O1 -gline-tables-only -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined -fsanitize=fuzzer-no-link"
 CC=clang-16 CXX=clang++-16 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DREACHGRAPH_BUILD_BENCH=OFF -DREACHGRAPH_FUZZ=ON >/dev/null

@@ -487,7 +487,9 @@ void HttpService::Impl::routes() {
     }
     const auto result = resultOf(request, response);
     if (!result) return;
-    if (!result->value("solved", false)) {
+    // A partial plan runs for the targets it reached; no sequence, no program.
+    const auto sequence = result->find("sequence");
+    if (sequence == result->end() || !sequence->is_array() || sequence->empty()) {
       return sendProblem(response, 409, "unsolved", "Plan not solved", "the plan is not solved: there is no program to run");
     }
     const auto program = api::urscriptProgram(*result, robot);

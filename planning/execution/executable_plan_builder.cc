@@ -84,8 +84,9 @@ class Builder {
   const std::set<int>& conflictingTargets() const { return conflicting_targets_; }
 
  private:
-  bool fail(int object, const std::string& reason, const std::string& detail) {
+  bool fail(int object, const std::string& reason, const std::string& detail, int robot = -1) {
     out_->failed_object = object;
+    out_->failed_robot = robot;
     out_->reason = reason;
     out_->detail = detail;
     return false;
@@ -142,7 +143,7 @@ class Builder {
     if (!carried) {
       if (termination_.shouldStop()) return fail(action.object, "time_limit", "the time limit came"), std::nullopt;
       fail(action.object, "no_transport",
-           model.name + " finds no clear way to its disposal pose carrying " + idOf(action.object));
+           model.name + " finds no clear way to its disposal pose carrying " + idOf(action.object), robot);
       return std::nullopt;
     }
     out.segments.emplace_back(SegmentKind::kTransport, carried->path);
@@ -150,7 +151,8 @@ class Builder {
     const auto back = moveClear(carried->path.back(), {model.home}, std::nullopt, seed + 1);
     if (!back) {
       if (termination_.shouldStop()) return fail(action.object, "time_limit", "the time limit came"), std::nullopt;
-      fail(action.object, "no_retreat", model.name + " finds no clear way home after releasing " + idOf(action.object));
+      fail(action.object, "no_retreat", model.name + " finds no clear way home after releasing " + idOf(action.object),
+           robot);
       return std::nullopt;
     }
     out.segments.emplace_back(SegmentKind::kRetreat, back->path);
@@ -225,12 +227,13 @@ class Builder {
     TaskStep swapped;
     swapped.action = {step.action[1], step.action[0]};
     if (!assignable(swapped, sequence, index)) return false;
-    const int failed_object = out_->failed_object;
+    const int failed_object = out_->failed_object, failed_robot = out_->failed_robot;
     const std::string reason = out_->reason, detail = out_->detail;
     const std::set<int> conflicting_first = conflicting_targets_;
     conflicting_targets_ = conflicting_before;
     if (tryStep(swapped)) {  // what the first try blamed was not in the way after all
       out_->failed_object = -1;
+      out_->failed_robot = -1;
       out_->reason.clear();
       out_->detail.clear();
       return true;
@@ -240,6 +243,7 @@ class Builder {
     if (out_->reason == "arm_conflict" && reason != "arm_conflict") return false;
     conflicting_targets_.insert(conflicting_first.begin(), conflicting_first.end());
     out_->failed_object = failed_object;
+    out_->failed_robot = failed_robot;
     out_->reason = reason;
     out_->detail = detail;
     return false;

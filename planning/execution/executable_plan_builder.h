@@ -38,6 +38,7 @@ struct ExecutionOutcome {
   /// apart), "time_limit", or (set by solvePlan when no schedule holds
   /// every target) "no_free_arm".
   int failed_object = -1;
+  int failed_robot = -1;  ///< the arm whose action it was, when one arm's
   std::string reason;
   std::string detail;  ///< a sentence for people
   ExecutionStats stats;

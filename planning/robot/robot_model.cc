@@ -53,7 +53,17 @@ urdf::ModelInterfaceSharedPtr parseUrdfText(const std::string& urdf) {
                                       (handler.messages().empty() ? std::string()
                                                                   : ": " + handler.messages()));
   }
-  return model;
+  // urdfdom's links own their children: joints that close a cycle would
+  // leak the whole model on every such request. Untie them when done.
+  urdf::ModelInterface* raw = model.get();
+  return urdf::ModelInterfaceSharedPtr(raw, [owner = std::move(model)](urdf::ModelInterface* done) mutable {
+    for (auto& [name, link] : done->links_) {
+      if (!link) continue;
+      link->child_links.clear();
+      link->child_joints.clear();
+    }
+    owner.reset();
+  });
 }
 
 Pose toPose(const urdf::Pose& pose) {

@@ -19,7 +19,17 @@ enum class ArmState {
 const char* armStateName(ArmState state);
 
 /// Why an arm's state is unreachable.
-enum class UnreachableReason { kNone, kUnreachable, kBlockedByFixed, kLoop, kTimeLimit, kChildUnreachable };
+/// kNotExecutable: the executable-plan stage could not realise that arm's
+/// action on the object (no transport or retreat, the arms in conflict).
+enum class UnreachableReason {
+  kNone,
+  kUnreachable,
+  kBlockedByFixed,
+  kLoop,
+  kTimeLimit,
+  kChildUnreachable,
+  kNotExecutable
+};
 
 /// One object of the manipulation task graph.
 struct TaskNode {

@@ -356,6 +356,11 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
           graph.nodes()[aux].reason[r] = UnreachableReason::kUnreachable;
           continue;
         }
+        if (query.not_executable.count({graph.nodes()[aux].object, r})) {
+          graph.nodes()[aux].state[r] = ArmState::kUnreachable;
+          graph.nodes()[aux].reason[r] = UnreachableReason::kNotExecutable;
+          continue;
+        }
         if (explore(aux, r)) loop_seen = true;
       }
       // Lines 20-21. Beyond the paper: a parent whose way ran through the
@@ -374,8 +379,10 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
       else if (loop_seen) outcome.reason = "loop";
       else {
         outcome.reason = "unreachable";
-        for (int r = 0; r < robots; ++r)
+        for (int r = 0; r < robots; ++r) {
           if (target.reason[r] == UnreachableReason::kBlockedByFixed) outcome.reason = "blocked_by_fixed";
+          if (target.reason[r] == UnreachableReason::kNotExecutable) outcome.reason = "no_transport";
+        }
         for (int r = 0; r < robots; ++r)
           if (target.state[r] == ArmState::kBlocked) outcome.reason = "unreachable";
       }

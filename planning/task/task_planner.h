@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <map>
+#include <set>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,6 +48,9 @@ struct TaskQuery {
   /// that object touch although its motion did not say so. Added to the
   /// motion planner's SO, so that the plan removes them first.
   std::map<std::pair<int, int>, ObjectSet> known_contacts;
+  /// (object, robot) pairs the executable-plan stage could not realise:
+  /// that arm is Null at that object's node, without asking.
+  std::set<std::pair<int, int>> not_executable;
 };
 
 struct TaskPlan {

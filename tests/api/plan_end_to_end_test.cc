@@ -15,12 +15,16 @@ namespace {
 
 std::string example(const std::string& name) { return testing::exampleFile(name); }
 
+// Far beyond what a plan takes here, so that a machine 10x slower (the
+// sanitizer build) still finishes: the assertions are about answers, not speed.
+constexpr double kTimeLimit = 900;
+
 // Solved, every removal was in some arm's SO of a node of the graph, and
 // every step's paths start where the arm is (home) and are timed forwards.
 void checkSolvedHonestly(const std::string& name, PlannerKind planner) {
   api::ReadRequest read = api::parsePlanRequest(example(name));
   read.request.options.planner = planner;
-  const PlanResult result = solvePlan(read.request, Termination::after(60));
+  const PlanResult result = solvePlan(read.request, Termination::after(kTimeLimit));
   INFO(name);
   REQUIRE(result.solved());
   const nlohmann::json json = api::resultJson(read.request, result);
@@ -65,7 +69,7 @@ TEST_CASE("clutter25: solved, the plan checker passed it before it went out", "[
   // an action touch goes back to the task graph as that action's obstacle.
   checkSolvedHonestly("clutter25.json", PlannerKind::kMinRemoval);
   api::ReadRequest read = api::parsePlanRequest(example("clutter25.json"));
-  const PlanResult result = solvePlan(read.request, Termination::after(60));
+  const PlanResult result = solvePlan(read.request, Termination::after(kTimeLimit));
   REQUIRE(result.solved());
   CHECK(result.checked);
   CHECK(result.check.ok());
@@ -84,7 +88,7 @@ TEST_CASE("a target that cannot be had leaves a plan for the others", "[e2e]") {
                 {"id": "near", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
                  "pose": {"position": {"x": 0.5, "y": 0.0, "z": 0.06}}}],
     "targets": [{"object": "far"}, {"object": "near"}]})");
-  const PlanResult result = solvePlan(read.request, Termination::after(30));
+  const PlanResult result = solvePlan(read.request, Termination::after(kTimeLimit));
   CHECK_FALSE(result.solved());
   CHECK(result.partial());
   const nlohmann::json json = api::resultJson(read.request, result);
@@ -113,7 +117,7 @@ TEST_CASE("an unreachable target is an answer, not an error", "[e2e]") {
     "objects": [{"id": "far", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
                  "pose": {"position": {"x": 2.5, "y": 0.0, "z": 0.06}}}],
     "targets": [{"object": "far"}]})");
-  const PlanResult result = solvePlan(read.request, Termination::after(30));
+  const PlanResult result = solvePlan(read.request, Termination::after(kTimeLimit));
   CHECK_FALSE(result.solved());
   const nlohmann::json json = api::resultJson(read.request, result);
   REQUIRE(json["unsolved"].size() == 1);
@@ -122,7 +126,7 @@ TEST_CASE("an unreachable target is an answer, not an error", "[e2e]") {
   CHECK(json["sequence"].empty());
 }
 
-TEST_CASE("two targets only one arm reaches: unsolved, no_free_arm", "[e2e]") {
+TEST_CASE("two targets only one arm reaches: one is had, the other no_free_arm", "[e2e]") {
   // Both far out on R2's side, beyond R1's reach: R2 can hold only one.
   api::ReadRequest read = api::parsePlanRequest(R"({"cell": "dual_ur5",
     "objects": [{"id": "A", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
@@ -130,13 +134,16 @@ TEST_CASE("two targets only one arm reaches: unsolved, no_free_arm", "[e2e]") {
                 {"id": "B", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},
                  "pose": {"position": {"x": 0.62, "y": -0.52, "z": 0.06}}}],
     "targets": [{"object": "A"}, {"object": "B"}]})");
-  const PlanResult result = solvePlan(read.request, Termination::after(30));
-  REQUIRE(result.tasks.solved());
+  const PlanResult result = solvePlan(read.request, Termination::after(kTimeLimit));
   CHECK_FALSE(result.solved());
+  // The one the graph gave R1 (which cannot reach it) is asked of R1 alone:
+  // no way, so it is the arm's other target that R2 holds.
+  CHECK(result.rounds == 2);
+  CHECK(result.partial());
   const nlohmann::json json = api::resultJson(read.request, result);
   REQUIRE(json["unsolved"].size() == 1);
   CHECK(json["unsolved"][0]["reason"] == "no_free_arm");
-  CHECK(json["sequence"].empty());
+  CHECK(json["sequence"].size() == 1);
 }
 
 }  // namespace

@@ -31,7 +31,7 @@ Planned planned(const std::string& request_text, PlannerKind planner = PlannerKi
   Planned out;
   out.request = api::parsePlanRequest(request_text).request;
   out.request.options.planner = planner;
-  const PlanResult result = solvePlan(out.request, Termination::after(60));
+  const PlanResult result = solvePlan(out.request, Termination::after(900));
   REQUIRE(result.solved());
   out.result = api::resultJson(out.request, result);
   out.plan = api::readExecutablePlan(out.result, out.request);

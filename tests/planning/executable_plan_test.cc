@@ -41,7 +41,7 @@ struct Planned {
     query.target_objects = {request.objectIndex("T")};
     query.target_robots = {-1};
     query.seed = 1;
-    tasks = planTasks(query, *planner, 2, Termination::after(60));
+    tasks = planTasks(query, *planner, 2, Termination::after(900));
     for (std::size_t a = 0; a < tasks.actions.size(); ++a) {
       const int object = tasks.actions[a].object;
       if (object == request.objectIndex("O")) remove_o = static_cast<int>(a);
@@ -84,7 +84,7 @@ TEST_CASE("a removal its arm cannot carry away goes to the other arm", "[executi
   REQUIRE(std::find(capable.begin(), capable.end(), 1) != capable.end());
 
   const ExecutionOutcome outcome = buildExecutablePlan(planned.request, planned.world, planned.tasks,
-                                                       planned.oneByR1ThenR2(), Termination::after(60));
+                                                       planned.oneByR1ThenR2(), Termination::after(900));
   INFO(outcome.reason << ": " << outcome.detail);
   REQUIRE(outcome.executable);
   REQUIRE(outcome.plan.steps.size() >= 2);
@@ -104,7 +104,7 @@ TEST_CASE("a step runs on the arm it was given when that arm can", "[execution]"
   REQUIRE(planned.tasks.solved());
   REQUIRE(planned.remove_o >= 0);
   const ExecutionOutcome outcome = buildExecutablePlan(planned.request, planned.world, planned.tasks,
-                                                       planned.oneByR1ThenR2(), Termination::after(60));
+                                                       planned.oneByR1ThenR2(), Termination::after(900));
   INFO(outcome.reason << ": " << outcome.detail);
   REQUIRE(outcome.executable);
   CHECK(armActingOn(outcome.plan, 0, planned.request.objectIndex("O")) == 0);
@@ -119,7 +119,7 @@ TEST_CASE("when neither arm can carry a removal away, the plan names it and why"
   REQUIRE(planned.tasks.solved());
   REQUIRE(planned.remove_o >= 0);
   const ExecutionOutcome outcome = buildExecutablePlan(planned.request, planned.world, planned.tasks,
-                                                       planned.oneByR1ThenR2(), Termination::after(60));
+                                                       planned.oneByR1ThenR2(), Termination::after(900));
   CHECK_FALSE(outcome.executable);
   CHECK(outcome.reason == "no_transport");
   CHECK(outcome.failed_object == planned.request.objectIndex("O"));

@@ -312,6 +312,20 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
       CHECK(sequence.steps.size() == 2);  // O3 beside O2's grasp, then O1
     }
   }
+  SECTION("an action the cell could not carry out moves to the other arm") {
+    ScriptedPlanner planner;
+    planner.blocked(0, 1, {2});  // R1 to target O1 through O2
+    planner.free(0, 2);          // O2: free for both arms ...
+    planner.free(1, 2);
+    TaskQuery q = query({1});
+    q.not_executable.insert({1, 0});  // ... but R1 found no transport for it
+    const TaskPlan plan = planTasks(q, planner, 2, Termination());
+    REQUIRE(plan.solved());
+    CHECK(node(plan, 2).state[0] == ArmState::kUnreachable);
+    CHECK(node(plan, 2).reason[0] == UnreachableReason::kNotExecutable);
+    for (const TaskAction& action : plan.actions)
+      if (action.object == 1) CHECK(action.capable == std::vector<int>{1});
+  }
   SECTION("two targets each only through the other: no order works") {
     ScriptedPlanner planner;
     planner.blocked(0, 1, {2});

@@ -38,7 +38,15 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
 
   nlohmann::json unsolved = nlohmann::json::array();
   for (const TargetOutcome& target : result.tasks.targets)
-    if (!target.solved) unsolved.push_back({{"object", id(target.object)}, {"reason", target.reason}});
+    if (!target.solved) {
+      nlohmann::json entry = {{"object", id(target.object)}, {"reason", target.reason}};
+      if (!target.blocking.empty()) {
+        nlohmann::json objects = nlohmann::json::array();
+        for (int o : target.blocking) objects.push_back(id(o));
+        entry["objects"] = std::move(objects);
+      }
+      unsolved.push_back(std::move(entry));
+    }
   const ExecutionOutcome& execution = result.execution;
   const bool attempted = !result.tasks.actions.empty();  // some target was reached in the graph
   if (attempted && !execution.executable) {

@@ -44,4 +44,4 @@ add_library(reachgraph_planning
 target_include_directories(reachgraph_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachgraph_planning
   PUBLIC Eigen3::Eigen
-  PRIVATE reachgraph_warnings fcl urdfdom::urdfdom_model assimp::assimp reachgraph_ompl OpenSSL::Crypto)
+  PRIVATE reachgraph_warnings fcl urdfdom::urdfdom_model tinyxml assimp::assimp reachgraph_ompl OpenSSL::Crypto)

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libompl-dev libfcl-dev liburdfdom-dev libassimp-dev
+  libeigen3-dev libompl-dev libfcl-dev liburdfdom-dev libtinyxml-dev libassimp-dev
   # OMPL's CMake config names these Boost libraries; libompl-dev omits them.
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   nlohmann-json3-dev libcli11-dev catch2

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -32,10 +33,57 @@ class CapturingOutputHandler : public console_bridge::OutputHandler {
   std::string messages_;
 };
 
+// The links and joints as a tree, checked before urdfdom builds them: its
+// links own their children, so a joint that closes a cycle (a link its own
+// parent, or its own ancestor) leaks the model when urdfdom then refuses
+// it, on every such request. One parent per link, no cycle, one root.
+void checkLinkTree(const std::string& urdf) {
+  TiXmlDocument document;
+  document.Parse(urdf.c_str());
+  if (document.Error()) return;  // urdfdom says what is wrong with the XML
+  const TiXmlElement* robot = document.FirstChildElement("robot");
+  if (robot == nullptr) return;
+  std::set<std::string> links;
+  for (const TiXmlElement* link = robot->FirstChildElement("link"); link; link = link->NextSiblingElement("link"))
+    if (const char* name = link->Attribute("name")) links.insert(name);
+  std::map<std::string, std::string> parent_of;
+  for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint;
+       joint = joint->NextSiblingElement("joint")) {
+    const TiXmlElement* parent = joint->FirstChildElement("parent");
+    const TiXmlElement* child = joint->FirstChildElement("child");
+    const char* parent_name = parent ? parent->Attribute("link") : nullptr;
+    const char* child_name = child ? child->Attribute("link") : nullptr;
+    if (parent_name == nullptr || child_name == nullptr) continue;  // urdfdom names it
+    const char* joint_name = joint->Attribute("name");
+    const std::string named = joint_name ? std::string("joint '") + joint_name + "'" : std::string("a joint");
+    if (std::string(parent_name) == child_name) {
+      throw RobotModelError("urdf", named + " makes link '" + child_name + "' its own parent");
+    }
+    if (!parent_of.emplace(child_name, parent_name).second) {
+      throw RobotModelError("urdf", "link '" + std::string(child_name) + "' is the child of more than one joint");
+    }
+  }
+  for (const auto& [child, parent] : parent_of) {
+    std::string at = parent;
+    for (std::size_t up = 0; parent_of.count(at); ++up) {
+      at = parent_of.at(at);
+      if (at == child || up > parent_of.size()) {
+        throw RobotModelError("urdf", "the joints above link '" + child + "' form a cycle");
+      }
+    }
+  }
+  int roots = 0;
+  for (const std::string& link : links) roots += parent_of.count(link) ? 0 : 1;
+  if (!links.empty() && roots != 1) {
+    throw RobotModelError("urdf", "the links form " + std::to_string(roots) + " trees, not one");
+  }
+}
+
 urdf::ModelInterfaceSharedPtr parseUrdfText(const std::string& urdf) {
   if (urdf.find("<!DOCTYPE") != std::string::npos || urdf.find("<!ENTITY") != std::string::npos) {
     throw RobotModelError("urdf", "URDF must not contain a DTD or entity declarations");
   }
+  checkLinkTree(urdf);
   static std::mutex console_mutex;
   std::lock_guard<std::mutex> lock(console_mutex);
   CapturingOutputHandler handler;

@@ -114,6 +114,9 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
     allowed_robot[node] = query.target_robots[t];
   }
 
+  // Per (node, robot): the unconstrained answer's status and SO, from which
+  // an unsolved target's reason is told.
+  std::map<std::pair<int, int>, std::pair<MotionStatus, ObjectSet>> first_answers;
   // Objects that can be in no solution of `node`: the node and every node
   // above it (a loop) and every object that no arm can take away; with
   // `with_targets`, also every other target, which cannot be thrown out
@@ -235,6 +238,7 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
   // through a loop or a dead end.
   auto explore = [&](int node, int r) {
     const MotionResult first = ask(node, r, nullptr);
+    first_answers[{node, r}] = {first.status, first.obstacles};
     const bool through_dead_end =
         first.status == MotionStatus::kFound && first.obstacles.intersects(deadEnds(node, true));
     if (!query.alternatives || !through_dead_end) {
@@ -375,8 +379,31 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
     }
     if (!outcome.solved) {
       const TaskNode& target = graph.nodes()[target_node];
+      // What the arms' unconstrained answers said, for the arms allowed.
+      bool any_grasp = false, any_way = false, not_executable = false;
+      ObjectSet blocking;
+      for (int r = 0; r < robots; ++r) {
+        if (allowed_robot[target_node] >= 0 && allowed_robot[target_node] != r) continue;
+        if (target.reason[r] == UnreachableReason::kNotExecutable) not_executable = true;
+        const auto first = first_answers.find({target_node, r});
+        if (first == first_answers.end()) continue;
+        if (first->second.first != MotionStatus::kUnreachable) any_grasp = true;
+        if (first->second.first != MotionStatus::kFound) continue;
+        any_way = true;
+        for (int object : first->second.second.elements()) {
+          const int child = graph.nodeOf(object);
+          if (child < 0 || nullForEveryArm(graph.nodes()[child]) || graph.nodes()[child].target) blocking.insert(object);
+        }
+        if (blocking.empty()) blocking |= first->second.second;
+      }
       if (stopped) outcome.reason = "time_limit";
-      else if (loop_seen) outcome.reason = "loop";
+      else if (query.alternatives && not_executable) outcome.reason = "no_transport";
+      else if (query.alternatives && !any_grasp) outcome.reason = "unreachable";
+      else if (query.alternatives && !any_way) outcome.reason = "blocked_by_fixed";
+      else if (query.alternatives) {
+        outcome.reason = "blocked_by_unremovable";
+        outcome.blocking = blocking.elements();
+      } else if (loop_seen) outcome.reason = "loop";
       else {
         outcome.reason = "unreachable";
         for (int r = 0; r < robots; ++r) {

@@ -29,7 +29,14 @@ struct TaskAction {
 struct TargetOutcome {
   int object = -1;
   bool solved = false;
-  std::string reason;  ///< when unsolved: unreachable, blocked_by_fixed, loop or time_limit
+  /// When unsolved: "unreachable" (no arm has a grasp clear of fixed
+  /// geometry), "blocked_by_fixed" (grasps, but fixed geometry walls them
+  /// off), "blocked_by_unremovable" (every way runs through `blocking`,
+  /// objects no arm could take away and no way avoided), "no_transport" (an
+  /// arm could reach it but the cell could not carry out its action),
+  /// "time_limit"; in the paper's mode (no alternatives) "loop" as it says.
+  std::string reason;
+  std::vector<int> blocking;  ///< scene indices, with blocked_by_unremovable
 };
 
 /// What Algorithm 1 asks the motion planner with.

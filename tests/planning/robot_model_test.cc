@@ -143,6 +143,15 @@ TEST_CASE("a bad robot description says what is wrong") {
     CHECK(fieldOfError(description, &message) == "tip_link");
     CHECK_THAT(message, Catch::Contains("not below"));
   }
+  SECTION("a joint that makes a link its own parent (found by fuzzing: urdfdom leaked the model)") {
+    RobotDescription description = ur5Description();
+    const std::string joint = "<child link=\"wrist_2_link\"/>";
+    const std::size_t at = description.urdf.find(joint);
+    REQUIRE(at != std::string::npos);
+    description.urdf.replace(at, joint.size(), "<child link=\"wrist_1_link\"/>");
+    CHECK(fieldOfError(description, &message) == "urdf");
+    CHECK_THAT(message, Catch::Contains("its own parent"));
+  }
   SECTION("links that form a cycle above the tip (found by fuzzing: the walk up grew without end)") {
     RobotDescription description = ur5Description();
     description.urdf =

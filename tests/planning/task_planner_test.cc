@@ -229,7 +229,9 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
     const TaskPlan plan = planTasks(query({1}), planner, 2, Termination());
     CHECK_FALSE(plan.solved());
     REQUIRE(plan.targets.size() == 1);
-    CHECK(plan.targets[0].reason == "loop");
+    // No way avoids O2, and O2 needs O1 gone first: O2 can never be taken.
+    CHECK(plan.targets[0].reason == "blocked_by_unremovable");
+    CHECK(names(plan.targets[0].blocking) == std::vector<int>{2});
     CHECK(node(plan, 2).reason[0] == UnreachableReason::kLoop);
   }
   SECTION("a target no arm can reach: unsolved with a reason, the other solved") {
@@ -344,6 +346,15 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
     CHECK(node(plan, 1).state[0] == ArmState::kBlocked);
     CHECK(names(node(plan, 1).obstacles[0]) == std::vector<int>{3});
     for (const TaskArc& arc : plan.graph.arcs()) CHECK(plan.graph.nodes()[arc.child].object != 1);  // O2's arc dropped
+  }
+  SECTION("a target behind an object no arm can take: blocked_by_unremovable, naming it") {
+    ScriptedPlanner planner;
+    planner.blocked(0, 1, {2, 3});  // R1 to O1 through O2 and O3; R2 reaches neither O1 nor O2
+    planner.free(0, 3);
+    const TaskPlan plan = planTasks(query({1}), planner, 2, Termination());
+    CHECK_FALSE(plan.solved());
+    CHECK(plan.targets[0].reason == "blocked_by_unremovable");
+    CHECK(names(plan.targets[0].blocking) == std::vector<int>{2});
   }
   SECTION("an unreachable obstacle takes its parent's branch with it") {
     ScriptedPlanner planner;

@@ -56,7 +56,7 @@ TEST_CASE("a mesh that sends the importer into an endless loop is stopped, not w
   // parses it is ended by its CPU limit and the caller gets a reason.
   MeshLimits limits;
   limits.cpu_seconds = 1.0;
-  limits.wall_seconds = 30.0;  // the CPU limit, not the clock, must end it
+  limits.wall_seconds = 300.0;  // the CPU limit, not the clock, must end it
   CHECK_THROWS_WITH(loadMesh("ply\nformat ascii 1.0\nelement vertex 3\n", MeshFormat::kPly, 1.0, limits),
                     Catch::Contains("CPU time"));
   // And a child stuck without using CPU is ended by the clock.

@@ -36,6 +36,7 @@ async function call(method, path, body) {
     method,
     headers: body === undefined ? {} : { "Content-Type": "application/json" },
     body,
+    signal: AbortSignal.timeout(120_000),  // bounded: the server holds an answer 60 s at most
   });
   const text = await response.text();
   return { status: response.status, type: response.headers.get("content-type") || "", text };

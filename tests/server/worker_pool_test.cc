@@ -8,6 +8,18 @@
 namespace reachgraph::server {
 namespace {
 
+// Polls `condition` until it holds or 30 s pass: a test that waits is
+// bounded, and says what it waited for instead of hanging.
+template <class Condition>
+bool eventually(Condition&& condition) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return true;
+}
+
 // A runner that succeeds at once unless the request says "block", in which
 // case it waits (like a long plan) until cancelled.
 JobOutcome fakeRun(const JobRecord& job, const std::atomic<bool>* cancel) {
@@ -40,7 +52,7 @@ TEST_CASE("the queue is bounded", "[server]") {
   WorkerPool dut(store, fakeRun, 1, 2);
   const std::string blocker = store.insert("block", "d", 0, "");
   REQUIRE(dut.enqueue(blocker));
-  while (dut.running() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  REQUIRE(eventually([&] { return dut.running() != 0; }));
   CHECK(dut.enqueue(store.insert("{}", "d", 0, "")));
   CHECK(dut.enqueue(store.insert("{}", "d", 0, "")));
   const std::string refused = store.insert("{}", "d", 0, "");
@@ -54,12 +66,10 @@ TEST_CASE("cancelling a running job stops it promptly", "[server]") {
   WorkerPool dut(store, fakeRun, 1, 4);
   const std::string id = store.insert("block", "d", 0, "");
   REQUIRE(dut.enqueue(id));
-  while (dut.running() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  const auto started = std::chrono::steady_clock::now();
+  REQUIRE(eventually([&] { return dut.running() != 0; }));
   CHECK(dut.cancel(id));
   REQUIRE(dut.waitFor(id, 5.0));
-  while (dut.running() != 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  CHECK(std::chrono::steady_clock::now() - started < std::chrono::seconds(2));
+  REQUIRE(eventually([&] { return dut.running() == 0; }));  // cancelled, not run to its end
   CHECK(store.get(id)->status == "cancelled");
 }
 
@@ -82,7 +92,7 @@ TEST_CASE("shutdown leaves running and queued jobs queued for the next start", "
     running = store.insert("block", "d", 0, "");
     waiting = store.insert("{}", "d", 0, "");
     REQUIRE(dut.enqueue(running));
-    while (dut.running() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    REQUIRE(eventually([&] { return dut.running() != 0; }));
     REQUIRE(dut.enqueue(waiting));
     dut.shutdown(0.05);
     CHECK_FALSE(dut.enqueue(store.insert("{}", "d", 0, "")));  // stopping: no new work

@@ -38,7 +38,8 @@ start() {  # start NAME ARGS... -> sets $port, appends to pids
 status() {  # status METHOD PATH [curl args...] -> HTTP status; body in $work/body
   local method=$1 path=$2
   shift 2
-  curl -s -o "$work/body" -w '%{http_code}' -X "$method" "$@" "http://127.0.0.1:$port$path"
+  # Bounded: the longest wait the server may hold an answer is 60 s.
+  curl -s --connect-timeout 10 --max-time 120 -o "$work/body" -w '%{http_code}' -X "$method" "$@" "http://127.0.0.1:$port$path"
 }
 json_post() { status POST "$1" -H 'Content-Type: application/json' --data-binary "$2" "${@:3}"; }
 body_has() { grep -q -- "$1" "$work/body"; echo $?; }
@@ -90,7 +91,7 @@ unsolved=$(grep -o '"id":"[0-9a-f]*"' "$work/body" | head -1 | cut -d'"' -f4)
 [ "$code" = 201 ]; check "an unsolvable plan succeeds" $? "got $code"
 [ "$(status GET "/v1/plans/$unsolved/urscript?robot=R1")" = 409 ]; check "urscript of an unsolved plan 409" $?
 check "urscript of an unsolved plan: says so" "$(body_has 'not solved')"
-code=$(curl -s -o "$work/body" -D "$work/headers" -w "%{http_code}" -X POST --data "" "http://127.0.0.1:$port/v1/plans/$id")
+code=$(curl -s --max-time 30 -o "$work/body" -D "$work/headers" -w "%{http_code}" -X POST --data "" "http://127.0.0.1:$port/v1/plans/$id")
 [ "$code" = 405 ]; check "wrong method 405" $? "got $code"
 grep -qi '^Allow: DELETE, GET' "$work/headers"; check "405 names what is allowed" $?
 [ "$(status GET /v1/plans?limit=5)" = 200 ]; check "list" $?
@@ -141,7 +142,7 @@ head -c 300000 /dev/zero | tr '\0' ' ' >"$work/big.json"
 # A POST without Content-Length, written by hand.
 exec 3<>"/dev/tcp/127.0.0.1/$port"
 printf 'POST /v1/plans HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nConnection: close\r\n\r\n' >&3
-reply=$(head -1 <&3)
+IFS= read -r -t 30 reply <&3 || reply=timeout
 exec 3>&-
 [[ "$reply" == *411* ]]; check "no Content-Length 411" $? "$reply"
 
@@ -173,7 +174,7 @@ for client in 1 2 3 4 5; do
     for n in $(seq 1 10); do
       # A client that honours 429: wait and send again (bounded).
       for _ in $(seq 1 300); do
-        job=$(curl -s -X POST -H 'Content-Type: application/json' --data-binary "@$examples/experiment1.json" \
+        job=$(curl -s --max-time 30 -X POST -H 'Content-Type: application/json' --data-binary "@$examples/experiment1.json" \
           "http://127.0.0.1:$port/v1/plans" | grep -o '"id":"[0-9a-f]*"' | head -1 | cut -d'"' -f4)
         [ -n "$job" ] && break
         sleep 0.1
@@ -201,7 +202,8 @@ for _ in 1 2 3 4; do
   ids+=("$(grep -o '"id":"[0-9a-f]*"' "$work/body" | head -1 | cut -d'"' -f4)")
 done
 kill -9 "${pids[0]}"
-while kill -0 "${pids[0]}" 2>/dev/null; do sleep 0.05; done
+for _ in $(seq 1 200); do kill -0 "${pids[0]}" 2>/dev/null || break; sleep 0.05; done
+if kill -0 "${pids[0]}" 2>/dev/null; then echo "the server outlived kill -9 for 10 s"; exit 1; fi
 start restarted --db "$work/jobs.db" --workers 2
 all_final=0
 for job in "${ids[@]}"; do
@@ -214,7 +216,7 @@ check "every job accepted before kill -9 reaches a final state" $all_final
 start small --db "$work/small.db" --workers 1 --queue-size 1
 refused=1
 for _ in 1 2 3 4 5 6; do
-  code=$(curl -s -o "$work/body" -D "$work/headers" -w '%{http_code}' -X POST -H 'Content-Type: application/json' \
+  code=$(curl -s --max-time 30 -o "$work/body" -D "$work/headers" -w '%{http_code}' -X POST -H 'Content-Type: application/json' \
     --data-binary "@$examples/clutter25.json" "http://127.0.0.1:$port/v1/plans")
   if [ "$code" = 429 ]; then refused=0; break; fi
 done

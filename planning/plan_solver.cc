@@ -152,18 +152,41 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
   result.planner = planner->name();
   const int robots = static_cast<int>(cell.robots.size());
   double check_time_s = 0.0;
-  std::set<int> pinned;  // targets pinned to another arm after no_free_arm
+  std::set<int> pinned;     // targets pinned to another arm after no_free_arm
+  std::set<int> abandoned;  // targets no arm is left for
   // What every round's task graph cost: the last one's graph, all rounds' work.
   std::vector<int> paths(robots, 0);
   std::vector<double> planning_time_s(robots, 0.0);
   long collision_checks = 0;
   int alternative_queries = 0;
   for (int round = 1;; ++round) {
-    result.tasks = planTasks(query, memo, robots, termination);
-    // A target pinned to the other arm that it cannot have: reachable only
-    // by an arm that holds another target.
-    for (TargetOutcome& target : result.tasks.targets)
-      if (!target.solved && pinned.count(target.object) && target.reason != "time_limit") target.reason = "no_free_arm";
+    // The targets still asked for: not those no arm is left for.
+    TaskQuery asked = query;
+    asked.target_objects.clear();
+    asked.target_robots.clear();
+    for (std::size_t t = 0; t < query.target_objects.size(); ++t) {
+      if (abandoned.count(query.target_objects[t])) continue;
+      asked.target_objects.push_back(query.target_objects[t]);
+      asked.target_robots.push_back(query.target_robots[t]);
+    }
+    result.tasks = planTasks(asked, memo, robots, termination);
+    // Told in request order: those given up, and those pinned to another
+    // arm that cannot have them, are reachable only by an arm that holds
+    // another target.
+    std::vector<TargetOutcome> outcomes;
+    for (int object : query.target_objects) {
+      TargetOutcome outcome;
+      outcome.object = object;
+      outcome.reason = "no_free_arm";
+      for (const TargetOutcome& planned : result.tasks.targets)
+        if (planned.object == object) outcome = planned;
+      if (!outcome.solved && pinned.count(object) && outcome.reason != "time_limit") {
+        outcome.reason = "no_free_arm";
+        outcome.blocking.clear();
+      }
+      outcomes.push_back(std::move(outcome));
+    }
+    result.tasks.targets = std::move(outcomes);
     for (int r = 0; r < robots; ++r) {
       paths[r] += result.tasks.paths[r];
       planning_time_s[r] += result.tasks.planning_time_s[r];
@@ -178,9 +201,11 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
     if (result.execution.reason == "time_limit") result.timed_out = true;
     result.checked = false;
     result.check = PlanCheckReport{};
-    if (result.execution.reason == "no_free_arm" && round <= kCheckRounds &&
-        pinToAnotherArm(result, &query, &pinned))
-      continue;
+    if (result.execution.reason == "no_free_arm" && round <= kCheckRounds) {
+      if (pinToAnotherArm(result, &query, &pinned)) continue;
+      // Every arm that could take it holds another target: plan the rest.
+      if (result.execution.failed_object >= 0 && abandoned.insert(result.execution.failed_object).second) continue;
+    }
     // An action the executable stage cannot realise (no transport, no
     // retreat): that arm is ruled out for that object and the graph solved
     // again, so the other arm or another way takes it.

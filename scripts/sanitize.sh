@@ -15,7 +15,7 @@ fuzz_seconds=${FUZZ_SECONDS:-60}
 flags="-O1 -gline-tables-only -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined -fsanitize=fuzzer-no-link"
 CC=clang-16 CXX=clang++-16 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DREACHGRAPH_BUILD_BENCH=OFF -DREACHGRAPH_FUZZ=ON >/dev/null
+  -DREACHGRAPH_BUILD_BENCH=OFF -DREACHGRAPH_FUZZ=ON -DREACHGRAPH_TEST_TIMEOUT=1500 >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"
 
 # halt_on_error and abort_on_error so that a report is a failing exit, in

@@ -11,12 +11,16 @@ target_include_directories(reachgraph_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachgraph_test_support PUBLIC reachgraph_planning Catch2::Catch2
   PRIVATE reachgraph_warnings)
 
+# A test case's time limit in CTest; scripts/sanitize.sh raises it, since
+# the sanitizer build runs 5-10x slower.
+set(REACHGRAPH_TEST_TIMEOUT 300 CACHE STRING "seconds a Catch2 test case may take in CTest")
+
 # reachgraph_add_tests(NAME SOURCES...): one executable per layer, each
 # TEST_CASE registered with CTest.
 function(reachgraph_add_tests name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE reachgraph_test_support reachgraph_warnings)
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300)
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT ${REACHGRAPH_TEST_TIMEOUT})
 endfunction()
 
 add_subdirectory(planning)

@@ -63,14 +63,21 @@ void checkLinkTree(const std::string& urdf) {
       throw RobotModelError("urdf", "link '" + std::string(child_name) + "' is the child of more than one joint");
     }
   }
-  for (const auto& [child, parent] : parent_of) {
-    std::string at = parent;
-    for (std::size_t up = 0; parent_of.count(at); ++up) {
-      at = parent_of.at(at);
-      if (at == child || up > parent_of.size()) {
-        throw RobotModelError("urdf", "the joints above link '" + child + "' form a cycle");
-      }
+  // Each link walked up until a root or a link already known to reach one:
+  // linear in the links, whatever a request sends.
+  std::set<std::string> reaches_root;
+  for (const auto& entry : parent_of) {
+    std::vector<std::string> walk;
+    std::set<std::string> on_walk;
+    std::string at = entry.first;
+    while (!reaches_root.count(at)) {
+      if (!on_walk.insert(at).second) throw RobotModelError("urdf", "the joints above link '" + at + "' form a cycle");
+      walk.push_back(at);
+      const auto up = parent_of.find(at);
+      if (up == parent_of.end()) break;  // a root
+      at = up->second;
     }
+    reaches_root.insert(walk.begin(), walk.end());
   }
   int roots = 0;
   for (const std::string& link : links) roots += parent_of.count(link) ? 0 : 1;

@@ -71,25 +71,34 @@ TaskSequence greedyDistribution(const TaskPlan& plan, int robots) {
     const std::vector<char> done_before = done;
     int removals_left = 0;
     for (int i = 0; i < n; ++i) removals_left += (!done[i] && !plan.actions[i].grasp_target) ? 1 : 0;
-    // Targets that stand in the way of an action still to do: taken first.
-    std::vector<char> in_the_way(n, 0);
+    // Targets that stand in the way of an action still to do, per arm whose
+    // way they block: taken first, by another arm.
+    std::vector<std::vector<char>> in_the_way(robots, std::vector<char>(n, 0));
     for (int j = 0; j < n; ++j) {
       if (done[j]) continue;
       for (int r = 0; r < robots; ++r)
         for (int object : plan.actions[j].after[r]) {
           const auto found = action_of_object.find(object);
-          if (found != action_of_object.end() && plan.actions[found->second].grasp_target) in_the_way[found->second] = 1;
+          if (found != action_of_object.end() && plan.actions[found->second].grasp_target)
+            in_the_way[r][found->second] = 1;
         }
     }
+    auto inAnotherArmsWay = [&](int action, int robot) {
+      for (int r = 0; r < robots; ++r)
+        if (r != robot && in_the_way[r][action]) return true;
+      return false;
+    };
     for (int r = 0; r < robots; ++r) {
       if (holding[r]) continue;
       int best = -1;
       for (int i = 0; i < n; ++i) {
         const TaskAction& action = plan.actions[i];
         if (done[i] || !capable(action, r) || !ready(action, r, done_before, action_of_object)) continue;
-        // A grasp ends the arm's work: only once no removal is left to do,
-        // unless the target is in the way of what is.
-        if (action.grasp_target && removals_left > 0 && !in_the_way[i]) continue;
+        // A grasp ends the arm's work: never of a target in this arm's own
+        // way, and only once no removal is left to do unless the target is
+        // in another arm's way.
+        if (action.grasp_target && in_the_way[r][i]) continue;
+        if (action.grasp_target && removals_left > 0 && !inAnotherArmsWay(i, r)) continue;
         auto better = [&](int a, int b) {
           const bool a_own = plan.actions[a].robot == r, b_own = plan.actions[b].robot == r;
           if (a_own != b_own) return a_own;

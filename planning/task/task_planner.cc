@@ -28,17 +28,24 @@ class Backtracking {
   Backtracking(const TaskGraph& graph, const std::vector<int>& allowed_robot, const std::map<int, int>& done)
       : graph_(graph), allowed_robot_(allowed_robot), done_(done) {}
 
-  /// `excluded`: an arm that may not take `node` (a target in the way of
-  /// that arm's path: the arm that holds it can do nothing after).
-  int cost(int node, std::vector<char>* on_branch, int excluded = -1) {
+  /// `busy`: the arms (a bit each) with work above `node` on this branch,
+  /// which must wait for it to be gone. A target is held to the end by the
+  /// arm that grasps it, so none of them may take a target in their way.
+  int cost(int node, std::vector<char>* on_branch, unsigned busy = 0) {
     if ((*on_branch)[node]) return kUnsolvable;
-    if (const auto done = done_.find(node); done != done_.end()) return done->second == excluded ? kUnsolvable : 0;
     const TaskNode& n = graph_.nodes()[node];
+    if (const auto done = done_.find(node); done != done_.end())
+      return n.target && ((busy >> done->second) & 1u) ? kUnsolvable : 0;
     (*on_branch)[node] = 1;
     int best = kUnsolvable;
+    // The choices below belong to the arm that wins here: each arm's
+    // evaluation starts from the same choices, the winner's are kept.
+    const std::map<int, int> before = choice_;
+    std::map<int, int> best_choices;
     for (int r = 0; r < graph_.robotCount(); ++r) {
       if (allowed_robot_[node] >= 0 && allowed_robot_[node] != r) continue;
-      if (r == excluded) continue;
+      if (n.target && ((busy >> r) & 1u)) continue;
+      choice_ = before;
       int total = kUnsolvable;
       if (n.state[r] == ArmState::kFree) {
         total = 1;
@@ -46,11 +53,9 @@ class Backtracking {
         total = 1;
         for (int object : n.obstacles[r]) {
           const int child = graph_.nodeOf(object);
-          // A target in the way cannot be thrown out, but taken first by
-          // the other arm: its own grasp (and what that needs) clears the way.
-          const int child_cost = child < 0                       ? kUnsolvable
-                                 : graph_.nodes()[child].target ? cost(child, on_branch, r)
-                                                                 : cost(child, on_branch);
+          // A target in the way cannot be thrown out, but taken first by an
+          // arm with no work above it: its own grasp clears the way.
+          const int child_cost = child < 0 ? kUnsolvable : cost(child, on_branch, busy | (1u << r));
           if (child_cost >= kUnsolvable) {
             total = kUnsolvable;
             break;
@@ -61,8 +66,10 @@ class Backtracking {
       if (total < best) {
         best = total;
         choice_[node] = r;
+        best_choices = choice_;
       }
     }
+    choice_ = best < kUnsolvable ? std::move(best_choices) : before;
     (*on_branch)[node] = 0;
     return best;
   }
@@ -121,6 +128,8 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
   // above it (a loop) and every object that no arm can take away; with
   // `with_targets`, also every other target, which cannot be thrown out
   // (only taken first, which costs the order of the targets and an arm).
+  // The node's own object is never among them: it is the one grasped, which
+  // a planner must not count as a wall.
   auto deadEnds = [&](int node, bool with_targets) {
     ObjectSet out;
     for (std::size_t i = 0; i < graph.nodes().size(); ++i) {
@@ -130,6 +139,7 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
     }
     if (with_targets)
       for (int object : query.target_objects) out.insert(object);
+    out.erase(graph.nodes()[node].object);
     return out;
   };
   // A loop: an obstacle that is this node or above it on the branch.
@@ -160,7 +170,7 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
   };
   // Asks arm r around the dead ends of `node`, then around the hard ones
   // alone (a way through another target can still be had by taking that
-  // target first), each again while new dead ends appear. Returns the
+  // target first). Returns the
   // answer and what it was asked to avoid. `first`: the arm's way asked
   // without constraints, which serves as the second answer when it avoids
   // the hard dead ends.
@@ -175,12 +185,6 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
         break;
       }
       result = ask(node, r, &forbidden);
-      for (int attempt = 1; attempt < kMaxAlternatives && result.status == MotionStatus::kFound &&
-                            result.obstacles.intersects(deadEnds(node, with_targets));
-           ++attempt) {
-        forbidden |= deadEnds(node, with_targets);
-        result = ask(node, r, &forbidden);
-      }
       if (result.status == MotionStatus::kFound && !result.obstacles.intersects(forbidden)) break;
       if (termination.shouldStop()) break;
     }
@@ -392,9 +396,9 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
         any_way = true;
         for (int object : first->second.second.elements()) {
           const int child = graph.nodeOf(object);
-          if (child < 0 || nullForEveryArm(graph.nodes()[child]) || graph.nodes()[child].target) blocking.insert(object);
+          if (child >= 0 && (nullForEveryArm(graph.nodes()[child]) || graph.nodes()[child].target))
+            blocking.insert(object);
         }
-        if (blocking.empty()) blocking |= first->second.second;
       }
       if (stopped) outcome.reason = "time_limit";
       else if (query.alternatives && not_executable) outcome.reason = "no_transport";

@@ -21,10 +21,7 @@ constexpr double kTimeLimit = 900;
 
 // Solved, every removal was in some arm's SO of a node of the graph, and
 // every step's paths start where the arm is (home) and are timed forwards.
-void checkSolvedHonestly(const std::string& name, PlannerKind planner) {
-  api::ReadRequest read = api::parsePlanRequest(example(name));
-  read.request.options.planner = planner;
-  const PlanResult result = solvePlan(read.request, Termination::after(kTimeLimit));
+void checkSolvedHonestly(const std::string& name, const api::ReadRequest& read, const PlanResult& result) {
   INFO(name);
   REQUIRE(result.solved());
   const nlohmann::json json = api::resultJson(read.request, result);
@@ -56,6 +53,12 @@ void checkSolvedHonestly(const std::string& name, PlannerKind planner) {
   CHECK(dot.rfind("digraph", 0) == 0);
 }
 
+void checkSolvedHonestly(const std::string& name, PlannerKind planner) {
+  api::ReadRequest read = api::parsePlanRequest(example(name));
+  read.request.options.planner = planner;
+  checkSolvedHonestly(name, read, solvePlan(read.request, Termination::after(kTimeLimit)));
+}
+
 TEST_CASE("end to end with the real planner: the examples are solved honestly", "[e2e]") {
   checkSolvedHonestly("experiment1.json", PlannerKind::kMinRemoval);
   checkSolvedHonestly("experiment2.json", PlannerKind::kMinRemoval);
@@ -67,13 +70,12 @@ TEST_CASE("clutter25: solved, the plan checker passed it before it went out", "[
   // C18 is reached only through C13, the other target: C13 is taken first,
   // by the other arm. The checker runs in the planner's loop; what it finds
   // an action touch goes back to the task graph as that action's obstacle.
-  checkSolvedHonestly("clutter25.json", PlannerKind::kMinRemoval);
-  api::ReadRequest read = api::parsePlanRequest(example("clutter25.json"));
+  const api::ReadRequest read = api::parsePlanRequest(example("clutter25.json"));
   const PlanResult result = solvePlan(read.request, Termination::after(kTimeLimit));
+  checkSolvedHonestly("clutter25.json", read, result);
   REQUIRE(result.solved());
   CHECK(result.checked);
   CHECK(result.check.ok());
-  CHECK(result.rounds >= 1);
   // The independent check, as `reachgraph verify` runs it, agrees.
   CHECK(checkPlan(read.request, result.execution.plan).ok());
   const nlohmann::json json = api::resultJson(read.request, result);

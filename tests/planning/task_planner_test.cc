@@ -328,6 +328,27 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
     for (const TaskAction& action : plan.actions)
       if (action.object == 1) CHECK(action.capable == std::vector<int>{1});
   }
+  SECTION("the arm chosen for a target in the way is the winning branch's, never a busy arm") {
+    // R1's way to O1 needs target O2 and O4 gone; R2's needs O3, whose own
+    // way needs O2 and O5 (which no arm reaches). R1 wins: O2 must go to
+    // R2, whatever the losing R2 branch tried for it.
+    ScriptedPlanner planner;
+    planner.blocked(0, 1, {2, 4});
+    planner.blocked(1, 1, {3});
+    planner.blocked(1, 3, {2, 5});
+    planner.free(0, 2);
+    planner.free(1, 2);
+    planner.free(0, 4);
+    const TaskPlan plan = planTasks(query({1, 2}), planner, 2, Termination());
+    REQUIRE(plan.solved());
+    for (const TaskAction& action : plan.actions) {
+      if (action.object == 0) CHECK(action.robot == 0);
+      if (action.object == 1) CHECK(action.robot == 1);
+    }
+    const TaskSequence sequence = distributeTasks(plan, 2);
+    REQUIRE(sequence.complete);
+    checkSequenceConsistent(plan, sequence);
+  }
   SECTION("two targets each only through the other: no order works") {
     ScriptedPlanner planner;
     planner.blocked(0, 1, {2});

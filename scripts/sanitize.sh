@@ -44,6 +44,7 @@ run_fuzzer() {  # run_fuzzer NAME SEED_DIR...
   shift
   local corpus="$build_dir/corpus/$name"
   mkdir -p "$corpus"
+  rm -f "$findings/$name"-*  # only this run's findings
   echo "sanitize: fuzzing $name for ${fuzz_seconds} s"
   if ! "$build_dir/fuzz/$name" "$corpus" "$@" -max_total_time="$fuzz_seconds" -timeout=20 -rss_limit_mb=4096 \
       -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/$name-" >"$findings/$name.log" 2>&1; then

@@ -90,6 +90,13 @@ urdf::ModelInterfaceSharedPtr parseUrdfText(const std::string& urdf) {
   if (urdf.find("<!DOCTYPE") != std::string::npos || urdf.find("<!ENTITY") != std::string::npos) {
     throw RobotModelError("urdf", "URDF must not contain a DTD or entity declarations");
   }
+  // urdfdom 3 hands text it cannot parse (a number, a vector) to
+  // console_bridge as the printf format itself: "%n" or "%s" there crashes
+  // the process or writes memory (found by fuzzing).
+  if (const std::size_t at = urdf.find('%'); at != std::string::npos) {
+    throw RobotModelError("urdf", "URDF must not contain '%' (byte " + std::to_string(at) +
+                                      "): urdfdom would print it as a format");
+  }
   checkLinkTree(urdf);
   static std::mutex console_mutex;
   std::lock_guard<std::mutex> lock(console_mutex);

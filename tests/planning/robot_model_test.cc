@@ -119,6 +119,15 @@ TEST_CASE("a bad robot description says what is wrong") {
     CHECK(fieldOfError(description, &message) == "urdf");
     CHECK_THAT(message, Catch::Contains("does not parse"));
   }
+  SECTION("a '%' anywhere (found by fuzzing: urdfdom uses unparsable text as a printf format)") {
+    RobotDescription description = ur5Description();
+    const std::string origin = "xyz=\"0 0 0.043\"";
+    const std::size_t at = description.urdf.find(origin);
+    REQUIRE(at != std::string::npos);
+    description.urdf.replace(at, origin.size(), "xyz=\"0 0 0.09%n%s%s\"");
+    CHECK(fieldOfError(description, &message) == "urdf");
+    CHECK_THAT(message, Catch::Contains("'%'"));
+  }
   SECTION("a DTD or an entity") {
     RobotDescription description = ur5Description();
     description.urdf = "<!DOCTYPE robot [<!ENTITY x \"y\">]>" + description.urdf;

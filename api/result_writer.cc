@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "api/scene_json.h"
+#include "planning/verify/plan_checker.h"
 
 namespace reachgraph::api {
 
@@ -58,11 +59,7 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
     // Built, but the plan checker found it would not run clean: nothing goes out.
     const PlanViolation& first = result.check.violations.front();
     std::string object = first.objects.empty() ? id(result.tasks.actions.back().object) : first.objects.front();
-    if (first.step >= 1 && static_cast<std::size_t>(first.step) <= execution.plan.steps.size()) {
-      const int robot = first.robot.empty() ? -1 : cell.robotIndex(first.robot);
-      const auto& arm = robot >= 0 ? execution.plan.steps[first.step - 1].arms[robot] : std::nullopt;
-      if (arm) object = id(arm->object);
-    }
+    if (const ArmAction* action = violatedAction(execution.plan, cell, first)) object = id(action->object);
     unsolved.push_back({{"object", object},
                         {"reason", "check_failed"},
                         {"detail", "step " + std::to_string(first.step) + (first.robot.empty() ? "" : " " + first.robot) +

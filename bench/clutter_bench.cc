@@ -26,6 +26,7 @@
 #include "api/request_reader.h"
 #include "bench/bench_scenes.h"
 #include "planning/collision/collision_world.h"
+#include "planning/detail/seconds_since.h"
 #include "planning/kinematics/inverse_kinematics.h"
 #include "planning/motion/free_motion.h"
 #include "planning/motion/grasp_goals.h"
@@ -38,9 +39,7 @@ using namespace reachgraph;
 
 namespace {
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+using detail::secondsSince;
 
 constexpr double kDiameter = 0.06;
 constexpr double kGap = 0.025;
@@ -187,13 +186,14 @@ std::optional<PlanRequest> randomTable(const nlohmann::json& base, int count, st
   std::vector<int> order;
   for (std::size_t i = first; i < request.objects.size(); ++i) order.push_back(static_cast<int>(i));
   std::shuffle(order.begin(), order.end(), rng);
+  std::vector<std::unique_ptr<InverseKinematics>> ik;
+  for (const RobotModel& model : request.cell->robots) ik.push_back(makeInverseKinematics(model.chain));
   request.targets.clear();
   for (int object : order) {
     bool both = true;
     for (std::size_t r = 0; r < request.cell->robots.size() && both; ++r) {
       const RobotModel& model = request.cell->robots[r];
-      const auto ik = makeInverseKinematics(model.chain);
-      both = !computeGraspGoals(world, static_cast<int>(r), model, *ik, request.objects[object], object,
+      both = !computeGraspGoals(world, static_cast<int>(r), model, *ik[r], request.objects[object], object,
                                 graspsOf(request.objects[object]), &nothing)
                   .goals.empty();
     }

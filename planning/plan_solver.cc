@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -18,7 +17,8 @@ namespace {
 
 using detail::secondsSince;
 
-// Rounds of the checker's findings fed back to the task graph.
+// Rounds of feedback to the task graph after the first: what the checker
+// found, actions the cell could not carry out, targets without an arm.
 constexpr int kCheckRounds = 3;
 
 bool sameSchedule(const TaskSequence& a, const TaskSequence& b) {
@@ -68,31 +68,18 @@ void makeExecutable(const PlanRequest& request, const CollisionWorld& world, con
   }
 }
 
-// The action of `violation`'s step and arm: (object, robot), or nullopt.
-std::optional<std::pair<int, int>> actionOf(const PlanViolation& violation, const PlanResult& result,
-                                            const Cell& cell) {
-  if (violation.step < 1 || violation.robot.empty()) return std::nullopt;
-  const std::vector<PlanStep>& steps = result.execution.plan.steps;
-  if (static_cast<std::size_t>(violation.step) > steps.size()) return std::nullopt;
-  const int robot = cell.robotIndex(violation.robot);
-  if (robot < 0) return std::nullopt;
-  const auto& action = steps[violation.step - 1].arms[robot];
-  if (!action) return std::nullopt;
-  return std::make_pair(action->object, robot);
-}
-
 // Feeds what the checker saw an action touch back as obstacles of that
 // action's motion. Returns false when there is nothing new to learn.
 bool learnContacts(const PlanRequest& request, const PlanResult& result, TaskQuery* query) {
   bool learned = false;
   for (const PlanViolation& violation : result.check.violations) {
     if (violation.kind != "object" && violation.kind != "grasped_object") continue;
-    const auto action = actionOf(violation, result, *request.cell);
+    const ArmAction* action = violatedAction(result.execution.plan, *request.cell, violation);
     if (!action) continue;
-    ObjectSet& known = query->known_contacts[*action];
+    ObjectSet& known = query->known_contacts[{action->object, request.cell->robotIndex(violation.robot)}];
     for (const std::string& id : violation.objects) {
       const int object = request.objectIndex(id);
-      if (object < 0 || object == action->first || known.contains(object)) continue;
+      if (object < 0 || object == action->object || known.contains(object)) continue;
       known.insert(object);
       learned = true;
     }
@@ -232,7 +219,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
   result.tasks.alternative_queries = alternative_queries;
   result.check_time_s = check_time_s;
   result.memo_hits = memo.hits();
-  result.total_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  result.total_time_s = secondsSince(started);
   return result;
 }
 

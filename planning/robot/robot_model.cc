@@ -35,8 +35,9 @@ class CapturingOutputHandler : public console_bridge::OutputHandler {
 
 // The links and joints as a tree, checked before urdfdom builds them: its
 // links own their children, so a joint that closes a cycle (a link its own
-// parent, or its own ancestor) leaks the model when urdfdom then refuses
-// it, on every such request. One parent per link, no cycle, one root.
+// parent, or its own ancestor) leaks the model, and a walk up from the tip
+// or down the fixed branches would never end (both found by fuzzing). One
+// parent per link, no cycle, one root: loadRobotModel's walks rely on it.
 void checkLinkTree(const std::string& urdf) {
   TiXmlDocument document;
   document.Parse(urdf.c_str());
@@ -67,17 +68,15 @@ void checkLinkTree(const std::string& urdf) {
   // linear in the links, whatever a request sends.
   std::set<std::string> reaches_root;
   for (const auto& entry : parent_of) {
-    std::vector<std::string> walk;
     std::set<std::string> on_walk;
     std::string at = entry.first;
     while (!reaches_root.count(at)) {
       if (!on_walk.insert(at).second) throw RobotModelError("urdf", "the joints above link '" + at + "' form a cycle");
-      walk.push_back(at);
       const auto up = parent_of.find(at);
       if (up == parent_of.end()) break;  // a root
       at = up->second;
     }
-    reaches_root.insert(walk.begin(), walk.end());
+    reaches_root.insert(on_walk.begin(), on_walk.end());
   }
   int roots = 0;
   for (const std::string& link : links) roots += parent_of.count(link) ? 0 : 1;
@@ -115,17 +114,7 @@ urdf::ModelInterfaceSharedPtr parseUrdfText(const std::string& urdf) {
                                       (handler.messages().empty() ? std::string()
                                                                   : ": " + handler.messages()));
   }
-  // urdfdom's links own their children: joints that close a cycle would
-  // leak the whole model on every such request. Untie them when done.
-  urdf::ModelInterface* raw = model.get();
-  return urdf::ModelInterfaceSharedPtr(raw, [owner = std::move(model)](urdf::ModelInterface* done) mutable {
-    for (auto& [name, link] : done->links_) {
-      if (!link) continue;
-      link->child_links.clear();
-      link->child_joints.clear();
-    }
-    owner.reset();
-  });
+  return model;
 }
 
 Pose toPose(const urdf::Pose& pose) {
@@ -246,14 +235,7 @@ RobotModel loadRobotModel(const RobotDescription& description) {
 
   // The links from the tip up to the base; the tip must hang below the base.
   std::vector<urdf::LinkConstSharedPtr> path;  // base first after reversal
-  std::set<const urdf::Link*> visited;
-  for (urdf::LinkConstSharedPtr link = tip; link; link = link->getParent()) {
-    // urdfdom lets a joint make a link its own ancestor: the walk up would
-    // never end, and grow without bound.
-    if (!visited.insert(link.get()).second) {
-      throw RobotModelError("urdf", "the links above '" + description.tip_link + "' form a cycle at link '" +
-                                        link->name + "'");
-    }
+  for (urdf::LinkConstSharedPtr link = tip; link; link = link->getParent()) {  // a tree: checkLinkTree
     path.push_back(link);
     if (link == base) break;
   }
@@ -311,10 +293,6 @@ RobotModel loadRobotModel(const RobotDescription& description) {
       }
       const urdf::LinkConstSharedPtr child_link = model->getLink(child);
       if (!child_link) throw RobotModelError("urdf", "joint " + child_joint->name + " names no link '" + child + "'");
-      if (link_frames.count(child)) {
-        throw RobotModelError("urdf", "link '" + child + "' is reached twice below '" + description.base_link +
-                                          "': the links form a cycle");
-      }
       const auto [frame, X_FL] = link_frames.at(link->name);
       link_frames[child] = {frame, X_FL * toPose(child_joint->parent_to_joint_origin_transform)};
       pending.push_back(child_link);

@@ -10,7 +10,7 @@ namespace reachgraph {
 namespace {
 
 constexpr int kUnsolvable = std::numeric_limits<int>::max() / 4;
-// Questions again per arm and node around dead ends: each forbids more.
+// Questions again per arm and node around children found dead.
 constexpr int kMaxAlternatives = 4;
 
 bool nullForEveryArm(const TaskNode& node) {
@@ -124,9 +124,9 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
   // Per (node, robot): the unconstrained answer's status and SO, from which
   // an unsolved target's reason is told.
   std::map<std::pair<int, int>, std::pair<MotionStatus, ObjectSet>> first_answers;
-  // Objects that can be in no solution of `node`: the node and every node
-  // above it (a loop) and every object that no arm can take away; with
-  // `with_targets`, also every other target, which cannot be thrown out
+  // Objects that can be in no solution of `node`: every node above it (a
+  // loop) and every object that no arm can take away; with `with_targets`,
+  // also every other target (each is a node), which cannot be thrown out
   // (only taken first, which costs the order of the targets and an arm).
   // The node's own object is never among them: it is the one grasped, which
   // a planner must not count as a wall.
@@ -137,8 +137,6 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
       if ((with_targets && n.target) || nullForEveryArm(n) || graph.isAncestor(static_cast<int>(i), node))
         out.insert(n.object);
     }
-    if (with_targets)
-      for (int object : query.target_objects) out.insert(object);
     out.erase(graph.nodes()[node].object);
     return out;
   };
@@ -170,10 +168,9 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
   };
   // Asks arm r around the dead ends of `node`, then around the hard ones
   // alone (a way through another target can still be had by taking that
-  // target first). Returns the
-  // answer and what it was asked to avoid. `first`: the arm's way asked
-  // without constraints, which serves as the second answer when it avoids
-  // the hard dead ends.
+  // target first). Returns the answer and what it was asked to avoid.
+  // `first`: the arm's way asked without constraints, which serves as the
+  // second answer when it avoids the hard dead ends.
   auto askAround = [&](int node, int r, const MotionResult* first) {
     MotionResult result;
     ObjectSet forbidden;

@@ -445,4 +445,12 @@ PlanCheckReport checkPlan(const PlanRequest& request, const ExecutablePlan& plan
   return report;
 }
 
+const ArmAction* violatedAction(const ExecutablePlan& plan, const Cell& cell, const PlanViolation& violation) {
+  if (violation.step < 1 || static_cast<std::size_t>(violation.step) > plan.steps.size()) return nullptr;
+  const int robot = violation.robot.empty() ? -1 : cell.robotIndex(violation.robot);
+  if (robot < 0) return nullptr;
+  const auto& action = plan.steps[violation.step - 1].arms[robot];
+  return action ? &*action : nullptr;
+}
+
 }  // namespace reachgraph

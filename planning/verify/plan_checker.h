@@ -45,6 +45,11 @@ struct PlanCheckReport {
   bool ok() const { return violations.empty(); }
 };
 
+/// The action `violation` concerns: its step's action of its arm, or
+/// nullptr when it concerns the plan as a whole, both arms, or an arm
+/// that did nothing in that step.
+const ArmAction* violatedAction(const ExecutablePlan& plan, const Cell& cell, const PlanViolation& violation);
+
 /// Replays `plan` over the request's scene and reports everything that
 /// would go wrong in the cell. Objects are on the table until lifted
 /// (kLiftOffHeight above where they were grasped), then move with the hand

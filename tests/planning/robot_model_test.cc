@@ -27,6 +27,13 @@ std::string fieldOfError(const RobotDescription& description, std::string* messa
   return "";
 }
 
+// The URDF with its first `from` made `to` (which the test requires is there).
+std::string replacedOnce(std::string urdf, const std::string& from, const std::string& to) {
+  const std::size_t at = urdf.find(from);
+  REQUIRE(at != std::string::npos);
+  return urdf.replace(at, from.size(), to);
+}
+
 std::string insertBeforeRobotEnd(std::string urdf, const std::string& text) {
   urdf.insert(urdf.rfind("</robot>"), text);
   return urdf;
@@ -121,10 +128,7 @@ TEST_CASE("a bad robot description says what is wrong") {
   }
   SECTION("a '%' anywhere (found by fuzzing: urdfdom uses unparsable text as a printf format)") {
     RobotDescription description = ur5Description();
-    const std::string origin = "xyz=\"0 0 0.043\"";
-    const std::size_t at = description.urdf.find(origin);
-    REQUIRE(at != std::string::npos);
-    description.urdf.replace(at, origin.size(), "xyz=\"0 0 0.09%n%s%s\"");
+    description.urdf = replacedOnce(description.urdf, "xyz=\"0 0 0.043\"", "xyz=\"0 0 0.09%n%s%s\"");
     CHECK(fieldOfError(description, &message) == "urdf");
     CHECK_THAT(message, Catch::Contains("'%'"));
   }
@@ -154,10 +158,7 @@ TEST_CASE("a bad robot description says what is wrong") {
   }
   SECTION("a joint that makes a link its own parent (found by fuzzing: urdfdom leaked the model)") {
     RobotDescription description = ur5Description();
-    const std::string joint = "<child link=\"wrist_2_link\"/>";
-    const std::size_t at = description.urdf.find(joint);
-    REQUIRE(at != std::string::npos);
-    description.urdf.replace(at, joint.size(), "<child link=\"wrist_1_link\"/>");
+    description.urdf = replacedOnce(description.urdf, "<child link=\"wrist_2_link\"/>", "<child link=\"wrist_1_link\"/>");
     CHECK(fieldOfError(description, &message) == "urdf");
     CHECK_THAT(message, Catch::Contains("its own parent"));
   }

@@ -49,6 +49,12 @@ RequestError::RequestError(Kind kind, const std::string& detail, std::vector<Fie
 
 nlohmann::json problemJson(const RequestError& error) {
   const bool syntax = error.kind() == RequestError::Kind::kSyntax;
+  if (error.kind() == RequestError::Kind::kBusy) {
+    return {{"type", "urn:reachgraph:problem:busy"},
+            {"title", "The request cannot be judged now"},
+            {"detail", validUtf8(error.what())},
+            {"errors", nlohmann::json::array()}};
+  }
   nlohmann::json errors = nlohmann::json::array();
   for (const FieldError& field : error.errors()) {
     errors.push_back(

@@ -25,6 +25,7 @@ class RequestError : public std::runtime_error {
   enum class Kind {
     kSyntax,   ///< not strict JSON (the server answers 400)
     kInvalid,  ///< valid JSON that breaks the contract (the server answers 422)
+    kBusy,     ///< not judged: a resource it needs (the mesh importer) is taken; try again (503)
   };
 
   RequestError(Kind kind, const std::string& detail, std::vector<FieldError> errors = {});

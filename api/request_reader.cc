@@ -145,6 +145,8 @@ struct CellRead {
 
 class Reader {
  public:
+  explicit Reader(const ReadOptions& options) : options_(options) {}
+
   ReadRequest read(const Json& body) {
     ReadRequest out;
     if (!body.is_object()) {
@@ -493,7 +495,9 @@ class Reader {
       if (const Json* s = optional(value, "scale")) scale = positive(*s, member(pointer, "scale"));
       if (errors_.count() != before) return std::nullopt;
       try {
-        return loadMesh(*bytes, *format, *scale);
+        return loadMesh(*bytes, *format, *scale, options_.mesh);
+      } catch (const MeshImporterBusy&) {
+        throw;  // the request is not judged: no field is to blame
       } catch (const MeshError& e) {
         error(data_pointer, e.what());
         return std::nullopt;
@@ -948,7 +952,9 @@ class Reader {
       }
       const std::string robot_pointer = element("/cell/robots", i);
       try {
-        models.push_back(loadRobotModel(description));
+        models.push_back(loadRobotModel(description, options_.mesh));
+      } catch (const MeshImporterBusy&) {
+        throw;
       } catch (const RobotModelError& e) {
         error(e.field().empty() ? robot_pointer : member(robot_pointer, e.field()), e.what());
       } catch (const MeshError& e) {
@@ -964,24 +970,29 @@ class Reader {
     }
   }
 
+  const ReadOptions& options_;
   FieldList errors_;
   FieldList warnings_;
 };
 
 }  // namespace
 
-ReadRequest readPlanRequest(const nlohmann::json& body) {
-  return Reader().read(body);
+ReadRequest readPlanRequest(const nlohmann::json& body, const ReadOptions& options) {
+  try {
+    return Reader(options).read(body);
+  } catch (const MeshImporterBusy& busy) {
+    throw RequestError(RequestError::Kind::kBusy, busy.what());
+  }
 }
 
-ReadRequest parsePlanRequest(std::string_view text) {
+ReadRequest parsePlanRequest(std::string_view text, const ReadOptions& options) {
   nlohmann::json body;
   try {
     body = parseStrictJson(text);
   } catch (const JsonSyntaxError& e) {
     throw RequestError(RequestError::Kind::kSyntax, e.what());
   }
-  return readPlanRequest(body);
+  return readPlanRequest(body, options);
 }
 
 }  // namespace reachgraph::api

@@ -11,6 +11,9 @@ target_link_libraries(motion_bench PRIVATE reachgraph_api reachgraph_warnings)
 add_executable(table1_bench table1_bench.cc)
 target_link_libraries(table1_bench PRIVATE reachgraph_api reachgraph_warnings)
 
+add_executable(hostile_bench hostile_bench.cc)
+target_link_libraries(hostile_bench PRIVATE reachgraph_server reachgraph_warnings)
+
 add_executable(server_bench server_bench.cc)
 target_link_libraries(server_bench PRIVATE reachgraph_server PkgConfig::HTTPLIB reachgraph_warnings)
 

@@ -7,6 +7,7 @@ add_library(reachgraph_planning
   geometry/shape.cc
   geometry/mesh_loader.cc
   geometry/detail/assimp_import.cc
+  geometry/detail/mesh_import_gate.cc
   scene/grasps.cc
   kinematics/kinematic_chain.cc
   kinematics/newton_steps.cc

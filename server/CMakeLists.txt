@@ -24,6 +24,8 @@ add_library(reachgraph_server
   job_store.cc
   worker_pool.cc
   plan_runner.cc
+  connection_reactor.cc
+  gathering_http_server.cc
   http_service.cc
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cc
 )

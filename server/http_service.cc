@@ -5,8 +5,6 @@
 #include <cerrno>
 #include <chrono>
 #include <limits>
-#include <condition_variable>
-#include <deque>
 #include <functional>
 #include <mutex>
 #include <optional>
@@ -38,7 +36,7 @@
 #include "server/worker_pool.h"
 
 // Last: httplib.h includes <resolv.h>, whose macros break Eigen headers.
-#include <httplib.h>
+#include "server/gathering_http_server.h"
 
 namespace reachgraph::server {
 
@@ -50,52 +48,6 @@ constexpr std::size_t kMaxHeaderFields = 100;
 constexpr std::size_t kMaxHeaderBytes = 64 * 1024;
 constexpr std::size_t kMaxSvgBytes = 64 * 1024 * 1024;
 
-// A fixed number of HTTP threads; a full backlog makes the accept loop
-// wait (the kernel queues connections) instead of growing without bound.
-class BoundedTaskQueue : public httplib::TaskQueue {
- public:
-  BoundedTaskQueue(int threads, std::size_t capacity) : capacity_(capacity) {
-    for (int i = 0; i < threads; ++i) threads_.emplace_back([this] { run(); });
-  }
-  void enqueue(std::function<void()> task) override {
-    std::unique_lock<std::mutex> lock(mutex_);
-    space_.wait(lock, [this] { return tasks_.size() < capacity_ || stop_; });
-    tasks_.push_back(std::move(task));
-    ready_.notify_one();
-  }
-  void shutdown() override {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = true;
-    }
-    ready_.notify_all();
-    space_.notify_all();
-    for (auto& thread : threads_) thread.join();
-  }
-
- private:
-  void run() {
-    while (true) {
-      std::function<void()> task;
-      {
-        std::unique_lock<std::mutex> lock(mutex_);
-        ready_.wait(lock, [this] { return stop_ || !tasks_.empty(); });
-        if (tasks_.empty()) return;
-        task = std::move(tasks_.front());
-        tasks_.pop_front();
-        space_.notify_one();
-      }
-      task();
-    }
-  }
-  std::size_t capacity_;
-  std::mutex mutex_;
-  std::condition_variable ready_, space_;
-  std::deque<std::function<void()>> tasks_;
-  std::vector<std::thread> threads_;
-  bool stop_ = false;
-};
-
 void sendProblem(httplib::Response& response, int status, const std::string& type, const std::string& title,
                  const std::string& detail, json errors = json::array()) {
   const json problem = {{"type", "urn:reachgraph:problem:" + type}, {"title", title}, {"status", status},
@@ -104,9 +56,20 @@ void sendProblem(httplib::Response& response, int status, const std::string& typ
   response.set_content(api::jsonText(problem), "application/problem+json");
 }
 
-void sendRequestError(httplib::Response& response, const api::RequestError& error) {
+// A thread that reads requests for every client never waits for the mesh
+// importer: when its children are all busy the request is answered 503.
+api::ReadOptions readOptionsForHttp() {
+  api::ReadOptions options;
+  options.mesh.slot_wait_seconds = 0.0;
+  return options;
+}
+
+void sendRequestError(httplib::Response& response, const api::RequestError& error, int retry_after_s) {
   json problem = api::problemJson(error);
-  const int status = error.kind() == api::RequestError::Kind::kSyntax ? 400 : 422;
+  const int status = error.kind() == api::RequestError::Kind::kSyntax ? 400
+                     : error.kind() == api::RequestError::Kind::kBusy ? 503
+                                                                       : 422;
+  if (status == 503) response.set_header("Retry-After", std::to_string(retry_after_s));
   problem["status"] = status;
   response.status = status;
   response.set_content(api::jsonText(problem), "application/problem+json");
@@ -293,7 +256,7 @@ struct HttpService::Impl {
   WorkerPool& pool;
   ServiceMetrics& metrics;
   HttpOptions options;
-  httplib::Server http;
+  GatheringHttpServer http;
   std::atomic<bool> draining{false};
   std::mutex submit_mutex;  // one submission at a time decides idempotency
 
@@ -312,8 +275,14 @@ void HttpService::Impl::routes() {
   http.set_write_timeout(options.write_timeout_s, 0);
   http.set_keep_alive_max_count(static_cast<std::size_t>(options.keep_alive_max));
   http.set_keep_alive_timeout(options.keep_alive_timeout_s);
-  const int threads = options.http_threads;
-  http.new_task_queue = [threads] { return new BoundedTaskQueue(threads, static_cast<std::size_t>(threads) * 8); };
+  ConnectionLimits limits;
+  limits.max_connections = static_cast<std::size_t>(options.max_connections);
+  limits.max_head_bytes = kMaxHeaderBytes + 8 * 1024;  // the request line besides the fields
+  limits.max_body_bytes = options.max_body_bytes;
+  limits.head_time = std::chrono::seconds(options.header_timeout_s);
+  limits.request_time = std::chrono::seconds(options.request_timeout_s);
+  limits.idle_time = std::chrono::seconds(options.keep_alive_timeout_s);
+  http.start(options.http_threads, limits, [this](const char* reason) { metrics.countRefusal(reason); });
 
   http.set_exception_handler([](const httplib::Request&, httplib::Response& response, std::exception_ptr) {
     // Never the exception's text: clients get a generic problem.
@@ -354,6 +323,7 @@ void HttpService::Impl::routes() {
       return httplib::Server::HandlerResponse::Handled;
     }
     if (request.has_header("Transfer-Encoding")) {
+      response.set_header("Connection", "close");
       sendProblem(response, 400, "transfer-encoding", "Transfer-Encoding refused",
                   "send the body with Content-Length");
       return httplib::Server::HandlerResponse::Handled;
@@ -533,14 +503,14 @@ void HttpService::Impl::routes() {
     http.Put(pattern, refuse);
     http.Patch(pattern, refuse);
   }
-  http.Post("/v1/validate", [](const httplib::Request& request, httplib::Response& response) {
+  http.Post("/v1/validate", [this](const httplib::Request& request, httplib::Response& response) {
     try {
-      const api::ReadRequest read = api::parsePlanRequest(request.body);
+      const api::ReadRequest read = api::parsePlanRequest(request.body, readOptionsForHttp());
       json warnings = json::array();
       for (const auto& warning : read.warnings) warnings.push_back({{"pointer", warning.pointer}, {"message", warning.message}});
       response.set_content(api::jsonText(json{{"valid", true}, {"warnings", std::move(warnings)}}), "application/json");
     } catch (const api::RequestError& error) {
-      sendRequestError(response, error);
+      sendRequestError(response, error, options.retry_after_s);
     }
   });
   http.Get("/v1/cells", [](const httplib::Request&, httplib::Response& response) {
@@ -572,6 +542,20 @@ void HttpService::Impl::routes() {
     out += "reachgraph_queue_depth " + std::to_string(pool.depth()) + "\n";
     out += "# HELP reachgraph_jobs_running Jobs a worker is planning.\n# TYPE reachgraph_jobs_running gauge\n";
     out += "reachgraph_jobs_running " + std::to_string(pool.running()) + "\n";
+    const MeshCacheStats meshes = meshCacheStats();
+    out += "# HELP reachgraph_mesh_cache_entries Meshes whose import outcome is kept, by SHA-256 of their bytes.\n"
+           "# TYPE reachgraph_mesh_cache_entries gauge\n"
+           "reachgraph_mesh_cache_entries " + std::to_string(meshes.entries) + "\n"
+           "# HELP reachgraph_mesh_cache_bytes Bytes of triangles kept.\n# TYPE reachgraph_mesh_cache_bytes gauge\n"
+           "reachgraph_mesh_cache_bytes " + std::to_string(meshes.bytes) + "\n"
+           "# HELP reachgraph_mesh_imports_total Meshes asked for: kept outcome (hit), imported (miss), refused busy.\n"
+           "# TYPE reachgraph_mesh_imports_total counter\n"
+           "reachgraph_mesh_imports_total{outcome=\"hit\"} " + std::to_string(meshes.hits) + "\n"
+           "reachgraph_mesh_imports_total{outcome=\"miss\"} " + std::to_string(meshes.misses) + "\n"
+           "reachgraph_mesh_imports_total{outcome=\"busy\"} " + std::to_string(meshes.busy) + "\n";
+    out += "# HELP reachgraph_http_connections_waiting Connections whose next request has not all arrived.\n"
+           "# TYPE reachgraph_http_connections_waiting gauge\n";
+    out += "reachgraph_http_connections_waiting " + std::to_string(http.heldConnections()) + "\n";
     out += metrics.text();
     response.set_content(out, "text/plain; version=0.0.4");
   });
@@ -587,9 +571,9 @@ void HttpService::Impl::submit(const httplib::Request& request, httplib::Respons
   if (bad_wait) return sendProblem(response, 400, "bad-query", "Bad wait", "wait must be a number of seconds, 0-60");
   api::ReadRequest read;
   try {
-    read = api::parsePlanRequest(request.body);
+    read = api::parsePlanRequest(request.body, readOptionsForHttp());
   } catch (const api::RequestError& error) {
-    return sendRequestError(response, error);
+    return sendRequestError(response, error, options.retry_after_s);
   }
   const std::string digest = requestDigest(request.body);
   const std::string key = request.get_header_value("Idempotency-Key");
@@ -649,10 +633,14 @@ int HttpService::bind() {
                                                    ? impl_->options.port
                                                    : -1);
   if (port < 0) throw std::runtime_error("cannot bind " + impl_->options.bind + ":" + std::to_string(impl_->options.port));
+  impl_->http.deepenBacklog(impl_->options.max_connections);
   return port;
 }
 
-void HttpService::serve() { impl_->http.listen_after_bind(); }
+void HttpService::serve() {
+  impl_->http.listen_after_bind();
+  impl_->http.finish();
+}
 
 void HttpService::stop() {
   impl_->draining = true;

@@ -21,6 +21,12 @@ struct HttpOptions {
   int write_timeout_s = 5;
   int keep_alive_max = 100;
   int keep_alive_timeout_s = 5;
+  /// From a connection (or a next request's first byte) to the end of the
+  /// header, and to the end of the body; a client slower is answered 408.
+  int header_timeout_s = 10;
+  int request_timeout_s = 60;
+  /// Connections held at once while their requests arrive; more get 503.
+  int max_connections = 512;
   std::string api_key;  ///< empty: no authentication
   int retry_after_s = 2;
   /// How long Graphviz's dot may take over one SVG before it is killed (503).

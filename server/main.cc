@@ -48,6 +48,18 @@ int main(int argc, char** argv) {
                                "MAX_BODY_BYTES");
   fromEnvironment<int>(app.add_option("--http-threads", http.http_threads, "HTTP threads")->check(CLI::Range(1, 256)),
                        "HTTP_THREADS");
+  fromEnvironment<int>(app.add_option("--max-connections", http.max_connections,
+                                      "connections held while their requests arrive; more get 503")
+                           ->check(CLI::Range(1, 900)),
+                       "MAX_CONNECTIONS");
+  fromEnvironment<int>(app.add_option("--header-timeout", http.header_timeout_s,
+                                      "seconds a client has to send a request's header (then 408)")
+                           ->check(CLI::Range(1, 3600)),
+                       "HEADER_TIMEOUT");
+  fromEnvironment<int>(app.add_option("--request-timeout", http.request_timeout_s,
+                                      "seconds a client has to send a whole request, and to read its answer")
+                           ->check(CLI::Range(1, 3600)),
+                       "REQUEST_TIMEOUT");
   fromEnvironment<double>(app.add_option("--shutdown-grace", shutdown_grace_s, "seconds running jobs get at SIGTERM"),
                           "SHUTDOWN_GRACE");
   fromEnvironment<long>(app.add_option("--retention", retention, "finished jobs kept"), "RETENTION");

@@ -26,8 +26,10 @@ JobOutcome runPlanJob(const JobRecord& job, const std::atomic<bool>* cancel) {
   try {
     read = api::parsePlanRequest(job.request_json);
   } catch (const api::RequestError& error) {
+    // A worker waits for the mesh importer (MeshLimits' default wait); busy
+    // past that is the machine's fault, not the request's.
     nlohmann::json problem = api::problemJson(error);
-    problem["status"] = 422;
+    problem["status"] = error.kind() == api::RequestError::Kind::kBusy ? 503 : 422;
     return {"failed", "", api::jsonText(problem)};
   }
   const Termination termination = Termination::after(read.request.options.time_limit_s).withCancelFlag(cancel);

@@ -17,6 +17,12 @@ class ServiceMetrics {
     std::lock_guard<std::mutex> lock(mutex_);
     ++requests_[{route, status}];
   }
+  /// A connection given up on before its request was whole (too slow, too
+  /// large, too many).
+  void countRefusal(const std::string& reason) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++refusals_[reason];
+  }
   void observePlanning(double seconds) {
     std::lock_guard<std::mutex> lock(mutex_);
     for (std::size_t i = 0; i < kBounds.size(); ++i)
@@ -33,6 +39,10 @@ class ServiceMetrics {
       out += "reachgraph_http_requests_total{route=\"" + key.first + "\",status=\"" + std::to_string(key.second) +
              "\"} " + std::to_string(count) + "\n";
     }
+    out += "# HELP reachgraph_http_refused_total Connections cut off before their request was whole, by reason.\n"
+           "# TYPE reachgraph_http_refused_total counter\n";
+    for (const auto& [reason, count] : refusals_)
+      out += "reachgraph_http_refused_total{reason=\"" + reason + "\"} " + std::to_string(count) + "\n";
     out += "# HELP reachgraph_planning_seconds Time a worker spent planning a job.\n"
            "# TYPE reachgraph_planning_seconds histogram\n";
     for (std::size_t i = 0; i < kBounds.size(); ++i) {
@@ -54,6 +64,7 @@ class ServiceMetrics {
   inline static const std::vector<double> kBounds = {0.01, 0.03, 0.1, 0.3, 1, 3, 10, 30, 100, 300};
   mutable std::mutex mutex_;
   std::map<std::pair<std::string, int>, long> requests_;
+  std::map<std::string, long> refusals_;
   std::vector<long> buckets_ = std::vector<long>(kBounds.size(), 0);
   long count_ = 0;
   double sum_ = 0.0;

@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "planning/geometry/detail/assimp_import.h"
+#include "planning/geometry/detail/mesh_import_gate.h"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define REACHGRAPH_ASAN 1
@@ -185,32 +186,24 @@ TriangleMesh decodeReply(const std::string& reply, const MeshLimits& limits) {
   return mesh;
 }
 
-}  // namespace
+// Ends in an outcome that depends on the machine, not on the bytes.
+class MachineFailure : public MeshError {
+ public:
+  using MeshError::MeshError;
+};
 
-bool parseMeshFormat(std::string_view name, MeshFormat* format) {
-  if (name == "stl") *format = MeshFormat::kStl;
-  else if (name == "obj") *format = MeshFormat::kObj;
-  else if (name == "ply") *format = MeshFormat::kPly;
-  else if (name == "dae") *format = MeshFormat::kCollada;
-  else return false;
-  return true;
-}
-
-Mesh loadMesh(std::string_view bytes, MeshFormat format, double scale, const MeshLimits& limits) {
-  if (!(scale > 0.0) || !std::isfinite(scale)) throw MeshError("mesh scale must be a positive number");
-  if (bytes.empty()) throw MeshError("mesh data is empty");
-  if (bytes.size() > limits.max_bytes) {
-    throw MeshError("mesh data is " + std::to_string(bytes.size()) + " bytes, over the limit of " +
-                    std::to_string(limits.max_bytes));
-  }
+// The importer in a child held to the limits; throws MeshError.
+TriangleMesh importInChild(std::string_view bytes, MeshFormat format, const MeshLimits& limits) {
   int pipe_fds[2];
-  if (pipe2(pipe_fds, O_CLOEXEC) != 0) throw MeshError(std::string("cannot start the mesh importer: ") + std::strerror(errno));
+  if (pipe2(pipe_fds, O_CLOEXEC) != 0) {
+    throw MachineFailure(std::string("cannot start the mesh importer: ") + std::strerror(errno));
+  }
   const std::size_t address_space = mappedBytes() + limits.memory_bytes;
   const pid_t child = fork();
   if (child < 0) {
     close(pipe_fds[0]);
     close(pipe_fds[1]);
-    throw MeshError(std::string("cannot start the mesh importer: ") + std::strerror(errno));
+    throw MachineFailure(std::string("cannot start the mesh importer: ") + std::strerror(errno));
   }
   if (child == 0) {
     close(pipe_fds[0]);
@@ -229,14 +222,49 @@ Mesh loadMesh(std::string_view bytes, MeshFormat format, double scale, const Mes
   while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
   }
   if (!in_time) {
-    throw MeshError("the mesh importer took longer than " + secondsText(limits.wall_seconds));
+    throw MachineFailure("the mesh importer took longer than " + secondsText(limits.wall_seconds));
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw MeshError(describeEnd(status, limits));
-  auto triangles = std::make_shared<TriangleMesh>(decodeReply(reply, limits));
-  if (scale != 1.0) {
-    for (auto& vertex : triangles->vertices) vertex *= scale;
+  return decodeReply(reply, limits);
+}
+
+}  // namespace
+
+bool parseMeshFormat(std::string_view name, MeshFormat* format) {
+  if (name == "stl") *format = MeshFormat::kStl;
+  else if (name == "obj") *format = MeshFormat::kObj;
+  else if (name == "ply") *format = MeshFormat::kPly;
+  else if (name == "dae") *format = MeshFormat::kCollada;
+  else return false;
+  return true;
+}
+
+MeshCacheStats meshCacheStats() { return detail::MeshImportGate::shared().stats(); }
+
+Mesh loadMesh(std::string_view bytes, MeshFormat format, double scale, const MeshLimits& limits) {
+  if (!(scale > 0.0) || !std::isfinite(scale)) throw MeshError("mesh scale must be a positive number");
+  if (bytes.empty()) throw MeshError("mesh data is empty");
+  if (bytes.size() > limits.max_bytes) {
+    throw MeshError("mesh data is " + std::to_string(bytes.size()) + " bytes, over the limit of " +
+                    std::to_string(limits.max_bytes));
   }
-  return Mesh{std::move(triangles)};
+  using Gate = detail::MeshImportGate;
+  const auto wait = std::chrono::milliseconds(static_cast<long long>(std::max(0.0, limits.slot_wait_seconds) * 1000.0));
+  const Gate::Outcome outcome = Gate::shared().outcome(bytes, format, limits, wait, [&]() -> Gate::Imported {
+    try {
+      return {std::make_shared<const TriangleMesh>(importInChild(bytes, format, limits)), true};
+    } catch (const MachineFailure& failure) {
+      return {std::string(failure.what()), false};
+    } catch (const MeshError& error) {
+      return {std::string(error.what()), true};
+    }
+  });
+  if (const auto* why_not = std::get_if<std::string>(&outcome)) throw MeshError(*why_not);
+  const auto& triangles = std::get<std::shared_ptr<const TriangleMesh>>(outcome);
+  if (scale == 1.0) return Mesh{triangles};
+  auto scaled = std::make_shared<TriangleMesh>(*triangles);
+  for (auto& vertex : scaled->vertices) vertex *= scale;
+  return Mesh{std::move(scaled)};
 }
 
 }  // namespace reachgraph

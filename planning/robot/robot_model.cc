@@ -169,7 +169,7 @@ ChainJoint toChainJoint(const urdf::Joint& joint, const Pose& X_PJ) {
 }
 
 Shape toShape(const urdf::Geometry& geometry, const std::string& link_name,
-              const RobotDescription& description) {
+              const RobotDescription& description, const MeshLimits& mesh_limits) {
   switch (geometry.type) {
     case urdf::Geometry::SPHERE:
       return Sphere{static_cast<const urdf::Sphere&>(geometry).radius};
@@ -195,7 +195,9 @@ Shape toShape(const urdf::Geometry& geometry, const std::string& link_name,
       }
       Mesh loaded;
       try {
-        loaded = loadMesh(found->second.bytes, format, 1.0);
+        loaded = loadMesh(found->second.bytes, format, 1.0, mesh_limits);
+      } catch (const MeshImporterBusy&) {
+        throw;
       } catch (const MeshError& error) {
         throw RobotModelError("meshes", "mesh '" + mesh.filename + "': " + error.what());
       }
@@ -226,7 +228,7 @@ std::vector<std::string> RobotModel::jointNames() const {
   return names;
 }
 
-RobotModel loadRobotModel(const RobotDescription& description) {
+RobotModel loadRobotModel(const RobotDescription& description, const MeshLimits& mesh_limits) {
   const urdf::ModelInterfaceSharedPtr model = parseUrdfText(description.urdf);
   const urdf::LinkConstSharedPtr base = model->getLink(description.base_link);
   if (!base) throw RobotModelError("base_link", "URDF has no link '" + description.base_link + "'");
@@ -317,7 +319,7 @@ RobotModel loadRobotModel(const RobotDescription& description) {
       body.link = link_name;
       body.frame = frame_pose.first;
       body.X_FS = frame_pose.second * toPose(collision->origin);
-      body.shape = toShape(*collision->geometry, link_name, description);
+      body.shape = toShape(*collision->geometry, link_name, description, mesh_limits);
       checkPositive(body.shape, "link " + link_name);
       body.is_hand = body.frame == last_frame && link_name != last_moving_link;
       robot.bodies.push_back(std::move(body));

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "planning/geometry/mesh_loader.h"
 #include "planning/geometry/pose.h"
 #include "planning/geometry/shape.h"
 #include "planning/kinematics/kinematic_chain.h"
@@ -93,6 +94,6 @@ struct RobotModel {
 /// part of the hand), and adds the hand shapes. Throws RobotModelError naming
 /// what is wrong: a URDF that does not parse, a missing link, a tip that is
 /// not below the base, a branch that moves, a mesh whose bytes are missing.
-RobotModel loadRobotModel(const RobotDescription& description);
+RobotModel loadRobotModel(const RobotDescription& description, const MeshLimits& mesh_limits = {});
 
 }  // namespace reachgraph

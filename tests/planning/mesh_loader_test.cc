@@ -1,5 +1,10 @@
 #include "planning/geometry/mesh_loader.h"
 
+#include <chrono>
+#include <string>
+#include <thread>
+#include <vector>
+
 #include <catch2/catch.hpp>
 
 namespace reachgraph {
@@ -80,6 +85,63 @@ TEST_CASE("a mesh over the byte, vertex or triangle limits is refused") {
   CHECK_THROWS_WITH(loadMesh(kCubeObj, MeshFormat::kObj, 1.0, limits), Catch::Contains("more than 7 vertices"));
   limits.max_vertices = 8;
   CHECK(loadMesh(kCubeObj, MeshFormat::kObj, 1.0, limits).triangles->vertices.size() == 8);
+}
+
+TEST_CASE("the same bytes are imported once: their triangles, or why they have none, are kept") {
+  const std::string triangle = std::string(kTrianglePly).replace(4, 17, "format ascii 1.0\ncomment kept\n");
+  const MeshCacheStats before = meshCacheStats();
+  const Mesh first = loadMesh(triangle, MeshFormat::kPly);
+  const Mesh again = loadMesh(triangle, MeshFormat::kPly);
+  CHECK(again.triangles == first.triangles);  // one copy, shared
+  CHECK(loadMesh(triangle, MeshFormat::kPly, 2.0).triangles->vertices[1].x() == Approx(2.0));
+  CHECK(first.triangles->vertices[1].x() == Approx(1.0));  // scaling copies
+  const MeshCacheStats after = meshCacheStats();
+  CHECK(after.misses == before.misses + 1);
+  CHECK(after.hits == before.hits + 2);
+  CHECK(after.entries == before.entries + 1);
+
+  std::string first_reason, second_reason;
+  try {
+    loadMesh("ply\nnot a kept mesh", MeshFormat::kPly);
+  } catch (const MeshError& error) {
+    first_reason = error.what();
+  }
+  try {
+    loadMesh("ply\nnot a kept mesh", MeshFormat::kPly);
+  } catch (const MeshError& error) {
+    second_reason = error.what();
+  }
+  CHECK_FALSE(first_reason.empty());
+  CHECK(second_reason == first_reason);
+  CHECK(meshCacheStats().hits == after.hits + 1);
+  // Other limits are another question: the outcome may differ.
+  MeshLimits fewer;
+  fewer.max_triangles = 0;
+  CHECK_THROWS_WITH(loadMesh(triangle, MeshFormat::kPly, 1.0, fewer), Catch::Contains("more than 0 triangles"));
+}
+
+TEST_CASE("with every importer busy, a caller that will not wait is refused and one that waits is served") {
+  REQUIRE(kMeshImportSlots == 2);
+  const std::string hanging = "ply\nformat ascii 1.0\nelement vertex 3\n";
+  std::vector<std::thread> spinning;
+  for (std::size_t i = 0; i < kMeshImportSlots; ++i) {
+    spinning.emplace_back([&, i] {
+      MeshLimits limits;
+      limits.cpu_seconds = 1.0;
+      limits.memory_bytes += i;  // another key: each takes a child of its own
+      CHECK_THROWS_AS(loadMesh(hanging, MeshFormat::kPly, 1.0, limits), MeshError);
+    });
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const std::string triangle = std::string(kTrianglePly).replace(4, 17, "format ascii 1.0\ncomment waits\n");
+  MeshLimits impatient;
+  impatient.slot_wait_seconds = 0.0;
+  CHECK_THROWS_AS(loadMesh(triangle, MeshFormat::kPly, 1.0, impatient), MeshImporterBusy);
+  CHECK(meshCacheStats().busy >= 1);
+  MeshLimits patient;
+  patient.slot_wait_seconds = 60.0;
+  CHECK(loadMesh(triangle, MeshFormat::kPly, 1.0, patient).triangles->triangles.size() == 1);
+  for (auto& thread : spinning) thread.join();
 }
 
 TEST_CASE("mesh format names") {

@@ -5,6 +5,7 @@
 #include "server/http_service.h"
 
 #include <chrono>
+#include <memory>
 #include <cstring>
 #include <string>
 #include <thread>
@@ -19,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/base64.h"
+#include "planning/geometry/mesh_loader.h"
 #include "server/job_store.h"
 #include "server/service_metrics.h"
 #include "server/worker_pool.h"
@@ -105,6 +107,7 @@ class LiveService {
   }
 
   bool healthy() const { return request("GET", "/healthz").status == 200; }
+  int port() const { return port_; }
 
  private:
   JobStore store_;
@@ -248,6 +251,163 @@ TEST_CASE("a mesh that hangs the importer is a 422 at its pointer, and the serve
   CHECK(dut.healthy());  // while the child spins
   hostile.join();
   CHECK(dut.healthy());
+}
+
+TEST_CASE("while meshes hold every importer, another mesh gets 503 with Retry-After; the same bytes again cost nothing", "[server]") {
+  const LiveService dut;
+  json hanging = json::parse(exampleBody());
+  hanging["objects"][0]["shape"] = {
+      {"type", "mesh"}, {"format", "ply"}, {"data_base64", api::encodeBase64("ply\nformat ascii 1.0\nelement vertex 3\n")}};
+  std::vector<std::thread> spinning;
+  for (std::size_t i = 0; i < kMeshImportSlots; ++i) {
+    spinning.emplace_back([&] { requireProblem(dut.request("POST", "/v1/validate", kJson, hanging.dump(), 30.0), 422); });
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  json other = json::parse(exampleBody());
+  other["objects"][0]["shape"] = {
+      {"type", "mesh"}, {"format", "obj"}, {"data_base64", api::encodeBase64("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")}};
+  const Reply busy = dut.request("POST", "/v1/validate", kJson, other.dump());
+  requireProblem(busy, 503);
+  CHECK(json::parse(busy.body).at("type") == "urn:reachgraph:problem:busy");
+  CHECK_THAT(busy.head, Catch::Contains("Retry-After: "));
+  CHECK(dut.healthy());
+  for (auto& thread : spinning) thread.join();
+
+  CHECK(dut.request("POST", "/v1/validate", kJson, other.dump()).status == 200);
+  // The outcome of the hanging bytes is kept: refused again without a child.
+  const MeshCacheStats before = meshCacheStats();
+  requireProblem(dut.request("POST", "/v1/validate", kJson, hanging.dump()), 422);
+  CHECK(meshCacheStats().hits == before.hits + 1);
+  CHECK(meshCacheStats().misses == before.misses);
+  const Reply metrics = dut.request("GET", "/metrics");
+  CHECK_THAT(metrics.body, Catch::Contains("reachgraph_mesh_imports_total{outcome=\"busy\"} 1"));
+}
+
+// One client connection kept open between sends; every receive is bounded.
+class OpenConnection {
+ public:
+  explicit OpenConnection(int port) : fd_(socket(AF_INET, SOCK_STREAM, 0)) {
+    REQUIRE(fd_ >= 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(static_cast<std::uint16_t>(port));
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    REQUIRE(connect(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0);
+  }
+  ~OpenConnection() { close(fd_); }
+  OpenConnection(const OpenConnection&) = delete;
+  OpenConnection& operator=(const OpenConnection&) = delete;
+
+  void send(const std::string& bytes) const { ::send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL); }
+  // What arrives within `seconds`, until the server closes or `until` is seen.
+  std::string receive(double seconds, const std::string& until = "") const {
+    std::string raw;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    char buffer[65536];
+    while (std::chrono::steady_clock::now() < deadline && (until.empty() || raw.find(until) == std::string::npos)) {
+      timeval step{0, 100000};
+      setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &step, sizeof step);
+      const ssize_t n = recv(fd_, buffer, sizeof buffer, 0);
+      if (n == 0) break;
+      if (n > 0) raw.append(buffer, static_cast<std::size_t>(n));
+    }
+    return raw;
+  }
+
+ private:
+  int fd_;
+};
+
+int countOf(const std::string& text, const std::string& part) {
+  int count = 0;
+  for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++count;
+  return count;
+}
+
+TEST_CASE("clients that trickle a header or a body, or send nothing, take no thread and get 408", "[server]") {
+  HttpOptions options;
+  options.http_threads = 1;  // one slow client would have taken the only thread
+  options.header_timeout_s = 1;
+  options.request_timeout_s = 2;
+  const LiveService dut(options);
+  std::vector<std::unique_ptr<OpenConnection>> silent, trickling, short_body;
+  for (int i = 0; i < 4; ++i) silent.push_back(std::make_unique<OpenConnection>(dut.port()));
+  for (int i = 0; i < 3; ++i) {
+    trickling.push_back(std::make_unique<OpenConnection>(dut.port()));
+    trickling.back()->send("GET /healthz HTTP/1.1\r\nHost: x\r\nX-Slow: ");
+    short_body.push_back(std::make_unique<OpenConnection>(dut.port()));
+    short_body.back()->send("POST /v1/validate HTTP/1.1\r\nHost: x\r\n" + kJson + "Content-Length: 100\r\n\r\n{\"cell\"");
+  }
+  CHECK(dut.healthy());
+  trickling[0]->send("a");  // bytes inside the deadline do not extend it
+  CHECK(dut.healthy());
+
+  const std::string header_late = trickling[0]->receive(5.0);
+  INFO(header_late);
+  CHECK(header_late.rfind("HTTP/1.1 408 ", 0) == 0);
+  CHECK_THAT(header_late, Catch::Contains("urn:reachgraph:problem:request-timeout"));
+  CHECK_THAT(header_late, Catch::Contains("header did not arrive"));
+  CHECK(silent[0]->receive(5.0).rfind("HTTP/1.1 408 ", 0) == 0);
+  const std::string body_late = short_body[0]->receive(5.0);
+  CHECK(body_late.rfind("HTTP/1.1 408 ", 0) == 0);
+  CHECK_THAT(body_late, Catch::Contains("body did not arrive"));
+
+  const Reply metrics = dut.request("GET", "/metrics");
+  CHECK_THAT(metrics.body, Catch::Contains("reachgraph_http_refused_total{reason=\"request-timeout\"}"));
+  CHECK_THAT(metrics.body, Catch::Contains("reachgraph_http_connections_waiting"));
+  CHECK(dut.healthy());
+}
+
+TEST_CASE("requests sent together on one kept-alive connection are each answered, in order", "[server]") {
+  const LiveService dut;
+  const OpenConnection connection(dut.port());
+  const std::string validate = "POST /v1/validate HTTP/1.1\r\nHost: x\r\n" + kJson + "Content-Length: 2\r\n\r\n{}";
+  connection.send("GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n" + validate +
+                  "GET /nowhere HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+  const std::string answers = connection.receive(10.0);
+  INFO(answers);
+  CHECK(countOf(answers, "HTTP/1.1 ") == 3);
+  const auto ok = answers.find("HTTP/1.1 200"), invalid = answers.find("HTTP/1.1 422"),
+             unknown = answers.find("HTTP/1.1 404");
+  REQUIRE(ok != std::string::npos);
+  REQUIRE(invalid != std::string::npos);
+  REQUIRE(unknown != std::string::npos);
+  CHECK(ok < invalid);
+  CHECK(invalid < unknown);
+  // A connection kept alive is held between requests, not a thread.
+  const OpenConnection idle(dut.port());
+  idle.send("GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n");
+  CHECK(idle.receive(5.0, "\"ok\"").rfind("HTTP/1.1 200", 0) == 0);
+  CHECK(dut.healthy());
+}
+
+TEST_CASE("connections over the limit get 503, and the server serves again when they go", "[server]") {
+  HttpOptions options;
+  options.max_connections = 2;
+  const LiveService dut(options);
+  {
+    const OpenConnection first(dut.port()), second(dut.port());
+    const Reply refused = dut.request("GET", "/healthz");
+    requireProblem(refused, 503);
+    CHECK(json::parse(refused.body).at("type") == "urn:reachgraph:problem:too-many-connections");
+  }
+  bool served = false;
+  for (int attempt = 0; attempt < 50 && !served; ++attempt) {
+    served = dut.healthy();
+    if (!served) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  CHECK(served);
+}
+
+TEST_CASE("a client that waits for 100 Continue gets it before it sends the body", "[server]") {
+  const LiveService dut;
+  const OpenConnection connection(dut.port());
+  connection.send("POST /v1/validate HTTP/1.1\r\nHost: x\r\n" + kJson +
+                  "Expect: 100-continue\r\nConnection: close\r\nContent-Length: 2\r\n\r\n");
+  CHECK(connection.receive(5.0, "\r\n\r\n").rfind("HTTP/1.1 100 Continue\r\n\r\n", 0) == 0);
+  connection.send("{}");
+  const std::string answer = connection.receive(10.0);
+  CHECK_THAT(answer, Catch::Contains("HTTP/1.1 422"));
 }
 
 }  // namespace

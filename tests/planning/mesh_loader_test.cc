@@ -1,11 +1,17 @@
 #include "planning/geometry/mesh_loader.h"
 
+#include <atomic>
+#include <future>
+#include <variant>
+
 #include <chrono>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include <catch2/catch.hpp>
+
+#include "planning/geometry/detail/mesh_import_gate.h"
 
 namespace reachgraph {
 namespace {
@@ -121,27 +127,67 @@ TEST_CASE("the same bytes are imported once: their triangles, or why they have n
 }
 
 TEST_CASE("with every importer busy, a caller that will not wait is refused and one that waits is served") {
-  REQUIRE(kMeshImportSlots == 2);
-  const std::string hanging = "ply\nformat ascii 1.0\nelement vertex 3\n";
-  std::vector<std::thread> spinning;
-  for (std::size_t i = 0; i < kMeshImportSlots; ++i) {
-    spinning.emplace_back([&, i] {
-      MeshLimits limits;
-      limits.cpu_seconds = 1.0;
-      limits.memory_bytes += i;  // another key: each takes a child of its own
-      CHECK_THROWS_AS(loadMesh(hanging, MeshFormat::kPly, 1.0, limits), MeshError);
+  // The gate itself, with imports that end when the test says: the
+  // importer's own speed (a hanging PLY crashes at once under ASan) is not
+  // what is tested.
+  detail::MeshImportGate gate(2, 1 << 20);
+  std::promise<void> release;
+  std::shared_future<void> released = release.get_future().share();
+  const auto blocked = [&]() -> detail::MeshImportGate::Imported {
+    released.wait();
+    return {std::string("never mind"), true};
+  };
+  const auto at_once = []() -> detail::MeshImportGate::Imported {
+    return {std::make_shared<const TriangleMesh>(), true};
+  };
+  const MeshLimits limits;
+  std::vector<std::thread> holding;
+  std::atomic<int> holders{0};
+  for (const char* bytes : {"first", "second"}) {
+    holding.emplace_back([&, bytes] {
+      ++holders;
+      gate.outcome(bytes, MeshFormat::kObj, limits, std::chrono::seconds(60), blocked);
     });
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  const std::string triangle = std::string(kTrianglePly).replace(4, 17, "format ascii 1.0\ncomment waits\n");
-  MeshLimits impatient;
-  impatient.slot_wait_seconds = 0.0;
-  CHECK_THROWS_AS(loadMesh(triangle, MeshFormat::kPly, 1.0, impatient), MeshImporterBusy);
-  CHECK(meshCacheStats().busy >= 1);
-  MeshLimits patient;
-  patient.slot_wait_seconds = 60.0;
-  CHECK(loadMesh(triangle, MeshFormat::kPly, 1.0, patient).triangles->triangles.size() == 1);
-  for (auto& thread : spinning) thread.join();
+  while (holders < 2) std::this_thread::yield();
+  // Both slots are taken once both holders are inside; wait until they are.
+  for (int i = 0; i < 1000 && gate.stats().misses < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  REQUIRE(gate.stats().misses == 2);
+  CHECK_THROWS_AS(gate.outcome("third", MeshFormat::kObj, limits, std::chrono::milliseconds(0), at_once),
+                  MeshImporterBusy);
+  CHECK(gate.stats().busy == 1);
+  detail::MeshImportGate::Outcome waited;  // Catch2 asserts on this thread only
+  std::thread patient(
+      [&] { waited = gate.outcome("third", MeshFormat::kObj, limits, std::chrono::seconds(60), at_once); });
+  release.set_value();
+  patient.join();
+  CHECK(std::holds_alternative<std::shared_ptr<const TriangleMesh>>(waited));
+  for (auto& thread : holding) thread.join();
+  // Kept: each again is a hit, and a failure comes back as it was.
+  const auto again = gate.outcome("first", MeshFormat::kObj, limits, std::chrono::milliseconds(0), at_once);
+  CHECK(std::get<std::string>(again) == "never mind");
+  CHECK(gate.stats().hits == 1);
+  CHECK(gate.stats().entries == 3);
+}
+
+TEST_CASE("the kept outcomes are bounded: the least recently used go first") {
+  detail::MeshImportGate gate(1, 3 * 64 + 3 * 10);  // room for three short reasons
+  const MeshLimits limits;
+  const auto reason = []() -> detail::MeshImportGate::Imported { return {std::string("0123456789"), true}; };
+  for (const char* bytes : {"a", "b", "c"}) gate.outcome(bytes, MeshFormat::kObj, limits, {}, reason);
+  gate.outcome("a", MeshFormat::kObj, limits, {}, reason);  // a is the newest now
+  gate.outcome("d", MeshFormat::kObj, limits, {}, reason);  // b goes
+  CHECK(gate.stats().entries == 3);
+  const auto misses = gate.stats().misses;
+  gate.outcome("a", MeshFormat::kObj, limits, {}, reason);
+  CHECK(gate.stats().misses == misses);
+  gate.outcome("b", MeshFormat::kObj, limits, {}, reason);
+  CHECK(gate.stats().misses == misses + 1);
+  // An outcome of the machine, not of the bytes, is not kept.
+  const auto timed_out = []() -> detail::MeshImportGate::Imported { return {std::string("took too long"), false}; };
+  gate.outcome("e", MeshFormat::kObj, limits, {}, timed_out);
+  gate.outcome("e", MeshFormat::kObj, limits, {}, timed_out);
+  CHECK(gate.stats().misses == misses + 3);
 }
 
 TEST_CASE("mesh format names") {

@@ -25,6 +25,7 @@
 
 #include "api/request_reader.h"
 #include "bench/bench_scenes.h"
+#include "bench/clutter_tables.h"
 #include "planning/collision/collision_world.h"
 #include "planning/detail/seconds_since.h"
 #include "planning/kinematics/inverse_kinematics.h"
@@ -41,8 +42,6 @@ namespace {
 
 using detail::secondsSince;
 
-constexpr double kDiameter = 0.06;
-constexpr double kGap = 0.025;
 constexpr int kGoalsTried = 6;  // the baseline tries the goals nearest home
 
 // Can `robot` take `object` away from home touching nothing on `table` but
@@ -166,46 +165,6 @@ Outcome plan(const PlanRequest& request) {
   return out;
 }
 
-// A table of `count` cylinders over the part of the table both arms reach,
-// with two targets both arms can grasp clear of fixed geometry.
-std::optional<PlanRequest> randomTable(const nlohmann::json& base, int count, std::uint64_t seed,
-                                       double x_min, double x_max, double y_half) {
-  std::mt19937_64 rng(seed);
-  api::ReadRequest read = api::parsePlanRequest(base.dump());
-  PlanRequest request = read.request;
-  request.objects.erase(std::remove_if(request.objects.begin(), request.objects.end(),
-                                       [](const SceneObject& o) { return o.movable; }),
-                        request.objects.end());
-  const std::vector<SceneObject> cylinders = bench::spacedClutter(count, rng, x_min, x_max, y_half, kDiameter + kGap);
-  const std::size_t first = request.objects.size();
-  request.objects.insert(request.objects.end(), cylinders.begin(), cylinders.end());
-  CollisionWorldOptions world_options;
-  world_options.park_other_robots = true;
-  const CollisionWorld world(*request.cell, request.objects, world_options);
-  const ObjectSet nothing(world.objectCount());
-  std::vector<int> order;
-  for (std::size_t i = first; i < request.objects.size(); ++i) order.push_back(static_cast<int>(i));
-  std::shuffle(order.begin(), order.end(), rng);
-  std::vector<std::unique_ptr<InverseKinematics>> ik;
-  for (const RobotModel& model : request.cell->robots) ik.push_back(makeInverseKinematics(model.chain));
-  request.targets.clear();
-  for (int object : order) {
-    bool both = true;
-    for (std::size_t r = 0; r < request.cell->robots.size() && both; ++r) {
-      const RobotModel& model = request.cell->robots[r];
-      both = !computeGraspGoals(world, static_cast<int>(r), model, *ik[r], request.objects[object], object,
-                                graspsOf(request.objects[object]), &nothing)
-                  .goals.empty();
-    }
-    if (both) request.targets.push_back({request.objects[object].id, std::nullopt});
-    if (request.targets.size() == 2) break;
-  }
-  if (request.targets.size() < 2) return std::nullopt;
-  request.options.seed = seed;
-  request.options.time_limit_s = 60;
-  return request;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -230,7 +189,7 @@ int main(int argc, char** argv) {
     const nlohmann::json base = nlohmann::json::parse(bench::readFile(examples + "/" + setup.example + ".json"));
     for (const int size : sizes) {
       for (int seed = 0; seed < seeds; ++seed) {
-        const auto request = randomTable(base, size, static_cast<std::uint64_t>(1000 * size + seed), setup.x_min,
+        const auto request = bench::randomTable(base, size, static_cast<std::uint64_t>(1000 * size + seed), setup.x_min,
                                          setup.x_max, setup.y_half);
         if (!request) continue;
         ++tables;

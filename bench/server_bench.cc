@@ -1,8 +1,14 @@
-// Throughput and latency of reachgraph-server on the experiment-1 request
-// under 1, 2, 4 and 8 concurrent clients (each posting with ?wait= and
-// timing until the finished result), against planning the same request
-// directly: the overhead of HTTP and the store.
-//   build/bench/server_bench [examples_dir] [requests_per_client]
+// Where a warm plan's time goes, then throughput and latency of
+// reachgraph-server.
+// First, per scene (the examples, and random clutter of 20, 40 and 80
+// cylinders), a warm plan split into its stages: parsing and validation,
+// then solvePlan's own stages (StageTimes), writing the result, and what
+// HTTP, the store and the worker add (a POST ?wait= timed to its answer,
+// less the rest); with the motion queries' count and mean time.
+// Then the experiment-1 request under 1, 2, 4 and 8 concurrent clients
+// (each posting with ?wait= and timing until the finished result), against
+// planning the same request directly.
+//   build/bench/server_bench [examples_dir] [requests_per_client] [stages|throughput]
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -14,7 +20,10 @@
 #include <vector>
 
 #include "api/request_reader.h"
+#include "api/json_text.h"
+#include "api/result_writer.h"
 #include "bench/bench_scenes.h"
+#include "bench/clutter_tables.h"
 #include "planning/plan_solver.h"
 #include "server/http_service.h"
 #include "server/job_store.h"
@@ -35,11 +44,93 @@ double percentile(std::vector<double> values, double p) {
   return values[std::min(values.size() - 1, static_cast<std::size_t>(p * values.size()))];
 }
 
+double median(std::vector<double> values) { return percentile(std::move(values), 0.5); }
+
+template <class F>
+double medianSeconds(int runs, F&& run) {
+  std::vector<double> times;
+  for (int i = 0; i < runs; ++i) {
+    const auto started = std::chrono::steady_clock::now();
+    run();
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  }
+  return median(times);
+}
+
+// The scenes of the stage table: the examples, then clutter tables.
+std::vector<std::pair<std::string, std::string>> stageScenes(const std::string& examples) {
+  std::vector<std::pair<std::string, std::string>> scenes;
+  for (const char* name : {"experiment1", "experiment2", "inline_cell", "clutter25"})
+    scenes.emplace_back(name, bench::readFile(examples + "/" + name + ".json"));
+  const nlohmann::json base = nlohmann::json::parse(bench::readFile(examples + "/clutter25.json"));
+  for (int size : {20, 40, 80}) {
+    for (std::uint64_t seed = 1000 * size;; ++seed) {  // the first seed that has two targets
+      const auto table = bench::randomTable(base, size, seed, 0.30, 0.85, 0.45);
+      if (!table) continue;
+      scenes.emplace_back("clutter" + std::to_string(size), bench::tableJson(base, *table).dump());
+      break;
+    }
+  }
+  return scenes;
+}
+
+void stageTable(const std::string& examples, int port) {
+  std::printf("Where a warm plan's time goes (ms; medians of 3 runs after one to warm; HTTP is a POST ?wait=60\n"
+              "to its answer less parsing, planning and writing: the store, the worker, parsing again there):\n");
+  std::printf("%-12s %6s %6s %6s %6s %7s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %7s %7s | %5s %7s\n", "scene",
+              "parse", "setup", "goals", "sweep", "search", "grow", "dense", "a+lift", "graph", "sched", "segm",
+              "timing", "coord", "check", "other", "write", "http", "total", "qrys", "ms/qry");
+  for (const auto& [name, body] : stageScenes(examples)) {
+    const api::ReadRequest read = api::parsePlanRequest(body);
+    const double parse = medianSeconds(3, [&] { api::parsePlanRequest(body); });
+    PlanResult result = solvePlan(read.request, Termination());  // warms the roadmaps and caches
+    std::vector<PlanResult> warm;
+    for (int i = 0; i < 3; ++i) warm.push_back(solvePlan(read.request, Termination()));
+    std::sort(warm.begin(), warm.end(),
+              [](const PlanResult& a, const PlanResult& b) { return a.total_time_s < b.total_time_s; });
+    result = warm[1];
+    const double write = medianSeconds(3, [&] { api::jsonText(api::resultJson(read.request, result)); });
+    std::vector<double> over_http;
+    httplib::Client client("127.0.0.1", port);
+    client.set_read_timeout(120, 0);
+    for (int i = 0; i < 3; ++i) {
+      const auto sent = std::chrono::steady_clock::now();
+      auto response = client.Post("/v1/plans?wait=60", body, "application/json");
+      if (!response || response->status != 201) std::printf("  (%s: the POST failed)\n", name.c_str());
+      over_http.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count());
+    }
+    double staged = 0.0;
+    for (double seconds : result.stages.seconds) staged += seconds;
+    const double http = median(over_http) - parse - result.total_time_s - write;
+    int queries = 0;
+    double query_time = 0.0;
+    for (std::size_t r = 0; r < result.tasks.paths.size(); ++r) {
+      queries += result.tasks.paths[r];
+      query_time += result.tasks.planning_time_s[r];
+    }
+    const auto ms = [](double seconds) { return 1e3 * seconds; };
+    std::printf("%-12s %6.1f", name.c_str(), ms(parse));
+    for (Stage stage : {Stage::kSetup, Stage::kGraspGoals, Stage::kLabelSweep, Stage::kLabelSearch,
+                        Stage::kGrowAndBridge, Stage::kDenseRecheck, Stage::kApproachLift, Stage::kTaskGraph,
+                        Stage::kSchedule, Stage::kSegments, Stage::kTiming, Stage::kCoordination, Stage::kCheck})
+      std::printf(" %*.1f", stage == Stage::kLabelSearch ? 7 : 6, ms(result.stages[stage]));
+    std::printf(" %6.1f %6.1f %7.1f %7.1f | %5d %7.2f%s\n", ms(result.total_time_s - staged), ms(write), ms(http),
+                ms(median(over_http)), queries, queries ? ms(query_time) / queries : 0.0,
+                result.solved() ? "" : "  (unsolved)");
+    std::fflush(stdout);
+  }
+  std::printf("(sweep: collision checks that label roadmap edges and vertices; search: the label search outside\n"
+              " them; grow: roadmap growth and RRT-Connect bridges; dense: the path's dense recheck, shortcut and\n"
+              " clearance proof; a+lift: approach and lift lines; graph: Algorithm 1 outside the motion queries;\n"
+              " other: solvePlan outside every stage)\n\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string examples = argc > 1 ? argv[1] : "examples";
   const int per_client = argc > 2 ? std::atoi(argv[2]) : 10;
+  const std::string only = argc > 3 ? argv[3] : "";
   const std::string body = bench::readFile(examples + "/experiment1.json");
 
   // Planning alone, warm (the roadmap cache is per process, as in the server).
@@ -66,6 +157,14 @@ int main(int argc, char** argv) {
   const int port = service.bind();
   std::thread listener([&] { service.serve(); });
 
+  if (only != "throughput") stageTable(examples, port);
+  if (only == "stages") {
+    service.stop();
+    listener.join();
+    pool.shutdown(1.0);
+    for (const char* suffix : {"", "-wal", "-shm"}) std::remove((std::string(db_template) + suffix).c_str());
+    return 0;
+  }
   std::printf("reachgraph-server, experiment1, %d workers, %d requests per client; planning alone (warm): %.1f ms median\n",
               workers, per_client, 1e3 * direct_median);
   std::printf("%8s %10s %12s %12s %16s\n", "clients", "req/s", "median ms", "p99 ms", "overhead ms (med)");

@@ -5,6 +5,7 @@ find_package(OpenSSL REQUIRED)
 add_library(reachgraph_planning
   detail/sha256.cc
   geometry/shape.cc
+  stage_times.cc
   geometry/mesh_loader.cc
   geometry/detail/assimp_import.cc
   geometry/detail/mesh_import_gate.cc

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -10,6 +11,7 @@
 #include "planning/motion/memoized_planner.h"
 #include "planning/motion/motion_planner.h"
 #include "planning/scene/grasps.h"
+#include "planning/stage_times.h"
 
 namespace reachgraph {
 
@@ -37,8 +39,12 @@ void makeExecutable(const PlanRequest& request, const CollisionWorld& world, con
   if (result->tasks.actions.empty()) return;
   DistributionOptions as_scheduled;
   as_scheduled.compact = false;
-  TaskSequence plain = distributeTasks(result->tasks, robots, as_scheduled);
-  result->sequence = compactSequence(result->tasks, plain);
+  TaskSequence plain;
+  {
+    const StageScope stage(Stage::kSchedule);
+    plain = distributeTasks(result->tasks, robots, as_scheduled);
+    result->sequence = compactSequence(result->tasks, plain);
+  }
   if (!result->sequence.complete) {
     result->execution.reason = "no_free_arm";
     std::vector<char> scheduled(result->tasks.actions.size(), 0);
@@ -113,6 +119,9 @@ bool pinToAnotherArm(const PlanResult& result, TaskQuery* query, std::set<int>* 
 PlanResult solvePlan(const PlanRequest& request, const Termination& termination) {
   const auto started = std::chrono::steady_clock::now();
   if (!request.cell) throw std::invalid_argument("plan request without a cell");
+  StageTimes stages;
+  const StageRecording recording(&stages);
+  std::optional<StageScope> setup(Stage::kSetup);
   const Cell& cell = *request.cell;
   // Each arm plans around the other standing at home, where it waits.
   CollisionWorldOptions world_options;
@@ -134,6 +143,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
   }
   query.seed = request.options.seed;
   query.alternatives = request.options.alternatives;
+  setup.reset();
 
   PlanResult result;
   result.planner = planner->name();
@@ -156,7 +166,10 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
       asked.target_objects.push_back(query.target_objects[t]);
       asked.target_robots.push_back(query.target_robots[t]);
     }
-    result.tasks = planTasks(asked, memo, robots, termination);
+    {
+      const StageScope stage(Stage::kTaskGraph);
+      result.tasks = planTasks(asked, memo, robots, termination);
+    }
     // Told in request order: those given up, and those pinned to another
     // arm that cannot have them, are reachable only by an arm that holds
     // another target.
@@ -207,7 +220,10 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
     for (const TargetOutcome& target : result.tasks.targets)
       if (target.solved) check_options.held_targets.push_back(request.objects[target.object].id);
     const auto check_started = std::chrono::steady_clock::now();
-    result.check = checkPlan(request, result.execution.plan, check_options);
+    {
+      const StageScope stage(Stage::kCheck);
+      result.check = checkPlan(request, result.execution.plan, check_options);
+    }
     check_time_s += secondsSince(check_started);
     result.checked = true;
     if (result.check.ok() || round > kCheckRounds || termination.shouldStop()) break;
@@ -220,6 +236,8 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
   result.check_time_s = check_time_s;
   result.memo_hits = memo.hits();
   result.total_time_s = secondsSince(started);
+  setup.reset();
+  result.stages = stages;  // what the recording has so far: all but this line
   return result;
 }
 

@@ -6,6 +6,7 @@
 #include "planning/execution/executable_plan_builder.h"
 #include "planning/motion/termination.h"
 #include "planning/plan_request.h"
+#include "planning/stage_times.h"
 #include "planning/task/task_distribution.h"
 #include "planning/task/task_planner.h"
 #include "planning/verify/plan_checker.h"
@@ -29,6 +30,9 @@ struct PlanResult {
   /// checker found fed back.
   int rounds = 0;
   int memo_hits = 0;  ///< motion questions answered from an earlier round
+  /// Where total_time_s went, stage by stage (time outside every stage
+  /// is in none: the rest of solvePlan's own work).
+  StageTimes stages;
 
   /// A plan the cell can run that the checker passed: for the reached
   /// targets (`partial` when some are not).

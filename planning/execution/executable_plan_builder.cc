@@ -11,6 +11,7 @@
 #include "planning/detail/seconds_since.h"
 #include "planning/motion/free_motion.h"
 #include "planning/motion/grasp_goals.h"
+#include "planning/stage_times.h"
 
 namespace reachgraph {
 
@@ -277,14 +278,22 @@ class Builder {
       const int a = step.action[r];
       if (a < 0) continue;
       auto started = Clock::now();
-      const auto way = waypoints(r, tasks_.actions[a]);
+      std::optional<ActionWaypoints> way;
+      {
+        const StageScope stage(Stage::kSegments);
+        way = waypoints(r, tasks_.actions[a]);
+      }
       out_->stats.segments_s += secondsSince(started);
       if (!way) return false;
       started = Clock::now();
-      actions[r] = timed(r, a, *way);
+      {
+        const StageScope stage(Stage::kTiming);
+        actions[r] = timed(r, a, *way);
+      }
       out_->stats.timing_s += secondsSince(started);
     }
     const auto started = Clock::now();
+    const StageScope stage(Stage::kCoordination);
     const bool ok = robots == 2 ? coordinate(&actions) : placeAlone(&actions);
     out_->stats.coordination_s += secondsSince(started);
     return ok;

@@ -18,6 +18,7 @@
 #include "planning/motion/path_shortcut.h"
 #include "planning/motion/rrt_connect_bridge.h"
 #include "planning/robot/robot_digest.h"
+#include "planning/stage_times.h"
 
 namespace reachgraph {
 
@@ -76,6 +77,7 @@ void bridgeToGoals(SearchGraph& graph, int start, const std::vector<int>& anchor
                    const std::vector<Eigen::VectorXd>& goals, const MotionRequest& request,
                    const Termination& termination, ContactMemo& memo, const KinematicChain& chain,
                    const RobotCheckOptions& options, MotionResult* result) {
+  const StageScope stage(Stage::kGrowAndBridge);
   RrtConnectBridge bridge(
       chain,
       [&](const Eigen::VectorXd& q) {
@@ -135,6 +137,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       !std::equal(cached.grasps.begin(), cached.grasps.end(), request.grasps.begin(), [](const Grasp& a, const Grasp& b) {
         return a.X_OG.isApprox(b.X_OG, 0.0) && a.X_OPre.isApprox(b.X_OPre, 0.0);
       })) {
+    const StageScope stage(Stage::kGraspGoals);
     cached.grasps = request.grasps;
     GraspGoalOptions lazy_and_listed;
     lazy_and_listed.lines = false;
@@ -192,6 +195,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     // most goals are never the answer's.
     auto lift = [this, &request, &model, &lifts, &lift_checks, g, &cached]() -> std::optional<ObjectSet> {
       if (!lifts[g]) {
+        const StageScope stage(Stage::kApproachLift);
         GraspGoal& goal = cached.set.goals[g];
         if (goal.lift.empty() && !planLift(model, *ik_[request.robot], &goal)) {
           lifts[g].emplace(std::nullopt);  // no straight lift from this grasp
@@ -209,6 +213,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       GraspGoal& goal = cached.set.goals[g];
       if (!goal.approach.empty()) return true;
       if (cached.no_approach[g]) return false;
+      const StageScope stage(Stage::kApproachLift);
       const bool made = planApproach(model, *ik_[request.robot], world_.object(request.object),
                                      cached.grasps[goal.grasp], &goal);
       cached.no_approach[g] = made ? 0 : 1;
@@ -242,7 +247,10 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
                      options_.max_labels);
     }
     repair = false;
-    found = search->run(termination);
+    {
+      const StageScope stage(Stage::kLabelSearch);
+      found = search->run(termination);
+    }
     ++result.stats.searches;
     if (found.outcome == SearchOutcome::kOverBudget) {
       // A repaired search holds what earlier rounds dominated: a new one
@@ -305,6 +313,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     // The roadmap reaches no goal: grow it around the goals (and the start).
     // Narrow passages first: the valid neighbourhood of a goal in a slot is
     // small, so start close and widen each round.
+    const StageScope stage(Stage::kGrowAndBridge);
     std::normal_distribution<double> offset(0.0, 0.1 * (1 << round));
     const auto& joints = model.chain.joints();
     std::vector<Eigen::VectorXd> centres = goal_configurations;
@@ -332,6 +341,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   if (found.outcome == SearchOutcome::kStopped) return finish(MotionStatus::kTimeLimit);
   if (found.outcome != SearchOutcome::kFound) return finish(MotionStatus::kBlockedByFixed);
 
+  std::optional<StageScope> dense_stage(Stage::kDenseRecheck);  // to the end of this attempt
   const GraspGoal& goal = goals.goals[goal_of_terminal.at(found.vertices.back())];
   std::vector<Eigen::VectorXd> path;
   for (std::size_t i = 0; i + 1 < found.vertices.size(); ++i) path.push_back(graph.vertex(found.vertices[i]));
@@ -383,7 +393,11 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     if (dense && clearOfTarget(i, i + 1)) learn(i, *dense);
     else failed_edge = found.edges[i];
   }
-  const auto approach = pathLabel(goal.approach, kDenseResolution, true);
+  std::optional<ObjectSet> approach;
+  {
+    const StageScope stage(Stage::kApproachLift);
+    approach = pathLabel(goal.approach, kDenseResolution, true);
+  }
   if (failed_edge < 0 && !approach) failed_edge = found.edges.back();
   if (failed_edge >= 0) {
     if (attempt >= kVerifyAttempts) return finish(MotionStatus::kBlockedByFixed);
@@ -404,6 +418,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     if (!cached.lift_dense[g]) {
       cached.lift_dense[g] = 1;
       long checks = 0;
+      const StageScope stage(Stage::kApproachLift);
       std::optional<ObjectSet> dense = checkLift(world_, request.robot, model, world_.object(request.object),
                                                  request.object, goal, kDenseResolution, &checks);
       lift_checks += checks;

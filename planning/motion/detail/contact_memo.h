@@ -1,18 +1,20 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <deque>
 #include <unordered_map>
+#include <algorithm>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "planning/collision/collision_world.h"
-#include "planning/detail/fnv1a.h"
 #include "planning/geometry/object_set.h"
 #include "planning/motion/path_checks.h"
 #include "planning/motion/roadmap.h"
+#include "planning/stage_times.h"
 
 namespace reachgraph::detail {
 
@@ -80,11 +82,13 @@ class ContactMemo {
   }
   // A segment swept before (either way: the same configurations), or nullptr.
   const Contact* knownSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) const {
-    auto same = [&](const Segment* entry, const Eigen::VectorXd& from, const Eigen::VectorXd& to) {
-      return entry->resolution == resolution && entry->a == from && entry->b == to;
-    };
-    const Segment* const* found = findEitherWay(segments_, a, b, resolution, same);
-    return found ? &(*found)->contact : nullptr;
+    for (const auto& [from, to] : {std::pair<const Eigen::VectorXd*, const Eigen::VectorXd*>{&a, &b}, {&b, &a}}) {
+      const Segment* found = segments_.find(hash(*from, *to, resolution), [&](const Segment& entry) {
+        return entry.resolution == resolution && entry.a == *from && entry.b == *to;
+      });
+      if (found) return &found->contact;
+    }
+    return nullptr;
   }
   // What the samples of a segment swept in part have touched (either way),
   // or nullptr: a lower bound on its whole sweep, whatever the query.
@@ -115,6 +119,7 @@ class ContactMemo {
       if (!partial->contact.valid) partial->next = partial->last - 1;
     }
     const RobotCheckOptions everything;  // every object present, no target
+    const StageScope stage(Stage::kLabelSweep);
     while (partial->next >= partial->last) {
       const RobotContacts contacts =
           world_.checkRobot(robot_, segmentSample(partial->a, partial->b, partial->next, partial->steps), everything);
@@ -169,6 +174,44 @@ class ContactMemo {
     double resolution;
     Contact contact;
   };
+  // Segments by the hash of their ends, in open addressing with the hash
+  // beside each entry: the search asks about every local edge it meets, most
+  // are not there, and a miss now reads one cache line, not a bucket's
+  // node, its list and each entry's two vectors.
+  class SegmentIndex {
+   public:
+    template <class Matches>
+    const Segment* find(std::uint64_t hash, Matches&& matches) const {
+      if (slots_.empty()) return nullptr;
+      for (std::size_t i = hash & (slots_.size() - 1);; i = (i + 1) & (slots_.size() - 1)) {
+        const Slot& slot = slots_[i];
+        if (!slot.segment) return nullptr;
+        if (slot.hash == hash && matches(*slot.segment)) return slot.segment;
+      }
+    }
+    void insert(std::uint64_t hash, const Segment* segment) {
+      if (2 * (count_ + 1) > slots_.size()) {
+        std::vector<Slot> old = std::exchange(slots_, std::vector<Slot>(std::max<std::size_t>(64, 2 * slots_.size())));
+        for (const Slot& slot : old)  // in slot order: entries of one hash keep their order
+          if (slot.segment) place(slot);
+      }
+      place(Slot{hash, segment});
+      ++count_;
+    }
+
+   private:
+    struct Slot {
+      std::uint64_t hash = 0;
+      const Segment* segment = nullptr;
+    };
+    void place(const Slot& slot) {
+      std::size_t i = slot.hash & (slots_.size() - 1);
+      while (slots_[i].segment) i = (i + 1) & (slots_.size() - 1);
+      slots_[i] = slot;
+    }
+    std::vector<Slot> slots_;
+    std::size_t count_ = 0;
+  };
   struct PartialSweep {
     Eigen::VectorXd a, b;
     int steps;
@@ -206,7 +249,7 @@ class ContactMemo {
   // while they ask for the next.
   const Contact& store(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution, Contact contact) {
     store_.push_back(Segment{a, b, resolution, std::move(contact)});
-    segments_[hash(a, b, resolution)].push_back(&store_.back());
+    segments_.insert(hash(a, b, resolution), &store_.back());
     return store_.back().contact;
   }
   static Contact merged(Contact into, const Contact& other) {
@@ -216,6 +259,7 @@ class ContactMemo {
     return into;
   }
   Contact removableContact(const Eigen::VectorXd& q) {
+    const StageScope stage(Stage::kLabelSweep);
     RobotCheckOptions removable_only;
     removable_only.check_fixed = false;
     removable_only.check_self = false;
@@ -223,12 +267,21 @@ class ContactMemo {
     ++checks_;
     return Contact{true, contacts.removable_by_hand, contacts.removable_by_arm};
   }
+  // A word at a time: the search asks this for every local edge it
+  // meets, and a byte-wise hash of 13 doubles was a fifth of a clutter plan.
+  // Entries are compared in full; the hash only spreads them.
   static std::uint64_t hash(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) {
-    detail::Fnv1a h;
-    h.add(a.data(), a.size() * sizeof(double));
-    h.add(b.data(), b.size() * sizeof(double));
-    h.add(&resolution, sizeof resolution);
-    return h.value();
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    auto mix = [&h](double value) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &value, sizeof bits);
+      h = (h ^ bits) * 0xbf58476d1ce4e5b9ull;
+      h ^= h >> 31;
+    };
+    for (Eigen::Index i = 0; i < a.size(); ++i) mix(a[i]);
+    for (Eigen::Index i = 0; i < b.size(); ++i) mix(b[i]);
+    mix(resolution);
+    return h;
   }
 
   const CollisionWorld& world_;
@@ -238,7 +291,7 @@ class ContactMemo {
   std::vector<Contact> vertices_;
   std::unordered_map<int, Contact> edges_;
   std::deque<Segment> store_;
-  std::unordered_map<std::uint64_t, std::vector<const Segment*>> segments_;
+  SegmentIndex segments_;
   std::unordered_map<std::uint64_t, std::vector<PartialSweep>> partials_;
   long checks_ = 0;
 };

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <deque>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -83,8 +84,9 @@ class SearchGraph {
   // its approach has been made or not.
   int addTerminal(int from, const Eigen::VectorXd& q_grasp, Approach approach) {
     const int terminal = addVertex(q_grasp, /*proven_valid=*/true);
-    const int id = next_edge_id_++;
+    const int id = newLocalEdgeId();
     approaches_[id] = std::move(approach);
+    local_is_approach_[id - kFirstLocalEdge] = 1;
     terminal_edges_.push_back({from, terminal, id});
     const int local = terminal - roadmap_.vertexCount();
     if (static_cast<int>(terminal_flags_.size()) <= local) terminal_flags_.resize(local + 1, 0);
@@ -92,7 +94,7 @@ class SearchGraph {
     addLocalEdge(from, terminal, id, (vertex(from) - q_grasp).norm(), /*both_ways=*/false);
     return terminal;
   }
-  void link(int a, int b) { addLocalEdge(a, b, next_edge_id_++, (vertex(a) - vertex(b)).norm(), true); }
+  void link(int a, int b) { addLocalEdge(a, b, newLocalEdgeId(), (vertex(a) - vertex(b)).norm(), true); }
   void linkToRoadmap(int local, int count) { linkTo(local, roadmap_.nearest(vertex(local), count)); }
   void linkTo(int local, const std::vector<int>& vertices) {
     for (int v : vertices) link(local, v);
@@ -123,7 +125,7 @@ class SearchGraph {
   template <class Visit>
   void forEachEdgeInto(int v, Visit&& visit) const {
     forEachEdge(v, [&](int from, int id, double length) {
-      if (id < roadmap_.edgeCount() || !approaches_.count(id)) visit(from, id, length);
+      if (id < roadmap_.edgeCount() || !isApproach(id)) visit(from, id, length);
     });
     if (!isTerminal(v)) return;
     const TerminalEdge& edge = terminal_edges_[terminal_flags_[v - roadmap_.vertexCount()] - 1];
@@ -176,8 +178,7 @@ class SearchGraph {
         return *slot;
       }
     } else {
-      auto found = local_labels_.find(id);
-      if (found != local_labels_.end()) return found->second.second;
+      if (const LocalLabel* found = local_labels_.find(id)) return found->second;
       // Swept by an earlier question (Algorithm 1 asks again after each
       // removal): exact at once, no search round spent finding that out.
       if (knownLocally(id, from, to)) {
@@ -201,7 +202,7 @@ class SearchGraph {
       slot->obstacles = *a;
       slot->obstacles |= *b;
     }
-    if (id >= roadmap_.edgeCount() && slot->valid && !approaches_.count(id)) addPartial(id, from, to);
+    if (id >= roadmap_.edgeCount() && slot->valid && !isApproach(id)) addPartial(id, from, to);
     return *slot;
   }
 
@@ -230,7 +231,7 @@ class SearchGraph {
   // for the rest; what was swept keeps the edge's bound tighter meanwhile.
   // True when the path's obstacles grow.
   bool refineWithin(int id, int from, int to, const ObjectSet& allowed) {
-    if (id >= roadmap_.edgeCount() && !approaches_.count(id)) {
+    if (id >= roadmap_.edgeCount() && !isApproach(id)) {
       const Contact& at_from = vertexContact(from);
       const Contact& at_to = vertexContact(to);
       auto outside = [&](const Contact& sample) { return leaves(sample, allowed); };
@@ -309,15 +310,13 @@ class SearchGraph {
 
   // Whether every sweep the local edge's label needs is in the memo.
   bool knownLocally(int id, int from, int to) const {
-    if (auto approach = approaches_.find(id); approach != approaches_.end())
-      return approachKnown(id) && approach->second.lift.known();
+    if (isApproach(id)) return approachKnown(id) && approaches_.at(id).lift.known();
     return memo_->knownSegment(vertex(from), vertex(to), kMotionResolution) != nullptr;
   }
   // Whether a goal's approach is swept (its lift may not be).
   bool approachKnown(int id) const {
-    auto approach = approaches_.find(id);
-    if (approach == approaches_.end()) return false;
-    const std::vector<Eigen::VectorXd>& way = *approach->second.way;
+    if (!isApproach(id)) return false;
+    const std::vector<Eigen::VectorXd>& way = *approaches_.at(id).way;
     if (way.empty()) return false;
     for (std::size_t i = 0; i + 1 < way.size(); ++i)
       if (!memo_->knownSegment(way[i], way[i + 1], kMotionResolution)) return false;
@@ -327,8 +326,8 @@ class SearchGraph {
   bool refined(int id) const {
     if (id < roadmap_.edgeCount())
       return (!roadmap_state_.empty() && roadmap_state_[id] == kFine) || memo_->knownRoadmapEdge(id) != nullptr;
-    auto found = local_labels_.find(id);
-    return found != local_labels_.end() && found->second.first == kFine;
+    const LocalLabel* found = local_labels_.find(id);
+    return found && found->first == kFine;
   }
 
   // Makes the edge's label more exact by a step. A goal's last edge takes
@@ -336,7 +335,7 @@ class SearchGraph {
   // hand), which a goal whose approach already makes it dearer than another
   // goal's bound is never asked.
   void refineStep(int id, int from, int to) {
-    if (!approaches_.count(id)) {
+    if (!isApproach(id)) {
       refine(id, from, to);
       return;
     }
@@ -369,10 +368,10 @@ class SearchGraph {
     if (id < roadmap_.edgeCount()) {
       label = fromContact(labelFor(memo_->roadmapEdge(id, from, to), query_, false));
       addDense(&label, vertex(from), vertex(to), false);
-    } else if (auto approach = approaches_.find(id); approach != approaches_.end()) {
+    } else if (isApproach(id)) {
       label = approachLabel(id, from, to);
       if (label.valid) {
-        auto lifted = approach->second.lift.label();
+        auto lifted = approaches_.at(id).lift.label();
         if (lifted && query_.present) *lifted &= *query_.present;
         if (lifted && !(query_.forbidden && lifted->intersects(*query_.forbidden))) {
           label.obstacles |= *lifted;
@@ -494,6 +493,45 @@ class SearchGraph {
     if (derived) label.obstacles = std::move(*derived);
     return label;
   }
+  // Local edge ids count up from kFirstLocalEdge, so their labels and flags
+  // live in arrays by id: the search reads them for every local edge it
+  // relaxes, and a hash map's lookups were a fifth of a clutter plan.
+  static constexpr int kFirstLocalEdge = std::numeric_limits<int>::max() / 2;  // above every roadmap edge id
+  int newLocalEdgeId() {
+    const int id = next_edge_id_++;
+    local_labels_.grow();
+    local_is_approach_.push_back(0);
+    return id;
+  }
+  bool isApproach(int id) const { return id >= kFirstLocalEdge && local_is_approach_[id - kFirstLocalEdge]; }
+
+  using LocalLabel = std::pair<char, EdgeLabel>;  // state, label
+  // The labels of local edges by id, those derived so far: the interface of
+  // the map it replaces, references stable (a deque grown only as ids are made).
+  class LocalLabels {
+   public:
+    void grow() {
+      labels_.emplace_back();
+      known_.push_back(0);
+    }
+    LocalLabel* find(int id) { return known_[id - kFirstLocalEdge] ? &labels_[id - kFirstLocalEdge] : nullptr; }
+    const LocalLabel* find(int id) const {
+      return known_[id - kFirstLocalEdge] ? &labels_[id - kFirstLocalEdge] : nullptr;
+    }
+    LocalLabel& operator[](int id) {
+      if (!known_[id - kFirstLocalEdge]) {
+        known_[id - kFirstLocalEdge] = 1;
+        labels_[id - kFirstLocalEdge] = LocalLabel{};
+      }
+      return labels_[id - kFirstLocalEdge];
+    }
+    void erase(int id) { known_[id - kFirstLocalEdge] = 0; }
+
+   private:
+    std::deque<LocalLabel> labels_;
+    std::vector<char> known_;
+  };
+
   void addLocalEdge(int a, int b, int id, double length, bool both_ways) {
     auto attach = [&](int from, int to) {
       if (from < roadmap_.vertexCount()) roadmap_links_[from].push_back(LocalEdge{to, id, length});
@@ -523,12 +561,13 @@ class SearchGraph {
   enum : char { kShapeUnknown = 0, kNoObjects = 1, kSomeObjects = 2, kCrossingForbidden = 3 };
   std::vector<char> roadmap_shape_;  // per roadmap edge, read where roadmap_state_ is known
   std::vector<EdgeLabel> roadmap_labels_;
-  std::unordered_map<int, std::pair<char, EdgeLabel>> local_labels_;
+  LocalLabels local_labels_;
+  std::vector<char> local_is_approach_;  // per local edge
   std::vector<std::optional<ObjectSet>> vertex_labels_;
   std::vector<char> vertex_known_;
   std::vector<double> heuristic_;
   std::vector<int> changed_;
-  int next_edge_id_ = std::numeric_limits<int>::max() / 2;  // above every roadmap edge id
+  int next_edge_id_ = kFirstLocalEdge;
 };
 
 }  // namespace reachgraph::detail

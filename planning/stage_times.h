@@ -1,0 +1,70 @@
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <cstddef>
+
+namespace reachgraph {
+
+/// The stages a plan's time is told in (README, `bench/stage_bench`).
+enum class Stage : std::size_t {
+  kSetup,          ///< the collision world, the planner, grasps of each object
+  kGraspGoals,     ///< grasp goals: IK of each grasp and its checks
+  kLabelSweep,     ///< labelling roadmap edges and vertices: which objects each touches
+  kLabelSearch,    ///< the fewest-removal label search over the graph
+  kGrowAndBridge,  ///< growing the roadmap near goals, RRT-Connect bridges
+  kDenseRecheck,   ///< the found path again at the dense resolution, its shortcut, the clearance proof
+  kApproachLift,   ///< straight approach and lift lines: made and checked
+  kTaskGraph,      ///< Algorithm 1 itself, outside the motion queries
+  kSchedule,       ///< the task distribution
+  kSegments,       ///< transports and retreats of the executable plan
+  kTiming,         ///< time parameterization
+  kCoordination,   ///< the two arms' timed motions against each other
+  kCheck,          ///< the independent plan checker
+  kCount
+};
+
+/// Name of a stage as printed.
+const char* stageName(Stage stage);
+
+/// Seconds spent in each stage, exclusive of the stages inside it.
+struct StageTimes {
+  std::array<double, static_cast<std::size_t>(Stage::kCount)> seconds{};
+  double& operator[](Stage stage) { return seconds[static_cast<std::size_t>(stage)]; }
+  double operator[](Stage stage) const { return seconds[static_cast<std::size_t>(stage)]; }
+  StageTimes& operator+=(const StageTimes& other) {
+    for (std::size_t i = 0; i < seconds.size(); ++i) seconds[i] += other.seconds[i];
+    return *this;
+  }
+};
+
+/// Records this thread's stages into `times` while it lives (solvePlan
+/// holds one); without one, StageScope costs a branch.
+class StageRecording {
+ public:
+  explicit StageRecording(StageTimes* times);
+  ~StageRecording();
+  StageRecording(const StageRecording&) = delete;
+  StageRecording& operator=(const StageRecording&) = delete;
+
+ private:
+  StageTimes* saved_times_;
+  int saved_stage_;
+  std::chrono::steady_clock::time_point saved_since_;
+};
+
+/// Time from here to the end of the scope goes to `stage` (and is paused
+/// while an inner scope runs). Scopes nest; they cost two clock reads.
+class StageScope {
+ public:
+  explicit StageScope(Stage stage);
+  ~StageScope();
+  StageScope(const StageScope&) = delete;
+  StageScope& operator=(const StageScope&) = delete;
+
+ private:
+  int outer_ = -1;
+  bool active_ = false;
+};
+
+}  // namespace reachgraph

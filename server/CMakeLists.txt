@@ -24,6 +24,7 @@ add_library(reachgraph_server
   job_store.cc
   worker_pool.cc
   plan_runner.cc
+  plan_result_cache.cc
   connection_reactor.cc
   gathering_http_server.cc
   http_service.cc

@@ -31,6 +31,7 @@
 #include "planning/robot/builtin_cells.h"
 #include "server/job_store.h"
 #include "server/openapi_document.h"
+#include "server/plan_result_cache.h"
 #include "server/plan_runner.h"
 #include "server/service_metrics.h"
 #include "server/worker_pool.h"
@@ -542,6 +543,17 @@ void HttpService::Impl::routes() {
     out += "reachgraph_queue_depth " + std::to_string(pool.depth()) + "\n";
     out += "# HELP reachgraph_jobs_running Jobs a worker is planning.\n# TYPE reachgraph_jobs_running gauge\n";
     out += "reachgraph_jobs_running " + std::to_string(pool.running()) + "\n";
+    const PlanResultCache::Stats plans = PlanResultCache::shared().stats();
+    out += "# HELP reachgraph_plan_cache_entries Plan results kept, by the canonical text of their request.\n"
+           "# TYPE reachgraph_plan_cache_entries gauge\n"
+           "reachgraph_plan_cache_entries " + std::to_string(plans.entries) + "\n"
+           "# HELP reachgraph_plan_cache_bytes Bytes of requests and results kept.\n"
+           "# TYPE reachgraph_plan_cache_bytes gauge\n"
+           "reachgraph_plan_cache_bytes " + std::to_string(plans.bytes) + "\n"
+           "# HELP reachgraph_plan_cache_requests_total Jobs whose request was planned before (hit) or not (miss).\n"
+           "# TYPE reachgraph_plan_cache_requests_total counter\n"
+           "reachgraph_plan_cache_requests_total{outcome=\"hit\"} " + std::to_string(plans.hits) + "\n"
+           "reachgraph_plan_cache_requests_total{outcome=\"miss\"} " + std::to_string(plans.misses) + "\n";
     const MeshCacheStats meshes = meshCacheStats();
     out += "# HELP reachgraph_mesh_cache_entries Meshes whose import outcome is kept, by SHA-256 of their bytes.\n"
            "# TYPE reachgraph_mesh_cache_entries gauge\n"

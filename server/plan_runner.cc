@@ -8,6 +8,7 @@
 #include "api/result_writer.h"
 #include "planning/detail/fnv1a.h"
 #include "planning/plan_solver.h"
+#include "server/plan_result_cache.h"
 
 namespace reachgraph::server {
 
@@ -32,6 +33,14 @@ JobOutcome runPlanJob(const JobRecord& job, const std::atomic<bool>* cancel) {
     problem["status"] = error.kind() == api::RequestError::Kind::kBusy ? 503 : 422;
     return {"failed", "", api::jsonText(problem)};
   }
+  // The same request planned before: the same plan, told as kept.
+  const std::string canonical = nlohmann::json::parse(job.request_json).dump();
+  PlanResultCache& kept_results = PlanResultCache::shared();
+  if (const auto kept = kept_results.find(canonical)) {
+    nlohmann::json result = nlohmann::json::parse(*kept);
+    result["stats"]["from_cache"] = true;
+    return {"succeeded", api::jsonText(result), ""};
+  }
   const Termination termination = Termination::after(read.request.options.time_limit_s).withCancelFlag(cancel);
   const PlanResult result = solvePlan(read.request, termination);
   if (result.timed_out && !termination.cancelled()) {
@@ -44,7 +53,10 @@ JobOutcome runPlanJob(const JobRecord& job, const std::atomic<bool>* cancel) {
                        job.request_digest}};
     return {"failed", "", api::jsonText(problem)};
   }
-  return {"succeeded", api::jsonText(api::resultJson(read.request, result)), ""};
+  std::string text = api::jsonText(api::resultJson(read.request, result));
+  // A plan cut short by a cancel or the clock is not the request's plan.
+  if (!termination.cancelled() && !result.timed_out) kept_results.keep(canonical, text);
+  return {"succeeded", std::move(text), ""};
 }
 
 }  // namespace reachgraph::server

@@ -51,6 +51,20 @@ void checkSolvedHonestly(const std::string& name, const api::ReadRequest& read, 
   CHECK(json["stats"]["paths"][read.request.cell->robots[0].name].get<int>() > 0);
   const std::string dot = api::graphDot(json["graph"]);
   CHECK(dot.rfind("digraph", 0) == 0);
+  // Where the time went: the stages that every solved plan passes through
+  // took some, and together no more than the whole.
+  double staged = 0.0;
+  for (double seconds : result.stages.seconds) staged += seconds;
+  CHECK(staged <= result.total_time_s);
+  for (Stage stage : {Stage::kSetup, Stage::kTaskGraph, Stage::kSchedule, Stage::kSegments, Stage::kTiming,
+                      Stage::kCheck}) {
+    INFO(stageName(stage));
+    CHECK(result.stages[stage] > 0.0);
+  }
+  if (read.request.options.planner == PlannerKind::kMinRemoval) {
+    CHECK(result.stages[Stage::kLabelSearch] > 0.0);
+    CHECK(result.stages[Stage::kLabelSweep] + result.stages[Stage::kGraspGoals] > 0.0);
+  }
 }
 
 void checkSolvedHonestly(const std::string& name, PlannerKind planner) {

@@ -18,5 +18,6 @@ reachgraph_add_tests(reachgraph_planning_tests
   time_parameterization_test.cc
   arm_coordination_test.cc
   executable_plan_test.cc
+  stage_times_test.cc
 )
 target_link_libraries(reachgraph_planning_tests PRIVATE fcl)

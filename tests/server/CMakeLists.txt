@@ -2,6 +2,7 @@ reachgraph_add_tests(reachgraph_server_tests
   job_store_test.cc
   worker_pool_test.cc
   http_hostile_input_test.cc
+  plan_result_cache_test.cc
 )
 target_link_libraries(reachgraph_server_tests PRIVATE reachgraph_server)
 target_compile_definitions(reachgraph_server_tests PRIVATE REACHGRAPH_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -32,6 +32,7 @@ bool WorkerPool::cancel(const std::string& id) {
     queue_.erase(std::remove(queue_.begin(), queue_.end(), id), queue_.end());
   }
   const bool changed = store_.cancel(id);
+  ++finishes_;
   finished_.notify_all();
   return changed;
 }
@@ -41,12 +42,15 @@ bool WorkerPool::waitFor(const std::string& id, double seconds) {
                                                                 std::chrono::duration<double>(seconds));
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
+    // A job that finishes between the read below and the wait moves the
+    // count on: the wait sees it, instead of sleeping to the deadline.
+    const std::uint64_t finishes = finishes_;
     lock.unlock();
     const auto job = store_.get(id);
     lock.lock();
     if (!job) return false;
     if (job->status != "queued" && job->status != "running") return true;
-    if (finished_.wait_until(lock, deadline) == std::cv_status::timeout) {
+    if (!finished_.wait_until(lock, deadline, [&] { return finishes_ != finishes; })) {
       lock.unlock();
       const auto last = store_.get(id);
       return last && last->status != "queued" && last->status != "running";
@@ -121,6 +125,7 @@ void WorkerPool::work() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       running_.erase(id);
+      ++finishes_;
     }
     finished_.notify_all();
   }

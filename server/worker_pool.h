@@ -1,6 +1,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <condition_variable>
 #include <deque>
 #include <functional>
@@ -71,6 +72,7 @@ class WorkerPool {
   mutable std::mutex mutex_;
   std::condition_variable wake_;      // workers: a job or a stop
   std::condition_variable finished_;  // waiters: some job finished
+  std::uint64_t finishes_ = 0;        // jobs finished or cancelled so far
   std::deque<std::string> queue_;
   std::map<std::string, std::shared_ptr<Running>> running_;
   std::atomic<bool> stopping_{false};

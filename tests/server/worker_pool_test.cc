@@ -1,5 +1,6 @@
 #include "server/worker_pool.h"
 
+#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -45,6 +46,28 @@ TEST_CASE("workers run stored jobs to a final state", "[server]") {
     CHECK(job->status == "succeeded");
     CHECK(job->result_json == "{\"echo\":" + std::to_string(i) + "}");
   }
+}
+
+TEST_CASE("a wait for a job that finishes at once never sleeps to its deadline", "[server]") {
+  // A job done between the waiter's read of the store and its wait once
+  // went unseen: the waiter slept its whole ?wait= (60 s in the service).
+  JobStore store(":memory:");
+  WorkerPool dut(store, fakeRun, 2, 16);
+  std::atomic<int> waited{0};
+  std::atomic<bool> all_final{true}, give_up{false};
+  std::thread waiter([&] {
+    for (int i = 0; i < 300 && !give_up; ++i) {
+      const std::string id = store.insert("{}", "d", static_cast<std::uint64_t>(i), "");
+      dut.enqueue(id);
+      if (!dut.waitFor(id, 40.0)) all_final = false;
+      ++waited;
+    }
+  });
+  const bool finished = eventually([&] { return waited == 300; });  // 30 s for what takes milliseconds
+  give_up = true;  // an asleep waiter wakes at its 40 s and stops
+  waiter.join();
+  CHECK(finished);
+  CHECK(all_final);
 }
 
 TEST_CASE("the queue is bounded", "[server]") {

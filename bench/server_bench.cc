@@ -46,6 +46,25 @@ double percentile(std::vector<double> values, double p) {
 
 double median(std::vector<double> values) { return percentile(std::move(values), 0.5); }
 
+// The request with another seed: another request (a plan of its own, never
+// one the service kept), as alike in cost as the same table can be.
+std::string withSeed(const std::string& body, std::uint64_t seed) {
+  nlohmann::json request = nlohmann::json::parse(body);
+  request["options"]["seed"] = seed;
+  return request.dump();
+}
+
+// Posts with ?wait=60; the seconds to the answer, and the plan's own time
+// from its result (negative when it failed).
+std::pair<double, double> postAndWait(httplib::Client& client, const std::string& body) {
+  const auto sent = std::chrono::steady_clock::now();
+  auto response = client.Post("/v1/plans?wait=60", body, "application/json");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  if (!response || response->status != 201) return {seconds, -1.0};
+  const nlohmann::json job = nlohmann::json::parse(response->body);
+  return {seconds, job.at("result").at("stats").at("total_time_s").get<double>()};
+}
+
 template <class F>
 double medianSeconds(int runs, F&& run) {
   std::vector<double> times;
@@ -75,11 +94,12 @@ std::vector<std::pair<std::string, std::string>> stageScenes(const std::string& 
 }
 
 void stageTable(const std::string& examples, int port) {
-  std::printf("Where a warm plan's time goes (ms; medians of 3 runs after one to warm; HTTP is a POST ?wait=60\n"
-              "to its answer less parsing, planning and writing: the store, the worker, parsing again there):\n");
-  std::printf("%-12s %6s %6s %6s %6s %7s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %7s %7s | %5s %7s\n", "scene",
-              "parse", "setup", "goals", "sweep", "search", "grow", "dense", "a+lift", "graph", "sched", "segm",
-              "timing", "coord", "check", "other", "write", "http", "total", "qrys", "ms/qry");
+  std::printf("Where a warm plan's time goes (ms; medians of 3 runs after one to warm). http: a POST ?wait=60\n"
+              "of the request with a new seed, to its answer, less its plan's own time, parsing and writing (the\n"
+              "store, the worker, parsing again there); total: that POST; again: the same request posted again:\n");
+  std::printf("%-12s %6s %6s %6s %6s %7s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %7s %6s | %5s %7s\n",
+              "scene", "parse", "setup", "goals", "sweep", "search", "grow", "dense", "a+lift", "graph", "sched", "segm",
+              "timing", "coord", "check", "other", "write", "http", "total", "again", "qrys", "ms/qry");
   for (const auto& [name, body] : stageScenes(examples)) {
     const api::ReadRequest read = api::parsePlanRequest(body);
     const double parse = medianSeconds(3, [&] { api::parsePlanRequest(body); });
@@ -90,18 +110,21 @@ void stageTable(const std::string& examples, int port) {
               [](const PlanResult& a, const PlanResult& b) { return a.total_time_s < b.total_time_s; });
     result = warm[1];
     const double write = medianSeconds(3, [&] { api::jsonText(api::resultJson(read.request, result)); });
-    std::vector<double> over_http;
+    std::vector<double> over_http, added, again;
     httplib::Client client("127.0.0.1", port);
     client.set_read_timeout(120, 0);
-    for (int i = 0; i < 3; ++i) {
-      const auto sent = std::chrono::steady_clock::now();
-      auto response = client.Post("/v1/plans?wait=60", body, "application/json");
-      if (!response || response->status != 201) std::printf("  (%s: the POST failed)\n", name.c_str());
-      over_http.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count());
+    const std::uint64_t seed = read.request.options.seed;
+    for (std::uint64_t i = 1; i <= 3; ++i) {
+      const std::string reseeded = withSeed(body, seed + 1000 * i);
+      const auto [seconds, planning] = postAndWait(client, reseeded);
+      if (planning < 0.0) std::printf("  (%s: the POST failed)\n", name.c_str());
+      over_http.push_back(seconds);
+      added.push_back(seconds - planning - parse - write);
+      again.push_back(postAndWait(client, reseeded).first);
     }
     double staged = 0.0;
     for (double seconds : result.stages.seconds) staged += seconds;
-    const double http = median(over_http) - parse - result.total_time_s - write;
+    const double http = median(added);
     int queries = 0;
     double query_time = 0.0;
     for (std::size_t r = 0; r < result.tasks.paths.size(); ++r) {
@@ -114,8 +137,8 @@ void stageTable(const std::string& examples, int port) {
                         Stage::kGrowAndBridge, Stage::kDenseRecheck, Stage::kApproachLift, Stage::kTaskGraph,
                         Stage::kSchedule, Stage::kSegments, Stage::kTiming, Stage::kCoordination, Stage::kCheck})
       std::printf(" %*.1f", stage == Stage::kLabelSearch ? 7 : 6, ms(result.stages[stage]));
-    std::printf(" %6.1f %6.1f %7.1f %7.1f | %5d %7.2f%s\n", ms(result.total_time_s - staged), ms(write), ms(http),
-                ms(median(over_http)), queries, queries ? ms(query_time) / queries : 0.0,
+    std::printf(" %6.1f %6.1f %6.1f %7.1f %6.1f | %5d %7.2f%s\n", ms(result.total_time_s - staged), ms(write),
+                ms(http), ms(median(over_http)), ms(median(again)), queries, queries ? ms(query_time) / queries : 0.0,
                 result.solved() ? "" : "  (unsolved)");
     std::fflush(stdout);
   }
@@ -167,7 +190,9 @@ int main(int argc, char** argv) {
   }
   std::printf("reachgraph-server, experiment1, %d workers, %d requests per client; planning alone (warm): %.1f ms median\n",
               workers, per_client, 1e3 * direct_median);
-  std::printf("%8s %10s %12s %12s %16s\n", "clients", "req/s", "median ms", "p99 ms", "overhead ms (med)");
+  std::printf("(each request with a seed of its own: planned, not the kept result of an earlier one)\n");
+  std::printf("%8s %10s %12s %12s %16s\n", "clients", "plans/s", "median ms", "p99 ms", "overhead ms (med)");
+  std::atomic<std::uint64_t> next_seed{100000};
   for (int clients : {1, 2, 4, 8}) {
     std::vector<std::vector<double>> latencies(clients);
     std::atomic<int> failures{0};
@@ -179,10 +204,9 @@ int main(int argc, char** argv) {
         client.set_read_timeout(120, 0);
         client.set_tcp_nodelay(true);
         for (int i = 0; i < per_client; ++i) {
-          const auto sent = std::chrono::steady_clock::now();
-          auto response = client.Post("/v1/plans?wait=60", body, "application/json");
-          if (!response || response->status != 201) ++failures;
-          latencies[c].push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count());
+          const auto [seconds, planning] = postAndWait(client, withSeed(body, next_seed++));
+          if (planning < 0.0) ++failures;
+          latencies[c].push_back(seconds);
         }
       });
     }

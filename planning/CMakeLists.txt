@@ -27,6 +27,7 @@ add_library(reachgraph_planning
   motion/path_shortcut.cc
   motion/grasp_goals.cc
   motion/roadmap.cc
+  motion/object_contacts.cc
   motion/rrt_connect_bridge.cc
   motion/rrt_connect_planner.cc
   motion/min_removal_planner.cc

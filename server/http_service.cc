@@ -28,6 +28,7 @@
 #include "api/request_reader.h"
 #include "api/result_writer.h"
 #include "api/urscript_writer.h"
+#include "planning/motion/object_contacts.h"
 #include "planning/robot/builtin_cells.h"
 #include "server/job_store.h"
 #include "server/openapi_document.h"
@@ -554,6 +555,20 @@ void HttpService::Impl::routes() {
            "# TYPE reachgraph_plan_cache_requests_total counter\n"
            "reachgraph_plan_cache_requests_total{outcome=\"hit\"} " + std::to_string(plans.hits) + "\n"
            "reachgraph_plan_cache_requests_total{outcome=\"miss\"} " + std::to_string(plans.misses) + "\n";
+    const ObjectContactStats contacts = objectContactStats();
+    out += "# HELP reachgraph_contact_cache_objects Objects whose contacts along roadmap segments are kept.\n"
+           "# TYPE reachgraph_contact_cache_objects gauge\n"
+           "reachgraph_contact_cache_objects " + std::to_string(contacts.objects) + "\n"
+           "# HELP reachgraph_contact_cache_bytes Bytes of kept contacts.\n"
+           "# TYPE reachgraph_contact_cache_bytes gauge\n"
+           "reachgraph_contact_cache_bytes " + std::to_string(contacts.bytes) + "\n"
+           "# HELP reachgraph_contact_cache_segments Segments named besides the roadmaps' edges and vertices.\n"
+           "# TYPE reachgraph_contact_cache_segments gauge\n"
+           "reachgraph_contact_cache_segments " + std::to_string(contacts.segments) + "\n"
+           "# HELP reachgraph_contact_cache_sweeps_total Sweeps answered from kept contacts (hit) or made (miss).\n"
+           "# TYPE reachgraph_contact_cache_sweeps_total counter\n"
+           "reachgraph_contact_cache_sweeps_total{outcome=\"hit\"} " + std::to_string(contacts.from_cache) + "\n"
+           "reachgraph_contact_cache_sweeps_total{outcome=\"miss\"} " + std::to_string(contacts.swept) + "\n";
     const MeshCacheStats meshes = meshCacheStats();
     out += "# HELP reachgraph_mesh_cache_entries Meshes whose import outcome is kept, by SHA-256 of their bytes.\n"
            "# TYPE reachgraph_mesh_cache_entries gauge\n"

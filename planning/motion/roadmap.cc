@@ -86,6 +86,10 @@ std::shared_ptr<Roadmap> Roadmap::build(const CollisionWorld& world, int robot, 
       ++roadmap->edge_count_;
     }
   }
+  // A table of an object holds blocks of 4 KiB as its segments are swept:
+  // some 20-60 KiB for a table's objects here; 512 objects, tens of MiB.
+  roadmap->object_contacts_ =
+      std::make_unique<ObjectContactCache>(roadmap->vertexCount(), roadmap->edge_count_, 512);
   roadmap->edge_state_ = std::make_unique<std::atomic<std::int8_t>[]>(roadmap->edge_count_);
   for (int e = 0; e < roadmap->edge_count_; ++e) roadmap->edge_state_[e].store(0);
   roadmap->build_seconds_ =

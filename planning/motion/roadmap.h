@@ -9,6 +9,7 @@
 
 #include "planning/collision/collision_world.h"
 #include "planning/detail/sha256.h"
+#include "planning/motion/object_contacts.h"
 #include "planning/robot/robot_model.h"
 #include "planning/scene/scene_object.h"
 
@@ -51,6 +52,10 @@ class Roadmap {
     edge_state_[edge].store(static_cast<std::int8_t>(state), std::memory_order_relaxed);
   }
 
+  /// What each edge and vertex touches of each removable object swept so
+  /// far, kept with the roadmap for every later request.
+  ObjectContactCache& objectContacts() const { return *object_contacts_; }
+
   double buildSeconds() const { return build_seconds_; }
   std::size_t memoryBytes() const;
 
@@ -60,6 +65,7 @@ class Roadmap {
   std::vector<std::vector<RoadmapEdge>> adjacency_;
   int edge_count_ = 0;
   std::unique_ptr<std::atomic<std::int8_t>[]> edge_state_;
+  std::unique_ptr<ObjectContactCache> object_contacts_;
   double build_seconds_ = 0.0;
 };
 

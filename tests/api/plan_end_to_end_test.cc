@@ -6,6 +6,7 @@
 
 #include "api/request_reader.h"
 #include "api/result_writer.h"
+#include "planning/motion/object_contacts.h"
 #include "planning/plan_solver.h"
 #include "planning/verify/plan_checker.h"
 #include "tests/support/example_file.h"
@@ -78,6 +79,30 @@ TEST_CASE("end to end with the real planner: the examples are solved honestly", 
   checkSolvedHonestly("experiment2.json", PlannerKind::kMinRemoval);
   checkSolvedHonestly("inline_cell.json", PlannerKind::kMinRemoval);
   checkSolvedHonestly("experiment1.json", PlannerKind::kRrtConnect);
+}
+
+// A result without what depends on the work done: times, and counts of
+// checks and of paths (what the kept contacts of earlier requests save).
+nlohmann::json withoutWork(nlohmann::json result) {
+  nlohmann::json& stats = result["stats"];
+  for (const char* work : {"planning_time_s", "average_time_per_path_s", "total_time_s", "collision_checks",
+                           "execution", "check"})
+    stats.erase(work);
+  return result;
+}
+
+TEST_CASE("a table planned again, on what earlier requests swept, gets the same plan", "[e2e]") {
+  for (const char* name : {"experiment2.json", "inline_cell.json"}) {
+    INFO(name);
+    const api::ReadRequest read = api::parsePlanRequest(example(name));
+    const PlanResult first = solvePlan(read.request, Termination::after(kTimeLimit));
+    const ObjectContactStats before = objectContactStats();
+    const PlanResult again = solvePlan(read.request, Termination::after(kTimeLimit));
+    REQUIRE(first.solved());
+    CHECK(withoutWork(api::resultJson(read.request, again)) == withoutWork(api::resultJson(read.request, first)));
+    CHECK(again.tasks.collision_checks <= first.tasks.collision_checks);
+    CHECK(objectContactStats().from_cache > before.from_cache);
+  }
 }
 
 TEST_CASE("clutter25: solved, the plan checker passed it before it went out", "[e2e]") {

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "planning/motion/min_removal_planner.h"
+#include "planning/motion/object_contacts.h"
 #include "planning/motion/path_checks.h"
 #include "planning/robot/builtin_cells.h"
 #include "planning/scene/grasps.h"
@@ -215,6 +216,51 @@ TEST_CASE("min_removal's answer does not depend on what it was asked before", "[
     }
   }
   CHECK(compared >= 6);
+}
+
+TEST_CASE("what a request swept of each object, a later request's planner reads instead of sweeping", "[motion]") {
+  // Each request has a world and a planner of its own; the roadmap, shared,
+  // keeps what its edges touch of each object by the object's shape and pose.
+  std::mt19937_64 rng(4242);
+  const std::vector<SceneObject> table = bench::randomClutter(20, rng, 0.35, 0.85, 0.35);
+  const Fixture first(table);
+  MinRemovalPlanner first_planner(*first.cell, first.world);
+  const MotionRequest asked = first.request(0, "C5", 3);
+  const ObjectContactStats before = objectContactStats();
+  const MotionResult cold = first_planner.plan(asked, Termination::after(kTimeLimit));
+  REQUIRE(cold.status == MotionStatus::kFound);
+
+  const Fixture again(table);  // the same table sent again
+  MinRemovalPlanner again_planner(*again.cell, again.world);
+  const MotionResult warm = again_planner.plan(again.request(0, "C5", 3), Termination::after(kTimeLimit));
+  REQUIRE(warm.status == MotionStatus::kFound);
+  CHECK(again.ids(warm.obstacles) == first.ids(cold.obstacles));
+  CHECK(warm.path.size() == cold.path.size());
+  for (std::size_t i = 0; i < std::min(warm.path.size(), cold.path.size()); ++i) CHECK(warm.path[i] == cold.path[i]);
+  CHECK(warm.stats.validity_checks < cold.stats.validity_checks);
+
+  // One object gone that the answer did not need: what is known of the
+  // others still holds, and the answer is honest on the new table.
+  const std::vector<std::string> so = first.ids(cold.obstacles);
+  std::string gone;
+  for (const SceneObject& object : table)
+    if (object.id != "C5" && std::find(so.begin(), so.end(), object.id) == so.end()) gone = object.id;
+  REQUIRE_FALSE(gone.empty());
+  std::vector<SceneObject> fewer;
+  for (const SceneObject& object : table)
+    if (object.id != gone) fewer.push_back(object);
+  const Fixture smaller(fewer);
+  MinRemovalPlanner smaller_planner(*smaller.cell, smaller.world);
+  const MotionRequest asked_smaller = smaller.request(0, "C5", 3);
+  const MotionResult after_removal = smaller_planner.plan(asked_smaller, Termination::after(kTimeLimit));
+  REQUIRE(after_removal.status == MotionStatus::kFound);
+  checkPathIsHonest(smaller, asked_smaller, after_removal);
+  CHECK(after_removal.obstacles.size() <= cold.obstacles.size());
+  CHECK(after_removal.stats.validity_checks < cold.stats.validity_checks);
+  const ObjectContactStats after = objectContactStats();
+  CHECK(after.from_cache > before.from_cache);
+  CHECK(after.swept > before.swept);
+  CHECK(after.objects >= before.objects + 20);
 }
 
 TEST_CASE("min_removal's repaired search answers as one started over", "[motion]") {

@@ -62,7 +62,13 @@ code=$(json_post '/v1/plans?wait=60' "@$examples/clutter25.json")
 check "clutter25 over HTTP: solved" "$(body_has '"solved":true')"
 "$cli" verify "$examples/clutter25.json" "$work/body" >"$work/verify" 2>&1
 check "clutter25 over HTTP verifies" $? "$(tail -1 "$work/verify")"
-json_post /v1/plans "@$examples/clutter25.json" >/dev/null
+code=$(json_post '/v1/plans?wait=60' "@$examples/clutter25.json")
+[ "$code" = 201 ]; check "the same request again: 201" $? "got $code"
+check "the same request again: its kept plan" "$(body_has '"from_cache":true')"
+# Another seed: a request the service has not planned (the same one again
+# would be answered at once from its kept result, with nothing to cancel).
+sed 's/"seed": 3,/"seed": 4,/' "$examples/clutter25.json" >"$work/clutter25-seed4.json"
+json_post /v1/plans "@$work/clutter25-seed4.json" >/dev/null
 pending=$(grep -o '"id":"[0-9a-f]*"' "$work/body" | head -1 | cut -d'"' -f4)
 [ "$(status DELETE "/v1/plans/$pending")" = 200 ]; check "cancel a queued or running job: 200" $?
 check "cancelled" "$(body_has '"status":"cancelled"')"

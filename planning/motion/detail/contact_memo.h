@@ -37,13 +37,31 @@ class ContactMemo {
  public:
   ContactMemo(const CollisionWorld& world, int robot, const Roadmap& roadmap)
       : world_(world), robot_(robot), roadmap_(roadmap), vertex_known_(roadmap.vertexCount(), 0),
-        vertices_(roadmap.vertexCount()) {}
+        vertices_(roadmap.vertexCount()) {
+    // The roadmap keeps what earlier requests swept of each object; a sweep
+    // can be skipped only where every removable object's part is known.
+    for (int i = 0; i < world.objectCount(); ++i) {
+      if (!world.object(i).movable) continue;
+      auto contacts = roadmap.objectContacts().contactsOf(world.object(i));
+      if (!contacts) {
+        shared_ = false;
+        continue;
+      }
+      kept_.push_back({i, std::move(contacts)});
+    }
+  }
+  ContactMemo(const ContactMemo&) = delete;
+  ContactMemo& operator=(const ContactMemo&) = delete;
 
   // A roadmap vertex was checked against fixed geometry and the arm itself
   // when sampled: only the removable objects are asked, a third of a check.
   const Contact& roadmapVertex(int v) {
     if (!vertex_known_[v]) {
-      vertices_[v] = removableContact(roadmap_.vertex(v));
+      const int kept_as = roadmap_.objectContacts().vertexSegment(v);
+      if (!assembled(&vertices_[v], kept_as)) {
+        vertices_[v] = removableContact(roadmap_.vertex(v));
+        keep(vertices_[v], kept_as);
+      }
       vertex_known_[v] = 1;
     }
     return vertices_[v];
@@ -53,7 +71,13 @@ class ContactMemo {
   const Contact& configuration(const Eigen::VectorXd& q, bool proven_valid = false) {
     if (const Contact* known = knownSegment(q, q, kMotionResolution)) return *known;
     if (!proven_valid) return segment(q, q, kMotionResolution);
-    return store(q, q, kMotionResolution, removableContact(q));
+    const int kept_as = shared_ ? roadmap_.objectContacts().segment(q, q) : -1;
+    Contact contact;
+    if (!assembled(&contact, kept_as)) {
+      contact = removableContact(q);
+      keep(contact, kept_as);
+    }
+    return store(q, q, kMotionResolution, std::move(contact));
   }
   // A configuration checked elsewhere against every object (`target` in
   // the grasp flags): kept as if checked here.
@@ -76,8 +100,15 @@ class ContactMemo {
     // midpoints, and a sweep a shortcut began along it is finished, not redone.
     const Eigen::VectorXd& a = roadmap_.vertex(from);
     const Eigen::VectorXd& b = roadmap_.vertex(to);
+    Contact from_kept;
+    const int kept_as = roadmap_.objectContacts().edgeSegment(id);
+    if (roadmap_.edgeState(id) == Roadmap::EdgeState::kFree && !knownSegment(a, b, kMotionResolution) &&
+        assembled(&from_kept, kept_as)) {
+      return edges_.emplace(id, store(a, b, kMotionResolution, std::move(from_kept))).first->second;
+    }
     const Contact& contact = segment(a, b, kMotionResolution, &roadmapVertex(from), &roadmapVertex(to));
     roadmap_.setEdgeState(id, contact.valid ? Roadmap::EdgeState::kFree : Roadmap::EdgeState::kBlocked);
+    if (contact.valid) keep(contact, kept_as);  // a sweep that met fixed geometry stopped there, its objects unknown
     return edges_.emplace(id, contact).first->second;
   }
   // A segment swept before (either way: the same configurations), or nullptr.
@@ -106,6 +137,15 @@ class ContactMemo {
                     Settled&& settled) {
     if (knownSegment(a, b, kMotionResolution)) return true;
     PartialSweep* partial = findPartial(a, b);
+    int kept_as = -1;  // its number among what the roadmap keeps of each object
+    if (!partial && shared_) {
+      kept_as = roadmap_.objectContacts().segment(a, b);
+      Contact from_kept;
+      if (assembled(&from_kept, kept_as)) {
+        store(a, b, kMotionResolution, std::move(from_kept));
+        return true;
+      }
+    }
     if (!partial) {
       std::vector<PartialSweep>& bucket = partials_[hash(a, b, kMotionResolution)];
       const int steps = segmentSteps(a, b, kMotionResolution);
@@ -135,6 +175,10 @@ class ContactMemo {
       if (settled(Contact{true, contacts.removable_by_hand, contacts.removable_by_arm})) break;
     }
     if (partial->next >= partial->last) return false;
+    if (partial->contact.valid && shared_) {
+      if (kept_as < 0) kept_as = roadmap_.objectContacts().segment(partial->a, partial->b);
+      keep(partial->contact, kept_as);
+    }
     store(partial->a, partial->b, kMotionResolution, std::move(partial->contact));
     const auto bucket = partials_.find(hash(partial->a, partial->b, kMotionResolution));
     bucket->second.erase(bucket->second.begin() + (partial - bucket->second.data()));
@@ -252,6 +296,33 @@ class ContactMemo {
     segments_.insert(hash(a, b, resolution), &store_.back());
     return store_.back().contact;
   }
+  // The contact of a segment from what the roadmap keeps of each object,
+  // when every removable object has it (a kept entry is of a whole sweep
+  // clear of fixed geometry and of the arm).
+  bool assembled(Contact* out, int kept_as) const {
+    if (!shared_ || kept_as < 0) return false;
+    Contact contact{true, ObjectSet(world_.objectCount()), ObjectSet(world_.objectCount())};
+    for (const auto& [object, kept] : kept_) {
+      const std::uint8_t known = kept->entry(kept_as);
+      if (!(known & ObjectContacts::kSwept)) return false;
+      if (known & ObjectContacts::kByHand) contact.by_hand.insert(object);
+      if (known & ObjectContacts::kByArm) contact.by_arm.insert(object);
+    }
+    *out = std::move(contact);
+    countObjectContacts(1, 0);
+    return true;
+  }
+  // Gives each removable object's part of a whole, valid sweep to the roadmap.
+  void keep(const Contact& contact, int kept_as) {
+    if (!shared_ || kept_as < 0) return;
+    for (const auto& [object, kept] : kept_) {
+      std::uint8_t entry = ObjectContacts::kSwept;
+      if (contact.by_hand.contains(object)) entry |= ObjectContacts::kByHand;
+      if (contact.by_arm.contains(object)) entry |= ObjectContacts::kByArm;
+      kept->setEntry(kept_as, entry);
+    }
+    countObjectContacts(0, 1);
+  }
   static Contact merged(Contact into, const Contact& other) {
     if (!other.valid) return Contact{};
     into.by_hand |= other.by_hand;
@@ -287,6 +358,8 @@ class ContactMemo {
   const CollisionWorld& world_;
   int robot_;
   const Roadmap& roadmap_;
+  std::vector<std::pair<int, std::shared_ptr<ObjectContacts>>> kept_;  // per removable object
+  bool shared_ = true;  // every removable object has kept contacts (none is a mesh)
   std::vector<char> vertex_known_;
   std::vector<Contact> vertices_;
   std::unordered_map<int, Contact> edges_;

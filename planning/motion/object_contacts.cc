@@ -1,0 +1,138 @@
+#include "planning/motion/object_contacts.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "planning/detail/overloaded.h"
+
+namespace reachgraph {
+
+namespace {
+
+std::atomic<std::uint64_t> from_cache_count{0};
+std::atomic<std::uint64_t> swept_count{0};
+std::atomic<std::size_t> objects_kept{0};
+std::atomic<std::size_t> segments_named{0};
+std::atomic<std::size_t> blocks_kept{0};
+
+}  // namespace
+
+ObjectContacts::~ObjectContacts() {
+  for (auto& block : blocks_) delete block.load();
+  blocks_kept -= blocks_made_.load();
+}
+
+void ObjectContacts::setEntry(int segment, std::uint8_t value) {
+  std::atomic<Block*>& slot = blocks_[static_cast<std::size_t>(segment) / kBlock];
+  Block* block = slot.load(std::memory_order_acquire);
+  if (!block) {
+    auto made = std::make_unique<Block>();
+    for (auto& entry : *made) entry.store(0, std::memory_order_relaxed);
+    Block* expected = nullptr;
+    if (slot.compare_exchange_strong(expected, made.get(), std::memory_order_acq_rel)) {
+      block = made.release();
+      ++blocks_made_;
+      ++blocks_kept;
+    } else {
+      block = expected;  // another writer made it first
+    }
+  }
+  (*block)[static_cast<std::size_t>(segment) % kBlock].store(value, std::memory_order_relaxed);
+}
+
+ObjectContactStats objectContactStats() {
+  ObjectContactStats stats;
+  stats.objects = objects_kept.load();
+  stats.bytes = blocks_kept.load() * ObjectContacts::kBlock;
+  stats.segments = segments_named.load();
+  stats.from_cache = from_cache_count.load();
+  stats.swept = swept_count.load();
+  return stats;
+}
+
+namespace detail {
+void countObjectContacts(std::uint64_t from_cache, std::uint64_t swept) {
+  if (from_cache) from_cache_count.fetch_add(from_cache, std::memory_order_relaxed);
+  if (swept) swept_count.fetch_add(swept, std::memory_order_relaxed);
+}
+}  // namespace detail
+
+std::size_t ObjectContactCache::SegmentHash::operator()(const SegmentKey& key) const {
+  std::uint64_t h = 0x9e3779b97f4a7c15ull;
+  for (double value : key.ends) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &value, sizeof bits);
+    h = (h ^ bits) * 0xbf58476d1ce4e5b9ull;
+    h ^= h >> 31;
+  }
+  return static_cast<std::size_t>(h);
+}
+
+ObjectContactCache::ObjectContactCache(int vertices, int edges, std::size_t max_objects)
+    : edges_(edges), vertices_(vertices), max_objects_(max_objects) {}
+
+ObjectContactCache::~ObjectContactCache() {
+  objects_kept -= entries_.size();
+  segments_named -= segments_.size();
+}
+
+int ObjectContactCache::segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  const bool a_first = std::lexicographical_compare(a.data(), a.data() + a.size(), b.data(), b.data() + b.size());
+  const Eigen::VectorXd& first = a_first ? a : b;
+  const Eigen::VectorXd& second = a_first ? b : a;
+  SegmentKey key;
+  key.ends.reserve(static_cast<std::size_t>(a.size() + b.size()));
+  key.ends.insert(key.ends.end(), first.data(), first.data() + first.size());
+  key.ends.insert(key.ends.end(), second.data(), second.data() + second.size());
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (const auto found = segments_.find(key); found != segments_.end()) return found->second;
+  const std::size_t next = static_cast<std::size_t>(edges_ + vertices_) + segments_.size();
+  if (next >= ObjectContacts::kBlock * ObjectContacts::kMaxBlocks) return -1;
+  segments_.emplace(std::move(key), static_cast<int>(next));
+  ++segments_named;
+  return static_cast<int>(next);
+}
+
+std::shared_ptr<ObjectContacts> ObjectContactCache::contactsOf(const SceneObject& object) {
+  ObjectKey key;
+  const bool kept = std::visit(detail::Overloaded{
+                                   [&](const Cylinder& c) {
+                                     key = {1.0, c.radius, c.height};
+                                     return true;
+                                   },
+                                   [&](const Box& b) {
+                                     key = {2.0, b.size.x(), b.size.y(), b.size.z()};
+                                     return true;
+                                   },
+                                   [&](const Sphere& s) {
+                                     key = {3.0, s.radius};
+                                     return true;
+                                   },
+                                   [&](const Mesh&) { return false; },
+                               },
+                               object.shape);
+  if (!kept) return nullptr;
+  const Eigen::Matrix<double, 3, 4> pose = object.X_WO.matrix().topRows<3>();
+  key.insert(key.end(), pose.data(), pose.data() + pose.size());
+
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (auto found = entries_.find(key); found != entries_.end()) {
+    ages_.splice(ages_.begin(), ages_, found->second.age);
+    return found->second.contacts;
+  }
+  while (entries_.size() >= max_objects_ && !ages_.empty()) {
+    const auto oldest = entries_.find(*ages_.back());
+    --objects_kept;
+    ages_.pop_back();
+    entries_.erase(oldest);
+  }
+  auto contacts = std::make_shared<ObjectContacts>();
+  const auto [entry, inserted] = entries_.emplace(std::move(key), Entry{contacts, {}});
+  (void)inserted;
+  ages_.push_front(&entry->first);
+  entry->second.age = ages_.begin();
+  ++objects_kept;
+  return contacts;
+}
+
+}  // namespace reachgraph

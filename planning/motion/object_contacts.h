@@ -1,0 +1,111 @@
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <list>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/scene/scene_object.h"
+
+namespace reachgraph {
+
+/// What an arm touches of one removable object along the segments of one
+/// roadmap's space (its edges, its vertices, and any other segment a query
+/// swept whole), as far as they have been swept. It depends only on the
+/// roadmap and on the object's shape and pose, never on the other objects
+/// or the question, so it outlives the request that swept it: a gateway
+/// that sends the same table again, or with an object gone or added,
+/// sweeps only what it has not asked before. Several workers write and read
+/// at once: each entry is one atomic byte, in blocks made as first written.
+class ObjectContacts {
+ public:
+  /// An entry: 0 not swept yet, else kSwept with the parts that touched.
+  enum : std::uint8_t { kSwept = 1, kByHand = 2, kByArm = 4 };
+  static constexpr std::size_t kBlock = 4096;
+  static constexpr std::size_t kMaxBlocks = 128;  ///< segments: kBlock * kMaxBlocks
+
+  ObjectContacts() = default;
+  ~ObjectContacts();
+  ObjectContacts(const ObjectContacts&) = delete;
+  ObjectContacts& operator=(const ObjectContacts&) = delete;
+
+  std::uint8_t entry(int segment) const {
+    const Block* block = blocks_[static_cast<std::size_t>(segment) / kBlock].load(std::memory_order_acquire);
+    return block ? (*block)[static_cast<std::size_t>(segment) % kBlock].load(std::memory_order_relaxed) : 0;
+  }
+  void setEntry(int segment, std::uint8_t value);
+  std::size_t bytes() const { return blocks_made_.load() * kBlock; }
+
+ private:
+  using Block = std::array<std::atomic<std::uint8_t>, kBlock>;
+  std::array<std::atomic<Block*>, kMaxBlocks> blocks_{};
+  std::atomic<std::size_t> blocks_made_{0};
+};
+
+/// Counts of the sweeps the contact caches saved, over the process.
+struct ObjectContactStats {
+  std::size_t objects = 0;  ///< objects kept, over every roadmap
+  std::size_t bytes = 0;
+  std::size_t segments = 0;  ///< segments named beyond the roadmaps' own edges and vertices
+  std::uint64_t from_cache = 0;  ///< sweeps answered without a check
+  std::uint64_t swept = 0;       ///< sweeps made, and kept
+};
+ObjectContactStats objectContactStats();
+
+/// One roadmap's ObjectContacts, by the full value of each object's shape
+/// and pose (compared in full, not by a digest), with the numbering of the
+/// segments they share: the roadmap's edges, then its vertices, then any
+/// other segment by its two ends (either way). The least recently asked
+/// objects go first past `max_objects`; past the segments an object's
+/// table can hold, a segment is swept each time. Mesh objects are not kept.
+class ObjectContactCache {
+ public:
+  ObjectContactCache(int vertices, int edges, std::size_t max_objects);
+  ~ObjectContactCache();
+
+  /// The object's contacts, made empty when new; nullptr for a mesh. The
+  /// caller's pointer keeps them alive if they are dropped meanwhile.
+  std::shared_ptr<ObjectContacts> contactsOf(const SceneObject& object);
+
+  int edgeSegment(int edge) const { return edge; }
+  int vertexSegment(int vertex) const { return edges_ + vertex; }
+  /// The number of the segment a -> b (or b -> a) at the search's
+  /// resolution; -1 when no more can be named.
+  int segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
+
+ private:
+  using ObjectKey = std::vector<double>;  // shape type, sizes, then the pose's 12 numbers
+  struct Entry {
+    std::shared_ptr<ObjectContacts> contacts;
+    std::list<const ObjectKey*>::iterator age;
+  };
+  struct SegmentKey {
+    std::vector<double> ends;  // the lesser end first, then the other
+    bool operator==(const SegmentKey& other) const { return ends == other.ends; }
+  };
+  struct SegmentHash {
+    std::size_t operator()(const SegmentKey& key) const;
+  };
+  int edges_;
+  int vertices_;
+  std::size_t max_objects_;
+  std::mutex mutex_;
+  std::map<ObjectKey, Entry> entries_;
+  std::list<const ObjectKey*> ages_;  // most recently asked first
+  std::unordered_map<SegmentKey, int, SegmentHash> segments_;
+};
+
+namespace detail {
+/// ContactMemo's count of sweeps answered from the caches, or made and kept.
+void countObjectContacts(std::uint64_t from_cache, std::uint64_t swept);
+}  // namespace detail
+
+}  // namespace reachgraph

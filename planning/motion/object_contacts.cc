@@ -59,7 +59,8 @@ void countObjectContacts(std::uint64_t from_cache, std::uint64_t swept) {
 
 std::size_t ObjectContactCache::SegmentHash::operator()(const SegmentKey& key) const {
   std::uint64_t h = 0x9e3779b97f4a7c15ull;
-  for (double value : key.ends) {
+  for (int i = 0; i < key.size; ++i) {
+    const double value = key.ends[static_cast<std::size_t>(i)];
     std::uint64_t bits;
     std::memcpy(&bits, &value, sizeof bits);
     h = (h ^ bits) * 0xbf58476d1ce4e5b9ull;
@@ -80,10 +81,11 @@ int ObjectContactCache::segment(const Eigen::VectorXd& a, const Eigen::VectorXd&
   const bool a_first = std::lexicographical_compare(a.data(), a.data() + a.size(), b.data(), b.data() + b.size());
   const Eigen::VectorXd& first = a_first ? a : b;
   const Eigen::VectorXd& second = a_first ? b : a;
+  if (a.size() + b.size() > kMaxEnds) return -1;
   SegmentKey key;
-  key.ends.reserve(static_cast<std::size_t>(a.size() + b.size()));
-  key.ends.insert(key.ends.end(), first.data(), first.data() + first.size());
-  key.ends.insert(key.ends.end(), second.data(), second.data() + second.size());
+  key.size = static_cast<int>(a.size() + b.size());
+  std::copy(first.data(), first.data() + first.size(), key.ends.begin());
+  std::copy(second.data(), second.data() + second.size(), key.ends.begin() + first.size());
   std::lock_guard<std::mutex> lock(mutex_);
   if (const auto found = segments_.find(key); found != segments_.end()) return found->second;
   const std::size_t next = static_cast<std::size_t>(edges_ + vertices_) + segments_.size();

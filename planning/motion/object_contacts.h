@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cstddef>
@@ -87,9 +88,15 @@ class ObjectContactCache {
     std::shared_ptr<ObjectContacts> contacts;
     std::list<const ObjectKey*>::iterator age;
   };
+  // The lesser end first, then the other; in place (no allocation per
+  // lookup: the search asks for every segment it begins to sweep).
+  static constexpr int kMaxEnds = 32;  // two ends of up to 16 joints
   struct SegmentKey {
-    std::vector<double> ends;  // the lesser end first, then the other
-    bool operator==(const SegmentKey& other) const { return ends == other.ends; }
+    std::array<double, kMaxEnds> ends{};
+    int size = 0;
+    bool operator==(const SegmentKey& other) const {
+      return size == other.size && std::equal(ends.begin(), ends.begin() + size, other.ends.begin());
+    }
   };
   struct SegmentHash {
     std::size_t operator()(const SegmentKey& key) const;

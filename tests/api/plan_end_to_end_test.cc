@@ -92,7 +92,7 @@ nlohmann::json withoutWork(nlohmann::json result) {
 }
 
 TEST_CASE("a table planned again, on what earlier requests swept, gets the same plan", "[e2e]") {
-  for (const char* name : {"experiment2.json", "inline_cell.json"}) {
+  for (const char* name : {"clutter25.json", "experiment2.json", "inline_cell.json"}) {
     INFO(name);
     const api::ReadRequest read = api::parsePlanRequest(example(name));
     const PlanResult first = solvePlan(read.request, Termination::after(kTimeLimit));

@@ -301,10 +301,13 @@ class ContactMemo {
   // clear of fixed geometry and of the arm).
   bool assembled(Contact* out, int kept_as) const {
     if (!shared_ || kept_as < 0) return false;
+    // Most segments a clutter search asks about are new: find that out
+    // before making anything.
+    for (const auto& entry : kept_)
+      if (!(entry.second->entry(kept_as) & ObjectContacts::kSwept)) return false;
     Contact contact{true, ObjectSet(world_.objectCount()), ObjectSet(world_.objectCount())};
     for (const auto& [object, kept] : kept_) {
       const std::uint8_t known = kept->entry(kept_as);
-      if (!(known & ObjectContacts::kSwept)) return false;
       if (known & ObjectContacts::kByHand) contact.by_hand.insert(object);
       if (known & ObjectContacts::kByArm) contact.by_arm.insert(object);
     }

@@ -1,9 +1,11 @@
 #include <exception>
+#include <cstdlib>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "planning/motion/roadmap.h"
 
 int main(int argc, char** argv) {
   using namespace reachgraph::cli;
@@ -39,6 +41,18 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     return app.exit(error) == 0 ? kExitOk : kExitBadRequest;
+  }
+  // Roadmaps kept between runs, so that a plan does not build them each
+  // time: REACHGRAPH_ROADMAP_DIR, else the user's cache; "off" for none.
+  const char* roadmaps = std::getenv("REACHGRAPH_ROADMAP_DIR");
+  const char* cache_home = std::getenv("XDG_CACHE_HOME");
+  const char* home = std::getenv("HOME");
+  if (roadmaps) {
+    if (std::string(roadmaps) != "off") reachgraph::setRoadmapDirectory(roadmaps);
+  } else if (cache_home && *cache_home) {
+    reachgraph::setRoadmapDirectory(std::string(cache_home) + "/reachgraph/roadmaps");
+  } else if (home && *home) {
+    reachgraph::setRoadmapDirectory(std::string(home) + "/.cache/reachgraph/roadmaps");
   }
   try {
     if (app.got_subcommand("cells")) return runCells(cell_name, with_urdf, std::cout, std::cerr);

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "planning/motion/roadmap.h"
 #include "server/http_service.h"
 #include "server/job_store.h"
 #include "server/plan_runner.h"
@@ -38,6 +39,10 @@ int main(int argc, char** argv) {
   fromEnvironment<int>(app.add_option("--port", http.port, "TCP port; 0 picks a free one"), "PORT");
   fromEnvironment<std::string>(app.add_option("--bind", http.bind, "address to listen on"), "BIND");
   fromEnvironment<std::string>(app.add_option("--db", db, "SQLite job store file"), "DB");
+  std::string roadmap_dir;
+  fromEnvironment<std::string>(
+      app.add_option("--roadmap-dir", roadmap_dir, "where roadmaps are kept between runs (default: DB.roadmaps; off)"),
+      "ROADMAP_DIR");
   fromEnvironment<int>(app.add_option("--workers", workers, "planning threads")->check(CLI::Range(1, 256)), "WORKERS");
   fromEnvironment<std::size_t>(
       app.add_option("--queue-size", queue_size, "jobs waiting before 429")->check(CLI::Range(1, 100000)),
@@ -76,6 +81,8 @@ int main(int argc, char** argv) {
   sigaddset(&signals, SIGINT);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
+  if (roadmap_dir.empty() && db != ":memory:") roadmap_dir = db + ".roadmaps";
+  if (roadmap_dir != "off") reachgraph::setRoadmapDirectory(roadmap_dir);
   try {
     JobStore store(db);
     store.purgeFinished(retention);
@@ -107,6 +114,7 @@ int main(int argc, char** argv) {
     for (const std::string& id : recovered) pool.enqueue(id, /*over_capacity=*/true);
     HttpService service(store, pool, metrics, http);
     const int port = service.bind();
+    spdlog::info("reachgraph-server: roadmaps kept in {}", roadmap_dir);
     spdlog::info("reachgraph-server: db={} workers={} queue_size={} http_threads={} max_body_bytes={} api_key={} "
                  "recovered_jobs={}",
                  db, workers, queue_size, http.http_threads, http.max_body_bytes, http.api_key.empty() ? "off" : "on",

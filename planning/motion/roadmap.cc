@@ -8,7 +8,15 @@
 #include <map>
 #include <mutex>
 #include <random>
+#include <filesystem>
+#include <fstream>
+#include <functional>
 #include <set>
+#include <sstream>
+#include <string_view>
+#include <thread>
+
+#include <unistd.h>
 
 // OMPL 1.5's GNAT header uses std::cout without including <iostream>.
 #include <iostream>
@@ -16,6 +24,7 @@
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 
 #include "planning/detail/digest_builder.h"
+#include "planning/detail/sha256.h"
 #include "planning/robot/robot_digest.h"
 
 namespace reachgraph {
@@ -53,9 +62,6 @@ std::shared_ptr<Roadmap> Roadmap::build(const CollisionWorld& world, int robot, 
     if (world.checkRobot(robot, q, check).valid()) roadmap->vertices_.push_back(q);
   }
 
-  for (int i = 0; i < dof; ++i)
-    for (const Eigen::VectorXd& q : roadmap->vertices_) roadmap->packed_.push_back(q[i]);
-
   ompl::NearestNeighborsGNATNoThreadSafety<int> nn;
   const auto& vertices = roadmap->vertices_;
   nn.setDistanceFunction([&vertices](const int& a, const int& b) { return (vertices[a] - vertices[b]).norm(); });
@@ -86,12 +92,7 @@ std::shared_ptr<Roadmap> Roadmap::build(const CollisionWorld& world, int robot, 
       ++roadmap->edge_count_;
     }
   }
-  // A table of an object holds blocks of 4 KiB as its segments are swept:
-  // some 20-60 KiB for a table's objects here; 512 objects, tens of MiB.
-  roadmap->object_contacts_ =
-      std::make_unique<ObjectContactCache>(roadmap->vertexCount(), roadmap->edge_count_, 512);
-  roadmap->edge_state_ = std::make_unique<std::atomic<std::int8_t>[]>(roadmap->edge_count_);
-  for (int e = 0; e < roadmap->edge_count_; ++e) roadmap->edge_state_[e].store(0);
+  roadmap->finish();
   roadmap->build_seconds_ =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return roadmap;
@@ -146,6 +147,171 @@ std::vector<int> Roadmap::nearest(const Eigen::VectorXd& q, int count) const {
   return out;
 }
 
+void Roadmap::finish() {
+  packed_.clear();
+  const int dof = vertices_.empty() ? 0 : static_cast<int>(vertices_.front().size());
+  for (int i = 0; i < dof; ++i)
+    for (const Eigen::VectorXd& q : vertices_) packed_.push_back(q[i]);
+  // A table of an object holds blocks of 4 KiB as its segments are swept:
+  // some 20-60 KiB for a table's objects here; 512 objects, tens of MiB.
+  object_contacts_ = std::make_unique<ObjectContactCache>(vertexCount(), edge_count_, 512);
+  edge_state_ = std::make_unique<std::atomic<std::int8_t>[]>(static_cast<std::size_t>(edge_count_));
+  for (int e = 0; e < edge_count_; ++e) edge_state_[e].store(0);
+}
+
+namespace {
+
+constexpr char kMagic[] = "reachgraph roadmap 1\n";
+
+template <class T>
+void put(std::string* out, const T& value) {
+  out->append(reinterpret_cast<const char*>(&value), sizeof value);
+}
+
+// Reads a T at *at, moving on; false past the end.
+template <class T>
+bool take(const std::string& bytes, std::size_t* at, T* value) {
+  if (bytes.size() < *at + sizeof(T)) return false;
+  std::memcpy(value, bytes.data() + *at, sizeof(T));
+  *at += sizeof(T);
+  return true;
+}
+
+}  // namespace
+
+std::string Roadmap::serialized(const Digest256& key) const {
+  std::string out(kMagic);
+  out.append(reinterpret_cast<const char*>(key.data()), key.size());
+  const std::int32_t dof = vertices_.empty() ? 0 : static_cast<std::int32_t>(vertices_.front().size());
+  put(&out, dof);
+  put(&out, static_cast<std::int32_t>(vertices_.size()));
+  put(&out, static_cast<std::int32_t>(edge_count_));
+  for (const Eigen::VectorXd& q : vertices_)
+    for (int i = 0; i < dof; ++i) put(&out, q[i]);
+  for (const auto& edges : adjacency_) {
+    put(&out, static_cast<std::int32_t>(edges.size()));
+    for (const RoadmapEdge& edge : edges) {
+      put(&out, static_cast<std::int32_t>(edge.to));
+      put(&out, static_cast<std::int32_t>(edge.id));
+      put(&out, edge.length);
+    }
+  }
+  const Digest256 sum = detail::sha256(out);
+  out.append(reinterpret_cast<const char*>(sum.data()), sum.size());
+  return out;
+}
+
+std::shared_ptr<Roadmap> Roadmap::deserialized(const std::string& bytes, const Digest256& key, int dof) {
+  const std::size_t magic = sizeof kMagic - 1;
+  if (bytes.size() < magic + 2 * key.size() || bytes.compare(0, magic, kMagic) != 0) return nullptr;
+  const std::string_view body(bytes.data(), bytes.size() - key.size());
+  if (detail::sha256(body) != [&] {
+        Digest256 sum;
+        std::memcpy(sum.data(), bytes.data() + body.size(), sum.size());
+        return sum;
+      }()) {
+    return nullptr;
+  }
+  if (std::memcmp(bytes.data() + magic, key.data(), key.size()) != 0) return nullptr;
+  std::size_t at = magic + key.size();
+  const std::string whole(body);
+  std::int32_t stored_dof = 0, vertices = 0, edges = 0;
+  if (!take(whole, &at, &stored_dof) || !take(whole, &at, &vertices) || !take(whole, &at, &edges)) return nullptr;
+  if (stored_dof != dof || vertices < 0 || edges < 0 || vertices > 10000000 || edges > 100000000) return nullptr;
+  auto roadmap = std::shared_ptr<Roadmap>(new Roadmap());
+  roadmap->vertices_.assign(static_cast<std::size_t>(vertices), Eigen::VectorXd(dof));
+  for (Eigen::VectorXd& q : roadmap->vertices_) {
+    for (int i = 0; i < dof; ++i)
+      if (!take(whole, &at, &q[i]) || !std::isfinite(q[i])) return nullptr;
+  }
+  roadmap->adjacency_.resize(static_cast<std::size_t>(vertices));
+  for (auto& list : roadmap->adjacency_) {
+    std::int32_t count = 0;
+    if (!take(whole, &at, &count) || count < 0 || count > vertices) return nullptr;
+    for (std::int32_t k = 0; k < count; ++k) {
+      std::int32_t to = 0, id = 0;
+      double length = 0.0;
+      if (!take(whole, &at, &to) || !take(whole, &at, &id) || !take(whole, &at, &length)) return nullptr;
+      if (to < 0 || to >= vertices || id < 0 || id >= edges || !std::isfinite(length)) return nullptr;
+      list.push_back(RoadmapEdge{to, id, length});
+    }
+  }
+  if (at != whole.size()) return nullptr;
+  roadmap->edge_count_ = edges;
+  roadmap->finish();
+  return roadmap;
+}
+
+namespace {
+
+std::mutex directory_mutex;
+std::string roadmap_directory;
+std::atomic<long> files_loaded{0}, files_saved{0}, files_refused{0};
+
+std::string hex(const Digest256& digest) {
+  static const char* digits = "0123456789abcdef";
+  std::string out;
+  for (std::uint8_t byte : digest) {
+    out += digits[byte >> 4];
+    out += digits[byte & 15];
+  }
+  return out;
+}
+
+std::string roadmapPath(const Digest256& key) {
+  std::lock_guard<std::mutex> lock(directory_mutex);
+  return roadmap_directory.empty() ? std::string() : roadmap_directory + "/" + hex(key) + ".roadmap";
+}
+
+std::shared_ptr<Roadmap> loadRoadmap(const Digest256& key, int dof) {
+  const std::string path = roadmapPath(key);
+  if (path.empty()) return nullptr;
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return nullptr;
+  std::ostringstream bytes;
+  bytes << file.rdbuf();
+  auto roadmap = Roadmap::deserialized(bytes.str(), key, dof);
+  if (!roadmap) {
+    ++files_refused;
+    return nullptr;
+  }
+  ++files_loaded;
+  return roadmap;
+}
+
+// Written whole to a file of its own, then renamed into place: a reader
+// never sees half a roadmap, and two writers of one key leave one file.
+void saveRoadmap(const Roadmap& roadmap, const Digest256& key) {
+  const std::string path = roadmapPath(key);
+  if (path.empty()) return;
+  std::error_code error;
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path(), error);
+  const std::string temporary = path + ".tmp" + std::to_string(::getpid()) + "-" +
+                                std::to_string(std::hash<std::thread::id>()(std::this_thread::get_id()));
+  {
+    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
+    if (!file) return;
+    const std::string bytes = roadmap.serialized(key);
+    file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!file.flush()) {
+      std::filesystem::remove(temporary, error);
+      return;
+    }
+  }
+  std::filesystem::rename(temporary, path, error);
+  if (error) std::filesystem::remove(temporary, error);
+  else ++files_saved;
+}
+
+}  // namespace
+
+void setRoadmapDirectory(const std::string& directory) {
+  std::lock_guard<std::mutex> lock(directory_mutex);
+  roadmap_directory = directory;
+}
+
+RoadmapFileStats roadmapFileStats() { return {files_loaded.load(), files_saved.load(), files_refused.load()}; }
+
 std::size_t Roadmap::memoryBytes() const {
   std::size_t bytes = sizeof(*this);
   for (const auto& v : vertices_) bytes += sizeof(v) + v.size() * sizeof(double);
@@ -174,10 +340,15 @@ std::shared_ptr<const Roadmap> cachedRoadmap(const Digest256& digest, const Coll
     }
   }
   // Built under the lock: two requests for a new cell wait for one build.
-  auto roadmap = Roadmap::build(world, robot, model, options);
+  std::shared_ptr<Roadmap> roadmap = loadRoadmap(wanted, model.chain.dof());
+  const bool from_disk = roadmap != nullptr;
+  if (!roadmap) {
+    roadmap = Roadmap::build(world, robot, model, options);
+    saveRoadmap(*roadmap, wanted);
+  }
   recent.emplace_front(wanted, roadmap);
   if (recent.size() > kCapacity) recent.pop_back();
-  if (built) *built = true;
+  if (built) *built = !from_disk;
   return roadmap;
 }
 

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -59,7 +60,15 @@ class Roadmap {
   double buildSeconds() const { return build_seconds_; }
   std::size_t memoryBytes() const;
 
+  /// The roadmap as bytes: its key, vertices and edges (not what was learnt
+  /// of them since), then a SHA-256 of all before it.
+  std::string serialized(const Digest256& key) const;
+  /// A roadmap from serialized() bytes; nullptr unless they are whole, say
+  /// `key`, hold configurations of `dof` joints and edges between them.
+  static std::shared_ptr<Roadmap> deserialized(const std::string& bytes, const Digest256& key, int dof);
+
  private:
+  void finish();  // what build and load both make from vertices and edges
   std::vector<Eigen::VectorXd> vertices_;
   std::vector<double> packed_;  // joint by joint, every vertex's value of it: nearest()'s scan
   std::vector<std::vector<RoadmapEdge>> adjacency_;
@@ -74,9 +83,23 @@ class Roadmap {
 Digest256 roadmapDigest(const RobotModel& model, const std::vector<const SceneObject*>& fixed);
 
 /// The roadmap for this digest, built once and then shared; keeps the most
-/// recently used few.
+/// recently used few. With a roadmap directory set, one built is also
+/// written there, and one not in memory is read from there first (checked:
+/// its key, its checksum, its sizes), so that a restarted server or a new
+/// CLI process starts warm.
 std::shared_ptr<const Roadmap> cachedRoadmap(const Digest256& digest, const CollisionWorld& world, int robot,
                                              const RobotModel& model, const RoadmapOptions& options,
                                              bool* built = nullptr);
+
+/// Where cachedRoadmap keeps roadmaps on disk ("" for nowhere, the default).
+/// Made when first written to.
+void setRoadmapDirectory(const std::string& directory);
+/// Roadmaps read from the directory, and written to it, by this process.
+struct RoadmapFileStats {
+  long loaded = 0;
+  long saved = 0;
+  long refused = 0;  ///< files that did not check out (and were rebuilt)
+};
+RoadmapFileStats roadmapFileStats();
 
 }  // namespace reachgraph

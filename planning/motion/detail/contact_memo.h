@@ -133,12 +133,19 @@ class ContactMemo {
   // contacts, given or not, were counted when it began). True when the
   // whole segment is swept, and then memoised as a segment.
   template <class Settled>
+  // `from_kept`: the sweep is wanted whole, and may come from what the
+  // roadmap keeps. A sweep that stops early (a shortcut refused at its
+  // first outside sample) does not ask: in clutter most do, and asking
+  // cost more than it saved.
   bool sweepFromEnd(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Contact* at_a, const Contact* at_b,
-                    Settled&& settled) {
+                    Settled&& settled, bool from_kept = false) {
     if (knownSegment(a, b, kMotionResolution)) return true;
     PartialSweep* partial = findPartial(a, b);
     int kept_as = -1;  // its number among what the roadmap keeps of each object
-    if (!partial && shared_) {
+    // A single configuration is one check, cheaper than the asking (and
+    // the grown samples are new with each seed).
+    const bool keepable = shared_ && a != b;
+    if (!partial && keepable && from_kept) {
       kept_as = roadmap_.objectContacts().segment(a, b);
       Contact from_kept;
       if (assembled(&from_kept, kept_as)) {
@@ -175,7 +182,7 @@ class ContactMemo {
       if (settled(Contact{true, contacts.removable_by_hand, contacts.removable_by_arm})) break;
     }
     if (partial->next >= partial->last) return false;
-    if (partial->contact.valid && shared_) {
+    if (partial->contact.valid && keepable) {
       if (kept_as < 0) kept_as = roadmap_.objectContacts().segment(partial->a, partial->b);
       keep(partial->contact, kept_as);
     }
@@ -196,7 +203,7 @@ class ContactMemo {
     if (!at_a) at_a = knownSegment(a, a, kMotionResolution);
     if (!at_b) at_b = knownSegment(b, b, kMotionResolution);
     if (resolution == kMotionResolution) {  // begun or not, swept to the end
-      sweepFromEnd(a, b, at_a, at_b, [](const Contact&) { return false; });
+      sweepFromEnd(a, b, at_a, at_b, [](const Contact&) { return false; }, /*from_kept=*/true);
       return *knownSegment(a, b, resolution);
     }
     Contact contact = segment(a, b, kMotionResolution, at_a, at_b);

@@ -260,7 +260,12 @@ void ConnectionReactor::run() {
       const auto wait = std::chrono::ceil<std::chrono::milliseconds>(*next_deadline - Clock::now()).count();
       timeout_ms = static_cast<int>(std::clamp<long long>(wait, 0, 60000));
     }
-    if (poll(polled.data(), polled.size(), timeout_ms) < 0 && errno != EINTR) break;
+    if (poll(polled.data(), polled.size(), timeout_ms) < 0) {
+      // EINTR, or the kernel short of memory: look again, never give up the
+      // connections (a reactor that stopped would answer no one).
+      if (errno != EINTR) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      continue;
+    }
 
     if (polled[0].revents & POLLIN) {
       char drain[256];

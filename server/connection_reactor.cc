@@ -21,15 +21,20 @@ using Clock = std::chrono::steady_clock;
 // sending a body of the largest size cannot take the server's memory.
 constexpr std::size_t kMaxBufferedBytes = 256u * 1024 * 1024;
 
-// Where the head ends: past its blank line (CRLF CRLF, or a bare LF LF that
-// the HTTP layer will refuse), or npos while it is still coming.
+// Where the head ends: past its blank line, CRLF CRLF; npos while it is
+// still coming.
 std::size_t headEnd(const std::string& bytes) {
   const std::size_t crlf = bytes.find("\r\n\r\n");
-  const std::size_t lf = bytes.find("\n\n");
-  std::size_t end = std::string::npos;
-  if (crlf != std::string::npos) end = crlf + 4;
-  if (lf != std::string::npos) end = std::min(end, lf + 2);
-  return end;
+  return crlf == std::string::npos ? crlf : crlf + 4;
+}
+
+// A line of the head ended by a bare LF: httplib would skip it and read on
+// for a CRLF, past anything the reactor could bound.
+bool bareLineFeed(const std::string& bytes, std::size_t head_end) {
+  const std::size_t end = std::min(head_end, bytes.size());
+  for (std::size_t i = bytes.find('\n'); i < end; i = bytes.find('\n', i + 1))
+    if (i == 0 || bytes[i - 1] != '\r') return true;
+  return false;
 }
 
 bool sameName(std::string_view a, std::string_view b) {
@@ -47,6 +52,8 @@ std::string_view trimmed(std::string_view text) {
 
 struct HeadFacts {
   std::optional<std::size_t> body_length;  // nullopt: nothing to wait for
+  bool too_large = false;                  // a plain length over the limit
+  bool doubtful = false;                   // framing the HTTP layer refuses
   bool expects_continue = false;
 };
 
@@ -74,13 +81,22 @@ HeadFacts readHead(std::string_view head, std::size_t max_body) {
       facts.expects_continue = sameName(value, "100-continue");
     }
   }
-  if (doubtful || !length || length->empty() || length->size() > 12) return facts;
+  facts.doubtful = doubtful;
+  if (doubtful || !length) return facts;
+  if (length->empty() || length->size() > 18) {
+    facts.doubtful = true;
+    return facts;
+  }
   std::size_t value = 0;
   for (char c : *length) {
-    if (c < '0' || c > '9') return facts;
+    if (c < '0' || c > '9') {
+      facts.doubtful = true;
+      return facts;
+    }
     value = value * 10 + static_cast<std::size_t>(c - '0');
   }
   if (value <= max_body) facts.body_length = value;
+  else facts.too_large = true;
   return facts;
 }
 
@@ -96,6 +112,17 @@ std::string problemResponse(int status, const char* phrase, const char* type, co
 
 void closeConnection(int fd) {
   shutdown(fd, SHUT_RDWR);
+  close(fd);
+}
+
+// Closes after an answer: the write side first, then what the client had
+// sent is read away, so that the close does not reset the connection and
+// lose the answer on its way.
+void closeAfterAnswer(int fd) {
+  shutdown(fd, SHUT_WR);
+  char sink[16384];
+  for (int i = 0; i < 16 && recv(fd, sink, sizeof sink, MSG_DONTWAIT) > 0; ++i) {
+  }
   close(fd);
 }
 
@@ -162,7 +189,7 @@ void ConnectionReactor::run() {
     const std::string answer = problemResponse(status, phrase, type, detail);
     [[maybe_unused]] const ssize_t n = send(connection.fd, answer.data(), answer.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
     refused_(type);
-    closeConnection(connection.fd);
+    closeAfterAnswer(connection.fd);
     connection.fd = -1;
   };
 
@@ -180,6 +207,7 @@ void ConnectionReactor::run() {
         connection.bytes = std::move(request.bytes);
         connections.push_back(std::move(connection));
         if (connections.size() > limits_.max_connections) {
+          buffered -= connections.back().bytes.size();
           refuse(connections.back(), 503, "Service Unavailable", "too-many-connections",
                  "the server holds " + std::to_string(limits_.max_connections) + " connections; try again later");
         }
@@ -196,6 +224,23 @@ void ConnectionReactor::run() {
       HeadFacts facts;
       if (head_end != std::string::npos) facts = readHead(std::string_view(connection.bytes).substr(0, head_end),
                                                           limits_.max_body_bytes);
+      if (bareLineFeed(connection.bytes, head_end)) {
+        buffered -= connection.bytes.size();
+        refuse(connection, 400, "Bad Request", "bad-line-ending", "every line of the header must end in CRLF");
+        continue;
+      }
+      if (head_end != std::string::npos && head_end > limits_.max_head_bytes) {
+        buffered -= connection.bytes.size();
+        refuse(connection, 431, "Request Header Fields Too Large", "headers-too-large",
+               "at most " + std::to_string(limits_.max_head_bytes / 1024) + " KiB of request line and header");
+        continue;
+      }
+      if (facts.too_large) {  // answered before the body is read, not after
+        buffered -= connection.bytes.size();
+        refuse(connection, 413, "Request body too large", "too-large",
+               "the body is over the server's limit of " + std::to_string(limits_.max_body_bytes) + " bytes");
+        continue;
+      }
       const bool whole = head_end != std::string::npos &&
                          (!facts.body_length || connection.bytes.size() >= head_end + *facts.body_length);
       if (whole) {
@@ -203,7 +248,7 @@ void ConnectionReactor::run() {
         const int fd = connection.fd;
         connection.fd = -1;
         buffered -= size;
-        if (!ready_({fd, std::move(connection.bytes), connection.served})) {
+        if (!ready_({fd, std::move(connection.bytes), connection.served, facts.doubtful})) {
           Connection refused;
           refused.fd = fd;
           refuse(refused, 503, "Service Unavailable", "busy", "every HTTP thread is taken; try again later");
@@ -279,21 +324,30 @@ void ConnectionReactor::run() {
       // waits in the kernel until this request is served.
       const std::size_t cap = limits_.max_head_bytes + limits_.max_body_bytes + 1;
       char chunk[16384];
-      while (connection.bytes.size() < cap) {
+      bool starved = false;  // readable, but nothing could be taken
+      std::size_t taken = 0;
+      while (true) {
+        if (connection.bytes.size() >= cap || buffered + std::min(sizeof chunk, cap - connection.bytes.size()) >
+                                                  kMaxBufferedBytes) {
+          starved = taken == 0;
+          break;
+        }
         const std::size_t room = std::min(sizeof chunk, cap - connection.bytes.size());
-        if (buffered + room > kMaxBufferedBytes) break;
         const ssize_t n = recv(connection.fd, chunk, room, 0);
         if (n > 0) {
           if (!connection.first_byte_at) connection.first_byte_at = Clock::now();
           connection.bytes.append(chunk, static_cast<std::size_t>(n));
           buffered += static_cast<std::size_t>(n);
+          taken += static_cast<std::size_t>(n);
           continue;
         }
         if (n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)) connection.peer_closed = true;
         if (n < 0 && errno == EINTR) continue;
         break;
       }
-      if (buffered >= kMaxBufferedBytes && !connection.peer_closed && headEnd(connection.bytes) == std::string::npos) {
+      // A connection poll calls readable that the loop cannot read from
+      // would have poll return at once, again and again: it goes now.
+      if (starved && !connection.peer_closed) {
         buffered -= connection.bytes.size();
         refuse(connection, 503, "Service Unavailable", "busy", "the server is receiving too much at once");
       }

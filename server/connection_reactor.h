@@ -29,6 +29,10 @@ struct GatheredRequest {
   int fd = -1;
   std::string bytes;
   int served = 0;  ///< requests already answered on this connection
+  /// The head leaves the end of the request in doubt (a Transfer-Encoding,
+  /// a Content-Length repeated or not plain digits): answered, then closed,
+  /// never read on as if the next request began where this one seemed to end.
+  bool last = false;
 };
 
 /// One thread that holds every connection while its client is sending, so

@@ -213,7 +213,7 @@ void GatheringHttpServer::serve(GatheredRequest request) {
   };
   GatheredStream stream(request.fd, std::move(request.bytes), step(read_timeout_sec_, read_timeout_usec_),
                         step(write_timeout_sec_, write_timeout_usec_), limits_.request_time);
-  const bool last = static_cast<std::size_t>(request.served) + 1 >= keep_alive_max_count_;
+  const bool last = request.last || static_cast<std::size_t>(request.served) + 1 >= keep_alive_max_count_;
   bool closed = false;
   const bool answered = process_request(stream, last, closed, nullptr);
   if (answered && !closed && !last) {

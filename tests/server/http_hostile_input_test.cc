@@ -414,6 +414,36 @@ TEST_CASE("connections over the limit get 503, and the server serves again when 
   CHECK(served);
 }
 
+TEST_CASE("a body over the limit is refused from its header, a bare LF at once, and doubtful framing closes", "[server]") {
+  HttpOptions options;
+  options.max_body_bytes = 1000;
+  const LiveService dut(options);
+  {  // 413 as soon as the header says so: the body is never waited for
+    const OpenConnection connection(dut.port());
+    connection.send("POST /v1/plans HTTP/1.1\r\nHost: x\r\n" + kJson + "Content-Length: 999999999\r\n\r\n{");
+    const std::string answer = connection.receive(5.0);
+    CHECK(answer.rfind("HTTP/1.1 413 ", 0) == 0);
+    CHECK_THAT(answer, Catch::Contains("urn:reachgraph:problem:too-large"));
+  }
+  {  // a header line ended by a bare LF
+    const OpenConnection connection(dut.port());
+    connection.send("GET /healthz HTTP/1.1\r\nX-Bare: a\n\n");
+    const std::string answer = connection.receive(5.0);
+    CHECK(answer.rfind("HTTP/1.1 400 ", 0) == 0);
+    CHECK_THAT(answer, Catch::Contains("bad-line-ending"));
+  }
+  {  // after a Transfer-Encoding refusal nothing more is read as a request
+    const OpenConnection connection(dut.port());
+    connection.send("POST /v1/validate HTTP/1.1\r\nHost: x\r\n" + kJson +
+                    "Transfer-Encoding: chunked\r\n\r\n2\r\n{}\r\n0\r\n\r\nGET /healthz HTTP/1.1\r\nHost: x\r\n\r\n");
+    const std::string answers = connection.receive(5.0);
+    INFO(answers);
+    CHECK(answers.rfind("HTTP/1.1 400 ", 0) == 0);
+    CHECK(countOf(answers, "HTTP/1.1 ") == 1);
+  }
+  CHECK(dut.healthy());
+}
+
 TEST_CASE("a client that waits for 100 Continue gets it before it sends the body", "[server]") {
   const LiveService dut;
   const OpenConnection connection(dut.port());

@@ -261,6 +261,14 @@ struct HttpService::Impl {
   GatheringHttpServer http;
   std::atomic<bool> draining{false};
   std::mutex submit_mutex;  // one submission at a time decides idempotency
+  // HTTP threads in a ?wait= now: at most half of them, so that long polls
+  // can never take every thread; a wait past that answers at once.
+  std::atomic<int> waiting{0};
+  void waitFor(const std::string& id, double wait) {
+    if (wait <= 0) return;
+    if (waiting.fetch_add(1) < std::max(1, options.http_threads / 2)) pool.waitFor(id, wait);
+    --waiting;
+  }
 
   Impl(JobStore& s, WorkerPool& p, ServiceMetrics& m, HttpOptions o)
       : store(s), pool(p), metrics(m), options(std::move(o)) {}
@@ -628,7 +636,7 @@ void HttpService::Impl::submit(const httplib::Request& request, httplib::Respons
       }
     }
   }
-  if (wait > 0) pool.waitFor(id, wait);
+  waitFor(id, wait);
   if (prefer) response.set_header("Preference-Applied", "wait=" + std::to_string(static_cast<int>(wait)));
   const auto job = store.get(id);
   response.set_header("Location", "/v1/plans/" + id);
@@ -642,7 +650,7 @@ void HttpService::Impl::getJob(const httplib::Request& request, httplib::Respons
   const double wait = waitSeconds(request, &bad_wait, &prefer);
   if (bad_wait) return sendProblem(response, 400, "bad-query", "Bad wait", "wait must be a number of seconds, 0-60");
   if (!store.get(id)) return sendProblem(response, 404, "not-found", "Unknown job", "no job " + id);
-  if (wait > 0) pool.waitFor(id, wait);
+  waitFor(id, wait);
   if (prefer) response.set_header("Preference-Applied", "wait=" + std::to_string(static_cast<int>(wait)));
   response.set_content(api::jsonText(jobJson(*store.get(id))), "application/json");
 }

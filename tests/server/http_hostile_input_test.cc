@@ -34,6 +34,13 @@ using nlohmann::json;
 // Jobs are not planned here: these tests are about what reaches the routes.
 JobOutcome succeedAtOnce(const JobRecord&, const std::atomic<bool>*) { return {"succeeded", "{}", ""}; }
 
+// Holds every job while `holding` (or until cancelled): a plan that runs long.
+std::atomic<bool> holding{false};
+JobOutcome succeedWhenLetGo(const JobRecord&, const std::atomic<bool>* cancel) {
+  while (holding && !cancel->load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  return {"succeeded", "{}", ""};
+}
+
 struct Reply {
   int status = 0;
   std::string head;
@@ -42,8 +49,8 @@ struct Reply {
 
 class LiveService {
  public:
-  explicit LiveService(HttpOptions options = {})
-      : store_(":memory:"), pool_(store_, succeedAtOnce, 1, 16), service_(store_, pool_, metrics_, [&] {
+  explicit LiveService(HttpOptions options = {}, JobRunner runner = succeedAtOnce)
+      : store_(":memory:"), pool_(store_, std::move(runner), 1, 16), service_(store_, pool_, metrics_, [&] {
           options.port = 0;
           return options;
         }()) {
@@ -442,6 +449,34 @@ TEST_CASE("a body over the limit is refused from its header, a bare LF at once, 
     CHECK(countOf(answers, "HTTP/1.1 ") == 1);
   }
   CHECK(dut.healthy());
+}
+
+TEST_CASE("long polls never take every HTTP thread: past half of them, a wait answers at once", "[server]") {
+  HttpOptions options;
+  options.http_threads = 2;  // one may wait
+  holding = true;
+  const LiveService dut(options, succeedWhenLetGo);
+  const Reply submitted = dut.request("POST", "/v1/plans", kJson, exampleBody());
+  REQUIRE(submitted.status == 202);
+  const std::string id = json::parse(submitted.body).at("id");
+  std::atomic<bool> first_answered{false};
+  Reply first;  // Catch2 asserts on this thread only
+  std::thread waiter([&] {
+    first = dut.request("GET", "/v1/plans/" + id + "?wait=20", "", "", 30.0);
+    first_answered = true;
+  });
+  // Until the first waits (its request reached a thread): it has no answer.
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const Reply second = dut.request("GET", "/v1/plans/" + id + "?wait=20");
+  const bool second_before_first = !first_answered;
+  const bool healthy_meanwhile = dut.healthy();
+  holding = false;
+  waiter.join();
+  CHECK(second.status == 200);
+  CHECK(second_before_first);  // it did not wait for the job: the other thread stayed free
+  CHECK(healthy_meanwhile);
+  CHECK(first.status == 200);
+  CHECK(json::parse(first.body).at("status") == "succeeded");
 }
 
 TEST_CASE("a client that waits for 100 Continue gets it before it sends the body", "[server]") {

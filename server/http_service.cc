@@ -548,49 +548,39 @@ void HttpService::Impl::routes() {
     std::string out = "# HELP reachgraph_jobs Jobs in the store by status.\n# TYPE reachgraph_jobs gauge\n";
     for (const auto& [status, count] : store.countByStatus())
       out += "reachgraph_jobs{status=\"" + status + "\"} " + std::to_string(count) + "\n";
-    out += "# HELP reachgraph_queue_depth Jobs waiting for a worker.\n# TYPE reachgraph_queue_depth gauge\n";
-    out += "reachgraph_queue_depth " + std::to_string(pool.depth()) + "\n";
-    out += "# HELP reachgraph_jobs_running Jobs a worker is planning.\n# TYPE reachgraph_jobs_running gauge\n";
-    out += "reachgraph_jobs_running " + std::to_string(pool.running()) + "\n";
+    auto gauge = [&out](const std::string& name, const char* help, std::size_t value) {
+      out += "# HELP " + name + " " + help + "\n# TYPE " + name + " gauge\n" + name + " " + std::to_string(value) + "\n";
+    };
+    // A cache's outcomes (hit, miss, ...) as one counter.
+    auto outcomes = [&out](const std::string& name, const char* help,
+                           std::initializer_list<std::pair<const char*, std::uint64_t>> counts) {
+      out += "# HELP " + name + " " + help + "\n# TYPE " + name + " counter\n";
+      for (const auto& [outcome, count] : counts)
+        out += name + "{outcome=\"" + outcome + "\"} " + std::to_string(count) + "\n";
+    };
+    gauge("reachgraph_queue_depth", "Jobs waiting for a worker.", pool.depth());
+    gauge("reachgraph_jobs_running", "Jobs a worker is planning.", static_cast<std::size_t>(pool.running()));
     const PlanResultCache::Stats plans = PlanResultCache::shared().stats();
-    out += "# HELP reachgraph_plan_cache_entries Plan results kept, by the canonical text of their request.\n"
-           "# TYPE reachgraph_plan_cache_entries gauge\n"
-           "reachgraph_plan_cache_entries " + std::to_string(plans.entries) + "\n"
-           "# HELP reachgraph_plan_cache_bytes Bytes of requests and results kept.\n"
-           "# TYPE reachgraph_plan_cache_bytes gauge\n"
-           "reachgraph_plan_cache_bytes " + std::to_string(plans.bytes) + "\n"
-           "# HELP reachgraph_plan_cache_requests_total Jobs whose request was planned before (hit) or not (miss).\n"
-           "# TYPE reachgraph_plan_cache_requests_total counter\n"
-           "reachgraph_plan_cache_requests_total{outcome=\"hit\"} " + std::to_string(plans.hits) + "\n"
-           "reachgraph_plan_cache_requests_total{outcome=\"miss\"} " + std::to_string(plans.misses) + "\n";
+    gauge("reachgraph_plan_cache_entries", "Plan results kept, by the canonical text of their request.", plans.entries);
+    gauge("reachgraph_plan_cache_bytes", "Bytes of requests and results kept.", plans.bytes);
+    outcomes("reachgraph_plan_cache_requests_total", "Jobs whose request was planned before (hit) or not (miss).",
+             {{"hit", plans.hits}, {"miss", plans.misses}});
     const ObjectContactStats contacts = objectContactStats();
-    out += "# HELP reachgraph_contact_cache_objects Objects whose contacts along roadmap segments are kept.\n"
-           "# TYPE reachgraph_contact_cache_objects gauge\n"
-           "reachgraph_contact_cache_objects " + std::to_string(contacts.objects) + "\n"
-           "# HELP reachgraph_contact_cache_bytes Bytes of kept contacts.\n"
-           "# TYPE reachgraph_contact_cache_bytes gauge\n"
-           "reachgraph_contact_cache_bytes " + std::to_string(contacts.bytes) + "\n"
-           "# HELP reachgraph_contact_cache_segments Segments named besides the roadmaps' edges and vertices.\n"
-           "# TYPE reachgraph_contact_cache_segments gauge\n"
-           "reachgraph_contact_cache_segments " + std::to_string(contacts.segments) + "\n"
-           "# HELP reachgraph_contact_cache_sweeps_total Sweeps answered from kept contacts (hit) or made (miss).\n"
-           "# TYPE reachgraph_contact_cache_sweeps_total counter\n"
-           "reachgraph_contact_cache_sweeps_total{outcome=\"hit\"} " + std::to_string(contacts.from_cache) + "\n"
-           "reachgraph_contact_cache_sweeps_total{outcome=\"miss\"} " + std::to_string(contacts.swept) + "\n";
+    gauge("reachgraph_contact_cache_objects", "Objects whose contacts along roadmap segments are kept.",
+          contacts.objects);
+    gauge("reachgraph_contact_cache_bytes", "Bytes of kept contacts.", contacts.bytes);
+    gauge("reachgraph_contact_cache_segments", "Segments named besides the roadmaps' edges and vertices.",
+          contacts.segments);
+    outcomes("reachgraph_contact_cache_sweeps_total", "Sweeps answered from kept contacts (hit) or made (miss).",
+             {{"hit", contacts.from_cache}, {"miss", contacts.swept}});
     const MeshCacheStats meshes = meshCacheStats();
-    out += "# HELP reachgraph_mesh_cache_entries Meshes whose import outcome is kept, by SHA-256 of their bytes.\n"
-           "# TYPE reachgraph_mesh_cache_entries gauge\n"
-           "reachgraph_mesh_cache_entries " + std::to_string(meshes.entries) + "\n"
-           "# HELP reachgraph_mesh_cache_bytes Bytes of triangles kept.\n# TYPE reachgraph_mesh_cache_bytes gauge\n"
-           "reachgraph_mesh_cache_bytes " + std::to_string(meshes.bytes) + "\n"
-           "# HELP reachgraph_mesh_imports_total Meshes asked for: kept outcome (hit), imported (miss), refused busy.\n"
-           "# TYPE reachgraph_mesh_imports_total counter\n"
-           "reachgraph_mesh_imports_total{outcome=\"hit\"} " + std::to_string(meshes.hits) + "\n"
-           "reachgraph_mesh_imports_total{outcome=\"miss\"} " + std::to_string(meshes.misses) + "\n"
-           "reachgraph_mesh_imports_total{outcome=\"busy\"} " + std::to_string(meshes.busy) + "\n";
-    out += "# HELP reachgraph_http_connections_waiting Connections whose next request has not all arrived.\n"
-           "# TYPE reachgraph_http_connections_waiting gauge\n";
-    out += "reachgraph_http_connections_waiting " + std::to_string(http.heldConnections()) + "\n";
+    gauge("reachgraph_mesh_cache_entries", "Meshes whose import outcome is kept, by SHA-256 of their bytes.",
+          meshes.entries);
+    gauge("reachgraph_mesh_cache_bytes", "Bytes of triangles kept.", meshes.bytes);
+    outcomes("reachgraph_mesh_imports_total", "Meshes asked for: kept outcome (hit), imported (miss), refused busy.",
+             {{"hit", meshes.hits}, {"miss", meshes.misses}, {"busy", meshes.busy}});
+    gauge("reachgraph_http_connections_waiting", "Connections whose next request has not all arrived.",
+          http.heldConnections());
     out += metrics.text();
     response.set_content(out, "text/plain; version=0.0.4");
   });

@@ -6,6 +6,7 @@
 #include "api/json_text.h"
 #include "api/request_reader.h"
 #include "api/result_writer.h"
+#include "api/strict_json.h"
 #include "planning/detail/fnv1a.h"
 #include "planning/plan_solver.h"
 #include "server/plan_result_cache.h"
@@ -22,24 +23,34 @@ std::string requestDigest(const std::string& body) {
 
 JobOutcome runPlanJob(const JobRecord& job, const std::atomic<bool>* cancel) {
   // Requests were validated when accepted; a stored request that no longer
-  // reads (a newer server with stricter rules) fails as invalid.
-  api::ReadRequest read;
-  try {
-    read = api::parsePlanRequest(job.request_json);
-  } catch (const api::RequestError& error) {
-    // A worker waits for the mesh importer (MeshLimits' default wait); busy
-    // past that is the machine's fault, not the request's.
+  // reads (a newer server with stricter rules) fails as invalid. A worker
+  // waits for the mesh importer (MeshLimits' default wait); busy past that
+  // is the machine's fault, not the request's.
+  auto refused = [](const api::RequestError& error) {
     nlohmann::json problem = api::problemJson(error);
     problem["status"] = error.kind() == api::RequestError::Kind::kBusy ? 503 : 422;
-    return {"failed", "", api::jsonText(problem)};
+    return JobOutcome{"failed", "", api::jsonText(problem)};
+  };
+  nlohmann::json body;
+  try {
+    body = api::parseStrictJson(job.request_json);
+  } catch (const api::JsonSyntaxError& error) {
+    return refused(api::RequestError(api::RequestError::Kind::kSyntax, error.what()));
   }
-  // The same request planned before: the same plan, told as kept.
-  const std::string canonical = nlohmann::json::parse(job.request_json).dump();
+  // The same request planned before: the same plan, told as kept, before
+  // the request is read again (an inline cell's robots, its meshes).
+  const std::string canonical = body.dump();
   PlanResultCache& kept_results = PlanResultCache::shared();
   if (const auto kept = kept_results.find(canonical)) {
     nlohmann::json result = nlohmann::json::parse(*kept);
     result["stats"]["from_cache"] = true;
     return {"succeeded", api::jsonText(result), ""};
+  }
+  api::ReadRequest read;
+  try {
+    read = api::readPlanRequest(body);
+  } catch (const api::RequestError& error) {
+    return refused(error);
   }
   const Termination termination = Termination::after(read.request.options.time_limit_s).withCancelFlag(cancel);
   const PlanResult result = solvePlan(read.request, termination);

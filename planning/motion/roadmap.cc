@@ -170,7 +170,7 @@ void put(std::string* out, const T& value) {
 
 // Reads a T at *at, moving on; false past the end.
 template <class T>
-bool take(const std::string& bytes, std::size_t* at, T* value) {
+bool take(std::string_view bytes, std::size_t* at, T* value) {
   if (bytes.size() < *at + sizeof(T)) return false;
   std::memcpy(value, bytes.data() + *at, sizeof(T));
   *at += sizeof(T);
@@ -214,7 +214,7 @@ std::shared_ptr<Roadmap> Roadmap::deserialized(const std::string& bytes, const D
   }
   if (std::memcmp(bytes.data() + magic, key.data(), key.size()) != 0) return nullptr;
   std::size_t at = magic + key.size();
-  const std::string whole(body);
+  const std::string_view whole = body;  // the checksum not read as data
   std::int32_t stored_dof = 0, vertices = 0, edges = 0;
   if (!take(whole, &at, &stored_dof) || !take(whole, &at, &vertices) || !take(whole, &at, &edges)) return nullptr;
   if (stored_dof != dof || vertices < 0 || edges < 0 || vertices > 10000000 || edges > 100000000) return nullptr;

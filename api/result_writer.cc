@@ -69,24 +69,32 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
   nlohmann::json nodes = nlohmann::json::array();
   for (const TaskNode& node : graph.nodes()) {
     nlohmann::json state = nlohmann::json::object(), obstacles = nlohmann::json::object(),
-                   local_cost = nlohmann::json::object();
+                   local_cost = nlohmann::json::object(), ways = nlohmann::json::object();
+    auto ids = [&](const std::vector<int>& objects) {
+      nlohmann::json out = nlohmann::json::array();
+      for (int o : objects) out.push_back(id(o));
+      return out;
+    };
     for (std::size_t r = 0; r < cell.robots.size(); ++r) {
       const std::string& name = cell.robots[r].name;
+      const int robot = static_cast<int>(r);
       state[name] = armStateName(node.state[r]);
-      nlohmann::json so = nlohmann::json::array();
-      for (int o : node.obstacles[r]) so.push_back(id(o));
-      obstacles[name] = std::move(so);
-      local_cost[name] = node.obstacles[r].size();
+      obstacles[name] = ids(node.obstacles(robot));
+      local_cost[name] = node.obstacles(robot).size();
+      nlohmann::json arm = nlohmann::json::array();
+      for (const TaskWay& way : node.ways[r]) arm.push_back(ids(way.obstacles));
+      ways[name] = std::move(arm);
     }
     nodes.push_back({{"object", id(node.object)}, {"target", node.target}, {"root", id(node.root)},
                      {"root_cost", node.root_cost}, {"local_cost", std::move(local_cost)},
-                     {"state", std::move(state)}, {"obstacles", std::move(obstacles)}});
+                     {"state", std::move(state)}, {"obstacles", std::move(obstacles)}, {"ways", std::move(ways)}});
   }
   nlohmann::json arcs = nlohmann::json::array();
   for (const TaskArc& arc : graph.arcs()) {
     arcs.push_back({{"parent", id(graph.nodes()[arc.parent].object)},
                     {"child", id(graph.nodes()[arc.child].object)},
                     {"robot", cell.robots[arc.robot].name},
+                    {"way", arc.way},
                     {"kind", arc.is_and ? "and" : "or"}});
   }
 
@@ -166,10 +174,18 @@ std::string graphDot(const nlohmann::json& graph) {
     dot << "  n" << n << " [label=\"" << label << "\", fillcolor=" << colour
         << (node["target"].get<bool>() ? ", shape=doubleoctagon, penwidth=2" : "") << "];\n";
   }
+  // An arm with several ways: each arc says which (an OR branch apiece).
+  std::map<std::pair<std::string, std::string>, std::size_t> way_count;
+  for (const auto& node : graph["nodes"])
+    if (node.contains("ways"))
+      for (const auto& [robot, ways] : node["ways"].items()) way_count[{node["object"], robot}] = ways.size();
   for (const auto& arc : graph["arcs"]) {
     const std::string robot = arc["robot"];
-    dot << "  n" << index.at(arc["parent"]) << " -> n" << index.at(arc["child"]) << " [label=\"" << robot << " "
-        << (arc["kind"] == "and" ? "AND" : "OR") << "\"" << (robot_index[robot] == 0 ? "" : ", style=dashed")
+    std::string way;
+    if (arc.contains("way") && way_count[{arc["parent"], robot}] > 1)
+      way = " way " + std::to_string(arc["way"].get<int>() + 1);
+    dot << "  n" << index.at(arc["parent"]) << " -> n" << index.at(arc["child"]) << " [label=\"" << robot << way
+        << " " << (arc["kind"] == "and" ? "AND" : "OR") << "\"" << (robot_index[robot] == 0 ? "" : ", style=dashed")
         << "];\n";
   }
   dot << "}\n";

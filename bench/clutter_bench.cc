@@ -11,11 +11,13 @@
 //            by the plan checker as `reachgraph verify` does.
 // Prints solved or not, removals, steps and seconds per plan, then totals.
 //   build/bench/clutter_bench [examples_dir] [seeds per size] [sizes...]
-// (defaults: examples, 3 seeds, sizes 10 25 40 80)
+// (defaults: examples, 3 seeds, sizes 10 25 40 80). REACHGRAPH_BENCH_DUMP=dir
+// writes each table there as a plan request, to replay with `reachgraph plan`.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <memory>
 #include <random>
 #include <string>
@@ -193,6 +195,12 @@ int main(int argc, char** argv) {
                                          setup.x_max, setup.y_half);
         if (!request) continue;
         ++tables;
+        if (const char* dump = std::getenv("REACHGRAPH_BENCH_DUMP")) {
+          // Each table as a plan request, to replay with `reachgraph plan`.
+          const std::string path = std::string(dump) + "/" + setup.name + "_" + std::to_string(size) + "_" +
+                                   std::to_string(seed) + ".json";
+          std::ofstream(path) << bench::tableJson(base, *request).dump(1) << "\n";
+        }
         const Outcome baseline = peel(*request);
         const Outcome ours = plan(*request);
         const int placed = static_cast<int>(std::count_if(request->objects.begin(), request->objects.end(),

@@ -21,7 +21,10 @@ using detail::secondsSince;
 
 // Rounds of feedback to the task graph after the first: what the checker
 // found, actions the cell could not carry out, targets without an arm.
-constexpr int kCheckRounds = 3;
+constexpr int kCheckRounds = 6;
+// Grasps of one object given up for one arm, after its action could not be
+// carried out from them, before that arm is ruled out for the object.
+constexpr int kGraspRetries = 2;
 
 bool sameSchedule(const TaskSequence& a, const TaskSequence& b) {
   if (a.steps.size() != b.steps.size()) return false;
@@ -74,15 +77,48 @@ void makeExecutable(const PlanRequest& request, const CollisionWorld& world, con
   }
 }
 
-// Feeds what the checker saw an action touch back as obstacles of that
-// action's motion. Returns false when there is nothing new to learn.
-bool learnContacts(const PlanRequest& request, const PlanResult& result, TaskQuery* query) {
+// An action `robot` could not carry out on `object` from `grasp` (no clear
+// transport or retreat, or one the checker saw touch): that grasp is given
+// up for it, and after kGraspRetries grasps the arm is ruled out for the
+// object, so that another grasp, then the other arm or another way takes
+// it. Returns false when there is nothing new to rule out.
+bool ruleOutGrasp(int object, int robot, int grasp, TaskQuery* query) {
+  if (query->not_executable.count({object, robot})) return false;
+  std::vector<int>& excluded = query->excluded_grasps[{object, robot}];
+  if (grasp >= 0 && static_cast<int>(excluded.size()) < kGraspRetries &&
+      !std::binary_search(excluded.begin(), excluded.end(), grasp)) {
+    excluded.insert(std::lower_bound(excluded.begin(), excluded.end(), grasp), grasp);
+    return true;
+  }
+  return query->not_executable.insert({object, robot}).second;
+}
+
+// The kind of the segment of `action` that runs at `t`.
+std::optional<SegmentKind> segmentAt(const ArmAction& action, double t) {
+  for (const TrajectorySegment& segment : action.segments)
+    if (!segment.points.empty() && segment.points.front().t <= t && t <= segment.points.back().t) return segment.kind;
+  return std::nullopt;
+}
+
+// Feeds what the checker found back into the task query. A touch on the
+// way to the object or with it in hand before the transport becomes an
+// obstacle of that action's motion (which the plan removes first, or goes
+// around: the task graph asks for both); one in the transport or retreat,
+// which the executable stage planned, gives up that grasp for that arm.
+// Returns false when there is nothing new to learn.
+bool learnFromCheck(const PlanRequest& request, const PlanResult& result, TaskQuery* query) {
   bool learned = false;
   for (const PlanViolation& violation : result.check.violations) {
     if (violation.kind != "object" && violation.kind != "grasped_object") continue;
     const ArmAction* action = violatedAction(result.execution.plan, *request.cell, violation);
     if (!action) continue;
-    ObjectSet& known = query->known_contacts[{action->object, request.cell->robotIndex(violation.robot)}];
+    const int robot = request.cell->robotIndex(violation.robot);
+    const auto kind = segmentAt(*action, violation.t);
+    if (kind == SegmentKind::kTransport || kind == SegmentKind::kRelease || kind == SegmentKind::kRetreat) {
+      if (ruleOutGrasp(action->object, robot, action->grasp, query)) learned = true;
+      continue;
+    }
+    ObjectSet& known = query->known_contacts[{action->object, robot}];
     for (const std::string& id : violation.objects) {
       const int object = request.objectIndex(id);
       if (object < 0 || object == action->object || known.contains(object)) continue;
@@ -207,12 +243,17 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
       if (result.execution.failed_object >= 0 && abandoned.insert(result.execution.failed_object).second) continue;
     }
     // An action the executable stage cannot realise (no transport, no
-    // retreat): that arm is ruled out for that object and the graph solved
-    // again, so the other arm or another way takes it.
+    // retreat): its grasp is given up for that arm, then the arm for that
+    // object, and the graph solved again.
     const ExecutionOutcome& built = result.execution;
     if ((built.reason == "no_transport" || built.reason == "no_retreat") && built.failed_robot >= 0 &&
-        round <= kCheckRounds && query.not_executable.insert({built.failed_object, built.failed_robot}).second)
-      continue;
+        round <= kCheckRounds) {
+      int grasp = -1;
+      for (const TaskAction& action : result.tasks.actions)
+        if (action.object == built.failed_object && action.way[built.failed_robot] >= 0)
+          grasp = result.tasks.motion(action, built.failed_robot).grasp;
+      if (ruleOutGrasp(built.failed_object, built.failed_robot, grasp, &query)) continue;
+    }
     if (!result.execution.executable || result.execution.plan.steps.empty()) break;
     // The checker shares only the collision world and the kinematics with
     // the planners: what their sampling stepped over, it sees.
@@ -227,7 +268,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
     check_time_s += secondsSince(check_started);
     result.checked = true;
     if (result.check.ok() || round > kCheckRounds || termination.shouldStop()) break;
-    if (!learnContacts(request, result, &query)) break;
+    if (!learnFromCheck(request, result, &query)) break;
   }
   result.tasks.paths = paths;
   result.tasks.planning_time_s = planning_time_s;

@@ -97,8 +97,7 @@ class Builder {
 
   std::optional<ActionWaypoints> waypoints(int robot, const TaskAction& action) {
     const RobotModel& model = cell_.robots[robot];
-    const TaskNode& node = tasks_.graph.nodes()[tasks_.graph.nodeOf(action.object)];
-    const MotionResult& motion = node.motion[robot];
+    const MotionResult& motion = tasks_.motion(action, robot);
     if (motion.path.empty() || motion.lift.empty()) throw std::logic_error("an action without its path");
     if ((motion.path.front() - arms_[robot].q).cwiseAbs().maxCoeff() > 1e-9)
       throw std::logic_error("an action planned from another start than where its arm is");
@@ -162,7 +161,7 @@ class Builder {
 
   TimedAction timed(int robot, int action_index, const ActionWaypoints& way) const {
     const TaskAction& action = tasks_.actions[action_index];
-    const MotionResult& motion = tasks_.graph.nodes()[tasks_.graph.nodeOf(action.object)].motion[robot];
+    const MotionResult& motion = tasks_.motion(action, robot);
     TimedAction out;
     out.action.kind = action.grasp_target ? ActionKind::kGrasp : ActionKind::kRemove;
     out.action.object = action.object;
@@ -259,7 +258,7 @@ class Builder {
       const int robot = static_cast<int>(r);
       if (std::find(action.capable.begin(), action.capable.end(), robot) == action.capable.end()) return false;
       if (arms_[r].held) return false;  // done: it holds its target
-      const MotionResult& motion = tasks_.graph.nodes()[tasks_.graph.nodeOf(action.object)].motion[r];
+      const MotionResult& motion = tasks_.motion(action, robot);
       if (motion.path.empty() || motion.lift.empty()) return false;
       for (int o : action.after[r])
         if (present_.contains(o)) return false;  // its way is not clear yet

@@ -11,7 +11,8 @@ MotionResult MemoizedPlanner::plan(const MotionRequest& request, const Terminati
           request.present ? request.present->elements() : std::vector<int>{},
           request.present != nullptr,
           request.seed,
-          request.grasps.size()};
+          request.grasps.size(),
+          request.excluded_grasps};
   const auto known = answers_.find(key);
   if (known != answers_.end()) {
     ++hits_;

@@ -25,9 +25,10 @@ class MemoizedPlanner : public MotionPlanner {
   int hits() const { return hits_; }
 
  private:
-  // Everything an answer depends on; grasps are fixed per object in a plan.
+  // Everything an answer depends on; grasps are fixed per object in a plan,
+  // though a question may exclude some.
   using Key = std::tuple<int, int, std::vector<double>, std::vector<int>, std::vector<int>, bool, std::uint64_t,
-                         std::size_t>;
+                         std::size_t, std::vector<int>>;
   MotionPlanner& planner_;
   std::map<Key, MotionResult> answers_;
   int hits_ = 0;

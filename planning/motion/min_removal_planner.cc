@@ -187,6 +187,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   std::vector<int> anchors = {start};  // the query's own vertices grown samples link to
   std::unordered_map<int, int> goal_of_terminal;
   for (std::size_t g = 0; g < goals.goals.size(); ++g) {
+    if (request.graspExcluded(goals.goals[g].grasp)) continue;
     const int pre = graph.addVertex(goals.goals[g].q_pre, /*proven_valid=*/true);  // checked with the goal
     anchors.push_back(pre);
     graph.linkTo(pre, cached.pre_neighbours[g]);

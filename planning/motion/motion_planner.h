@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -28,7 +29,16 @@ struct MotionRequest {
   /// task graph's way around a dead end (an object above the node on its
   /// branch, a target, one no arm can take away). nullptr: none.
   const ObjectSet* forbidden = nullptr;
+  /// Indices into `grasps` this question may not end at, sorted: grasps
+  /// whose action the cell could not carry out (no clear transport or
+  /// retreat from them). The grasp list itself stays whole, so that answers
+  /// name grasps by their index in it.
+  std::vector<int> excluded_grasps;
   std::uint64_t seed = 0;
+
+  bool graspExcluded(int grasp) const {
+    return std::binary_search(excluded_grasps.begin(), excluded_grasps.end(), grasp);
+  }
 };
 
 enum class MotionStatus {

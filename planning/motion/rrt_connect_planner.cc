@@ -25,9 +25,11 @@ constexpr long kPerGoalChecks = 6000;
 // One goal per grasp, its IK solution nearest the start (the paper's "a path
 // for each goal configuration", one per grasp): every solution of every
 // grasp would multiply the paper's 16-29 paths per arm by up to eight.
-std::vector<const GraspGoal*> nearestGoalPerGrasp(const GraspGoalSet& goals, const Eigen::VectorXd& start) {
+std::vector<const GraspGoal*> nearestGoalPerGrasp(const GraspGoalSet& goals, const MotionRequest& request) {
+  const Eigen::VectorXd& start = request.start;
   std::vector<const GraspGoal*> chosen;
   for (const GraspGoal& goal : goals.goals) {
+    if (request.graspExcluded(goal.grasp)) continue;
     if (!chosen.empty() && chosen.back()->grasp == goal.grasp) {
       if ((goal.q_pre - start).norm() < (chosen.back()->q_pre - start).norm()) chosen.back() = &goal;
     } else {
@@ -91,7 +93,7 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
 
   double best_length = std::numeric_limits<double>::infinity();
   bool stopped = false;
-  for (const GraspGoal* candidate : nearestGoalPerGrasp(goals, request.start)) {
+  for (const GraspGoal* candidate : nearestGoalPerGrasp(goals, request)) {
     const GraspGoal& goal = *candidate;
     if (termination.shouldStop()) {
       stopped = true;

@@ -12,6 +12,14 @@ const char* armStateName(ArmState state) {
   return "unexplored";
 }
 
+const std::vector<int>& TaskNode::obstacles(int robot) const {
+  static const std::vector<int> kNone;
+  const std::vector<TaskWay>& arm = ways[robot];
+  if (arm.empty()) return kNone;
+  const int way = chosen_way[robot];
+  return arm[way >= 0 ? way : 0].obstacles;
+}
+
 int TaskGraph::addNode(int object, bool target, int root, int root_cost) {
   const int existing = nodeOf(object);
   if (existing >= 0) return existing;
@@ -22,16 +30,12 @@ int TaskGraph::addNode(int object, bool target, int root, int root_cost) {
   node.root_cost = root_cost;
   node.state.assign(robots_, ArmState::kUnexplored);
   node.reason.assign(robots_, UnreachableReason::kNone);
-  node.obstacles.assign(robots_, {});
-  node.motion.assign(robots_, MotionResult{});
+  node.ways.assign(robots_, {});
+  node.chosen_way.assign(robots_, -1);
   nodes_.push_back(std::move(node));
-  return static_cast<int>(nodes_.size()) - 1;
-}
-
-int TaskGraph::nodeOf(int object) const {
-  for (std::size_t i = 0; i < nodes_.size(); ++i)
-    if (nodes_[i].object == object) return static_cast<int>(i);
-  return -1;
+  const int index = static_cast<int>(nodes_.size()) - 1;
+  node_of_[object] = index;
+  return index;
 }
 
 bool TaskGraph::isAncestor(int ancestor, int node) const {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "planning/motion/motion_planner.h"
@@ -31,6 +32,13 @@ enum class UnreachableReason {
   kNotExecutable
 };
 
+/// One way of an arm to a node: the path the motion planner found and the
+/// removable objects it passes through (SO), which must go first.
+struct TaskWay {
+  std::vector<int> obstacles;  ///< SO as scene indices; empty: the way is free
+  MotionResult motion;
+};
+
 /// One object of the manipulation task graph.
 struct TaskNode {
   int object = -1;      ///< scene index
@@ -40,16 +48,26 @@ struct TaskNode {
   std::vector<int> parents;                  ///< node indices
   std::vector<ArmState> state;               ///< per robot
   std::vector<UnreachableReason> reason;     ///< per robot, when unreachable
-  std::vector<std::vector<int>> obstacles;   ///< per robot: SO as scene indices
-  std::vector<MotionResult> motion;          ///< per robot: the path found
+  /// Per robot: its ways in the order found, each an OR branch of its own:
+  /// the planner's first, then those asked around dead ends. An arm that is
+  /// Free has one empty way; one that is Null may keep ways found dead.
+  std::vector<std::vector<TaskWay>> ways;
+  /// Per robot: the way the solution takes when that arm acts here, else -1.
+  std::vector<int> chosen_way;
+
+  /// SO of `robot`'s way in the solution, else of its first way (empty
+  /// when it has none).
+  const std::vector<int>& obstacles(int robot) const;
 };
 
-/// One arc: `child` blocks `robot`'s path to `parent`; AND when that path
-/// has more obstacles than one, OR when it has exactly one.
+/// One arc: `child` blocks way `way` of `robot` to `parent`; AND when that
+/// way has more obstacles than one, OR when it has exactly one. The ways of
+/// one arm, and the arms, are OR branches of each other.
 struct TaskArc {
   int parent = -1;  ///< node index
   int child = -1;   ///< node index
   int robot = 0;
+  int way = 0;      ///< index into the parent's ways[robot]
   bool is_and = false;
 };
 
@@ -62,7 +80,10 @@ class TaskGraph {
   /// Adds a node for `object` (or returns its node); roots are targets.
   int addNode(int object, bool target, int root, int root_cost);
   /// The node of a scene object, or -1.
-  int nodeOf(int object) const;
+  int nodeOf(int object) const {
+    const auto found = node_of_.find(object);
+    return found == node_of_.end() ? -1 : found->second;
+  }
   /// True when `ancestor` is `node` or lies above it along parent links.
   bool isAncestor(int ancestor, int node) const;
 
@@ -75,6 +96,7 @@ class TaskGraph {
   int robots_;
   std::vector<TaskNode> nodes_;
   std::vector<TaskArc> arcs_;
+  std::unordered_map<int, int> node_of_;  // scene index -> node index
 };
 
 }  // namespace reachgraph

@@ -24,6 +24,9 @@ struct TaskAction {
   /// Per robot: the objects that must be gone before that robot's path is
   /// free (its SO); meaningful for the capable robots.
   std::vector<std::vector<int>> after;
+  /// Per robot: which of its ways at the object's node it takes (an index
+  /// into TaskNode::ways), -1 for a robot not capable of it.
+  std::vector<int> way;
 };
 
 struct TargetOutcome {
@@ -58,6 +61,10 @@ struct TaskQuery {
   /// (object, robot) pairs the executable-plan stage could not realise:
   /// that arm is Null at that object's node, without asking.
   std::set<std::pair<int, int>> not_executable;
+  /// Per (object, robot): grasps (indices into `grasps`, sorted) from which
+  /// the executable-plan stage or the checker found that arm's action could
+  /// not be carried out; its questions for that object avoid them.
+  std::map<std::pair<int, int>, std::vector<int>> excluded_grasps;
 };
 
 struct TaskPlan {
@@ -68,6 +75,9 @@ struct TaskPlan {
   std::vector<double> planning_time_s;  ///< per robot
   long collision_checks = 0;
   int alternative_queries = 0;  ///< motion questions asked again around a dead end
+  /// The path `robot` takes for `action`: its way at the action's node.
+  /// Throws std::logic_error for a robot not capable of it.
+  const MotionResult& motion(const TaskAction& action, int robot) const;
   bool solved() const {
     for (const auto& target : targets)
       if (!target.solved) return false;

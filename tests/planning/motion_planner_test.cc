@@ -99,6 +99,24 @@ TEST_CASE("a target in the open: SO is empty for both planners", "[motion]") {
   }
 }
 
+TEST_CASE("excluded grasps are never the answer's; with all excluded, no way", "[motion]") {
+  const Fixture fixture({standingCylinder("T", 0.55, 0.0)});
+  for (PlannerKind kind : {PlannerKind::kMinRemoval, PlannerKind::kRrtConnect}) {
+    auto dut = makeMotionPlanner(kind, *fixture.cell, fixture.world);
+    INFO(dut->name());
+    MotionRequest request = fixture.request(0, "T");
+    const MotionResult first = dut->plan(request, Termination::after(kTimeLimit));
+    REQUIRE(first.status == MotionStatus::kFound);
+    request.excluded_grasps = {first.grasp};
+    const MotionResult second = dut->plan(request, Termination::after(kTimeLimit));
+    checkPathIsHonest(fixture, request, second);
+    CHECK(second.grasp != first.grasp);
+    request.excluded_grasps.clear();
+    for (std::size_t g = 0; g < request.grasps.size(); ++g) request.excluded_grasps.push_back(static_cast<int>(g));
+    CHECK(dut->plan(request, Termination::after(kTimeLimit)).status != MotionStatus::kFound);
+  }
+}
+
 TEST_CASE("a target behind one removable cylinder inside fixed walls: SO is that cylinder", "[motion]") {
   std::vector<SceneObject> scene = {standingCylinder("T", 0.55, 0.10), standingCylinder("B", 0.45, 0.10)};
   addEnclosure(&scene, 0.55, 0.10, 0.42);

@@ -26,6 +26,7 @@ class ScriptedPlanner : public MotionPlanner {
   }
   MotionResult plan(const MotionRequest& request, const Termination&) override {
     ++calls;
+    asked.push_back(request);
     if (request.forbidden) ++forbidden_calls;
     MotionResult result;
     result.obstacles = ObjectSet(16);
@@ -53,6 +54,7 @@ class ScriptedPlanner : public MotionPlanner {
   std::string name() const override { return "scripted"; }
   int calls = 0;
   int forbidden_calls = 0;
+  std::vector<MotionRequest> asked;
 
  private:
   std::map<std::pair<int, int>, std::vector<int>> script_;
@@ -133,7 +135,7 @@ TEST_CASE("paper experiment 1: the graph of Fig. 2(b) and a sequence as Fig. 4(a
   CHECK(node(plan, 2).reason[1] == UnreachableReason::kLoop);
   CHECK(node(plan, 3).state == std::vector<ArmState>{ArmState::kBlocked, ArmState::kUnreachable});
   CHECK(node(plan, 3).reason[1] == UnreachableReason::kLoop);
-  CHECK(names(node(plan, 1).obstacles[0]) == std::vector<int>{2, 6, 7});
+  CHECK(names(node(plan, 1).obstacles(0)) == std::vector<int>{2, 6, 7});
   // O6 sits in R1's branch of O1, which was never needed: left unexplored.
   CHECK(node(plan, 6).state == std::vector<ArmState>{ArmState::kUnexplored, ArmState::kUnexplored});
   // AND arcs from O1 (three for R1, two for R2), O2's pair for R1 too.
@@ -265,7 +267,7 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
     planner.free(0, 3);
     const TaskPlan plan = planTasks(query({1}), planner, 2, Termination());
     REQUIRE(plan.solved());
-    CHECK(names(node(plan, 2).obstacles[0]) == std::vector<int>{3});
+    CHECK(names(node(plan, 2).obstacles(0)) == std::vector<int>{3});
     CHECK(plan.actions.size() == 3);
     CHECK(plan.alternative_queries == 1);
     CHECK(planner.forbidden_calls == 1);
@@ -283,7 +285,7 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
     CHECK(plan.targets[0].reason == "loop");
     CHECK(planner.forbidden_calls == 0);
   }
-  SECTION("a target in the way is avoided, not thrown out") {
+  SECTION("a target in the way is never thrown out: taken first, or gone around") {
     ScriptedPlanner planner;
     planner.blocked(0, 1, {2});    // R1 to target O1 through target O2
     planner.otherwise(0, 1, {3});  // ... or through O3
@@ -291,7 +293,10 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
     planner.free(1, 2);
     const TaskPlan plan = planTasks(query({1, 2}), planner, 2, Termination());
     REQUIRE(plan.solved());
-    CHECK(names(node(plan, 1).obstacles[0]) == std::vector<int>{3});
+    // Both ways are OR branches; R2 taking O2 first needs no removal.
+    REQUIRE(node(plan, 1).ways[0].size() == 2);
+    CHECK(names(node(plan, 1).obstacles(0)) == std::vector<int>{2});
+    for (const TaskAction& action : plan.actions) CHECK(action.grasp_target);
   }
   SECTION("a target that is the only way in is taken first, by the other arm") {
     ScriptedPlanner planner;
@@ -365,8 +370,136 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
     const TaskPlan plan = planTasks(query({1}), planner, 2, Termination());
     REQUIRE(plan.solved());
     CHECK(node(plan, 1).state[0] == ArmState::kBlocked);
-    CHECK(names(node(plan, 1).obstacles[0]) == std::vector<int>{3});
+    CHECK(names(node(plan, 1).obstacles(0)) == std::vector<int>{3});
     for (const TaskArc& arc : plan.graph.arcs()) CHECK(plan.graph.nodes()[arc.child].object != 1);  // O2's arc dropped
+  }
+  SECTION("a way through a target and the way around it are OR branches: the search takes the cheaper") {
+    // R1 reaches target O1 through target O2, or around it through O3 and
+    // O4. R2 takes O2 free: taking O2 first costs 2 actions, going around 4.
+    ScriptedPlanner planner;
+    planner.blocked(0, 1, {2});
+    planner.otherwise(0, 1, {3, 4});
+    planner.free(1, 2);
+    planner.free(0, 3);
+    planner.free(0, 4);
+    const TaskPlan plan = planTasks(query({1, 2}), planner, 2, Termination());
+    REQUIRE(plan.solved());
+    const TaskNode& target = node(plan, 1);
+    REQUIRE(target.ways[0].size() == 2);
+    CHECK(names(target.ways[0][0].obstacles) == std::vector<int>{2});
+    CHECK(names(target.ways[0][1].obstacles) == std::vector<int>{3, 4});
+    CHECK(target.chosen_way[0] == 0);
+    int arcs_of_second_way = 0;
+    for (const TaskArc& arc : plan.graph.arcs())
+      if (arc.parent == plan.graph.nodeOf(0) && arc.way == 1) ++arcs_of_second_way;
+    CHECK(arcs_of_second_way == 2);
+    REQUIRE(plan.actions.size() == 2);
+    CHECK(plan.actions[0].object == 1);
+    CHECK(plan.actions[0].robot == 1);
+    CHECK(plan.actions[1].object == 0);
+    CHECK(plan.actions[1].robot == 0);
+    CHECK(plan.actions[1].way[0] == 0);
+
+    SECTION("and with the way around the cheaper, the search takes that one") {
+      ScriptedPlanner around;
+      around.blocked(0, 1, {2});
+      around.otherwise(0, 1, {3});
+      around.blocked(1, 2, {4, 5});  // target O2 itself costs three actions
+      around.free(0, 3);
+      around.free(0, 4);
+      around.free(0, 5);
+      const TaskPlan second = planTasks(query({1, 2}), around, 2, Termination());
+      REQUIRE(second.solved());
+      REQUIRE(node(second, 1).ways[0].size() == 2);
+      CHECK(node(second, 1).chosen_way[0] == 1);
+      REQUIRE(second.actions.size() == 5);
+      CHECK(second.actions[0].object == 2);
+      for (const TaskAction& action : second.actions)
+        if (action.object == 0) CHECK(action.after[0] == std::vector<int>{2});
+    }
+    SECTION("the paper's mode keeps one way per arm") {
+      TaskQuery paper = query({1, 2});
+      paper.alternatives = false;
+      const TaskPlan one = planTasks(paper, planner, 2, Termination());
+      CHECK(node(one, 1).ways[0].size() == 1);
+    }
+  }
+  SECTION("an object two obstacles share counts once: the fewest actions, not the fewest paths in the tree") {
+    // R1: O2 and O3, which both need O4, which needs O5: 5 actions (a tree
+    // count says 7). R2: five free obstacles, 6 actions.
+    ScriptedPlanner planner;
+    planner.blocked(0, 1, {2, 3});
+    planner.blocked(1, 1, {6, 7, 8, 9, 10});
+    planner.blocked(0, 2, {4});
+    planner.blocked(0, 3, {4});
+    planner.blocked(0, 4, {5});
+    for (int o : {5, 6, 7, 8, 9, 10}) planner.free(0, o);
+    const TaskPlan plan = planTasks(query({1}), planner, 2, Termination());
+    REQUIRE(plan.solved());
+    REQUIRE(plan.actions.size() == 5);
+    CHECK(plan.actions.back().robot == 0);
+  }
+  SECTION("after a first solution, a cheaper one the bound still allows is explored for") {
+    // Explored by root cost, R1's way (three free obstacles: 4 actions) is
+    // solved before O5, below R2's way, is asked about; O5 is free, and R2's
+    // way costs 3.
+    ScriptedPlanner planner;
+    planner.blocked(0, 1, {2, 3, 6});
+    planner.blocked(1, 1, {4});
+    planner.blocked(0, 4, {5});
+    planner.blocked(1, 4, {5});
+    for (int o : {2, 3, 6, 5}) planner.free(0, o);
+    const TaskPlan plan = planTasks(query({1}), planner, 2, Termination());
+    REQUIRE(plan.solved());
+    REQUIRE(plan.actions.size() == 3);
+    CHECK(plan.actions.back().robot == 1);
+    CHECK(node(plan, 5).state[0] == ArmState::kFree);
+
+    SECTION("the paper's mode takes the first solution") {
+      TaskQuery paper = query({1});
+      paper.alternatives = false;
+      const TaskPlan first = planTasks(paper, planner, 2, Termination());
+      REQUIRE(first.solved());
+      CHECK(first.actions.size() == 4);
+    }
+  }
+  SECTION("grasps the cell could not use are excluded from that arm's questions") {
+    ScriptedPlanner planner;
+    planner.free(0, 1);
+    TaskQuery q = query({1});
+    q.excluded_grasps[{0, 0}] = {1, 3};
+    const TaskPlan plan = planTasks(q, planner, 2, Termination());
+    REQUIRE(plan.solved());
+    bool asked_r1 = false;
+    for (const MotionRequest& request : planner.asked) {
+      if (request.robot != 0) {
+        CHECK(request.excluded_grasps.empty());
+        continue;
+      }
+      asked_r1 = true;
+      CHECK(request.excluded_grasps == std::vector<int>{1, 3});
+      CHECK(request.graspExcluded(3));
+      CHECK_FALSE(request.graspExcluded(2));
+    }
+    CHECK(asked_r1);
+  }
+  SECTION("a touch the checker saw: the way around it is an OR branch beside the way that removes it") {
+    // R1's way to O1 through O3 touched O2 as well; asked to keep clear of
+    // O2 (as fixed), the planner finds a way through O3 alone.
+    ScriptedPlanner planner;
+    planner.blocked(0, 1, {3});
+    TaskQuery q = query({1});
+    q.known_contacts[{0, 0}] = ObjectSet(16);
+    q.known_contacts[{0, 0}].insert(1);
+    planner.blocked(0, 2, {5, 6, 7});  // O2 is dear to remove
+    for (int o : {3, 4, 5, 6, 7}) planner.free(0, o);
+    const TaskPlan plan = planTasks(q, planner, 2, Termination());
+    REQUIRE(plan.solved());
+    REQUIRE(node(plan, 1).ways[0].size() == 2);
+    CHECK(names(node(plan, 1).ways[0][0].obstacles) == std::vector<int>{2, 3});
+    CHECK(names(node(plan, 1).ways[0][1].obstacles) == std::vector<int>{3});
+    CHECK(node(plan, 1).chosen_way[0] == 1);
+    CHECK(plan.actions.size() == 2);
   }
   SECTION("a target behind an object no arm can take: blocked_by_unremovable, naming it") {
     ScriptedPlanner planner;

@@ -243,11 +243,12 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
       if (result.execution.failed_object >= 0 && abandoned.insert(result.execution.failed_object).second) continue;
     }
     // An action the executable stage cannot realise (no transport, no
-    // retreat): its grasp is given up for that arm, then the arm for that
-    // object, and the graph solved again.
+    // retreat, an arm that runs into the other standing still): its grasp
+    // is given up for that arm, then the arm for that object, and the graph
+    // solved again.
     const ExecutionOutcome& built = result.execution;
-    if ((built.reason == "no_transport" || built.reason == "no_retreat") && built.failed_robot >= 0 &&
-        round <= kCheckRounds) {
+    if ((built.reason == "no_transport" || built.reason == "no_retreat" || built.reason == "arm_conflict") &&
+        built.failed_robot >= 0 && round <= kCheckRounds) {
       int grasp = -1;
       for (const TaskAction& action : result.tasks.actions)
         if (action.object == built.failed_object && action.way[built.failed_robot] >= 0)

@@ -354,7 +354,8 @@ class Builder {
       if (action.action.kind == ActionKind::kGrasp) conflicting_targets_.insert(action.action.object);
       return fail(action.action.object, "arm_conflict",
                   cell_.robots[mover].name + " taking " + idOf(action.action.object) + " runs into " +
-                      cell_.robots[1 - mover].name + " standing still");
+                      cell_.robots[1 - mover].name + " standing still",
+                  mover);
     }
     out_->plan.steps.push_back(stepWith({{mover, &action}}, action.action.endTime(), false));
     finish(action, mover);

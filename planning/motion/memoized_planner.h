@@ -15,23 +15,35 @@ namespace reachgraph {
 /// again with what it found, only the questions that changed cost a search.
 /// Answers are the planner's own, so the same request gets the same plan.
 /// An answer cut short by the termination condition is not kept.
+///
+/// It also answers what follows from an earlier answer, since forbidding
+/// more objects only takes ways away: a question whose forbidden objects
+/// include an earlier one's gets that answer when it had no way, or when its
+/// way passes through none of them (still the fewest: every way left was a
+/// way before). The task graph asks so each time a node's dead ends grow.
 class MemoizedPlanner : public MotionPlanner {
  public:
   explicit MemoizedPlanner(MotionPlanner& planner) : planner_(planner) {}
-
   MotionResult plan(const MotionRequest& request, const Termination& termination) override;
   std::string name() const override { return planner_.name(); }
-
+  /// Questions answered from memory, and of those, answers that followed
+  /// from one to fewer forbidden objects.
   int hits() const { return hits_; }
+  int inferred() const { return inferred_; }
 
  private:
-  // Everything an answer depends on; grasps are fixed per object in a plan,
-  // though a question may exclude some.
-  using Key = std::tuple<int, int, std::vector<double>, std::vector<int>, std::vector<int>, bool, std::uint64_t,
-                         std::size_t, std::vector<int>>;
+  // Everything an answer depends on but the objects it must avoid; grasps
+  // are fixed per object in a plan, though a question may exclude some.
+  using Key = std::tuple<int, int, std::vector<double>, std::vector<int>, bool, std::uint64_t, std::size_t,
+                         std::vector<int>>;
+  struct Answer {
+    std::vector<int> forbidden;  // sorted
+    MotionResult result;
+  };
   MotionPlanner& planner_;
-  std::map<Key, MotionResult> answers_;
+  std::map<Key, std::vector<Answer>> answers_;
   int hits_ = 0;
+  int inferred_ = 0;
 };
 
 }  // namespace reachgraph

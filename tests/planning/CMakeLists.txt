@@ -14,6 +14,7 @@ reachgraph_add_tests(reachgraph_planning_tests
   reachability_test.cc
   motion_planner_test.cc
   task_planner_test.cc
+  memoized_planner_test.cc
   task_distribution_test.cc
   time_parameterization_test.cc
   arm_coordination_test.cc

@@ -7,6 +7,7 @@
 #include <optional>
 #include <random>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 
 #include "planning/detail/digest_builder.h"
@@ -327,15 +328,30 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
         if (memo.segment(q, q, kMotionResolution).valid) added.push_back(graph.addVertex(q));
       }
     }
-    for (std::size_t a = 0; a < added.size(); ++a) {
-      graph.linkToRoadmap(added[a], options_.start_neighbours);
-      for (std::size_t b = a + 1; b < added.size(); ++b)
-        if ((graph.vertex(added[a]) - graph.vertex(added[b])).norm() < 1.0) graph.link(added[a], added[b]);
+    // Each vertex of `from` to its nearest grown samples within 1 rad,
+    // each pair linked once.
+    std::unordered_set<std::uint64_t> linked;
+    std::vector<std::pair<double, int>> near;
+    auto linkNearest = [&](int v) {
+      near.clear();
+      for (int a : added) {
+        if (a == v) continue;
+        const double d = (graph.vertex(v) - graph.vertex(a)).norm();
+        if (d < 1.0) near.emplace_back(d, a);
+      }
+      const std::size_t k = std::min(near.size(), static_cast<std::size_t>(options_.grow_neighbours));
+      std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
+      for (std::size_t i = 0; i < k; ++i) {
+        const int a = near[i].second;
+        const std::uint64_t pair = (static_cast<std::uint64_t>(std::min(v, a)) << 32) | static_cast<std::uint32_t>(std::max(v, a));
+        if (linked.insert(pair).second) graph.link(v, a);
+      }
+    };
+    for (int a : added) {
+      graph.linkToRoadmap(a, options_.start_neighbours);
+      linkNearest(a);
     }
-    for (int anchor : anchors) {
-      for (int a : added)
-        if ((graph.vertex(anchor) - graph.vertex(a)).norm() < 1.0) graph.link(anchor, a);
-    }
+    for (int anchor : anchors) linkNearest(anchor);
   }
   result.stats.paths = 1;  // one query, one path: what Table I counts
   result.mode = exact ? "exact" : "greedy";

@@ -28,6 +28,11 @@ struct MinRemovalOptions {
   int removable_limit = 256;    ///< more removable objects than this: greedy from the start
   int grow_rounds = 3;          ///< rounds of extra samples around goals the roadmap misses (sigma 0.1, 0.2, 0.4 rad)
   int grow_samples = 40;        ///< samples per goal per round
+  /// Grown samples each link to their nearest this many others of their
+  /// round (within 1 rad), as each anchor (the start, the pre-grasps) does
+  /// to them. Every pair within 1 rad made cliques around each goal that
+  /// the label search had to cross edge by edge.
+  int grow_neighbours = 10;
   /// After a round whose path touched more than the search knew, repair that
   /// search (only what crossed the changed edges is searched again) rather
   /// than start it over. Exact searches only: they find as few removals

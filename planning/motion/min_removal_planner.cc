@@ -328,22 +328,30 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
         if (memo.segment(q, q, kMotionResolution).valid) added.push_back(graph.addVertex(q));
       }
     }
-    // Each vertex of `from` to its nearest grown samples within 1 rad,
-    // each pair linked once.
+    // Each vertex to its nearest grown samples within 1 rad, each pair
+    // linked once. A scan over the samples packed side by side: GNAT in six
+    // joints over these clusters cost as much, through its distance calls.
+    const std::size_t dof = static_cast<std::size_t>(request.start.size());
+    std::vector<double> packed(added.size() * dof);
+    for (std::size_t i = 0; i < added.size(); ++i)
+      std::copy(graph.vertex(added[i]).data(), graph.vertex(added[i]).data() + dof, packed.begin() + i * dof);
     std::unordered_set<std::uint64_t> linked;
     std::vector<std::pair<double, int>> near;
     auto linkNearest = [&](int v) {
       near.clear();
-      for (int a : added) {
-        if (a == v) continue;
-        const double d = (graph.vertex(v) - graph.vertex(a)).norm();
-        if (d < 1.0) near.emplace_back(d, a);
+      const double* q = graph.vertex(v).data();
+      for (std::size_t i = 0; i < added.size(); ++i) {
+        const double* p = packed.data() + i * dof;
+        double squared = 0.0;
+        for (std::size_t j = 0; j < dof; ++j) squared += (p[j] - q[j]) * (p[j] - q[j]);
+        if (squared < 1.0 && added[i] != v) near.emplace_back(squared, added[i]);
       }
       const std::size_t k = std::min(near.size(), static_cast<std::size_t>(options_.grow_neighbours));
       std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
       for (std::size_t i = 0; i < k; ++i) {
         const int a = near[i].second;
-        const std::uint64_t pair = (static_cast<std::uint64_t>(std::min(v, a)) << 32) | static_cast<std::uint32_t>(std::max(v, a));
+        const std::uint64_t pair =
+            (static_cast<std::uint64_t>(std::min(v, a)) << 32) | static_cast<std::uint32_t>(std::max(v, a));
         if (linked.insert(pair).second) graph.link(v, a);
       }
     };

@@ -237,21 +237,48 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   int relabels = 0;  // searches run again because the dense check added objects
   bool bridged = false;
   int round = 0;
+  // Whether any terminal can be reached at all over the edges as they are
+  // labelled now: where walls (fixed geometry, forbidden objects) cut every
+  // way, the label search would exhaust every set of obstacles at every
+  // vertex to say the same, and it is the common case of a question asked
+  // around dead ends.
+  auto reachesTerminal = [&graph, start] {
+    std::vector<char> seen(static_cast<std::size_t>(graph.vertexCount()), 0);
+    std::vector<int> pending = {start};
+    seen[start] = 1;
+    while (!pending.empty()) {
+      const int v = pending.back();
+      pending.pop_back();
+      if (graph.isTerminal(v)) return true;
+      graph.forEachEdge(v, [&](int w, int id, double) {
+        if (seen[w] || !graph.edgeView(id, v, w).valid) return;
+        seen[w] = 1;
+        pending.push_back(w);
+      });
+    }
+    return false;
+  };
   for (int attempt = 0;; ++attempt) {
   for (;; ++round) {
+    bool reachable = true;
     if (repair && exact && options_.repair_search) {
       search->repair(graph.takeChangedEdges());
       ++result.stats.repaired_searches;
     } else {
+      const StageScope stage(Stage::kLabelSearch);
+      reachable = reachesTerminal();
       graph.takeChangedEdges();
-      search.emplace(graph, start, *at_start,
-                     [&](int v) { return graph.distanceToGoals(v, goal_configurations); }, exact,
-                     options_.max_labels);
+      if (reachable)
+        search.emplace(graph, start, *at_start,
+                       [&](int v) { return graph.distanceToGoals(v, goal_configurations); }, exact,
+                       options_.max_labels);
     }
     repair = false;
-    {
+    if (reachable) {
       const StageScope stage(Stage::kLabelSearch);
       found = search->run(termination);
+    } else {
+      found = SearchResult{};  // exhausted, as the search would have found
     }
     ++result.stats.searches;
     if (found.outcome == SearchOutcome::kOverBudget) {
@@ -316,6 +343,25 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     // Narrow passages first: the valid neighbourhood of a goal in a slot is
     // small, so start close and widen each round.
     const StageScope stage(Stage::kGrowAndBridge);
+    Growth& growth = growth_[{request.robot, request.object}];
+    if (growth.start.size() != request.start.size() || growth.start != request.start ||
+        growth.excluded_grasps != request.excluded_grasps) {
+      growth = Growth{request.start, request.excluded_grasps, {}};
+    }
+    const std::size_t this_round = static_cast<std::size_t>(round);
+    if (this_round < growth.rounds.size() && growth.rounds[this_round].first_vertex == graph.vertexCount() &&
+        growth.rounds[this_round].rng_before == rng) {
+      // Asked before: the same samples and links, in the same order.
+      const GrowthRound& kept = growth.rounds[this_round];
+      for (const Eigen::VectorXd& q : kept.samples) graph.addVertex(q);
+      for (const auto& [a, b] : kept.links) graph.link(a, b);
+      rng = kept.rng_after;
+      continue;
+    }
+    growth.rounds.resize(this_round);  // what follows a round not replayed is made anew
+    GrowthRound made;
+    made.rng_before = rng;
+    made.first_vertex = graph.vertexCount();
     std::normal_distribution<double> offset(0.0, 0.1 * (1 << round));
     const auto& joints = model.chain.joints();
     std::vector<Eigen::VectorXd> centres = goal_configurations;
@@ -325,41 +371,80 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       for (int s = 0; s < options_.grow_samples; ++s) {
         Eigen::VectorXd q = centre;
         for (int i = 0; i < q.size(); ++i) q[i] = std::clamp(q[i] + offset(rng), joints[i].lower, joints[i].upper);
-        if (memo.segment(q, q, kMotionResolution).valid) added.push_back(graph.addVertex(q));
+        if (memo.segment(q, q, kMotionResolution).valid) {
+          added.push_back(graph.addVertex(q));
+          made.samples.push_back(q);
+        }
       }
     }
+    auto link = [&](int a, int b) {
+      graph.link(a, b);
+      made.links.emplace_back(a, b);
+    };
     // Each vertex to its nearest grown samples within 1 rad, each pair
-    // linked once. A scan over the samples packed side by side: GNAT in six
-    // joints over these clusters cost as much, through its distance calls.
+    // linked once. The samples sorted by their first joint, packed side by
+    // side: a scan outward from a vertex's own value stops where that joint
+    // alone is farther than the k-th nearest so far (the samples come in
+    // clusters around the goals, so it stops soon; GNAT over them cost as
+    // much as the plain scan, through its distance calls).
     const std::size_t dof = static_cast<std::size_t>(request.start.size());
-    std::vector<double> packed(added.size() * dof);
-    for (std::size_t i = 0; i < added.size(); ++i)
-      std::copy(graph.vertex(added[i]).data(), graph.vertex(added[i]).data() + dof, packed.begin() + i * dof);
+    std::vector<int> by_first(added);
+    std::sort(by_first.begin(), by_first.end(),
+              [&](int a, int b) { return std::make_pair(graph.vertex(a)[0], a) < std::make_pair(graph.vertex(b)[0], b); });
+    std::vector<double> packed(by_first.size() * dof);
+    for (std::size_t i = 0; i < by_first.size(); ++i)
+      std::copy(graph.vertex(by_first[i]).data(), graph.vertex(by_first[i]).data() + dof, packed.begin() + i * dof);
     std::unordered_set<std::uint64_t> linked;
-    std::vector<std::pair<double, int>> near;
+    std::vector<std::pair<double, int>> near;  // a max-heap of the k nearest so far: (squared distance, vertex)
+    const std::size_t k = static_cast<std::size_t>(std::max(0, options_.grow_neighbours));
     auto linkNearest = [&](int v) {
       near.clear();
+      if (k == 0 || by_first.empty()) return;
       const double* q = graph.vertex(v).data();
-      for (std::size_t i = 0; i < added.size(); ++i) {
+      auto limit = [&] { return near.size() < k ? 1.0 : near.front().first; };  // squared
+      auto consider = [&](std::size_t i) {
         const double* p = packed.data() + i * dof;
         double squared = 0.0;
         for (std::size_t j = 0; j < dof; ++j) squared += (p[j] - q[j]) * (p[j] - q[j]);
-        if (squared < 1.0 && added[i] != v) near.emplace_back(squared, added[i]);
+        const std::pair<double, int> candidate{squared, by_first[i]};
+        if (squared >= 1.0 || candidate.second == v) return;
+        if (near.size() < k) {
+          near.push_back(candidate);
+          std::push_heap(near.begin(), near.end());
+        } else if (candidate < near.front()) {
+          std::pop_heap(near.begin(), near.end());
+          near.back() = candidate;
+          std::push_heap(near.begin(), near.end());
+        }
+      };
+      std::size_t up = static_cast<std::size_t>(
+          std::lower_bound(by_first.begin(), by_first.end(), q[0],
+                           [&](int a, double value) { return graph.vertex(a)[0] < value; }) -
+          by_first.begin());
+      std::size_t down = up;
+      while (true) {
+        const double up_gap = up < by_first.size() ? packed[up * dof] - q[0] : 2.0;
+        const double down_gap = down > 0 ? q[0] - packed[(down - 1) * dof] : 2.0;
+        const double gap = std::min(up_gap, down_gap);
+        if (gap >= 1.0 || gap * gap > limit()) break;
+        if (up_gap <= down_gap) consider(up++);
+        else consider(--down);
       }
-      const std::size_t k = std::min(near.size(), static_cast<std::size_t>(options_.grow_neighbours));
-      std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
-      for (std::size_t i = 0; i < k; ++i) {
+      std::sort_heap(near.begin(), near.end());
+      for (std::size_t i = 0; i < near.size(); ++i) {
         const int a = near[i].second;
         const std::uint64_t pair =
             (static_cast<std::uint64_t>(std::min(v, a)) << 32) | static_cast<std::uint32_t>(std::max(v, a));
-        if (linked.insert(pair).second) graph.link(v, a);
+        if (linked.insert(pair).second) link(v, a);
       }
     };
     for (int a : added) {
-      graph.linkToRoadmap(a, options_.start_neighbours);
+      for (int v : map->nearest(graph.vertex(a), options_.start_neighbours)) link(a, v);
       linkNearest(a);
     }
     for (int anchor : anchors) linkNearest(anchor);
+    made.rng_after = rng;
+    growth.rounds.push_back(std::move(made));
   }
   result.stats.paths = 1;  // one query, one path: what Table I counts
   result.mode = exact ? "exact" : "greedy";

@@ -2,6 +2,7 @@
 
 #include <map>
 #include <memory>
+#include <random>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -77,6 +78,24 @@ class MinRemovalPlanner : public MotionPlanner {
     std::vector<std::vector<int>> pre_neighbours;
   };
   std::map<std::pair<int, int>, CachedGoals> goal_cache_;
+  // What each round of growth around an object's goals added: its samples
+  // (valid against fixed geometry, which is all they depend on) and the
+  // links it made, in order. A later question about the same object from
+  // the same start with the same grasps builds the same graph up to there,
+  // so it replays them instead of drawing, checking and linking again —
+  // the bulk of a question around dead ends that has no way.
+  struct GrowthRound {
+    std::mt19937_64 rng_before, rng_after;
+    int first_vertex = 0;
+    std::vector<Eigen::VectorXd> samples;
+    std::vector<std::pair<int, int>> links;
+  };
+  struct Growth {
+    Eigen::VectorXd start;
+    std::vector<int> excluded_grasps;
+    std::vector<GrowthRound> rounds;
+  };
+  std::map<std::pair<int, int>, Growth> growth_;
 
  public:
   ~MinRemovalPlanner() override;

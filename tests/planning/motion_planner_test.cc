@@ -236,6 +236,42 @@ TEST_CASE("min_removal's answer does not depend on what it was asked before", "[
   CHECK(compared >= 6);
 }
 
+TEST_CASE("questions about one object around ever more walls answer as a new planner would", "[motion]") {
+  // Asked again with what the last answer passed through forbidden, one
+  // planner replays the growth it made for that object and skips searches
+  // no terminal can be reached in: the answers are a new planner's.
+  std::mt19937_64 rng(120);
+  const Fixture fixture(bench::randomClutter(30, rng, 0.35, 0.85, 0.35));
+  MinRemovalPlanner asked_in_a_row(*fixture.cell, fixture.world);
+  int walled = 0, compared = 0;
+  for (const char* id : {"C4", "C9", "C14"}) {
+    for (int robot : {0, 1}) {
+      ObjectSet forbidden(fixture.world.objectCount());
+      for (int question = 0; question < 6; ++question) {
+        MotionRequest request = fixture.request(robot, id, 1);
+        request.forbidden = &forbidden;
+        const MotionResult in_a_row = asked_in_a_row.plan(request, Termination::after(kTimeLimit));
+        MinRemovalPlanner alone(*fixture.cell, fixture.world);
+        const MotionResult fresh = alone.plan(request, Termination::after(kTimeLimit));
+        INFO(id << " for robot " << robot << ", question " << question);
+        REQUIRE(in_a_row.status == fresh.status);
+        ++compared;
+        if (fresh.status != MotionStatus::kFound) {
+          ++walled;
+          break;
+        }
+        checkPathIsHonest(fixture, request, in_a_row);
+        CHECK(in_a_row.obstacles.size() == fresh.obstacles.size());
+        CHECK_FALSE(in_a_row.obstacles.intersects(forbidden));
+        if (in_a_row.obstacles.empty()) break;
+        forbidden |= in_a_row.obstacles;
+      }
+    }
+  }
+  CHECK(compared >= 10);
+  CHECK(walled >= 1);
+}
+
 TEST_CASE("what a request swept of each object, a later request's planner reads instead of sweeping", "[motion]") {
   // Each request has a world and a planner of its own; the roadmap, shared,
   // keeps what its edges touch of each object by the object's shape and pose.

@@ -28,7 +28,10 @@ struct MinRemovalOptions {
   std::size_t max_labels = 200000;  ///< beyond this the exact search gives way to greedy
   int removable_limit = 256;    ///< more removable objects than this: greedy from the start
   int grow_rounds = 3;          ///< rounds of extra samples around goals the roadmap misses (sigma 0.1, 0.2, 0.4 rad)
-  int grow_samples = 40;        ///< samples per goal per round
+  /// Samples per goal per round. 40 cost twice the time for the same
+  /// answers: motion_bench's |SO| tallies (306 and 587 queries) and all 24
+  /// clutter_bench tables gave the same with 20.
+  int grow_samples = 20;
   /// Grown samples each link to their nearest this many others of their
   /// round (within 1 rad), as each anchor (the start, the pre-grasps) does
   /// to them. Every pair within 1 rad made cliques around each goal that

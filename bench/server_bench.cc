@@ -55,13 +55,27 @@ std::string withSeed(const std::string& body, std::uint64_t seed) {
 }
 
 // Posts with ?wait=60; the seconds to the answer, and the plan's own time
-// from its result (negative when it failed).
+// from its result (negative when it failed). A 202 (the server lets at most
+// half its HTTP threads wait) is followed, as a client would, by GETs with
+// ?wait=60 until the job is finished.
 std::pair<double, double> postAndWait(httplib::Client& client, const std::string& body) {
   const auto sent = std::chrono::steady_clock::now();
   auto response = client.Post("/v1/plans?wait=60", body, "application/json");
+  for (int polls = 0; response && response->status == 202 && polls < 6000; ++polls) {
+    // A wait the server could not hold comes back at once: a short pause,
+    // not a busy loop, before asking again.
+    if (polls > 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    const std::string id = nlohmann::json::parse(response->body).at("id").get<std::string>();
+    response = client.Get("/v1/plans/" + id + "?wait=60");
+    if (response && response->status == 200) {
+      const std::string status = nlohmann::json::parse(response->body).at("status").get<std::string>();
+      if (status == "queued" || status == "running") response->status = 202;
+    }
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
-  if (!response || response->status != 201) return {seconds, -1.0};
+  if (!response || (response->status != 201 && response->status != 200)) return {seconds, -1.0};
   const nlohmann::json job = nlohmann::json::parse(response->body);
+  if (!job.contains("result")) return {seconds, -1.0};
   return {seconds, job.at("result").at("stats").at("total_time_s").get<double>()};
 }
 

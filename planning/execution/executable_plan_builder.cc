@@ -11,9 +11,17 @@
 #include "planning/detail/seconds_since.h"
 #include "planning/motion/free_motion.h"
 #include "planning/motion/grasp_goals.h"
+#include "planning/motion/path_checks.h"
 #include "planning/stage_times.h"
 
 namespace reachgraph {
+
+namespace {
+
+// How much higher than the lift a transport first climbs, straight up.
+constexpr double kTransportClimb = 0.15;  // m
+
+}  // namespace
 
 namespace {
 
@@ -113,7 +121,7 @@ class Builder {
     around.erase(action.object);
     const std::uint64_t seed = request_.options.seed ^ (static_cast<std::uint64_t>(action.object) << 8) ^ robot;
     auto moveClear = [&](const Eigen::VectorXd& start, std::vector<Eigen::VectorXd> goals,
-                         std::optional<HeldObject> held, std::uint64_t motion_seed) {
+                         std::optional<HeldObject> held, std::uint64_t motion_seed, bool straight_only = false) {
       FreeMotionRequest free;
       free.robot = robot;
       free.start = start;
@@ -121,7 +129,7 @@ class Builder {
       free.present = &around;
       free.held = std::move(held);
       free.seed = motion_seed;
-      free.checks_per_goal = options_.free_motion_checks;
+      free.checks_per_goal = straight_only ? 0 : options_.free_motion_checks;
       return planFreeMotion(world_, model, free, termination_, &out_->stats.checks);
     };
     if (action.grasp_target) {
@@ -139,7 +147,28 @@ class Builder {
     std::stable_sort(disposal.begin(), disposal.end(), [&](const auto& a, const auto& b) {
       return (a - lifted).cwiseAbs().maxCoeff() < (b - lifted).cwiseAbs().maxCoeff();
     });
-    const auto carried = moveClear(lifted, std::move(disposal), out.held, seed);
+    // Lifted kLiftHeight, an object in clutter is still among its
+    // neighbours, and every way sideways is a narrow passage for RRT-Connect
+    // (a transport that failed took its whole budget, about a second, to say
+    // so). Unless a straight line goes, climb straight up first where that
+    // is clear, and go from there.
+    std::optional<FreeMotion> carried = moveClear(lifted, disposal, out.held, seed, /*straight_only=*/true);
+    std::optional<std::vector<Eigen::VectorXd>> climb;
+    if (!carried) climb = planStraightUp(model, *ik_[robot], lifted, kTransportClimb);
+    if (climb) {
+      RobotCheckOptions check;
+      check.present = &around;
+      check.held = out.held;
+      const ObjectSet nothing(world_.objectCount());
+      const SegmentCheck clear =
+          checkPath(world_, robot, *climb, check, GraspObjectRule::kUntouchable, kDenseResolution, &nothing);
+      out_->stats.checks += clear.checks;
+      if (clear.valid && clear.obstacles.empty()) {
+        carried = moveClear(climb->back(), disposal, out.held, seed);
+        if (carried) carried->path.insert(carried->path.begin(), climb->begin(), climb->end() - 1);
+      }
+    }
+    if (!carried) carried = moveClear(lifted, std::move(disposal), out.held, seed);
     if (!carried) {
       if (termination_.shouldStop()) return fail(action.object, "time_limit", "the time limit came"), std::nullopt;
       fail(action.object, "no_transport",

@@ -33,6 +33,7 @@ std::optional<FreeMotion> planFreeMotion(const CollisionWorld& world, const Robo
     if (!clear(goal)) continue;
     std::vector<Eigen::VectorXd> path = {request.start, goal};
     if (!clearPath(path)) {
+      if (request.checks_per_goal <= 0) continue;  // straight lines only
       if (!bridge) bridge.emplace(model.chain, clear, request.seed);
       auto connected = bridge->connect(request.start, goal, request.checks_per_goal, termination);
       if (!connected) continue;

@@ -21,7 +21,7 @@ struct FreeMotionRequest {
   const ObjectSet* present = nullptr;  ///< objects on the table; nullptr: all
   std::optional<HeldObject> held;      ///< carried in the hand, checked with the arm
   std::uint64_t seed = 0;
-  long checks_per_goal = 60000;  ///< RRT-Connect's budget per goal (about 1 s), in validity checks
+  long checks_per_goal = 60000;  ///< RRT-Connect's budget per goal (about 1 s), in validity checks; 0: straight lines only
 };
 
 struct FreeMotion {

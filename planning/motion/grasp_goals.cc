@@ -74,16 +74,21 @@ bool straightLine(const KinematicChain& chain, const InverseKinematics& ik, cons
          straightLine(chain, ik, q_line, X_m, qb, X_b, depth + 1, out);
 }
 
+// From q, whose tip is at X_B (the base frame), the tip `height` straight
+// up in the world, whatever the base's tilt: waypoints appended to *out
+// after q.
+bool straightUpFrom(const RobotModel& model, const InverseKinematics& ik, const Eigen::VectorXd& q, const Pose& X_B,
+                    double height, std::vector<Eigen::VectorXd>* out) {
+  Pose X_BUp = X_B;
+  X_BUp.translation() += model.X_WB.inverse().linear() * Eigen::Vector3d(0.0, 0.0, height);
+  const std::optional<Eigen::VectorXd> q_up = solveOnBranch(model.chain, ik, X_BUp, q);
+  return q_up && straightLine(model.chain, ik, q, X_B, *q_up, X_BUp, 0, out);
+}
+
 // The lift from the grasp at X_BG (the base frame), appended to goal->lift.
 bool planLiftFrom(const RobotModel& model, const InverseKinematics& ik, const Pose& X_BG, GraspGoal* goal) {
-  const Eigen::VectorXd& q_grasp = goal->q_grasp;
-  // Straight up in the world, whatever the base's tilt.
-  Pose X_BLift = X_BG;
-  X_BLift.translation() += model.X_WB.inverse().linear() * Eigen::Vector3d(0.0, 0.0, kLiftHeight);
-  const std::optional<Eigen::VectorXd> q_lift = solveOnBranch(model.chain, ik, X_BLift, q_grasp);
-  if (!q_lift) return false;
-  goal->lift = {q_grasp};
-  if (straightLine(model.chain, ik, q_grasp, X_BG, *q_lift, X_BLift, 0, &goal->lift)) return true;
+  goal->lift = {goal->q_grasp};
+  if (straightUpFrom(model, ik, goal->q_grasp, X_BG, kLiftHeight, &goal->lift)) return true;
   goal->lift.clear();
   return false;
 }
@@ -99,6 +104,13 @@ bool planApproach(const RobotModel& model, const InverseKinematics& ik, const Sc
     return true;
   goal->approach.clear();
   return false;
+}
+
+std::optional<std::vector<Eigen::VectorXd>> planStraightUp(const RobotModel& model, const InverseKinematics& ik,
+                                                           const Eigen::VectorXd& q, double height) {
+  std::vector<Eigen::VectorXd> path = {q};
+  if (!straightUpFrom(model, ik, q, model.chain.tipPose(q), height, &path)) return std::nullopt;
+  return path;
 }
 
 bool planLift(const RobotModel& model, const InverseKinematics& ik, GraspGoal* goal) {

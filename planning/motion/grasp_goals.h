@@ -65,6 +65,11 @@ bool planApproach(const RobotModel& model, const InverseKinematics& ik, const Sc
 /// grasp, on the grasp's IK branch. False when there is no such line.
 bool planLift(const RobotModel& model, const InverseKinematics& ik, GraspGoal* goal);
 
+/// The tip `height` m further straight up in the world from `q`, on q's IK
+/// branch: joint waypoints, q first. nullopt when there is no such line.
+std::optional<std::vector<Eigen::VectorXd>> planStraightUp(const RobotModel& model, const InverseKinematics& ik,
+                                                           const Eigen::VectorXd& q, double height);
+
 /// The object held in the hand as the arm grasps it at `q_grasp`.
 HeldObject heldAtGrasp(const RobotModel& model, const SceneObject& object, int object_index,
                        const Eigen::VectorXd& q_grasp);

@@ -89,3 +89,32 @@ TEST_CASE("goals asked to list what their ends touch list what a check of them f
 
 }  // namespace
 }  // namespace reachgraph
+
+namespace reachgraph {
+namespace {
+
+TEST_CASE("a straight climb keeps the tip on the vertical line and its orientation", "[motion]") {
+  const auto cell = builtinCell("dual_ur5");
+  for (const RobotModel& model : cell->robots) {
+    const auto ik = makeInverseKinematics(model.chain);
+    const Eigen::VectorXd& q = model.home;
+    const auto climb = planStraightUp(model, *ik, q, 0.15);
+    INFO(model.name);
+    REQUIRE(climb.has_value());
+    REQUIRE(climb->size() >= 2);
+    CHECK((climb->front() - q).norm() == 0.0);
+    const Pose X_W0 = model.X_WB * model.chain.tipPose(q);
+    const Pose X_W1 = model.X_WB * model.chain.tipPose(climb->back());
+    const Eigen::Vector3d rise = X_W1.translation() - X_W0.translation();
+    CHECK(std::abs(rise.z() - 0.15) < 1e-3);
+    CHECK(rise.head<2>().norm() < 1e-3);
+    CHECK((X_W1.linear() - X_W0.linear()).norm() < 1e-3);
+    for (const Eigen::VectorXd& waypoint : *climb) {
+      const Eigen::Vector3d at = (model.X_WB * model.chain.tipPose(waypoint)).translation();
+      CHECK((at - X_W0.translation()).head<2>().norm() < 5e-3);  // on the vertical line
+    }
+  }
+}
+
+}  // namespace
+}  // namespace reachgraph

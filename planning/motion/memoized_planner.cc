@@ -30,10 +30,11 @@ MotionResult MemoizedPlanner::plan(const MotionRequest& request, const Terminati
       follows = &answer;
       break;
     }
-    // Fewer walls before: no way then is no way now; a way clear of the
-    // new walls is still the fewest.
+    // Fewer walls before: a way clear of the new walls is still the fewest;
+    // no grasp then is no grasp now.
     if (!follows && std::includes(forbidden.begin(), forbidden.end(), answer.forbidden.begin(), answer.forbidden.end()) &&
-        (answer.result.status != MotionStatus::kFound || !passesThrough(answer.result, forbidden)))
+        (answer.result.status == MotionStatus::kFound ? !passesThrough(answer.result, forbidden)
+                                                      : answer.result.status == MotionStatus::kUnreachable))
       follows = &answer;
   }
   if (follows) {

@@ -18,9 +18,11 @@ namespace reachgraph {
 ///
 /// It also answers what follows from an earlier answer, since forbidding
 /// more objects only takes ways away: a question whose forbidden objects
-/// include an earlier one's gets that answer when it had no way, or when its
-/// way passes through none of them (still the fewest: every way left was a
-/// way before). The task graph asks so each time a node's dead ends grow.
+/// include an earlier one's gets that way when it passes through none of
+/// them (still the fewest: every way left was a way before), and "no grasp"
+/// when there was none (walls never make one). A "no way" is not carried
+/// over: the bridges a planner throws are sampled, and more walls sample
+/// differently.
 class MemoizedPlanner : public MotionPlanner {
  public:
   explicit MemoizedPlanner(MotionPlanner& planner) : planner_(planner) {}

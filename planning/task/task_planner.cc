@@ -32,6 +32,9 @@ struct WayChoice {
   static constexpr int kUnexplored = -2;  // counted as one free action, arm unknown
   int robot = kNone;
   int way = -1;
+  /// The arms that take a target at this node or below it, by the choices
+  /// made there: each holds its target from then on.
+  unsigned holders = 0;
 };
 
 struct BacktrackingOptions {
@@ -71,8 +74,10 @@ class Backtracking {
     const unsigned arms = (1u << graph_.robotCount()) - 1u;
     const unsigned allowed = allowed_robot_[node] >= 0 ? 1u << allowed_robot_[node] : arms;
     if (options_.share_nodes && choice_[node].robot != WayChoice::kNone) {
-      const unsigned taker = choice_[node].robot >= 0 ? 1u << choice_[node].robot : allowed;
-      return n.target && (taker & ~busy) == 0 ? kUnsolvable : 0;
+      // Met again: free, unless an arm with work above it here holds a
+      // target by then (the node's own, or one taken first below it).
+      if (choice_[node].robot == WayChoice::kUnexplored) return n.target && (allowed & ~busy) == 0 ? kUnsolvable : 0;
+      return (choice_[node].holders & busy) != 0 ? kUnsolvable : 0;
     }
     if (bound <= 1) return kUnsolvable;  // every node costs an action
     if (options_.unexplored_free && isUnexplored(n)) {
@@ -95,6 +100,7 @@ class Backtracking {
       for (std::size_t w = 0; w < ways.size() && best > 1; ++w) {
         if (n.state[r] == ArmState::kFree && !ways[w].obstacles.empty()) continue;
         int total = 1;
+        unsigned holders = n.target ? 1u << r : 0u;
         for (int object : ways[w].obstacles) {
           const int child = graph_.nodeOf(object);
           // A target in the way cannot be thrown out, but taken first by an
@@ -105,11 +111,12 @@ class Backtracking {
             break;
           }
           total += child_cost;
+          holders |= holdersOf(child);
         }
         if (total < best) {
           best = total;
           found = true;
-          choose(node, WayChoice{r, static_cast<int>(w)});
+          choose(node, WayChoice{r, static_cast<int>(w), holders});
           best_choices.clear();
           for (std::size_t i = mark; i < trail_.size(); ++i)
             best_choices.emplace_back(trail_[i].first, choice_[trail_[i].first]);
@@ -154,6 +161,12 @@ class Backtracking {
   }
 
  private:
+  // The arms holding a target at `node` or below it as the search chose.
+  unsigned holdersOf(int node) const {
+    if (const auto done = done_.find(node); done != done_.end())
+      return graph_.nodes()[node].target ? 1u << done->second : 0u;
+    return choice_[node].robot >= 0 ? choice_[node].holders : 0u;
+  }
   void choose(int node, WayChoice choice) {
     trail_.emplace_back(node, choice_[node]);
     choice_[node] = choice;
@@ -231,6 +244,8 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
     }
     return false;
   };
+  std::vector<std::pair<int, WayChoice>> solution;  // SA in removal order: node, arm, way
+  std::map<int, int> in_solution;                    // node -> robot, the same
   auto ask = [&](int node, int r, const ObjectSet* forbidden) {
     MotionRequest request;
     request.robot = r;
@@ -242,13 +257,13 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
       request.excluded_grasps = excluded->second;
     request.seed = query.seed;
     MotionResult result = planner.plan(request, termination);
-    // What the checker saw this arm's path touch counts, unless this
-    // question kept clear of it.
+    // What the checker saw this arm's path touch counts. Even asked to keep
+    // clear of it, the planner would not know it touches it (its sampled
+    // checks stepped over the graze), so it counts then too, and such a way
+    // is no way around it.
     const auto contacts = query.known_contacts.find({request.object, r});
-    if (contacts != query.known_contacts.end() && result.status == MotionStatus::kFound) {
-      for (int object : contacts->second.elements())
-        if (!forbidden || !forbidden->contains(object)) result.obstacles.insert(object);
-    }
+    if (contacts != query.known_contacts.end() && result.status == MotionStatus::kFound)
+      result.obstacles |= contacts->second;
     if (!result.stats.from_memory) plan.paths[r] += std::max(1, result.stats.paths);
     plan.planning_time_s[r] += result.stats.time_s;
     plan.collision_checks += result.stats.validity_checks;
@@ -348,7 +363,7 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
   // stays beside the way around it, an OR branch of its own: taking that
   // target first may cost fewer actions. Returns true when the arm ended
   // Null through a loop or a dead end.
-  auto exploreWays = [&](int node, int r) {
+  auto explore = [&](int node, int r) {
     const MotionResult first = ask(node, r, nullptr);
     first_answers[{node, r}] = {first.status, first.obstacles};
     const bool through_dead_end =
@@ -368,21 +383,6 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
     if (avoided && !loopsBack(first.obstacles, node) && !throughNull(first.obstacles)) addWay(node, r, first);
     return adoptWay(node, r, result, true, forbidden, UnreachableReason::kLoop);
   };
-  // As exploreWays; and when the plan checker saw this arm's path touch
-  // objects, a way that keeps clear of them is another OR branch beside
-  // the way that removes them first (which may cost much more).
-  auto explore = [&](int node, int r) {
-    const bool dead_end = exploreWays(node, r);
-    const auto contacts = query.known_contacts.find({graph.nodes()[node].object, r});
-    if (!query.alternatives || contacts == query.known_contacts.end() || termination.shouldStop()) return dead_end;
-    const MotionResult around = ask(node, r, &contacts->second);
-    if (around.status == MotionStatus::kFound && !around.obstacles.intersects(contacts->second) &&
-        (around.obstacles.empty() || !loopsBack(around.obstacles, node)) && !throughNull(around.obstacles)) {
-      addWay(node, r, around);
-      return false;
-    }
-    return dead_end;
-  };
   // Forgets arm r's ways to `node` that pass through `object`: their arcs,
   // and the node as a parent of children no other arc of it reaches. The
   // ways left are numbered again in order.
@@ -396,6 +396,13 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
       kept.push_back(std::move(ways[w]));
     }
     ways = std::move(kept);
+    // An earlier target's solution may take another of these ways (never
+    // one through the dead node, which was unexplored then): it follows.
+    for (auto& [chosen, choice] : solution)
+      if (chosen == node && choice.robot == r) {
+        if (renumbered[choice.way] < 0) throw std::logic_error("a way the solution takes was dropped");
+        choice.way = renumbered[choice.way];
+      }
     std::vector<TaskArc>& arcs = graph.arcs();
     std::vector<int> children;
     for (TaskArc& arc : arcs) {
@@ -445,8 +452,6 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
     return dead_end;
   };
 
-  std::vector<std::pair<int, WayChoice>> solution;  // SA in removal order: node, arm, way
-  std::map<int, int> in_solution;                    // node -> robot, the same
   bool stopped = false;
   for (std::size_t t = 0; t < query.target_objects.size(); ++t) {
     const int target_node = graph.nodeOf(query.target_objects[t]);
@@ -469,7 +474,8 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
         // the unexplored node on the hopeful solution nearest the root is
         // explored next (best first, as AO* does), so that the solution
         // taken is the fewest over the ways the planner offers.
-        if (query.alternatives && cost < kUnsolvable && improving < kMaxImprovingExplorations) {
+        if (query.alternatives && cost < kUnsolvable && improving < kMaxImprovingExplorations &&
+            !termination.shouldStop()) {
           BacktrackingOptions hopeful_options = search_options;
           hopeful_options.unexplored_free = true;
           Backtracking hopeful(graph, allowed_robot, in_solution, hopeful_options);

@@ -68,28 +68,29 @@ TEST_CASE("the memo answers again, and what follows from fewer walls, without as
   CHECK(around.obstacles.contains(2));
   CHECK(planner.calls == 2);
 
-  // No way with both walls: none with more walls either.
+  // No way with both walls is asked again with more: a planner's bridges
+  // are sampled, and more walls sample differently.
   const ObjectSet both = setOf({1, 2});
   CHECK(memo.plan(question(&both), forever).status == MotionStatus::kBlockedByFixed);
   CHECK(planner.calls == 3);
   const ObjectSet more = setOf({1, 2, 5});
   const MotionResult walled = memo.plan(question(&more), forever);
   CHECK(walled.status == MotionStatus::kBlockedByFixed);
-  CHECK(walled.stats.from_memory);
-  CHECK(planner.calls == 3);
+  CHECK_FALSE(walled.stats.from_memory);
+  CHECK(planner.calls == 4);
 
   // Forbidding the second way: the first still holds.
   const ObjectSet second_way = setOf({2});
   CHECK(memo.plan(question(&second_way), forever).obstacles.contains(1));
-  CHECK(planner.calls == 3);
+  CHECK(planner.calls == 4);
 
   // Another set of excluded grasps is another question.
   MotionRequest other = question(nullptr);
   other.excluded_grasps = {0};
   CHECK_FALSE(memo.plan(other, forever).stats.from_memory);
-  CHECK(planner.calls == 4);
-  CHECK(memo.hits() == 4);
-  CHECK(memo.inferred() == 3);
+  CHECK(planner.calls == 5);
+  CHECK(memo.hits() == 3);
+  CHECK(memo.inferred() == 2);
 }
 
 }  // namespace

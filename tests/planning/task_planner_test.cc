@@ -483,23 +483,35 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
     }
     CHECK(asked_r1);
   }
-  SECTION("a touch the checker saw: the way around it is an OR branch beside the way that removes it") {
-    // R1's way to O1 through O3 touched O2 as well; asked to keep clear of
-    // O2 (as fixed), the planner finds a way through O3 alone.
+  SECTION("a touch the checker saw counts as an obstacle, even where a question forbids it") {
+    // R1's way to O1 through O3 touched O2 as well: O2 must go first. The
+    // planner's own checks never saw the touch, so a question with O2
+    // forbidden would claim a way around it on the same path: none is taken.
     ScriptedPlanner planner;
     planner.blocked(0, 1, {3});
     TaskQuery q = query({1});
     q.known_contacts[{0, 0}] = ObjectSet(16);
     q.known_contacts[{0, 0}].insert(1);
-    planner.blocked(0, 2, {5, 6, 7});  // O2 is dear to remove
-    for (int o : {3, 4, 5, 6, 7}) planner.free(0, o);
+    for (int o : {2, 3}) planner.free(0, o);
     const TaskPlan plan = planTasks(q, planner, 2, Termination());
     REQUIRE(plan.solved());
-    REQUIRE(node(plan, 1).ways[0].size() == 2);
+    REQUIRE(node(plan, 1).ways[0].size() == 1);
     CHECK(names(node(plan, 1).ways[0][0].obstacles) == std::vector<int>{2, 3});
-    CHECK(names(node(plan, 1).ways[0][1].obstacles) == std::vector<int>{3});
-    CHECK(node(plan, 1).chosen_way[0] == 1);
-    CHECK(plan.actions.size() == 2);
+    CHECK(plan.actions.size() == 3);
+  }
+  SECTION("an object met again below an arm that holds a target by then is not free") {
+    // R2 reaches target O1 through O3 and O4. O3 needs target O2 taken
+    // first, which only R1 can take; O4 only R1 can remove, and only after
+    // O3. Counting O3 free the second time would have R1 remove O4 while
+    // it holds O2.
+    ScriptedPlanner planner;
+    planner.blocked(1, 1, {3, 4});
+    planner.blocked(1, 3, {2});
+    planner.blocked(0, 4, {3});
+    planner.free(0, 2);
+    const TaskPlan plan = planTasks(query({1, 2}), planner, 2, Termination());
+    CHECK_FALSE(plan.targets[0].solved);
+    CHECK(plan.targets[1].solved);
   }
   SECTION("a target behind an object no arm can take: blocked_by_unremovable, naming it") {
     ScriptedPlanner planner;

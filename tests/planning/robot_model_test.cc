@@ -132,6 +132,18 @@ TEST_CASE("a bad robot description says what is wrong") {
     CHECK(fieldOfError(description, &message) == "urdf");
     CHECK_THAT(message, Catch::Contains("'%'"));
   }
+  SECTION("text that is not UTF-8 (found by fuzzing: TinyXML read past a sequence cut short at the end)") {
+    RobotDescription description = ur5Description();
+    description.urdf = description.urdf.substr(0, description.urdf.rfind("</robot>")) + "<l\xE9";
+    CHECK(fieldOfError(description, &message) == "urdf");
+    CHECK_THAT(message, Catch::Contains("UTF-8"));
+    description = ur5Description();
+    description.urdf = replacedOnce(description.urdf, "xyz=\"0 0 0.043\"", "xyz=\"0 0 0.043\" note=\"\xC0\xAF\"");
+    CHECK(fieldOfError(description, &message) == "urdf");  // an overlong '/'
+    description = ur5Description();
+    description.urdf = replacedOnce(description.urdf, "xyz=\"0 0 0.043\"", "xyz=\"0 0 0.043\" note=\"\xC3\xA9\xE2\x82\xAC\"");
+    CHECK_NOTHROW(loadRobotModel(description));  // well-formed UTF-8 is fine
+  }
   SECTION("a DTD or an entity") {
     RobotDescription description = ur5Description();
     description.urdf = "<!DOCTYPE robot [<!ENTITY x \"y\">]>" + description.urdf;

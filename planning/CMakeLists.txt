@@ -40,6 +40,7 @@ add_library(reachgraph_planning
   execution/trajectory.cc
   execution/time_parameterization.cc
   execution/arm_coordination.cc
+  execution/swept_bounds.cc
   execution/executable_plan_builder.cc
   verify/plan_checker.cc
   plan_solver.cc

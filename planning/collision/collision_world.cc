@@ -466,6 +466,27 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
   return contacts;
 }
 
+CollisionWorld::RobotBound CollisionWorld::robotBound(int robot, const Eigen::VectorXd& q,
+                                                      const std::optional<HeldObject>& held) const {
+  // A cache per robot: one shared would rebuild its bodies at every switch.
+  thread_local std::vector<Impl::PosedCache> caches;
+  if (caches.size() < static_cast<std::size_t>(robotCount())) caches.resize(static_cast<std::size_t>(robotCount()));
+  Impl::PosedCache& cache = caches[static_cast<std::size_t>(robot)];
+  impl_->poseBodies(robot, q, held, &cache);
+  RobotBound out;
+  for (const PosedBody& body : cache.bodies) {
+    out.min = out.min.cwiseMin(body.box_min);
+    out.max = out.max.cwiseMax(body.box_max);
+  }
+  if (cache.bodies.empty()) return out;
+  for (const Pose& X_WF : cache.X_WF) {
+    const Eigen::Vector3d o = X_WF.translation();
+    const Eigen::Vector3d farthest = (out.min - o).cwiseAbs().cwiseMax((out.max - o).cwiseAbs());
+    out.reach = std::max(out.reach, farthest.norm());
+  }
+  return out;
+}
+
 bool CollisionWorld::robotsCollide(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
                                    const std::optional<HeldObject>& held0,
                                    const std::optional<HeldObject>& held1) const {

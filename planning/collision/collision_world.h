@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -108,6 +109,17 @@ class CollisionWorld {
   /// the configurations measured.
   bool segmentClearOf(int robot, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, int object,
                       long* distances = nullptr) const;
+
+  /// Where a robot is at q, as a bound for sweeping it: the world box around
+  /// all its bodies (with what it holds), and the farthest any point of that
+  /// box is from any of its chain's frame origins (each joint's axis passes
+  /// through one).
+  struct RobotBound {
+    Eigen::Vector3d min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector3d max = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
+    double reach = 0.0;
+  };
+  RobotBound robotBound(int robot, const Eigen::VectorXd& q, const std::optional<HeldObject>& held) const;
 
   /// True when the two robots (with what they hold) touch each other.
   bool robotsCollide(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,

@@ -1,5 +1,7 @@
 #include "planning/execution/arm_coordination.h"
 
+#include "planning/execution/swept_bounds.h"
+
 #include <algorithm>
 #include <optional>
 #include <limits>
@@ -33,6 +35,11 @@ Eigen::VectorXd ArmMotion::at(double t, double delay) const {
   return a.q + (b.q - a.q) * ((local - a.t) / span);
 }
 
+std::optional<HeldObject> ArmMotion::heldDuring(double from, double to) const {
+  if (!held_ || to < held_from_ || from >= held_until_) return std::nullopt;
+  return held_;
+}
+
 std::optional<HeldObject> ArmMotion::heldAt(double t, double delay) const {
   const double local = t - delay;
   if (!held_ || local < held_from_ || local >= held_until_) return std::nullopt;
@@ -47,14 +54,16 @@ bool collideAt(const CollisionWorld& world, const ArmMotion& arm0, double delay0
   return world.robotsCollide(arm0.at(t, delay0), arm1.at(t, delay1), arm0.heldAt(t, delay0), arm1.heldAt(t, delay1));
 }
 
-// The first moment (of a sweep at `resolution_s`) the arms touch, or nullopt.
-std::optional<double> firstContact(const CollisionWorld& world, const ArmMotion& arm0, double delay0,
-                                   const ArmMotion& arm1, double delay1, double resolution_s, long* checks) {
+// The first moment (of a sweep at `resolution_s`) the arms touch, or
+// nullopt; `touch(t)` says whether they do at t.
+template <class Touch>
+std::optional<double> firstContact(const ArmMotion& arm0, double delay0, const ArmMotion& arm1, double delay1,
+                                   double resolution_s, Touch&& touch) {
   const double end = std::max(arm0.duration() + delay0, arm1.duration() + delay1);
   const int samples = std::max(1, static_cast<int>(std::ceil(end / resolution_s)));
   for (int k = 0; k <= samples; ++k) {
     const double t = end * k / samples;
-    if (collideAt(world, arm0, delay0, arm1, delay1, t, checks)) return t;
+    if (touch(t)) return t;
   }
   return std::nullopt;
 }
@@ -63,7 +72,8 @@ std::optional<double> firstContact(const CollisionWorld& world, const ArmMotion&
 
 bool armsStayApart(const CollisionWorld& world, const ArmMotion& arm0, double delay0, const ArmMotion& arm1,
                    double delay1, double resolution_s, long* checks) {
-  return !firstContact(world, arm0, delay0, arm1, delay1, resolution_s, checks);
+  return !firstContact(arm0, delay0, arm1, delay1, resolution_s,
+                       [&](double t) { return collideAt(world, arm0, delay0, arm1, delay1, t, checks); });
 }
 
 Coordination coordinateArms(const CollisionWorld& world, const ArmMotion& arm0, const ArmMotion& arm1,
@@ -85,6 +95,24 @@ Coordination coordinateArms(const CollisionWorld& world, const ArmMotion& arm0, 
     }
   }
   std::stable_sort(candidates.begin(), candidates.end());
+  // Each arm swept once, for every timing tried: where their boxes for the
+  // moment do not meet, the arms cannot touch, and the exact check is not
+  // asked. A sweep costs about one posing of the arm per key moment; the
+  // first timing alone asks eighteen per coarse step where the arms are
+  // apart.
+  std::optional<SweptBounds> swept0, swept1;
+  if (options.sweep_screen) {
+    swept0.emplace(world, 0, arm0, coarse);
+    swept1.emplace(world, 1, arm1, coarse);
+    out.bounds = swept0->bounds() + swept1->bounds();
+  }
+  auto touch = [&](double delay0, double delay1, double t) {
+    if (options.sweep_screen && swept0 && !swept0->at(t - delay0).intersects(swept1->at(t - delay1))) {
+      ++out.screened;
+      return false;
+    }
+    return collideAt(world, arm0, delay0, arm1, delay1, t, &out.checks);
+  };
   // Where the arms met, in each arm's own time: a timing close to one that
   // failed mostly fails there again, so those moments are tried first.
   std::vector<std::pair<double, double>> contacts;
@@ -93,13 +121,13 @@ Coordination coordinateArms(const CollisionWorld& world, const ArmMotion& arm0, 
     const double delay1 = delayed == 1 ? delay : 0.0;
     bool met = false;
     for (const auto& [own0, own1] : contacts) {
-      met = collideAt(world, arm0, delay0, arm1, delay1, own0 + delay0, &out.checks) ||
-            collideAt(world, arm0, delay0, arm1, delay1, own1 + delay1, &out.checks);
+      met = touch(delay0, delay1, own0 + delay0) || touch(delay0, delay1, own1 + delay1);
       if (met) break;
     }
     if (met) continue;
-    std::optional<double> contact = firstContact(world, arm0, delay0, arm1, delay1, coarse, &out.checks);
-    if (!contact) contact = firstContact(world, arm0, delay0, arm1, delay1, fine, &out.checks);
+    auto at = [&](double t) { return touch(delay0, delay1, t); };
+    std::optional<double> contact = firstContact(arm0, delay0, arm1, delay1, coarse, at);
+    if (!contact) contact = firstContact(arm0, delay0, arm1, delay1, fine, at);
     if (contact) {
       if (contacts.size() >= 16) contacts.erase(contacts.begin());
       contacts.emplace_back(*contact - delay0, *contact - delay1);

@@ -28,6 +28,9 @@ class ArmMotion {
   /// The configuration `t` seconds into the step when the arm starts `delay` late.
   Eigen::VectorXd at(double t, double delay = 0.0) const;
   std::optional<HeldObject> heldAt(double t, double delay = 0.0) const;
+  /// What it holds at any moment of [from, to] of its own time, if anything.
+  std::optional<HeldObject> heldDuring(double from, double to) const;
+  const std::vector<TrajectoryPoint>& points() const { return points_; }
 
  private:
   std::vector<TrajectoryPoint> points_;
@@ -40,6 +43,9 @@ struct CoordinationOptions {
   double delay_step_s = 0.096;          ///< delays tried: multiples of this (12 UR control cycles)
   double joint_resolution = 0.01;       ///< rad of joint motion between two checks, at most
   double max_joint_speed = 3.15;        ///< rad/s: with the resolution, the time between checks
+  /// Skip the exact check at moments the arms' swept boxes keep them apart
+  /// (SweptBounds): the same timings, found with fewer checks.
+  bool sweep_screen = true;
 };
 
 /// How a step's two arms are kept apart.
@@ -49,6 +55,8 @@ struct Coordination {
   double delay_s = 0.0;
   double duration_s = 0.0;  ///< the step's length with that timing
   long checks = 0;
+  long screened = 0;  ///< moments the arms' swept boxes kept apart, not checked
+  long bounds = 0;    ///< robot bounds computed to sweep them
 };
 
 /// The shortest timing of one step in which robots 0 and 1 (with hands and

@@ -2,8 +2,10 @@
 
 #include "planning/collision/collision_world.h"
 #include "planning/execution/arm_coordination.h"
+#include "planning/execution/swept_bounds.h"
 #include "planning/execution/time_parameterization.h"
 #include "planning/robot/builtin_cells.h"
+#include "tests/support/test_scenes.h"
 
 namespace reachgraph {
 namespace {
@@ -56,6 +58,52 @@ TEST_CASE("arms whose paths never meet start together; one parked in the way can
   const ArmMotion r1_in(sweepToMiddle(cell->robots[0], -0.9), std::nullopt, 0.0);
   const Coordination blocked = coordinateArms(world, r1_in, ArmMotion::still(parked));
   CHECK_FALSE(blocked.feasible);
+}
+
+}  // namespace
+}  // namespace reachgraph
+
+namespace reachgraph {
+namespace {
+
+TEST_CASE("an arm's swept boxes hold it, and what it holds, at every moment", "[coordination]") {
+  const auto cell = builtinCell("dual_ur5");
+  const CollisionWorld world(*cell, {testing::standingCylinder("T", 0.55, 0.0)});
+  HeldObject held;
+  held.object = 0;
+  held.X_TO.translation() = Eigen::Vector3d(0.0, 0.0, 0.15);
+  for (int robot : {0, 1}) {
+    const ArmMotion arm(sweepToMiddle(cell->robots[robot], robot == 0 ? -0.9 : 0.9), held, 0.4, 1.2);
+    const SweptBounds swept(world, robot, arm, 0.025);
+    REQUIRE(swept.windowCount() >= 2);
+    for (int k = 0; k <= 2000; ++k) {
+      const double t = -0.5 + (arm.duration() + 1.0) * k / 2000.0;
+      const CollisionWorld::RobotBound at = world.robotBound(robot, arm.at(t), arm.heldAt(t));
+      const Eigen::AlignedBox3d& box = swept.at(t);
+      INFO("robot " << robot << " at t = " << t);
+      CHECK(box.contains(Eigen::AlignedBox3d(at.min, at.max)));
+    }
+  }
+}
+
+TEST_CASE("screening by swept boxes finds the same timings with fewer checks", "[coordination]") {
+  const auto cell = builtinCell("dual_ur5");
+  const CollisionWorld world(*cell, {});
+  CoordinationOptions exact;
+  exact.sweep_screen = false;
+  for (double turn : {0.3, 0.6, 0.9, 1.2}) {
+    const ArmMotion r1(sweepToMiddle(cell->robots[0], -turn), std::nullopt, 0.0);
+    const ArmMotion r2(sweepToMiddle(cell->robots[1], turn), std::nullopt, 0.0);
+    const Coordination screened = coordinateArms(world, r1, r2);
+    const Coordination checked = coordinateArms(world, r1, r2, exact);
+    INFO("turn " << turn);
+    CHECK(screened.feasible == checked.feasible);
+    CHECK(screened.delayed == checked.delayed);
+    CHECK(screened.delay_s == checked.delay_s);
+    CHECK(screened.duration_s == checked.duration_s);
+    CHECK(screened.checks <= checked.checks);
+    CHECK(checked.screened == 0);
+  }
 }
 
 }  // namespace

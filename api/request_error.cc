@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "api/detail/utf8.h"
+#include "planning/detail/utf8.h"
 
 namespace reachgraph::api {
 
@@ -15,7 +15,7 @@ std::string validUtf8(std::string_view text) {
   out.reserve(text.size());
   std::size_t i = 0;
   while (i < text.size()) {
-    const std::size_t length = detail::utf8SequenceLength(text, i);
+    const std::size_t length = reachgraph::detail::utf8SequenceLength(text, i);
     if (length > 0) {
       out.append(text.substr(i, length));
       i += length;

@@ -6,24 +6,13 @@
 #include <utility>
 #include <vector>
 
-#include "api/detail/utf8.h"
+#include "planning/detail/utf8.h"
 
 namespace reachgraph::api {
 
 namespace {
 
 using Json = nlohmann::json;
-
-// The first byte that does not start a well-formed UTF-8 sequence (RFC 3629: no overlong forms,
-// no surrogates, nothing above U+10FFFF), or nullopt.
-std::optional<std::size_t> firstInvalidUtf8(std::string_view text) {
-  for (std::size_t i = 0; i < text.size();) {
-    const std::size_t length = detail::utf8SequenceLength(text, i);
-    if (length == 0) return i;
-    i += length;
-  }
-  return std::nullopt;
-}
 
 // SAX events carry no position: this iterator records how far the lexer has read, so the
 // handler can say where a duplicate member or an overflowing number is.
@@ -218,7 +207,7 @@ Json parseStrictJson(std::string_view text) {
     throw JsonSyntaxError(nul, "a NUL byte is not allowed");
   }
   // JSON outside strings is ASCII, so checking the whole text gives the exact offset.
-  if (const auto bad = firstInvalidUtf8(text)) {
+  if (const auto bad = reachgraph::detail::firstInvalidUtf8(text)) {
     throw JsonSyntaxError(*bad, "invalid UTF-8");
   }
   const char* read_up_to = text.data();

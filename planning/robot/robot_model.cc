@@ -11,6 +11,7 @@
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "planning/detail/utf8.h"
 #include "planning/geometry/mesh_loader.h"
 
 namespace reachgraph {
@@ -32,40 +33,6 @@ class CapturingOutputHandler : public console_bridge::OutputHandler {
  private:
   std::string messages_;
 };
-
-// The offset of the first byte that does not belong to a well-formed UTF-8
-// sequence (RFC 3629: no overlong forms, no surrogates, at most U+10FFFF),
-// or npos.
-std::size_t invalidUtf8At(const std::string& text) {
-  const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
-  const std::size_t size = text.size();
-  for (std::size_t i = 0; i < size;) {
-    const unsigned char lead = bytes[i];
-    std::size_t length = 0;
-    unsigned char low = 0x80, high = 0xBF;  // the second byte's range
-    if (lead < 0x80) length = 1;
-    else if (lead >= 0xC2 && lead <= 0xDF) length = 2;
-    else if (lead >= 0xE0 && lead <= 0xEF) {
-      length = 3;
-      if (lead == 0xE0) low = 0xA0;
-      if (lead == 0xED) high = 0x9F;
-    } else if (lead >= 0xF0 && lead <= 0xF4) {
-      length = 4;
-      if (lead == 0xF0) low = 0x90;
-      if (lead == 0xF4) high = 0x8F;
-    } else {
-      return i;
-    }
-    if (length > size - i) return i;
-    for (std::size_t k = 1; k < length; ++k) {
-      const unsigned char next = bytes[i + k];
-      const unsigned char from = k == 1 ? low : 0x80, to = k == 1 ? high : 0xBF;
-      if (next < from || next > to) return i + k;
-    }
-    i += length;
-  }
-  return std::string::npos;
-}
 
 // The links and joints as a tree, checked before urdfdom builds them: its
 // links own their children, so a joint that closes a cycle (a link its own
@@ -133,8 +100,8 @@ urdf::ModelInterfaceSharedPtr parseUrdfText(const std::string& urdf) {
   // TinyXML 2.6 (under urdfdom, and our tree check) steps over a whole
   // UTF-8 sequence by its lead byte: one cut short at the end reads past
   // the text (found by fuzzing, ASan: heap-buffer-overflow in ReadName).
-  if (const std::size_t at = invalidUtf8At(urdf); at != std::string::npos) {
-    throw RobotModelError("urdf", "URDF is not valid UTF-8 (byte " + std::to_string(at) + ")");
+  if (const auto at = detail::firstInvalidUtf8(urdf)) {
+    throw RobotModelError("urdf", "URDF is not valid UTF-8 (byte " + std::to_string(*at) + ")");
   }
   checkLinkTree(urdf);
   static std::mutex console_mutex;

@@ -1,9 +1,10 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string_view>
 
-namespace reachgraph::api::detail {
+namespace reachgraph::detail {
 
 /// The length of the well-formed UTF-8 sequence starting at text[i] (RFC
 /// 3629: no overlong forms, no surrogates, nothing above U+10FFFF), or 0
@@ -35,4 +36,14 @@ inline std::size_t utf8SequenceLength(std::string_view text, std::size_t i) {
   return length;
 }
 
-}  // namespace reachgraph::api::detail
+/// The first byte that does not start a well-formed UTF-8 sequence, or nullopt.
+inline std::optional<std::size_t> firstInvalidUtf8(std::string_view text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t length = utf8SequenceLength(text, i);
+    if (length == 0) return i;
+    i += length;
+  }
+  return std::nullopt;
+}
+
+}  // namespace reachgraph::detail

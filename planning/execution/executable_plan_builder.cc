@@ -11,7 +11,6 @@
 #include "planning/detail/seconds_since.h"
 #include "planning/motion/free_motion.h"
 #include "planning/motion/grasp_goals.h"
-#include "planning/motion/path_checks.h"
 #include "planning/stage_times.h"
 
 namespace reachgraph {
@@ -20,10 +19,6 @@ namespace {
 
 // How much higher than the lift a transport first climbs, straight up.
 constexpr double kTransportClimb = 0.15;  // m
-
-}  // namespace
-
-namespace {
 
 using Clock = std::chrono::steady_clock;
 
@@ -155,18 +150,9 @@ class Builder {
     std::optional<FreeMotion> carried = moveClear(lifted, disposal, out.held, seed, /*straight_only=*/true);
     std::optional<std::vector<Eigen::VectorXd>> climb;
     if (!carried) climb = planStraightUp(model, *ik_[robot], lifted, kTransportClimb);
-    if (climb) {
-      RobotCheckOptions check;
-      check.present = &around;
-      check.held = out.held;
-      const ObjectSet nothing(world_.objectCount());
-      const SegmentCheck clear =
-          checkPath(world_, robot, *climb, check, GraspObjectRule::kUntouchable, kDenseResolution, &nothing);
-      out_->stats.checks += clear.checks;
-      if (clear.valid && clear.obstacles.empty()) {
-        carried = moveClear(climb->back(), disposal, out.held, seed);
-        if (carried) carried->path.insert(carried->path.begin(), climb->begin(), climb->end() - 1);
-      }
+    if (climb && pathTouchesNothing(world_, robot, *climb, &around, out.held, &out_->stats.checks)) {
+      carried = moveClear(climb->back(), disposal, out.held, seed);
+      if (carried) carried->path.insert(carried->path.begin(), climb->begin(), climb->end() - 1);
     }
     if (!carried) carried = moveClear(lifted, std::move(disposal), out.held, seed);
     if (!carried) {

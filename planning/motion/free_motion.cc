@@ -6,6 +6,18 @@
 
 namespace reachgraph {
 
+bool pathTouchesNothing(const CollisionWorld& world, int robot, const std::vector<Eigen::VectorXd>& path,
+                        const ObjectSet* present, const std::optional<HeldObject>& held, long* checks) {
+  RobotCheckOptions options;
+  options.present = present;
+  options.held = held;
+  const ObjectSet nothing(world.objectCount());
+  const SegmentCheck check =
+      checkPath(world, robot, path, options, GraspObjectRule::kUntouchable, kDenseResolution, &nothing);
+  *checks += check.checks;
+  return check.valid && check.obstacles.empty();
+}
+
 std::optional<FreeMotion> planFreeMotion(const CollisionWorld& world, const RobotModel& model,
                                          const FreeMotionRequest& request, const Termination& termination,
                                          long* checks) {
@@ -19,10 +31,7 @@ std::optional<FreeMotion> planFreeMotion(const CollisionWorld& world, const Robo
     return contacts.valid() && contacts.removable.empty();
   };
   auto clearPath = [&](const std::vector<Eigen::VectorXd>& path) {
-    const SegmentCheck check =
-        checkPath(world, request.robot, path, options, GraspObjectRule::kUntouchable, kDenseResolution, &nothing);
-    *checks += check.checks;
-    return check.valid && check.obstacles.empty();
+    return pathTouchesNothing(world, request.robot, path, request.present, request.held, checks);
   };
   if (!clear(request.start)) return std::nullopt;
 

@@ -29,6 +29,12 @@ struct FreeMotion {
   int goal = -1;                      ///< index into the request's goals
 };
 
+/// Whether `path` (joint waypoints) touches nothing fixed or present, not
+/// the arm itself, and (with `held`) nothing with the held object either,
+/// checked at kDenseResolution: what planFreeMotion holds its paths to.
+bool pathTouchesNothing(const CollisionWorld& world, int robot, const std::vector<Eigen::VectorXd>& path,
+                        const ObjectSet* present, const std::optional<HeldObject>& held, long* checks);
+
 /// A path from the start to one of the goals that touches no fixed or
 /// present object, not the arm itself, and (with `held`) nothing with the
 /// held object either: a straight line when one is clear, else OMPL

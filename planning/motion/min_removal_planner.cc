@@ -104,6 +104,72 @@ void bridgeToGoals(SearchGraph& graph, int start, const std::vector<int>& anchor
   result->stats.validity_checks += bridge.checks();
 }
 
+// One growth round's samples, sorted by their first joint and packed side
+// by side, for their nearest neighbours: a scan outward from a vertex's own
+// value stops where that joint alone is farther than the k-th nearest so
+// far (the samples come in clusters around the goals, so it stops soon;
+// GNAT over them cost as much as the plain scan, through its distance
+// calls).
+class GrownSamples {
+ public:
+  GrownSamples(const SearchGraph& graph, std::vector<int> samples) : graph_(graph), by_first_(std::move(samples)) {
+    std::sort(by_first_.begin(), by_first_.end(), [&](int a, int b) {
+      return std::make_pair(graph.vertex(a)[0], a) < std::make_pair(graph.vertex(b)[0], b);
+    });
+    dof_ = by_first_.empty() ? 0 : static_cast<std::size_t>(graph.vertex(by_first_.front()).size());
+    packed_.resize(by_first_.size() * dof_);
+    for (std::size_t i = 0; i < by_first_.size(); ++i)
+      std::copy(graph.vertex(by_first_[i]).data(), graph.vertex(by_first_[i]).data() + dof_, packed_.begin() + i * dof_);
+  }
+
+  /// The `k` samples nearest vertex `v` within 1 rad, nearest first (ties
+  /// by vertex), `v` itself left out.
+  std::vector<int> nearest(int v, std::size_t k) const {
+    std::vector<std::pair<double, int>> near;  // a max-heap of the k nearest so far: (squared distance, vertex)
+    if (k == 0 || by_first_.empty()) return {};
+    const double* q = graph_.vertex(v).data();
+    auto limit = [&] { return near.size() < k ? 1.0 : near.front().first; };  // squared
+    auto consider = [&](std::size_t i) {
+      const double* p = packed_.data() + i * dof_;
+      double squared = 0.0;
+      for (std::size_t j = 0; j < dof_; ++j) squared += (p[j] - q[j]) * (p[j] - q[j]);
+      const std::pair<double, int> candidate{squared, by_first_[i]};
+      if (squared >= 1.0 || candidate.second == v) return;
+      if (near.size() < k) {
+        near.push_back(candidate);
+        std::push_heap(near.begin(), near.end());
+      } else if (candidate < near.front()) {
+        std::pop_heap(near.begin(), near.end());
+        near.back() = candidate;
+        std::push_heap(near.begin(), near.end());
+      }
+    };
+    std::size_t up = static_cast<std::size_t>(
+        std::lower_bound(by_first_.begin(), by_first_.end(), q[0],
+                         [&](int a, double value) { return graph_.vertex(a)[0] < value; }) -
+        by_first_.begin());
+    std::size_t down = up;
+    while (true) {
+      const double up_gap = up < by_first_.size() ? packed_[up * dof_] - q[0] : 2.0;
+      const double down_gap = down > 0 ? q[0] - packed_[(down - 1) * dof_] : 2.0;
+      const double gap = std::min(up_gap, down_gap);
+      if (gap >= 1.0 || gap * gap > limit()) break;
+      if (up_gap <= down_gap) consider(up++);
+      else consider(--down);
+    }
+    std::sort_heap(near.begin(), near.end());
+    std::vector<int> out;
+    for (const auto& [squared, sample] : near) out.push_back(sample);
+    return out;
+  }
+
+ private:
+  const SearchGraph& graph_;
+  std::vector<int> by_first_;
+  std::size_t dof_ = 0;
+  std::vector<double> packed_;
+};
+
 }  // namespace
 
 MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termination& termination) {
@@ -382,57 +448,11 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       made.links.emplace_back(a, b);
     };
     // Each vertex to its nearest grown samples within 1 rad, each pair
-    // linked once. The samples sorted by their first joint, packed side by
-    // side: a scan outward from a vertex's own value stops where that joint
-    // alone is farther than the k-th nearest so far (the samples come in
-    // clusters around the goals, so it stops soon; GNAT over them cost as
-    // much as the plain scan, through its distance calls).
-    const std::size_t dof = static_cast<std::size_t>(request.start.size());
-    std::vector<int> by_first(added);
-    std::sort(by_first.begin(), by_first.end(),
-              [&](int a, int b) { return std::make_pair(graph.vertex(a)[0], a) < std::make_pair(graph.vertex(b)[0], b); });
-    std::vector<double> packed(by_first.size() * dof);
-    for (std::size_t i = 0; i < by_first.size(); ++i)
-      std::copy(graph.vertex(by_first[i]).data(), graph.vertex(by_first[i]).data() + dof, packed.begin() + i * dof);
+    // linked once.
+    const GrownSamples grown(graph, added);
     std::unordered_set<std::uint64_t> linked;
-    std::vector<std::pair<double, int>> near;  // a max-heap of the k nearest so far: (squared distance, vertex)
-    const std::size_t k = static_cast<std::size_t>(std::max(0, options_.grow_neighbours));
     auto linkNearest = [&](int v) {
-      near.clear();
-      if (k == 0 || by_first.empty()) return;
-      const double* q = graph.vertex(v).data();
-      auto limit = [&] { return near.size() < k ? 1.0 : near.front().first; };  // squared
-      auto consider = [&](std::size_t i) {
-        const double* p = packed.data() + i * dof;
-        double squared = 0.0;
-        for (std::size_t j = 0; j < dof; ++j) squared += (p[j] - q[j]) * (p[j] - q[j]);
-        const std::pair<double, int> candidate{squared, by_first[i]};
-        if (squared >= 1.0 || candidate.second == v) return;
-        if (near.size() < k) {
-          near.push_back(candidate);
-          std::push_heap(near.begin(), near.end());
-        } else if (candidate < near.front()) {
-          std::pop_heap(near.begin(), near.end());
-          near.back() = candidate;
-          std::push_heap(near.begin(), near.end());
-        }
-      };
-      std::size_t up = static_cast<std::size_t>(
-          std::lower_bound(by_first.begin(), by_first.end(), q[0],
-                           [&](int a, double value) { return graph.vertex(a)[0] < value; }) -
-          by_first.begin());
-      std::size_t down = up;
-      while (true) {
-        const double up_gap = up < by_first.size() ? packed[up * dof] - q[0] : 2.0;
-        const double down_gap = down > 0 ? q[0] - packed[(down - 1) * dof] : 2.0;
-        const double gap = std::min(up_gap, down_gap);
-        if (gap >= 1.0 || gap * gap > limit()) break;
-        if (up_gap <= down_gap) consider(up++);
-        else consider(--down);
-      }
-      std::sort_heap(near.begin(), near.end());
-      for (std::size_t i = 0; i < near.size(); ++i) {
-        const int a = near[i].second;
+      for (const int a : grown.nearest(v, static_cast<std::size_t>(std::max(0, options_.grow_neighbours)))) {
         const std::uint64_t pair =
             (static_cast<std::uint64_t>(std::min(v, a)) << 32) | static_cast<std::uint32_t>(std::max(v, a));
         if (linked.insert(pair).second) link(v, a);

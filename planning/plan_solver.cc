@@ -102,9 +102,9 @@ std::optional<SegmentKind> segmentAt(const ArmAction& action, double t) {
 
 // Feeds what the checker found back into the task query. A touch on the
 // way to the object or with it in hand before the transport becomes an
-// obstacle of that action's motion (which the plan removes first, or goes
-// around: the task graph asks for both); one in the transport or retreat,
-// which the executable stage planned, gives up that grasp for that arm.
+// obstacle of that action's motion, which the plan removes first; one in
+// the transport or retreat, which the executable stage planned, gives up
+// that grasp for that arm.
 // Returns false when there is nothing new to learn.
 bool learnFromCheck(const PlanRequest& request, const PlanResult& result, TaskQuery* query) {
   bool learned = false;

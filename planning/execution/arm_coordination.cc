@@ -1,13 +1,13 @@
 #include "planning/execution/arm_coordination.h"
 
-#include "planning/execution/swept_bounds.h"
-
 #include <algorithm>
 #include <optional>
 #include <limits>
 #include <cmath>
 #include <stdexcept>
 #include <tuple>
+
+#include "planning/execution/swept_bounds.h"
 
 namespace reachgraph {
 
@@ -107,7 +107,7 @@ Coordination coordinateArms(const CollisionWorld& world, const ArmMotion& arm0, 
     out.bounds = swept0->bounds() + swept1->bounds();
   }
   auto touch = [&](double delay0, double delay1, double t) {
-    if (options.sweep_screen && swept0 && !swept0->at(t - delay0).intersects(swept1->at(t - delay1))) {
+    if (swept0 && !swept0->at(t - delay0).intersects(swept1->at(t - delay1))) {
       ++out.screened;
       return false;
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <deque>
 #include <cstdint>
 #include <stdexcept>
 
@@ -210,13 +211,32 @@ struct CollisionWorld::Impl {
     std::vector<PosedBody> bodies;
     std::vector<Pose> X_WF;  // the chain's frames in the world, for placeBody
     Pose X_WH = Pose::Identity();  // the held object, where it is
+    int held_object = -1;          // whose body follows the arm's, if any
+    // What the frames were posed for, and whether every body has been
+    // placed there since: an arm standing still while the other moves (the
+    // checker, the coordination) is then posed once, not at every check.
+    Eigen::VectorXd q;
+    Pose X_TH = Pose::Identity();  // the held object in the tip frame
+    bool all_placed = false;
+
+    bool posedFor(const Eigen::VectorXd& q_now, const std::optional<HeldObject>& held) const {
+      if (q.size() != q_now.size() || q != q_now) return false;
+      if (!held) return held_object < 0;
+      return held_object == held->object && X_TH.matrix() == held->X_TO.matrix();
+    }
   };
 
   // Every body where q puts it.
   void poseBodies(int robot, const Eigen::VectorXd& q, const std::optional<HeldObject>& held,
                   PosedCache* cache) const {
+    if (alreadyPosed(robot, q, held, *cache)) return;
     poseFrames(robot, q, held, cache);
     for (std::size_t i = 0; i < cache->bodies.size(); ++i) placeBody(robot, i, cache);
+    cache->all_placed = true;
+  }
+  bool alreadyPosed(int robot, const Eigen::VectorXd& q, const std::optional<HeldObject>& held,
+                    const PosedCache& cache) const {
+    return cache.all_placed && cache.generation == generation && cache.robot == robot && cache.posedFor(q, held);
   }
   // The frames now, each body when placeBody is asked: a check that meets
   // something fixed early (most goal candidates do, the arm in the table)
@@ -244,8 +264,15 @@ struct CollisionWorld::Impl {
       }
       cache->generation = generation;
       cache->robot = robot;
+      cache->held_object = -1;
     }
-    while (posed.size() > geometry.bodies.size()) posed.pop_back();  // last call's held object
+    const int held_object = held ? held->object : -1;
+    if (cache->held_object != held_object) {
+      while (posed.size() > geometry.bodies.size()) posed.pop_back();  // last call's held object
+      cache->held_object = -1;
+    }
+    cache->all_placed = false;
+    cache->q = q;
     std::vector<Pose>& X_WF = cache->X_WF;
     X_WF.resize(X_BF.size());
     for (std::size_t f = 0; f < X_BF.size(); ++f) X_WF[f] = geometry.X_WB * X_BF[f];
@@ -254,9 +281,25 @@ struct CollisionWorld::Impl {
       const Pose X_WT = X_WF.back() * geometry.chain.tipOffset();
       // Copied from a template: constructing one would recompute the shared
       // geometry's local box while other threads read it.
-      posed.push_back(PosedBody{*held_templates[held->object], false, true, geometry.chain.dof()});
+      if (cache->held_object != held->object) {
+        posed.push_back(PosedBody{*held_templates[held->object], false, true, geometry.chain.dof()});
+        cache->held_object = held->object;
+      }
       cache->X_WH = X_WT * held->X_TO;
+      cache->X_TH = held->X_TO;
     }
+  }
+
+  // The calling thread's posed bodies of `robot`, one set per robot: with
+  // one set for all, a check that alternates arms (the plan checker's, the
+  // coordination's) built every body again at each switch, and that was a
+  // quarter of the checker's time. A deque, so that taking robot 1's set
+  // leaves a reference to robot 0's valid.
+  PosedCache& threadCache(int robot) const {
+    if (robot < 0 || robot >= static_cast<int>(robots.size())) throw std::out_of_range("robot index out of range");
+    thread_local std::deque<PosedCache> caches;
+    if (caches.size() <= static_cast<std::size_t>(robot)) caches.resize(static_cast<std::size_t>(robot) + 1);
+    return caches[static_cast<std::size_t>(robot)];
   }
 
   const std::uint64_t generation = nextGeneration();
@@ -391,11 +434,12 @@ bool touchesForbidden(const std::vector<const CollisionObjectd*>& removable_by_i
 
 RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
                                          const RobotCheckOptions& options) const {
-  thread_local Impl::PosedCache cache;
+  Impl::PosedCache& cache = impl_->threadCache(robot);
   // Where the check stops at the first fixed contact, each body is placed
   // only when its turn comes.
-  const bool stops_early = options.check_fixed && !options.collect_fixed;
-  if (stops_early) impl_->poseFrames(robot, q, options.held, &cache);
+  const bool places_lazily =
+      options.check_fixed && !options.collect_fixed && !impl_->alreadyPosed(robot, q, options.held, cache);
+  if (places_lazily) impl_->poseFrames(robot, q, options.held, &cache);
   else impl_->poseBodies(robot, q, options.held, &cache);
   std::vector<PosedBody>& posed = cache.bodies;
   RobotContacts contacts;
@@ -407,7 +451,7 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
   fixed_query.collect = options.collect_fixed;
   fixed_query.hits = &contacts.fixed_hits;
   for (std::size_t i = 0; i < posed.size() && options.check_fixed; ++i) {
-    if (stops_early) impl_->placeBody(robot, i, &cache);
+    if (places_lazily) impl_->placeBody(robot, i, &cache);
     PosedBody& body = posed[i];
     impl_->fixed_manager.collide(&body.object, &fixed_query, fixedCallback);
     if (fixed_query.hit && !options.collect_fixed) break;
@@ -417,6 +461,7 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
     }
   }
   contacts.fixed = fixed_query.hit;
+  if (places_lazily && !contacts.fixed) cache.all_placed = true;  // the loop went through every body
   if (contacts.fixed && !options.collect_fixed) return contacts;
   if (options.forbidden && touchesForbidden(impl_->removable_by_index, posed, options)) {
     contacts.fixed = true;
@@ -468,10 +513,7 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
 
 CollisionWorld::RobotBound CollisionWorld::robotBound(int robot, const Eigen::VectorXd& q,
                                                       const std::optional<HeldObject>& held) const {
-  // A cache per robot: one shared would rebuild its bodies at every switch.
-  thread_local std::vector<Impl::PosedCache> caches;
-  if (caches.size() < static_cast<std::size_t>(robotCount())) caches.resize(static_cast<std::size_t>(robotCount()));
-  Impl::PosedCache& cache = caches[static_cast<std::size_t>(robot)];
+  Impl::PosedCache& cache = impl_->threadCache(robot);
   impl_->poseBodies(robot, q, held, &cache);
   RobotBound out;
   for (const PosedBody& body : cache.bodies) {
@@ -491,8 +533,8 @@ bool CollisionWorld::robotsCollide(const Eigen::VectorXd& q0, const Eigen::Vecto
                                    const std::optional<HeldObject>& held0,
                                    const std::optional<HeldObject>& held1) const {
   if (robotCount() < 2) return false;
-  thread_local Impl::PosedCache first_cache;
-  thread_local Impl::PosedCache second_cache;
+  Impl::PosedCache& first_cache = impl_->threadCache(0);
+  Impl::PosedCache& second_cache = impl_->threadCache(1);
   impl_->poseBodies(0, q0, held0, &first_cache);
   impl_->poseBodies(1, q1, held1, &second_cache);
   std::vector<PosedBody>& first = first_cache.bodies;
@@ -521,7 +563,7 @@ bool CollisionWorld::segmentClearOf(int robot, const Eigen::VectorXd& qa, const 
   const CollisionObjectd* target = impl_->removable_by_index[object];
   const RobotGeometry& geometry = impl_->robots.at(robot);
   const std::size_t bodies = geometry.bodies.size();
-  thread_local Impl::PosedCache cache;
+  Impl::PosedCache& cache = impl_->threadCache(robot);
   // Per body, a lower bound on its distance to the target at q; false when
   // a body touches it.
   auto measure = [&](const Eigen::VectorXd& q, std::vector<double>* out) {

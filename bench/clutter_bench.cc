@@ -30,7 +30,7 @@
 #include "bench/clutter_tables.h"
 #include "planning/collision/collision_world.h"
 #include "planning/detail/seconds_since.h"
-#include "planning/kinematics/inverse_kinematics.h"
+#include "planning/kinematics/arm_kinematics.h"
 #include "planning/motion/free_motion.h"
 #include "planning/motion/grasp_goals.h"
 #include "planning/motion/path_checks.h"
@@ -49,9 +49,9 @@ constexpr int kGoalsTried = 6;  // the baseline tries the goals nearest home
 // Can `robot` take `object` away from home touching nothing on `table` but
 // it: a grasp goal whose approach and lift touch nothing else, and a free
 // motion from home to its pre-grasp.
-bool takesClear(const CollisionWorld& world, const RobotModel& model, int robot, const InverseKinematics& ik,
+bool takesClear(const CollisionWorld& world, const RobotModel& model, int robot, const ArmKinematics& kinematics,
                 int object, const std::vector<Grasp>& grasps, const ObjectSet& table) {
-  GraspGoalSet goals = computeGraspGoals(world, robot, model, ik, world.object(object), object, grasps, &table);
+  GraspGoalSet goals = computeGraspGoals(world, robot, model, kinematics, world.object(object), object, grasps, &table);
   std::stable_sort(goals.goals.begin(), goals.goals.end(), [&](const GraspGoal& a, const GraspGoal& b) {
     return (a.q_pre - model.home).norm() < (b.q_pre - model.home).norm();
   });
@@ -95,8 +95,8 @@ Outcome peel(const PlanRequest& request) {
   CollisionWorldOptions world_options;
   world_options.park_other_robots = true;
   const CollisionWorld world(cell, request.objects, world_options);
-  std::vector<std::unique_ptr<InverseKinematics>> ik;
-  for (const RobotModel& model : cell.robots) ik.push_back(makeInverseKinematics(model.chain));
+  std::vector<ArmKinematics> kinematics;
+  for (const RobotModel& model : cell.robots) kinematics.emplace_back(model.chain);
   std::vector<std::vector<Grasp>> grasps;
   AutoGraspOptions grasp_options;
   grasp_options.count = request.options.grasps_per_object;
@@ -108,7 +108,7 @@ Outcome peel(const PlanRequest& request) {
   for (const Target& target : request.targets) targets.push_back(request.objectIndex(target.object));
   auto takenByAnArm = [&](int object) {
     for (std::size_t r = 0; r < cell.robots.size(); ++r)
-      if (takesClear(world, cell.robots[r], static_cast<int>(r), *ik[r], object, grasps[object], table)) return true;
+      if (takesClear(world, cell.robots[r], static_cast<int>(r), kinematics[r], object, grasps[object], table)) return true;
     return false;
   };
   auto distanceToTargets = [&](int object) {

@@ -16,7 +16,7 @@
 #include "api/request_reader.h"
 #include "bench/bench_scenes.h"
 #include "planning/collision/collision_world.h"
-#include "planning/kinematics/inverse_kinematics.h"
+#include "planning/kinematics/arm_kinematics.h"
 #include "planning/motion/grasp_goals.h"
 #include "planning/scene/grasps.h"
 
@@ -45,14 +45,14 @@ inline std::optional<PlanRequest> randomTable(const nlohmann::json& base, int co
   std::vector<int> order;
   for (std::size_t i = first; i < request.objects.size(); ++i) order.push_back(static_cast<int>(i));
   std::shuffle(order.begin(), order.end(), rng);
-  std::vector<std::unique_ptr<InverseKinematics>> ik;
-  for (const RobotModel& model : request.cell->robots) ik.push_back(makeInverseKinematics(model.chain));
+  std::vector<ArmKinematics> kinematics;
+  for (const RobotModel& model : request.cell->robots) kinematics.emplace_back(model.chain);
   request.targets.clear();
   for (int object : order) {
     bool both = true;
     for (std::size_t r = 0; r < request.cell->robots.size() && both; ++r) {
       const RobotModel& model = request.cell->robots[r];
-      both = !computeGraspGoals(world, static_cast<int>(r), model, *ik[r], request.objects[object], object,
+      both = !computeGraspGoals(world, static_cast<int>(r), model, kinematics[r], request.objects[object], object,
                                 graspsOf(request.objects[object]), &nothing)
                   .goals.empty();
     }

@@ -15,6 +15,8 @@ add_library(reachgraph_planning
   kinematics/inverse_kinematics.cc
   kinematics/ur_inverse_kinematics.cc
   kinematics/numeric_inverse_kinematics.cc
+  kinematics/kinematics_memory.cc
+  kinematics/arm_kinematics.cc
   robot/robot_model.cc
   robot/robot_digest.cc
   robot/builtin_cells.cc

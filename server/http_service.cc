@@ -28,6 +28,7 @@
 #include "api/request_reader.h"
 #include "api/result_writer.h"
 #include "api/urscript_writer.h"
+#include "planning/kinematics/kinematics_memory.h"
 #include "planning/motion/object_contacts.h"
 #include "planning/robot/builtin_cells.h"
 #include "server/job_store.h"
@@ -573,6 +574,13 @@ void HttpService::Impl::routes() {
           contacts.segments);
     outcomes("reachgraph_contact_cache_sweeps_total", "Sweeps answered from kept contacts (hit) or made (miss).",
              {{"hit", contacts.from_cache}, {"miss", contacts.swept}});
+    const KinematicsMemory::Stats kinematics = KinematicsMemory::shared().stats();
+    gauge("reachgraph_kinematics_cache_answers", "IK solutions and straight tip lines kept, by arm and question.",
+          kinematics.answers);
+    gauge("reachgraph_kinematics_cache_bytes", "Bytes of kept kinematics answers.", kinematics.bytes);
+    gauge("reachgraph_kinematics_cache_max_bytes", "The most bytes of kinematics answers kept.", kinematics.max_bytes);
+    outcomes("reachgraph_kinematics_cache_questions_total", "Kinematics questions answered from the cache (hit) or solved (miss).",
+             {{"hit", kinematics.hits}, {"miss", kinematics.misses}});
     const MeshCacheStats meshes = meshCacheStats();
     gauge("reachgraph_mesh_cache_entries", "Meshes whose import outcome is kept, by SHA-256 of their bytes.",
           meshes.entries);

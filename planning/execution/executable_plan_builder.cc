@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "planning/kinematics/inverse_kinematics.h"
+#include "planning/kinematics/arm_kinematics.h"
 #include "planning/detail/seconds_since.h"
 #include "planning/motion/free_motion.h"
 #include "planning/motion/grasp_goals.h"
@@ -68,7 +68,7 @@ class Builder {
     for (std::size_t r = 0; r < cell_.robots.size(); ++r) {
       const RobotModel& model = cell_.robots[r];
       arms_.push_back({model.home, std::nullopt});
-      ik_.push_back(makeInverseKinematics(model.chain));
+      kinematics_.emplace_back(model.chain);
       limits_.push_back(jointLimitsOf(model));
       options_.coordination.max_joint_speed =
           std::max(options_.coordination.max_joint_speed, limits_.back().velocity.maxCoeff());
@@ -138,7 +138,7 @@ class Builder {
 
     // Carry it to the disposal pose, then go home.
     const Eigen::VectorXd& lifted = motion.lift.back();
-    std::vector<Eigen::VectorXd> disposal = ik_[robot]->solve(model.X_WB.inverse() * request_.disposalPose(robot));
+    std::vector<Eigen::VectorXd> disposal = kinematics_[robot].solve(model.X_WB.inverse() * request_.disposalPose(robot));
     std::stable_sort(disposal.begin(), disposal.end(), [&](const auto& a, const auto& b) {
       return (a - lifted).cwiseAbs().maxCoeff() < (b - lifted).cwiseAbs().maxCoeff();
     });
@@ -149,7 +149,7 @@ class Builder {
     // is clear, and go from there.
     std::optional<FreeMotion> carried = moveClear(lifted, disposal, out.held, seed, /*straight_only=*/true);
     std::optional<std::vector<Eigen::VectorXd>> climb;
-    if (!carried) climb = planStraightUp(model, *ik_[robot], lifted, kTransportClimb);
+    if (!carried) climb = planStraightUp(model, kinematics_[robot], lifted, kTransportClimb);
     if (climb && pathTouchesNothing(world_, robot, *climb, &around, out.held, &out_->stats.checks)) {
       carried = moveClear(climb->back(), disposal, out.held, seed);
       if (carried) carried->path.insert(carried->path.begin(), climb->begin(), climb->end() - 1);
@@ -388,7 +388,7 @@ class Builder {
   std::set<int> conflicting_targets_;
   ObjectSet present_;
   std::vector<ArmState> arms_;
-  std::vector<std::unique_ptr<InverseKinematics>> ik_;
+  std::vector<ArmKinematics> kinematics_;
   std::vector<JointLimits> limits_;
 };
 

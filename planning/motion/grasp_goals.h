@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 
 #include "planning/collision/collision_world.h"
-#include "planning/kinematics/inverse_kinematics.h"
+#include "planning/kinematics/arm_kinematics.h"
 #include "planning/robot/robot_model.h"
 #include "planning/scene/scene_object.h"
 
@@ -51,23 +51,23 @@ struct GraspGoalOptions {
 /// the hand touches the object, and the pre-grasp touches it not at all.
 /// The approach is checked against removable objects later, by the planner.
 GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const RobotModel& model,
-                               const InverseKinematics& ik, const SceneObject& object, int object_index,
+                               const ArmKinematics& kinematics, const SceneObject& object, int object_index,
                                const std::vector<Grasp>& grasps, const ObjectSet* present,
                                const GraspGoalOptions& goal_options = {});
 
 /// Makes goal->approach: the tip on the straight line from the pre-grasp to
 /// the grasp of `grasp` on `object`, on the grasp's IK branch. False when
 /// there is no such line.
-bool planApproach(const RobotModel& model, const InverseKinematics& ik, const SceneObject& object,
+bool planApproach(const RobotModel& model, const ArmKinematics& kinematics, const SceneObject& object,
                   const Grasp& grasp, GraspGoal* goal);
 
 /// Makes goal->lift: the tip kLiftHeight straight up in the world from the
 /// grasp, on the grasp's IK branch. False when there is no such line.
-bool planLift(const RobotModel& model, const InverseKinematics& ik, GraspGoal* goal);
+bool planLift(const RobotModel& model, const ArmKinematics& kinematics, GraspGoal* goal);
 
 /// The tip `height` m further straight up in the world from `q`, on q's IK
 /// branch: joint waypoints, q first. nullopt when there is no such line.
-std::optional<std::vector<Eigen::VectorXd>> planStraightUp(const RobotModel& model, const InverseKinematics& ik,
+std::optional<std::vector<Eigen::VectorXd>> planStraightUp(const RobotModel& model, const ArmKinematics& kinematics,
                                                            const Eigen::VectorXd& q, double height);
 
 /// The object held in the hand as the arm grasps it at `q_grasp`.

@@ -33,7 +33,7 @@ using detail::secondsSince;
 
 MinRemovalPlanner::MinRemovalPlanner(const Cell& cell, const CollisionWorld& world, MinRemovalOptions options)
     : cell_(cell), world_(world), options_(options), roadmaps_(cell.robots.size()), memos_(cell.robots.size()) {
-  for (const RobotModel& robot : cell.robots) ik_.push_back(makeInverseKinematics(robot.chain));
+  for (const RobotModel& robot : cell.robots) kinematics_.emplace_back(robot.chain);
 }
 
 MinRemovalPlanner::~MinRemovalPlanner() = default;
@@ -209,7 +209,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     GraspGoalOptions lazy_and_listed;
     lazy_and_listed.lines = false;
     lazy_and_listed.list_removable = true;
-    cached.set = computeGraspGoals(world_, request.robot, model, *ik_[request.robot], world_.object(request.object),
+    cached.set = computeGraspGoals(world_, request.robot, model, kinematics_[request.robot], world_.object(request.object),
                                    request.object, request.grasps, nullptr, lazy_and_listed);
     cached.no_approach.assign(cached.set.goals.size(), 0);
     cached.lifts.assign(cached.set.goals.size(), std::nullopt);
@@ -265,7 +265,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       if (!lifts[g]) {
         const StageScope stage(Stage::kApproachLift);
         GraspGoal& goal = cached.set.goals[g];
-        if (goal.lift.empty() && !planLift(model, *ik_[request.robot], &goal)) {
+        if (goal.lift.empty() && !planLift(model, kinematics_[request.robot], &goal)) {
           lifts[g].emplace(std::nullopt);  // no straight lift from this grasp
         } else {
           long checks = 0;
@@ -282,7 +282,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       if (!goal.approach.empty()) return true;
       if (cached.no_approach[g]) return false;
       const StageScope stage(Stage::kApproachLift);
-      const bool made = planApproach(model, *ik_[request.robot], world_.object(request.object),
+      const bool made = planApproach(model, kinematics_[request.robot], world_.object(request.object),
                                      cached.grasps[goal.grasp], &goal);
       cached.no_approach[g] = made ? 0 : 1;
       return made;

@@ -7,7 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "planning/kinematics/inverse_kinematics.h"
+#include "planning/kinematics/arm_kinematics.h"
 #include "planning/motion/grasp_goals.h"
 #include "planning/motion/motion_planner.h"
 #include "planning/motion/roadmap.h"
@@ -63,7 +63,7 @@ class MinRemovalPlanner : public MotionPlanner {
   const Cell& cell_;
   const CollisionWorld& world_;
   MinRemovalOptions options_;
-  std::vector<std::unique_ptr<InverseKinematics>> ik_;
+  std::vector<ArmKinematics> kinematics_;
   std::vector<std::shared_ptr<const Roadmap>> roadmaps_;
   // Goals depend on the arm, the object and its grasps, never on which
   // removable objects are left: Algorithm 1 asks again after each removal.

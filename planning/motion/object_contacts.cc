@@ -1,8 +1,8 @@
 #include "planning/motion/object_contacts.h"
 
 #include <algorithm>
-#include <cstring>
 
+#include "planning/detail/double_hash.h"
 #include "planning/detail/overloaded.h"
 
 namespace reachgraph {
@@ -58,15 +58,9 @@ void countObjectContacts(std::uint64_t from_cache, std::uint64_t swept) {
 }  // namespace detail
 
 std::size_t ObjectContactCache::SegmentHash::operator()(const SegmentKey& key) const {
-  std::uint64_t h = 0x9e3779b97f4a7c15ull;
-  for (int i = 0; i < key.size; ++i) {
-    const double value = key.ends[static_cast<std::size_t>(i)];
-    std::uint64_t bits;
-    std::memcpy(&bits, &value, sizeof bits);
-    h = (h ^ bits) * 0xbf58476d1ce4e5b9ull;
-    h ^= h >> 31;
-  }
-  return static_cast<std::size_t>(h);
+  detail::DoubleHash h;
+  h.add(key.ends.data(), static_cast<std::size_t>(key.size));
+  return static_cast<std::size_t>(h.value());
 }
 
 ObjectContactCache::ObjectContactCache(int vertices, int edges, std::size_t max_objects)

@@ -42,7 +42,7 @@ std::vector<const GraspGoal*> nearestGoalPerGrasp(const GraspGoalSet& goals, con
 }  // namespace
 
 RrtConnectPlanner::RrtConnectPlanner(const Cell& cell, const CollisionWorld& world) : cell_(cell), world_(world) {
-  for (const RobotModel& robot : cell.robots) ik_.push_back(makeInverseKinematics(robot.chain));
+  for (const RobotModel& robot : cell.robots) kinematics_.emplace_back(robot.chain);
 }
 
 MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termination& termination) {
@@ -63,7 +63,7 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
   options.forbidden = request.forbidden;  // walls, like fixed geometry
   options.grasp_object = request.object;
 
-  const GraspGoalSet goals = computeGraspGoals(world_, request.robot, model, *ik_[request.robot],
+  const GraspGoalSet goals = computeGraspGoals(world_, request.robot, model, kinematics_[request.robot],
                                                world_.object(request.object), request.object, request.grasps,
                                                request.present);
   result.stats.validity_checks += goals.checks;

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "planning/kinematics/inverse_kinematics.h"
+#include "planning/kinematics/arm_kinematics.h"
 #include "planning/motion/motion_planner.h"
 
 namespace reachgraph {
@@ -22,7 +22,7 @@ class RrtConnectPlanner : public MotionPlanner {
  private:
   const Cell& cell_;
   const CollisionWorld& world_;
-  std::vector<std::unique_ptr<InverseKinematics>> ik_;
+  std::vector<ArmKinematics> kinematics_;
 };
 
 }  // namespace reachgraph

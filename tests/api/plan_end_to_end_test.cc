@@ -6,6 +6,7 @@
 
 #include "api/request_reader.h"
 #include "api/result_writer.h"
+#include "planning/kinematics/kinematics_memory.h"
 #include "planning/motion/object_contacts.h"
 #include "planning/plan_solver.h"
 #include "planning/verify/plan_checker.h"
@@ -97,11 +98,16 @@ TEST_CASE("a table planned again, on what earlier requests swept, gets the same 
     const api::ReadRequest read = api::parsePlanRequest(example(name));
     const PlanResult first = solvePlan(read.request, Termination::after(kTimeLimit));
     const ObjectContactStats before = objectContactStats();
+    const KinematicsMemory::Stats kinematics_before = KinematicsMemory::shared().stats();
     const PlanResult again = solvePlan(read.request, Termination::after(kTimeLimit));
     REQUIRE(first.solved());
     CHECK(withoutWork(api::resultJson(read.request, again)) == withoutWork(api::resultJson(read.request, first)));
     CHECK(again.tasks.collision_checks <= first.tasks.collision_checks);
     CHECK(objectContactStats().from_cache > before.from_cache);
+    // Every IK solution and tip line of the first plan was kept: the second asks nothing new.
+    const KinematicsMemory::Stats kinematics_after = KinematicsMemory::shared().stats();
+    CHECK(kinematics_after.hits > kinematics_before.hits);
+    CHECK(kinematics_after.misses == kinematics_before.misses);
   }
 }
 

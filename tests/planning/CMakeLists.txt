@@ -1,6 +1,7 @@
 reachgraph_add_tests(reachgraph_planning_tests
   kinematic_chain_test.cc
   inverse_kinematics_test.cc
+  arm_kinematics_test.cc
   robot_model_test.cc
   mesh_loader_test.cc
   grasps_test.cc

@@ -18,17 +18,17 @@ TEST_CASE("goals made without their lines get, on request, the lines made with t
   const CollisionWorld world(*cell, objects);
   for (int robot : {0, 1}) {
     const RobotModel& model = cell->robots[robot];
-    const auto ik = makeInverseKinematics(model.chain);
+    const ArmKinematics kinematics(model.chain);
     const std::vector<Grasp> grasps = graspsOf(objects[0]);
-    const GraspGoalSet eager = computeGraspGoals(world, robot, model, *ik, objects[0], 0, grasps, nullptr);
-    GraspGoalSet lazy = computeGraspGoals(world, robot, model, *ik, objects[0], 0, grasps, nullptr, {/*lines=*/false});
+    const GraspGoalSet eager = computeGraspGoals(world, robot, model, kinematics, objects[0], 0, grasps, nullptr);
+    GraspGoalSet lazy = computeGraspGoals(world, robot, model, kinematics, objects[0], 0, grasps, nullptr, {/*lines=*/false});
     REQUIRE_FALSE(eager.goals.empty());
     CHECK(lazy.checks == eager.checks);
     std::size_t matched = 0;
     for (GraspGoal& goal : lazy.goals) {
       CHECK(goal.approach.empty());
       CHECK(goal.lift.empty());
-      if (!planApproach(model, *ik, objects[0], grasps[goal.grasp], &goal) || !planLift(model, *ik, &goal)) continue;
+      if (!planApproach(model, kinematics, objects[0], grasps[goal.grasp], &goal) || !planLift(model, kinematics, &goal)) continue;
       // The eager set holds exactly the goals whose lines could be made, in order.
       REQUIRE(matched < eager.goals.size());
       const GraspGoal& same = eager.goals[matched++];
@@ -60,10 +60,10 @@ TEST_CASE("goals asked to list what their ends touch list what a check of them f
   int touching = 0;
   for (int robot : {0, 1}) {
     const RobotModel& model = cell->robots[robot];
-    const auto ik = makeInverseKinematics(model.chain);
+    const ArmKinematics kinematics(model.chain);
     GraspGoalOptions listing;
     listing.list_removable = true;
-    const GraspGoalSet goals = computeGraspGoals(world, robot, model, *ik, objects[0], 0, graspsOf(objects[0]),
+    const GraspGoalSet goals = computeGraspGoals(world, robot, model, kinematics, objects[0], 0, graspsOf(objects[0]),
                                                  nullptr, listing);
     REQUIRE_FALSE(goals.goals.empty());
     RobotCheckOptions removable_only;  // as the planner's memo asks: every object, no target
@@ -96,9 +96,9 @@ namespace {
 TEST_CASE("a straight climb keeps the tip on the vertical line and its orientation", "[motion]") {
   const auto cell = builtinCell("dual_ur5");
   for (const RobotModel& model : cell->robots) {
-    const auto ik = makeInverseKinematics(model.chain);
+    const ArmKinematics kinematics(model.chain);
     const Eigen::VectorXd& q = model.home;
-    const auto climb = planStraightUp(model, *ik, q, 0.15);
+    const auto climb = planStraightUp(model, kinematics, q, 0.15);
     INFO(model.name);
     REQUIRE(climb.has_value());
     REQUIRE(climb->size() >= 2);

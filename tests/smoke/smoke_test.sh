@@ -169,6 +169,7 @@ check "cell has its URDF" "$(body_has 'robot name')"
 check "metrics: jobs by status" "$(body_has 'reachgraph_jobs{status="succeeded"}')"
 check "metrics: requests by route template" "$(body_has 'reachgraph_http_requests_total{route="/v1/plans/{id}",status="200"}')"
 check "metrics: planning-time histogram" "$(body_has 'reachgraph_planning_seconds_bucket{le="+Inf"}')"
+check "metrics: kinematics answers kept across requests" "$(body_has 'reachgraph_kinematics_cache_questions_total{outcome="hit"}')"
 if grep -q 'route="/v1/plans/[0-9a-f]' "$work/body"; then check "metrics: no job id as a label" 1; else check "metrics: no job id as a label" 0; fi
 
 # 50 submissions from 5 clients at once (retrying on 429 as told): all

@@ -1,16 +1,16 @@
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
-#include <cstring>
 #include <deque>
 #include <unordered_map>
-#include <algorithm>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "planning/collision/collision_world.h"
+#include "planning/detail/double_hash.h"
 #include "planning/geometry/object_set.h"
 #include "planning/motion/path_checks.h"
 #include "planning/motion/roadmap.h"
@@ -348,21 +348,13 @@ class ContactMemo {
     ++checks_;
     return Contact{true, contacts.removable_by_hand, contacts.removable_by_arm};
   }
-  // A word at a time: the search asks this for every local edge it
-  // meets, and a byte-wise hash of 13 doubles was a fifth of a clutter plan.
-  // Entries are compared in full; the hash only spreads them.
+  // The search asks this for every local edge it meets: a word at a time.
   static std::uint64_t hash(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) {
-    std::uint64_t h = 0x9e3779b97f4a7c15ull;
-    auto mix = [&h](double value) {
-      std::uint64_t bits;
-      std::memcpy(&bits, &value, sizeof bits);
-      h = (h ^ bits) * 0xbf58476d1ce4e5b9ull;
-      h ^= h >> 31;
-    };
-    for (Eigen::Index i = 0; i < a.size(); ++i) mix(a[i]);
-    for (Eigen::Index i = 0; i < b.size(); ++i) mix(b[i]);
-    mix(resolution);
-    return h;
+    DoubleHash h;
+    h.add(a.data(), static_cast<std::size_t>(a.size()));
+    h.add(b.data(), static_cast<std::size_t>(b.size()));
+    h.add(resolution);
+    return h.value();
   }
 
   const CollisionWorld& world_;

@@ -1,7 +1,9 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <vector>
 
 namespace reachgraph::detail {
 
@@ -23,6 +25,15 @@ class DoubleHash {
 
  private:
   std::uint64_t hash_ = 0x9e3779b97f4a7c15ull;
+};
+
+/// DoubleHash as the hash of a container's key.
+struct DoubleVectorHash {
+  std::size_t operator()(const std::vector<double>& values) const {
+    DoubleHash h;
+    h.add(values.data(), values.size());
+    return static_cast<std::size_t>(h.value());
+  }
 };
 
 }  // namespace reachgraph::detail

@@ -1,7 +1,5 @@
 #include "planning/kinematics/kinematics_memory.h"
 
-#include "planning/detail/double_hash.h"
-
 namespace reachgraph {
 
 namespace {
@@ -11,30 +9,42 @@ namespace {
 constexpr std::size_t kSharedBytes = 64u << 20;
 
 // What the containers add to each kept answer, roughly: the map's node and
-// bucket, the age list's node, each vector's own block header.
+// bucket, the age list's node, the blocks' headers.
 constexpr std::size_t kEntryOverhead = 128;
-constexpr std::size_t kVectorOverhead = 32;
 
 }  // namespace
 
-KinematicsMemory::KinematicsMemory(std::size_t max_bytes) : max_bytes_(max_bytes) {}
+KinematicsMemory::KinematicsMemory(std::size_t max_bytes) : answers_(max_bytes) {}
 
 KinematicsMemory& KinematicsMemory::shared() {
   static KinematicsMemory memory(kSharedBytes);
   return memory;
 }
 
-std::size_t KinematicsMemory::KeyHash::operator()(const Key& key) const {
-  detail::DoubleHash h;
-  h.add(key.data(), key.size());
-  return static_cast<std::size_t>(h.value());
+KinematicsMemory::Packed KinematicsMemory::pack(const Answer& answer) {
+  Packed packed;
+  if (!answer) return packed;
+  std::size_t size = 1;
+  for (const Eigen::VectorXd& q : *answer) size += 1 + static_cast<std::size_t>(q.size());
+  packed.reserve(size);
+  packed.push_back(static_cast<double>(answer->size()));
+  for (const Eigen::VectorXd& q : *answer) {
+    packed.push_back(static_cast<double>(q.size()));
+    packed.insert(packed.end(), q.data(), q.data() + q.size());
+  }
+  return packed;
 }
 
-std::size_t KinematicsMemory::bytesOf(const Key& key, const Answer& answer) {
-  std::size_t bytes = kEntryOverhead + key.size() * sizeof(double);
-  if (answer)
-    for (const Eigen::VectorXd& q : *answer) bytes += kVectorOverhead + static_cast<std::size_t>(q.size()) * sizeof(double);
-  return bytes;
+KinematicsMemory::Answer KinematicsMemory::unpack(const Packed& packed) {
+  if (packed.empty()) return std::nullopt;
+  std::vector<Eigen::VectorXd> configurations(static_cast<std::size_t>(packed[0]));
+  std::size_t at = 1;
+  for (Eigen::VectorXd& q : configurations) {
+    const auto size = static_cast<Eigen::Index>(packed[at++]);
+    q = Eigen::Map<const Eigen::VectorXd>(packed.data() + at, size);
+    at += static_cast<std::size_t>(size);
+  }
+  return configurations;
 }
 
 double KinematicsMemory::armId(const std::vector<double>& description) {
@@ -49,38 +59,28 @@ double KinematicsMemory::armId(const std::vector<double>& description) {
 
 std::optional<KinematicsMemory::Answer> KinematicsMemory::find(const Key& key) {
   std::lock_guard<std::mutex> lock(mutex_);
-  const auto found = entries_.find(key);
-  if (found == entries_.end()) {
+  const Packed* packed = answers_.find(key);
+  if (!packed) {
     ++misses_;
     return std::nullopt;
   }
   ++hits_;
-  ages_.splice(ages_.begin(), ages_, found->second.age);
-  return found->second.answer;
+  return unpack(*packed);
 }
 
-void KinematicsMemory::insert(Key key, Answer answer) {
-  const std::size_t bytes = bytesOf(key, answer);
+void KinematicsMemory::insert(Key key, const Answer& answer) {
+  Packed packed = pack(answer);
+  const std::size_t bytes = kEntryOverhead + (key.size() + packed.size()) * sizeof(double);
   std::lock_guard<std::mutex> lock(mutex_);
-  if (bytes > max_bytes_ || entries_.count(key)) return;  // another thread answered it first
-  while (bytes_ + bytes > max_bytes_ && !ages_.empty()) {
-    const auto oldest = entries_.find(*ages_.back());
-    bytes_ -= oldest->second.bytes;
-    ages_.pop_back();
-    entries_.erase(oldest);
-  }
-  const auto placed = entries_.emplace(std::move(key), Entry{std::move(answer), bytes, {}}).first;
-  ages_.push_front(&placed->first);
-  placed->second.age = ages_.begin();
-  bytes_ += bytes;
+  answers_.insert(std::move(key), std::move(packed), bytes);  // false: another thread answered it first
 }
 
 KinematicsMemory::Stats KinematicsMemory::stats() const {
   std::lock_guard<std::mutex> lock(mutex_);
   Stats stats;
-  stats.answers = entries_.size();
-  stats.bytes = bytes_;
-  stats.max_bytes = max_bytes_;
+  stats.answers = answers_.size();
+  stats.bytes = answers_.cost();
+  stats.max_bytes = answers_.maxCost();
   stats.arms = arms_.size();
   stats.hits = hits_;
   stats.misses = misses_;

@@ -2,13 +2,15 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <list>
 #include <mutex>
 #include <optional>
 #include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "planning/detail/double_hash.h"
+#include "planning/detail/lru_cache.h"
 
 namespace reachgraph {
 
@@ -51,29 +53,24 @@ class KinematicsMemory {
 
   /// The kept answer to `key`, if any (and it becomes the most recent).
   std::optional<Answer> find(const Key& key);
-  void insert(Key key, Answer answer);
+  void insert(Key key, const Answer& answer);
 
   Stats stats() const;
 
   static constexpr std::size_t kMaxArms = 256;
 
  private:
-  struct KeyHash {
-    std::size_t operator()(const Key& key) const;
-  };
-  struct Entry {
-    Answer answer;
-    std::size_t bytes = 0;
-    std::list<const Key*>::iterator age;
-  };
-  static std::size_t bytesOf(const Key& key, const Answer& answer);
+  // An answer in one block: whether there is one, then each configuration's
+  // size and values. Kept answers are many and small; a vector of vectors
+  // made a dozen allocations of each, and the heap they fragmented slowed
+  // every allocation after them.
+  using Packed = std::vector<double>;
+  static Packed pack(const Answer& answer);
+  static Answer unpack(const Packed& packed);
 
-  const std::size_t max_bytes_;
   mutable std::mutex mutex_;
-  std::unordered_map<Key, Entry, KeyHash> entries_;
-  std::list<const Key*> ages_;  // most recently asked first
-  std::size_t bytes_ = 0;
-  std::unordered_map<Key, double, KeyHash> arms_;
+  detail::LruCache<Key, Packed, detail::DoubleVectorHash> answers_;
+  std::unordered_map<Key, double, detail::DoubleVectorHash> arms_;
   double next_arm_ = 1.0;
   std::uint64_t hits_ = 0;
   std::uint64_t misses_ = 0;

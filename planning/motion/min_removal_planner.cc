@@ -216,7 +216,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     cached.lift_dense.assign(cached.set.goals.size(), 0);
     cached.pre_neighbours.clear();
     for (const GraspGoal& goal : cached.set.goals) {
-      cached.pre_neighbours.push_back(map->nearest(goal.q_pre, options_.goal_neighbours));
+      cached.pre_neighbours.push_back(map->keptNearest(goal.q_pre, options_.goal_neighbours));
       if (!goal.listed) continue;  // labelled by the checks that found it
       memo.learnConfiguration(goal.q_pre, goal.at_pre, request.object);
       memo.learnConfiguration(goal.q_grasp, goal.at_grasp, request.object);

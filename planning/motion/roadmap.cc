@@ -29,6 +29,14 @@
 
 namespace reachgraph {
 
+namespace {
+
+// What a kept nearest() answer costs besides its numbers: the map's node,
+// the age list's node, the vectors' headers.
+constexpr std::size_t kNearestOverhead = 128;
+
+}  // namespace
+
 Digest256 roadmapDigest(const RobotModel& model, const std::vector<const SceneObject*>& fixed) {
   detail::DigestBuilder hash;
   hash.add(robotDigest(model));
@@ -96,6 +104,25 @@ std::shared_ptr<Roadmap> Roadmap::build(const CollisionWorld& world, int robot, 
   roadmap->build_seconds_ =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return roadmap;
+}
+
+std::vector<int> Roadmap::keptNearest(const Eigen::VectorXd& q, int count) const {
+  std::vector<double> key(q.data(), q.data() + q.size());
+  key.push_back(count);
+  {
+    std::lock_guard<std::mutex> lock(nearest_mutex_);
+    if (const std::vector<int>* kept = nearest_kept_.find(key)) return *kept;
+  }
+  std::vector<int> found = nearest(q, count);
+  const std::size_t cost = kNearestOverhead + key.size() * sizeof(double) + found.size() * sizeof(int);
+  std::lock_guard<std::mutex> lock(nearest_mutex_);
+  nearest_kept_.insert(std::move(key), found, cost);
+  return found;
+}
+
+std::size_t Roadmap::keptNearestCount() const {
+  std::lock_guard<std::mutex> lock(nearest_mutex_);
+  return nearest_kept_.size();
 }
 
 std::vector<int> Roadmap::nearest(const Eigen::VectorXd& q, int count) const {

@@ -3,12 +3,15 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "planning/collision/collision_world.h"
+#include "planning/detail/double_hash.h"
+#include "planning/detail/lru_cache.h"
 #include "planning/detail/sha256.h"
 #include "planning/motion/object_contacts.h"
 #include "planning/robot/robot_model.h"
@@ -44,8 +47,17 @@ class Roadmap {
   int edgeCount() const { return edge_count_; }
   const Eigen::VectorXd& vertex(int index) const { return vertices_[index]; }
   const std::vector<RoadmapEdge>& edges(int vertex) const { return adjacency_[vertex]; }
-  /// Indices of the `count` vertices nearest to q (Euclidean in joint space).
+  /// Indices of the `count` vertices nearest to q (Euclidean in joint space),
+  /// nearest first.
   std::vector<int> nearest(const Eigen::VectorXd& q, int count) const;
+  /// nearest(), kept (by q's and count's full values, a few MiB, least
+  /// recently asked first out) for configurations that come again in later
+  /// requests: a pre-grasp is the same in every request on the same table,
+  /// and finding its neighbours again was a tenth of a warm plan. Not for
+  /// random samples, which would only push those out.
+  std::vector<int> keptNearest(const Eigen::VectorXd& q, int count) const;
+  /// How many keptNearest() answers are kept.
+  std::size_t keptNearestCount() const;
 
   enum class EdgeState : std::int8_t { kUnknown = 0, kFree = 1, kBlocked = 2 };
   EdgeState edgeState(int edge) const { return static_cast<EdgeState>(edge_state_[edge].load(std::memory_order_relaxed)); }
@@ -76,6 +88,11 @@ class Roadmap {
   std::unique_ptr<std::atomic<std::int8_t>[]> edge_state_;
   std::unique_ptr<ObjectContactCache> object_contacts_;
   double build_seconds_ = 0.0;
+  // Some 16 000 answers: the pre-grasps of a few dozen objects' grasps.
+  static constexpr std::size_t kNearestBytes = 4u << 20;
+  mutable std::mutex nearest_mutex_;
+  mutable detail::LruCache<std::vector<double>, std::vector<int>, detail::DoubleVectorHash> nearest_kept_{
+      kNearestBytes};
 };
 
 /// A digest of everything a roadmap depends on: the robot (URDF, links, base

@@ -21,6 +21,7 @@ reachgraph_add_tests(reachgraph_planning_tests
   arm_coordination_test.cc
   executable_plan_test.cc
   stage_times_test.cc
+  roadmap_test.cc
   roadmap_file_test.cc
 )
 target_link_libraries(reachgraph_planning_tests PRIVATE fcl)

@@ -111,9 +111,9 @@ void stageTable(const std::string& examples, int port) {
   std::printf("Where a warm plan's time goes (ms; medians of 3 runs after one to warm). http: a POST ?wait=60\n"
               "of the request with a new seed, to its answer, less its plan's own time, parsing and writing (the\n"
               "store, the worker, parsing again there); total: that POST; again: the same request posted again:\n");
-  std::printf("%-12s %6s %6s %6s %6s %7s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %7s %6s | %5s %7s\n",
+  std::printf("%-12s %6s %6s %6s %6s %7s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %7s %6s | %5s %6s %6s\n",
               "scene", "parse", "setup", "goals", "sweep", "search", "grow", "dense", "a+lift", "graph", "sched", "segm",
-              "timing", "coord", "check", "other", "write", "http", "total", "again", "qrys", "ms/qry");
+              "timing", "coord", "check", "other", "write", "http", "total", "again", "qrys", "q med", "q p90");
   for (const auto& [name, body] : stageScenes(examples)) {
     const api::ReadRequest read = api::parsePlanRequest(body);
     const double parse = medianSeconds(3, [&] { api::parsePlanRequest(body); });
@@ -139,21 +139,17 @@ void stageTable(const std::string& examples, int port) {
     double staged = 0.0;
     for (double seconds : result.stages.seconds) staged += seconds;
     const double http = median(added);
-    int queries = 0;
-    double query_time = 0.0;
-    for (std::size_t r = 0; r < result.tasks.paths.size(); ++r) {
-      queries += result.tasks.paths[r];
-      query_time += result.tasks.planning_time_s[r];
-    }
+    const std::vector<double>& query_times = result.tasks.query_time_s;
+    const int queries = static_cast<int>(query_times.size());
     const auto ms = [](double seconds) { return 1e3 * seconds; };
     std::printf("%-12s %6.1f", name.c_str(), ms(parse));
     for (Stage stage : {Stage::kSetup, Stage::kGraspGoals, Stage::kLabelSweep, Stage::kLabelSearch,
                         Stage::kGrowAndBridge, Stage::kDenseRecheck, Stage::kApproachLift, Stage::kTaskGraph,
                         Stage::kSchedule, Stage::kSegments, Stage::kTiming, Stage::kCoordination, Stage::kCheck})
       std::printf(" %*.1f", stage == Stage::kLabelSearch ? 7 : 6, ms(result.stages[stage]));
-    std::printf(" %6.1f %6.1f %6.1f %7.1f %6.1f | %5d %7.2f%s\n", ms(result.total_time_s - staged), ms(write),
-                ms(http), ms(median(over_http)), ms(median(again)), queries, queries ? ms(query_time) / queries : 0.0,
-                result.solved() ? "" : "  (unsolved)");
+    std::printf(" %6.1f %6.1f %6.1f %7.1f %6.1f | %5d %6.2f %6.2f%s\n", ms(result.total_time_s - staged), ms(write),
+                ms(http), ms(median(over_http)), ms(median(again)), queries, queries ? ms(median(query_times)) : 0.0,
+                queries ? ms(percentile(query_times, 0.9)) : 0.0, result.solved() ? "" : "  (unsolved)");
     std::fflush(stdout);
   }
   std::printf("(sweep: collision checks that label roadmap edges and vertices; search: the label search outside\n"

@@ -190,6 +190,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
   // What every round's task graph cost: the last one's graph, all rounds' work.
   std::vector<int> paths(robots, 0);
   std::vector<double> planning_time_s(robots, 0.0);
+  std::vector<double> query_time_s;
   long collision_checks = 0;
   int alternative_queries = 0;
   for (int round = 1;; ++round) {
@@ -227,6 +228,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
       paths[r] += result.tasks.paths[r];
       planning_time_s[r] += result.tasks.planning_time_s[r];
     }
+    query_time_s.insert(query_time_s.end(), result.tasks.query_time_s.begin(), result.tasks.query_time_s.end());
     collision_checks += result.tasks.collision_checks;
     alternative_queries += result.tasks.alternative_queries;
     result.rounds = round;
@@ -273,6 +275,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
   }
   result.tasks.paths = paths;
   result.tasks.planning_time_s = planning_time_s;
+  result.tasks.query_time_s = std::move(query_time_s);
   result.tasks.collision_checks = collision_checks;
   result.tasks.alternative_queries = alternative_queries;
   result.check_time_s = check_time_s;

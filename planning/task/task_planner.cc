@@ -264,7 +264,10 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
     const auto contacts = query.known_contacts.find({request.object, r});
     if (contacts != query.known_contacts.end() && result.status == MotionStatus::kFound)
       result.obstacles |= contacts->second;
-    if (!result.stats.from_memory) plan.paths[r] += std::max(1, result.stats.paths);
+    if (!result.stats.from_memory) {
+      plan.paths[r] += std::max(1, result.stats.paths);
+      plan.query_time_s.push_back(result.stats.time_s);
+    }
     plan.planning_time_s[r] += result.stats.time_s;
     plan.collision_checks += result.stats.validity_checks;
     if (forbidden) ++plan.alternative_queries;

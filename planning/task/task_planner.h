@@ -73,6 +73,9 @@ struct TaskPlan {
   std::vector<TargetOutcome> targets;
   std::vector<int> paths;            ///< per robot: motion plans computed (Table I)
   std::vector<double> planning_time_s;  ///< per robot
+  /// Each motion question the planner answered (not its memory), in order:
+  /// its time, for the distribution of a query's cost inside a plan.
+  std::vector<double> query_time_s;
   long collision_checks = 0;
   int alternative_queries = 0;  ///< motion questions asked again around a dead end
   /// The path `robot` takes for `action`: its way at the action's node.

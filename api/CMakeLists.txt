@@ -2,6 +2,7 @@
 # planning types into the contract's JSON. No HTTP here.
 add_library(reachgraph_api
   base64.cc
+  outcome_names.cc
   cell_writer.cc
   reachability_writer.cc
   request_error.cc

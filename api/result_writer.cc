@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "api/outcome_names.h"
 #include "api/scene_json.h"
 #include "planning/verify/plan_checker.h"
 
@@ -40,7 +41,7 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
   nlohmann::json unsolved = nlohmann::json::array();
   for (const TargetOutcome& target : result.tasks.targets)
     if (!target.solved) {
-      nlohmann::json entry = {{"object", id(target.object)}, {"reason", target.reason}};
+      nlohmann::json entry = {{"object", id(target.object)}, {"reason", reasonName(target.reason)}};
       if (!target.blocking.empty()) {
         nlohmann::json objects = nlohmann::json::array();
         for (int o : target.blocking) objects.push_back(id(o));
@@ -52,7 +53,7 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
   const bool attempted = !result.tasks.actions.empty();  // some target was reached in the graph
   if (attempted && !execution.executable) {
     // Targets were reached in the graph, but some action cannot run.
-    nlohmann::json failed = {{"reason", execution.reason}, {"detail", execution.detail}};
+    nlohmann::json failed = {{"reason", reasonName(execution.reason)}, {"detail", execution.detail}};
     failed["object"] = execution.failed_object >= 0 ? id(execution.failed_object) : id(result.tasks.actions.back().object);
     unsolved.push_back(std::move(failed));
   } else if (result.checked && !result.check.ok()) {
@@ -63,7 +64,7 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
     unsolved.push_back({{"object", object},
                         {"reason", "check_failed"},
                         {"detail", "step " + std::to_string(first.step) + (first.robot.empty() ? "" : " " + first.robot) +
-                                       ": " + first.kind + ": " + first.message}});
+                                       ": " + violationKindName(first.kind) + ": " + first.message}});
   }
 
   nlohmann::json nodes = nlohmann::json::array();

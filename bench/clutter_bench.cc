@@ -25,6 +25,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "api/outcome_names.h"
 #include "api/request_reader.h"
 #include "bench/bench_scenes.h"
 #include "bench/clutter_tables.h"
@@ -159,8 +160,8 @@ Outcome plan(const PlanRequest& request) {
     if (result.rounds > 1) out.note = std::to_string(result.rounds) + " rounds";
   } else {
     for (const TargetOutcome& target : result.tasks.targets)
-      if (!target.solved) out.note += request.objects[target.object].id + " " + target.reason + " ";
-    if (!result.execution.reason.empty()) out.note += result.execution.reason + " ";
+      if (!target.solved) out.note += request.objects[target.object].id + " " + api::reasonName(target.reason) + " ";
+    if (result.execution.reason != ExecutionFailure::kNone) out.note += std::string(api::reasonName(result.execution.reason)) + " ";
     if (std::getenv("REACHGRAPH_BENCH_VERBOSE")) out.note += result.execution.detail + " ";
     if (result.checked && !result.check.ok()) out.note += "check_failed ";
   }

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "api/outcome_names.h"
 #include "api/request_reader.h"
 #include "bench/bench_scenes.h"
 #include "planning/plan_solver.h"
@@ -40,11 +41,11 @@ Row run(const std::string& scene, const PlanRequest& request) {
   const PlanResult result = solvePlan(request, Termination::after(request.options.time_limit_s));
   row.graph_solved = result.tasks.solved();
   row.solved = result.solved();
-  row.reason = result.execution.reason;
+  row.reason = result.execution.reason == ExecutionFailure::kNone ? "" : api::reasonName(result.execution.reason);
   if (std::getenv("REACHGRAPH_BENCH_VERBOSE") && !result.execution.detail.empty())
     std::printf("  %s: %s\n", scene.c_str(), result.execution.detail.c_str());
   for (const TargetOutcome& target : result.tasks.targets)
-    if (!target.solved) row.reason += request.objects[target.object].id + " " + target.reason + " ";
+    if (!target.solved) row.reason += request.objects[target.object].id + " " + api::reasonName(target.reason) + " ";
   row.total = result.total_time_s;
   row.segments = result.execution.stats.segments_s;
   row.timing = result.execution.stats.timing_s;
@@ -66,7 +67,7 @@ Row run(const std::string& scene, const PlanRequest& request) {
     row.verify = secondsSince(started);
     if (std::getenv("REACHGRAPH_BENCH_VERBOSE"))
       for (const PlanViolation& v : report.violations)
-        std::printf("  violation: step %d %s t=%.3f %s: %s\n", v.step, v.robot.c_str(), v.t, v.kind.c_str(), v.message.c_str());
+        std::printf("  violation: step %d %s t=%.3f %s: %s\n", v.step, v.robot.c_str(), v.t, api::violationKindName(v.kind), v.message.c_str());
   }
   return row;
 }

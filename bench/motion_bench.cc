@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "api/outcome_names.h"
 #include "api/request_reader.h"
 #include "bench/bench_scenes.h"
 #include "planning/motion/min_removal_planner.h"
@@ -135,7 +136,7 @@ void runScene(const std::string& name, const PlanRequest& request, Tally* tally)
         ++tally->larger;
         std::printf("  larger: %s %s %s: min_removal %d (%s%s, %d searches) vs rrt_connect %d\n", name.c_str(),
                     request.objects[query.object].id.c_str(), cell.robots[query.robot].name.c_str(),
-                    a.obstacles.size(), a.mode.c_str(), a.optimal ? ", optimal" : "", a.stats.searches,
+                    a.obstacles.size(), api::searchModeName(a.mode), a.optimal ? ", optimal" : "", a.stats.searches,
                     b.obstacles.size());
       }
       if (a.obstacles.size() < b.obstacles.size()) ++tally->smaller;

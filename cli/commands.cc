@@ -10,6 +10,7 @@
 
 #include "api/cell_writer.h"
 #include "api/json_text.h"
+#include "api/outcome_names.h"
 #include "api/reachability_writer.h"
 #include "api/request_error.h"
 #include "api/request_reader.h"
@@ -140,7 +141,7 @@ int runVerify(const std::string& request_path, const std::string& result_path, s
     out << (v.step > 0 ? "step " + std::to_string(v.step) : std::string("plan")) << (v.robot.empty() ? "" : " " + v.robot)
         << " t=" << v.t << " s";
     if (v.until > v.t) out << " to " << v.until << " s";
-    out << ": " << v.kind << ": " << v.message;
+    out << ": " << api::violationKindName(v.kind) << ": " << v.message;
     if (!v.objects.empty()) {
       out << " (";
       for (std::size_t i = 0; i < v.objects.size(); ++i) out << (i ? ", " : "") << v.objects[i];

@@ -49,7 +49,7 @@ void makeExecutable(const PlanRequest& request, const CollisionWorld& world, con
     result->sequence = compactSequence(result->tasks, plain);
   }
   if (!result->sequence.complete) {
-    result->execution.reason = "no_free_arm";
+    result->execution.reason = ExecutionFailure::kNoFreeArm;
     std::vector<char> scheduled(result->tasks.actions.size(), 0);
     for (const TaskStep& step : result->sequence.steps)
       for (int a : step.action)
@@ -64,7 +64,7 @@ void makeExecutable(const PlanRequest& request, const CollisionWorld& world, con
     return;
   }
   result->execution = buildExecutablePlan(request, world, result->tasks, result->sequence, termination);
-  if (!result->execution.executable && result->execution.reason != "time_limit" &&
+  if (!result->execution.executable && result->execution.reason != ExecutionFailure::kTimeLimit &&
       !sameSchedule(plain, result->sequence)) {
     // Compacting moved an action beside the other arm's: with objects
     // still on the table that the schedule had removed first, or a target
@@ -109,7 +109,7 @@ std::optional<SegmentKind> segmentAt(const ArmAction& action, double t) {
 bool learnFromCheck(const PlanRequest& request, const PlanResult& result, TaskQuery* query) {
   bool learned = false;
   for (const PlanViolation& violation : result.check.violations) {
-    if (violation.kind != "object" && violation.kind != "grasped_object") continue;
+    if (violation.kind != ViolationKind::kObject && violation.kind != ViolationKind::kGraspedObject) continue;
     const ArmAction* action = violatedAction(result.execution.plan, *request.cell, violation);
     if (!action) continue;
     const int robot = request.cell->robotIndex(violation.robot);
@@ -214,11 +214,11 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
     for (int object : query.target_objects) {
       TargetOutcome outcome;
       outcome.object = object;
-      outcome.reason = "no_free_arm";
+      outcome.reason = TargetFailure::kNoFreeArm;
       for (const TargetOutcome& planned : result.tasks.targets)
         if (planned.object == object) outcome = planned;
-      if (!outcome.solved && pinned.count(object) && outcome.reason != "time_limit") {
-        outcome.reason = "no_free_arm";
+      if (!outcome.solved && pinned.count(object) && outcome.reason != TargetFailure::kTimeLimit) {
+        outcome.reason = TargetFailure::kNoFreeArm;
         outcome.blocking.clear();
       }
       outcomes.push_back(std::move(outcome));
@@ -234,12 +234,12 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
     result.rounds = round;
     result.timed_out = false;
     for (const TargetOutcome& target : result.tasks.targets)
-      if (!target.solved && target.reason == "time_limit") result.timed_out = true;
+      if (!target.solved && target.reason == TargetFailure::kTimeLimit) result.timed_out = true;
     makeExecutable(request, world, termination, robots, &result);
-    if (result.execution.reason == "time_limit") result.timed_out = true;
+    if (result.execution.reason == ExecutionFailure::kTimeLimit) result.timed_out = true;
     result.checked = false;
     result.check = PlanCheckReport{};
-    if (result.execution.reason == "no_free_arm" && round <= kCheckRounds) {
+    if (result.execution.reason == ExecutionFailure::kNoFreeArm && round <= kCheckRounds) {
       if (pinToAnotherArm(result, &query, &pinned)) continue;
       // Every arm that could take it holds another target: plan the rest.
       if (result.execution.failed_object >= 0 && abandoned.insert(result.execution.failed_object).second) continue;
@@ -249,7 +249,8 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
     // is given up for that arm, then the arm for that object, and the graph
     // solved again.
     const ExecutionOutcome& built = result.execution;
-    if ((built.reason == "no_transport" || built.reason == "no_retreat" || built.reason == "arm_conflict") &&
+    if ((built.reason == ExecutionFailure::kNoTransport || built.reason == ExecutionFailure::kNoRetreat ||
+         built.reason == ExecutionFailure::kArmConflict) &&
         built.failed_robot >= 0 && round <= kCheckRounds) {
       int grasp = -1;
       for (const TaskAction& action : result.tasks.actions)

@@ -77,7 +77,7 @@ class Builder {
 
   bool run(const TaskSequence& sequence) {
     for (std::size_t s = 0; s < sequence.steps.size(); ++s) {
-      if (termination_.shouldStop()) return fail(-1, "time_limit", "the time limit came while making the plan executable");
+      if (termination_.shouldStop()) return fail(-1, ExecutionFailure::kTimeLimit, "the time limit came while making the plan executable");
       if (!runStep(sequence, s)) return false;
     }
     return true;
@@ -88,7 +88,7 @@ class Builder {
   const std::set<int>& conflictingTargets() const { return conflicting_targets_; }
 
  private:
-  bool fail(int object, const std::string& reason, const std::string& detail, int robot = -1) {
+  bool fail(int object, ExecutionFailure reason, const std::string& detail, int robot = -1) {
     out_->failed_object = object;
     out_->failed_robot = robot;
     out_->reason = reason;
@@ -156,8 +156,8 @@ class Builder {
     }
     if (!carried) carried = moveClear(lifted, std::move(disposal), out.held, seed);
     if (!carried) {
-      if (termination_.shouldStop()) return fail(action.object, "time_limit", "the time limit came"), std::nullopt;
-      fail(action.object, "no_transport",
+      if (termination_.shouldStop()) return fail(action.object, ExecutionFailure::kTimeLimit, "the time limit came"), std::nullopt;
+      fail(action.object, ExecutionFailure::kNoTransport,
            model.name + " finds no clear way to its disposal pose carrying " + idOf(action.object), robot);
       return std::nullopt;
     }
@@ -165,8 +165,8 @@ class Builder {
     out.segments.emplace_back(SegmentKind::kRelease, std::vector<Eigen::VectorXd>{carried->path.back()});
     const auto back = moveClear(carried->path.back(), {model.home}, std::nullopt, seed + 1);
     if (!back) {
-      if (termination_.shouldStop()) return fail(action.object, "time_limit", "the time limit came"), std::nullopt;
-      fail(action.object, "no_retreat", model.name + " finds no clear way home after releasing " + idOf(action.object),
+      if (termination_.shouldStop()) return fail(action.object, ExecutionFailure::kTimeLimit, "the time limit came"), std::nullopt;
+      fail(action.object, ExecutionFailure::kNoRetreat, model.name + " finds no clear way home after releasing " + idOf(action.object),
            robot);
       return std::nullopt;
     }
@@ -238,24 +238,25 @@ class Builder {
     const TaskStep& step = sequence.steps[index];
     const std::set<int> conflicting_before = conflicting_targets_;
     if (tryStep(step)) return true;
-    if (cell_.robots.size() != 2 || out_->reason == "time_limit") return false;
+    if (cell_.robots.size() != 2 || out_->reason == ExecutionFailure::kTimeLimit) return false;
     TaskStep swapped;
     swapped.action = {step.action[1], step.action[0]};
     if (!assignable(swapped, sequence, index)) return false;
     const int failed_object = out_->failed_object, failed_robot = out_->failed_robot;
-    const std::string reason = out_->reason, detail = out_->detail;
+    const ExecutionFailure reason = out_->reason;
+    const std::string detail = out_->detail;
     const std::set<int> conflicting_first = conflicting_targets_;
     conflicting_targets_ = conflicting_before;
     if (tryStep(swapped)) {  // what the first try blamed was not in the way after all
       out_->failed_object = -1;
       out_->failed_robot = -1;
-      out_->reason.clear();
+      out_->reason = ExecutionFailure::kNone;
       out_->detail.clear();
       return true;
     }
-    if (out_->reason == "time_limit") return false;
+    if (out_->reason == ExecutionFailure::kTimeLimit) return false;
     // Both failed: report the scheduled one, and carry home what either blamed.
-    if (out_->reason == "arm_conflict" && reason != "arm_conflict") return false;
+    if (out_->reason == ExecutionFailure::kArmConflict && reason != ExecutionFailure::kArmConflict) return false;
     conflicting_targets_.insert(conflicting_first.begin(), conflicting_first.end());
     out_->failed_object = failed_object;
     out_->failed_robot = failed_robot;
@@ -356,7 +357,7 @@ class Builder {
         if (action->action.kind == ActionKind::kGrasp) conflicting_targets_.insert(action->action.object);
       for (const ArmState& arm : arms_)
         if (arm.held) conflicting_targets_.insert(arm.held->object);
-      return fail(first->action.object, "arm_conflict",
+      return fail(first->action.object, ExecutionFailure::kArmConflict,
                   "no timing or order of " + cell_.robots[0].name + " taking " + idOf(first->action.object) +
                       " and " + cell_.robots[1].name + " taking " + idOf(second->action.object) +
                       " keeps the arms apart");
@@ -367,7 +368,7 @@ class Builder {
     if (!(mover == 0 ? apart(moving, waiting) : apart(waiting, moving))) {
       if (arms_[1 - mover].held) conflicting_targets_.insert(arms_[1 - mover].held->object);
       if (action.action.kind == ActionKind::kGrasp) conflicting_targets_.insert(action.action.object);
-      return fail(action.action.object, "arm_conflict",
+      return fail(action.action.object, ExecutionFailure::kArmConflict,
                   cell_.robots[mover].name + " taking " + idOf(action.action.object) + " runs into " +
                       cell_.robots[1 - mover].name + " standing still",
                   mover);
@@ -410,7 +411,7 @@ ExecutionOutcome buildExecutablePlan(const PlanRequest& request, const Collision
     spent.coordination_s += out.stats.coordination_s;
     spent.checks += out.stats.checks;
     const std::size_t before = carry_home.size();
-    if (!out.executable && out.reason == "arm_conflict")
+    if (!out.executable && out.reason == ExecutionFailure::kArmConflict)
       carry_home.insert(builder.conflictingTargets().begin(), builder.conflictingTargets().end());
     if (out.executable || carry_home.size() == before) {
       spent.split_steps = out.stats.split_steps;

@@ -29,17 +29,23 @@ struct ExecutionStats {
   long checks = 0;
 };
 
+/// Why the task sequence could not be made executable.
+enum class ExecutionFailure {
+  kNone,
+  kNoTransport,  ///< no clear way to the disposal pose with the object in hand
+  kNoRetreat,    ///< no clear way home after the release
+  kArmConflict,  ///< no timing or order keeps the arms apart
+  kNoFreeArm,    ///< (solvePlan) no schedule holds every target
+  kTimeLimit,
+};
+
 struct ExecutionOutcome {
   ExecutablePlan plan;
   bool executable = false;
-  /// When not executable: the object whose action failed, and why:
-  /// "no_transport" (no clear way to the disposal pose with it in hand),
-  /// "no_retreat", "arm_conflict" (no timing or order keeps the arms
-  /// apart), "time_limit", or (set by solvePlan when no schedule holds
-  /// every target) "no_free_arm".
+  /// When not executable: the object whose action failed, and why.
   int failed_object = -1;
   int failed_robot = -1;  ///< the arm whose action it was, when one arm's
-  std::string reason;
+  ExecutionFailure reason = ExecutionFailure::kNone;
   std::string detail;  ///< a sentence for people
   ExecutionStats stats;
 };

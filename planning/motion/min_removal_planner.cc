@@ -467,7 +467,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     growth.rounds.push_back(std::move(made));
   }
   result.stats.paths = 1;  // one query, one path: what Table I counts
-  result.mode = exact ? "exact" : "greedy";
+  result.mode = exact ? SearchMode::kExact : SearchMode::kGreedy;
   if (found.outcome == SearchOutcome::kStopped) return finish(MotionStatus::kTimeLimit);
   if (found.outcome != SearchOutcome::kFound) return finish(MotionStatus::kBlockedByFixed);
 

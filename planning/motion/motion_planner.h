@@ -61,6 +61,10 @@ struct MotionStats {
   bool from_memory = false;     ///< answered by MemoizedPlanner: nothing spent
 };
 
+/// How a motion answer was found: the exact label search over the roadmap,
+/// its greedy fallback (past its label budget), or RRT-Connect.
+enum class SearchMode { kNone, kExact, kGreedy, kRrtConnect };
+
 struct MotionResult {
   MotionStatus status = MotionStatus::kUnreachable;
   std::vector<Eigen::VectorXd> path;  ///< start ... pre-grasp, grasp; joint waypoints
@@ -68,7 +72,7 @@ struct MotionResult {
   std::vector<Eigen::VectorXd> lift;  ///< grasp ... lifted: the tip straight up with the object in hand
   ObjectSet obstacles;                ///< SO: removable objects the path passes through
   int grasp = -1;                     ///< index into the request's grasps
-  std::string mode;                   ///< how the answer was found ("exact", "greedy", "rrt_connect")
+  SearchMode mode = SearchMode::kNone;  ///< how the answer was found
   bool optimal = false;               ///< fewest obstacles proven over what was searched
   MotionStats stats;
 };

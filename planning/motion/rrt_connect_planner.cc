@@ -56,7 +56,7 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
   }
 
   MotionResult result;
-  result.mode = "rrt_connect";
+  result.mode = SearchMode::kRrtConnect;
   result.obstacles = ObjectSet(world_.objectCount());
   RobotCheckOptions options;
   options.present = request.present;

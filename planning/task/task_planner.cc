@@ -567,22 +567,22 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
             blocking.insert(object);
         }
       }
-      if (stopped) outcome.reason = "time_limit";
-      else if (query.alternatives && not_executable) outcome.reason = "no_transport";
-      else if (query.alternatives && !any_grasp) outcome.reason = "unreachable";
-      else if (query.alternatives && !any_way) outcome.reason = "blocked_by_fixed";
+      if (stopped) outcome.reason = TargetFailure::kTimeLimit;
+      else if (query.alternatives && not_executable) outcome.reason = TargetFailure::kNoTransport;
+      else if (query.alternatives && !any_grasp) outcome.reason = TargetFailure::kUnreachable;
+      else if (query.alternatives && !any_way) outcome.reason = TargetFailure::kBlockedByFixed;
       else if (query.alternatives) {
-        outcome.reason = "blocked_by_unremovable";
+        outcome.reason = TargetFailure::kBlockedByUnremovable;
         outcome.blocking = blocking.elements();
-      } else if (loop_seen) outcome.reason = "loop";
+      } else if (loop_seen) outcome.reason = TargetFailure::kLoop;
       else {
-        outcome.reason = "unreachable";
+        outcome.reason = TargetFailure::kUnreachable;
         for (int r = 0; r < robots; ++r) {
-          if (target.reason[r] == UnreachableReason::kBlockedByFixed) outcome.reason = "blocked_by_fixed";
-          if (target.reason[r] == UnreachableReason::kNotExecutable) outcome.reason = "no_transport";
+          if (target.reason[r] == UnreachableReason::kBlockedByFixed) outcome.reason = TargetFailure::kBlockedByFixed;
+          if (target.reason[r] == UnreachableReason::kNotExecutable) outcome.reason = TargetFailure::kNoTransport;
         }
         for (int r = 0; r < robots; ++r)
-          if (target.state[r] == ArmState::kBlocked) outcome.reason = "unreachable";
+          if (target.state[r] == ArmState::kBlocked) outcome.reason = TargetFailure::kUnreachable;
       }
     }
     plan.targets.push_back(outcome);

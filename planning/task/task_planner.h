@@ -29,16 +29,22 @@ struct TaskAction {
   std::vector<int> way;
 };
 
+/// Why a target was not reached.
+enum class TargetFailure {
+  kNone,
+  kUnreachable,           ///< no arm has a grasp clear of fixed geometry
+  kBlockedByFixed,        ///< grasps, but fixed geometry walls them off
+  kBlockedByUnremovable,  ///< every way runs through objects no arm could take away
+  kLoop,                  ///< the paper's mode (no alternatives): a loop, as it says
+  kNoTransport,           ///< an arm could reach it, but the cell could not carry out its action
+  kNoFreeArm,             ///< (solvePlan) only an arm that holds another target could take it
+  kTimeLimit,
+};
+
 struct TargetOutcome {
   int object = -1;
   bool solved = false;
-  /// When unsolved: "unreachable" (no arm has a grasp clear of fixed
-  /// geometry), "blocked_by_fixed" (grasps, but fixed geometry walls them
-  /// off), "blocked_by_unremovable" (every way runs through `blocking`,
-  /// objects no arm could take away and no way avoided), "no_transport" (an
-  /// arm could reach it but the cell could not carry out its action),
-  /// "time_limit"; in the paper's mode (no alternatives) "loop" as it says.
-  std::string reason;
+  TargetFailure reason = TargetFailure::kNone;  ///< when unsolved
   std::vector<int> blocking;  ///< scene indices, with blocked_by_unremovable
 };
 

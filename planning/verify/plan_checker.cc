@@ -82,16 +82,16 @@ class Checker {
       const int object = request_.objectIndex(target.object);
       const ObjectState& state = objects_.at(static_cast<std::size_t>(object));
       if (state.place != Place::kHeld) {
-        add(0, "", 0.0, "target_not_held", {target.object}, "target " + target.object + " is not in a hand at the end");
+        add(0, "", 0.0, ViolationKind::kTargetNotHeld, {target.object}, "target " + target.object + " is not in a hand at the end");
       } else if (target.robot && cell_.robots[state.robot].name != *target.robot) {
-        add(0, cell_.robots[state.robot].name, 0.0, "wrong_robot", {target.object},
+        add(0, cell_.robots[state.robot].name, 0.0, ViolationKind::kWrongRobot, {target.object},
             "target " + target.object + " ends in " + cell_.robots[state.robot].name + "'s hand, not " + *target.robot + "'s");
       }
     }
   }
 
  private:
-  void add(int step, const std::string& robot, double t, const std::string& kind, std::vector<std::string> objects,
+  void add(int step, const std::string& robot, double t, ViolationKind kind, std::vector<std::string> objects,
            const std::string& message) {
     report_->violations.push_back({step, robot, t, t, kind, std::move(objects), message});
   }
@@ -108,21 +108,21 @@ class Checker {
     const std::string& arm = name(robot);
     replay->action = &action;
     if (action.object < 0 || action.object >= static_cast<int>(request_.objects.size())) {
-      add(step, arm, 0.0, "malformed", {}, "the action names no object of the request");
+      add(step, arm, 0.0, ViolationKind::kMalformed, {}, "the action names no object of the request");
       return false;
     }
     const SceneObject& object = request_.objects[action.object];
     if (!object.movable) {
-      add(step, arm, 0.0, "absent_object", {object.id}, object.id + " is fixed: it cannot be taken");
+      add(step, arm, 0.0, ViolationKind::kAbsentObject, {object.id}, object.id + " is fixed: it cannot be taken");
       return false;
     }
     if (objects_[action.object].place != Place::kOnTable) {
-      add(step, arm, 0.0, "absent_object", {object.id}, object.id + " is no longer on the table");
+      add(step, arm, 0.0, ViolationKind::kAbsentObject, {object.id}, object.id + " is no longer on the table");
       return false;
     }
     for (const ObjectState& other : objects_) {
       if (other.place == Place::kHeld && other.robot == robot) {
-        add(step, arm, 0.0, "hand_occupied", {object.id, id(other.held.object)},
+        add(step, arm, 0.0, ViolationKind::kHandOccupied, {object.id, id(other.held.object)},
             arm + " still holds " + id(other.held.object) + " and cannot take " + object.id);
         return false;
       }
@@ -132,12 +132,12 @@ class Checker {
       if (target.object != object.id) continue;
       is_target = true;
       if (target.robot && *target.robot != arm)
-        add(step, arm, 0.0, "wrong_robot", {object.id}, "target " + object.id + " is for " + *target.robot);
+        add(step, arm, 0.0, ViolationKind::kWrongRobot, {object.id}, "target " + object.id + " is for " + *target.robot);
     }
     if (action.kind == ActionKind::kGrasp && !is_target)
-      add(step, arm, 0.0, "not_a_target", {object.id}, object.id + " is grasped to hold, but it is no target");
+      add(step, arm, 0.0, ViolationKind::kNotATarget, {object.id}, object.id + " is grasped to hold, but it is no target");
     if (action.kind == ActionKind::kRemove && is_target)
-      add(step, arm, 0.0, "not_a_target", {object.id}, "target " + object.id + " is thrown away");
+      add(step, arm, 0.0, ViolationKind::kNotATarget, {object.id}, "target " + object.id + " is thrown away");
 
     const std::vector<SegmentKind> expected =
         action.kind == ActionKind::kGrasp
@@ -152,19 +152,19 @@ class Checker {
     if (!same) {
       std::string names;
       for (SegmentKind kind : expected) names += std::string(names.empty() ? "" : ", ") + segmentKindName(kind);
-      add(step, arm, 0.0, "malformed", {object.id},
+      add(step, arm, 0.0, ViolationKind::kMalformed, {object.id},
           "the segments must be " + names + (action.kind == ActionKind::kGrasp ? " (and may end with transport)" : ""));
       return false;
     }
     const int dof = cell_.robots[robot].chain.dof();
     for (const TrajectorySegment& segment : action.segments) {
       if (segment.points.empty()) {
-        add(step, arm, 0.0, "malformed", {object.id}, std::string(segmentKindName(segment.kind)) + " has no points");
+        add(step, arm, 0.0, ViolationKind::kMalformed, {object.id}, std::string(segmentKindName(segment.kind)) + " has no points");
         return false;
       }
       for (const TrajectoryPoint& point : segment.points) {
         if (point.q.size() != dof || !point.q.allFinite() || !std::isfinite(point.t)) {
-          add(step, arm, point.t, "malformed", {object.id}, "a point without " + std::to_string(dof) + " finite joint values");
+          add(step, arm, point.t, ViolationKind::kMalformed, {object.id}, "a point without " + std::to_string(dof) + " finite joint values");
           return false;
         }
       }
@@ -172,7 +172,7 @@ class Checker {
         const TrajectoryPoint& last = replay->points.back();
         const TrajectoryPoint& first = segment.points.front();
         if (first.t != last.t || (first.q - last.q).cwiseAbs().maxCoeff() > kSameConfiguration)
-          add(step, arm, first.t, "discontinuity", {object.id},
+          add(step, arm, first.t, ViolationKind::kDiscontinuity, {object.id},
               std::string(segmentKindName(segment.kind)) + " does not begin where the segment before ends");
       }
       for (const TrajectoryPoint& point : segment.points) {
@@ -183,9 +183,9 @@ class Checker {
       if (segment.kind == SegmentKind::kRelease) replay->release_end = segment.points.back().t;
     }
     if (replay->points.front().t < 0.0)
-      add(step, arm, replay->points.front().t, "malformed", {object.id}, "a point before the step starts");
+      add(step, arm, replay->points.front().t, ViolationKind::kMalformed, {object.id}, "a point before the step starts");
     if ((replay->points.front().q - arms_[robot]).cwiseAbs().maxCoeff() > kSameConfiguration)
-      add(step, arm, replay->points.front().t, "discontinuity", {object.id},
+      add(step, arm, replay->points.front().t, ViolationKind::kDiscontinuity, {object.id},
           "the action does not start where " + arm + " stands");
 
     // The grasp it names, and where it lets go.
@@ -195,13 +195,13 @@ class Checker {
     grasp_options.count = request_.options.grasps_per_object;
     const std::vector<Grasp> grasps = graspsOf(object, grasp_options);
     if (action.grasp < 0 || action.grasp >= static_cast<int>(grasps.size())) {
-      add(step, arm, replay->grasp_end, "wrong_grasp", {object.id},
+      add(step, arm, replay->grasp_end, ViolationKind::kWrongGrasp, {object.id},
           "grasp " + std::to_string(action.grasp) + " is not one of " + object.id + "'s " + std::to_string(grasps.size()));
     } else {
       const Pose X_WG = object.X_WO * grasps[action.grasp].X_OG;
       if (translationDistance(X_WT, X_WG) > options_.pose_tolerance ||
           rotationDistance(X_WT, X_WG) > 10 * options_.pose_tolerance)
-        add(step, arm, replay->grasp_end, "wrong_grasp", {object.id},
+        add(step, arm, replay->grasp_end, ViolationKind::kWrongGrasp, {object.id},
             "the hand closes " + fixed3(1000 * translationDistance(X_WT, X_WG)) + " mm from grasp " +
                 std::to_string(action.grasp) + " of " + object.id);
     }
@@ -210,14 +210,14 @@ class Checker {
       const Pose X_WR = tipPose(robot, action.segments[4].points.front().q);
       if (translationDistance(X_WR, X_WD) > options_.pose_tolerance ||
           rotationDistance(X_WR, X_WD) > 10 * options_.pose_tolerance)
-        add(step, arm, action.segments[4].points.front().t, "wrong_disposal", {object.id},
+        add(step, arm, action.segments[4].points.front().t, ViolationKind::kWrongDisposal, {object.id},
             object.id + " is released " + fixed3(100 * translationDistance(X_WR, X_WD)) + " cm from " + arm +
                 "'s disposal pose");
     }
     replay->z_grasp = X_WT.translation().z();
     const double rise = tipPose(robot, action.segments[2].points.back().q).translation().z() - replay->z_grasp;
     if (rise < kLiftHeight - options_.pose_tolerance)
-      add(step, arm, action.segments[2].points.back().t, "not_lifted", {object.id},
+      add(step, arm, action.segments[2].points.back().t, ViolationKind::kNotLifted, {object.id},
           object.id + " is lifted " + fixed3(100 * rise) + " cm, not " + fixed3(100 * kLiftHeight));
     replay->held = HeldObject{action.object, X_WT.inverse() * object.X_WO};
     // An arm sent outside its joint limits is not replayed: the points may
@@ -231,8 +231,8 @@ class Checker {
     const double accel = cell_.robots[robot].max_joint_acceleration * (1 + options_.limit_tolerance) + 1e-9;
     const std::string& arm = name(robot);
     const std::string& object = id(replay.action->object);
-    std::set<std::string> reported;
-    auto once = [&](const std::string& kind, double t, const std::string& message) {
+    std::set<ViolationKind> reported;
+    auto once = [&](ViolationKind kind, double t, const std::string& message) {
       if (reported.insert(kind).second) add(step, arm, t, kind, {object}, message);
     };
     const auto& p = replay.points;
@@ -240,7 +240,7 @@ class Checker {
       for (int j = 0; j < chain.dof(); ++j) {
         const ChainJoint& joint = chain.joints()[j];
         if (point.q[j] < joint.lower - 1e-9 || point.q[j] > joint.upper + 1e-9)
-          once("joint_limit", point.t, joint.name + " at " + fixed3(point.q[j]) + " is outside its limits");
+          once(ViolationKind::kJointLimit, point.t, joint.name + " at " + fixed3(point.q[j]) + " is outside its limits");
       }
     }
     // Velocities over each interval (zero-length ones are the same instant),
@@ -252,31 +252,31 @@ class Checker {
       const double dt = p[i].t - p[i - 1].t;
       const Eigen::VectorXd dq = p[i].q - p[i - 1].q;
       if (dt < 0.0) {
-        once("malformed", p[i].t, "time runs backwards");
+        once(ViolationKind::kMalformed, p[i].t, "time runs backwards");
         continue;
       }
       if (dt == 0.0) {
-        if (dq.cwiseAbs().maxCoeff() > kSameConfiguration) once("discontinuity", p[i].t, "the arm jumps with no time to move");
+        if (dq.cwiseAbs().maxCoeff() > kSameConfiguration) once(ViolationKind::kDiscontinuity, p[i].t, "the arm jumps with no time to move");
         continue;
       }
       if (dt > options_.max_point_interval && dq.cwiseAbs().maxCoeff() > kSameConfiguration)
-        once("sparse_points", p[i - 1].t,
+        once(ViolationKind::kSparsePoints, p[i - 1].t,
              "points " + fixed3(dt) + " s apart while moving: speeds and accelerations between them are not known");
       const Eigen::VectorXd v = dq / dt;
       for (int j = 0; j < chain.dof(); ++j) {
         if (std::abs(v[j]) > chain.joints()[j].velocity * (1 + options_.limit_tolerance) + 1e-9)
-          once("velocity_limit", p[i - 1].t,
+          once(ViolationKind::kVelocityLimit, p[i - 1].t,
                chain.joints()[j].name + " moves at " + fixed3(std::abs(v[j])) + " rad/s, over its " +
                    fixed3(chain.joints()[j].velocity));
       }
       if (first) {
         if ((v.cwiseAbs().array() > 0.5 * accel * dt).any())
-          once("not_at_rest", p[i - 1].t, "the action does not start at rest");
+          once(ViolationKind::kNotAtRest, p[i - 1].t, "the action does not start at rest");
         first = false;
       } else {
         const Eigen::VectorXd a = (v - previous_v) / (0.5 * (dt + previous_dt));
         if (a.cwiseAbs().maxCoeff() > accel)
-          once("acceleration_limit", p[i - 1].t,
+          once(ViolationKind::kAccelerationLimit, p[i - 1].t,
                "accelerates at " + fixed3(a.cwiseAbs().maxCoeff()) + " rad/s², over " +
                    fixed3(cell_.robots[robot].max_joint_acceleration));
       }
@@ -284,14 +284,14 @@ class Checker {
       previous_dt = dt;
     }
     if (!first && (previous_v.cwiseAbs().array() > 0.5 * accel * previous_dt).any())
-      once("not_at_rest", p.back().t, "the action does not end at rest");
-    return reported.count("joint_limit") == 0;
+      once(ViolationKind::kNotAtRest, p.back().t, "the action does not end at rest");
+    return reported.count(ViolationKind::kJointLimit) == 0;
   }
 
   void runStep(int step, const PlanStep& plan_step) {
     const int robots = static_cast<int>(cell_.robots.size());
     if (static_cast<int>(plan_step.arms.size()) != robots) {
-      add(step, "", 0.0, "malformed", {}, "the step does not have one entry per robot");
+      add(step, "", 0.0, ViolationKind::kMalformed, {}, "the step does not have one entry per robot");
       return;
     }
     std::vector<std::optional<Replay>> replays(robots);
@@ -300,7 +300,7 @@ class Checker {
       if (!plan_step.arms[r]) continue;
       const int object = plan_step.arms[r]->object;
       if (object >= 0 && object < static_cast<int>(request_.objects.size()) && !taken.insert(object).second) {
-        add(step, name(r), 0.0, "absent_object", {id(plan_step.arms[r]->object)}, "both arms take the same object");
+        add(step, name(r), 0.0, ViolationKind::kAbsentObject, {id(plan_step.arms[r]->object)}, "both arms take the same object");
         continue;
       }
       Replay replay;
@@ -310,7 +310,7 @@ class Checker {
     for (const auto& replay : replays)
       if (replay) end = std::max(end, replay->end());
     if (plan_step.duration_s + 1e-9 < end)
-      add(step, "", plan_step.duration_s, "step_duration", {},
+      add(step, "", plan_step.duration_s, ViolationKind::kStepDuration, {},
           "the step lasts " + fixed3(plan_step.duration_s) + " s but its trajectories run " + fixed3(end) + " s");
     replayCollisions(step, replays, end);
     for (int r = 0; r < robots; ++r) {
@@ -342,8 +342,8 @@ class Checker {
     std::map<std::string, std::size_t> open;  // violations seen at the sample before, by what they are
     auto sampleAt = [&](double t) {
       std::map<std::string, std::size_t> now;
-      auto report = [&](int robot, const std::string& kind, std::vector<std::string> objects, const std::string& message) {
-        std::string key = std::to_string(robot) + "/" + kind;
+      auto report = [&](int robot, ViolationKind kind, std::vector<std::string> objects, const std::string& message) {
+        std::string key = std::to_string(robot) + "/" + std::to_string(static_cast<int>(kind));
         for (const auto& o : objects) key += "/" + o;
         const auto found = open.find(key);
         if (found != open.end()) {
@@ -392,22 +392,22 @@ class Checker {
           contacts = world_.checkRobot(r, q[r], check);
           std::vector<std::string> hit;
           for (int f : contacts.fixed_hits) hit.push_back(world_.fixedId(f));
-          report(r, "fixed", hit, name(r) + (held[r] ? " or what it holds" : "") + " touches fixed geometry");
+          report(r, ViolationKind::kFixed, hit, name(r) + (held[r] ? " or what it holds" : "") + " touches fixed geometry");
         }
-        if (contacts.self) report(r, "self", {}, name(r) + " touches itself");
+        if (contacts.self) report(r, ViolationKind::kSelf, {}, name(r) + " touches itself");
         if (!contacts.removable.empty()) {
           std::vector<std::string> ids;
           for (int o : contacts.removable.elements()) ids.push_back(id(o));
-          report(r, "object", ids, name(r) + (held[r] ? " or what it holds" : "") + " touches objects on the table");
+          report(r, ViolationKind::kObject, ids, name(r) + (held[r] ? " or what it holds" : "") + " touches objects on the table");
         }
         const bool hand_may_touch = kind == SegmentKind::kGrasp || kind == SegmentKind::kLift;
         if (check.grasp_object >= 0 && (contacts.grasp_object_by_arm || (contacts.grasp_object_by_hand && !hand_may_touch)))
-          report(r, "grasped_object", {id(check.grasp_object)},
+          report(r, ViolationKind::kGraspedObject, {id(check.grasp_object)},
                  name(r) + " touches " + id(check.grasp_object) + (contacts.grasp_object_by_arm ? " with its arm" : " before the grasp"));
       }
       if (robots == 2) {
         ++report_->collision_checks;
-        if (world_.robotsCollide(q[0], q[1], held[0], held[1])) report(-1, "arms", {}, "the arms touch each other");
+        if (world_.robotsCollide(q[0], q[1], held[0], held[1])) report(-1, ViolationKind::kArms, {}, "the arms touch each other");
       }
       open = std::move(now);
     };

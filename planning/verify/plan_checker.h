@@ -8,6 +8,39 @@
 
 namespace reachgraph {
 
+/// What is wrong. Collisions: with fixed geometry, the arm itself, objects
+/// on the table, the grasped object (by the arm, or by the hand outside its
+/// grasp and lift), the other arm. Motion: joint, velocity and acceleration
+/// limits, not starting or ending at rest, a jump between points, points
+/// too far apart in time, a malformed trajectory. The actions: an object
+/// already gone or fixed, a hand already full, a grasped object that is no
+/// target (or a target thrown away), the wrong arm, a grasp that is not the
+/// object's, an object not lifted, a release away from the disposal pose,
+/// a step shorter than its actions, a target not in a hand at the end.
+enum class ViolationKind {
+  kFixed,
+  kSelf,
+  kObject,
+  kGraspedObject,
+  kArms,
+  kJointLimit,
+  kVelocityLimit,
+  kAccelerationLimit,
+  kNotAtRest,
+  kDiscontinuity,
+  kSparsePoints,
+  kMalformed,
+  kAbsentObject,
+  kHandOccupied,
+  kNotATarget,
+  kWrongRobot,
+  kWrongGrasp,
+  kNotLifted,
+  kWrongDisposal,
+  kStepDuration,
+  kTargetNotHeld,
+};
+
 /// One thing wrong with a plan: where (step, robot, time from the step's
 /// start), what kind, and the objects involved.
 struct PlanViolation {
@@ -15,12 +48,7 @@ struct PlanViolation {
   std::string robot;      ///< empty when it concerns no arm or both
   double t = 0.0;         ///< first moment it happens, from the step's start
   double until = 0.0;     ///< last moment it was seen (the same for an instant)
-  /// "fixed", "self", "object", "grasped_object", "arms", "joint_limit",
-  /// "velocity_limit", "acceleration_limit", "not_at_rest", "discontinuity",
-  /// "sparse_points", "malformed", "absent_object", "hand_occupied",
-  /// "not_a_target", "wrong_robot", "wrong_grasp", "not_lifted",
-  /// "wrong_disposal", "step_duration", "target_not_held".
-  std::string kind;
+  ViolationKind kind = ViolationKind::kMalformed;
   std::vector<std::string> objects;
   std::string message;
 };

@@ -4,6 +4,8 @@ reachgraph_add_tests(reachgraph_api_tests
   writers_test.cc
   plan_end_to_end_test.cc
   plan_verify_test.cc
+  outcome_names_test.cc
 )
 target_link_libraries(reachgraph_api_tests PRIVATE reachgraph_api)
-target_compile_definitions(reachgraph_api_tests PRIVATE REACHGRAPH_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+target_compile_definitions(reachgraph_api_tests PRIVATE REACHGRAPH_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  REACHGRAPH_SCHEMAS_DIR="${PROJECT_SOURCE_DIR}/schemas")

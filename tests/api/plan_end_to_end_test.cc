@@ -156,7 +156,7 @@ TEST_CASE("a target that cannot be had leaves a plan for the others", "[e2e]") {
   CHECK(checkPlan(read.request, result.execution.plan, reached).ok());
   const PlanCheckReport whole = checkPlan(read.request, result.execution.plan);
   REQUIRE(whole.violations.size() == 1);
-  CHECK(whole.violations[0].kind == "target_not_held");
+  CHECK(whole.violations[0].kind == ViolationKind::kTargetNotHeld);
 }
 
 TEST_CASE("an unreachable target is an answer, not an error", "[e2e]") {

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "api/outcome_names.h"
 #include "api/request_error.h"
 #include "api/request_reader.h"
 #include "api/result_reader.h"
@@ -55,14 +56,14 @@ std::string pinnedPair(double ax, double ay, double bx, double by) {
 std::string describe(const PlanCheckReport& report) {
   std::string text;
   for (const PlanViolation& v : report.violations)
-    text += "step " + std::to_string(v.step) + " " + v.robot + " t=" + std::to_string(v.t) + " " + v.kind + ": " +
+    text += "step " + std::to_string(v.step) + " " + v.robot + " t=" + std::to_string(v.t) + " " + api::violationKindName(v.kind) + ": " +
             v.message + "\n";
   return text;
 }
 
 const PlanViolation* find(const PlanCheckReport& report, const std::string& kind) {
   for (const PlanViolation& v : report.violations)
-    if (v.kind == kind) return &v;
+    if (api::violationKindName(v.kind) == kind) return &v;
   return nullptr;
 }
 
@@ -183,7 +184,7 @@ TEST_CASE("verify catches corrupted plans", "[verify]") {
     const PlanCheckReport report = checkPlan(p.request, bad);
     bool passes_it = false;
     for (const PlanViolation& v : report.violations)
-      if (v.step == 1 && v.kind == "object" && std::count(v.objects.begin(), v.objects.end(), cleared)) passes_it = true;
+      if (v.step == 1 && v.kind == ViolationKind::kObject && std::count(v.objects.begin(), v.objects.end(), cleared)) passes_it = true;
     INFO(describe(report));
     CHECK(passes_it);
     CHECK(find(report, "hand_occupied") != nullptr);  // R2, holding its target, is sent to remove an obstacle

@@ -85,7 +85,7 @@ TEST_CASE("a removal its arm cannot carry away goes to the other arm", "[executi
 
   const ExecutionOutcome outcome = buildExecutablePlan(planned.request, planned.world, planned.tasks,
                                                        planned.oneByR1ThenR2(), Termination::after(900));
-  INFO(outcome.reason << ": " << outcome.detail);
+  INFO(static_cast<int>(outcome.reason) << ": " << outcome.detail);
   REQUIRE(outcome.executable);
   REQUIRE(outcome.plan.steps.size() >= 2);
   const int o = planned.request.objectIndex("O");
@@ -94,7 +94,7 @@ TEST_CASE("a removal its arm cannot carry away goes to the other arm", "[executi
   CHECK(armActingOn(outcome.plan, outcome.plan.steps.size() - 1, t) == 1);
   const PlanCheckReport report = checkPlan(planned.request, outcome.plan);
   std::string violations;
-  for (const PlanViolation& violation : report.violations) violations += violation.kind + ": " + violation.message + "\n";
+  for (const PlanViolation& violation : report.violations) violations += std::to_string(static_cast<int>(violation.kind)) + ": " + violation.message + "\n";
   INFO(violations);
   CHECK(report.ok());
 }
@@ -105,7 +105,7 @@ TEST_CASE("a step runs on the arm it was given when that arm can", "[execution]"
   REQUIRE(planned.remove_o >= 0);
   const ExecutionOutcome outcome = buildExecutablePlan(planned.request, planned.world, planned.tasks,
                                                        planned.oneByR1ThenR2(), Termination::after(900));
-  INFO(outcome.reason << ": " << outcome.detail);
+  INFO(static_cast<int>(outcome.reason) << ": " << outcome.detail);
   REQUIRE(outcome.executable);
   CHECK(armActingOn(outcome.plan, 0, planned.request.objectIndex("O")) == 0);
   CHECK(checkPlan(planned.request, outcome.plan).ok());
@@ -121,7 +121,7 @@ TEST_CASE("when neither arm can carry a removal away, the plan names it and why"
   const ExecutionOutcome outcome = buildExecutablePlan(planned.request, planned.world, planned.tasks,
                                                        planned.oneByR1ThenR2(), Termination::after(900));
   CHECK_FALSE(outcome.executable);
-  CHECK(outcome.reason == "no_transport");
+  CHECK(outcome.reason == ExecutionFailure::kNoTransport);
   CHECK(outcome.failed_object == planned.request.objectIndex("O"));
   CHECK_FALSE(outcome.detail.empty());
 }

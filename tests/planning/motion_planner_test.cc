@@ -153,7 +153,7 @@ TEST_CASE("two ways in, through 1 object or through 3: min_removal takes the one
   const MotionResult result = dut.plan(request, Termination::after(kTimeLimit));
   checkPathIsHonest(fixture, request, result);
   CHECK(fixture.ids(result.obstacles) == std::vector<std::string>{"S"});
-  CHECK(result.mode == "exact");
+  CHECK(result.mode == SearchMode::kExact);
   CHECK(result.optimal);
   const MotionResult baseline = makeMotionPlanner(PlannerKind::kRrtConnect, *fixture.cell, fixture.world)
                                     ->plan(request, Termination::after(kTimeLimit));

@@ -232,7 +232,7 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
     CHECK_FALSE(plan.solved());
     REQUIRE(plan.targets.size() == 1);
     // No way avoids O2, and O2 needs O1 gone first: O2 can never be taken.
-    CHECK(plan.targets[0].reason == "blocked_by_unremovable");
+    CHECK(plan.targets[0].reason == TargetFailure::kBlockedByUnremovable);
     CHECK(names(plan.targets[0].blocking) == std::vector<int>{2});
     CHECK(node(plan, 2).reason[0] == UnreachableReason::kLoop);
   }
@@ -242,7 +242,7 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
     const TaskPlan plan = planTasks(query({1, 2}), planner, 2, Termination());
     CHECK_FALSE(plan.solved());
     CHECK_FALSE(plan.targets[0].solved);
-    CHECK(plan.targets[0].reason == "unreachable");
+    CHECK(plan.targets[0].reason == TargetFailure::kUnreachable);
     CHECK(plan.targets[1].solved);
     CHECK(node(plan, 1).state == std::vector<ArmState>{ArmState::kUnreachable, ArmState::kUnreachable});
   }
@@ -282,7 +282,7 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
     paper.alternatives = false;
     const TaskPlan plan = planTasks(paper, planner, 2, Termination());
     CHECK_FALSE(plan.solved());
-    CHECK(plan.targets[0].reason == "loop");
+    CHECK(plan.targets[0].reason == TargetFailure::kLoop);
     CHECK(planner.forbidden_calls == 0);
   }
   SECTION("a target in the way is never thrown out: taken first, or gone around") {
@@ -519,7 +519,7 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
     planner.free(0, 3);
     const TaskPlan plan = planTasks(query({1}), planner, 2, Termination());
     CHECK_FALSE(plan.solved());
-    CHECK(plan.targets[0].reason == "blocked_by_unremovable");
+    CHECK(plan.targets[0].reason == TargetFailure::kBlockedByUnremovable);
     CHECK(names(plan.targets[0].blocking) == std::vector<int>{2});
   }
   SECTION("an unreachable obstacle takes its parent's branch with it") {

@@ -21,6 +21,7 @@ endforeach()
 configure_file(openapi_document.cc.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cc @ONLY)
 
 add_library(reachgraph_server
+  job_status.cc
   job_store.cc
   worker_pool.cc
   plan_runner.cc

@@ -86,7 +86,7 @@ bool sameKey(const std::string& given, const std::string& expected) {
 }
 
 json jobJson(const JobRecord& job) {
-  json out = {{"id", job.id}, {"status", job.status}, {"submitted_at", job.submitted_at}};
+  json out = {{"id", job.id}, {"status", jobStatusName(job.status)}, {"submitted_at", job.submitted_at}};
   out["started_at"] = job.started_at.empty() ? json(nullptr) : json(job.started_at);
   out["finished_at"] = job.finished_at.empty() ? json(nullptr) : json(job.finished_at);
   out["attempts"] = job.attempts;
@@ -94,8 +94,6 @@ json jobJson(const JobRecord& job) {
   if (!job.error_json.empty()) out["error"] = json::parse(job.error_json);
   return out;
 }
-
-bool finished(const std::string& status) { return status != "queued" && status != "running"; }
 
 enum class SvgOutcome { kRendered, kUnavailable, kTimedOut };
 
@@ -371,9 +369,9 @@ void HttpService::Impl::routes() {
   http.Post("/v1/plans", [this](const httplib::Request& q, httplib::Response& r) { submit(q, r); });
   http.Get("/v1/plans", [this](const httplib::Request& request, httplib::Response& response) {
     bool repeated = false;
-    const std::string status = queryParameter(request, "status", &repeated).value_or("");
-    static const std::set<std::string> statuses = {"", "queued", "running", "succeeded", "failed", "cancelled"};
-    if (repeated || !statuses.count(status)) {
+    const std::string status_word = queryParameter(request, "status", &repeated).value_or("");
+    const std::optional<JobStatus> status = jobStatusFromName(status_word);  // "": every status
+    if (repeated || (!status_word.empty() && !status)) {
       return sendProblem(response, 400, "bad-query", "Bad status",
                          "status must be given once and be queued, running, succeeded, failed or cancelled");
     }
@@ -406,7 +404,7 @@ void HttpService::Impl::routes() {
     const auto job = store.get(id);
     if (!job) return sendProblem(response, 404, "not-found", "Unknown job", "no job " + id);
     if (!pool.cancel(id)) {
-      return sendProblem(response, 409, "finished", "Job already finished", "job " + id + " is " + job->status);
+      return sendProblem(response, 409, "finished", "Job already finished", "job " + id + " is " + jobStatusName(job->status));
     }
     response.set_content(api::jsonText(jobJson(*store.get(id))), "application/json");
   });
@@ -418,8 +416,8 @@ void HttpService::Impl::routes() {
       sendProblem(response, 404, "not-found", "Unknown job", "no job " + id);
       return std::nullopt;
     }
-    if (job->status != "succeeded") {
-      sendProblem(response, 409, "no-result", "No result", "job " + id + " is " + job->status);
+    if (job->status != JobStatus::kSucceeded) {
+      sendProblem(response, 409, "no-result", "No result", "job " + id + " is " + jobStatusName(job->status));
       return std::nullopt;
     }
     return json::parse(job->result_json);
@@ -548,7 +546,7 @@ void HttpService::Impl::routes() {
   http.Get("/metrics", [this](const httplib::Request&, httplib::Response& response) {
     std::string out = "# HELP reachgraph_jobs Jobs in the store by status.\n# TYPE reachgraph_jobs gauge\n";
     for (const auto& [status, count] : store.countByStatus())
-      out += "reachgraph_jobs{status=\"" + status + "\"} " + std::to_string(count) + "\n";
+      out += std::string("reachgraph_jobs{status=\"") + jobStatusName(status) + "\"} " + std::to_string(count) + "\n";
     auto gauge = [&out](const std::string& name, const char* help, std::size_t value) {
       out += "# HELP " + name + " " + help + "\n# TYPE " + name + " gauge\n" + name + " " + std::to_string(value) + "\n";
     };
@@ -638,7 +636,7 @@ void HttpService::Impl::submit(const httplib::Request& request, httplib::Respons
   if (prefer) response.set_header("Preference-Applied", "wait=" + std::to_string(static_cast<int>(wait)));
   const auto job = store.get(id);
   response.set_header("Location", "/v1/plans/" + id);
-  response.status = finished(job->status) && wait >= 0 ? (created ? 201 : 200) : (created ? 202 : 200);
+  response.status = isFinal(job->status) && wait >= 0 ? (created ? 201 : 200) : (created ? 202 : 200);
   response.set_content(api::jsonText(jobJson(*job)), "application/json");
 }
 

@@ -58,7 +58,10 @@ constexpr const char* kColumns =
 JobRecord readRecord(const Statement& row) {
   JobRecord record;
   record.id = row.text(0);
-  record.status = row.text(1);
+  const std::string status = row.text(1);
+  const std::optional<JobStatus> known = jobStatusFromName(status);
+  if (!known) throw StoreError("job " + record.id + " has a status the store does not know: '" + status + "'");
+  record.status = *known;
   record.request_json = row.text(2);
   record.request_digest = row.text(3);
   record.seed = static_cast<std::uint64_t>(row.integer(4));
@@ -189,14 +192,15 @@ bool JobStore::markRunning(const std::string& id) {
   return update.changes() == 1;
 }
 
-bool JobStore::markFinished(const std::string& id, const std::string& status, const std::string& result_json,
+bool JobStore::markFinished(const std::string& id, JobStatus status, const std::string& result_json,
                             const std::string& error_json) {
-  if (status != "succeeded" && status != "failed") throw std::invalid_argument("not a final status: " + status);
+  if (status != JobStatus::kSucceeded && status != JobStatus::kFailed)
+    throw std::invalid_argument(std::string("not a final status: ") + jobStatusName(status));
   std::lock_guard<std::mutex> lock(impl_->mutex);
   Statement update(impl_->db,
                    "UPDATE jobs SET status = ?, result_json = ?, error_json = ?, finished_at = ?"
                    " WHERE id = ? AND status = 'running';");
-  update.bind(1, status).bind(2, result_json).bind(3, error_json).bind(4, nowRfc3339()).bind(5, id);
+  update.bind(1, std::string(jobStatusName(status))).bind(2, result_json).bind(3, error_json).bind(4, nowRfc3339()).bind(5, id);
   update.step();
   return update.changes() == 1;
 }
@@ -245,23 +249,28 @@ std::vector<std::string> JobStore::recover(int max_attempts) {
   return ids;
 }
 
-std::vector<JobRecord> JobStore::list(const std::string& status, int limit, std::int64_t before) const {
+std::vector<JobRecord> JobStore::list(std::optional<JobStatus> status, int limit, std::int64_t before) const {
+  const std::string wanted = status ? jobStatusName(*status) : "";
   std::lock_guard<std::mutex> lock(impl_->mutex);
   Statement select(impl_->db, (std::string("SELECT ") + kColumns +
                                " FROM jobs WHERE (? = '' OR status = ?) AND (? = 0 OR sequence < ?)"
                                " ORDER BY sequence DESC LIMIT ?;")
                                   .c_str());
-  select.bind(1, status).bind(2, status).bind(3, before).bind(4, before).bind(5, static_cast<std::int64_t>(limit));
+  select.bind(1, wanted).bind(2, wanted).bind(3, before).bind(4, before).bind(5, static_cast<std::int64_t>(limit));
   std::vector<JobRecord> out;
   while (select.step()) out.push_back(readRecord(select));
   return out;
 }
 
-std::vector<std::pair<std::string, long>> JobStore::countByStatus() const {
+std::vector<std::pair<JobStatus, long>> JobStore::countByStatus() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   Statement select(impl_->db, "SELECT status, COUNT(*) FROM jobs GROUP BY status ORDER BY status;");
-  std::vector<std::pair<std::string, long>> out;
-  while (select.step()) out.emplace_back(select.text(0), static_cast<long>(select.integer(1)));
+  std::vector<std::pair<JobStatus, long>> out;
+  while (select.step()) {
+    const std::optional<JobStatus> status = jobStatusFromName(select.text(0));
+    if (!status) throw StoreError("jobs with a status the store does not know: '" + select.text(0) + "'");
+    out.emplace_back(*status, static_cast<long>(select.integer(1)));
+  }
   return out;
 }
 

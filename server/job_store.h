@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "server/job_status.h"
+
 struct sqlite3;
 
 namespace reachgraph::server {
@@ -14,7 +16,7 @@ namespace reachgraph::server {
 /// One plan job as the store keeps it.
 struct JobRecord {
   std::string id;
-  std::string status;  ///< queued, running, succeeded, failed, cancelled
+  JobStatus status = JobStatus::kQueued;
   std::string request_json;
   std::string request_digest;
   std::uint64_t seed = 0;
@@ -53,7 +55,7 @@ class JobStore {
   /// queued -> running, counting the attempt; false when it was not queued.
   bool markRunning(const std::string& id);
   /// running -> succeeded or failed with its result or problem document.
-  bool markFinished(const std::string& id, const std::string& status, const std::string& result_json,
+  bool markFinished(const std::string& id, JobStatus status, const std::string& result_json,
                     const std::string& error_json);
   /// queued or running -> cancelled; false when it had finished already.
   bool cancel(const std::string& id);
@@ -64,10 +66,10 @@ class JobStore {
   /// once they have had `max_attempts`); returns every queued id, oldest first.
   std::vector<std::string> recover(int max_attempts);
 
-  /// Newest first; `status` empty for all; `before` a sequence (0: from the newest).
-  std::vector<JobRecord> list(const std::string& status, int limit, std::int64_t before) const;
+  /// Newest first; `status` nullopt for all; `before` a sequence (0: from the newest).
+  std::vector<JobRecord> list(std::optional<JobStatus> status, int limit, std::int64_t before) const;
   /// Counts by status.
-  std::vector<std::pair<std::string, long>> countByStatus() const;
+  std::vector<std::pair<JobStatus, long>> countByStatus() const;
   /// Deletes finished jobs beyond the newest `keep`; returns how many.
   long purgeFinished(long keep);
 

@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
       }
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       metrics.observePlanning(seconds);
-      spdlog::info("job {} {}: seed={} digest={} {:.3f} s", job.id, outcome.status, job.seed, job.request_digest,
+      spdlog::info("job {} {}: seed={} digest={} {:.3f} s", job.id, jobStatusName(outcome.status), job.seed, job.request_digest,
                    seconds);
       return outcome;
     };

@@ -29,7 +29,7 @@ JobOutcome runPlanJob(const JobRecord& job, const std::atomic<bool>* cancel) {
   auto refused = [](const api::RequestError& error) {
     nlohmann::json problem = api::problemJson(error);
     problem["status"] = error.kind() == api::RequestError::Kind::kBusy ? 503 : 422;
-    return JobOutcome{"failed", "", api::jsonText(problem)};
+    return JobOutcome{JobStatus::kFailed, "", api::jsonText(problem)};
   };
   nlohmann::json body;
   try {
@@ -44,7 +44,7 @@ JobOutcome runPlanJob(const JobRecord& job, const std::atomic<bool>* cancel) {
   if (const auto kept = kept_results.find(canonical)) {
     nlohmann::json result = nlohmann::json::parse(*kept);
     result["stats"]["from_cache"] = true;
-    return {"succeeded", api::jsonText(result), ""};
+    return {JobStatus::kSucceeded, api::jsonText(result), ""};
   }
   api::ReadRequest read;
   try {
@@ -62,12 +62,12 @@ JobOutcome runPlanJob(const JobRecord& job, const std::atomic<bool>* cancel) {
         {"detail", "planning stopped after " + std::to_string(read.request.options.time_limit_s) +
                        " s; seed " + std::to_string(read.request.options.seed) + ", request digest " +
                        job.request_digest}};
-    return {"failed", "", api::jsonText(problem)};
+    return {JobStatus::kFailed, "", api::jsonText(problem)};
   }
   std::string text = api::jsonText(api::resultJson(read.request, result));
   // A plan cut short by a cancel or the clock is not the request's plan.
   if (!termination.cancelled() && !result.timed_out) kept_results.keep(canonical, text);
-  return {"succeeded", std::move(text), ""};
+  return {JobStatus::kSucceeded, std::move(text), ""};
 }
 
 }  // namespace reachgraph::server

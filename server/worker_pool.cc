@@ -49,11 +49,11 @@ bool WorkerPool::waitFor(const std::string& id, double seconds) {
     const auto job = store_.get(id);
     lock.lock();
     if (!job) return false;
-    if (job->status != "queued" && job->status != "running") return true;
+    if (isFinal(job->status)) return true;
     if (!finished_.wait_until(lock, deadline, [&] { return finishes_ != finishes; })) {
       lock.unlock();
       const auto last = store_.get(id);
-      return last && last->status != "queued" && last->status != "running";
+      return last && isFinal(last->status);
     }
   }
 }
@@ -110,7 +110,7 @@ void WorkerPool::work() {
         outcome = runner_(*job, &running->cancel);
       } catch (const std::exception&) {
         // The detail stays generic: exception text is for the log, not clients.
-        outcome = {"failed", "",
+        outcome = {JobStatus::kFailed, "",
                    R"({"type":"urn:reachgraph:problem:internal","title":"Internal error","status":500,)"
                    R"("detail":"the planner failed on this job; its seed and request digest reproduce it"})"};
       }
@@ -118,7 +118,7 @@ void WorkerPool::work() {
       if (running->stopped_by_shutdown && !running->cancelled_by_user) {
         store_.requeue(id);
       } else if (!running->cancelled_by_user) {
-        store_.markFinished(id, outcome.status == "succeeded" ? "succeeded" : "failed", outcome.result_json,
+        store_.markFinished(id, outcome.status == JobStatus::kSucceeded ? JobStatus::kSucceeded : JobStatus::kFailed, outcome.result_json,
                             outcome.error_json);
       }
     }

@@ -16,10 +16,10 @@
 
 namespace reachgraph::server {
 
-/// What running one job gives: "succeeded" with a result document or
-/// "failed" with a problem document.
+/// What running one job gives: kSucceeded with a result document or
+/// kFailed with a problem document.
 struct JobOutcome {
-  std::string status;
+  JobStatus status = JobStatus::kFailed;
   std::string result_json;
   std::string error_json;
 };

@@ -4,5 +4,7 @@ reachgraph_add_tests(reachgraph_server_tests
   http_hostile_input_test.cc
   plan_result_cache_test.cc
 )
-target_link_libraries(reachgraph_server_tests PRIVATE reachgraph_server)
+# SQLite directly too: a test writes a row the store itself never would.
+find_package(SQLite3 REQUIRED)
+target_link_libraries(reachgraph_server_tests PRIVATE reachgraph_server SQLite::SQLite3)
 target_compile_definitions(reachgraph_server_tests PRIVATE REACHGRAPH_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -32,13 +32,13 @@ namespace {
 using nlohmann::json;
 
 // Jobs are not planned here: these tests are about what reaches the routes.
-JobOutcome succeedAtOnce(const JobRecord&, const std::atomic<bool>*) { return {"succeeded", "{}", ""}; }
+JobOutcome succeedAtOnce(const JobRecord&, const std::atomic<bool>*) { return {JobStatus::kSucceeded, "{}", ""}; }
 
 // Holds every job while `holding` (or until cancelled): a plan that runs long.
 std::atomic<bool> holding{false};
 JobOutcome succeedWhenLetGo(const JobRecord&, const std::atomic<bool>* cancel) {
   while (holding && !cancel->load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  return {"succeeded", "{}", ""};
+  return {JobStatus::kSucceeded, "{}", ""};
 }
 
 struct Reply {

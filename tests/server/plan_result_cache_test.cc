@@ -46,11 +46,11 @@ TEST_CASE("a request planned before gets its plan again at once, told as kept") 
   const std::string body = testing::exampleFile("inline_cell.json");
   const PlanResultCache::Stats before = PlanResultCache::shared().stats();
   const JobOutcome first = runPlanJob(jobOf(body), nullptr);
-  REQUIRE(first.status == "succeeded");
+  REQUIRE(first.status == JobStatus::kSucceeded);
   // The same request with other spacing and key order is the same request.
   const std::string respaced = json::parse(body).dump(2);
   const JobOutcome again = runPlanJob(jobOf(respaced), nullptr);
-  REQUIRE(again.status == "succeeded");
+  REQUIRE(again.status == JobStatus::kSucceeded);
   json planned = json::parse(first.result_json), kept = json::parse(again.result_json);
   CHECK_FALSE(planned.at("stats").contains("from_cache"));
   CHECK(kept.at("stats").at("from_cache") == true);
@@ -62,7 +62,7 @@ TEST_CASE("a request planned before gets its plan again at once, told as kept") 
   json reseeded = json::parse(body);
   reseeded["options"]["seed"] = reseeded["options"].value("seed", 0) + 1;
   const JobOutcome other = runPlanJob(jobOf(reseeded.dump()), nullptr);
-  REQUIRE(other.status == "succeeded");
+  REQUIRE(other.status == JobStatus::kSucceeded);
   CHECK_FALSE(json::parse(other.result_json).at("stats").contains("from_cache"));
   CHECK(PlanResultCache::shared().stats().hits == before.hits + 1);
 }

@@ -26,10 +26,10 @@ bool eventually(Condition&& condition) {
 JobOutcome fakeRun(const JobRecord& job, const std::atomic<bool>* cancel) {
   if (job.request_json == "block") {
     while (!cancel->load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    return {"failed", "", R"({"title":"cancelled"})"};
+    return {JobStatus::kFailed, "", R"({"title":"cancelled"})"};
   }
   if (job.request_json == "throw") throw std::runtime_error("secret internal detail");
-  return {"succeeded", "{\"echo\":" + std::to_string(job.seed) + "}", ""};
+  return {JobStatus::kSucceeded, "{\"echo\":" + std::to_string(job.seed) + "}", ""};
 }
 
 TEST_CASE("workers run stored jobs to a final state", "[server]") {
@@ -43,7 +43,7 @@ TEST_CASE("workers run stored jobs to a final state", "[server]") {
   for (std::size_t i = 0; i < ids.size(); ++i) {
     REQUIRE(dut.waitFor(ids[i], 10.0));
     const auto job = store.get(ids[i]);
-    CHECK(job->status == "succeeded");
+    CHECK(job->status == JobStatus::kSucceeded);
     CHECK(job->result_json == "{\"echo\":" + std::to_string(i) + "}");
   }
 }
@@ -93,7 +93,7 @@ TEST_CASE("cancelling a running job stops it promptly", "[server]") {
   CHECK(dut.cancel(id));
   REQUIRE(dut.waitFor(id, 5.0));
   REQUIRE(eventually([&] { return dut.running() == 0; }));  // cancelled, not run to its end
-  CHECK(store.get(id)->status == "cancelled");
+  CHECK(store.get(id)->status == JobStatus::kCancelled);
 }
 
 TEST_CASE("a runner that throws fails its job without leaking the text", "[server]") {
@@ -103,7 +103,7 @@ TEST_CASE("a runner that throws fails its job without leaking the text", "[serve
   REQUIRE(dut.enqueue(id));
   REQUIRE(dut.waitFor(id, 5.0));
   const auto job = store.get(id);
-  CHECK(job->status == "failed");
+  CHECK(job->status == JobStatus::kFailed);
   CHECK_THAT(job->error_json, !Catch::Contains("secret"));
 }
 
@@ -120,8 +120,8 @@ TEST_CASE("shutdown leaves running and queued jobs queued for the next start", "
     dut.shutdown(0.05);
     CHECK_FALSE(dut.enqueue(store.insert("{}", "d", 0, "")));  // stopping: no new work
   }
-  CHECK(store.get(running)->status == "queued");
-  CHECK(store.get(waiting)->status == "queued");
+  CHECK(store.get(running)->status == JobStatus::kQueued);
+  CHECK(store.get(waiting)->status == JobStatus::kQueued);
   const auto queued = store.recover(3);
   CHECK(queued.size() == 3);
 }

@@ -674,8 +674,9 @@ class Reader {
                    const std::optional<std::vector<std::string>>& robot_names, PlanOptions* options,
                    std::set<std::string>* disposal_keys) {
     if (!expectObject(value, pointer)) return;
-    onlyMembers(value, pointer,
-                {"seed", "time_limit_s", "planner", "grasps_per_object", "disposal", "alternatives"});
+    onlyMembers(
+        value, pointer,
+        {"seed", "time_limit_s", "planner", "grasps_per_object", "disposal", "alternatives"});
     if (const Json* alternatives = optional(value, "alternatives")) {
       if (alternatives->is_boolean()) {
         options->alternatives = alternatives->get<bool>();
@@ -810,7 +811,8 @@ class Reader {
       out.name = identifier(*name, member(pointer, "name"));
       // A result's steps name their arms beside these members.
       if (out.name && (*out.name == "step" || *out.name == "duration_s" || *out.name == "split")) {
-        error(member(pointer, "name"), "\"" + *out.name + "\" is reserved: a result's steps use it");
+        error(member(pointer, "name"),
+              "\"" + *out.name + "\" is reserved: a result's steps use it");
         out.name.reset();
       }
       if (out.name) description.name = *out.name;

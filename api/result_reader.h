@@ -1,9 +1,9 @@
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include "planning/execution/trajectory.h"
 #include "planning/plan_request.h"
+
+#include <nlohmann/json.hpp>
 
 namespace reachgraph::api {
 

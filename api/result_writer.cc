@@ -53,18 +53,23 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
   const bool attempted = !result.tasks.actions.empty();  // some target was reached in the graph
   if (attempted && !execution.executable) {
     // Targets were reached in the graph, but some action cannot run.
-    nlohmann::json failed = {{"reason", reasonName(execution.reason)}, {"detail", execution.detail}};
-    failed["object"] = execution.failed_object >= 0 ? id(execution.failed_object) : id(result.tasks.actions.back().object);
+    nlohmann::json failed = {{"reason", reasonName(execution.reason)},
+                             {"detail", execution.detail}};
+    failed["object"] = execution.failed_object >= 0 ? id(execution.failed_object)
+                                                    : id(result.tasks.actions.back().object);
     unsolved.push_back(std::move(failed));
   } else if (result.checked && !result.check.ok()) {
     // Built, but the plan checker found it would not run clean: nothing goes out.
     const PlanViolation& first = result.check.violations.front();
-    std::string object = first.objects.empty() ? id(result.tasks.actions.back().object) : first.objects.front();
-    if (const ArmAction* action = violatedAction(execution.plan, cell, first)) object = id(action->object);
+    std::string object =
+        first.objects.empty() ? id(result.tasks.actions.back().object) : first.objects.front();
+    if (const ArmAction* action = violatedAction(execution.plan, cell, first))
+      object = id(action->object);
     unsolved.push_back({{"object", object},
                         {"reason", "check_failed"},
-                        {"detail", "step " + std::to_string(first.step) + (first.robot.empty() ? "" : " " + first.robot) +
-                                       ": " + violationKindName(first.kind) + ": " + first.message}});
+                        {"detail", "step " + std::to_string(first.step) +
+                                       (first.robot.empty() ? "" : " " + first.robot) + ": " +
+                                       violationKindName(first.kind) + ": " + first.message}});
   }
 
   nlohmann::json nodes = nlohmann::json::array();
@@ -86,9 +91,14 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
       for (const TaskWay& way : node.ways[r]) arm.push_back(ids(way.obstacles));
       ways[name] = std::move(arm);
     }
-    nodes.push_back({{"object", id(node.object)}, {"target", node.target}, {"root", id(node.root)},
-                     {"root_cost", node.root_cost}, {"local_cost", std::move(local_cost)},
-                     {"state", std::move(state)}, {"obstacles", std::move(obstacles)}, {"ways", std::move(ways)}});
+    nodes.push_back({{"object", id(node.object)},
+                     {"target", node.target},
+                     {"root", id(node.root)},
+                     {"root_cost", node.root_cost},
+                     {"local_cost", std::move(local_cost)},
+                     {"state", std::move(state)},
+                     {"obstacles", std::move(obstacles)},
+                     {"ways", std::move(ways)}});
   }
   nlohmann::json arcs = nlohmann::json::array();
   for (const TaskArc& arc : graph.arcs()) {
@@ -108,7 +118,8 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
     if (steps[s].split) step["split"] = true;
     for (std::size_t r = 0; r < cell.robots.size(); ++r) {
       const auto& action = steps[s].arms[r];
-      step[cell.robots[r].name] = action ? actionJson(request, *action, static_cast<int>(r)) : nlohmann::json(nullptr);
+      step[cell.robots[r].name] =
+          action ? actionJson(request, *action, static_cast<int>(r)) : nlohmann::json(nullptr);
     }
     sequence.push_back(std::move(step));
   }
@@ -155,7 +166,8 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
 
 std::string graphDot(const nlohmann::json& graph) {
   std::ostringstream dot;
-  dot << "digraph task_graph {\n  rankdir=TB;\n  node [shape=box, style=filled, fontname=\"Helvetica\"];\n";
+  dot << "digraph task_graph {\n  rankdir=TB;\n  node [shape=box, style=filled, "
+         "fontname=\"Helvetica\"];\n";
   std::map<std::string, int> index;
   std::map<std::string, int> robot_index;
   for (const auto& node : graph["nodes"]) {
@@ -179,15 +191,16 @@ std::string graphDot(const nlohmann::json& graph) {
   std::map<std::pair<std::string, std::string>, std::size_t> way_count;
   for (const auto& node : graph["nodes"])
     if (node.contains("ways"))
-      for (const auto& [robot, ways] : node["ways"].items()) way_count[{node["object"], robot}] = ways.size();
+      for (const auto& [robot, ways] : node["ways"].items())
+        way_count[{node["object"], robot}] = ways.size();
   for (const auto& arc : graph["arcs"]) {
     const std::string robot = arc["robot"];
     std::string way;
     if (arc.contains("way") && way_count[{arc["parent"], robot}] > 1)
       way = " way " + std::to_string(arc["way"].get<int>() + 1);
-    dot << "  n" << index.at(arc["parent"]) << " -> n" << index.at(arc["child"]) << " [label=\"" << robot << way
-        << " " << (arc["kind"] == "and" ? "AND" : "OR") << "\"" << (robot_index[robot] == 0 ? "" : ", style=dashed")
-        << "];\n";
+    dot << "  n" << index.at(arc["parent"]) << " -> n" << index.at(arc["child"]) << " [label=\""
+        << robot << way << " " << (arc["kind"] == "and" ? "AND" : "OR") << "\""
+        << (robot_index[robot] == 0 ? "" : ", style=dashed") << "];\n";
   }
   dot << "}\n";
   return dot.str();
@@ -197,15 +210,21 @@ nlohmann::json sequenceRows(const nlohmann::json& result) {
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& step : result["sequence"]) {
     for (const auto& [robot, action] : step.items()) {
-      if (robot == "step" || robot == "duration_s" || robot == "split" || action.is_null()) continue;
+      if (robot == "step" || robot == "duration_s" || robot == "split" || action.is_null())
+        continue;
       double duration = 0.0;
       std::size_t points = 0;
       for (const auto& segment : action["trajectory"]["segments"]) {
         points += segment["points"].size();
-        if (!segment["points"].empty()) duration = std::max(duration, segment["points"].back()["t"].get<double>());
+        if (!segment["points"].empty())
+          duration = std::max(duration, segment["points"].back()["t"].get<double>());
       }
-      rows.push_back({{"step", step["step"]}, {"robot", robot}, {"action", action["action"]},
-                      {"object", action["object"]}, {"grasp", action["grasp"]}, {"duration_s", duration},
+      rows.push_back({{"step", step["step"]},
+                      {"robot", robot},
+                      {"action", action["action"]},
+                      {"object", action["object"]},
+                      {"grasp", action["grasp"]},
+                      {"duration_s", duration},
                       {"points", points}});
     }
   }
@@ -217,9 +236,10 @@ std::string sequenceCsv(const nlohmann::json& result) {
   csv << "step,robot,action,object,grasp,duration_s,points\r\n";
   // Ids and names are [A-Za-z0-9_.-]: nothing to quote.
   for (const auto& row : sequenceRows(result)) {
-    csv << row["step"].get<int>() << "," << row["robot"].get<std::string>() << "," << row["action"].get<std::string>()
-        << "," << row["object"].get<std::string>() << "," << row["grasp"].get<int>() << ","
-        << row["duration_s"].get<double>() << "," << row["points"].get<std::size_t>() << "\r\n";
+    csv << row["step"].get<int>() << "," << row["robot"].get<std::string>() << ","
+        << row["action"].get<std::string>() << "," << row["object"].get<std::string>() << ","
+        << row["grasp"].get<int>() << "," << row["duration_s"].get<double>() << ","
+        << row["points"].get<std::size_t>() << "\r\n";
   }
   return csv.str();
 }

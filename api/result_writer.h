@@ -2,10 +2,10 @@
 
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "planning/plan_request.h"
 #include "planning/plan_solver.h"
+
+#include <nlohmann/json.hpp>
 
 namespace reachgraph::api {
 

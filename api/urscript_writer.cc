@@ -20,8 +20,12 @@ std::string number(double value, int decimals) {
 // Times in whole 0.1 ms: every wait and servo time is a difference of
 // these, so they add up exactly to each step's length on both arms.
 constexpr double kTicksPerSecond = 1e4;
-long long ticks(double seconds) { return std::llround(seconds * kTicksPerSecond); }
-std::string seconds(long long ticks) { return number(static_cast<double>(ticks) / kTicksPerSecond, 4); }
+long long ticks(double seconds) {
+  return std::llround(seconds * kTicksPerSecond);
+}
+std::string seconds(long long ticks) {
+  return number(static_cast<double>(ticks) / kTicksPerSecond, 4);
+}
 
 std::string joints(const nlohmann::json& q) {
   std::string out = "[";
@@ -48,8 +52,8 @@ std::optional<std::string> urscriptProgram(const nlohmann::json& result, const s
 
   std::ostringstream out;
   const std::string name = "reachgraph_" + identifier(robot);
-  out << "# reachgraph: " << robot << "'s part of the plan, " << sequence.size() << " steps, " << number(total, 3)
-      << " s.\n"
+  out << "# reachgraph: " << robot << "'s part of the plan, " << sequence.size() << " steps, "
+      << number(total, 3) << " s.\n"
       << "# Start it together with the other arm's program, both arms at home:\n"
       << "# the waits keep the two in step at every step boundary.\n"
       << "def " << name << "():\n"
@@ -60,8 +64,8 @@ std::optional<std::string> urscriptProgram(const nlohmann::json& result, const s
   } else if (!result.value("solved", false)) {
     out << "  # a partial plan: the targets its result lists as unsolved are not reached\n";
   }
-  const std::string servo_tail =
-      ", lookahead_time=" + number(options.lookahead_time, 3) + ", gain=" + number(options.gain, 0) + ")\n";
+  const std::string servo_tail = ", lookahead_time=" + number(options.lookahead_time, 3) +
+                                 ", gain=" + number(options.gain, 0) + ")\n";
   for (const auto& step : sequence) {
     const long long duration = ticks(step.value("duration_s", 0.0));
     out << "  # step " << step.at("step").get<int>() << ": " << seconds(duration) << " s"
@@ -72,8 +76,9 @@ std::optional<std::string> urscriptProgram(const nlohmann::json& result, const s
       continue;
     }
     const auto& action = *found;
-    out << "  # " << action.at("action").get<std::string>() << " " << action.at("object").get<std::string>()
-        << ", grasp " << action.at("grasp").get<int>() << "\n";
+    out << "  # " << action.at("action").get<std::string>() << " "
+        << action.at("object").get<std::string>() << ", grasp " << action.at("grasp").get<int>()
+        << "\n";
     long long now = 0;
     bool first = true;
     for (const auto& segment : action.at("trajectory").at("segments")) {
@@ -90,8 +95,10 @@ std::optional<std::string> urscriptProgram(const nlohmann::json& result, const s
           const bool still = i > 0 && q == points[i - 1].at("q");
           if (still && kind == "grasp") out << "  reachgraph_grip()\n";
           if (still && kind == "release") out << "  reachgraph_release()\n";
-          if (still) out << "  sleep(" << seconds(at - now) << ")\n";
-          else out << "  servoj(" << joints(q) << ", t=" << seconds(at - now) << servo_tail;
+          if (still)
+            out << "  sleep(" << seconds(at - now) << ")\n";
+          else
+            out << "  servoj(" << joints(q) << ", t=" << seconds(at - now) << servo_tail;
         }
         now = std::max(now, at);
       }

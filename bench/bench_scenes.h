@@ -23,8 +23,8 @@ inline SceneObject standingCylinder(const std::string& id, double x, double y) {
 
 /// `count` standing cylinders (r 3 cm, h 12 cm) uniform over a rectangle of
 /// the table, named C0, C1, ...; overlaps are allowed, as in real clutter.
-inline std::vector<SceneObject> randomClutter(int count, std::mt19937_64& rng, double x_min, double x_max,
-                                              double y_half_width) {
+inline std::vector<SceneObject> randomClutter(int count, std::mt19937_64& rng, double x_min,
+                                              double x_max, double y_half_width) {
   std::uniform_real_distribution<double> x(x_min, x_max), y(-y_half_width, y_half_width);
   std::vector<SceneObject> objects;
   for (int i = 0; i < count; ++i) {
@@ -39,8 +39,8 @@ inline std::vector<SceneObject> randomClutter(int count, std::mt19937_64& rng, d
 
 /// The same without overlaps, as objects stand on a real table: centres at
 /// least `spacing` apart (rejection sampling; fewer objects if the area is full).
-inline std::vector<SceneObject> spacedClutter(int count, std::mt19937_64& rng, double x_min, double x_max,
-                                              double y_half_width, double spacing) {
+inline std::vector<SceneObject> spacedClutter(int count, std::mt19937_64& rng, double x_min,
+                                              double x_max, double y_half_width, double spacing) {
   std::uniform_real_distribution<double> x(x_min, x_max), y(-y_half_width, y_half_width);
   std::vector<SceneObject> objects;
   for (int tries = 0; static_cast<int>(objects.size()) < count && tries < 100 * count; ++tries) {

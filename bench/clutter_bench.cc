@@ -23,12 +23,8 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "api/outcome_names.h"
 #include "api/request_reader.h"
-#include "bench/bench_scenes.h"
-#include "bench/clutter_tables.h"
 #include "planning/collision/collision_world.h"
 #include "planning/detail/seconds_since.h"
 #include "planning/kinematics/arm_kinematics.h"
@@ -38,6 +34,10 @@
 #include "planning/plan_solver.h"
 #include "planning/scene/grasps.h"
 #include "planning/verify/plan_checker.h"
+
+#include "bench/bench_scenes.h"
+#include "bench/clutter_tables.h"
+#include <nlohmann/json.hpp>
 
 using namespace reachgraph;
 
@@ -50,23 +50,27 @@ constexpr int kGoalsTried = 6;  // the baseline tries the goals nearest home
 // Can `robot` take `object` away from home touching nothing on `table` but
 // it: a grasp goal whose approach and lift touch nothing else, and a free
 // motion from home to its pre-grasp.
-bool takesClear(const CollisionWorld& world, const RobotModel& model, int robot, const ArmKinematics& kinematics,
-                int object, const std::vector<Grasp>& grasps, const ObjectSet& table) {
-  GraspGoalSet goals = computeGraspGoals(world, robot, model, kinematics, world.object(object), object, grasps, &table);
-  std::stable_sort(goals.goals.begin(), goals.goals.end(), [&](const GraspGoal& a, const GraspGoal& b) {
-    return (a.q_pre - model.home).norm() < (b.q_pre - model.home).norm();
-  });
+bool takesClear(const CollisionWorld& world, const RobotModel& model, int robot,
+                const ArmKinematics& kinematics, int object, const std::vector<Grasp>& grasps,
+                const ObjectSet& table) {
+  GraspGoalSet goals = computeGraspGoals(world, robot, model, kinematics, world.object(object),
+                                         object, grasps, &table);
+  std::stable_sort(goals.goals.begin(), goals.goals.end(),
+                   [&](const GraspGoal& a, const GraspGoal& b) {
+                     return (a.q_pre - model.home).norm() < (b.q_pre - model.home).norm();
+                   });
   RobotCheckOptions options;
   options.present = &table;
   options.grasp_object = object;
-  for (std::size_t g = 0; g < goals.goals.size() && g < static_cast<std::size_t>(kGoalsTried); ++g) {
+  for (std::size_t g = 0; g < goals.goals.size() && g < static_cast<std::size_t>(kGoalsTried);
+       ++g) {
     const GraspGoal& goal = goals.goals[g];
-    const SegmentCheck approach =
-        checkPath(world, robot, goal.approach, options, GraspObjectRule::kHandOnly, kDenseResolution);
+    const SegmentCheck approach = checkPath(world, robot, goal.approach, options,
+                                            GraspObjectRule::kHandOnly, kDenseResolution);
     if (!approach.valid || approach.obstacles.intersects(table)) continue;
     long checks = 0;
-    std::optional<ObjectSet> lifted =
-        checkLift(world, robot, model, world.object(object), object, goal, kDenseResolution, &checks);
+    std::optional<ObjectSet> lifted = checkLift(world, robot, model, world.object(object), object,
+                                                goal, kDenseResolution, &checks);
     if (!lifted) continue;
     lifted->erase(object);
     if (lifted->intersects(table)) continue;
@@ -101,21 +105,27 @@ Outcome peel(const PlanRequest& request) {
   std::vector<std::vector<Grasp>> grasps;
   AutoGraspOptions grasp_options;
   grasp_options.count = request.options.grasps_per_object;
-  for (const SceneObject& object : request.objects) grasps.push_back(graspsOf(object, grasp_options));
+  for (const SceneObject& object : request.objects)
+    grasps.push_back(graspsOf(object, grasp_options));
   ObjectSet table(world.objectCount());
   for (int i = 0; i < world.objectCount(); ++i)
     if (world.object(i).movable) table.insert(i);
   std::vector<int> targets;
-  for (const Target& target : request.targets) targets.push_back(request.objectIndex(target.object));
+  for (const Target& target : request.targets)
+    targets.push_back(request.objectIndex(target.object));
   auto takenByAnArm = [&](int object) {
     for (std::size_t r = 0; r < cell.robots.size(); ++r)
-      if (takesClear(world, cell.robots[r], static_cast<int>(r), kinematics[r], object, grasps[object], table)) return true;
+      if (takesClear(world, cell.robots[r], static_cast<int>(r), kinematics[r], object,
+                     grasps[object], table))
+        return true;
     return false;
   };
   auto distanceToTargets = [&](int object) {
     double nearest = 1e9;
     for (int t : targets)
-      nearest = std::min(nearest, (world.object(object).X_WO.translation() - world.object(t).X_WO.translation()).norm());
+      nearest = std::min(
+          nearest,
+          (world.object(object).X_WO.translation() - world.object(t).X_WO.translation()).norm());
     return nearest;
   };
   Outcome out;
@@ -131,7 +141,8 @@ Outcome peel(const PlanRequest& request) {
     }
     std::vector<int> candidates;
     for (int object : table.elements())
-      if (std::find(targets.begin(), targets.end(), object) == targets.end()) candidates.push_back(object);
+      if (std::find(targets.begin(), targets.end(), object) == targets.end())
+        candidates.push_back(object);
     std::stable_sort(candidates.begin(), candidates.end(),
                      [&](int a, int b) { return distanceToTargets(a) < distanceToTargets(b); });
     const auto next = std::find_if(candidates.begin(), candidates.end(), takenByAnArm);
@@ -160,8 +171,10 @@ Outcome plan(const PlanRequest& request) {
     if (result.rounds > 1) out.note = std::to_string(result.rounds) + " rounds";
   } else {
     for (const TargetOutcome& target : result.tasks.targets)
-      if (!target.solved) out.note += request.objects[target.object].id + " " + api::reasonName(target.reason) + " ";
-    if (result.execution.reason != ExecutionFailure::kNone) out.note += std::string(api::reasonName(result.execution.reason)) + " ";
+      if (!target.solved)
+        out.note += request.objects[target.object].id + " " + api::reasonName(target.reason) + " ";
+    if (result.execution.reason != ExecutionFailure::kNone)
+      out.note += std::string(api::reasonName(result.execution.reason)) + " ";
     if (std::getenv("REACHGRAPH_BENCH_VERBOSE")) out.note += result.execution.detail + " ";
     if (result.checked && !result.check.ok()) out.note += "check_failed ";
   }
@@ -183,34 +196,42 @@ int main(int argc, char** argv) {
   };
   const std::vector<CellSetup> cells = {{"dual_ur5", "clutter25", 0.30, 0.85, 0.45},
                                         {"inline", "inline_cell", 0.30, 0.80, 0.40}};
-  std::printf("%-8s %4s %4s %-12s | %-6s %4s %4s %7s | %-6s %4s %4s %7s %-6s %s\n", "cell", "size", "seed", "targets",
-              "peel", "rem", "stps", "s", "plan", "rem", "stps", "s", "verify", "note");
-  int tables = 0, peel_solved = 0, plan_solved = 0, plan_not_worse = 0, plan_fewer = 0, unverified = 0,
-      missed = 0;
+  std::printf("%-8s %4s %4s %-12s | %-6s %4s %4s %7s | %-6s %4s %4s %7s %-6s %s\n", "cell", "size",
+              "seed", "targets", "peel", "rem", "stps", "s", "plan", "rem", "stps", "s", "verify",
+              "note");
+  int tables = 0, peel_solved = 0, plan_solved = 0, plan_not_worse = 0, plan_fewer = 0,
+      unverified = 0, missed = 0;
   std::vector<double> plan_seconds;
   for (const CellSetup& setup : cells) {
-    const nlohmann::json base = nlohmann::json::parse(bench::readFile(examples + "/" + setup.example + ".json"));
+    const nlohmann::json base =
+        nlohmann::json::parse(bench::readFile(examples + "/" + setup.example + ".json"));
     for (const int size : sizes) {
       for (int seed = 0; seed < seeds; ++seed) {
-        const auto request = bench::randomTable(base, size, static_cast<std::uint64_t>(1000 * size + seed), setup.x_min,
-                                         setup.x_max, setup.y_half);
+        const auto request =
+            bench::randomTable(base, size, static_cast<std::uint64_t>(1000 * size + seed),
+                               setup.x_min, setup.x_max, setup.y_half);
         if (!request) continue;
         ++tables;
         if (const char* dump = std::getenv("REACHGRAPH_BENCH_DUMP")) {
           // Each table as a plan request, to replay with `reachgraph plan`.
-          const std::string path = std::string(dump) + "/" + setup.name + "_" + std::to_string(size) + "_" +
-                                   std::to_string(seed) + ".json";
+          const std::string path = std::string(dump) + "/" + setup.name + "_" +
+                                   std::to_string(size) + "_" + std::to_string(seed) + ".json";
           std::ofstream(path) << bench::tableJson(base, *request).dump(1) << "\n";
         }
         const Outcome baseline = peel(*request);
         const Outcome ours = plan(*request);
-        const int placed = static_cast<int>(std::count_if(request->objects.begin(), request->objects.end(),
-                                                          [](const SceneObject& o) { return o.movable; }));
-        std::printf("%-8s %4d %4d %-12s | %-6s %4d %4d %7.2f | %-6s %4d %4d %7.2f %-6s %s\n", setup.name, placed,
-                    seed, (request->targets[0].object + "," + request->targets[1].object).c_str(),
-                    baseline.solved ? "solved" : "-", baseline.removals, baseline.steps, baseline.seconds,
-                    ours.solved ? "solved" : "-", ours.removals, ours.steps, ours.seconds,
-                    !ours.solved ? "" : ours.verified ? "ok" : "FAILED", ours.note.c_str());
+        const int placed =
+            static_cast<int>(std::count_if(request->objects.begin(), request->objects.end(),
+                                           [](const SceneObject& o) { return o.movable; }));
+        std::printf(
+            "%-8s %4d %4d %-12s | %-6s %4d %4d %7.2f | %-6s %4d %4d %7.2f %-6s %s\n", setup.name,
+            placed, seed, (request->targets[0].object + "," + request->targets[1].object).c_str(),
+            baseline.solved ? "solved" : "-", baseline.removals, baseline.steps, baseline.seconds,
+            ours.solved ? "solved" : "-", ours.removals, ours.steps, ours.seconds,
+            !ours.solved    ? ""
+            : ours.verified ? "ok"
+                            : "FAILED",
+            ours.note.c_str());
         std::fflush(stdout);
         peel_solved += baseline.solved;
         plan_solved += ours.solved;
@@ -223,14 +244,17 @@ int main(int argc, char** argv) {
     }
   }
   std::sort(plan_seconds.begin(), plan_seconds.end());
-  std::printf("\n%d tables: peel solved %d, plan solved %d (verified clean: %d of them)\n", tables, peel_solved,
-              plan_solved, plan_solved - unverified);
-  std::printf("of the %d peel solved: plan solved all but %d, with no more removals on %d, fewer on %d\n",
-              peel_solved, missed, plan_not_worse, plan_fewer);
+  std::printf("\n%d tables: peel solved %d, plan solved %d (verified clean: %d of them)\n", tables,
+              peel_solved, plan_solved, plan_solved - unverified);
+  std::printf(
+      "of the %d peel solved: plan solved all but %d, with no more removals on %d, fewer on %d\n",
+      peel_solved, missed, plan_not_worse, plan_fewer);
   if (!plan_seconds.empty())
-    std::printf("plan seconds per solved table: median %.2f, max %.2f\n", plan_seconds[plan_seconds.size() / 2],
-                plan_seconds.back());
-  std::printf("(size: cylinders placed, fewer than asked when the area is full; peel steps: one removal a\n"
-              " step, then the grasps; plan: the whole solvePlan, cold roadmaps on the first table of a cell)\n");
+    std::printf("plan seconds per solved table: median %.2f, max %.2f\n",
+                plan_seconds[plan_seconds.size() / 2], plan_seconds.back());
+  std::printf(
+      "(size: cylinders placed, fewer than asked when the area is full; peel steps: one removal a\n"
+      " step, then the grasps; plan: the whole solvePlan, cold roadmaps on the first table of a "
+      "cell)\n");
   return 0;
 }

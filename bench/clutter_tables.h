@@ -11,14 +11,14 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "api/request_reader.h"
-#include "bench/bench_scenes.h"
 #include "planning/collision/collision_world.h"
 #include "planning/kinematics/arm_kinematics.h"
 #include "planning/motion/grasp_goals.h"
 #include "planning/scene/grasps.h"
+
+#include "bench/bench_scenes.h"
+#include <nlohmann/json.hpp>
 
 namespace reachgraph::bench {
 
@@ -27,15 +27,17 @@ inline constexpr double kClutterGap = 0.025;
 
 /// A table of `count` cylinders over the part of the table both arms reach,
 /// with two targets both arms can grasp clear of fixed geometry.
-inline std::optional<PlanRequest> randomTable(const nlohmann::json& base, int count, std::uint64_t seed,
-                                       double x_min, double x_max, double y_half) {
+inline std::optional<PlanRequest> randomTable(const nlohmann::json& base, int count,
+                                              std::uint64_t seed, double x_min, double x_max,
+                                              double y_half) {
   std::mt19937_64 rng(seed);
   api::ReadRequest read = api::parsePlanRequest(base.dump());
   PlanRequest request = read.request;
   request.objects.erase(std::remove_if(request.objects.begin(), request.objects.end(),
                                        [](const SceneObject& o) { return o.movable; }),
                         request.objects.end());
-  const std::vector<SceneObject> cylinders = spacedClutter(count, rng, x_min, x_max, y_half, kClutterDiameter + kClutterGap);
+  const std::vector<SceneObject> cylinders =
+      spacedClutter(count, rng, x_min, x_max, y_half, kClutterDiameter + kClutterGap);
   const std::size_t first = request.objects.size();
   request.objects.insert(request.objects.end(), cylinders.begin(), cylinders.end());
   CollisionWorldOptions world_options;
@@ -52,8 +54,9 @@ inline std::optional<PlanRequest> randomTable(const nlohmann::json& base, int co
     bool both = true;
     for (std::size_t r = 0; r < request.cell->robots.size() && both; ++r) {
       const RobotModel& model = request.cell->robots[r];
-      both = !computeGraspGoals(world, static_cast<int>(r), model, kinematics[r], request.objects[object], object,
-                                graspsOf(request.objects[object]), &nothing)
+      both = !computeGraspGoals(world, static_cast<int>(r), model, kinematics[r],
+                                request.objects[object], object, graspsOf(request.objects[object]),
+                                &nothing)
                   .goals.empty();
     }
     if (both) request.targets.push_back({request.objects[object].id, std::nullopt});
@@ -76,11 +79,13 @@ inline nlohmann::json tableJson(const nlohmann::json& base, const PlanRequest& t
     if (!object.movable) continue;
     const auto& cylinder = std::get<Cylinder>(object.shape);
     const Eigen::Vector3d at = object.X_WO.translation();
-    objects.push_back({{"id", object.id},
-                       {"movable", true},
-                       {"shape", {{"type", "cylinder"}, {"radius", cylinder.radius}, {"height", cylinder.height}}},
-                       {"pose", {{"position", {{"x", at.x()}, {"y", at.y()}, {"z", at.z()}}}}},
-                       {"grasps", "auto"}});
+    objects.push_back(
+        {{"id", object.id},
+         {"movable", true},
+         {"shape",
+          {{"type", "cylinder"}, {"radius", cylinder.radius}, {"height", cylinder.height}}},
+         {"pose", {{"position", {{"x", at.x()}, {"y", at.y()}, {"z", at.z()}}}}},
+         {"grasps", "auto"}});
   }
   body["objects"] = std::move(objects);
   body["targets"] = nlohmann::json::array();

@@ -2,16 +2,17 @@
 // and 100 removable cylinders on the table: what every planner pays per
 // validity check. Prints a table; run from a Release build:
 //   build/bench/collision_bench [configurations]
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <algorithm>
 #include <random>
 #include <vector>
 
-#include "bench/bench_scenes.h"
 #include "planning/collision/collision_world.h"
 #include "planning/robot/builtin_cells.h"
+
+#include "bench/bench_scenes.h"
 
 using namespace reachgraph;
 
@@ -19,13 +20,15 @@ namespace {
 
 // Configurations around the work region: uniform within +-pi of home on each
 // joint, so most reach over the table rather than into the floor.
-std::vector<Eigen::VectorXd> configurations(const RobotModel& robot, int count, std::mt19937_64& rng) {
+std::vector<Eigen::VectorXd> configurations(const RobotModel& robot, int count,
+                                            std::mt19937_64& rng) {
   std::uniform_real_distribution<double> offset(-M_PI, M_PI);
   std::vector<Eigen::VectorXd> out;
   for (int i = 0; i < count; ++i) {
     Eigen::VectorXd q = robot.home;
     for (int j = 0; j < q.size(); ++j)
-      q[j] = std::clamp(q[j] + offset(rng), robot.chain.joints()[j].lower, robot.chain.joints()[j].upper);
+      q[j] = std::clamp(q[j] + offset(rng), robot.chain.joints()[j].lower,
+                        robot.chain.joints()[j].upper);
     out.push_back(q);
   }
   return out;
@@ -43,9 +46,10 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 int main(int argc, char** argv) {
   const int count = argc > 1 ? std::atoi(argv[1]) : 200000;
   const auto cell = builtinCell("dual_ur5");
-  std::printf("collision cost per configuration, dual_ur5, arm R1 (14 bodies), %d configurations\n", count);
-  std::printf("%10s %14s %16s %14s %12s %16s\n", "cylinders", "us/check", "us/valid check", "valid share",
-              "mean |SO|", "us/arm-vs-arm");
+  std::printf("collision cost per configuration, dual_ur5, arm R1 (14 bodies), %d configurations\n",
+              count);
+  std::printf("%10s %14s %16s %14s %12s %16s\n", "cylinders", "us/check", "us/valid check",
+              "valid share", "mean |SO|", "us/arm-vs-arm");
   for (int cylinders : {10, 40, 100}) {
     std::mt19937_64 rng(42);
     const CollisionWorld world(*cell, bench::randomClutter(cylinders, rng, 0.25, 0.95, 0.55));
@@ -73,7 +77,8 @@ int main(int argc, char** argv) {
     const double valid_seconds = secondsSince(start);
 
     start = std::chrono::steady_clock::now();
-    for (int i = 0; i < count; ++i) g_sink = g_sink + (world.robotsCollide(qs[i], others[i]) ? 1 : 0);
+    for (int i = 0; i < count; ++i)
+      g_sink = g_sink + (world.robotsCollide(qs[i], others[i]) ? 1 : 0);
     const double pair_seconds = secondsSince(start);
 
     std::printf("%10d %14.2f %16.2f %13.1f%% %12.2f %16.2f\n", cylinders, 1e6 * all_seconds / count,

@@ -14,10 +14,11 @@
 
 #include "api/outcome_names.h"
 #include "api/request_reader.h"
-#include "bench/bench_scenes.h"
 #include "planning/plan_solver.h"
 #include "planning/robot/builtin_cells.h"
 #include "planning/verify/plan_checker.h"
+
+#include "bench/bench_scenes.h"
 
 using namespace reachgraph;
 
@@ -41,11 +42,14 @@ Row run(const std::string& scene, const PlanRequest& request) {
   const PlanResult result = solvePlan(request, Termination::after(request.options.time_limit_s));
   row.graph_solved = result.tasks.solved();
   row.solved = result.solved();
-  row.reason = result.execution.reason == ExecutionFailure::kNone ? "" : api::reasonName(result.execution.reason);
+  row.reason = result.execution.reason == ExecutionFailure::kNone
+                   ? ""
+                   : api::reasonName(result.execution.reason);
   if (std::getenv("REACHGRAPH_BENCH_VERBOSE") && !result.execution.detail.empty())
     std::printf("  %s: %s\n", scene.c_str(), result.execution.detail.c_str());
   for (const TargetOutcome& target : result.tasks.targets)
-    if (!target.solved) row.reason += request.objects[target.object].id + " " + api::reasonName(target.reason) + " ";
+    if (!target.solved)
+      row.reason += request.objects[target.object].id + " " + api::reasonName(target.reason) + " ";
   row.total = result.total_time_s;
   row.segments = result.execution.stats.segments_s;
   row.timing = result.execution.stats.timing_s;
@@ -67,7 +71,8 @@ Row run(const std::string& scene, const PlanRequest& request) {
     row.verify = secondsSince(started);
     if (std::getenv("REACHGRAPH_BENCH_VERBOSE"))
       for (const PlanViolation& v : report.violations)
-        std::printf("  violation: step %d %s t=%.3f %s: %s\n", v.step, v.robot.c_str(), v.t, api::violationKindName(v.kind), v.message.c_str());
+        std::printf("  violation: step %d %s t=%.3f %s: %s\n", v.step, v.robot.c_str(), v.t,
+                    api::violationKindName(v.kind), v.message.c_str());
   }
   return row;
 }
@@ -76,13 +81,18 @@ void print(const Row& r) {
   const double graph = r.total - r.segments - r.timing - r.coordination;
   auto share = [&](double part) { return r.total > 0 ? 100.0 * part / r.total : 0.0; };
   if (!r.graph_solved) {
-    std::printf("%-22s  task graph unsolved: %s (%.3f s)\n", r.scene.c_str(), r.reason.c_str(), r.total);
+    std::printf("%-22s  task graph unsolved: %s (%.3f s)\n", r.scene.c_str(), r.reason.c_str(),
+                r.total);
     return;
   }
-  std::printf("%-22s %8.3f  %5.1f%% %6.1f%% %6.1f%% %6.1f%%  %8.2f %4d %4d %4d %5d  %-8s %7.3f %s\n", r.scene.c_str(),
-              r.total, share(graph), share(r.segments), share(r.timing), share(r.coordination), r.duration, r.steps,
-              r.split, r.actions, r.delayed, !r.solved ? "-" : r.verified ? "ok" : "FAILED", r.verify,
-              r.solved ? "" : r.reason.c_str());
+  std::printf(
+      "%-22s %8.3f  %5.1f%% %6.1f%% %6.1f%% %6.1f%%  %8.2f %4d %4d %4d %5d  %-8s %7.3f %s\n",
+      r.scene.c_str(), r.total, share(graph), share(r.segments), share(r.timing),
+      share(r.coordination), r.duration, r.steps, r.split, r.actions, r.delayed,
+      !r.solved    ? "-"
+      : r.verified ? "ok"
+                   : "FAILED",
+      r.verify, r.solved ? "" : r.reason.c_str());
 }
 
 }  // namespace
@@ -90,10 +100,12 @@ void print(const Row& r) {
 int main(int argc, char** argv) {
   const std::string examples = argc > 1 ? argv[1] : "examples";
   const int seeds = argc > 2 ? std::atoi(argv[2]) : 10;
-  std::printf("%-22s %8s  %6s %7s %7s %7s  %8s %4s %4s %4s %5s  %-8s %7s\n", "scene", "plan s", "graph", "segmnt",
-              "timing", "coord", "cell s", "stps", "splt", "acts", "delay", "verify", "ver. s");
+  std::printf("%-22s %8s  %6s %7s %7s %7s  %8s %4s %4s %4s %5s  %-8s %7s\n", "scene", "plan s",
+              "graph", "segmnt", "timing", "coord", "cell s", "stps", "splt", "acts", "delay",
+              "verify", "ver. s");
   for (const char* name : {"experiment1", "experiment2", "inline_cell", "clutter25"}) {
-    const api::ReadRequest read = api::parsePlanRequest(bench::readFile(examples + "/" + name + ".json"));
+    const api::ReadRequest read =
+        api::parsePlanRequest(bench::readFile(examples + "/" + name + ".json"));
     print(run(name, read.request));
   }
   // 20 cylinders 10 cm apart or more over the middle of the table, two
@@ -122,11 +134,14 @@ int main(int argc, char** argv) {
   std::sort(durations.begin(), durations.end());
   std::sort(shares.begin(), shares.end());
   if (solved > 0) {
-    std::printf("clutter20: %d of %d executable, %d verified; cell time median %.2f s; execution's share of "
-                "planning median %.1f%%\n",
-                solved, seeds, verified, durations[durations.size() / 2], shares[shares.size() / 2]);
+    std::printf(
+        "clutter20: %d of %d executable, %d verified; cell time median %.2f s; execution's share "
+        "of "
+        "planning median %.1f%%\n",
+        solved, seeds, verified, durations[durations.size() / 2], shares[shares.size() / 2]);
   }
-  std::printf("(plan s: the whole solvePlan, cold roadmaps on the first scene; graph: Algorithm 1 and the\n"
-              " scheduler; segmnt: transport and retreat paths; cell s: the sequence's length when run)\n");
+  std::printf(
+      "(plan s: the whole solvePlan, cold roadmaps on the first scene; graph: Algorithm 1 and the\n"
+      " scheduler; segmnt: transport and retreat paths; cell s: the sequence's length when run)\n");
   return 0;
 }

@@ -6,29 +6,28 @@
 // prober asks /healthz every 20 ms on a fresh connection.
 //   build/bench/hostile_bench [examples_dir] [seconds_per_attack]
 #include <algorithm>
+#include <arpa/inet.h>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <netinet/in.h>
 #include <string>
+#include <sys/socket.h>
 #include <thread>
+#include <unistd.h>
 #include <vector>
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
-#include <nlohmann/json.hpp>
-
 #include "api/base64.h"
-#include "bench/bench_scenes.h"
 #include "server/http_service.h"
 #include "server/job_store.h"
 #include "server/plan_runner.h"
 #include "server/service_metrics.h"
 #include "server/worker_pool.h"
+
+#include "bench/bench_scenes.h"
+#include <nlohmann/json.hpp>
 
 using namespace reachgraph;
 using Clock = std::chrono::steady_clock;
@@ -59,7 +58,8 @@ int exchange(int port, const std::string& bytes) {
   std::string raw;
   char buffer[16384];
   ssize_t n;
-  while ((n = recv(fd, buffer, sizeof buffer, 0)) > 0) raw.append(buffer, static_cast<std::size_t>(n));
+  while ((n = recv(fd, buffer, sizeof buffer, 0)) > 0)
+    raw.append(buffer, static_cast<std::size_t>(n));
   close(fd);
   return raw.compare(0, 9, "HTTP/1.1 ") == 0 ? std::atoi(raw.c_str() + 9) : 0;
 }
@@ -78,14 +78,16 @@ struct Attack {
 
 // Holds a connection, sends `at_once`, then `slowly` a byte a second,
 // reconnecting when cut off.
-void trickle(int port, const std::atomic<bool>& stop, const std::string& at_once, const std::string& slowly) {
+void trickle(int port, const std::atomic<bool>& stop, const std::string& at_once,
+             const std::string& slowly) {
   while (!stop) {
     const int fd = connectTo(port);
     if (fd < 0) return;
     send(fd, at_once.data(), at_once.size(), MSG_NOSIGNAL);
     for (std::size_t i = 0; i < slowly.size() && !stop; ++i) {
       if (send(fd, &slowly[i], 1, MSG_NOSIGNAL) <= 0) break;
-      for (int tick = 0; tick < 10 && !stop; ++tick) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      for (int tick = 0; tick < 10 && !stop; ++tick)
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
     close(fd);
   }
@@ -109,8 +111,10 @@ int main(int argc, char** argv) {
   std::thread listener([&] { service.serve(); });
 
   nlohmann::json hanging = nlohmann::json::parse(bench::readFile(examples + "/experiment1.json"));
-  hanging["objects"][0]["shape"] = {{"type", "mesh"}, {"format", "ply"},
-                                    {"data_base64", api::encodeBase64("ply\nformat ascii 1.0\nelement vertex 3\n")}};
+  hanging["objects"][0]["shape"] = {
+      {"type", "mesh"},
+      {"format", "ply"},
+      {"data_base64", api::encodeBase64("ply\nformat ascii 1.0\nelement vertex 3\n")}};
   const std::string hanging_body = hanging.dump();
   const std::string json_type = "Content-Type: application/json\r\n";
 
@@ -128,11 +132,14 @@ int main(int argc, char** argv) {
        }},
       {"header a byte a second", 200,
        [](int port, const std::atomic<bool>& stop) {
-         trickle(port, stop, "", "GET /healthz HTTP/1.1\r\nHost: x\r\nX-Slow: " + std::string(100, 'a') + "\r\n\r\n");
+         trickle(
+             port, stop, "",
+             "GET /healthz HTTP/1.1\r\nHost: x\r\nX-Slow: " + std::string(100, 'a') + "\r\n\r\n");
        }},
       {"body a byte a second", 200,
        [&](int port, const std::atomic<bool>& stop) {
-         const std::string head = "POST /v1/plans HTTP/1.1\r\nHost: x\r\n" + json_type + "Content-Length: 100000\r\n\r\n";
+         const std::string head = "POST /v1/plans HTTP/1.1\r\nHost: x\r\n" + json_type +
+                                  "Content-Length: 100000\r\n\r\n";
          trickle(port, stop, head, std::string(1000, ' '));
        }},
       {"idle kept-alive", 200,
@@ -144,7 +151,8 @@ int main(int argc, char** argv) {
            send(fd, get.data(), get.size(), MSG_NOSIGNAL);
            char buffer[4096];
            recv(fd, buffer, sizeof buffer, 0);
-           for (int tick = 0; tick < 60 && !stop; ++tick) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+           for (int tick = 0; tick < 60 && !stop; ++tick)
+             std::this_thread::sleep_for(std::chrono::milliseconds(100));
            close(fd);
          }
        }},
@@ -152,50 +160,60 @@ int main(int argc, char** argv) {
        [&](int port, const std::atomic<bool>& stop) {
          const std::vector<std::string> bad = {
              "GET /%FF HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n",
-             "POST /v1/plans HTTP/1.1\r\nHost: x\r\n" + json_type + "Content-Length: +5\r\n\r\n{}   ",
-             "POST /v1/plans HTTP/1.1\r\nHost: x\r\n" + json_type + "Transfer-Encoding: chunked\r\n\r\n0\r\n\r\n",
-             "GET /v1/plans?limit=99999999999 HTTP/1.1\r\nHost: x\r\nX: \xFF\xFE\r\nConnection: close\r\n\r\n",
+             "POST /v1/plans HTTP/1.1\r\nHost: x\r\n" + json_type +
+                 "Content-Length: +5\r\n\r\n{}   ",
+             "POST /v1/plans HTTP/1.1\r\nHost: x\r\n" + json_type +
+                 "Transfer-Encoding: chunked\r\n\r\n0\r\n\r\n",
+             "GET /v1/plans?limit=99999999999 HTTP/1.1\r\nHost: x\r\nX: \xFF\xFE\r\nConnection: "
+             "close\r\n\r\n",
              "\x16\x03\x01\x02\x00\x01\x00\x01\xfc\x03\x03 not http at all\r\n\r\n"};
          for (std::size_t i = 0; !stop; ++i) exchange(port, bad[i % bad.size()]);
        }},
       {"meshes that hang the importer", 16,
        [&](int port, const std::atomic<bool>& stop) {
-         const std::string request = "POST /v1/validate HTTP/1.1\r\nHost: x\r\n" + json_type +
-                                     "Connection: close\r\nContent-Length: " + std::to_string(hanging_body.size()) +
-                                     "\r\n\r\n" + hanging_body;
+         const std::string request =
+             "POST /v1/validate HTTP/1.1\r\nHost: x\r\n" + json_type +
+             "Connection: close\r\nContent-Length: " + std::to_string(hanging_body.size()) +
+             "\r\n\r\n" + hanging_body;
          while (!stop) exchange(port, request);
        }},
   };
 
-  std::printf("/healthz under attack: reachgraph-server, %d HTTP threads, %d s header / %d s request limits, %.0f s "
-              "per attack\n",
-              options.http_threads, options.header_timeout_s, options.request_timeout_s, seconds);
-  std::printf("%-32s %8s %8s %10s %10s %10s %10s %8s\n", "attack", "clients", "probes", "median ms", "p95 ms",
-              "p99 ms", "max ms", "failed");
+  std::printf(
+      "/healthz under attack: reachgraph-server, %d HTTP threads, %d s header / %d s request "
+      "limits, %.0f s "
+      "per attack\n",
+      options.http_threads, options.header_timeout_s, options.request_timeout_s, seconds);
+  std::printf("%-32s %8s %8s %10s %10s %10s %10s %8s\n", "attack", "clients", "probes", "median ms",
+              "p95 ms", "p99 ms", "max ms", "failed");
   for (const Attack& attack : attacks) {
     std::atomic<bool> stop{false};
     std::vector<std::thread> clients;
-    for (int i = 0; i < attack.clients; ++i) clients.emplace_back([&] { attack.client(port, stop); });
+    for (int i = 0; i < attack.clients; ++i)
+      clients.emplace_back([&] { attack.client(port, stop); });
     std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the attack take hold
     std::vector<double> latencies;
     int failed = 0;
     const auto until = Clock::now() + std::chrono::duration<double>(seconds);
     while (Clock::now() < until) {
       const auto sent = Clock::now();
-      if (exchange(port, "GET /healthz HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n") != 200) ++failed;
+      if (exchange(port, "GET /healthz HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n") != 200)
+        ++failed;
       latencies.push_back(1e3 * std::chrono::duration<double>(Clock::now() - sent).count());
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     stop = true;
     for (auto& client : clients) client.join();
-    std::printf("%-32s %8d %8zu %10.2f %10.2f %10.2f %10.2f %8d\n", attack.name, attack.clients, latencies.size(),
-                percentile(latencies, 0.5), percentile(latencies, 0.95), percentile(latencies, 0.99),
-                *std::max_element(latencies.begin(), latencies.end()), failed);
+    std::printf("%-32s %8d %8zu %10.2f %10.2f %10.2f %10.2f %8d\n", attack.name, attack.clients,
+                latencies.size(), percentile(latencies, 0.5), percentile(latencies, 0.95),
+                percentile(latencies, 0.99), *std::max_element(latencies.begin(), latencies.end()),
+                failed);
     std::fflush(stdout);
   }
   service.stop();
   listener.join();
   pool.shutdown(1.0);
-  for (const char* suffix : {"", "-wal", "-shm"}) std::remove((std::string(db_template) + suffix).c_str());
+  for (const char* suffix : {"", "-wal", "-shm"})
+    std::remove((std::string(db_template) + suffix).c_str());
   return 0;
 }

@@ -17,13 +17,13 @@
 
 #include "api/outcome_names.h"
 #include "api/request_reader.h"
-#include "bench/bench_scenes.h"
 #include "planning/motion/min_removal_planner.h"
 #include "planning/motion/path_checks.h"
 #include "planning/motion/rrt_connect_planner.h"
 #include "planning/robot/builtin_cells.h"
 #include "planning/scene/grasps.h"
 
+#include "bench/bench_scenes.h"
 
 using namespace reachgraph;
 
@@ -47,13 +47,15 @@ double p95(std::vector<double> v) {
   return v[std::min(v.size() - 1, static_cast<std::size_t>(0.95 * v.size()))];
 }
 
-void printRow(const std::string& scene, const char* planner, const Row& row, double build_ms, double warm_ms) {
+void printRow(const std::string& scene, const char* planner, const Row& row, double build_ms,
+              double warm_ms) {
   long checks = 0;
   for (long c : row.checks) checks += c;
   double so = 0;
   for (int s : row.so) so += s;
-  std::printf("%-15s %-12s %5zu %8.2f %8.2f %8.2f %9.0f %6.2f %6d %9.1f\n", scene.c_str(), planner, row.ms.size(),
-              median(row.ms), p95(row.ms), warm_ms, row.checks.empty() ? 0.0 : double(checks) / row.checks.size(),
+  std::printf("%-15s %-12s %5zu %8.2f %8.2f %8.2f %9.0f %6.2f %6d %9.1f\n", scene.c_str(), planner,
+              row.ms.size(), median(row.ms), p95(row.ms), warm_ms,
+              row.checks.empty() ? 0.0 : double(checks) / row.checks.size(),
               row.so.empty() ? 0.0 : so / row.so.size(), row.missed, build_ms);
 }
 
@@ -71,7 +73,7 @@ int recheckedObstacles(const CollisionWorld& world, const Cell& cell, const Moti
 // queries Algorithm 1 asks first — by both planners on the same queries.
 struct Tally {
   int compared = 0, larger = 0, smaller = 0;
-  int larger_rechecked = 0;  // larger when both paths are checked at 0.005 rad
+  int larger_rechecked = 0;           // larger when both paths are checked at 0.005 rad
   int invalid_rechecked[2] = {0, 0};  // paths of each planner a 0.005 rad check rejects
 };
 
@@ -86,9 +88,11 @@ void runScene(const std::string& name, const PlanRequest& request, Tally* tally)
     const auto started = std::chrono::steady_clock::now();
     const auto map = min_removal.roadmap(r, &built);
     if (built) {
-      build_ms += 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      std::printf("  (cold roadmap %s: %d vertices, %d edges, %.2f MiB)\n", cell.robots[r].name.c_str(),
-                  map->vertexCount(), map->edgeCount(), map->memoryBytes() / 1048576.0);
+      build_ms +=
+          1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      std::printf("  (cold roadmap %s: %d vertices, %d edges, %.2f MiB)\n",
+                  cell.robots[r].name.c_str(), map->vertexCount(), map->edgeCount(),
+                  map->memoryBytes() / 1048576.0);
     }
   }
   Row fast, baseline;
@@ -112,8 +116,10 @@ void runScene(const std::string& name, const PlanRequest& request, Tally* tally)
       if (result->status != MotionStatus::kFound) {
         ++row->missed;
         if (std::getenv("REACHGRAPH_BENCH_VERBOSE")) {
-          std::printf("  miss: %s %s %s: %s (%d goals)\n", name.c_str(), request.objects[query.object].id.c_str(),
-                      cell.robots[query.robot].name.c_str(), motionStatusName(result->status), result->stats.goals);
+          std::printf("  miss: %s %s %s: %s (%d goals)\n", name.c_str(),
+                      request.objects[query.object].id.c_str(),
+                      cell.robots[query.robot].name.c_str(), motionStatusName(result->status),
+                      result->stats.goals);
         }
         continue;
       }
@@ -126,17 +132,19 @@ void runScene(const std::string& name, const PlanRequest& request, Tally* tally)
       const int a_checked = recheckedObstacles(world, cell, query, a);
       const int b_checked = recheckedObstacles(world, cell, query, b);
       if (a_checked != a.obstacles.size() || b_checked != b.obstacles.size())
-        std::printf("  recheck: %s %s %s: min_removal %d -> %d, rrt_connect %d -> %d\n", name.c_str(),
-                    request.objects[query.object].id.c_str(), cell.robots[query.robot].name.c_str(),
-                    a.obstacles.size(), a_checked, b.obstacles.size(), b_checked);
+        std::printf("  recheck: %s %s %s: min_removal %d -> %d, rrt_connect %d -> %d\n",
+                    name.c_str(), request.objects[query.object].id.c_str(),
+                    cell.robots[query.robot].name.c_str(), a.obstacles.size(), a_checked,
+                    b.obstacles.size(), b_checked);
       if (a_checked < 0) ++tally->invalid_rechecked[0];
       if (b_checked < 0) ++tally->invalid_rechecked[1];
       if (a_checked >= 0 && b_checked >= 0 && a_checked > b_checked) ++tally->larger_rechecked;
       if (a.obstacles.size() > b.obstacles.size()) {
         ++tally->larger;
-        std::printf("  larger: %s %s %s: min_removal %d (%s%s, %d searches) vs rrt_connect %d\n", name.c_str(),
-                    request.objects[query.object].id.c_str(), cell.robots[query.robot].name.c_str(),
-                    a.obstacles.size(), api::searchModeName(a.mode), a.optimal ? ", optimal" : "", a.stats.searches,
+        std::printf("  larger: %s %s %s: min_removal %d (%s%s, %d searches) vs rrt_connect %d\n",
+                    name.c_str(), request.objects[query.object].id.c_str(),
+                    cell.robots[query.robot].name.c_str(), a.obstacles.size(),
+                    api::searchModeName(a.mode), a.optimal ? ", optimal" : "", a.stats.searches,
                     b.obstacles.size());
       }
       if (a.obstacles.size() < b.obstacles.size()) ++tally->smaller;
@@ -152,8 +160,9 @@ void runScene(const std::string& name, const PlanRequest& request, Tally* tally)
   printRow(name, "min_removal", fast, build_ms, median(warm));
   printRow(name, "rrt_connect", baseline, 0.0, 0.0);
   if (!fast.ms.empty() && median(fast.ms) > 0)
-    std::printf("  %s: min_removal %.1fx faster per path cold (medians), %.0fx warm\n", name.c_str(),
-                median(baseline.ms) / median(fast.ms), median(warm) > 0 ? median(baseline.ms) / median(warm) : 0.0);
+    std::printf("  %s: min_removal %.1fx faster per path cold (medians), %.0fx warm\n",
+                name.c_str(), median(baseline.ms) / median(fast.ms),
+                median(warm) > 0 ? median(baseline.ms) / median(warm) : 0.0);
 }
 
 // Both planners once, R1 from home to the request's first object: |SO| and time.
@@ -171,13 +180,15 @@ void compareOnFirstObject(const char* scene, const PlanRequest& request) {
   // here, and timed apart from the query.
   const auto started = std::chrono::steady_clock::now();
   min_removal.roadmap(0);
-  const double build_ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double build_ms =
+      1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const MotionResult a = min_removal.plan(query, Termination::after(30));
   const MotionResult b = rrt_connect.plan(query, Termination::after(30));
-  std::printf("%s (%s for R1): min_removal |SO| %d in %.2f ms (its roadmap built before, %.0f ms), "
-              "rrt_connect |SO| %d in %.2f ms\n",
-              scene, request.objects[0].id.c_str(), a.obstacles.size(), 1e3 * a.stats.time_s, build_ms,
-              b.obstacles.size(), 1e3 * b.stats.time_s);
+  std::printf(
+      "%s (%s for R1): min_removal |SO| %d in %.2f ms (its roadmap built before, %.0f ms), "
+      "rrt_connect |SO| %d in %.2f ms\n",
+      scene, request.objects[0].id.c_str(), a.obstacles.size(), 1e3 * a.stats.time_s, build_ms,
+      b.obstacles.size(), 1e3 * b.stats.time_s);
 }
 
 }  // namespace
@@ -197,7 +208,8 @@ int main(int argc, char** argv) {
         char* end = nullptr;
         const long value = std::strtol(base.c_str(), &end, 10);
         if (base.empty() || *end != '\0' || value < 0 || value > 1000000) {
-          std::fprintf(stderr, "--clutter-seeds: \"%s\" is not a seed base (a whole number, 0-1000000)\n",
+          std::fprintf(stderr,
+                       "--clutter-seeds: \"%s\" is not a seed base (a whole number, 0-1000000)\n",
                        base.c_str());
           return 2;
         }
@@ -213,9 +225,11 @@ int main(int argc, char** argv) {
   };
   std::setvbuf(stdout, nullptr, _IONBF, 0);  // rows appear as they finish
   std::printf("motion planning per path (object x arm queries from home), dual_ur5\n");
-  std::printf("paper (Table I, 2.3 GHz i7, RRT-Connect): 96-234 ms per path, 16-29 paths per arm per experiment\n");
-  std::printf("%-15s %-12s %5s %8s %8s %8s %9s %6s %6s %9s\n", "scene", "planner", "paths", "med ms", "p95 ms",
-              "warm ms", "checks", "|SO|", "missed", "build ms");
+  std::printf(
+      "paper (Table I, 2.3 GHz i7, RRT-Connect): 96-234 ms per path, 16-29 paths per arm per "
+      "experiment\n");
+  std::printf("%-15s %-12s %5s %8s %8s %8s %9s %6s %6s %9s\n", "scene", "planner", "paths",
+              "med ms", "p95 ms", "warm ms", "checks", "|SO|", "missed", "build ms");
   Tally tally;
   for (const char* scene : {"experiment1", "experiment2"}) {
     if (!wanted(scene)) continue;
@@ -236,8 +250,11 @@ int main(int argc, char** argv) {
       object.X_WO = makePose(centre);
       return object;
     };
-    request.objects = {cylinder("T", 0.55, 0.0), cylinder("F1", 0.45, -0.065), cylinder("F2", 0.45, 0.0),
-                       cylinder("F3", 0.45, 0.065), cylinder("S", 0.56, 0.10),
+    request.objects = {cylinder("T", 0.55, 0.0),
+                       cylinder("F1", 0.45, -0.065),
+                       cylinder("F2", 0.45, 0.0),
+                       cylinder("F3", 0.45, 0.065),
+                       cylinder("S", 0.56, 0.10),
                        wall("wall_right", {0.55, -0.12, 0.225}, {0.26, 0.02, 0.45}),
                        wall("wall_back", {0.68, 0.0, 0.225}, {0.02, 0.26, 0.45})};
     compareOnFirstObject("two-ways", request);
@@ -253,9 +270,10 @@ int main(int argc, char** argv) {
     R_OG.col(2) = Eigen::Vector3d::UnitX();
     R_OG.col(1) = Eigen::Vector3d::UnitZ();
     R_OG.col(0) = R_OG.col(1).cross(R_OG.col(2));
-    target.grasps = std::vector<Grasp>{graspWithPreGrasp(makePose(Eigen::Vector3d::Zero(), Eigen::Quaterniond(R_OG)), 0.10)};
-    request.objects = {target, cylinder("F1", 0.20, 0.20), cylinder("F2", 0.30, 0.20), cylinder("F3", 0.35, 0.27),
-                       cylinder("S", 0.30, 0.50)};
+    target.grasps = std::vector<Grasp>{
+        graspWithPreGrasp(makePose(Eigen::Vector3d::Zero(), Eigen::Quaterniond(R_OG)), 0.10)};
+    request.objects = {target, cylinder("F1", 0.20, 0.20), cylinder("F2", 0.30, 0.20),
+                       cylinder("F3", 0.35, 0.27), cylinder("S", 0.30, 0.50)};
     compareOnFirstObject("two ways, one grasp", request);
   }
   for (int base : seed_bases) {
@@ -269,10 +287,13 @@ int main(int argc, char** argv) {
       runScene(base == 100 ? scene : scene + "/s" + std::to_string(base), request, &tally);
     }
   }
-  std::printf("|SO| min_removal vs rrt_connect on %d queries both solved: larger %d, smaller %d\n", tally.compared,
-              tally.larger, tally.smaller);
-  std::printf("rechecked at 0.005 rad: larger %d; paths that fail it: min_removal %d, rrt_connect %d\n",
-              tally.larger_rechecked, tally.invalid_rechecked[0], tally.invalid_rechecked[1]);
-  std::printf("(build ms: cold roadmaps of both arms, 1500 vertices each; warm ms: median of the same queries again)\n");
+  std::printf("|SO| min_removal vs rrt_connect on %d queries both solved: larger %d, smaller %d\n",
+              tally.compared, tally.larger, tally.smaller);
+  std::printf(
+      "rechecked at 0.005 rad: larger %d; paths that fail it: min_removal %d, rrt_connect %d\n",
+      tally.larger_rechecked, tally.invalid_rechecked[0], tally.invalid_rechecked[1]);
+  std::printf(
+      "(build ms: cold roadmaps of both arms, 1500 vertices each; warm ms: median of the same "
+      "queries again)\n");
   return 0;
 }

@@ -15,8 +15,9 @@ int main() {
   const auto cell = builtinCell("dual_ur5");
   std::vector<std::unique_ptr<InverseKinematics>> solvers;
   for (const auto& robot : cell->robots) solvers.push_back(makeInverseKinematics(robot.chain));
-  std::printf("side-grasp reach on the table (x forward from the bases, y left); "
-              "B both arms, 1 R1 only, 2 R2 only, . neither\n");
+  std::printf(
+      "side-grasp reach on the table (x forward from the bases, y left); "
+      "B both arms, 1 R1 only, 2 R2 only, . neither\n");
   std::printf("  y:  ");
   for (int iy = 12; iy >= -12; --iy) std::printf("%c", iy % 4 == 0 ? '|' : ' ');
   std::printf("   (| every 0.2 m from +0.6 to -0.6)\n");
@@ -52,7 +53,7 @@ int main() {
     }
     std::printf("\n");
   }
-  std::printf("both arms reach: x %.2f..%.2f m, y %.2f..%.2f m (bounding box of B cells)\n", both_x_min,
-              both_x_max, both_y_min, both_y_max);
+  std::printf("both arms reach: x %.2f..%.2f m, y %.2f..%.2f m (bounding box of B cells)\n",
+              both_x_min, both_x_max, both_y_min, both_y_max);
   return 0;
 }

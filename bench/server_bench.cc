@@ -19,17 +19,18 @@
 #include <unistd.h>
 #include <vector>
 
-#include "api/request_reader.h"
 #include "api/json_text.h"
+#include "api/request_reader.h"
 #include "api/result_writer.h"
-#include "bench/bench_scenes.h"
-#include "bench/clutter_tables.h"
 #include "planning/plan_solver.h"
 #include "server/http_service.h"
 #include "server/job_store.h"
 #include "server/plan_runner.h"
 #include "server/service_metrics.h"
 #include "server/worker_pool.h"
+
+#include "bench/bench_scenes.h"
+#include "bench/clutter_tables.h"
 
 // Last: httplib.h includes <resolv.h>, whose macros break Eigen headers.
 #include <httplib.h>
@@ -44,7 +45,9 @@ double percentile(std::vector<double> values, double p) {
   return values[std::min(values.size() - 1, static_cast<std::size_t>(p * values.size()))];
 }
 
-double median(std::vector<double> values) { return percentile(std::move(values), 0.5); }
+double median(std::vector<double> values) {
+  return percentile(std::move(values), 0.5);
+}
 
 // The request with another seed: another request (a plan of its own, never
 // one the service kept), as alike in cost as the same table can be.
@@ -68,11 +71,13 @@ std::pair<double, double> postAndWait(httplib::Client& client, const std::string
     const std::string id = nlohmann::json::parse(response->body).at("id").get<std::string>();
     response = client.Get("/v1/plans/" + id + "?wait=60");
     if (response && response->status == 200) {
-      const std::string status = nlohmann::json::parse(response->body).at("status").get<std::string>();
+      const std::string status =
+          nlohmann::json::parse(response->body).at("status").get<std::string>();
       if (status == "queued" || status == "running") response->status = 202;
     }
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
   if (!response || (response->status != 201 && response->status != 200)) return {seconds, -1.0};
   const nlohmann::json job = nlohmann::json::parse(response->body);
   if (!job.contains("result")) return {seconds, -1.0};
@@ -85,7 +90,8 @@ double medianSeconds(int runs, F&& run) {
   for (int i = 0; i < runs; ++i) {
     const auto started = std::chrono::steady_clock::now();
     run();
-    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    times.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   }
   return median(times);
 }
@@ -108,22 +114,31 @@ std::vector<std::pair<std::string, std::string>> stageScenes(const std::string& 
 }
 
 void stageTable(const std::string& examples, int port) {
-  std::printf("Where a warm plan's time goes (ms; medians of 3 runs after one to warm). http: a POST ?wait=60\n"
-              "of the request with a new seed, to its answer, less its plan's own time, parsing and writing (the\n"
-              "store, the worker, parsing again there); total: that POST; again: the same request posted again:\n");
-  std::printf("%-12s %6s %6s %6s %6s %7s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %7s %6s | %5s %6s %6s\n",
-              "scene", "parse", "setup", "goals", "sweep", "search", "grow", "dense", "a+lift", "graph", "sched", "segm",
-              "timing", "coord", "check", "other", "write", "http", "total", "again", "qrys", "q med", "q p90");
+  std::printf(
+      "Where a warm plan's time goes (ms; medians of 3 runs after one to warm). http: a POST "
+      "?wait=60\n"
+      "of the request with a new seed, to its answer, less its plan's own time, parsing and "
+      "writing (the\n"
+      "store, the worker, parsing again there); total: that POST; again: the same request posted "
+      "again:\n");
+  std::printf(
+      "%-12s %6s %6s %6s %6s %7s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %7s %6s | %5s %6s "
+      "%6s\n",
+      "scene", "parse", "setup", "goals", "sweep", "search", "grow", "dense", "a+lift", "graph",
+      "sched", "segm", "timing", "coord", "check", "other", "write", "http", "total", "again",
+      "qrys", "q med", "q p90");
   for (const auto& [name, body] : stageScenes(examples)) {
     const api::ReadRequest read = api::parsePlanRequest(body);
     const double parse = medianSeconds(3, [&] { api::parsePlanRequest(body); });
     PlanResult result = solvePlan(read.request, Termination());  // warms the roadmaps and caches
     std::vector<PlanResult> warm;
     for (int i = 0; i < 3; ++i) warm.push_back(solvePlan(read.request, Termination()));
-    std::sort(warm.begin(), warm.end(),
-              [](const PlanResult& a, const PlanResult& b) { return a.total_time_s < b.total_time_s; });
+    std::sort(warm.begin(), warm.end(), [](const PlanResult& a, const PlanResult& b) {
+      return a.total_time_s < b.total_time_s;
+    });
     result = warm[1];
-    const double write = medianSeconds(3, [&] { api::jsonText(api::resultJson(read.request, result)); });
+    const double write =
+        medianSeconds(3, [&] { api::jsonText(api::resultJson(read.request, result)); });
     std::vector<double> over_http, added, again;
     httplib::Client client("127.0.0.1", port);
     client.set_read_timeout(120, 0);
@@ -143,19 +158,26 @@ void stageTable(const std::string& examples, int port) {
     const int queries = static_cast<int>(query_times.size());
     const auto ms = [](double seconds) { return 1e3 * seconds; };
     std::printf("%-12s %6.1f", name.c_str(), ms(parse));
-    for (Stage stage : {Stage::kSetup, Stage::kGraspGoals, Stage::kLabelSweep, Stage::kLabelSearch,
-                        Stage::kGrowAndBridge, Stage::kDenseRecheck, Stage::kApproachLift, Stage::kTaskGraph,
-                        Stage::kSchedule, Stage::kSegments, Stage::kTiming, Stage::kCoordination, Stage::kCheck})
+    for (Stage stage :
+         {Stage::kSetup, Stage::kGraspGoals, Stage::kLabelSweep, Stage::kLabelSearch,
+          Stage::kGrowAndBridge, Stage::kDenseRecheck, Stage::kApproachLift, Stage::kTaskGraph,
+          Stage::kSchedule, Stage::kSegments, Stage::kTiming, Stage::kCoordination, Stage::kCheck})
       std::printf(" %*.1f", stage == Stage::kLabelSearch ? 7 : 6, ms(result.stages[stage]));
-    std::printf(" %6.1f %6.1f %6.1f %7.1f %6.1f | %5d %6.2f %6.2f%s\n", ms(result.total_time_s - staged), ms(write),
-                ms(http), ms(median(over_http)), ms(median(again)), queries, queries ? ms(median(query_times)) : 0.0,
-                queries ? ms(percentile(query_times, 0.9)) : 0.0, result.solved() ? "" : "  (unsolved)");
+    std::printf(" %6.1f %6.1f %6.1f %7.1f %6.1f | %5d %6.2f %6.2f%s\n",
+                ms(result.total_time_s - staged), ms(write), ms(http), ms(median(over_http)),
+                ms(median(again)), queries, queries ? ms(median(query_times)) : 0.0,
+                queries ? ms(percentile(query_times, 0.9)) : 0.0,
+                result.solved() ? "" : "  (unsolved)");
     std::fflush(stdout);
   }
-  std::printf("(sweep: collision checks that label roadmap edges and vertices; search: the label search outside\n"
-              " them; grow: roadmap growth and RRT-Connect bridges; dense: the path's dense recheck, shortcut and\n"
-              " clearance proof; a+lift: approach and lift lines; graph: Algorithm 1 outside the motion queries;\n"
-              " other: solvePlan outside every stage)\n\n");
+  std::printf(
+      "(sweep: collision checks that label roadmap edges and vertices; search: the label search "
+      "outside\n"
+      " them; grow: roadmap growth and RRT-Connect bridges; dense: the path's dense recheck, "
+      "shortcut and\n"
+      " clearance proof; a+lift: approach and lift lines; graph: Algorithm 1 outside the motion "
+      "queries;\n"
+      " other: solvePlan outside every stage)\n\n");
 }
 
 }  // namespace
@@ -173,7 +195,8 @@ int main(int argc, char** argv) {
   for (int i = 0; i < 10; ++i) {
     const auto started = std::chrono::steady_clock::now();
     solvePlan(read.request, Termination());
-    direct.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    direct.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   }
   const double direct_median = percentile(direct, 0.5);
 
@@ -195,13 +218,18 @@ int main(int argc, char** argv) {
     service.stop();
     listener.join();
     pool.shutdown(1.0);
-    for (const char* suffix : {"", "-wal", "-shm"}) std::remove((std::string(db_template) + suffix).c_str());
+    for (const char* suffix : {"", "-wal", "-shm"})
+      std::remove((std::string(db_template) + suffix).c_str());
     return 0;
   }
-  std::printf("reachgraph-server, experiment1, %d workers, %d requests per client; planning alone (warm): %.1f ms median\n",
-              workers, per_client, 1e3 * direct_median);
-  std::printf("(each request with a seed of its own: planned, not the kept result of an earlier one)\n");
-  std::printf("%8s %10s %12s %12s %16s\n", "clients", "plans/s", "median ms", "p99 ms", "overhead ms (med)");
+  std::printf(
+      "reachgraph-server, experiment1, %d workers, %d requests per client; planning alone (warm): "
+      "%.1f ms median\n",
+      workers, per_client, 1e3 * direct_median);
+  std::printf(
+      "(each request with a seed of its own: planned, not the kept result of an earlier one)\n");
+  std::printf("%8s %10s %12s %12s %16s\n", "clients", "plans/s", "median ms", "p99 ms",
+              "overhead ms (med)");
   std::atomic<std::uint64_t> next_seed{100000};
   for (int clients : {1, 2, 4, 8}) {
     std::vector<std::vector<double>> latencies(clients);
@@ -221,11 +249,13 @@ int main(int argc, char** argv) {
       });
     }
     for (auto& thread : threads) thread.join();
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     std::vector<double> all;
     for (const auto& list : latencies) all.insert(all.end(), list.begin(), list.end());
-    std::printf("%8d %10.2f %12.1f %12.1f %16.1f%s\n", clients, all.size() / seconds, 1e3 * percentile(all, 0.5),
-                1e3 * percentile(all, 0.99), 1e3 * (percentile(all, 0.5) - direct_median),
+    std::printf("%8d %10.2f %12.1f %12.1f %16.1f%s\n", clients, all.size() / seconds,
+                1e3 * percentile(all, 0.5), 1e3 * percentile(all, 0.99),
+                1e3 * (percentile(all, 0.5) - direct_median),
                 failures ? "  (some requests failed)" : "");
   }
   service.stop();

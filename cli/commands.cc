@@ -16,8 +16,8 @@
 #include "api/request_reader.h"
 #include "api/result_reader.h"
 #include "api/result_writer.h"
-#include "api/urscript_writer.h"
 #include "api/strict_json.h"
+#include "api/urscript_writer.h"
 #include "planning/plan_solver.h"
 #include "planning/reach/reachability.h"
 #include "planning/robot/builtin_cells.h"
@@ -54,8 +54,8 @@ namespace {
 
 // Reads the request of `command`; on a bad one prints the problem document
 // on `out` and a line on `err`, and gives nullopt. Warnings go to `err`.
-std::optional<api::ReadRequest> readRequest(const char* command, const std::string& path, std::ostream& out,
-                                            std::ostream& err) {
+std::optional<api::ReadRequest> readRequest(const char* command, const std::string& path,
+                                            std::ostream& out, std::ostream& err) {
   api::ReadRequest read;
   try {
     read = api::parsePlanRequest(readInput(path));
@@ -64,7 +64,8 @@ std::optional<api::ReadRequest> readRequest(const char* command, const std::stri
     err << "reachgraph " << command << ": " << path << ": " << error.what() << "\n";
     return std::nullopt;
   }
-  for (const auto& warning : read.warnings) err << "warning: " << warning.pointer << ": " << warning.message << "\n";
+  for (const auto& warning : read.warnings)
+    err << "warning: " << warning.pointer << ": " << warning.message << "\n";
   return read;
 }
 
@@ -77,7 +78,8 @@ int runCheck(const std::string& path, std::ostream& out, std::ostream& err) {
   return kExitOk;
 }
 
-int runPlan(const std::string& path, const PlanCommandOptions& options, std::ostream& out, std::ostream& err) {
+int runPlan(const std::string& path, const PlanCommandOptions& options, std::ostream& out,
+            std::ostream& err) {
   auto read = readRequest("plan", path, out, err);
   if (!read) return kExitBadRequest;
   PlanRequest& request = read->request;
@@ -96,14 +98,19 @@ int runPlan(const std::string& path, const PlanCommandOptions& options, std::ost
       err << "reachgraph plan: the cell has no robot named '" << options.urscript << "'\n";
       return kExitBadRequest;
     }
-    if (!result.executable()) err << "reachgraph plan: the plan is not solved; the program does nothing\n";
-    else if (!result.solved()) err << "reachgraph plan: a partial plan: some targets are not reached\n";
+    if (!result.executable())
+      err << "reachgraph plan: the plan is not solved; the program does nothing\n";
+    else if (!result.solved())
+      err << "reachgraph plan: a partial plan: some targets are not reached\n";
     out << *program;
     return kExitOk;
   }
-  if (options.format == "dot") out << api::graphDot(document["graph"]);
-  else if (options.format == "csv") out << api::sequenceCsv(document);
-  else out << api::jsonText(document, 2) << "\n";
+  if (options.format == "dot")
+    out << api::graphDot(document["graph"]);
+  else if (options.format == "csv")
+    out << api::sequenceCsv(document);
+  else
+    out << api::jsonText(document, 2) << "\n";
   return kExitOk;
 }
 
@@ -116,7 +123,8 @@ int runVerify(const std::string& request_path, const std::string& result_path, s
   try {
     nlohmann::json result = api::parseStrictJson(readInput(result_path));
     // A job document from the service holds its result.
-    if (result.is_object() && !result.contains("sequence") && result.contains("result")) result = result["result"];
+    if (result.is_object() && !result.contains("sequence") && result.contains("result"))
+      result = result["result"];
     plan = api::readExecutablePlan(result, read->request);
     // A partial plan answers for the targets it does not list as unsolved.
     std::set<std::string> unsolved;
@@ -138,8 +146,8 @@ int runVerify(const std::string& request_path, const std::string& result_path, s
   }
   const PlanCheckReport report = checkPlan(read->request, plan, options);
   for (const PlanViolation& v : report.violations) {
-    out << (v.step > 0 ? "step " + std::to_string(v.step) : std::string("plan")) << (v.robot.empty() ? "" : " " + v.robot)
-        << " t=" << v.t << " s";
+    out << (v.step > 0 ? "step " + std::to_string(v.step) : std::string("plan"))
+        << (v.robot.empty() ? "" : " " + v.robot) << " t=" << v.t << " s";
     if (v.until > v.t) out << " to " << v.until << " s";
     out << ": " << api::violationKindName(v.kind) << ": " << v.message;
     if (!v.objects.empty()) {
@@ -149,8 +157,9 @@ int runVerify(const std::string& request_path, const std::string& result_path, s
     }
     out << "\n";
   }
-  out << (report.ok() ? "ok" : "FAILED") << ": " << plan.steps.size() << " steps, " << plan.duration() << " s, "
-      << report.collision_checks << " collision checks, " << report.violations.size() << " violations\n";
+  out << (report.ok() ? "ok" : "FAILED") << ": " << plan.steps.size() << " steps, "
+      << plan.duration() << " s, " << report.collision_checks << " collision checks, "
+      << report.violations.size() << " violations\n";
   return report.ok() ? kExitOk : kExitViolations;
 }
 

@@ -28,13 +28,15 @@ struct PlanCommandOptions {
   std::string format = "json";
   std::string urscript;  ///< a robot's name: print its URScript program instead
 };
-int runPlan(const std::string& path, const PlanCommandOptions& options, std::ostream& out, std::ostream& err);
+int runPlan(const std::string& path, const PlanCommandOptions& options, std::ostream& out,
+            std::ostream& err);
 
 /// `reachgraph verify REQUEST RESULT`: replays the result's sequence over
 /// the request's scene (checkPlan) and prints each violation with its step,
 /// arm, time and objects, then a summary line. RESULT may be a result
 /// document or a job document of the service that holds one.
-int runVerify(const std::string& request_path, const std::string& result_path, std::ostream& out, std::ostream& err);
+int runVerify(const std::string& request_path, const std::string& result_path, std::ostream& out,
+              std::ostream& err);
 
 /// The bytes of a file, or of standard input for "-". Throws std::runtime_error.
 std::string readInput(const std::string& path);

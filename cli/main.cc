@@ -1,18 +1,19 @@
-#include <exception>
 #include <cstdlib>
+#include <exception>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
 #include "planning/motion/roadmap.h"
+
+#include <CLI/CLI.hpp>
 
 int main(int argc, char** argv) {
   using namespace reachgraph::cli;
   CLI::App app{"reachgraph: obstacle-aware task and motion planning for dual-arm cells"};
   app.require_subcommand(1);
 
-  CLI::App* cells = app.add_subcommand("cells", "print the built-in cells, or one of them, as JSON");
+  CLI::App* cells =
+      app.add_subcommand("cells", "print the built-in cells, or one of them, as JSON");
   std::string cell_name;
   bool with_urdf = false;
   cells->add_option("NAME", cell_name, "one built-in cell, e.g. dual_ur5");
@@ -21,21 +22,29 @@ int main(int argc, char** argv) {
   std::string check_file;
   check->add_option("FILE", check_file, "plan request (JSON), or - for standard input")->required();
 
-  CLI::App* plan = app.add_subcommand("plan", "the task graph and task sequence for a plan request");
+  CLI::App* plan =
+      app.add_subcommand("plan", "the task graph and task sequence for a plan request");
   std::string plan_file;
   PlanCommandOptions plan_options;
   plan->add_option("FILE", plan_file, "plan request (JSON), or - for standard input")->required();
   plan->add_option("--planner", plan_options.planner, "min_removal (default) or rrt_connect")
       ->check(CLI::IsMember({"min_removal", "rrt_connect"}));
-  plan->add_option("--seed", plan_options.seed, "overrides options.seed")->check(CLI::NonNegativeNumber);
-  plan->add_option("--format", plan_options.format, "json (default), dot (the graph) or csv (the sequence)")
+  plan->add_option("--seed", plan_options.seed, "overrides options.seed")
+      ->check(CLI::NonNegativeNumber);
+  plan->add_option("--format", plan_options.format,
+                   "json (default), dot (the graph) or csv (the sequence)")
       ->check(CLI::IsMember({"json", "dot", "csv"}));
-  plan->add_option("--urscript", plan_options.urscript, "print ROBOT's URScript program instead (e.g. R1)");
+  plan->add_option("--urscript", plan_options.urscript,
+                   "print ROBOT's URScript program instead (e.g. R1)");
 
-  CLI::App* verify = app.add_subcommand("verify", "replay a result over its request's scene and report what would go wrong");
+  CLI::App* verify = app.add_subcommand(
+      "verify", "replay a result over its request's scene and report what would go wrong");
   std::string verify_request, verify_result;
   verify->add_option("REQUEST", verify_request, "the plan request (JSON)")->required();
-  verify->add_option("RESULT", verify_result, "a result document for it (JSON), or - for standard input")->required();
+  verify
+      ->add_option("RESULT", verify_result,
+                   "a result document for it (JSON), or - for standard input")
+      ->required();
 
   try {
     app.parse(argc, argv);
@@ -57,7 +66,8 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("cells")) return runCells(cell_name, with_urdf, std::cout, std::cerr);
     if (app.got_subcommand("check")) return runCheck(check_file, std::cout, std::cerr);
-    if (app.got_subcommand("verify")) return runVerify(verify_request, verify_result, std::cout, std::cerr);
+    if (app.got_subcommand("verify"))
+      return runVerify(verify_request, verify_result, std::cout, std::cerr);
     if (app.got_subcommand("plan")) return runPlan(plan_file, plan_options, std::cout, std::cerr);
   } catch (const std::exception& error) {
     std::cerr << "reachgraph: " << error.what() << "\n";

@@ -10,8 +10,9 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  static const reachgraph::MeshFormat formats[] = {reachgraph::MeshFormat::kStl, reachgraph::MeshFormat::kObj,
-                                                   reachgraph::MeshFormat::kPly, reachgraph::MeshFormat::kCollada};
+  static const reachgraph::MeshFormat formats[] = {
+      reachgraph::MeshFormat::kStl, reachgraph::MeshFormat::kObj, reachgraph::MeshFormat::kPly,
+      reachgraph::MeshFormat::kCollada};
   const reachgraph::MeshFormat format = formats[data[0] % 4];
   reachgraph::MeshLimits limits;
   limits.cpu_seconds = 1.0;
@@ -19,11 +20,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   limits.max_vertices = 20000;
   limits.max_triangles = 20000;
   try {
-    const reachgraph::Mesh mesh =
-        reachgraph::loadMesh(std::string_view(reinterpret_cast<const char*>(data) + 1, size - 1), format, 1.0, limits);
+    const reachgraph::Mesh mesh = reachgraph::loadMesh(
+        std::string_view(reinterpret_cast<const char*>(data) + 1, size - 1), format, 1.0, limits);
     for (const auto& triangle : mesh.triangles->triangles)
       for (const int index : triangle)
-        if (index < 0 || static_cast<std::size_t>(index) >= mesh.triangles->vertices.size()) __builtin_trap();
+        if (index < 0 || static_cast<std::size_t>(index) >= mesh.triangles->vertices.size())
+          __builtin_trap();
   } catch (const reachgraph::MeshError&) {
   }
   return 0;

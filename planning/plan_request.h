@@ -23,10 +23,10 @@ enum class PlannerKind { kMinRemoval, kRrtConnect };
 
 /// Options of a plan request, with the contract's defaults.
 struct PlanOptions {
-  std::uint64_t seed = 0;          ///< the same request and seed give the same result
-  double time_limit_s = 30.0;      ///< the whole plan's time budget
+  std::uint64_t seed = 0;      ///< the same request and seed give the same result
+  double time_limit_s = 30.0;  ///< the whole plan's time budget
   PlannerKind planner = PlannerKind::kMinRemoval;
-  int grasps_per_object = 35;      ///< automatic grasps per object
+  int grasps_per_object = 35;            ///< automatic grasps per object
   std::map<std::string, Pose> disposal;  ///< per robot name: where removed objects go
   /// Another way around a dead end (TaskQuery::alternatives); false: the
   /// paper's one way per arm and node.

@@ -35,8 +35,8 @@ bool sameSchedule(const TaskSequence& a, const TaskSequence& b) {
 
 // The schedule and the executable plan of the task plan's actions (the
 // reached targets').
-void makeExecutable(const PlanRequest& request, const CollisionWorld& world, const Termination& termination,
-                    int robots, PlanResult* result) {
+void makeExecutable(const PlanRequest& request, const CollisionWorld& world,
+                    const Termination& termination, int robots, PlanResult* result) {
   result->sequence = TaskSequence{};
   result->execution = ExecutionOutcome{};
   if (result->tasks.actions.empty()) return;
@@ -58,18 +58,21 @@ void makeExecutable(const PlanRequest& request, const CollisionWorld& world, con
       if (scheduled[a] || !result->tasks.actions[a].grasp_target) continue;
       result->execution.failed_object = result->tasks.actions[a].object;
       result->execution.detail = "each arm holds one target, and the arm that can reach " +
-                                 request.objects[result->tasks.actions[a].object].id + " holds another";
+                                 request.objects[result->tasks.actions[a].object].id +
+                                 " holds another";
       break;
     }
     return;
   }
-  result->execution = buildExecutablePlan(request, world, result->tasks, result->sequence, termination);
+  result->execution =
+      buildExecutablePlan(request, world, result->tasks, result->sequence, termination);
   if (!result->execution.executable && result->execution.reason != ExecutionFailure::kTimeLimit &&
       !sameSchedule(plain, result->sequence)) {
     // Compacting moved an action beside the other arm's: with objects
     // still on the table that the schedule had removed first, or a target
     // held in the way. Try the schedule as the scheduler made it.
-    ExecutionOutcome second = buildExecutablePlan(request, world, result->tasks, plain, termination);
+    ExecutionOutcome second =
+        buildExecutablePlan(request, world, result->tasks, plain, termination);
     if (second.executable) {
       result->sequence = std::move(plain);
       result->execution = std::move(second);
@@ -96,7 +99,8 @@ bool ruleOutGrasp(int object, int robot, int grasp, TaskQuery* query) {
 // The kind of the segment of `action` that runs at `t`.
 std::optional<SegmentKind> segmentAt(const ArmAction& action, double t) {
   for (const TrajectorySegment& segment : action.segments)
-    if (!segment.points.empty() && segment.points.front().t <= t && t <= segment.points.back().t) return segment.kind;
+    if (!segment.points.empty() && segment.points.front().t <= t && t <= segment.points.back().t)
+      return segment.kind;
   return std::nullopt;
 }
 
@@ -109,12 +113,14 @@ std::optional<SegmentKind> segmentAt(const ArmAction& action, double t) {
 bool learnFromCheck(const PlanRequest& request, const PlanResult& result, TaskQuery* query) {
   bool learned = false;
   for (const PlanViolation& violation : result.check.violations) {
-    if (violation.kind != ViolationKind::kObject && violation.kind != ViolationKind::kGraspedObject) continue;
+    if (violation.kind != ViolationKind::kObject && violation.kind != ViolationKind::kGraspedObject)
+      continue;
     const ArmAction* action = violatedAction(result.execution.plan, *request.cell, violation);
     if (!action) continue;
     const int robot = request.cell->robotIndex(violation.robot);
     const auto kind = segmentAt(*action, violation.t);
-    if (kind == SegmentKind::kTransport || kind == SegmentKind::kRelease || kind == SegmentKind::kRetreat) {
+    if (kind == SegmentKind::kTransport || kind == SegmentKind::kRelease ||
+        kind == SegmentKind::kRetreat) {
       if (ruleOutGrasp(action->object, robot, action->grasp, query)) learned = true;
       continue;
     }
@@ -140,7 +146,8 @@ bool pinToAnotherArm(const PlanResult& result, TaskQuery* query, std::set<int>* 
     for (const TaskAction& action : result.tasks.actions) {
       if (action.object != object) continue;
       for (int r = 0; r < static_cast<int>(query->starts.size()); ++r) {
-        if (std::find(action.capable.begin(), action.capable.end(), r) != action.capable.end()) continue;
+        if (std::find(action.capable.begin(), action.capable.end(), r) != action.capable.end())
+          continue;
         query->target_robots[t] = r;
         pinned->insert(object);
         return true;
@@ -170,7 +177,8 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
   for (const RobotModel& robot : cell.robots) query.starts.push_back(robot.home);
   AutoGraspOptions grasp_options;
   grasp_options.count = request.options.grasps_per_object;
-  for (const SceneObject& object : request.objects) query.grasps.push_back(graspsOf(object, grasp_options));
+  for (const SceneObject& object : request.objects)
+    query.grasps.push_back(graspsOf(object, grasp_options));
   for (const Target& target : request.targets) {
     const int object = request.objectIndex(target.object);
     if (object < 0) throw std::invalid_argument("target names unknown object " + target.object);
@@ -228,7 +236,8 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
       paths[r] += result.tasks.paths[r];
       planning_time_s[r] += result.tasks.planning_time_s[r];
     }
-    query_time_s.insert(query_time_s.end(), result.tasks.query_time_s.begin(), result.tasks.query_time_s.end());
+    query_time_s.insert(query_time_s.end(), result.tasks.query_time_s.begin(),
+                        result.tasks.query_time_s.end());
     collision_checks += result.tasks.collision_checks;
     alternative_queries += result.tasks.alternative_queries;
     result.rounds = round;
@@ -242,14 +251,17 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
     if (result.execution.reason == ExecutionFailure::kNoFreeArm && round <= kCheckRounds) {
       if (pinToAnotherArm(result, &query, &pinned)) continue;
       // Every arm that could take it holds another target: plan the rest.
-      if (result.execution.failed_object >= 0 && abandoned.insert(result.execution.failed_object).second) continue;
+      if (result.execution.failed_object >= 0 &&
+          abandoned.insert(result.execution.failed_object).second)
+        continue;
     }
     // An action the executable stage cannot realise (no transport, no
     // retreat, an arm that runs into the other standing still): its grasp
     // is given up for that arm, then the arm for that object, and the graph
     // solved again.
     const ExecutionOutcome& built = result.execution;
-    if ((built.reason == ExecutionFailure::kNoTransport || built.reason == ExecutionFailure::kNoRetreat ||
+    if ((built.reason == ExecutionFailure::kNoTransport ||
+         built.reason == ExecutionFailure::kNoRetreat ||
          built.reason == ExecutionFailure::kArmConflict) &&
         built.failed_robot >= 0 && round <= kCheckRounds) {
       int grasp = -1;

@@ -17,9 +17,9 @@ namespace reachgraph {
 /// schedule, and what it cost.
 struct PlanResult {
   TaskPlan tasks;
-  TaskSequence sequence;    ///< the schedule of actions (of the targets reached, when not all are)
+  TaskSequence sequence;  ///< the schedule of actions (of the targets reached, when not all are)
   ExecutionOutcome execution;  ///< the same made executable: timed segments, arms coordinated
-  std::string planner;     ///< "min_removal" or "rrt_connect"
+  std::string planner;         ///< "min_removal" or "rrt_connect"
   double total_time_s = 0.0;
   bool timed_out = false;  ///< the time limit stopped it before every target was decided
   /// The plan checker's report on `execution.plan`, when it was built.
@@ -36,7 +36,9 @@ struct PlanResult {
 
   /// A plan the cell can run that the checker passed: for the reached
   /// targets (`partial` when some are not).
-  bool executable() const { return execution.executable && checked && check.ok() && !execution.plan.steps.empty(); }
+  bool executable() const {
+    return execution.executable && checked && check.ok() && !execution.plan.steps.empty();
+  }
   bool partial() const { return executable() && !tasks.solved(); }
   /// Every target reached, and a plan the cell can run.
   bool solved() const { return tasks.solved() && executable(); }

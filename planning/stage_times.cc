@@ -30,20 +30,34 @@ void switchTo(int stage) {
 
 const char* stageName(Stage stage) {
   switch (stage) {
-    case Stage::kSetup: return "setup";
-    case Stage::kGraspGoals: return "grasp goals";
-    case Stage::kLabelSweep: return "label sweeps";
-    case Stage::kLabelSearch: return "label search";
-    case Stage::kGrowAndBridge: return "grow, bridge";
-    case Stage::kDenseRecheck: return "dense recheck";
-    case Stage::kApproachLift: return "approach, lift";
-    case Stage::kTaskGraph: return "task graph";
-    case Stage::kSchedule: return "schedule";
-    case Stage::kSegments: return "segments";
-    case Stage::kTiming: return "timing";
-    case Stage::kCoordination: return "coordination";
-    case Stage::kCheck: return "checker";
-    case Stage::kCount: break;
+    case Stage::kSetup:
+      return "setup";
+    case Stage::kGraspGoals:
+      return "grasp goals";
+    case Stage::kLabelSweep:
+      return "label sweeps";
+    case Stage::kLabelSearch:
+      return "label search";
+    case Stage::kGrowAndBridge:
+      return "grow, bridge";
+    case Stage::kDenseRecheck:
+      return "dense recheck";
+    case Stage::kApproachLift:
+      return "approach, lift";
+    case Stage::kTaskGraph:
+      return "task graph";
+    case Stage::kSchedule:
+      return "schedule";
+    case Stage::kSegments:
+      return "segments";
+    case Stage::kTiming:
+      return "timing";
+    case Stage::kCoordination:
+      return "coordination";
+    case Stage::kCheck:
+      return "checker";
+    case Stage::kCount:
+      break;
   }
   return "?";
 }

@@ -13,7 +13,8 @@ enum class Stage : std::size_t {
   kLabelSweep,     ///< labelling roadmap edges and vertices: which objects each touches
   kLabelSearch,    ///< the fewest-removal label search over the graph
   kGrowAndBridge,  ///< growing the roadmap near goals, RRT-Connect bridges
-  kDenseRecheck,   ///< the found path again at the dense resolution, its shortcut, the clearance proof
+  kDenseRecheck,   ///< the found path again at the dense resolution, its shortcut, the clearance
+                   ///< proof
   kApproachLift,   ///< straight approach and lift lines: made and checked
   kTaskGraph,      ///< Algorithm 1 itself, outside the motion queries
   kSchedule,       ///< the task distribution

@@ -21,6 +21,11 @@ if [ "${1:-}" = "--sanitizers" ]; then
   packages+=(clang-16 libclang-rt-16-dev llvm-16)  # llvm-16: the symbolizer for reports
 fi
 
+# `--format`: clang-format, for scripts/format.sh (and its check in .ci/run).
+if [ "${1:-}" = "--format" ]; then
+  packages+=(clang-format-14)
+fi
+
 # Node.js runs the schema tests (ajv from npm); any node will do, so Debian's
 # is installed only where none is on the PATH.
 if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then

@@ -3,11 +3,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <optional>
-#include <string_view>
-
 #include <fcntl.h>
+#include <optional>
 #include <poll.h>
+#include <string_view>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -40,13 +39,16 @@ bool bareLineFeed(const std::string& bytes, std::size_t head_end) {
 bool sameName(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i]))) return false;
+    if (std::tolower(static_cast<unsigned char>(a[i])) !=
+        std::tolower(static_cast<unsigned char>(b[i])))
+      return false;
   return true;
 }
 
 std::string_view trimmed(std::string_view text) {
   while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
-  while (!text.empty() && (text.back() == ' ' || text.back() == '\t' || text.back() == '\r')) text.remove_suffix(1);
+  while (!text.empty() && (text.back() == ' ' || text.back() == '\t' || text.back() == '\r'))
+    text.remove_suffix(1);
   return text;
 }
 
@@ -95,19 +97,22 @@ HeadFacts readHead(std::string_view head, std::size_t max_body) {
     }
     value = value * 10 + static_cast<std::size_t>(c - '0');
   }
-  if (value <= max_body) facts.body_length = value;
-  else facts.too_large = true;
+  if (value <= max_body)
+    facts.body_length = value;
+  else
+    facts.too_large = true;
   return facts;
 }
 
 // The reactor's own answers: a connection it gives up on is told why.
-std::string problemResponse(int status, const char* phrase, const char* type, const std::string& detail) {
-  const std::string body = std::string("{\"type\":\"urn:reachgraph:problem:") + type + "\",\"title\":\"" + phrase +
-                           "\",\"status\":" + std::to_string(status) + ",\"detail\":\"" + detail +
-                           "\",\"errors\":[]}";
+std::string problemResponse(int status, const char* phrase, const char* type,
+                            const std::string& detail) {
+  const std::string body = std::string("{\"type\":\"urn:reachgraph:problem:") + type +
+                           "\",\"title\":\"" + phrase + "\",\"status\":" + std::to_string(status) +
+                           ",\"detail\":\"" + detail + "\",\"errors\":[]}";
   return "HTTP/1.1 " + std::to_string(status) + " " + phrase +
-         "\r\nContent-Type: application/problem+json\r\nContent-Length: " + std::to_string(body.size()) +
-         "\r\nConnection: close\r\n\r\n" + body;
+         "\r\nContent-Type: application/problem+json\r\nContent-Length: " +
+         std::to_string(body.size()) + "\r\nConnection: close\r\n\r\n" + body;
 }
 
 void closeConnection(int fd) {
@@ -140,7 +145,8 @@ struct ConnectionReactor::Connection {
 
 ConnectionReactor::ConnectionReactor(ConnectionLimits limits, Ready ready, Refused refused)
     : limits_(limits), ready_(std::move(ready)), refused_(std::move(refused)) {
-  if (pipe2(wake_fds_, O_NONBLOCK | O_CLOEXEC) != 0) throw std::runtime_error("cannot create the reactor's pipe");
+  if (pipe2(wake_fds_, O_NONBLOCK | O_CLOEXEC) != 0)
+    throw std::runtime_error("cannot create the reactor's pipe");
   thread_ = std::thread([this] { run(); });
 }
 
@@ -187,7 +193,8 @@ void ConnectionReactor::run() {
   const auto refuse = [&](Connection& connection, int status, const char* phrase, const char* type,
                           const std::string& detail) {
     const std::string answer = problemResponse(status, phrase, type, detail);
-    [[maybe_unused]] const ssize_t n = send(connection.fd, answer.data(), answer.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
+    [[maybe_unused]] const ssize_t n =
+        send(connection.fd, answer.data(), answer.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
     refused_(type);
     closeAfterAnswer(connection.fd);
     connection.fd = -1;
@@ -209,7 +216,8 @@ void ConnectionReactor::run() {
         if (connections.size() > limits_.max_connections) {
           buffered -= connections.back().bytes.size();
           refuse(connections.back(), 503, "Service Unavailable", "too-many-connections",
-                 "the server holds " + std::to_string(limits_.max_connections) + " connections; try again later");
+                 "the server holds " + std::to_string(limits_.max_connections) +
+                     " connections; try again later");
         }
       }
       incoming_.clear();
@@ -222,27 +230,32 @@ void ConnectionReactor::run() {
       if (connection.fd < 0) continue;
       const std::size_t head_end = headEnd(connection.bytes);
       HeadFacts facts;
-      if (head_end != std::string::npos) facts = readHead(std::string_view(connection.bytes).substr(0, head_end),
-                                                          limits_.max_body_bytes);
+      if (head_end != std::string::npos)
+        facts = readHead(std::string_view(connection.bytes).substr(0, head_end),
+                         limits_.max_body_bytes);
       if (bareLineFeed(connection.bytes, head_end)) {
         buffered -= connection.bytes.size();
-        refuse(connection, 400, "Bad Request", "bad-line-ending", "every line of the header must end in CRLF");
+        refuse(connection, 400, "Bad Request", "bad-line-ending",
+               "every line of the header must end in CRLF");
         continue;
       }
       if (head_end != std::string::npos && head_end > limits_.max_head_bytes) {
         buffered -= connection.bytes.size();
         refuse(connection, 431, "Request Header Fields Too Large", "headers-too-large",
-               "at most " + std::to_string(limits_.max_head_bytes / 1024) + " KiB of request line and header");
+               "at most " + std::to_string(limits_.max_head_bytes / 1024) +
+                   " KiB of request line and header");
         continue;
       }
       if (facts.too_large) {  // answered before the body is read, not after
         buffered -= connection.bytes.size();
         refuse(connection, 413, "Request body too large", "too-large",
-               "the body is over the server's limit of " + std::to_string(limits_.max_body_bytes) + " bytes");
+               "the body is over the server's limit of " + std::to_string(limits_.max_body_bytes) +
+                   " bytes");
         continue;
       }
-      const bool whole = head_end != std::string::npos &&
-                         (!facts.body_length || connection.bytes.size() >= head_end + *facts.body_length);
+      const bool whole =
+          head_end != std::string::npos &&
+          (!facts.body_length || connection.bytes.size() >= head_end + *facts.body_length);
       if (whole) {
         const std::size_t size = connection.bytes.size();
         const int fd = connection.fd;
@@ -251,7 +264,8 @@ void ConnectionReactor::run() {
         if (!ready_({fd, std::move(connection.bytes), connection.served, facts.doubtful})) {
           Connection refused;
           refused.fd = fd;
-          refuse(refused, 503, "Service Unavailable", "busy", "every HTTP thread is taken; try again later");
+          refuse(refused, 503, "Service Unavailable", "busy",
+                 "every HTTP thread is taken; try again later");
         }
         continue;
       }
@@ -264,7 +278,8 @@ void ConnectionReactor::run() {
       if (head_end == std::string::npos && connection.bytes.size() > limits_.max_head_bytes) {
         buffered -= connection.bytes.size();
         refuse(connection, 431, "Request Header Fields Too Large", "headers-too-large",
-               "at most " + std::to_string(limits_.max_head_bytes / 1024) + " KiB of request line and header");
+               "at most " + std::to_string(limits_.max_head_bytes / 1024) +
+                   " KiB of request line and header");
         continue;
       }
       // A first request is timed from the connection; a next one from its
@@ -288,21 +303,24 @@ void ConnectionReactor::run() {
       }
       if (facts.expects_continue && !connection.continue_sent) {
         static const std::string kContinue = "HTTP/1.1 100 Continue\r\n\r\n";
-        [[maybe_unused]] const ssize_t n = send(connection.fd, kContinue.data(), kContinue.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
+        [[maybe_unused]] const ssize_t n =
+            send(connection.fd, kContinue.data(), kContinue.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
         connection.continue_sent = true;
       }
       if (!next_deadline || deadline < *next_deadline) next_deadline = deadline;
     }
-    connections.erase(std::remove_if(connections.begin(), connections.end(),
-                                     [](const Connection& connection) { return connection.fd < 0; }),
-                      connections.end());
+    connections.erase(
+        std::remove_if(connections.begin(), connections.end(),
+                       [](const Connection& connection) { return connection.fd < 0; }),
+        connections.end());
     held_ = connections.size();
 
     polled.assign(1, pollfd{wake_fds_[0], POLLIN, 0});
     for (const Connection& connection : connections) polled.push_back({connection.fd, POLLIN, 0});
     int timeout_ms = -1;
     if (next_deadline) {
-      const auto wait = std::chrono::ceil<std::chrono::milliseconds>(*next_deadline - Clock::now()).count();
+      const auto wait =
+          std::chrono::ceil<std::chrono::milliseconds>(*next_deadline - Clock::now()).count();
       timeout_ms = static_cast<int>(std::clamp<long long>(wait, 0, 60000));
     }
     if (poll(polled.data(), polled.size(), timeout_ms) < 0) {
@@ -327,8 +345,8 @@ void ConnectionReactor::run() {
       bool starved = false;  // readable, but nothing could be taken
       std::size_t taken = 0;
       while (true) {
-        if (connection.bytes.size() >= cap || buffered + std::min(sizeof chunk, cap - connection.bytes.size()) >
-                                                  kMaxBufferedBytes) {
+        if (connection.bytes.size() >= cap ||
+            buffered + std::min(sizeof chunk, cap - connection.bytes.size()) > kMaxBufferedBytes) {
           starved = taken == 0;
           break;
         }
@@ -341,7 +359,8 @@ void ConnectionReactor::run() {
           taken += static_cast<std::size_t>(n);
           continue;
         }
-        if (n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)) connection.peer_closed = true;
+        if (n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR))
+          connection.peer_closed = true;
         if (n < 0 && errno == EINTR) continue;
         break;
       }
@@ -349,12 +368,14 @@ void ConnectionReactor::run() {
       // would have poll return at once, again and again: it goes now.
       if (starved && !connection.peer_closed) {
         buffered -= connection.bytes.size();
-        refuse(connection, 503, "Service Unavailable", "busy", "the server is receiving too much at once");
+        refuse(connection, 503, "Service Unavailable", "busy",
+               "the server is receiving too much at once");
       }
     }
-    connections.erase(std::remove_if(connections.begin(), connections.end(),
-                                     [](const Connection& connection) { return connection.fd < 0; }),
-                      connections.end());
+    connections.erase(
+        std::remove_if(connections.begin(), connections.end(),
+                       [](const Connection& connection) { return connection.fd < 0; }),
+        connections.end());
   }
 
   std::lock_guard<std::mutex> lock(mutex_);

@@ -13,8 +13,8 @@ namespace reachgraph::server {
 
 /// How long and how much a client may take to send one request.
 struct ConnectionLimits {
-  std::size_t max_connections = 512;        ///< held at once; more are answered 503 and closed
-  std::size_t max_head_bytes = 72 * 1024;   ///< request line and header fields
+  std::size_t max_connections = 512;       ///< held at once; more are answered 503 and closed
+  std::size_t max_head_bytes = 72 * 1024;  ///< request line and header fields
   std::size_t max_body_bytes = 8 * 1024 * 1024;
   std::chrono::milliseconds head_time{10000};     ///< first byte to the end of the header
   std::chrono::milliseconds request_time{60000};  ///< first byte to the end of the body

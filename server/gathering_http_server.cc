@@ -1,13 +1,12 @@
 #include "server/gathering_http_server.h"
 
 #include <algorithm>
+#include <arpa/inet.h>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
-#include <optional>
-
-#include <arpa/inet.h>
 #include <netinet/in.h>
+#include <optional>
 #include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -50,12 +49,18 @@ int remainingMs(Clock::time_point deadline, std::chrono::milliseconds step) {
 // socket, each wait bounded by the per-call timeout and by the deadline.
 class GatheredStream : public httplib::Stream {
  public:
-  GatheredStream(int fd, std::string bytes, std::chrono::milliseconds read_step, std::chrono::milliseconds write_step,
-                 std::chrono::milliseconds whole)
-      : fd_(fd), bytes_(std::move(bytes)), read_step_(read_step), write_step_(write_step), whole_(whole),
+  GatheredStream(int fd, std::string bytes, std::chrono::milliseconds read_step,
+                 std::chrono::milliseconds write_step, std::chrono::milliseconds whole)
+      : fd_(fd),
+        bytes_(std::move(bytes)),
+        read_step_(read_step),
+        write_step_(write_step),
+        whole_(whole),
         read_deadline_(Clock::now() + whole) {}
 
-  bool is_readable() const override { return offset_ < bytes_.size() || waitFor(POLLIN, read_deadline_, read_step_); }
+  bool is_readable() const override {
+    return offset_ < bytes_.size() || waitFor(POLLIN, read_deadline_, read_step_);
+  }
   bool is_writable() const override { return waitFor(POLLOUT, writeDeadline(), write_step_); }
 
   ssize_t read(char* ptr, size_t size) override {
@@ -78,13 +83,15 @@ class GatheredStream : public httplib::Stream {
     sockaddr_storage address{};
     socklen_t length = sizeof address;
     port = 0;
-    if (getpeername(fd_, reinterpret_cast<sockaddr*>(&address), &length) == 0) ip = addressText(address, &port);
+    if (getpeername(fd_, reinterpret_cast<sockaddr*>(&address), &length) == 0)
+      ip = addressText(address, &port);
   }
   void get_local_ip_and_port(std::string& ip, int& port) const override {
     sockaddr_storage address{};
     socklen_t length = sizeof address;
     port = 0;
-    if (getsockname(fd_, reinterpret_cast<sockaddr*>(&address), &length) == 0) ip = addressText(address, &port);
+    if (getsockname(fd_, reinterpret_cast<sockaddr*>(&address), &length) == 0)
+      ip = addressText(address, &port);
   }
   socket_t socket() const override { return fd_; }
 
@@ -171,16 +178,19 @@ GatheringHttpServer::GatheringHttpServer() {
   new_task_queue = [] { return new HandOverAtOnce; };
 }
 
-GatheringHttpServer::~GatheringHttpServer() { finish(); }
+GatheringHttpServer::~GatheringHttpServer() {
+  finish();
+}
 
-void GatheringHttpServer::start(int threads, ConnectionLimits limits, ConnectionReactor::Refused refused) {
+void GatheringHttpServer::start(int threads, ConnectionLimits limits,
+                                ConnectionReactor::Refused refused) {
   limits_ = limits;
   threads_ = std::make_unique<Threads>(threads, static_cast<std::size_t>(threads) * 8);
   reactor_ = std::make_unique<ConnectionReactor>(
       limits,
       [this](GatheredRequest request) {
-        return threads_->tryEnqueue(
-            [this, request = std::make_shared<GatheredRequest>(std::move(request))] { serve(std::move(*request)); });
+        return threads_->tryEnqueue([this, request = std::make_shared<GatheredRequest>(std::move(
+                                               request))] { serve(std::move(*request)); });
       },
       std::move(refused));
 }
@@ -211,9 +221,11 @@ void GatheringHttpServer::serve(GatheredRequest request) {
   const auto step = [](time_t seconds, time_t microseconds) {
     return std::chrono::milliseconds(seconds * 1000 + microseconds / 1000);
   };
-  GatheredStream stream(request.fd, std::move(request.bytes), step(read_timeout_sec_, read_timeout_usec_),
+  GatheredStream stream(request.fd, std::move(request.bytes),
+                        step(read_timeout_sec_, read_timeout_usec_),
                         step(write_timeout_sec_, write_timeout_usec_), limits_.request_time);
-  const bool last = request.last || static_cast<std::size_t>(request.served) + 1 >= keep_alive_max_count_;
+  const bool last =
+      request.last || static_cast<std::size_t>(request.served) + 1 >= keep_alive_max_count_;
   bool closed = false;
   const bool answered = process_request(stream, last, closed, nullptr);
   if (answered && !closed && !last) {

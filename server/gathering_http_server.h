@@ -11,9 +11,9 @@
 #include <thread>
 #include <vector>
 
-#include <httplib.h>
-
 #include "server/connection_reactor.h"
+
+#include <httplib.h>
 
 namespace reachgraph::server {
 

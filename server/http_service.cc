@@ -4,23 +4,20 @@
 #include <cctype>
 #include <cerrno>
 #include <chrono>
-#include <limits>
+#include <fcntl.h>
 #include <functional>
+#include <limits>
 #include <mutex>
 #include <optional>
+#include <poll.h>
 #include <regex>
 #include <set>
-#include <thread>
-
-#include <fcntl.h>
-#include <poll.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
-
-#include <nlohmann/json.hpp>
 
 #include "api/cell_writer.h"
 #include "api/json_text.h"
@@ -38,6 +35,8 @@
 #include "server/service_metrics.h"
 #include "server/worker_pool.h"
 
+#include <nlohmann/json.hpp>
+
 // Last: httplib.h includes <resolv.h>, whose macros break Eigen headers.
 #include "server/gathering_http_server.h"
 
@@ -51,10 +50,13 @@ constexpr std::size_t kMaxHeaderFields = 100;
 constexpr std::size_t kMaxHeaderBytes = 64 * 1024;
 constexpr std::size_t kMaxSvgBytes = 64 * 1024 * 1024;
 
-void sendProblem(httplib::Response& response, int status, const std::string& type, const std::string& title,
-                 const std::string& detail, json errors = json::array()) {
-  const json problem = {{"type", "urn:reachgraph:problem:" + type}, {"title", title}, {"status", status},
-                        {"detail", detail}, {"errors", std::move(errors)}};
+void sendProblem(httplib::Response& response, int status, const std::string& type,
+                 const std::string& title, const std::string& detail, json errors = json::array()) {
+  const json problem = {{"type", "urn:reachgraph:problem:" + type},
+                        {"title", title},
+                        {"status", status},
+                        {"detail", detail},
+                        {"errors", std::move(errors)}};
   response.status = status;
   response.set_content(api::jsonText(problem), "application/problem+json");
 }
@@ -67,11 +69,12 @@ api::ReadOptions readOptionsForHttp() {
   return options;
 }
 
-void sendRequestError(httplib::Response& response, const api::RequestError& error, int retry_after_s) {
+void sendRequestError(httplib::Response& response, const api::RequestError& error,
+                      int retry_after_s) {
   json problem = api::problemJson(error);
   const int status = error.kind() == api::RequestError::Kind::kSyntax ? 400
                      : error.kind() == api::RequestError::Kind::kBusy ? 503
-                                                                       : 422;
+                                                                      : 422;
   if (status == 503) response.set_header("Retry-After", std::to_string(retry_after_s));
   problem["status"] = status;
   response.status = status;
@@ -81,12 +84,14 @@ void sendRequestError(httplib::Response& response, const api::RequestError& erro
 // Constant-time comparison: the time taken says nothing about the key.
 bool sameKey(const std::string& given, const std::string& expected) {
   unsigned char difference = given.size() == expected.size() ? 0 : 1;
-  for (std::size_t i = 0; i < given.size(); ++i) difference |= given[i] ^ expected[i % std::max<std::size_t>(1, expected.size())];
+  for (std::size_t i = 0; i < given.size(); ++i)
+    difference |= given[i] ^ expected[i % std::max<std::size_t>(1, expected.size())];
   return difference == 0;
 }
 
 json jobJson(const JobRecord& job) {
-  json out = {{"id", job.id}, {"status", jobStatusName(job.status)}, {"submitted_at", job.submitted_at}};
+  json out = {
+      {"id", job.id}, {"status", jobStatusName(job.status)}, {"submitted_at", job.submitted_at}};
   out["started_at"] = job.started_at.empty() ? json(nullptr) : json(job.started_at);
   out["finished_at"] = job.finished_at.empty() ? json(nullptr) : json(job.finished_at);
   out["attempts"] = job.attempts;
@@ -105,7 +110,8 @@ enum class SvgOutcome { kRendered, kUnavailable, kTimedOut };
 SvgOutcome renderSvg(const std::string& dot_text, std::string* svg, std::chrono::milliseconds limit,
                      std::size_t max_bytes) {
   int input[2], output[2];
-  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, input) != 0) return SvgOutcome::kUnavailable;
+  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, input) != 0)
+    return SvgOutcome::kUnavailable;
   if (pipe2(output, O_CLOEXEC) != 0) {
     close(input[0]);
     close(input[1]);
@@ -136,7 +142,8 @@ SvgOutcome renderSvg(const std::string& dot_text, std::string* svg, std::chrono:
       close(input[1]);
       writing = false;
     }
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0 || svg->size() > max_bytes) {
       timed_out = true;
       break;
@@ -144,16 +151,21 @@ SvgOutcome renderSvg(const std::string& dot_text, std::string* svg, std::chrono:
     pollfd fds[2] = {{output[0], POLLIN, 0}, {writing ? input[1] : -1, POLLOUT, 0}};
     if (poll(fds, 2, static_cast<int>(left.count())) < 0 && errno != EINTR) break;
     if (writing && (fds[1].revents & (POLLOUT | POLLERR | POLLHUP))) {
-      const ssize_t n = send(input[1], dot_text.data() + written, dot_text.size() - written, MSG_NOSIGNAL);
-      if (n > 0) written += static_cast<std::size_t>(n);
-      else if (errno != EAGAIN && errno != EINTR) written = dot_text.size();  // dot stopped reading
+      const ssize_t n =
+          send(input[1], dot_text.data() + written, dot_text.size() - written, MSG_NOSIGNAL);
+      if (n > 0)
+        written += static_cast<std::size_t>(n);
+      else if (errno != EAGAIN && errno != EINTR)
+        written = dot_text.size();  // dot stopped reading
     }
     if (fds[0].revents & (POLLIN | POLLHUP | POLLERR)) {
       char buffer[65536];
       const ssize_t n = read(output[0], buffer, sizeof buffer);
       if (n == 0) break;
-      if (n > 0) svg->append(buffer, static_cast<std::size_t>(n));
-      else if (errno != EINTR) break;
+      if (n > 0)
+        svg->append(buffer, static_cast<std::size_t>(n));
+      else if (errno != EINTR)
+        break;
     }
   }
   if (writing) close(input[1]);
@@ -168,7 +180,8 @@ SvgOutcome renderSvg(const std::string& dot_text, std::string* svg, std::chrono:
 
 // One value of a query parameter, or none; `repeated` is set when it is given
 // more than once (which value a client meant would be a guess).
-std::optional<std::string> queryParameter(const httplib::Request& request, const char* name, bool* repeated) {
+std::optional<std::string> queryParameter(const httplib::Request& request, const char* name,
+                                          bool* repeated) {
   const std::size_t count = request.get_param_value_count(name);
   *repeated = count > 1;
   if (count != 1) return std::nullopt;
@@ -177,7 +190,8 @@ std::optional<std::string> queryParameter(const httplib::Request& request, const
 
 // A whole number written as plain digits within [low, high]; nullopt otherwise
 // ("5abc", "+5", "1e3", "" and values past int64 alike).
-std::optional<std::int64_t> plainInteger(const std::string& text, std::int64_t low, std::int64_t high) {
+std::optional<std::int64_t> plainInteger(const std::string& text, std::int64_t low,
+                                         std::int64_t high) {
   if (text.empty() || text.size() > 18) return std::nullopt;
   std::int64_t value = 0;
   for (const char c : text) {
@@ -237,7 +251,8 @@ bool contentLengthIsPlain(const httplib::Request& request) {
 
 // httplib files the peer's and its own address among the request's headers.
 bool addedByHttplib(const std::string& name) {
-  return name == "REMOTE_ADDR" || name == "REMOTE_PORT" || name == "LOCAL_ADDR" || name == "LOCAL_PORT";
+  return name == "REMOTE_ADDR" || name == "REMOTE_PORT" || name == "LOCAL_ADDR" ||
+         name == "LOCAL_PORT";
 }
 
 // application/json or any structured +json type (RFC 6839), parameters aside.
@@ -291,23 +306,28 @@ void HttpService::Impl::routes() {
   limits.head_time = std::chrono::seconds(options.header_timeout_s);
   limits.request_time = std::chrono::seconds(options.request_timeout_s);
   limits.idle_time = std::chrono::seconds(options.keep_alive_timeout_s);
-  http.start(options.http_threads, limits, [this](const char* reason) { metrics.countRefusal(reason); });
+  http.start(options.http_threads, limits,
+             [this](const char* reason) { metrics.countRefusal(reason); });
 
-  http.set_exception_handler([](const httplib::Request&, httplib::Response& response, std::exception_ptr) {
+  http.set_exception_handler([](const httplib::Request&, httplib::Response& response,
+                                std::exception_ptr) {
     // Never the exception's text: clients get a generic problem.
     sendProblem(response, 500, "internal", "Internal error", "the server failed on this request");
   });
   http.set_error_handler([](const httplib::Request& request, httplib::Response& response) {
     if (!response.body.empty()) return;
     if (response.status == 413) {
-      sendProblem(response, 413, "too-large", "Request body too large", "the body is over the server's limit");
+      sendProblem(response, 413, "too-large", "Request body too large",
+                  "the body is over the server's limit");
     } else if (response.status == 404) {
       sendProblem(response, 404, "not-found", "Not found", "no route " + request.path);
     } else if (response.status >= 400) {
-      sendProblem(response, response.status, "http", "HTTP error", "the request could not be served");
+      sendProblem(response, response.status, "http", "HTTP error",
+                  "the request could not be served");
     }
   });
-  http.set_pre_routing_handler([this](const httplib::Request& request, httplib::Response& response) {
+  http.set_pre_routing_handler([this](const httplib::Request& request,
+                                      httplib::Response& response) {
     // Debian's 0.11.4 reads chunked and compressed bodies past the payload
     // limit: refuse them before any handler runs.
     // Framing first: until it is sure where this request ends, nothing else
@@ -338,29 +358,36 @@ void HttpService::Impl::routes() {
       return httplib::Server::HandlerResponse::Handled;
     }
     if (request.has_header("Content-Encoding")) {
-      sendProblem(response, 415, "content-encoding", "Content-Encoding refused", "send the body uncompressed");
+      sendProblem(response, 415, "content-encoding", "Content-Encoding refused",
+                  "send the body uncompressed");
       return httplib::Server::HandlerResponse::Handled;
     }
     if (request.method == "POST" && !request.has_header("Content-Length")) {
-      sendProblem(response, 411, "length-required", "Content-Length required", "a POST needs Content-Length");
+      sendProblem(response, 411, "length-required", "Content-Length required",
+                  "a POST needs Content-Length");
       return httplib::Server::HandlerResponse::Handled;
     }
-    const bool open = request.path == "/healthz" || request.path == "/readyz" || request.path == "/metrics";
+    const bool open =
+        request.path == "/healthz" || request.path == "/readyz" || request.path == "/metrics";
     if (!open && !options.api_key.empty()) {
       const std::string header = request.get_header_value("Authorization");
       const std::string prefix = "Bearer ";
-      if (header.compare(0, prefix.size(), prefix) != 0 || !sameKey(header.substr(prefix.size()), options.api_key)) {
+      if (header.compare(0, prefix.size(), prefix) != 0 ||
+          !sameKey(header.substr(prefix.size()), options.api_key)) {
         response.set_header("WWW-Authenticate", "Bearer");
-        sendProblem(response, 401, "unauthorized", "Unauthorized", "a valid Authorization: Bearer key is required");
+        sendProblem(response, 401, "unauthorized", "Unauthorized",
+                    "a valid Authorization: Bearer key is required");
         return httplib::Server::HandlerResponse::Handled;
       }
     }
     const bool takes_json = request.path == "/v1/plans" || request.path == "/v1/validate";
-    if (request.method == "POST" && takes_json && !isJsonMediaType(request.get_header_value("Content-Type"))) {
+    if (request.method == "POST" && takes_json &&
+        !isJsonMediaType(request.get_header_value("Content-Type"))) {
       sendProblem(response, 415, "not-json", "Not JSON",
                   "Content-Type must be application/json (or a +json type); the body was sent as " +
-                      (request.has_header("Content-Type") ? "'" + request.get_header_value("Content-Type") + "'"
-                                                          : std::string("no type")));
+                      (request.has_header("Content-Type")
+                           ? "'" + request.get_header_value("Content-Type") + "'"
+                           : std::string("no type")));
       return httplib::Server::HandlerResponse::Handled;
     }
     return httplib::Server::HandlerResponse::Unhandled;
@@ -372,17 +399,21 @@ void HttpService::Impl::routes() {
     const std::string status_word = queryParameter(request, "status", &repeated).value_or("");
     const std::optional<JobStatus> status = jobStatusFromName(status_word);  // "": every status
     if (repeated || (!status_word.empty() && !status)) {
-      return sendProblem(response, 400, "bad-query", "Bad status",
-                         "status must be given once and be queued, running, succeeded, failed or cancelled");
+      return sendProblem(
+          response, 400, "bad-query", "Bad status",
+          "status must be given once and be queued, running, succeeded, failed or cancelled");
     }
     const auto limit_text = queryParameter(request, "limit", &repeated);
-    const auto limit = limit_text ? plainInteger(*limit_text, 1, 100) : std::optional<std::int64_t>(20);
+    const auto limit =
+        limit_text ? plainInteger(*limit_text, 1, 100) : std::optional<std::int64_t>(20);
     if (repeated || !limit) {
-      return sendProblem(response, 400, "bad-query", "Bad limit", "limit must be given once, a whole number 1-100");
+      return sendProblem(response, 400, "bad-query", "Bad limit",
+                         "limit must be given once, a whole number 1-100");
     }
     const auto cursor_text = queryParameter(request, "cursor", &repeated);
-    const auto cursor = cursor_text ? plainInteger(*cursor_text, 0, std::numeric_limits<std::int64_t>::max())
-                                    : std::optional<std::int64_t>(0);
+    const auto cursor =
+        cursor_text ? plainInteger(*cursor_text, 0, std::numeric_limits<std::int64_t>::max())
+                    : std::optional<std::int64_t>(0);
     if (repeated || !cursor) {
       return sendProblem(response, 400, "bad-query", "Bad cursor",
                          "cursor must be given once, the next_cursor of a previous page");
@@ -395,21 +426,27 @@ void HttpService::Impl::routes() {
       jobs.push_back(std::move(summary));
     }
     json out = {{"jobs", std::move(jobs)}};
-    if (static_cast<std::int64_t>(page.size()) == *limit) out["next_cursor"] = std::to_string(page.back().sequence);
+    if (static_cast<std::int64_t>(page.size()) == *limit)
+      out["next_cursor"] = std::to_string(page.back().sequence);
     response.set_content(api::jsonText(out), "application/json");
   });
-  http.Get(R"(/v1/plans/([0-9a-f]{32}))", [this](const httplib::Request& q, httplib::Response& r) { getJob(q, r); });
-  http.Delete(R"(/v1/plans/([0-9a-f]{32}))", [this](const httplib::Request& request, httplib::Response& response) {
-    const std::string id = request.matches[1];
-    const auto job = store.get(id);
-    if (!job) return sendProblem(response, 404, "not-found", "Unknown job", "no job " + id);
-    if (!pool.cancel(id)) {
-      return sendProblem(response, 409, "finished", "Job already finished", "job " + id + " is " + jobStatusName(job->status));
-    }
-    response.set_content(api::jsonText(jobJson(*store.get(id))), "application/json");
-  });
+  http.Get(R"(/v1/plans/([0-9a-f]{32}))",
+           [this](const httplib::Request& q, httplib::Response& r) { getJob(q, r); });
+  http.Delete(R"(/v1/plans/([0-9a-f]{32}))",
+              [this](const httplib::Request& request, httplib::Response& response) {
+                const std::string id = request.matches[1];
+                const auto job = store.get(id);
+                if (!job)
+                  return sendProblem(response, 404, "not-found", "Unknown job", "no job " + id);
+                if (!pool.cancel(id)) {
+                  return sendProblem(response, 409, "finished", "Job already finished",
+                                     "job " + id + " is " + jobStatusName(job->status));
+                }
+                response.set_content(api::jsonText(jobJson(*store.get(id))), "application/json");
+              });
   // The graph and the sequence of a succeeded job, in several forms.
-  auto resultOf = [this](const httplib::Request& request, httplib::Response& response) -> std::optional<json> {
+  auto resultOf = [this](const httplib::Request& request,
+                         httplib::Response& response) -> std::optional<json> {
     const std::string id = request.matches[1];
     const auto job = store.get(id);
     if (!job) {
@@ -417,28 +454,33 @@ void HttpService::Impl::routes() {
       return std::nullopt;
     }
     if (job->status != JobStatus::kSucceeded) {
-      sendProblem(response, 409, "no-result", "No result", "job " + id + " is " + jobStatusName(job->status));
+      sendProblem(response, 409, "no-result", "No result",
+                  "job " + id + " is " + jobStatusName(job->status));
       return std::nullopt;
     }
     return json::parse(job->result_json);
   };
-  http.Get(R"(/v1/plans/([0-9a-f]{32})/graph)", [this, resultOf](const httplib::Request& request, httplib::Response& response) {
+  http.Get(R"(/v1/plans/([0-9a-f]{32})/graph)", [this, resultOf](const httplib::Request& request,
+                                                                 httplib::Response& response) {
     bool repeated = false;
     const std::string format = queryParameter(request, "format", &repeated).value_or("json");
     if (repeated || (format != "json" && format != "dot" && format != "svg")) {
-      return sendProblem(response, 400, "bad-query", "Bad format", "format must be given once: json, dot or svg");
+      return sendProblem(response, 400, "bad-query", "Bad format",
+                         "format must be given once: json, dot or svg");
     }
     const auto result = resultOf(request, response);
     if (!result) return;
-    if (format == "json") return response.set_content(api::jsonText((*result)["graph"]), "application/json");
+    if (format == "json")
+      return response.set_content(api::jsonText((*result)["graph"]), "application/json");
     const std::string dot = api::graphDot((*result)["graph"]);
     if (format == "dot") return response.set_content(dot, "text/vnd.graphviz");
     std::string svg;
     const SvgOutcome rendered = renderSvg(dot, &svg, options.svg_time_limit, kMaxSvgBytes);
     if (rendered == SvgOutcome::kTimedOut) {
       response.set_header("Retry-After", std::to_string(options.retry_after_s));
-      return sendProblem(response, 503, "svg-timeout", "SVG took too long",
-                         "Graphviz's dot did not finish within the server's limit; ask for format=dot");
+      return sendProblem(
+          response, 503, "svg-timeout", "SVG took too long",
+          "Graphviz's dot did not finish within the server's limit; ask for format=dot");
     }
     if (rendered != SvgOutcome::kRendered) {
       return sendProblem(response, 501, "no-graphviz", "SVG unavailable",
@@ -446,35 +488,42 @@ void HttpService::Impl::routes() {
     }
     response.set_content(svg, "image/svg+xml");
   });
-  http.Get(R"(/v1/plans/([0-9a-f]{32})/sequence)", [this, resultOf](const httplib::Request& request, httplib::Response& response) {
+  http.Get(R"(/v1/plans/([0-9a-f]{32})/sequence)", [this, resultOf](const httplib::Request& request,
+                                                                    httplib::Response& response) {
     bool repeated = false;
     const std::string format = queryParameter(request, "format", &repeated).value_or("json");
     if (repeated || (format != "json" && format != "csv")) {
-      return sendProblem(response, 400, "bad-query", "Bad format", "format must be given once: json or csv");
+      return sendProblem(response, 400, "bad-query", "Bad format",
+                         "format must be given once: json or csv");
     }
     const auto result = resultOf(request, response);
     if (!result) return;
     if (format == "csv") return response.set_content(api::sequenceCsv(*result), "text/csv");
-    response.set_content(api::jsonText(json{{"rows", api::sequenceRows(*result)}}), "application/json");
+    response.set_content(api::jsonText(json{{"rows", api::sequenceRows(*result)}}),
+                         "application/json");
   });
-  http.Get(R"(/v1/plans/([0-9a-f]{32})/urscript)", [this, resultOf](const httplib::Request& request, httplib::Response& response) {
-    bool repeated = false;
-    const std::string robot = queryParameter(request, "robot", &repeated).value_or("");
-    if (repeated || robot.empty()) {
-      return sendProblem(response, 400, "bad-query", "Bad robot",
-                         "robot is required, once: the arm whose program to send");
-    }
-    const auto result = resultOf(request, response);
-    if (!result) return;
-    // A partial plan runs for the targets it reached; no sequence, no program.
-    const auto sequence = result->find("sequence");
-    if (sequence == result->end() || !sequence->is_array() || sequence->empty()) {
-      return sendProblem(response, 409, "unsolved", "Plan not solved", "the plan is not solved: there is no program to run");
-    }
-    const auto program = api::urscriptProgram(*result, robot);
-    if (!program) return sendProblem(response, 400, "bad-query", "Bad robot", "the plan has no robot named " + robot);
-    response.set_content(*program, "text/plain; charset=utf-8");
-  });
+  http.Get(R"(/v1/plans/([0-9a-f]{32})/urscript)",
+           [this, resultOf](const httplib::Request& request, httplib::Response& response) {
+             bool repeated = false;
+             const std::string robot = queryParameter(request, "robot", &repeated).value_or("");
+             if (repeated || robot.empty()) {
+               return sendProblem(response, 400, "bad-query", "Bad robot",
+                                  "robot is required, once: the arm whose program to send");
+             }
+             const auto result = resultOf(request, response);
+             if (!result) return;
+             // A partial plan runs for the targets it reached; no sequence, no program.
+             const auto sequence = result->find("sequence");
+             if (sequence == result->end() || !sequence->is_array() || sequence->empty()) {
+               return sendProblem(response, 409, "unsolved", "Plan not solved",
+                                  "the plan is not solved: there is no program to run");
+             }
+             const auto program = api::urscriptProgram(*result, robot);
+             if (!program)
+               return sendProblem(response, 400, "bad-query", "Bad robot",
+                                  "the plan has no robot named " + robot);
+             response.set_content(*program, "text/plain; charset=utf-8");
+           });
   // A known route with the wrong method: 405 and what is allowed.
   const std::vector<std::pair<std::string, std::set<std::string>>> known = {
       {"/v1/plans", {"GET", "POST"}},
@@ -485,7 +534,10 @@ void HttpService::Impl::routes() {
       {"/v1/validate", {"POST"}},
       {"/v1/cells", {"GET"}},
       {R"(/v1/cells/[A-Za-z0-9_.-]{1,64})", {"GET"}},
-      {"/v1/openapi.json", {"GET"}}, {"/healthz", {"GET"}}, {"/readyz", {"GET"}}, {"/metrics", {"GET"}}};
+      {"/v1/openapi.json", {"GET"}},
+      {"/healthz", {"GET"}},
+      {"/readyz", {"GET"}},
+      {"/metrics", {"GET"}}};
   // Requests are counted by route template, never by job id.
   auto templates = std::make_shared<std::vector<std::pair<std::regex, std::string>>>();
   for (const auto& [pattern, allowed] : known) {
@@ -493,18 +545,20 @@ void HttpService::Impl::routes() {
     name = std::regex_replace(name, std::regex(R"(\[A-Za-z0-9_\.-\]\{1,64\})"), "{name}");
     templates->emplace_back(std::regex(pattern), name);
   }
-  http.set_logger([this, templates](const httplib::Request& request, const httplib::Response& response) {
-    std::string route = "other";
-    for (const auto& [regex, name] : *templates)
-      if (std::regex_match(request.path, regex)) route = name;
-    metrics.countRequest(route, response.status);
-  });
+  http.set_logger(
+      [this, templates](const httplib::Request& request, const httplib::Response& response) {
+        std::string route = "other";
+        for (const auto& [regex, name] : *templates)
+          if (std::regex_match(request.path, regex)) route = name;
+        metrics.countRequest(route, response.status);
+      });
   for (const auto& [pattern, allowed] : known) {
     std::string allow;
     for (const auto& method : allowed) allow += (allow.empty() ? "" : ", ") + method;
     const auto refuse = [allow](const httplib::Request& request, httplib::Response& response) {
       response.set_header("Allow", allow);
-      sendProblem(response, 405, "method-not-allowed", "Method not allowed", request.method + " is not one of " + allow);
+      sendProblem(response, 405, "method-not-allowed", "Method not allowed",
+                  request.method + " is not one of " + allow);
     };
     if (!allowed.count("GET")) http.Get(pattern, refuse);
     if (!allowed.count("POST")) http.Post(pattern, refuse);
@@ -516,8 +570,10 @@ void HttpService::Impl::routes() {
     try {
       const api::ReadRequest read = api::parsePlanRequest(request.body, readOptionsForHttp());
       json warnings = json::array();
-      for (const auto& warning : read.warnings) warnings.push_back({{"pointer", warning.pointer}, {"message", warning.message}});
-      response.set_content(api::jsonText(json{{"valid", true}, {"warnings", std::move(warnings)}}), "application/json");
+      for (const auto& warning : read.warnings)
+        warnings.push_back({{"pointer", warning.pointer}, {"message", warning.message}});
+      response.set_content(api::jsonText(json{{"valid", true}, {"warnings", std::move(warnings)}}),
+                           "application/json");
     } catch (const api::RequestError& error) {
       sendRequestError(response, error, options.retry_after_s);
     }
@@ -525,11 +581,14 @@ void HttpService::Impl::routes() {
   http.Get("/v1/cells", [](const httplib::Request&, httplib::Response& response) {
     response.set_content(api::jsonText(api::cellsJson()), "application/json");
   });
-  http.Get(R"(/v1/cells/([A-Za-z0-9_.-]{1,64}))", [](const httplib::Request& request, httplib::Response& response) {
-    const auto cell = builtinCell(request.matches[1]);
-    if (!cell) return sendProblem(response, 404, "not-found", "Unknown cell", "no built-in cell " + std::string(request.matches[1]));
-    response.set_content(api::jsonText(api::cellJson(*cell, true)), "application/json");
-  });
+  http.Get(R"(/v1/cells/([A-Za-z0-9_.-]{1,64}))",
+           [](const httplib::Request& request, httplib::Response& response) {
+             const auto cell = builtinCell(request.matches[1]);
+             if (!cell)
+               return sendProblem(response, 404, "not-found", "Unknown cell",
+                                  "no built-in cell " + std::string(request.matches[1]));
+             response.set_content(api::jsonText(api::cellJson(*cell, true)), "application/json");
+           });
   http.Get("/v1/openapi.json", [](const httplib::Request&, httplib::Response& response) {
     response.set_content(openApiDocument(), "application/json");
   });
@@ -540,15 +599,20 @@ void HttpService::Impl::routes() {
     const bool ready = !draining && !pool.stopping() && pool.depth() < pool.capacity();
     response.status = ready ? 200 : 503;
     if (!ready) response.set_header("Retry-After", std::to_string(options.retry_after_s));
-    response.set_content(api::jsonText(json{{"ready", ready}, {"queue_depth", pool.depth()}, {"workers", pool.workers()}}),
-                         "application/json");
+    response.set_content(
+        api::jsonText(
+            json{{"ready", ready}, {"queue_depth", pool.depth()}, {"workers", pool.workers()}}),
+        "application/json");
   });
   http.Get("/metrics", [this](const httplib::Request&, httplib::Response& response) {
-    std::string out = "# HELP reachgraph_jobs Jobs in the store by status.\n# TYPE reachgraph_jobs gauge\n";
+    std::string out =
+        "# HELP reachgraph_jobs Jobs in the store by status.\n# TYPE reachgraph_jobs gauge\n";
     for (const auto& [status, count] : store.countByStatus())
-      out += std::string("reachgraph_jobs{status=\"") + jobStatusName(status) + "\"} " + std::to_string(count) + "\n";
+      out += std::string("reachgraph_jobs{status=\"") + jobStatusName(status) + "\"} " +
+             std::to_string(count) + "\n";
     auto gauge = [&out](const std::string& name, const char* help, std::size_t value) {
-      out += "# HELP " + name + " " + help + "\n# TYPE " + name + " gauge\n" + name + " " + std::to_string(value) + "\n";
+      out += "# HELP " + name + " " + help + "\n# TYPE " + name + " gauge\n" + name + " " +
+             std::to_string(value) + "\n";
     };
     // A cache's outcomes (hit, miss, ...) as one counter.
     auto outcomes = [&out](const std::string& name, const char* help,
@@ -558,35 +622,43 @@ void HttpService::Impl::routes() {
         out += name + "{outcome=\"" + outcome + "\"} " + std::to_string(count) + "\n";
     };
     gauge("reachgraph_queue_depth", "Jobs waiting for a worker.", pool.depth());
-    gauge("reachgraph_jobs_running", "Jobs a worker is planning.", static_cast<std::size_t>(pool.running()));
+    gauge("reachgraph_jobs_running", "Jobs a worker is planning.",
+          static_cast<std::size_t>(pool.running()));
     const PlanResultCache::Stats plans = PlanResultCache::shared().stats();
-    gauge("reachgraph_plan_cache_entries", "Plan results kept, by the canonical text of their request.", plans.entries);
+    gauge("reachgraph_plan_cache_entries",
+          "Plan results kept, by the canonical text of their request.", plans.entries);
     gauge("reachgraph_plan_cache_bytes", "Bytes of requests and results kept.", plans.bytes);
-    outcomes("reachgraph_plan_cache_requests_total", "Jobs whose request was planned before (hit) or not (miss).",
+    outcomes("reachgraph_plan_cache_requests_total",
+             "Jobs whose request was planned before (hit) or not (miss).",
              {{"hit", plans.hits}, {"miss", plans.misses}});
     const ObjectContactStats contacts = objectContactStats();
-    gauge("reachgraph_contact_cache_objects", "Objects whose contacts along roadmap segments are kept.",
-          contacts.objects);
+    gauge("reachgraph_contact_cache_objects",
+          "Objects whose contacts along roadmap segments are kept.", contacts.objects);
     gauge("reachgraph_contact_cache_bytes", "Bytes of kept contacts.", contacts.bytes);
-    gauge("reachgraph_contact_cache_segments", "Segments named besides the roadmaps' edges and vertices.",
-          contacts.segments);
-    outcomes("reachgraph_contact_cache_sweeps_total", "Sweeps answered from kept contacts (hit) or made (miss).",
+    gauge("reachgraph_contact_cache_segments",
+          "Segments named besides the roadmaps' edges and vertices.", contacts.segments);
+    outcomes("reachgraph_contact_cache_sweeps_total",
+             "Sweeps answered from kept contacts (hit) or made (miss).",
              {{"hit", contacts.from_cache}, {"miss", contacts.swept}});
     const KinematicsMemory::Stats kinematics = KinematicsMemory::shared().stats();
-    gauge("reachgraph_kinematics_cache_answers", "IK solutions and straight tip lines kept, by arm and question.",
-          kinematics.answers);
-    gauge("reachgraph_kinematics_cache_bytes", "Bytes of kept kinematics answers.", kinematics.bytes);
-    gauge("reachgraph_kinematics_cache_max_bytes", "The most bytes of kinematics answers kept.", kinematics.max_bytes);
-    outcomes("reachgraph_kinematics_cache_questions_total", "Kinematics questions answered from the cache (hit) or solved (miss).",
+    gauge("reachgraph_kinematics_cache_answers",
+          "IK solutions and straight tip lines kept, by arm and question.", kinematics.answers);
+    gauge("reachgraph_kinematics_cache_bytes", "Bytes of kept kinematics answers.",
+          kinematics.bytes);
+    gauge("reachgraph_kinematics_cache_max_bytes", "The most bytes of kinematics answers kept.",
+          kinematics.max_bytes);
+    outcomes("reachgraph_kinematics_cache_questions_total",
+             "Kinematics questions answered from the cache (hit) or solved (miss).",
              {{"hit", kinematics.hits}, {"miss", kinematics.misses}});
     const MeshCacheStats meshes = meshCacheStats();
-    gauge("reachgraph_mesh_cache_entries", "Meshes whose import outcome is kept, by SHA-256 of their bytes.",
-          meshes.entries);
+    gauge("reachgraph_mesh_cache_entries",
+          "Meshes whose import outcome is kept, by SHA-256 of their bytes.", meshes.entries);
     gauge("reachgraph_mesh_cache_bytes", "Bytes of triangles kept.", meshes.bytes);
-    outcomes("reachgraph_mesh_imports_total", "Meshes asked for: kept outcome (hit), imported (miss), refused busy.",
+    outcomes("reachgraph_mesh_imports_total",
+             "Meshes asked for: kept outcome (hit), imported (miss), refused busy.",
              {{"hit", meshes.hits}, {"miss", meshes.misses}, {"busy", meshes.busy}});
-    gauge("reachgraph_http_connections_waiting", "Connections whose next request has not all arrived.",
-          http.heldConnections());
+    gauge("reachgraph_http_connections_waiting",
+          "Connections whose next request has not all arrived.", http.heldConnections());
     out += metrics.text();
     response.set_content(out, "text/plain; version=0.0.4");
   });
@@ -595,11 +667,14 @@ void HttpService::Impl::routes() {
 void HttpService::Impl::submit(const httplib::Request& request, httplib::Response& response) {
   if (draining || pool.stopping()) {
     response.set_header("Retry-After", std::to_string(options.retry_after_s));
-    return sendProblem(response, 503, "shutting-down", "Shutting down", "the server is not accepting jobs");
+    return sendProblem(response, 503, "shutting-down", "Shutting down",
+                       "the server is not accepting jobs");
   }
   bool bad_wait = false, prefer = false;
   const double wait = waitSeconds(request, &bad_wait, &prefer);
-  if (bad_wait) return sendProblem(response, 400, "bad-query", "Bad wait", "wait must be a number of seconds, 0-60");
+  if (bad_wait)
+    return sendProblem(response, 400, "bad-query", "Bad wait",
+                       "wait must be a number of seconds, 0-60");
   api::ReadRequest read;
   try {
     read = api::parsePlanRequest(request.body, readOptionsForHttp());
@@ -622,21 +697,26 @@ void HttpService::Impl::submit(const httplib::Request& request, httplib::Respons
     } else {
       if (pool.depth() >= pool.capacity()) {
         response.set_header("Retry-After", std::to_string(options.retry_after_s));
-        return sendProblem(response, 429, "queue-full", "Queue full", "too many jobs are waiting; retry later");
+        return sendProblem(response, 429, "queue-full", "Queue full",
+                           "too many jobs are waiting; retry later");
       }
-      id = store.insert(request.body, digest, read.request.options.seed, key);  // durable before the 202
+      id = store.insert(request.body, digest, read.request.options.seed,
+                        key);  // durable before the 202
       if (!pool.enqueue(id)) {
         store.cancel(id);
         response.set_header("Retry-After", std::to_string(options.retry_after_s));
-        return sendProblem(response, 429, "queue-full", "Queue full", "too many jobs are waiting; retry later");
+        return sendProblem(response, 429, "queue-full", "Queue full",
+                           "too many jobs are waiting; retry later");
       }
     }
   }
   waitFor(id, wait);
-  if (prefer) response.set_header("Preference-Applied", "wait=" + std::to_string(static_cast<int>(wait)));
+  if (prefer)
+    response.set_header("Preference-Applied", "wait=" + std::to_string(static_cast<int>(wait)));
   const auto job = store.get(id);
   response.set_header("Location", "/v1/plans/" + id);
-  response.status = isFinal(job->status) && wait >= 0 ? (created ? 201 : 200) : (created ? 202 : 200);
+  response.status =
+      isFinal(job->status) && wait >= 0 ? (created ? 201 : 200) : (created ? 202 : 200);
   response.set_content(api::jsonText(jobJson(*job)), "application/json");
 }
 
@@ -644,14 +724,18 @@ void HttpService::Impl::getJob(const httplib::Request& request, httplib::Respons
   const std::string id = request.matches[1];
   bool bad_wait = false, prefer = false;
   const double wait = waitSeconds(request, &bad_wait, &prefer);
-  if (bad_wait) return sendProblem(response, 400, "bad-query", "Bad wait", "wait must be a number of seconds, 0-60");
+  if (bad_wait)
+    return sendProblem(response, 400, "bad-query", "Bad wait",
+                       "wait must be a number of seconds, 0-60");
   if (!store.get(id)) return sendProblem(response, 404, "not-found", "Unknown job", "no job " + id);
   waitFor(id, wait);
-  if (prefer) response.set_header("Preference-Applied", "wait=" + std::to_string(static_cast<int>(wait)));
+  if (prefer)
+    response.set_header("Preference-Applied", "wait=" + std::to_string(static_cast<int>(wait)));
   response.set_content(api::jsonText(jobJson(*store.get(id))), "application/json");
 }
 
-HttpService::HttpService(JobStore& store, WorkerPool& pool, ServiceMetrics& metrics, HttpOptions options)
+HttpService::HttpService(JobStore& store, WorkerPool& pool, ServiceMetrics& metrics,
+                         HttpOptions options)
     : impl_(std::make_unique<Impl>(store, pool, metrics, std::move(options))) {
   impl_->routes();
 }
@@ -659,11 +743,14 @@ HttpService::HttpService(JobStore& store, WorkerPool& pool, ServiceMetrics& metr
 HttpService::~HttpService() = default;
 
 int HttpService::bind() {
-  const int port = impl_->options.port == 0 ? impl_->http.bind_to_any_port(impl_->options.bind)
-                                            : (impl_->http.bind_to_port(impl_->options.bind, impl_->options.port)
-                                                   ? impl_->options.port
-                                                   : -1);
-  if (port < 0) throw std::runtime_error("cannot bind " + impl_->options.bind + ":" + std::to_string(impl_->options.port));
+  const int port = impl_->options.port == 0
+                       ? impl_->http.bind_to_any_port(impl_->options.bind)
+                       : (impl_->http.bind_to_port(impl_->options.bind, impl_->options.port)
+                              ? impl_->options.port
+                              : -1);
+  if (port < 0)
+    throw std::runtime_error("cannot bind " + impl_->options.bind + ":" +
+                             std::to_string(impl_->options.port));
   impl_->http.deepenBacklog(impl_->options.max_connections);
   return port;
 }

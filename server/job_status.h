@@ -15,6 +15,8 @@ const char* jobStatusName(JobStatus status);
 /// The status a word names; nullopt for any other word.
 std::optional<JobStatus> jobStatusFromName(std::string_view name);
 /// Succeeded, failed or cancelled: it will not change again.
-inline bool isFinal(JobStatus status) { return status != JobStatus::kQueued && status != JobStatus::kRunning; }
+inline bool isFinal(JobStatus status) {
+  return status != JobStatus::kQueued && status != JobStatus::kRunning;
+}
 
 }  // namespace reachgraph::server

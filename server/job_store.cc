@@ -5,7 +5,6 @@
 #include <cstring>
 #include <ctime>
 #include <mutex>
-
 #include <sys/random.h>
 
 #include <sqlite3.h>
@@ -24,7 +23,8 @@ class Statement {
   }
   ~Statement() { sqlite3_finalize(statement_); }
   Statement& bind(int index, const std::string& text) {
-    sqlite3_bind_text(statement_, index, text.data(), static_cast<int>(text.size()), SQLITE_TRANSIENT);
+    sqlite3_bind_text(statement_, index, text.data(), static_cast<int>(text.size()),
+                      SQLITE_TRANSIENT);
     return *this;
   }
   Statement& bind(int index, std::int64_t value) {
@@ -40,7 +40,8 @@ class Statement {
   }
   std::string text(int column) const {
     const auto* data = sqlite3_column_text(statement_, column);
-    return data ? std::string(reinterpret_cast<const char*>(data), sqlite3_column_bytes(statement_, column))
+    return data ? std::string(reinterpret_cast<const char*>(data),
+                              sqlite3_column_bytes(statement_, column))
                 : std::string();
   }
   std::int64_t integer(int column) const { return sqlite3_column_int64(statement_, column); }
@@ -52,7 +53,8 @@ class Statement {
 };
 
 constexpr const char* kColumns =
-    "id, status, request_json, request_digest, seed, idempotency_key, attempts, result_json, error_json, "
+    "id, status, request_json, request_digest, seed, idempotency_key, attempts, result_json, "
+    "error_json, "
     "submitted_at, started_at, finished_at, sequence";
 
 JobRecord readRecord(const Statement& row) {
@@ -60,7 +62,9 @@ JobRecord readRecord(const Statement& row) {
   record.id = row.text(0);
   const std::string status = row.text(1);
   const std::optional<JobStatus> known = jobStatusFromName(status);
-  if (!known) throw StoreError("job " + record.id + " has a status the store does not know: '" + status + "'");
+  if (!known)
+    throw StoreError("job " + record.id + " has a status the store does not know: '" + status +
+                     "'");
   record.status = *known;
   record.request_json = row.text(2);
   record.request_digest = row.text(3);
@@ -85,7 +89,8 @@ std::string newJobId() {
   std::size_t filled = 0;
   while (filled < sizeof bits) {
     const ssize_t n = getrandom(bits + filled, sizeof bits - filled, 0);
-    if (n < 0 && errno != EINTR) throw StoreError(std::string("no random bytes for a job id: ") + std::strerror(errno));
+    if (n < 0 && errno != EINTR)
+      throw StoreError(std::string("no random bytes for a job id: ") + std::strerror(errno));
     if (n > 0) filled += static_cast<std::size_t>(n);
   }
   static const char* hex = "0123456789abcdef";
@@ -128,7 +133,8 @@ struct JobStore::Impl {
 };
 
 JobStore::JobStore(const std::string& path) : impl_(std::make_unique<Impl>()) {
-  if (sqlite3_open_v2(path.c_str(), &impl_->db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
+  if (sqlite3_open_v2(path.c_str(), &impl_->db,
+                      SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
                       nullptr) != SQLITE_OK) {
     const std::string message = impl_->db ? sqlite3_errmsg(impl_->db) : "out of memory";
     sqlite3_close(impl_->db);
@@ -142,22 +148,28 @@ JobStore::JobStore(const std::string& path) : impl_(std::make_unique<Impl>()) {
       "CREATE TABLE IF NOT EXISTS jobs ("
       " sequence INTEGER PRIMARY KEY AUTOINCREMENT,"
       " id TEXT NOT NULL UNIQUE, status TEXT NOT NULL, request_json TEXT NOT NULL,"
-      " request_digest TEXT NOT NULL, seed INTEGER NOT NULL, idempotency_key TEXT NOT NULL DEFAULT '',"
+      " request_digest TEXT NOT NULL, seed INTEGER NOT NULL, idempotency_key TEXT NOT NULL DEFAULT "
+      "'',"
       " attempts INTEGER NOT NULL DEFAULT 0, result_json TEXT NOT NULL DEFAULT '',"
-      " error_json TEXT NOT NULL DEFAULT '', submitted_at TEXT NOT NULL, started_at TEXT NOT NULL DEFAULT '',"
+      " error_json TEXT NOT NULL DEFAULT '', submitted_at TEXT NOT NULL, started_at TEXT NOT NULL "
+      "DEFAULT '',"
       " finished_at TEXT NOT NULL DEFAULT '');"
       "CREATE INDEX IF NOT EXISTS jobs_status ON jobs(status);"
-      "CREATE UNIQUE INDEX IF NOT EXISTS jobs_idempotency ON jobs(idempotency_key) WHERE idempotency_key != '';");
+      "CREATE UNIQUE INDEX IF NOT EXISTS jobs_idempotency ON jobs(idempotency_key) WHERE "
+      "idempotency_key != '';");
 }
 
-JobStore::~JobStore() { sqlite3_close(impl_->db); }
+JobStore::~JobStore() {
+  sqlite3_close(impl_->db);
+}
 
-std::string JobStore::insert(const std::string& request_json, const std::string& digest, std::uint64_t seed,
-                             const std::string& idempotency_key) {
+std::string JobStore::insert(const std::string& request_json, const std::string& digest,
+                             std::uint64_t seed, const std::string& idempotency_key) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   const std::string id = newJobId();
   Statement insert(impl_->db,
-                   "INSERT INTO jobs (id, status, request_json, request_digest, seed, idempotency_key, submitted_at)"
+                   "INSERT INTO jobs (id, status, request_json, request_digest, seed, "
+                   "idempotency_key, submitted_at)"
                    " VALUES (?, 'queued', ?, ?, ?, ?, ?);");
   insert.bind(1, id).bind(2, request_json).bind(3, digest).bind(4, static_cast<std::int64_t>(seed));
   insert.bind(5, idempotency_key).bind(6, nowRfc3339());
@@ -167,7 +179,8 @@ std::string JobStore::insert(const std::string& request_json, const std::string&
 
 std::optional<JobRecord> JobStore::get(const std::string& id) const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  Statement select(impl_->db, (std::string("SELECT ") + kColumns + " FROM jobs WHERE id = ?;").c_str());
+  Statement select(impl_->db,
+                   (std::string("SELECT ") + kColumns + " FROM jobs WHERE id = ?;").c_str());
   select.bind(1, id);
   if (!select.step()) return std::nullopt;
   return readRecord(select);
@@ -176,7 +189,9 @@ std::optional<JobRecord> JobStore::get(const std::string& id) const {
 std::optional<JobRecord> JobStore::findByIdempotencyKey(const std::string& key) const {
   if (key.empty()) return std::nullopt;
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  Statement select(impl_->db, (std::string("SELECT ") + kColumns + " FROM jobs WHERE idempotency_key = ?;").c_str());
+  Statement select(
+      impl_->db,
+      (std::string("SELECT ") + kColumns + " FROM jobs WHERE idempotency_key = ?;").c_str());
   select.bind(1, key);
   if (!select.step()) return std::nullopt;
   return readRecord(select);
@@ -200,7 +215,11 @@ bool JobStore::markFinished(const std::string& id, JobStatus status, const std::
   Statement update(impl_->db,
                    "UPDATE jobs SET status = ?, result_json = ?, error_json = ?, finished_at = ?"
                    " WHERE id = ? AND status = 'running';");
-  update.bind(1, std::string(jobStatusName(status))).bind(2, result_json).bind(3, error_json).bind(4, nowRfc3339()).bind(5, id);
+  update.bind(1, std::string(jobStatusName(status)))
+      .bind(2, result_json)
+      .bind(3, error_json)
+      .bind(4, nowRfc3339())
+      .bind(5, id);
   update.step();
   return update.changes() == 1;
 }
@@ -217,7 +236,8 @@ bool JobStore::cancel(const std::string& id) {
 
 bool JobStore::requeue(const std::string& id) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  Statement update(impl_->db, "UPDATE jobs SET status = 'queued' WHERE id = ? AND status = 'running';");
+  Statement update(impl_->db,
+                   "UPDATE jobs SET status = 'queued' WHERE id = ? AND status = 'running';");
   update.bind(1, id);
   update.step();
   return update.changes() == 1;
@@ -231,9 +251,12 @@ std::vector<std::string> JobStore::recover(int max_attempts) {
                    "UPDATE jobs SET status = 'failed', finished_at = ?, error_json = ?"
                    " WHERE status = 'running' AND attempts >= ?;");
     fail.bind(1, nowRfc3339())
-        .bind(2, std::string(R"({"type":"urn:reachgraph:problem:attempts-exhausted","title":"The job was interrupted)"
-                             R"( too often","status":500,"detail":"the server stopped while running this job on )"
-                             R"(each of its attempts"})"))
+        .bind(
+            2,
+            std::string(
+                R"({"type":"urn:reachgraph:problem:attempts-exhausted","title":"The job was interrupted)"
+                R"( too often","status":500,"detail":"the server stopped while running this job on )"
+                R"(each of its attempts"})"))
         .bind(3, static_cast<std::int64_t>(max_attempts));
     fail.step();
     Statement requeue(impl_->db, "UPDATE jobs SET status = 'queued' WHERE status = 'running';");
@@ -249,14 +272,16 @@ std::vector<std::string> JobStore::recover(int max_attempts) {
   return ids;
 }
 
-std::vector<JobRecord> JobStore::list(std::optional<JobStatus> status, int limit, std::int64_t before) const {
+std::vector<JobRecord> JobStore::list(std::optional<JobStatus> status, int limit,
+                                      std::int64_t before) const {
   const std::string wanted = status ? jobStatusName(*status) : "";
   std::lock_guard<std::mutex> lock(impl_->mutex);
   Statement select(impl_->db, (std::string("SELECT ") + kColumns +
                                " FROM jobs WHERE (? = '' OR status = ?) AND (? = 0 OR sequence < ?)"
                                " ORDER BY sequence DESC LIMIT ?;")
                                   .c_str());
-  select.bind(1, wanted).bind(2, wanted).bind(3, before).bind(4, before).bind(5, static_cast<std::int64_t>(limit));
+  select.bind(1, wanted).bind(2, wanted).bind(3, before).bind(4, before).bind(
+      5, static_cast<std::int64_t>(limit));
   std::vector<JobRecord> out;
   while (select.step()) out.push_back(readRecord(select));
   return out;
@@ -268,7 +293,8 @@ std::vector<std::pair<JobStatus, long>> JobStore::countByStatus() const {
   std::vector<std::pair<JobStatus, long>> out;
   while (select.step()) {
     const std::optional<JobStatus> status = jobStatusFromName(select.text(0));
-    if (!status) throw StoreError("jobs with a status the store does not know: '" + select.text(0) + "'");
+    if (!status)
+      throw StoreError("jobs with a status the store does not know: '" + select.text(0) + "'");
     out.emplace_back(*status, static_cast<long>(select.integer(1)));
   }
   return out;
@@ -276,10 +302,11 @@ std::vector<std::pair<JobStatus, long>> JobStore::countByStatus() const {
 
 long JobStore::purgeFinished(long keep) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  Statement purge(impl_->db,
-                  "DELETE FROM jobs WHERE status IN ('succeeded', 'failed', 'cancelled') AND sequence NOT IN"
-                  " (SELECT sequence FROM jobs WHERE status IN ('succeeded', 'failed', 'cancelled')"
-                  "  ORDER BY sequence DESC LIMIT ?);");
+  Statement purge(
+      impl_->db,
+      "DELETE FROM jobs WHERE status IN ('succeeded', 'failed', 'cancelled') AND sequence NOT IN"
+      " (SELECT sequence FROM jobs WHERE status IN ('succeeded', 'failed', 'cancelled')"
+      "  ORDER BY sequence DESC LIMIT ?);");
   purge.bind(1, static_cast<std::int64_t>(keep));
   purge.step();
   return purge.changes();

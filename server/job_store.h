@@ -20,12 +20,12 @@ struct JobRecord {
   std::string request_json;
   std::string request_digest;
   std::uint64_t seed = 0;
-  std::string idempotency_key;  ///< empty when none was given
-  int attempts = 0;             ///< times a worker started it
-  std::string result_json;      ///< when succeeded
-  std::string error_json;       ///< when failed: a problem document
+  std::string idempotency_key;                        ///< empty when none was given
+  int attempts = 0;                                   ///< times a worker started it
+  std::string result_json;                            ///< when succeeded
+  std::string error_json;                             ///< when failed: a problem document
   std::string submitted_at, started_at, finished_at;  ///< RFC 3339, empty until set
-  std::int64_t sequence = 0;    ///< insertion order: the list cursor
+  std::int64_t sequence = 0;                          ///< insertion order: the list cursor
 };
 
 /// Thrown when the database cannot be opened or written; the message says which.
@@ -67,7 +67,8 @@ class JobStore {
   std::vector<std::string> recover(int max_attempts);
 
   /// Newest first; `status` nullopt for all; `before` a sequence (0: from the newest).
-  std::vector<JobRecord> list(std::optional<JobStatus> status, int limit, std::int64_t before) const;
+  std::vector<JobRecord> list(std::optional<JobStatus> status, int limit,
+                              std::int64_t before) const;
   /// Counts by status.
   std::vector<std::pair<JobStatus, long>> countByStatus() const;
   /// Deletes finished jobs beyond the newest `keep`; returns how many.

@@ -6,15 +6,15 @@
 #include <iostream>
 #include <thread>
 
-#include <CLI/CLI.hpp>
-#include <spdlog/spdlog.h>
-
 #include "planning/motion/roadmap.h"
 #include "server/http_service.h"
 #include "server/job_store.h"
 #include "server/plan_runner.h"
 #include "server/service_metrics.h"
 #include "server/worker_pool.h"
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
 
 namespace {
 
@@ -41,17 +41,22 @@ int main(int argc, char** argv) {
   fromEnvironment<std::string>(app.add_option("--db", db, "SQLite job store file"), "DB");
   std::string roadmap_dir;
   fromEnvironment<std::string>(
-      app.add_option("--roadmap-dir", roadmap_dir, "where roadmaps are kept between runs (default: DB.roadmaps; off)"),
+      app.add_option("--roadmap-dir", roadmap_dir,
+                     "where roadmaps are kept between runs (default: DB.roadmaps; off)"),
       "ROADMAP_DIR");
-  fromEnvironment<int>(app.add_option("--workers", workers, "planning threads")->check(CLI::Range(1, 256)), "WORKERS");
+  fromEnvironment<int>(
+      app.add_option("--workers", workers, "planning threads")->check(CLI::Range(1, 256)),
+      "WORKERS");
+  fromEnvironment<std::size_t>(app.add_option("--queue-size", queue_size, "jobs waiting before 429")
+                                   ->check(CLI::Range(1, 100000)),
+                               "QUEUE_SIZE");
+  fromEnvironment<std::string>(
+      app.add_option("--api-key", http.api_key, "require Authorization: Bearer KEY"), "API_KEY");
   fromEnvironment<std::size_t>(
-      app.add_option("--queue-size", queue_size, "jobs waiting before 429")->check(CLI::Range(1, 100000)),
-      "QUEUE_SIZE");
-  fromEnvironment<std::string>(app.add_option("--api-key", http.api_key, "require Authorization: Bearer KEY"),
-                               "API_KEY");
-  fromEnvironment<std::size_t>(app.add_option("--max-body-bytes", http.max_body_bytes, "request body limit"),
-                               "MAX_BODY_BYTES");
-  fromEnvironment<int>(app.add_option("--http-threads", http.http_threads, "HTTP threads")->check(CLI::Range(1, 256)),
+      app.add_option("--max-body-bytes", http.max_body_bytes, "request body limit"),
+      "MAX_BODY_BYTES");
+  fromEnvironment<int>(app.add_option("--http-threads", http.http_threads, "HTTP threads")
+                           ->check(CLI::Range(1, 256)),
                        "HTTP_THREADS");
   fromEnvironment<int>(app.add_option("--max-connections", http.max_connections,
                                       "connections held while their requests arrive; more get 503")
@@ -61,13 +66,16 @@ int main(int argc, char** argv) {
                                       "seconds a client has to send a request's header (then 408)")
                            ->check(CLI::Range(1, 3600)),
                        "HEADER_TIMEOUT");
-  fromEnvironment<int>(app.add_option("--request-timeout", http.request_timeout_s,
-                                      "seconds a client has to send a whole request, and to read its answer")
-                           ->check(CLI::Range(1, 3600)),
-                       "REQUEST_TIMEOUT");
-  fromEnvironment<double>(app.add_option("--shutdown-grace", shutdown_grace_s, "seconds running jobs get at SIGTERM"),
-                          "SHUTDOWN_GRACE");
-  fromEnvironment<long>(app.add_option("--retention", retention, "finished jobs kept"), "RETENTION");
+  fromEnvironment<int>(
+      app.add_option("--request-timeout", http.request_timeout_s,
+                     "seconds a client has to send a whole request, and to read its answer")
+          ->check(CLI::Range(1, 3600)),
+      "REQUEST_TIMEOUT");
+  fromEnvironment<double>(
+      app.add_option("--shutdown-grace", shutdown_grace_s, "seconds running jobs get at SIGTERM"),
+      "SHUTDOWN_GRACE");
+  fromEnvironment<long>(app.add_option("--retention", retention, "finished jobs kept"),
+                        "RETENTION");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -91,23 +99,26 @@ int main(int argc, char** argv) {
     std::atomic<long> finished_jobs{0};
     // Each job's log lines carry its id, seed and request digest: enough to
     // reproduce a failure with `reachgraph plan --seed`.
-    const JobRunner runner = [&metrics, &store, &finished_jobs, retention](const JobRecord& job,
-                                                                            const std::atomic<bool>* cancel) {
+    const JobRunner runner = [&metrics, &store, &finished_jobs, retention](
+                                 const JobRecord& job, const std::atomic<bool>* cancel) {
       // The retention limit holds while running, not only at start.
       if (++finished_jobs % 100 == 0) store.purgeFinished(retention);
-      spdlog::info("job {} started: seed={} digest={} attempt={}", job.id, job.seed, job.request_digest, job.attempts);
+      spdlog::info("job {} started: seed={} digest={} attempt={}", job.id, job.seed,
+                   job.request_digest, job.attempts);
       const auto started = std::chrono::steady_clock::now();
       JobOutcome outcome;
       try {
         outcome = runPlanJob(job, cancel);
       } catch (const std::exception& error) {
-        spdlog::error("job {} failed: seed={} digest={}: {}", job.id, job.seed, job.request_digest, error.what());
+        spdlog::error("job {} failed: seed={} digest={}: {}", job.id, job.seed, job.request_digest,
+                      error.what());
         throw;
       }
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       metrics.observePlanning(seconds);
-      spdlog::info("job {} {}: seed={} digest={} {:.3f} s", job.id, jobStatusName(outcome.status), job.seed, job.request_digest,
-                   seconds);
+      spdlog::info("job {} {}: seed={} digest={} {:.3f} s", job.id, jobStatusName(outcome.status),
+                   job.seed, job.request_digest, seconds);
       return outcome;
     };
     WorkerPool pool(store, runner, workers, queue_size);
@@ -115,10 +126,12 @@ int main(int argc, char** argv) {
     HttpService service(store, pool, metrics, http);
     const int port = service.bind();
     spdlog::info("reachgraph-server: roadmaps kept in {}", roadmap_dir);
-    spdlog::info("reachgraph-server: db={} workers={} queue_size={} http_threads={} max_body_bytes={} api_key={} "
-                 "recovered_jobs={}",
-                 db, workers, queue_size, http.http_threads, http.max_body_bytes, http.api_key.empty() ? "off" : "on",
-                 recovered.size());
+    spdlog::info(
+        "reachgraph-server: db={} workers={} queue_size={} http_threads={} max_body_bytes={} "
+        "api_key={} "
+        "recovered_jobs={}",
+        db, workers, queue_size, http.http_threads, http.max_body_bytes,
+        http.api_key.empty() ? "off" : "on", recovered.size());
     std::cout << "listening on http://" << http.bind << ":" << port << std::endl;
     std::thread stopper([&] {
       int signal = 0;

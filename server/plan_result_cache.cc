@@ -24,7 +24,8 @@ void PlanResultCache::keep(const std::string& canonical_request, std::string res
     ages_.pop_back();
     entries_.erase(oldest);
   }
-  const auto [kept, inserted] = entries_.emplace(canonical_request, Entry{std::move(result_json), {}});
+  const auto [kept, inserted] =
+      entries_.emplace(canonical_request, Entry{std::move(result_json), {}});
   (void)inserted;
   ages_.push_front(&kept->first);  // node-based map: the key stays where it is
   kept->second.age = ages_.begin();

@@ -2,8 +2,8 @@
 
 #include <cstdio>
 
-#include "api/request_error.h"
 #include "api/json_text.h"
+#include "api/request_error.h"
 #include "api/request_reader.h"
 #include "api/result_writer.h"
 #include "api/strict_json.h"
@@ -52,7 +52,8 @@ JobOutcome runPlanJob(const JobRecord& job, const std::atomic<bool>* cancel) {
   } catch (const api::RequestError& error) {
     return refused(error);
   }
-  const Termination termination = Termination::after(read.request.options.time_limit_s).withCancelFlag(cancel);
+  const Termination termination =
+      Termination::after(read.request.options.time_limit_s).withCancelFlag(cancel);
   const PlanResult result = solvePlan(read.request, termination);
   if (result.timed_out && !termination.cancelled()) {
     const nlohmann::json problem = {
@@ -60,8 +61,8 @@ JobOutcome runPlanJob(const JobRecord& job, const std::atomic<bool>* cancel) {
         {"title", "The time limit ran out"},
         {"status", 500},
         {"detail", "planning stopped after " + std::to_string(read.request.options.time_limit_s) +
-                       " s; seed " + std::to_string(read.request.options.seed) + ", request digest " +
-                       job.request_digest}};
+                       " s; seed " + std::to_string(read.request.options.seed) +
+                       ", request digest " + job.request_digest}};
     return {JobStatus::kFailed, "", api::jsonText(problem)};
   }
   std::string text = api::jsonText(api::resultJson(read.request, result));

@@ -33,21 +33,26 @@ class ServiceMetrics {
   /// Prometheus text for both.
   std::string text() const {
     std::lock_guard<std::mutex> lock(mutex_);
-    std::string out = "# HELP reachgraph_http_requests_total HTTP requests by route and status.\n"
-                      "# TYPE reachgraph_http_requests_total counter\n";
+    std::string out =
+        "# HELP reachgraph_http_requests_total HTTP requests by route and status.\n"
+        "# TYPE reachgraph_http_requests_total counter\n";
     for (const auto& [key, count] : requests_) {
-      out += "reachgraph_http_requests_total{route=\"" + key.first + "\",status=\"" + std::to_string(key.second) +
-             "\"} " + std::to_string(count) + "\n";
+      out += "reachgraph_http_requests_total{route=\"" + key.first + "\",status=\"" +
+             std::to_string(key.second) + "\"} " + std::to_string(count) + "\n";
     }
-    out += "# HELP reachgraph_http_refused_total Connections cut off before their request was whole, by reason.\n"
-           "# TYPE reachgraph_http_refused_total counter\n";
+    out +=
+        "# HELP reachgraph_http_refused_total Connections cut off before their request was whole, "
+        "by reason.\n"
+        "# TYPE reachgraph_http_refused_total counter\n";
     for (const auto& [reason, count] : refusals_)
-      out += "reachgraph_http_refused_total{reason=\"" + reason + "\"} " + std::to_string(count) + "\n";
-    out += "# HELP reachgraph_planning_seconds Time a worker spent planning a job.\n"
-           "# TYPE reachgraph_planning_seconds histogram\n";
-    for (std::size_t i = 0; i < kBounds.size(); ++i) {
-      out += "reachgraph_planning_seconds_bucket{le=\"" + format(kBounds[i]) + "\"} " + std::to_string(buckets_[i]) +
+      out += "reachgraph_http_refused_total{reason=\"" + reason + "\"} " + std::to_string(count) +
              "\n";
+    out +=
+        "# HELP reachgraph_planning_seconds Time a worker spent planning a job.\n"
+        "# TYPE reachgraph_planning_seconds histogram\n";
+    for (std::size_t i = 0; i < kBounds.size(); ++i) {
+      out += "reachgraph_planning_seconds_bucket{le=\"" + format(kBounds[i]) + "\"} " +
+             std::to_string(buckets_[i]) + "\n";
     }
     out += "reachgraph_planning_seconds_bucket{le=\"+Inf\"} " + std::to_string(count_) + "\n";
     out += "reachgraph_planning_seconds_sum " + format(sum_) + "\n";

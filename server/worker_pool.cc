@@ -10,7 +10,9 @@ WorkerPool::WorkerPool(JobStore& store, JobRunner runner, int workers, std::size
   for (int i = 0; i < std::max(1, workers); ++i) threads_.emplace_back([this] { work(); });
 }
 
-WorkerPool::~WorkerPool() { shutdown(0.0); }
+WorkerPool::~WorkerPool() {
+  shutdown(0.0);
+}
 
 bool WorkerPool::enqueue(const std::string& id, bool over_capacity) {
   {
@@ -38,8 +40,9 @@ bool WorkerPool::cancel(const std::string& id) {
 }
 
 bool WorkerPool::waitFor(const std::string& id, double seconds) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                                std::chrono::duration<double>(seconds));
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(seconds));
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
     // A job that finishes between the read below and the wait moves the
@@ -110,16 +113,19 @@ void WorkerPool::work() {
         outcome = runner_(*job, &running->cancel);
       } catch (const std::exception&) {
         // The detail stays generic: exception text is for the log, not clients.
-        outcome = {JobStatus::kFailed, "",
-                   R"({"type":"urn:reachgraph:problem:internal","title":"Internal error","status":500,)"
-                   R"("detail":"the planner failed on this job; its seed and request digest reproduce it"})"};
+        outcome = {
+            JobStatus::kFailed, "",
+            R"({"type":"urn:reachgraph:problem:internal","title":"Internal error","status":500,)"
+            R"("detail":"the planner failed on this job; its seed and request digest reproduce it"})"};
       }
       std::lock_guard<std::mutex> lock(mutex_);
       if (running->stopped_by_shutdown && !running->cancelled_by_user) {
         store_.requeue(id);
       } else if (!running->cancelled_by_user) {
-        store_.markFinished(id, outcome.status == JobStatus::kSucceeded ? JobStatus::kSucceeded : JobStatus::kFailed, outcome.result_json,
-                            outcome.error_json);
+        store_.markFinished(
+            id,
+            outcome.status == JobStatus::kSucceeded ? JobStatus::kSucceeded : JobStatus::kFailed,
+            outcome.result_json, outcome.error_json);
       }
     }
     {

@@ -2,15 +2,15 @@
 
 #include <algorithm>
 #include <atomic>
-#include <deque>
 #include <cstdint>
+#include <deque>
 #include <stdexcept>
-
-#include <fcl/fcl.h>
 
 #include "planning/collision/detail/fcl_geometry.h"
 #include "planning/collision/detail/inscribed_capsule.h"
 #include "planning/collision/self_collision_filter.h"
+
+#include <fcl/fcl.h>
 
 namespace reachgraph {
 
@@ -38,12 +38,14 @@ struct RobotGeometry {
 };
 
 // The bound RobotGeometry::reach holds, from the chain's fixed offsets.
-std::vector<std::vector<double>> bodyReach(const KinematicChain& chain, const std::vector<BodyGeometry>& bodies) {
+std::vector<std::vector<double>> bodyReach(const KinematicChain& chain,
+                                           const std::vector<BodyGeometry>& bodies) {
   const auto& joints = chain.joints();
   std::vector<std::vector<double>> reach(bodies.size(), std::vector<double>(joints.size(), 0.0));
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const BodyGeometry& body = bodies[b];
-    body.geometry->computeLocalAABB();  // FCL fills it when an object first wraps the shape; none has yet
+    body.geometry
+        ->computeLocalAABB();  // FCL fills it when an object first wraps the shape; none has yet
     const fcl::AABBd& local = body.geometry->aabb_local;
     const double radius = local.center().norm() + 0.5 * (local.max_ - local.min_).norm();
     // Joint i turns about an axis through frame i + 1's origin; frame f's
@@ -81,7 +83,8 @@ struct PosedBody {
     box_max = object.getAABB().max_;
   }
   bool boxesOverlap(const PosedBody& other) const {
-    return (box_min.array() <= other.box_max.array()).all() && (other.box_min.array() <= box_max.array()).all();
+    return (box_min.array() <= other.box_max.array()).all() &&
+           (other.box_min.array() <= box_max.array()).all();
   }
 };
 
@@ -163,7 +166,8 @@ bool removableCallback(CollisionObjectd* a, CollisionObjectd* b, void* data) {
   const int index = tag->index;
   if (index == query->skip_object) return false;
   if (query->options->present && !query->options->present->contains(index)) return false;
-  if (query->options->forbidden && query->options->forbidden->contains(index)) return false;  // counted as fixed
+  if (query->options->forbidden && query->options->forbidden->contains(index))
+    return false;  // counted as fixed
   RobotContacts& contacts = *query->contacts;
   if (index == query->options->grasp_object) {
     touchGraspObject(&contacts, query->body_is_hand, body, object);
@@ -188,8 +192,10 @@ struct CollisionWorld::Impl {
   std::vector<std::unique_ptr<CollisionObjectd>> fixed_objects;
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> object_geometry;  // per request object
   std::vector<std::unique_ptr<CollisionObjectd>> removable_objects;
-  std::vector<const CollisionObjectd*> removable_by_index;  // per request object; nullptr for fixed ones
-  std::vector<std::unique_ptr<CollisionObjectd>> held_templates;  // per request object, as a hand would hold it
+  std::vector<const CollisionObjectd*>
+      removable_by_index;  // per request object; nullptr for fixed ones
+  std::vector<std::unique_ptr<CollisionObjectd>>
+      held_templates;  // per request object, as a hand would hold it
   std::vector<ObjectTag> fixed_tags;
   std::vector<ObjectTag> object_tags;
   fcl::DynamicAABBTreeCollisionManagerd fixed_manager;
@@ -209,7 +215,7 @@ struct CollisionWorld::Impl {
     std::uint64_t generation = 0;
     int robot = -1;
     std::vector<PosedBody> bodies;
-    std::vector<Pose> X_WF;  // the chain's frames in the world, for placeBody
+    std::vector<Pose> X_WF;        // the chain's frames in the world, for placeBody
     Pose X_WH = Pose::Identity();  // the held object, where it is
     int held_object = -1;          // whose body follows the arm's, if any
     // What the frames were posed for, and whether every body has been
@@ -236,7 +242,8 @@ struct CollisionWorld::Impl {
   }
   bool alreadyPosed(int robot, const Eigen::VectorXd& q, const std::optional<HeldObject>& held,
                     const PosedCache& cache) const {
-    return cache.all_placed && cache.generation == generation && cache.robot == robot && cache.posedFor(q, held);
+    return cache.all_placed && cache.generation == generation && cache.robot == robot &&
+           cache.posedFor(q, held);
   }
   // The frames now, each body when placeBody is asked: a check that meets
   // something fixed early (most goal candidates do, the arm in the table)
@@ -260,7 +267,8 @@ struct CollisionWorld::Impl {
       posed.clear();
       posed.reserve(geometry.bodies.size() + 1);
       for (const BodyGeometry& body : geometry.bodies) {
-        posed.push_back(PosedBody{CollisionObjectd(body.geometry), body.is_hand, false, body.frame});
+        posed.push_back(
+            PosedBody{CollisionObjectd(body.geometry), body.is_hand, false, body.frame});
       }
       cache->generation = generation;
       cache->robot = robot;
@@ -277,12 +285,14 @@ struct CollisionWorld::Impl {
     X_WF.resize(X_BF.size());
     for (std::size_t f = 0; f < X_BF.size(); ++f) X_WF[f] = geometry.X_WB * X_BF[f];
     if (held) {
-      if (held->object < 0 || held->object >= object_count) throw std::invalid_argument("held object out of range");
+      if (held->object < 0 || held->object >= object_count)
+        throw std::invalid_argument("held object out of range");
       const Pose X_WT = X_WF.back() * geometry.chain.tipOffset();
       // Copied from a template: constructing one would recompute the shared
       // geometry's local box while other threads read it.
       if (cache->held_object != held->object) {
-        posed.push_back(PosedBody{*held_templates[held->object], false, true, geometry.chain.dof()});
+        posed.push_back(
+            PosedBody{*held_templates[held->object], false, true, geometry.chain.dof()});
         cache->held_object = held->object;
       }
       cache->X_WH = X_WT * held->X_TO;
@@ -296,9 +306,11 @@ struct CollisionWorld::Impl {
   // quarter of the checker's time. A deque, so that taking robot 1's set
   // leaves a reference to robot 0's valid.
   PosedCache& threadCache(int robot) const {
-    if (robot < 0 || robot >= static_cast<int>(robots.size())) throw std::out_of_range("robot index out of range");
+    if (robot < 0 || robot >= static_cast<int>(robots.size()))
+      throw std::out_of_range("robot index out of range");
     thread_local std::deque<PosedCache> caches;
-    if (caches.size() <= static_cast<std::size_t>(robot)) caches.resize(static_cast<std::size_t>(robot) + 1);
+    if (caches.size() <= static_cast<std::size_t>(robot))
+      caches.resize(static_cast<std::size_t>(robot) + 1);
     return caches[static_cast<std::size_t>(robot)];
   }
 
@@ -344,7 +356,8 @@ CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>&
   auto add_fixed = [&](const SceneObject& object) {
     impl_->fixed_tags.push_back(ObjectTag{true, static_cast<int>(impl_->fixed_ids.size())});
     impl_->fixed_ids.push_back(object.id);
-    auto fcl_object = std::make_unique<CollisionObjectd>(detail::makeFclGeometry(object.shape), object.X_WO);
+    auto fcl_object =
+        std::make_unique<CollisionObjectd>(detail::makeFclGeometry(object.shape), object.X_WO);
     fcl_object->setUserData(&impl_->fixed_tags.back());
     impl_->fixed_objects.push_back(std::move(fcl_object));
   };
@@ -354,19 +367,22 @@ CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>&
   impl_->objects = objects;
   for (std::size_t i = 0; i < objects.size(); ++i) {
     impl_->object_geometry.push_back(detail::makeFclGeometry(objects[i].shape));
-    impl_->held_templates.push_back(std::make_unique<CollisionObjectd>(impl_->object_geometry.back()));
+    impl_->held_templates.push_back(
+        std::make_unique<CollisionObjectd>(impl_->object_geometry.back()));
     impl_->object_tags.push_back(ObjectTag{false, static_cast<int>(i)});
     if (!objects[i].movable) {
       add_fixed(objects[i]);
       continue;
     }
-    auto fcl_object = std::make_unique<CollisionObjectd>(impl_->object_geometry.back(), objects[i].X_WO);
+    auto fcl_object =
+        std::make_unique<CollisionObjectd>(impl_->object_geometry.back(), objects[i].X_WO);
     fcl_object->setUserData(&impl_->object_tags.back());
     impl_->removable_by_index[i] = fcl_object.get();
     impl_->removable_objects.push_back(std::move(fcl_object));
   }
   for (auto& object : impl_->fixed_objects) impl_->fixed_manager.registerObject(object.get());
-  for (auto& object : impl_->removable_objects) impl_->removable_manager.registerObject(object.get());
+  for (auto& object : impl_->removable_objects)
+    impl_->removable_manager.registerObject(object.get());
   impl_->fixed_manager.setup();
   impl_->removable_manager.setup();
 
@@ -384,7 +400,8 @@ CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>&
     impl_->fixed_ids.push_back(cell.robots[o].name + " at home");
     impl_->parked_tags.push_back(ObjectTag{true, id});
     for (const BodyGeometry& body : geometry.bodies) {
-      auto fcl_object = std::make_unique<CollisionObjectd>(body.geometry, geometry.X_WB * X_BF[body.frame] * body.X_FS);
+      auto fcl_object = std::make_unique<CollisionObjectd>(
+          body.geometry, geometry.X_WB * X_BF[body.frame] * body.X_FS);
       fcl_object->computeAABB();
       fcl_object->setUserData(&impl_->parked_tags.back());
       at_home[o].push_back(fcl_object.get());
@@ -401,30 +418,43 @@ CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>&
   }
 }
 
-bool CollisionWorld::parksOtherRobots() const { return impl_->parked; }
+bool CollisionWorld::parksOtherRobots() const {
+  return impl_->parked;
+}
 
 CollisionWorld::~CollisionWorld() = default;
 CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
 CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 
-int CollisionWorld::robotCount() const { return static_cast<int>(impl_->robots.size()); }
-int CollisionWorld::objectCount() const { return impl_->object_count; }
-const SceneObject& CollisionWorld::object(int index) const { return impl_->objects.at(index); }
-const std::string& CollisionWorld::fixedId(int fixed_index) const { return impl_->fixed_ids.at(fixed_index); }
+int CollisionWorld::robotCount() const {
+  return static_cast<int>(impl_->robots.size());
+}
+int CollisionWorld::objectCount() const {
+  return impl_->object_count;
+}
+const SceneObject& CollisionWorld::object(int index) const {
+  return impl_->objects.at(index);
+}
+const std::string& CollisionWorld::fixedId(int fixed_index) const {
+  return impl_->fixed_ids.at(fixed_index);
+}
 
 namespace {
 
 // Whether a posed body touches an object the check must treat as fixed.
-bool touchesForbidden(const std::vector<const CollisionObjectd*>& removable_by_index, std::vector<PosedBody>& posed,
-                      const RobotCheckOptions& options) {
+bool touchesForbidden(const std::vector<const CollisionObjectd*>& removable_by_index,
+                      std::vector<PosedBody>& posed, const RobotCheckOptions& options) {
   for (const int index : options.forbidden->elements()) {
-    if (index < 0 || index >= static_cast<int>(removable_by_index.size()) || index == options.grasp_object) continue;
+    if (index < 0 || index >= static_cast<int>(removable_by_index.size()) ||
+        index == options.grasp_object)
+      continue;
     if (options.present && !options.present->contains(index)) continue;
     if (options.held && options.held->object == index) continue;
     const CollisionObjectd* object = removable_by_index[index];
     if (!object) continue;
     for (PosedBody& body : posed) {
-      if (body.object.getAABB().overlap(object->getAABB()) && narrowPhase(&body.object, object)) return true;
+      if (body.object.getAABB().overlap(object->getAABB()) && narrowPhase(&body.object, object))
+        return true;
     }
   }
   return false;
@@ -437,10 +467,12 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
   Impl::PosedCache& cache = impl_->threadCache(robot);
   // Where the check stops at the first fixed contact, each body is placed
   // only when its turn comes.
-  const bool places_lazily =
-      options.check_fixed && !options.collect_fixed && !impl_->alreadyPosed(robot, q, options.held, cache);
-  if (places_lazily) impl_->poseFrames(robot, q, options.held, &cache);
-  else impl_->poseBodies(robot, q, options.held, &cache);
+  const bool places_lazily = options.check_fixed && !options.collect_fixed &&
+                             !impl_->alreadyPosed(robot, q, options.held, cache);
+  if (places_lazily)
+    impl_->poseFrames(robot, q, options.held, &cache);
+  else
+    impl_->poseBodies(robot, q, options.held, &cache);
   std::vector<PosedBody>& posed = cache.bodies;
   RobotContacts contacts;
   contacts.removable = ObjectSet(impl_->object_count);
@@ -461,7 +493,8 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
     }
   }
   contacts.fixed = fixed_query.hit;
-  if (places_lazily && !contacts.fixed) cache.all_placed = true;  // the loop went through every body
+  if (places_lazily && !contacts.fixed)
+    cache.all_placed = true;  // the loop went through every body
   if (contacts.fixed && !options.collect_fixed) return contacts;
   if (options.forbidden && touchesForbidden(impl_->removable_by_index, posed, options)) {
     contacts.fixed = true;
@@ -473,9 +506,8 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
     const int last_frame = geometry.chain.dof();
     for (std::size_t i = 0; i < posed.size() && !contacts.self; ++i) {
       for (std::size_t j = i + 1; j < posed.size(); ++j) {
-        const bool allowed =
-            posed[j].is_held ? (posed[i].is_hand || posed[i].frame == last_frame)
-                             : geometry.allowed[i][j] != 0;
+        const bool allowed = posed[j].is_held ? (posed[i].is_hand || posed[i].frame == last_frame)
+                                              : geometry.allowed[i][j] != 0;
         if (allowed || !posed[i].boxesOverlap(posed[j])) continue;
         if (narrowPhase(&posed[i].object, &posed[j].object)) {
           contacts.self = true;
@@ -551,15 +583,16 @@ namespace {
 
 // Where body and object are within this of each other by their world
 // boxes, the exact distance is asked; farther, the boxes' gap bounds it.
-constexpr double kNearGap = 0.03;             // m
-constexpr double kDistanceSlack = 1e-6;       // m taken off GJK's distance, which it nears from above
-constexpr double kShortestStretch = 1e-4;     // rad: shorter and still unproven counts as touching
+constexpr double kNearGap = 0.03;          // m
+constexpr double kDistanceSlack = 1e-6;    // m taken off GJK's distance, which it nears from above
+constexpr double kShortestStretch = 1e-4;  // rad: shorter and still unproven counts as touching
 
 }  // namespace
 
-bool CollisionWorld::segmentClearOf(int robot, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, int object,
-                                    long* distances) const {
-  if (object < 0 || object >= impl_->object_count || !impl_->removable_by_index[object]) return true;
+bool CollisionWorld::segmentClearOf(int robot, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
+                                    int object, long* distances) const {
+  if (object < 0 || object >= impl_->object_count || !impl_->removable_by_index[object])
+    return true;
   const CollisionObjectd* target = impl_->removable_by_index[object];
   const RobotGeometry& geometry = impl_->robots.at(robot);
   const std::size_t bodies = geometry.bodies.size();

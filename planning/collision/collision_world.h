@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "planning/geometry/object_set.h"
 #include "planning/geometry/pose.h"
 #include "planning/robot/cell.h"
 #include "planning/scene/scene_object.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph {
 
@@ -52,11 +52,11 @@ struct RobotCheckOptions {
 
 /// What one robot touches in one configuration.
 struct RobotContacts {
-  bool fixed = false;   ///< the robot (or what it holds) touches something fixed
-  bool self = false;    ///< two of its non-adjacent bodies touch
-  ObjectSet removable;  ///< every removable object touched (scene indices)
-  ObjectSet removable_by_hand;  ///< those touched by a hand body
-  ObjectSet removable_by_arm;   ///< those touched by any other body (or a held object)
+  bool fixed = false;                 ///< the robot (or what it holds) touches something fixed
+  bool self = false;                  ///< two of its non-adjacent bodies touch
+  ObjectSet removable;                ///< every removable object touched (scene indices)
+  ObjectSet removable_by_hand;        ///< those touched by a hand body
+  ObjectSet removable_by_arm;         ///< those touched by any other body (or a held object)
   bool grasp_object_by_hand = false;  ///< the hand touches the object being grasped
   bool grasp_object_by_arm = false;   ///< another body touches it
   std::vector<int> fixed_hits;        ///< with collect_fixed: fixed indices (see fixedId)
@@ -119,7 +119,8 @@ class CollisionWorld {
     Eigen::Vector3d max = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
     double reach = 0.0;
   };
-  RobotBound robotBound(int robot, const Eigen::VectorXd& q, const std::optional<HeldObject>& held) const;
+  RobotBound robotBound(int robot, const Eigen::VectorXd& q,
+                        const std::optional<HeldObject>& held) const;
 
   /// True when the two robots (with what they hold) touch each other.
   bool robotsCollide(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,

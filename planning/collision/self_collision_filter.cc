@@ -5,18 +5,19 @@
 #include <memory>
 #include <mutex>
 
-#include <fcl/fcl.h>
-
 #include "planning/collision/detail/fcl_geometry.h"
 #include "planning/robot/robot_digest.h"
+
+#include <fcl/fcl.h>
 
 namespace reachgraph {
 
 namespace {
 
-constexpr double kSmallestCell = 1e-3;     // rad: half-width below which a cell is not split again
-constexpr int kQueryBudget = 4000;         // collision queries per pair before giving up (the pair stays checked)
-constexpr double kMargin = 1e-4;           // m: clearance kept beyond the motion bound
+constexpr double kSmallestCell = 1e-3;  // rad: half-width below which a cell is not split again
+constexpr int kQueryBudget =
+    4000;  // collision queries per pair before giving up (the pair stays checked)
+constexpr double kMargin = 1e-4;  // m: clearance kept beyond the motion bound
 
 // A body's farthest point from its frame's origin.
 double reachFromFrameOrigin(const fcl::CollisionGeometryd& geometry, const Pose& X_FS) {
@@ -29,7 +30,8 @@ double reachFromFrameOrigin(const fcl::CollisionGeometryd& geometry, const Pose&
 // are more than `by` apart. (Collision tests answer this soundly; FCL's GJK
 // distances can overestimate.)
 Shape grown(const Shape& shape, double by) {
-  if (const auto* box = std::get_if<Box>(&shape)) return Box{box->size + Eigen::Vector3d::Constant(2.0 * by)};
+  if (const auto* box = std::get_if<Box>(&shape))
+    return Box{box->size + Eigen::Vector3d::Constant(2.0 * by)};
   if (const auto* cylinder = std::get_if<Cylinder>(&shape))
     return Cylinder{cylinder->radius + by, cylinder->height + 2.0 * by};
   if (const auto* sphere = std::get_if<Sphere>(&shape)) return Sphere{sphere->radius + by};
@@ -77,7 +79,8 @@ class PairCertifier {
       // clear at every joint value of the cell.
       const double reach = ha * first_arm_ + hb * second_arm_ + kMargin;
       if (!touchAt(cell.a0 + ha, cell.b0 + hb, reach)) continue;
-      if (std::max(ha, hb) < kSmallestCell || touchAt(cell.a0 + ha, cell.b0 + hb, 0.0)) return false;
+      if (std::max(ha, hb) < kSmallestCell || touchAt(cell.a0 + ha, cell.b0 + hb, 0.0))
+        return false;
       if (ha * first_arm_ >= hb * second_arm_) {
         open.push_back({cell.a0, cell.a0 + ha, cell.b0, cell.b1});
         open.push_back({cell.a0 + ha, cell.a1, cell.b0, cell.b1});
@@ -100,7 +103,8 @@ class PairCertifier {
     chain_.framePoses(q, &X_BF_);
     const Pose X_NF = X_BF_[near_.frame].inverse(Eigen::Isometry) * X_BF_[far_.frame];
     const fcl::CollisionObjectd near(near_geometry_, near_.X_FS);
-    const fcl::CollisionObjectd far(detail::makeFclGeometry(grown(far_.shape, by)), X_NF * far_.X_FS);
+    const fcl::CollisionObjectd far(detail::makeFclGeometry(grown(far_.shape, by)),
+                                    X_NF * far_.X_FS);
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
     return fcl::collide(&near, &far, request, result) > 0;
@@ -125,9 +129,11 @@ std::vector<std::pair<int, int>> pairsThatNeverTouch(const RobotModel& model) {
       const CollisionBody& near = model.bodies[i];
       const CollisionBody& far = model.bodies[j];
       if (far.frame != near.frame + 2 || far.frame > model.chain.dof()) continue;
-      if (joints[near.frame].type != JointType::kRevolute || joints[near.frame + 1].type != JointType::kRevolute)
+      if (joints[near.frame].type != JointType::kRevolute ||
+          joints[near.frame + 1].type != JointType::kRevolute)
         continue;
-      if (std::holds_alternative<Mesh>(near.shape) || std::holds_alternative<Mesh>(far.shape)) continue;
+      if (std::holds_alternative<Mesh>(near.shape) || std::holds_alternative<Mesh>(far.shape))
+        continue;
       if (PairCertifier(model, static_cast<int>(i), static_cast<int>(j)).certified())
         pairs.emplace_back(std::min<int>(i, j), std::max<int>(i, j));
     }

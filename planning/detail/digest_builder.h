@@ -5,11 +5,11 @@
 #include <string>
 #include <variant>
 
-#include <Eigen/Core>
-
 #include "planning/detail/sha256.h"
 #include "planning/geometry/pose.h"
 #include "planning/geometry/shape.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph::detail {
 
@@ -18,7 +18,9 @@ namespace reachgraph::detail {
 /// gathered and hashed once, at value().
 class DigestBuilder {
  public:
-  void add(const void* data, std::size_t size) { bytes_.append(static_cast<const char*>(data), size); }
+  void add(const void* data, std::size_t size) {
+    bytes_.append(static_cast<const char*>(data), size);
+  }
   void add(double value) { add(&value, sizeof value); }
   void add(std::uint64_t value) { add(&value, sizeof value); }
   void add(const Digest256& digest) { add(digest.data(), digest.size()); }

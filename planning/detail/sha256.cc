@@ -1,8 +1,7 @@
 #include "planning/detail/sha256.h"
 
-#include <stdexcept>
-
 #include <openssl/evp.h>
+#include <stdexcept>
 
 namespace reachgraph::detail {
 

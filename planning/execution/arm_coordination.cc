@@ -1,9 +1,9 @@
 #include "planning/execution/arm_coordination.h"
 
 #include <algorithm>
-#include <optional>
-#include <limits>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 #include <tuple>
 
@@ -13,12 +13,16 @@ namespace reachgraph {
 
 ArmMotion ArmMotion::still(const Eigen::VectorXd& q, std::optional<HeldObject> held) {
   // Held all along, however late the step makes it "start".
-  return ArmMotion({TrajectoryPoint{0.0, q}}, std::move(held), -std::numeric_limits<double>::infinity());
+  return ArmMotion({TrajectoryPoint{0.0, q}}, std::move(held),
+                   -std::numeric_limits<double>::infinity());
 }
 
-ArmMotion::ArmMotion(std::vector<TrajectoryPoint> points, std::optional<HeldObject> held, double held_from,
-                     double held_until)
-    : points_(std::move(points)), held_(std::move(held)), held_from_(held_from), held_until_(held_until) {
+ArmMotion::ArmMotion(std::vector<TrajectoryPoint> points, std::optional<HeldObject> held,
+                     double held_from, double held_until)
+    : points_(std::move(points)),
+      held_(std::move(held)),
+      held_from_(held_from),
+      held_until_(held_until) {
   if (points_.empty()) throw std::invalid_argument("ArmMotion without points");
 }
 
@@ -26,8 +30,9 @@ Eigen::VectorXd ArmMotion::at(double t, double delay) const {
   const double local = t - delay;
   if (local <= points_.front().t) return points_.front().q;
   if (local >= points_.back().t) return points_.back().q;
-  const auto after = std::upper_bound(points_.begin(), points_.end(), local,
-                                      [](double value, const TrajectoryPoint& p) { return value < p.t; });
+  const auto after =
+      std::upper_bound(points_.begin(), points_.end(), local,
+                       [](double value, const TrajectoryPoint& p) { return value < p.t; });
   const TrajectoryPoint& b = *after;
   const TrajectoryPoint& a = *(after - 1);
   const double span = b.t - a.t;
@@ -48,17 +53,18 @@ std::optional<HeldObject> ArmMotion::heldAt(double t, double delay) const {
 
 namespace {
 
-bool collideAt(const CollisionWorld& world, const ArmMotion& arm0, double delay0, const ArmMotion& arm1,
-               double delay1, double t, long* checks) {
+bool collideAt(const CollisionWorld& world, const ArmMotion& arm0, double delay0,
+               const ArmMotion& arm1, double delay1, double t, long* checks) {
   ++*checks;
-  return world.robotsCollide(arm0.at(t, delay0), arm1.at(t, delay1), arm0.heldAt(t, delay0), arm1.heldAt(t, delay1));
+  return world.robotsCollide(arm0.at(t, delay0), arm1.at(t, delay1), arm0.heldAt(t, delay0),
+                             arm1.heldAt(t, delay1));
 }
 
 // The first moment (of a sweep at `resolution_s`) the arms touch, or
 // nullopt; `touch(t)` says whether they do at t.
 template <class Touch>
-std::optional<double> firstContact(const ArmMotion& arm0, double delay0, const ArmMotion& arm1, double delay1,
-                                   double resolution_s, Touch&& touch) {
+std::optional<double> firstContact(const ArmMotion& arm0, double delay0, const ArmMotion& arm1,
+                                   double delay1, double resolution_s, Touch&& touch) {
   const double end = std::max(arm0.duration() + delay0, arm1.duration() + delay1);
   const int samples = std::max(1, static_cast<int>(std::ceil(end / resolution_s)));
   for (int k = 0; k <= samples; ++k) {
@@ -70,14 +76,15 @@ std::optional<double> firstContact(const ArmMotion& arm0, double delay0, const A
 
 }  // namespace
 
-bool armsStayApart(const CollisionWorld& world, const ArmMotion& arm0, double delay0, const ArmMotion& arm1,
-                   double delay1, double resolution_s, long* checks) {
-  return !firstContact(arm0, delay0, arm1, delay1, resolution_s,
-                       [&](double t) { return collideAt(world, arm0, delay0, arm1, delay1, t, checks); });
+bool armsStayApart(const CollisionWorld& world, const ArmMotion& arm0, double delay0,
+                   const ArmMotion& arm1, double delay1, double resolution_s, long* checks) {
+  return !firstContact(arm0, delay0, arm1, delay1, resolution_s, [&](double t) {
+    return collideAt(world, arm0, delay0, arm1, delay1, t, checks);
+  });
 }
 
-Coordination coordinateArms(const CollisionWorld& world, const ArmMotion& arm0, const ArmMotion& arm1,
-                            const CoordinationOptions& options) {
+Coordination coordinateArms(const CollisionWorld& world, const ArmMotion& arm0,
+                            const ArmMotion& arm1, const CoordinationOptions& options) {
   Coordination out;
   const double fine = options.joint_resolution / options.max_joint_speed;
   const double coarse = 8.0 * fine;

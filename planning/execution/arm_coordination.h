@@ -4,10 +4,10 @@
 #include <optional>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "planning/collision/collision_world.h"
 #include "planning/execution/trajectory.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph {
 
@@ -40,9 +40,9 @@ class ArmMotion {
 };
 
 struct CoordinationOptions {
-  double delay_step_s = 0.096;          ///< delays tried: multiples of this (12 UR control cycles)
-  double joint_resolution = 0.01;       ///< rad of joint motion between two checks, at most
-  double max_joint_speed = 3.15;        ///< rad/s: with the resolution, the time between checks
+  double delay_step_s = 0.096;     ///< delays tried: multiples of this (12 UR control cycles)
+  double joint_resolution = 0.01;  ///< rad of joint motion between two checks, at most
+  double max_joint_speed = 3.15;   ///< rad/s: with the resolution, the time between checks
   /// Skip the exact check at moments the arms' swept boxes keep them apart
   /// (SweptBounds): the same timings, found with fewer checks.
   bool sweep_screen = true;
@@ -64,12 +64,12 @@ struct Coordination {
 /// later, the delays ordered by the step's length, never so late that the
 /// arms run one after the other (the caller splits the step then). Each
 /// candidate is screened coarsely and confirmed at the full resolution.
-Coordination coordinateArms(const CollisionWorld& world, const ArmMotion& arm0, const ArmMotion& arm1,
-                            const CoordinationOptions& options = {});
+Coordination coordinateArms(const CollisionWorld& world, const ArmMotion& arm0,
+                            const ArmMotion& arm1, const CoordinationOptions& options = {});
 
 /// True when the two arms, each started after its delay, never touch
 /// during the step; checks at `resolution_s` intervals, both ends included.
-bool armsStayApart(const CollisionWorld& world, const ArmMotion& arm0, double delay0, const ArmMotion& arm1,
-                   double delay1, double resolution_s, long* checks);
+bool armsStayApart(const CollisionWorld& world, const ArmMotion& arm0, double delay0,
+                   const ArmMotion& arm1, double delay1, double resolution_s, long* checks);
 
 }  // namespace reachgraph

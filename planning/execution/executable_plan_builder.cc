@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include "planning/kinematics/arm_kinematics.h"
 #include "planning/detail/seconds_since.h"
+#include "planning/kinematics/arm_kinematics.h"
 #include "planning/motion/free_motion.h"
 #include "planning/motion/grasp_goals.h"
 #include "planning/stage_times.h"
@@ -58,10 +58,17 @@ struct TimedAction {
 class Builder {
  public:
   Builder(const PlanRequest& request, const CollisionWorld& world, const TaskPlan& tasks,
-          const Termination& termination, const ExecutionOptions& options, const std::set<int>& carry_home,
-          ExecutionOutcome* out)
-      : request_(request), cell_(*request.cell), world_(world), tasks_(tasks), termination_(termination),
-        options_(options), carry_home_(carry_home), out_(out), present_(world.objectCount()) {
+          const Termination& termination, const ExecutionOptions& options,
+          const std::set<int>& carry_home, ExecutionOutcome* out)
+      : request_(request),
+        cell_(*request.cell),
+        world_(world),
+        tasks_(tasks),
+        termination_(termination),
+        options_(options),
+        carry_home_(carry_home),
+        out_(out),
+        present_(world.objectCount()) {
     options_.coordination.max_joint_speed = 0.0;
     for (int i = 0; i < world.objectCount(); ++i)
       if (world.object(i).movable) present_.insert(i);
@@ -77,7 +84,9 @@ class Builder {
 
   bool run(const TaskSequence& sequence) {
     for (std::size_t s = 0; s < sequence.steps.size(); ++s) {
-      if (termination_.shouldStop()) return fail(-1, ExecutionFailure::kTimeLimit, "the time limit came while making the plan executable");
+      if (termination_.shouldStop())
+        return fail(-1, ExecutionFailure::kTimeLimit,
+                    "the time limit came while making the plan executable");
       if (!runStep(sequence, s)) return false;
     }
     return true;
@@ -101,22 +110,27 @@ class Builder {
   std::optional<ActionWaypoints> waypoints(int robot, const TaskAction& action) {
     const RobotModel& model = cell_.robots[robot];
     const MotionResult& motion = tasks_.motion(action, robot);
-    if (motion.path.empty() || motion.lift.empty()) throw std::logic_error("an action without its path");
+    if (motion.path.empty() || motion.lift.empty())
+      throw std::logic_error("an action without its path");
     if ((motion.path.front() - arms_[robot].q).cwiseAbs().maxCoeff() > 1e-9)
       throw std::logic_error("an action planned from another start than where its arm is");
     ActionWaypoints out;
     const auto pre = motion.path.begin() + motion.approach_start;
-    out.segments.emplace_back(SegmentKind::kApproach, std::vector<Eigen::VectorXd>(motion.path.begin(), pre + 1));
-    out.segments.emplace_back(SegmentKind::kGrasp, std::vector<Eigen::VectorXd>(pre, motion.path.end()));
+    out.segments.emplace_back(SegmentKind::kApproach,
+                              std::vector<Eigen::VectorXd>(motion.path.begin(), pre + 1));
+    out.segments.emplace_back(SegmentKind::kGrasp,
+                              std::vector<Eigen::VectorXd>(pre, motion.path.end()));
     out.segments.emplace_back(SegmentKind::kLift, motion.lift);
     out.held = heldAtGrasp(model, world_.object(action.object), action.object, motion.path.back());
     // Every motion after the lift runs among what is still on the table (an
     // object the other arm takes this step counts as there).
     ObjectSet around = present_;
     around.erase(action.object);
-    const std::uint64_t seed = request_.options.seed ^ (static_cast<std::uint64_t>(action.object) << 8) ^ robot;
+    const std::uint64_t seed =
+        request_.options.seed ^ (static_cast<std::uint64_t>(action.object) << 8) ^ robot;
     auto moveClear = [&](const Eigen::VectorXd& start, std::vector<Eigen::VectorXd> goals,
-                         std::optional<HeldObject> held, std::uint64_t motion_seed, bool straight_only = false) {
+                         std::optional<HeldObject> held, std::uint64_t motion_seed,
+                         bool straight_only = false) {
       FreeMotionRequest free;
       free.robot = robot;
       free.start = start;
@@ -138,7 +152,8 @@ class Builder {
 
     // Carry it to the disposal pose, then go home.
     const Eigen::VectorXd& lifted = motion.lift.back();
-    std::vector<Eigen::VectorXd> disposal = kinematics_[robot].solve(model.X_WB.inverse() * request_.disposalPose(robot));
+    std::vector<Eigen::VectorXd> disposal =
+        kinematics_[robot].solve(model.X_WB.inverse() * request_.disposalPose(robot));
     std::stable_sort(disposal.begin(), disposal.end(), [&](const auto& a, const auto& b) {
       return (a - lifted).cwiseAbs().maxCoeff() < (b - lifted).cwiseAbs().maxCoeff();
     });
@@ -147,27 +162,35 @@ class Builder {
     // (a transport that failed took its whole budget, about a second, to say
     // so). Unless a straight line goes, climb straight up first where that
     // is clear, and go from there.
-    std::optional<FreeMotion> carried = moveClear(lifted, disposal, out.held, seed, /*straight_only=*/true);
+    std::optional<FreeMotion> carried =
+        moveClear(lifted, disposal, out.held, seed, /*straight_only=*/true);
     std::optional<std::vector<Eigen::VectorXd>> climb;
     if (!carried) climb = planStraightUp(model, kinematics_[robot], lifted, kTransportClimb);
-    if (climb && pathTouchesNothing(world_, robot, *climb, &around, out.held, &out_->stats.checks)) {
+    if (climb &&
+        pathTouchesNothing(world_, robot, *climb, &around, out.held, &out_->stats.checks)) {
       carried = moveClear(climb->back(), disposal, out.held, seed);
       if (carried) carried->path.insert(carried->path.begin(), climb->begin(), climb->end() - 1);
     }
     if (!carried) carried = moveClear(lifted, std::move(disposal), out.held, seed);
     if (!carried) {
-      if (termination_.shouldStop()) return fail(action.object, ExecutionFailure::kTimeLimit, "the time limit came"), std::nullopt;
+      if (termination_.shouldStop())
+        return fail(action.object, ExecutionFailure::kTimeLimit, "the time limit came"),
+               std::nullopt;
       fail(action.object, ExecutionFailure::kNoTransport,
-           model.name + " finds no clear way to its disposal pose carrying " + idOf(action.object), robot);
+           model.name + " finds no clear way to its disposal pose carrying " + idOf(action.object),
+           robot);
       return std::nullopt;
     }
     out.segments.emplace_back(SegmentKind::kTransport, carried->path);
-    out.segments.emplace_back(SegmentKind::kRelease, std::vector<Eigen::VectorXd>{carried->path.back()});
+    out.segments.emplace_back(SegmentKind::kRelease,
+                              std::vector<Eigen::VectorXd>{carried->path.back()});
     const auto back = moveClear(carried->path.back(), {model.home}, std::nullopt, seed + 1);
     if (!back) {
-      if (termination_.shouldStop()) return fail(action.object, ExecutionFailure::kTimeLimit, "the time limit came"), std::nullopt;
-      fail(action.object, ExecutionFailure::kNoRetreat, model.name + " finds no clear way home after releasing " + idOf(action.object),
-           robot);
+      if (termination_.shouldStop())
+        return fail(action.object, ExecutionFailure::kTimeLimit, "the time limit came"),
+               std::nullopt;
+      fail(action.object, ExecutionFailure::kNoRetreat,
+           model.name + " finds no clear way home after releasing " + idOf(action.object), robot);
       return std::nullopt;
     }
     out.segments.emplace_back(SegmentKind::kRetreat, back->path);
@@ -192,7 +215,8 @@ class Builder {
       } else {
         segment.points = timePath(path, limits_[robot], t, options_.sample_dt);
         // The hand closes at the grasp before anything moves on.
-        if (kind == SegmentKind::kGrasp) segment.points.push_back({segment.points.back().t + gripper, path.back()});
+        if (kind == SegmentKind::kGrasp)
+          segment.points.push_back({segment.points.back().t + gripper, path.back()});
       }
       t = segment.points.back().t;
       if (kind == SegmentKind::kGrasp) out.held_from = t;
@@ -202,7 +226,9 @@ class Builder {
     return out;
   }
 
-  ArmMotion stillArm(int robot) const { return ArmMotion::still(arms_[robot].q, arms_[robot].held); }
+  ArmMotion stillArm(int robot) const {
+    return ArmMotion::still(arms_[robot].q, arms_[robot].held);
+  }
 
   // After `action` ran: where its arm stands, and what it holds.
   ArmMotion endOf(const TimedAction& action) const {
@@ -212,7 +238,8 @@ class Builder {
   }
 
   bool apart(const ArmMotion& arm0, const ArmMotion& arm1) {
-    const double resolution = options_.coordination.joint_resolution / options_.coordination.max_joint_speed;
+    const double resolution =
+        options_.coordination.joint_resolution / options_.coordination.max_joint_speed;
     return armsStayApart(world_, arm0, 0.0, arm1, 0.0, resolution, &out_->stats.checks);
   }
 
@@ -222,7 +249,8 @@ class Builder {
     if (timed.action.kind == ActionKind::kGrasp) arms_[robot].held = timed.held;
   }
 
-  PlanStep stepWith(std::vector<std::pair<int, const TimedAction*>> acting, double duration, bool split) const {
+  PlanStep stepWith(std::vector<std::pair<int, const TimedAction*>> acting, double duration,
+                    bool split) const {
     PlanStep step;
     step.arms.resize(cell_.robots.size());
     for (const auto& [robot, action] : acting) step.arms[robot] = action->action;
@@ -256,7 +284,8 @@ class Builder {
     }
     if (out_->reason == ExecutionFailure::kTimeLimit) return false;
     // Both failed: report the scheduled one, and carry home what either blamed.
-    if (out_->reason == ExecutionFailure::kArmConflict && reason != ExecutionFailure::kArmConflict) return false;
+    if (out_->reason == ExecutionFailure::kArmConflict && reason != ExecutionFailure::kArmConflict)
+      return false;
     conflicting_targets_.insert(conflicting_first.begin(), conflicting_first.end());
     out_->failed_object = failed_object;
     out_->failed_robot = failed_robot;
@@ -272,13 +301,14 @@ class Builder {
       if (a < 0) continue;
       const TaskAction& action = tasks_.actions[a];
       const int robot = static_cast<int>(r);
-      if (std::find(action.capable.begin(), action.capable.end(), robot) == action.capable.end()) return false;
+      if (std::find(action.capable.begin(), action.capable.end(), robot) == action.capable.end())
+        return false;
       if (arms_[r].held) return false;  // done: it holds its target
       const MotionResult& motion = tasks_.motion(action, robot);
       if (motion.path.empty() || motion.lift.empty()) return false;
       for (int o : action.after[r])
         if (present_.contains(o)) return false;  // its way is not clear yet
-      if (action.grasp_target) {  // a grasp ends the arm's work
+      if (action.grasp_target) {                 // a grasp ends the arm's work
         for (std::size_t k = index + 1; k < sequence.steps.size(); ++k)
           if (sequence.steps[k].action[r] >= 0) return false;
       }
@@ -318,7 +348,8 @@ class Builder {
     for (std::size_t r = 0; r < actions->size(); ++r) {
       if (!(*actions)[r]) continue;
       const TimedAction& action = *(*actions)[r];
-      out_->plan.steps.push_back(stepWith({{static_cast<int>(r), &action}}, action.action.endTime(), false));
+      out_->plan.steps.push_back(
+          stepWith({{static_cast<int>(r), &action}}, action.action.endTime(), false));
       finish(action, static_cast<int>(r));
     }
     return true;
@@ -329,11 +360,13 @@ class Builder {
     auto& second = (*actions)[1];
     if (!first && !second) return true;
     if (first && second) {
-      const Coordination timing = coordinateArms(world_, first->motion(), second->motion(), options_.coordination);
+      const Coordination timing =
+          coordinateArms(world_, first->motion(), second->motion(), options_.coordination);
       out_->stats.checks += timing.checks;
       if (timing.feasible) {
         if (timing.delayed >= 0) (*actions)[timing.delayed]->delay(timing.delay_s);
-        out_->plan.steps.push_back(stepWith({{0, &*first}, {1, &*second}}, timing.duration_s, false));
+        out_->plan.steps.push_back(
+            stepWith({{0, &*first}, {1, &*second}}, timing.duration_s, false));
         finish(*first, 0);
         finish(*second, 1);
         return true;
@@ -342,9 +375,11 @@ class Builder {
       for (const int lead : {0, 1}) {
         const TimedAction& a = *(*actions)[lead];
         const TimedAction& b = *(*actions)[1 - lead];
-        const ArmMotion a_moving = a.motion(), b_moving = b.motion(), a_done = endOf(a), b_waiting = stillArm(1 - lead);
+        const ArmMotion a_moving = a.motion(), b_moving = b.motion(), a_done = endOf(a),
+                        b_waiting = stillArm(1 - lead);
         const bool a_clear = lead == 0 ? apart(a_moving, b_waiting) : apart(b_waiting, a_moving);
-        const bool b_clear = a_clear && (lead == 0 ? apart(a_done, b_moving) : apart(b_moving, a_done));
+        const bool b_clear =
+            a_clear && (lead == 0 ? apart(a_done, b_moving) : apart(b_moving, a_done));
         if (!b_clear) continue;
         out_->plan.steps.push_back(stepWith({{lead, &a}}, a.action.endTime(), true));
         out_->plan.steps.push_back(stepWith({{1 - lead, &b}}, b.action.endTime(), true));
@@ -354,23 +389,25 @@ class Builder {
         return true;
       }
       for (const TimedAction* action : {&*first, &*second})
-        if (action->action.kind == ActionKind::kGrasp) conflicting_targets_.insert(action->action.object);
+        if (action->action.kind == ActionKind::kGrasp)
+          conflicting_targets_.insert(action->action.object);
       for (const ArmState& arm : arms_)
         if (arm.held) conflicting_targets_.insert(arm.held->object);
       return fail(first->action.object, ExecutionFailure::kArmConflict,
-                  "no timing or order of " + cell_.robots[0].name + " taking " + idOf(first->action.object) +
-                      " and " + cell_.robots[1].name + " taking " + idOf(second->action.object) +
-                      " keeps the arms apart");
+                  "no timing or order of " + cell_.robots[0].name + " taking " +
+                      idOf(first->action.object) + " and " + cell_.robots[1].name + " taking " +
+                      idOf(second->action.object) + " keeps the arms apart");
     }
     const int mover = first ? 0 : 1;
     const TimedAction& action = first ? *first : *second;
     const ArmMotion moving = action.motion(), waiting = stillArm(1 - mover);
     if (!(mover == 0 ? apart(moving, waiting) : apart(waiting, moving))) {
       if (arms_[1 - mover].held) conflicting_targets_.insert(arms_[1 - mover].held->object);
-      if (action.action.kind == ActionKind::kGrasp) conflicting_targets_.insert(action.action.object);
+      if (action.action.kind == ActionKind::kGrasp)
+        conflicting_targets_.insert(action.action.object);
       return fail(action.action.object, ExecutionFailure::kArmConflict,
-                  cell_.robots[mover].name + " taking " + idOf(action.action.object) + " runs into " +
-                      cell_.robots[1 - mover].name + " standing still",
+                  cell_.robots[mover].name + " taking " + idOf(action.action.object) +
+                      " runs into " + cell_.robots[1 - mover].name + " standing still",
                   mover);
     }
     out_->plan.steps.push_back(stepWith({{mover, &action}}, action.action.endTime(), false));
@@ -397,7 +434,8 @@ class Builder {
 
 ExecutionOutcome buildExecutablePlan(const PlanRequest& request, const CollisionWorld& world,
                                      const TaskPlan& tasks, const TaskSequence& sequence,
-                                     const Termination& termination, const ExecutionOptions& options) {
+                                     const Termination& termination,
+                                     const ExecutionOptions& options) {
   // Targets are held where they were lifted unless that is in the other
   // arm's way; then the plan is built again with them carried home.
   std::set<int> carry_home;

@@ -14,9 +14,9 @@
 namespace reachgraph {
 
 struct ExecutionOptions {
-  double gripper_seconds = 0.5;      ///< closing on a grasp, opening at the disposal pose
+  double gripper_seconds = 0.5;  ///< closing on a grasp, opening at the disposal pose
   double sample_dt = kSampleInterval;
-  long free_motion_checks = 60000;   ///< validity checks per goal, for a transport or retreat path
+  long free_motion_checks = 60000;  ///< validity checks per goal, for a transport or retreat path
   CoordinationOptions coordination;
 };
 
@@ -59,6 +59,7 @@ struct ExecutionOutcome {
 /// step runs as two; a still arm is checked against the one that moves.
 ExecutionOutcome buildExecutablePlan(const PlanRequest& request, const CollisionWorld& world,
                                      const TaskPlan& tasks, const TaskSequence& sequence,
-                                     const Termination& termination, const ExecutionOptions& options = {});
+                                     const Termination& termination,
+                                     const ExecutionOptions& options = {});
 
 }  // namespace reachgraph

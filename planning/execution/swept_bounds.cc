@@ -14,7 +14,8 @@ constexpr double kReachSlack = 0.1;  // m
 
 }  // namespace
 
-SweptBounds::SweptBounds(const CollisionWorld& world, int robot, const ArmMotion& arm, double window_s)
+SweptBounds::SweptBounds(const CollisionWorld& world, int robot, const ArmMotion& arm,
+                         double window_s)
     : window_s_(window_s) {
   const double end = arm.duration();
   const int windows = std::max(1, static_cast<int>(std::ceil(end / window_s)));
@@ -43,7 +44,8 @@ SweptBounds::SweptBounds(const CollisionWorld& world, int robot, const ArmMotion
     const std::size_t next = std::min(i + 1, times.size() - 1);
     const CollisionWorld::RobotBound& a = at[i];
     const bool same_hold = held[next].has_value() == held[i].has_value();
-    const CollisionWorld::RobotBound b = same_hold ? at[next] : world.robotBound(robot, q[next], held[i]);
+    const CollisionWorld::RobotBound b =
+        same_hold ? at[next] : world.robotBound(robot, q[next], held[i]);
     if (!same_hold) ++bounds_;
     if (!(a.min.array() <= a.max.array()).all()) continue;  // no bodies
     const double travel = (q[next] - q[i]).cwiseAbs().sum();
@@ -55,13 +57,15 @@ SweptBounds::SweptBounds(const CollisionWorld& world, int robot, const ArmMotion
     piece.max().array() += margin;
     // Every window the piece's moments fall in.
     const int first = std::clamp(static_cast<int>(std::floor(times[i] / window_s)), 0, windows - 1);
-    const int last = std::clamp(static_cast<int>(std::floor(times[next] / window_s)), 0, windows - 1);
+    const int last =
+        std::clamp(static_cast<int>(std::floor(times[next] / window_s)), 0, windows - 1);
     for (int k = first; k <= last; ++k) boxes_[static_cast<std::size_t>(k)].extend(piece);
   }
 }
 
 const Eigen::AlignedBox3d& SweptBounds::at(double t) const {
-  const int k = std::clamp(static_cast<int>(std::floor(t / window_s_)), 0, static_cast<int>(boxes_.size()) - 1);
+  const int k = std::clamp(static_cast<int>(std::floor(t / window_s_)), 0,
+                           static_cast<int>(boxes_.size()) - 1);
   return boxes_[static_cast<std::size_t>(k)];
 }
 

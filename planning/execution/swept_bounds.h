@@ -2,10 +2,10 @@
 
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "planning/collision/collision_world.h"
 #include "planning/execution/arm_coordination.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph {
 

@@ -1,10 +1,10 @@
 #include "planning/execution/time_parameterization.h"
 
 #include <algorithm>
-#include <utility>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace reachgraph {
 
@@ -51,14 +51,17 @@ double ceilToControlPeriod(double seconds) {
 }
 
 namespace {
-double roundToControlPeriod(double seconds) { return std::round(seconds / kControlPeriod) * kControlPeriod; }
+double roundToControlPeriod(double seconds) {
+  return std::round(seconds / kControlPeriod) * kControlPeriod;
+}
 }  // namespace
 
 JointLimits jointLimitsOf(const RobotModel& robot) {
   JointLimits limits;
   const auto& joints = robot.chain.joints();
   limits.velocity.resize(static_cast<Eigen::Index>(joints.size()));
-  for (std::size_t j = 0; j < joints.size(); ++j) limits.velocity[static_cast<Eigen::Index>(j)] = joints[j].velocity;
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    limits.velocity[static_cast<Eigen::Index>(j)] = joints[j].velocity;
   limits.acceleration = robot.max_joint_acceleration;
   return limits;
 }
@@ -70,8 +73,9 @@ namespace {
 constexpr double kBlendAngle = 0.15;  // rad
 
 // Each piece rest to rest: within the limits by construction.
-std::vector<TrajectoryPoint> stopAtEachWaypoint(const std::vector<Eigen::VectorXd>& run, const JointLimits& limits,
-                                                double t0, double sample_dt) {
+std::vector<TrajectoryPoint> stopAtEachWaypoint(const std::vector<Eigen::VectorXd>& run,
+                                                const JointLimits& limits, double t0,
+                                                double sample_dt) {
   std::vector<TrajectoryPoint> points{{t0, run.front()}};
   for (std::size_t i = 1; i < run.size(); ++i) {
     const Eigen::VectorXd a = points.back().q;
@@ -93,7 +97,8 @@ std::vector<TrajectoryPoint> stopAtEachWaypoint(const std::vector<Eigen::VectorX
     for (int k = 1; k <= samples; ++k) {
       const double tau = k == samples ? total : roundToControlPeriod(total * k / samples);
       const double s = k == samples ? 1.0 : profile.at(tau * profile.total / total);
-      points.push_back({start + tau, k == samples ? Eigen::VectorXd(run[i]) : Eigen::VectorXd(a + s * delta)});
+      points.push_back(
+          {start + tau, k == samples ? Eigen::VectorXd(run[i]) : Eigen::VectorXd(a + s * delta)});
     }
   }
   return points;
@@ -109,7 +114,8 @@ double stretchNeeded(const std::vector<TrajectoryPoint>& p, const JointLimits& l
   for (std::size_t i = 1; i < p.size(); ++i) {
     const double dt = p[i].t - p[i - 1].t;
     const Eigen::VectorXd v = (p[i].q - p[i - 1].q) / dt;
-    stretch = std::max(stretch, (v.cwiseAbs().array() / limits.velocity.array()).maxCoeff());  // v ~ 1/k
+    stretch =
+        std::max(stretch, (v.cwiseAbs().array() / limits.velocity.array()).maxCoeff());  // v ~ 1/k
     // Accelerations (and the rest at each end) scale as 1/k².
     const double a = i == 1 ? v.cwiseAbs().maxCoeff() / (0.5 * dt)
                             : ((v - previous) / (0.5 * (dt + previous_dt))).cwiseAbs().maxCoeff();
@@ -117,15 +123,17 @@ double stretchNeeded(const std::vector<TrajectoryPoint>& p, const JointLimits& l
     previous = v;
     previous_dt = dt;
   }
-  if (p.size() > 1) stretch = std::max(stretch, std::sqrt(previous.cwiseAbs().maxCoeff() / (0.5 * previous_dt) / limits.acceleration));
+  if (p.size() > 1)
+    stretch = std::max(stretch, std::sqrt(previous.cwiseAbs().maxCoeff() / (0.5 * previous_dt) /
+                                          limits.acceleration));
   return stretch;
 }
 
 // The whole run as one rest-to-rest profile along its arc length, through
 // every waypoint (each is a point), stretched in time until the bends are
 // within the acceleration limit.
-std::vector<TrajectoryPoint> blendRun(const std::vector<Eigen::VectorXd>& run, const JointLimits& limits, double t0,
-                                      double sample_dt) {
+std::vector<TrajectoryPoint> blendRun(const std::vector<Eigen::VectorXd>& run,
+                                      const JointLimits& limits, double t0, double sample_dt) {
   std::vector<double> at_waypoint = {0.0};  // arc length
   double v_max = std::numeric_limits<double>::infinity();
   double a_max = std::numeric_limits<double>::infinity();
@@ -148,9 +156,11 @@ std::vector<TrajectoryPoint> blendRun(const std::vector<Eigen::VectorXd>& run, c
     return 0.5 * (lo + hi);
   };
   std::vector<double> waypoint_time;  // on the unstretched profile
-  for (std::size_t w = 0; w < run.size(); ++w) waypoint_time.push_back(w == 0 ? 0.0 : timeAt(at_waypoint[w] / total));
+  for (std::size_t w = 0; w < run.size(); ++w)
+    waypoint_time.push_back(w == 0 ? 0.0 : timeAt(at_waypoint[w] / total));
   waypoint_time.back() = profile.total;
-  const long long grid = std::max(1LL, std::llround(sample_dt / kControlPeriod));  // periods between grid points
+  const long long grid =
+      std::max(1LL, std::llround(sample_dt / kControlPeriod));  // periods between grid points
 
   // The profile slowed by `stretch`, on whole control periods: every
   // waypoint at its nearest period (at least one after the one before),
@@ -158,18 +168,24 @@ std::vector<TrajectoryPoint> blendRun(const std::vector<Eigen::VectorXd>& run, c
   // to a waypoint than half the grid (the finite differences there would
   // see a bend over too short a time).
   auto timed = [&](double stretch) {
-    const long long end = std::max(1LL, static_cast<long long>(std::ceil(profile.total * stretch / kControlPeriod - 1e-9)));
-    const double scale = profile.total / (static_cast<double>(end) * kControlPeriod);  // profile time per real second
-    std::vector<std::pair<long long, int>> ticks;  // (period, waypoint or -1)
+    const long long end = std::max(
+        1LL, static_cast<long long>(std::ceil(profile.total * stretch / kControlPeriod - 1e-9)));
+    const double scale = profile.total / (static_cast<double>(end) *
+                                          kControlPeriod);  // profile time per real second
+    std::vector<std::pair<long long, int>> ticks;           // (period, waypoint or -1)
     for (std::size_t w = 0; w < run.size(); ++w) {
-      long long tick = w + 1 == run.size() ? end : std::llround(waypoint_time[w] / scale / kControlPeriod);
-      if (!ticks.empty()) tick = std::max(tick, ticks.back().first + 1);  // waypoints close together: a period each
+      long long tick =
+          w + 1 == run.size() ? end : std::llround(waypoint_time[w] / scale / kControlPeriod);
+      if (!ticks.empty())
+        tick = std::max(tick, ticks.back().first + 1);  // waypoints close together: a period each
       ticks.emplace_back(tick, static_cast<int>(w));
     }
     std::vector<std::pair<long long, int>> all;
     for (std::size_t w = 0; w + 1 < ticks.size(); ++w) {
       all.push_back(ticks[w]);
-      for (long long tick = ticks[w].first + grid; tick + grid / 2 < ticks[w + 1].first; tick += grid) all.emplace_back(tick, -1);
+      for (long long tick = ticks[w].first + grid; tick + grid / 2 < ticks[w + 1].first;
+           tick += grid)
+        all.emplace_back(tick, -1);
     }
     all.push_back(ticks.back());
     std::vector<TrajectoryPoint> points;
@@ -184,7 +200,8 @@ std::vector<TrajectoryPoint> blendRun(const std::vector<Eigen::VectorXd>& run, c
       while (piece + 1 < at_waypoint.size() && at_waypoint[piece] < s) ++piece;
       const double span = at_waypoint[piece] - at_waypoint[piece - 1];
       const double u = span > 0 ? (s - at_waypoint[piece - 1]) / span : 1.0;
-      points.push_back({t, run[piece - 1] + (run[piece] - run[piece - 1]) * std::clamp(u, 0.0, 1.0)});
+      points.push_back(
+          {t, run[piece - 1] + (run[piece] - run[piece - 1]) * std::clamp(u, 0.0, 1.0)});
     }
     return points;
   };
@@ -208,15 +225,18 @@ double angleBetween(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 
 }  // namespace
 
-std::vector<TrajectoryPoint> timePath(const std::vector<Eigen::VectorXd>& path, const JointLimits& limits,
-                                      double t0, double sample_dt) {
+std::vector<TrajectoryPoint> timePath(const std::vector<Eigen::VectorXd>& path,
+                                      const JointLimits& limits, double t0, double sample_dt) {
   if (path.empty()) return {};
-  if (!(limits.acceleration > 0) || !(sample_dt >= kControlPeriod) || (limits.velocity.array() <= 0).any()) {
-    throw std::invalid_argument("timePath: limits must be > 0 and the sample interval at least one control period");
+  if (!(limits.acceleration > 0) || !(sample_dt >= kControlPeriod) ||
+      (limits.velocity.array() <= 0).any()) {
+    throw std::invalid_argument(
+        "timePath: limits must be > 0 and the sample interval at least one control period");
   }
   std::vector<Eigen::VectorXd> waypoints;
   for (const Eigen::VectorXd& q : path) {
-    if (q.size() != limits.velocity.size()) throw std::invalid_argument("timePath: waypoint of the wrong size");
+    if (q.size() != limits.velocity.size())
+      throw std::invalid_argument("timePath: waypoint of the wrong size");
     if (waypoints.empty() || q != waypoints.back()) waypoints.push_back(q);
   }
   std::vector<TrajectoryPoint> points{{t0, waypoints.front()}};
@@ -226,7 +246,8 @@ std::vector<TrajectoryPoint> timePath(const std::vector<Eigen::VectorXd>& path, 
   while (begin + 1 < waypoints.size()) {
     std::size_t end = begin + 1;
     while (end + 1 < waypoints.size() &&
-           angleBetween(waypoints[end] - waypoints[end - 1], waypoints[end + 1] - waypoints[end]) <= kBlendAngle)
+           angleBetween(waypoints[end] - waypoints[end - 1], waypoints[end + 1] - waypoints[end]) <=
+               kBlendAngle)
       ++end;
     const std::vector<Eigen::VectorXd> run(waypoints.begin() + begin, waypoints.begin() + end + 1);
     const double start = points.back().t;
@@ -235,7 +256,8 @@ std::vector<TrajectoryPoint> timePath(const std::vector<Eigen::VectorXd>& path, 
       std::vector<TrajectoryPoint> blended = blendRun(run, limits, start, sample_dt);
       // Stretched far, its points would be too sparse to say what the arm does.
       double widest = 0.0;
-      for (std::size_t i = 1; i < blended.size(); ++i) widest = std::max(widest, blended[i].t - blended[i - 1].t);
+      for (std::size_t i = 1; i < blended.size(); ++i)
+        widest = std::max(widest, blended[i].t - blended[i - 1].t);
       if (!blended.empty() && blended.back().t < timed.back().t && widest <= kMaxPointInterval)
         timed = std::move(blended);
     }

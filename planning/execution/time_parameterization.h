@@ -2,10 +2,10 @@
 
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "planning/execution/trajectory.h"
 #include "planning/robot/robot_model.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph {
 
@@ -42,8 +42,9 @@ constexpr double kMaxPointInterval = 0.1;
 /// what the plan checker measures) are within the limits. Points come every
 /// `sample_dt` or closer, and at every waypoint; the first is `path.front()`
 /// at `t0`. Repeated waypoints are dropped.
-std::vector<TrajectoryPoint> timePath(const std::vector<Eigen::VectorXd>& path, const JointLimits& limits,
-                                      double t0, double sample_dt = kSampleInterval);
+std::vector<TrajectoryPoint> timePath(const std::vector<Eigen::VectorXd>& path,
+                                      const JointLimits& limits, double t0,
+                                      double sample_dt = kSampleInterval);
 
 /// The arm standing still at `q` from `t0` for `duration` (the gripper
 /// closing or opening): two points.

@@ -34,13 +34,19 @@ enum class ActionKind { kRemove, kGrasp };
 /// gaps, the first point may come after t = 0 (the arm waits that long).
 struct ArmAction {
   ActionKind kind = ActionKind::kRemove;
-  int object = -1;  ///< scene index
-  int grasp = -1;   ///< index into the object's grasps
+  int object = -1;                     ///< scene index
+  int grasp = -1;                      ///< index into the object's grasps
   std::vector<int> obstacles_cleared;  ///< the SO that earlier steps removed for it
   std::vector<TrajectorySegment> segments;
 
-  double startTime() const { return segments.empty() || segments.front().points.empty() ? 0.0 : segments.front().points.front().t; }
-  double endTime() const { return segments.empty() || segments.back().points.empty() ? 0.0 : segments.back().points.back().t; }
+  double startTime() const {
+    return segments.empty() || segments.front().points.empty() ? 0.0
+                                                               : segments.front().points.front().t;
+  }
+  double endTime() const {
+    return segments.empty() || segments.back().points.empty() ? 0.0
+                                                              : segments.back().points.back().t;
+  }
 };
 
 /// One step of an executable sequence: per robot its action or nullopt (it

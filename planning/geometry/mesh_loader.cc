@@ -6,9 +6,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <memory>
-
 #include <fcntl.h>
+#include <memory>
 #include <poll.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -67,8 +66,8 @@ std::size_t mappedBytes() {
   return read == 1 ? pages * static_cast<std::size_t>(sysconf(_SC_PAGESIZE)) : 0;
 }
 
-[[noreturn]] void runChild(int fd, std::string_view bytes, MeshFormat format, const MeshLimits& limits,
-                           std::size_t address_space) {
+[[noreturn]] void runChild(int fd, std::string_view bytes, MeshFormat format,
+                           const MeshLimits& limits, std::size_t address_space) {
   const rlimit no_core{0, 0};
   setrlimit(RLIMIT_CORE, &no_core);
   const auto cpu = static_cast<rlim_t>(std::ceil(limits.cpu_seconds));
@@ -97,7 +96,8 @@ std::size_t mappedBytes() {
     header.vertices = mesh.vertices.size();
     header.triangles = mesh.triangles.size();
   } catch (const std::bad_alloc&) {
-    message = "mesh needs more memory than the limit of " + std::to_string(limits.memory_bytes >> 20) + " MiB";
+    message = "mesh needs more memory than the limit of " +
+              std::to_string(limits.memory_bytes >> 20) + " MiB";
   } catch (const std::exception& error) {
     message = error.what();
   }
@@ -114,11 +114,13 @@ std::size_t mappedBytes() {
 
 // Reads the child's whole reply, or stops at the deadline or the size bound.
 // Returns false on a timeout.
-bool readReply(int fd, std::chrono::steady_clock::time_point deadline, std::size_t max_bytes, std::string* reply) {
+bool readReply(int fd, std::chrono::steady_clock::time_point deadline, std::size_t max_bytes,
+               std::string* reply) {
   char buffer[65536];
   while (true) {
-    const auto left =
-        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                          deadline - std::chrono::steady_clock::now())
+                          .count();
     if (left <= 0) return false;
     pollfd ready{fd, POLLIN, 0};
     const int polled = poll(&ready, 1, static_cast<int>(left));
@@ -147,20 +149,24 @@ std::string describeEnd(int status, const MeshLimits& limits) {
     }
     return std::string("the mesh importer crashed on these bytes (") + strsignal(signal) + ")";
   }
-  return "the mesh importer stopped without an answer (exit status " + std::to_string(WEXITSTATUS(status)) + ")";
+  return "the mesh importer stopped without an answer (exit status " +
+         std::to_string(WEXITSTATUS(status)) + ")";
 }
 
 TriangleMesh decodeReply(const std::string& reply, const MeshLimits& limits) {
   ReplyHeader header;
   if (reply.size() < sizeof header) throw MeshError("the mesh importer sent no answer");
   std::memcpy(&header, reply.data(), sizeof header);
-  if (header.message_bytes > kMaxMessageBytes) throw MeshError("the mesh importer sent a malformed answer");
+  if (header.message_bytes > kMaxMessageBytes)
+    throw MeshError("the mesh importer sent a malformed answer");
   std::size_t at = sizeof header;
   if (!header.ok) {
-    if (reply.size() < at + header.message_bytes) throw MeshError("the mesh importer sent a malformed answer");
+    if (reply.size() < at + header.message_bytes)
+      throw MeshError("the mesh importer sent a malformed answer");
     throw MeshError(reply.substr(at, header.message_bytes));
   }
-  if (header.vertices > limits.max_vertices || header.triangles > limits.max_triangles || header.triangles == 0 ||
+  if (header.vertices > limits.max_vertices || header.triangles > limits.max_triangles ||
+      header.triangles == 0 ||
       reply.size() != at + header.message_bytes + header.vertices * sizeof(Eigen::Vector3d) +
                           header.triangles * sizeof(std::array<int, 3>)) {
     throw MeshError("the mesh importer sent a malformed answer");
@@ -169,9 +175,11 @@ TriangleMesh decodeReply(const std::string& reply, const MeshLimits& limits) {
   TriangleMesh mesh;
   mesh.vertices.resize(header.vertices);
   mesh.triangles.resize(header.triangles);
-  std::memcpy(static_cast<void*>(mesh.vertices.data()), reply.data() + at, header.vertices * sizeof(Eigen::Vector3d));
+  std::memcpy(static_cast<void*>(mesh.vertices.data()), reply.data() + at,
+              header.vertices * sizeof(Eigen::Vector3d));
   at += header.vertices * sizeof(Eigen::Vector3d);
-  std::memcpy(mesh.triangles.data(), reply.data() + at, header.triangles * sizeof(std::array<int, 3>));
+  std::memcpy(mesh.triangles.data(), reply.data() + at,
+              header.triangles * sizeof(std::array<int, 3>));
   // The child is not trusted either: what it sends is checked as if a client sent it.
   for (const Eigen::Vector3d& vertex : mesh.vertices) {
     if (!vertex.allFinite()) throw MeshError("mesh has a vertex that is not a finite number");
@@ -210,9 +218,11 @@ TriangleMesh importInChild(std::string_view bytes, MeshFormat format, const Mesh
     runChild(pipe_fds[1], bytes, format, limits, address_space);
   }
   close(pipe_fds[1]);
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::milliseconds(static_cast<long long>(limits.wall_seconds * 1000.0));
-  const std::size_t max_reply = sizeof(ReplyHeader) + kMaxMessageBytes + limits.max_vertices * sizeof(Eigen::Vector3d) +
+  const auto deadline =
+      std::chrono::steady_clock::now() +
+      std::chrono::milliseconds(static_cast<long long>(limits.wall_seconds * 1000.0));
+  const std::size_t max_reply = sizeof(ReplyHeader) + kMaxMessageBytes +
+                                limits.max_vertices * sizeof(Eigen::Vector3d) +
                                 limits.max_triangles * sizeof(std::array<int, 3>);
   std::string reply;
   const bool in_time = readReply(pipe_fds[0], deadline, max_reply, &reply);
@@ -231,34 +241,44 @@ TriangleMesh importInChild(std::string_view bytes, MeshFormat format, const Mesh
 }  // namespace
 
 bool parseMeshFormat(std::string_view name, MeshFormat* format) {
-  if (name == "stl") *format = MeshFormat::kStl;
-  else if (name == "obj") *format = MeshFormat::kObj;
-  else if (name == "ply") *format = MeshFormat::kPly;
-  else if (name == "dae") *format = MeshFormat::kCollada;
-  else return false;
+  if (name == "stl")
+    *format = MeshFormat::kStl;
+  else if (name == "obj")
+    *format = MeshFormat::kObj;
+  else if (name == "ply")
+    *format = MeshFormat::kPly;
+  else if (name == "dae")
+    *format = MeshFormat::kCollada;
+  else
+    return false;
   return true;
 }
 
-MeshCacheStats meshCacheStats() { return detail::MeshImportGate::shared().stats(); }
+MeshCacheStats meshCacheStats() {
+  return detail::MeshImportGate::shared().stats();
+}
 
 Mesh loadMesh(std::string_view bytes, MeshFormat format, double scale, const MeshLimits& limits) {
-  if (!(scale > 0.0) || !std::isfinite(scale)) throw MeshError("mesh scale must be a positive number");
+  if (!(scale > 0.0) || !std::isfinite(scale))
+    throw MeshError("mesh scale must be a positive number");
   if (bytes.empty()) throw MeshError("mesh data is empty");
   if (bytes.size() > limits.max_bytes) {
     throw MeshError("mesh data is " + std::to_string(bytes.size()) + " bytes, over the limit of " +
                     std::to_string(limits.max_bytes));
   }
   using Gate = detail::MeshImportGate;
-  const auto wait = std::chrono::milliseconds(static_cast<long long>(std::max(0.0, limits.slot_wait_seconds) * 1000.0));
-  const Gate::Outcome outcome = Gate::shared().outcome(bytes, format, limits, wait, [&]() -> Gate::Imported {
-    try {
-      return {std::make_shared<const TriangleMesh>(importInChild(bytes, format, limits)), true};
-    } catch (const MachineFailure& failure) {
-      return {std::string(failure.what()), false};
-    } catch (const MeshError& error) {
-      return {std::string(error.what()), true};
-    }
-  });
+  const auto wait = std::chrono::milliseconds(
+      static_cast<long long>(std::max(0.0, limits.slot_wait_seconds) * 1000.0));
+  const Gate::Outcome outcome =
+      Gate::shared().outcome(bytes, format, limits, wait, [&]() -> Gate::Imported {
+        try {
+          return {std::make_shared<const TriangleMesh>(importInChild(bytes, format, limits)), true};
+        } catch (const MachineFailure& failure) {
+          return {std::string(failure.what()), false};
+        } catch (const MeshError& error) {
+          return {std::string(error.what()), true};
+        }
+      });
   if (const auto* why_not = std::get_if<std::string>(&outcome)) throw MeshError(*why_not);
   const auto& triangles = std::get<std::shared_ptr<const TriangleMesh>>(outcome);
   if (scale == 1.0) return Mesh{triangles};

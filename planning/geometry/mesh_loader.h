@@ -33,11 +33,11 @@ class MeshImporterBusy : public MeshError {
 /// malformed files, so the bytes are parsed in a child process that is
 /// killed past these limits; the server only ever sees checked triangles.
 struct MeshLimits {
-  std::size_t max_bytes = 16u << 20;         ///< of the mesh file itself
+  std::size_t max_bytes = 16u << 20;  ///< of the mesh file itself
   std::size_t max_vertices = 250000;
   std::size_t max_triangles = 250000;
-  double cpu_seconds = 2.0;                  ///< the child's CPU time
-  double wall_seconds = 5.0;                 ///< and its time by the clock
+  double cpu_seconds = 2.0;                         ///< the child's CPU time
+  double wall_seconds = 5.0;                        ///< and its time by the clock
   std::size_t memory_bytes = std::size_t{1} << 30;  ///< address space the child may add
   /// How long to wait for one of the process's importer children when all
   /// are busy; 0 refuses at once (MeshImporterBusy). A thread that reads
@@ -67,6 +67,7 @@ MeshCacheStats meshCacheStats();
 /// or crash; the message says which; MeshImporterBusy when no child could be
 /// had in time. The outcome for the same bytes is kept (by SHA-256) and
 /// given again without a child.
-Mesh loadMesh(std::string_view bytes, MeshFormat format, double scale = 1.0, const MeshLimits& limits = {});
+Mesh loadMesh(std::string_view bytes, MeshFormat format, double scale = 1.0,
+              const MeshLimits& limits = {});
 
 }  // namespace reachgraph

@@ -20,7 +20,8 @@ class ObjectSet {
     data()[index / 64] |= std::uint64_t{1} << (index % 64);
   }
   void erase(int index) {
-    if (index >= 0 && index / 64 < words_) data()[index / 64] &= ~(std::uint64_t{1} << (index % 64));
+    if (index >= 0 && index / 64 < words_)
+      data()[index / 64] &= ~(std::uint64_t{1} << (index % 64));
   }
   bool contains(int index) const {
     return index >= 0 && index / 64 < words_ && ((data()[index / 64] >> (index % 64)) & 1u);
@@ -68,7 +69,9 @@ class ObjectSet {
       if (data()[i] & other.data()[i]) return true;
     return false;
   }
-  bool operator==(const ObjectSet& other) const { return isSubsetOf(other) && other.isSubsetOf(*this); }
+  bool operator==(const ObjectSet& other) const {
+    return isSubsetOf(other) && other.isSubsetOf(*this);
+  }
   bool operator!=(const ObjectSet& other) const { return !(*this == other); }
   /// The members in increasing order.
   std::vector<int> elements() const {
@@ -94,8 +97,12 @@ class ObjectSet {
 #endif
   }
   static constexpr int kInlineWords = 4;
-  std::uint64_t* data() { return words_ <= kInlineWords ? inline_ : heap_.data(); }
-  const std::uint64_t* data() const { return words_ <= kInlineWords ? inline_ : heap_.data(); }
+  std::uint64_t* data() {
+    return words_ <= kInlineWords ? inline_ : heap_.data();
+  }
+  const std::uint64_t* data() const {
+    return words_ <= kInlineWords ? inline_ : heap_.data();
+  }
   void reserveWords(int words) {
     if (words <= words_) return;
     if (words > kInlineWords) {

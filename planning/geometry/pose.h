@@ -18,8 +18,7 @@ inline Pose makePose(const Eigen::Vector3d& translation,
 }
 
 /// A pose from a translation and URDF roll-pitch-yaw (fixed axes x, y, z).
-inline Pose makePoseRpy(const Eigen::Vector3d& translation, double roll, double pitch,
-                        double yaw) {
+inline Pose makePoseRpy(const Eigen::Vector3d& translation, double roll, double pitch, double yaw) {
   Pose pose = Pose::Identity();
   pose.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
                    Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *

@@ -1,9 +1,10 @@
 #include "planning/kinematics/arm_kinematics.h"
 
-#include <Eigen/Geometry>
 #include <limits>
 
 #include "planning/kinematics/newton_steps.h"
+
+#include <Eigen/Geometry>
 
 namespace reachgraph {
 
@@ -52,11 +53,13 @@ std::vector<double> armDescription(const KinematicChain& chain, const IkOptions&
 Pose interpolate(const Pose& a, const Pose& b, double t) {
   Pose out = Pose::Identity();
   out.translation() = a.translation() + t * (b.translation() - a.translation());
-  out.linear() = Eigen::Quaterniond(a.linear()).slerp(t, Eigen::Quaterniond(b.linear())).toRotationMatrix();
+  out.linear() =
+      Eigen::Quaterniond(a.linear()).slerp(t, Eigen::Quaterniond(b.linear())).toRotationMatrix();
   return out;
 }
 
-const Eigen::VectorXd* nearest(const std::vector<Eigen::VectorXd>& solutions, const Eigen::VectorXd& q) {
+const Eigen::VectorXd* nearest(const std::vector<Eigen::VectorXd>& solutions,
+                               const Eigen::VectorXd& q) {
   const Eigen::VectorXd* best = nullptr;
   double best_distance = std::numeric_limits<double>::infinity();
   for (const auto& s : solutions) {
@@ -68,8 +71,9 @@ const Eigen::VectorXd* nearest(const std::vector<Eigen::VectorXd>& solutions, co
 
 // Newton steps from the seed land on its branch at a fraction of a
 // closed-form solve, which is the fallback.
-std::optional<Eigen::VectorXd> solveOnBranchNow(const KinematicChain& chain, const InverseKinematics& solver,
-                                                const Pose& X_BT, const Eigen::VectorXd& seed) {
+std::optional<Eigen::VectorXd> solveOnBranchNow(const KinematicChain& chain,
+                                                const InverseKinematics& solver, const Pose& X_BT,
+                                                const Eigen::VectorXd& seed) {
   Eigen::VectorXd q = seed;
   if (newtonSteps(chain, X_BT, kNewtonSteps, &q) <= kOnLinePrecision && chain.withinLimits(q) &&
       (q - seed).cwiseAbs().maxCoeff() <= kSameBranchJump)
@@ -82,13 +86,14 @@ std::optional<Eigen::VectorXd> solveOnBranchNow(const KinematicChain& chain, con
 
 // Appends waypoints after qa up to and including qb so the tip follows the
 // line X_a -> X_b. False when the line leaves the IK branch.
-bool straightLineNow(const KinematicChain& chain, const InverseKinematics& solver, const Eigen::VectorXd& qa,
-                     const Pose& X_a, const Eigen::VectorXd& qb, const Pose& X_b, int depth,
-                     std::vector<Eigen::VectorXd>* out) {
+bool straightLineNow(const KinematicChain& chain, const InverseKinematics& solver,
+                     const Eigen::VectorXd& qa, const Pose& X_a, const Eigen::VectorXd& qb,
+                     const Pose& X_b, int depth, std::vector<Eigen::VectorXd>* out) {
   const Eigen::VectorXd qm = 0.5 * (qa + qb);
   const Pose X_m = interpolate(X_a, X_b, 0.5);
   const Pose X_reached = chain.tipPose(qm);
-  if (translationDistance(X_m, X_reached) <= kLineTolerance && rotationDistance(X_m, X_reached) <= kAngleTolerance) {
+  if (translationDistance(X_m, X_reached) <= kLineTolerance &&
+      rotationDistance(X_m, X_reached) <= kAngleTolerance) {
     out->push_back(qb);
     return true;
   }
@@ -102,7 +107,8 @@ bool straightLineNow(const KinematicChain& chain, const InverseKinematics& solve
 
 }  // namespace
 
-ArmKinematics::ArmKinematics(const KinematicChain& chain, const IkOptions& options, KinematicsMemory* memory)
+ArmKinematics::ArmKinematics(const KinematicChain& chain, const IkOptions& options,
+                             KinematicsMemory* memory)
     : chain_(chain), solver_(makeInverseKinematics(chain, options)), memory_(memory) {
   if (memory_) arm_id_ = memory_->armId(armDescription(chain, options));
 }
@@ -119,13 +125,15 @@ std::vector<Eigen::VectorXd> ArmKinematics::solve(const Pose& X_BT) const {
   if (!memory_) return solver_->solve(X_BT);
   KinematicsMemory::Key asked = key(Question::kSolve);
   addPose(X_BT, &asked);
-  if (std::optional<KinematicsMemory::Answer> known = memory_->find(asked)) return std::move(**known);
+  if (std::optional<KinematicsMemory::Answer> known = memory_->find(asked))
+    return std::move(**known);
   std::vector<Eigen::VectorXd> solutions = solver_->solve(X_BT);
   memory_->insert(std::move(asked), solutions);
   return solutions;
 }
 
-std::optional<Eigen::VectorXd> ArmKinematics::solveOnBranch(const Pose& X_BT, const Eigen::VectorXd& seed) const {
+std::optional<Eigen::VectorXd> ArmKinematics::solveOnBranch(const Pose& X_BT,
+                                                            const Eigen::VectorXd& seed) const {
   if (!memory_) return solveOnBranchNow(chain_, *solver_, X_BT, seed);
   KinematicsMemory::Key asked = key(Question::kOnBranch);
   addPose(X_BT, &asked);
@@ -135,11 +143,13 @@ std::optional<Eigen::VectorXd> ArmKinematics::solveOnBranch(const Pose& X_BT, co
     return std::move((**known).front());
   }
   std::optional<Eigen::VectorXd> q = solveOnBranchNow(chain_, *solver_, X_BT, seed);
-  memory_->insert(std::move(asked), q ? KinematicsMemory::Answer(std::vector<Eigen::VectorXd>{*q}) : std::nullopt);
+  memory_->insert(std::move(asked),
+                  q ? KinematicsMemory::Answer(std::vector<Eigen::VectorXd>{*q}) : std::nullopt);
   return q;
 }
 
-std::optional<std::vector<Eigen::VectorXd>> ArmKinematics::straightLine(const Eigen::VectorXd& qa, const Pose& X_a,
+std::optional<std::vector<Eigen::VectorXd>> ArmKinematics::straightLine(const Eigen::VectorXd& qa,
+                                                                        const Pose& X_a,
                                                                         const Eigen::VectorXd& qb,
                                                                         const Pose& X_b) const {
   KinematicsMemory::Key asked;
@@ -149,7 +159,8 @@ std::optional<std::vector<Eigen::VectorXd>> ArmKinematics::straightLine(const Ei
     addPose(X_a, &asked);
     addConfiguration(qb, &asked);
     addPose(X_b, &asked);
-    if (std::optional<KinematicsMemory::Answer> known = memory_->find(asked)) return std::move(*known);
+    if (std::optional<KinematicsMemory::Answer> known = memory_->find(asked))
+      return std::move(*known);
   }
   std::optional<std::vector<Eigen::VectorXd>> path = std::vector<Eigen::VectorXd>{qa};
   if (!straightLineNow(chain_, *solver_, qa, X_a, qb, X_b, 0, &*path)) path.reset();
@@ -157,8 +168,8 @@ std::optional<std::vector<Eigen::VectorXd>> ArmKinematics::straightLine(const Ei
   return path;
 }
 
-std::optional<std::vector<Eigen::VectorXd>> ArmKinematics::straightMove(const Eigen::VectorXd& q, const Pose& X_B,
-                                                                        const Eigen::Vector3d& offset_B) const {
+std::optional<std::vector<Eigen::VectorXd>> ArmKinematics::straightMove(
+    const Eigen::VectorXd& q, const Pose& X_B, const Eigen::Vector3d& offset_B) const {
   Pose X_BMoved = X_B;
   X_BMoved.translation() += offset_B;
   const std::optional<Eigen::VectorXd> q_moved = solveOnBranch(X_BMoved, q);

@@ -5,12 +5,12 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "planning/geometry/pose.h"
 #include "planning/kinematics/inverse_kinematics.h"
 #include "planning/kinematics/kinematic_chain.h"
 #include "planning/kinematics/kinematics_memory.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph {
 
@@ -42,12 +42,15 @@ class ArmKinematics {
   /// Joint waypoints qa ... qb along which the tip follows the straight line
   /// from X_a to X_b (position interpolated, orientation slerped) within
   /// 1 mm and 5 mrad, on one IK branch; nullopt when the line leaves it.
-  std::optional<std::vector<Eigen::VectorXd>> straightLine(const Eigen::VectorXd& qa, const Pose& X_a,
-                                                           const Eigen::VectorXd& qb, const Pose& X_b) const;
+  std::optional<std::vector<Eigen::VectorXd>> straightLine(const Eigen::VectorXd& qa,
+                                                           const Pose& X_a,
+                                                           const Eigen::VectorXd& qb,
+                                                           const Pose& X_b) const;
 
   /// From q, whose tip is at X_B, the tip moved by `offset_B` (base frame)
   /// on a straight line, on q's branch: waypoints, q first.
-  std::optional<std::vector<Eigen::VectorXd>> straightMove(const Eigen::VectorXd& q, const Pose& X_B,
+  std::optional<std::vector<Eigen::VectorXd>> straightMove(const Eigen::VectorXd& q,
+                                                           const Pose& X_B,
                                                            const Eigen::Vector3d& offset_B) const;
 
  private:

@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "planning/geometry/pose.h"
 #include "planning/kinematics/kinematic_chain.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph {
 

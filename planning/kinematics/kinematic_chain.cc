@@ -27,7 +27,8 @@ Pose jointMotion(const ChainJoint& joint, double value) {
 KinematicChain::KinematicChain(std::vector<ChainJoint> joints, const Pose& X_NT)
     : joints_(std::move(joints)), X_NT_(X_NT) {
   for (auto& joint : joints_) {
-    if (joint.axis.norm() < 1e-12) throw std::invalid_argument("joint " + joint.name + " has a zero axis");
+    if (joint.axis.norm() < 1e-12)
+      throw std::invalid_argument("joint " + joint.name + " has a zero axis");
     joint.axis.normalize();
   }
 }
@@ -44,7 +45,8 @@ void KinematicChain::framePoses(const Eigen::VectorXd& q, std::vector<Pose>* X_B
 Pose KinematicChain::tipPose(const Eigen::VectorXd& q) const {
   if (q.size() != dof()) throw std::invalid_argument("configuration size does not match the chain");
   Pose X_BF = Pose::Identity();
-  for (std::size_t i = 0; i < joints_.size(); ++i) X_BF = X_BF * joints_[i].X_PJ * jointMotion(joints_[i], q[i]);
+  for (std::size_t i = 0; i < joints_.size(); ++i)
+    X_BF = X_BF * joints_[i].X_PJ * jointMotion(joints_[i], q[i]);
   return X_BF * X_NT_;
 }
 

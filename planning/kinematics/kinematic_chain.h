@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "planning/geometry/pose.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph {
 
@@ -19,9 +19,9 @@ struct ChainJoint {
   /// them folded in), at zero joint value.
   Pose X_PJ = Pose::Identity();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit axis in the joint frame
-  double lower = -M_PI;    ///< position limit (rad or m)
-  double upper = M_PI;     ///< position limit (rad or m)
-  double velocity = 1.0;   ///< speed limit (rad/s or m/s)
+  double lower = -M_PI;                             ///< position limit (rad or m)
+  double upper = M_PI;                              ///< position limit (rad or m)
+  double velocity = 1.0;                            ///< speed limit (rad/s or m/s)
 };
 
 /// A serial chain from a base link to a tip link: frame 0 is the base link,

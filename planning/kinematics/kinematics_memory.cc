@@ -72,7 +72,8 @@ void KinematicsMemory::insert(Key key, const Answer& answer) {
   Packed packed = pack(answer);
   const std::size_t bytes = kEntryOverhead + (key.size() + packed.size()) * sizeof(double);
   std::lock_guard<std::mutex> lock(mutex_);
-  answers_.insert(std::move(key), std::move(packed), bytes);  // false: another thread answered it first
+  answers_.insert(std::move(key), std::move(packed),
+                  bytes);  // false: another thread answered it first
 }
 
 KinematicsMemory::Stats KinematicsMemory::stats() const {

@@ -7,10 +7,10 @@
 #include <unordered_map>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "planning/detail/double_hash.h"
 #include "planning/detail/lru_cache.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph {
 

@@ -4,8 +4,8 @@
 
 namespace reachgraph {
 
-double newtonSteps(const KinematicChain& chain, const Pose& X_BT, int steps, Eigen::VectorXd* q, double damping,
-                   double stop_below) {
+double newtonSteps(const KinematicChain& chain, const Pose& X_BT, int steps, Eigen::VectorXd* q,
+                   double damping, double stop_below) {
   using Vector6d = Eigen::Matrix<double, 6, 1>;
   Vector6d error = poseError(X_BT, chain.tipPose(*q));
   double norm = error.norm();

@@ -1,9 +1,9 @@
 #pragma once
 
-#include <Eigen/Core>
-
 #include "planning/geometry/pose.h"
 #include "planning/kinematics/kinematic_chain.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph {
 

@@ -6,9 +6,9 @@
 #include <random>
 #include <stdexcept>
 
-#include <Eigen/Dense>
-
 #include "planning/kinematics/newton_steps.h"
+
+#include <Eigen/Dense>
 
 namespace reachgraph {
 
@@ -389,7 +389,8 @@ double UrInverseKinematics::polish(const Pose& X_BT, Eigen::VectorXd* q) const {
   return newtonSteps(chain_, X_BT, kPolishSteps, q, kPolishDamping, kPolishThreshold);
 }
 
-void UrInverseKinematics::appendTurns(const Eigen::VectorXd& q, std::vector<Eigen::VectorXd>* solutions) const {
+void UrInverseKinematics::appendTurns(const Eigen::VectorXd& q,
+                                      std::vector<Eigen::VectorXd>* solutions) const {
   if (!options_.all_turns) {
     // The copy nearest zero in each joint: the arm's "unwound" posture for
     // that branch. Every goal's IK asks this, so without the lists below.

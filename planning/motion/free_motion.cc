@@ -6,21 +6,22 @@
 
 namespace reachgraph {
 
-bool pathTouchesNothing(const CollisionWorld& world, int robot, const std::vector<Eigen::VectorXd>& path,
-                        const ObjectSet* present, const std::optional<HeldObject>& held, long* checks) {
+bool pathTouchesNothing(const CollisionWorld& world, int robot,
+                        const std::vector<Eigen::VectorXd>& path, const ObjectSet* present,
+                        const std::optional<HeldObject>& held, long* checks) {
   RobotCheckOptions options;
   options.present = present;
   options.held = held;
   const ObjectSet nothing(world.objectCount());
-  const SegmentCheck check =
-      checkPath(world, robot, path, options, GraspObjectRule::kUntouchable, kDenseResolution, &nothing);
+  const SegmentCheck check = checkPath(world, robot, path, options, GraspObjectRule::kUntouchable,
+                                       kDenseResolution, &nothing);
   *checks += check.checks;
   return check.valid && check.obstacles.empty();
 }
 
 std::optional<FreeMotion> planFreeMotion(const CollisionWorld& world, const RobotModel& model,
-                                         const FreeMotionRequest& request, const Termination& termination,
-                                         long* checks) {
+                                         const FreeMotionRequest& request,
+                                         const Termination& termination, long* checks) {
   RobotCheckOptions options;
   options.present = request.present;
   options.held = request.held;

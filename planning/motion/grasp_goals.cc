@@ -12,14 +12,19 @@ namespace {
 
 // From q, whose tip is at X_B (the base frame), the tip `height` straight
 // up in the world, whatever the base's tilt: waypoints, q first.
-std::optional<std::vector<Eigen::VectorXd>> straightUpFrom(const RobotModel& model, const ArmKinematics& kinematics,
-                                                           const Eigen::VectorXd& q, const Pose& X_B, double height) {
-  return kinematics.straightMove(q, X_B, model.X_WB.inverse().linear() * Eigen::Vector3d(0.0, 0.0, height));
+std::optional<std::vector<Eigen::VectorXd>> straightUpFrom(const RobotModel& model,
+                                                           const ArmKinematics& kinematics,
+                                                           const Eigen::VectorXd& q,
+                                                           const Pose& X_B, double height) {
+  return kinematics.straightMove(q, X_B,
+                                 model.X_WB.inverse().linear() * Eigen::Vector3d(0.0, 0.0, height));
 }
 
 // The lift from the grasp at X_BG (the base frame), into goal->lift.
-bool planLiftFrom(const RobotModel& model, const ArmKinematics& kinematics, const Pose& X_BG, GraspGoal* goal) {
-  std::optional<std::vector<Eigen::VectorXd>> lift = straightUpFrom(model, kinematics, goal->q_grasp, X_BG, kLiftHeight);
+bool planLiftFrom(const RobotModel& model, const ArmKinematics& kinematics, const Pose& X_BG,
+                  GraspGoal* goal) {
+  std::optional<std::vector<Eigen::VectorXd>> lift =
+      straightUpFrom(model, kinematics, goal->q_grasp, X_BG, kLiftHeight);
   if (!lift) {
     goal->lift.clear();
     return false;
@@ -30,11 +35,12 @@ bool planLiftFrom(const RobotModel& model, const ArmKinematics& kinematics, cons
 
 }  // namespace
 
-bool planApproach(const RobotModel& model, const ArmKinematics& kinematics, const SceneObject& object,
-                  const Grasp& grasp, GraspGoal* goal) {
+bool planApproach(const RobotModel& model, const ArmKinematics& kinematics,
+                  const SceneObject& object, const Grasp& grasp, GraspGoal* goal) {
   const Pose X_BW = model.X_WB.inverse();
-  std::optional<std::vector<Eigen::VectorXd>> approach = kinematics.straightLine(
-      goal->q_pre, X_BW * object.X_WO * grasp.X_OPre, goal->q_grasp, X_BW * object.X_WO * grasp.X_OG);
+  std::optional<std::vector<Eigen::VectorXd>> approach =
+      kinematics.straightLine(goal->q_pre, X_BW * object.X_WO * grasp.X_OPre, goal->q_grasp,
+                              X_BW * object.X_WO * grasp.X_OG);
   if (!approach) {
     goal->approach.clear();
     return false;
@@ -43,8 +49,10 @@ bool planApproach(const RobotModel& model, const ArmKinematics& kinematics, cons
   return true;
 }
 
-std::optional<std::vector<Eigen::VectorXd>> planStraightUp(const RobotModel& model, const ArmKinematics& kinematics,
-                                                           const Eigen::VectorXd& q, double height) {
+std::optional<std::vector<Eigen::VectorXd>> planStraightUp(const RobotModel& model,
+                                                           const ArmKinematics& kinematics,
+                                                           const Eigen::VectorXd& q,
+                                                           double height) {
   return straightUpFrom(model, kinematics, q, model.chain.tipPose(q), height);
 }
 
@@ -54,9 +62,9 @@ bool planLift(const RobotModel& model, const ArmKinematics& kinematics, GraspGoa
 }
 
 GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const RobotModel& model,
-                               const ArmKinematics& kinematics, const SceneObject& object, int object_index,
-                               const std::vector<Grasp>& grasps, const ObjectSet* present,
-                               const GraspGoalOptions& goal_options) {
+                               const ArmKinematics& kinematics, const SceneObject& object,
+                               int object_index, const std::vector<Grasp>& grasps,
+                               const ObjectSet* present, const GraspGoalOptions& goal_options) {
   GraspGoalSet out;
   const Pose X_BW = model.X_WB.inverse();
   RobotCheckOptions options;
@@ -89,8 +97,8 @@ GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const Rob
         goal.at_pre = std::move(at_pre);
         goal.at_grasp = std::move(at_grasp);
       }
-      if (goal_options.lines &&
-          (!planApproach(model, kinematics, object, grasps[g], &goal) || !planLiftFrom(model, kinematics, X_BG, &goal)))
+      if (goal_options.lines && (!planApproach(model, kinematics, object, grasps[g], &goal) ||
+                                 !planLiftFrom(model, kinematics, X_BG, &goal)))
         continue;
       out.goals.push_back(std::move(goal));
     }
@@ -105,8 +113,8 @@ HeldObject heldAtGrasp(const RobotModel& model, const SceneObject& object, int o
 }
 
 std::optional<ObjectSet> checkLift(const CollisionWorld& world, int robot, const RobotModel& model,
-                                   const SceneObject& object, int object_index, const GraspGoal& goal,
-                                   double resolution, long* checks) {
+                                   const SceneObject& object, int object_index,
+                                   const GraspGoal& goal, double resolution, long* checks) {
   ObjectSet touched(world.objectCount());
   if (goal.lift.empty()) return std::nullopt;
   const double z_grasp = (model.X_WB * model.chain.tipPose(goal.lift.front())).translation().z();
@@ -116,7 +124,8 @@ std::optional<ObjectSet> checkLift(const CollisionWorld& world, int robot, const
   carried.held = heldAtGrasp(model, object, object_index, goal.q_grasp);
   auto check = [&](const Eigen::VectorXd& q) {
     const double rise = (model.X_WB * model.chain.tipPose(q)).translation().z() - z_grasp;
-    const RobotContacts contacts = world.checkRobot(robot, q, rise < kLiftOffHeight ? leaving : carried);
+    const RobotContacts contacts =
+        world.checkRobot(robot, q, rise < kLiftOffHeight ? leaving : carried);
     ++*checks;
     if (!contacts.valid() || contacts.grasp_object_by_arm) return false;
     touched |= contacts.removable;
@@ -126,7 +135,8 @@ std::optional<ObjectSet> checkLift(const CollisionWorld& world, int robot, const
   for (std::size_t i = 1; i < goal.lift.size(); ++i) {
     const Eigen::VectorXd& a = goal.lift[i - 1];
     const Eigen::VectorXd& b = goal.lift[i];
-    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / resolution)));
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / resolution)));
     for (int k = 1; k <= steps; ++k) {
       if (!check(a + (b - a) * (static_cast<double>(k) / steps))) return std::nullopt;
     }

@@ -3,23 +3,23 @@
 #include <optional>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "planning/collision/collision_world.h"
 #include "planning/kinematics/arm_kinematics.h"
 #include "planning/robot/robot_model.h"
 #include "planning/scene/scene_object.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph {
 
 /// One way to finish a grasp: the arm at the pre-grasp, then a straight
 /// Cartesian line of the tip to the grasp.
 struct GraspGoal {
-  int grasp = -1;                        ///< index into the grasp list
-  Eigen::VectorXd q_pre;                 ///< the arm at the pre-grasp
-  Eigen::VectorXd q_grasp;               ///< the arm at the grasp
-  std::vector<Eigen::VectorXd> approach; ///< q_pre ... q_grasp, the tip on a straight line
-  std::vector<Eigen::VectorXd> lift;     ///< q_grasp ... the tip kLiftHeight straight up
+  int grasp = -1;                         ///< index into the grasp list
+  Eigen::VectorXd q_pre;                  ///< the arm at the pre-grasp
+  Eigen::VectorXd q_grasp;                ///< the arm at the grasp
+  std::vector<Eigen::VectorXd> approach;  ///< q_pre ... q_grasp, the tip on a straight line
+  std::vector<Eigen::VectorXd> lift;      ///< q_grasp ... the tip kLiftHeight straight up
   /// With GraspGoalOptions::list_removable, `listed` and what the arm
   /// touches at each end, every removable object in the lists (the target
   /// in its own flags). Unlisted, they are left empty, and say nothing.
@@ -51,15 +51,15 @@ struct GraspGoalOptions {
 /// the hand touches the object, and the pre-grasp touches it not at all.
 /// The approach is checked against removable objects later, by the planner.
 GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const RobotModel& model,
-                               const ArmKinematics& kinematics, const SceneObject& object, int object_index,
-                               const std::vector<Grasp>& grasps, const ObjectSet* present,
-                               const GraspGoalOptions& goal_options = {});
+                               const ArmKinematics& kinematics, const SceneObject& object,
+                               int object_index, const std::vector<Grasp>& grasps,
+                               const ObjectSet* present, const GraspGoalOptions& goal_options = {});
 
 /// Makes goal->approach: the tip on the straight line from the pre-grasp to
 /// the grasp of `grasp` on `object`, on the grasp's IK branch. False when
 /// there is no such line.
-bool planApproach(const RobotModel& model, const ArmKinematics& kinematics, const SceneObject& object,
-                  const Grasp& grasp, GraspGoal* goal);
+bool planApproach(const RobotModel& model, const ArmKinematics& kinematics,
+                  const SceneObject& object, const Grasp& grasp, GraspGoal* goal);
 
 /// Makes goal->lift: the tip kLiftHeight straight up in the world from the
 /// grasp, on the grasp's IK branch. False when there is no such line.
@@ -67,7 +67,8 @@ bool planLift(const RobotModel& model, const ArmKinematics& kinematics, GraspGoa
 
 /// The tip `height` m further straight up in the world from `q`, on q's IK
 /// branch: joint waypoints, q first. nullopt when there is no such line.
-std::optional<std::vector<Eigen::VectorXd>> planStraightUp(const RobotModel& model, const ArmKinematics& kinematics,
+std::optional<std::vector<Eigen::VectorXd>> planStraightUp(const RobotModel& model,
+                                                           const ArmKinematics& kinematics,
                                                            const Eigen::VectorXd& q, double height);
 
 /// The object held in the hand as the arm grasps it at `q_grasp`.
@@ -80,7 +81,7 @@ HeldObject heldAtGrasp(const RobotModel& model, const SceneObject& object, int o
 /// than the hand. Checked every `resolution` rad; below kLiftOffHeight the
 /// object still stands where it was.
 std::optional<ObjectSet> checkLift(const CollisionWorld& world, int robot, const RobotModel& model,
-                                   const SceneObject& object, int object_index, const GraspGoal& goal,
-                                   double resolution, long* checks);
+                                   const SceneObject& object, int object_index,
+                                   const GraspGoal& goal, double resolution, long* checks);
 
 }  // namespace reachgraph

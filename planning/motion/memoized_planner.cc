@@ -7,13 +7,15 @@ namespace reachgraph {
 namespace {
 
 bool passesThrough(const MotionResult& result, const std::vector<int>& objects) {
-  return std::any_of(objects.begin(), objects.end(), [&](int o) { return result.obstacles.contains(o); });
+  return std::any_of(objects.begin(), objects.end(),
+                     [&](int o) { return result.obstacles.contains(o); });
 }
 
 }  // namespace
 
 MotionResult MemoizedPlanner::plan(const MotionRequest& request, const Termination& termination) {
-  const std::vector<double> start(request.start.data(), request.start.data() + request.start.size());
+  const std::vector<double> start(request.start.data(),
+                                  request.start.data() + request.start.size());
   Key key{request.robot,
           request.object,
           start,
@@ -22,7 +24,8 @@ MotionResult MemoizedPlanner::plan(const MotionRequest& request, const Terminati
           request.seed,
           request.grasps.size(),
           request.excluded_grasps};
-  const std::vector<int> forbidden = request.forbidden ? request.forbidden->elements() : std::vector<int>{};
+  const std::vector<int> forbidden =
+      request.forbidden ? request.forbidden->elements() : std::vector<int>{};
   std::vector<Answer>& known = answers_[key];
   const Answer* follows = nullptr;
   for (const Answer& answer : known) {
@@ -32,9 +35,12 @@ MotionResult MemoizedPlanner::plan(const MotionRequest& request, const Terminati
     }
     // Fewer walls before: a way clear of the new walls is still the fewest;
     // no grasp then is no grasp now.
-    if (!follows && std::includes(forbidden.begin(), forbidden.end(), answer.forbidden.begin(), answer.forbidden.end()) &&
-        (answer.result.status == MotionStatus::kFound ? !passesThrough(answer.result, forbidden)
-                                                      : answer.result.status == MotionStatus::kUnreachable))
+    if (!follows &&
+        std::includes(forbidden.begin(), forbidden.end(), answer.forbidden.begin(),
+                      answer.forbidden.end()) &&
+        (answer.result.status == MotionStatus::kFound
+             ? !passesThrough(answer.result, forbidden)
+             : answer.result.status == MotionStatus::kUnreachable))
       follows = &answer;
   }
   if (follows) {
@@ -46,7 +52,8 @@ MotionResult MemoizedPlanner::plan(const MotionRequest& request, const Terminati
     return answer;
   }
   MotionResult answer = planner_.plan(request, termination);
-  if (answer.status != MotionStatus::kTimeLimit && !termination.shouldStop()) known.push_back({forbidden, answer});
+  if (answer.status != MotionStatus::kTimeLimit && !termination.shouldStop())
+    known.push_back({forbidden, answer});
   return answer;
 }
 

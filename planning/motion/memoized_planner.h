@@ -36,8 +36,8 @@ class MemoizedPlanner : public MotionPlanner {
  private:
   // Everything an answer depends on but the objects it must avoid; grasps
   // are fixed per object in a plan, though a question may exclude some.
-  using Key = std::tuple<int, int, std::vector<double>, std::vector<int>, bool, std::uint64_t, std::size_t,
-                         std::vector<int>>;
+  using Key = std::tuple<int, int, std::vector<double>, std::vector<int>, bool, std::uint64_t,
+                         std::size_t, std::vector<int>>;
   struct Answer {
     std::vector<int> forbidden;  // sorted
     MotionResult result;

@@ -31,8 +31,13 @@ using detail::SearchOutcome;
 using detail::SearchResult;
 using detail::secondsSince;
 
-MinRemovalPlanner::MinRemovalPlanner(const Cell& cell, const CollisionWorld& world, MinRemovalOptions options)
-    : cell_(cell), world_(world), options_(options), roadmaps_(cell.robots.size()), memos_(cell.robots.size()) {
+MinRemovalPlanner::MinRemovalPlanner(const Cell& cell, const CollisionWorld& world,
+                                     MinRemovalOptions options)
+    : cell_(cell),
+      world_(world),
+      options_(options),
+      roadmaps_(cell.robots.size()),
+      memos_(cell.robots.size()) {
   for (const RobotModel& robot : cell.robots) kinematics_.emplace_back(robot.chain);
 }
 
@@ -58,7 +63,8 @@ std::shared_ptr<const Roadmap> MinRemovalPlanner::roadmap(int robot, bool* built
       }
       digest = parked.value();
     }
-    roadmaps_[robot] = cachedRoadmap(digest, world_, robot, cell_.robots[robot], options_.roadmap, built);
+    roadmaps_[robot] =
+        cachedRoadmap(digest, world_, robot, cell_.robots[robot], options_.roadmap, built);
     memos_[robot] = std::make_unique<ContactMemo>(world_, robot, *roadmaps_[robot]);
   }
   return roadmaps_[robot];
@@ -66,10 +72,10 @@ std::shared_ptr<const Roadmap> MinRemovalPlanner::roadmap(int robot, bool* built
 
 namespace {
 
-constexpr int kBridgedGoals = 6;          // goals nearest the start that get a bridge
-constexpr int kLooseBound = 2;           // objects a goal's swept last edge adds beyond its bound
-constexpr int kVerifyAttempts = 20;       // searches again after the dense check changed a label
-constexpr long kBridgeChecks = 4000;      // validity checks per bridge (about 0.05 s)
+constexpr int kBridgedGoals = 6;      // goals nearest the start that get a bridge
+constexpr int kLooseBound = 2;        // objects a goal's swept last edge adds beyond its bound
+constexpr int kVerifyAttempts = 20;   // searches again after the dense check changed a label
+constexpr long kBridgeChecks = 4000;  // validity checks per bridge (about 0.05 s)
 
 // Adds RRT-Connect paths (clear of fixed geometry, never touching the
 // target) from the start to the goals nearest it as chains of local
@@ -112,20 +118,23 @@ void bridgeToGoals(SearchGraph& graph, int start, const std::vector<int>& anchor
 // calls).
 class GrownSamples {
  public:
-  GrownSamples(const SearchGraph& graph, std::vector<int> samples) : graph_(graph), by_first_(std::move(samples)) {
+  GrownSamples(const SearchGraph& graph, std::vector<int> samples)
+      : graph_(graph), by_first_(std::move(samples)) {
     std::sort(by_first_.begin(), by_first_.end(), [&](int a, int b) {
       return std::make_pair(graph.vertex(a)[0], a) < std::make_pair(graph.vertex(b)[0], b);
     });
     dof_ = by_first_.empty() ? 0 : static_cast<std::size_t>(graph.vertex(by_first_.front()).size());
     packed_.resize(by_first_.size() * dof_);
     for (std::size_t i = 0; i < by_first_.size(); ++i)
-      std::copy(graph.vertex(by_first_[i]).data(), graph.vertex(by_first_[i]).data() + dof_, packed_.begin() + i * dof_);
+      std::copy(graph.vertex(by_first_[i]).data(), graph.vertex(by_first_[i]).data() + dof_,
+                packed_.begin() + i * dof_);
   }
 
   /// The `k` samples nearest vertex `v` within 1 rad, nearest first (ties
   /// by vertex), `v` itself left out.
   std::vector<int> nearest(int v, std::size_t k) const {
-    std::vector<std::pair<double, int>> near;  // a max-heap of the k nearest so far: (squared distance, vertex)
+    std::vector<std::pair<double, int>>
+        near;  // a max-heap of the k nearest so far: (squared distance, vertex)
     if (k == 0 || by_first_.empty()) return {};
     const double* q = graph_.vertex(v).data();
     auto limit = [&] { return near.size() < k ? 1.0 : near.front().first; };  // squared
@@ -154,8 +163,10 @@ class GrownSamples {
       const double down_gap = down > 0 ? q[0] - packed_[(down - 1) * dof_] : 2.0;
       const double gap = std::min(up_gap, down_gap);
       if (gap >= 1.0 || gap * gap > limit()) break;
-      if (up_gap <= down_gap) consider(up++);
-      else consider(--down);
+      if (up_gap <= down_gap)
+        consider(up++);
+      else
+        consider(--down);
     }
     std::sort_heap(near.begin(), near.end());
     std::vector<int> out;
@@ -201,16 +212,18 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
 
   auto& cached = goal_cache_[{request.robot, request.object}];
   if (cached.grasps.size() != request.grasps.size() || cached.set.goals.empty() ||
-      !std::equal(cached.grasps.begin(), cached.grasps.end(), request.grasps.begin(), [](const Grasp& a, const Grasp& b) {
-        return a.X_OG.isApprox(b.X_OG, 0.0) && a.X_OPre.isApprox(b.X_OPre, 0.0);
-      })) {
+      !std::equal(cached.grasps.begin(), cached.grasps.end(), request.grasps.begin(),
+                  [](const Grasp& a, const Grasp& b) {
+                    return a.X_OG.isApprox(b.X_OG, 0.0) && a.X_OPre.isApprox(b.X_OPre, 0.0);
+                  })) {
     const StageScope stage(Stage::kGraspGoals);
     cached.grasps = request.grasps;
     GraspGoalOptions lazy_and_listed;
     lazy_and_listed.lines = false;
     lazy_and_listed.list_removable = true;
-    cached.set = computeGraspGoals(world_, request.robot, model, kinematics_[request.robot], world_.object(request.object),
-                                   request.object, request.grasps, nullptr, lazy_and_listed);
+    cached.set = computeGraspGoals(world_, request.robot, model, kinematics_[request.robot],
+                                   world_.object(request.object), request.object, request.grasps,
+                                   nullptr, lazy_and_listed);
     cached.no_approach.assign(cached.set.goals.size(), 0);
     cached.lifts.assign(cached.set.goals.size(), std::nullopt);
     cached.lift_dense.assign(cached.set.goals.size(), 0);
@@ -229,7 +242,8 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   if (goals.goals.empty()) return finish(MotionStatus::kUnreachable);
 
   // Labels of segments and paths for this query, from the memo.
-  auto segmentLabel = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution, bool hand_may_touch) {
+  auto segmentLabel = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution,
+                          bool hand_may_touch) {
     return labelFor(memo.segment(a, b, resolution), options, hand_may_touch);
   };
   auto pathLabel = [&](const std::vector<Eigen::VectorXd>& path, double resolution,
@@ -255,13 +269,15 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   std::unordered_map<int, int> goal_of_terminal;
   for (std::size_t g = 0; g < goals.goals.size(); ++g) {
     if (request.graspExcluded(goals.goals[g].grasp)) continue;
-    const int pre = graph.addVertex(goals.goals[g].q_pre, /*proven_valid=*/true);  // checked with the goal
+    const int pre =
+        graph.addVertex(goals.goals[g].q_pre, /*proven_valid=*/true);  // checked with the goal
     anchors.push_back(pre);
     graph.linkTo(pre, cached.pre_neighbours[g]);
     graph.link(start, pre);  // often the direct way is free
     // Made and checked when the search first labels the goal's last edge:
     // most goals are never the answer's.
-    auto lift = [this, &request, &model, &lifts, &lift_checks, g, &cached]() -> std::optional<ObjectSet> {
+    auto lift = [this, &request, &model, &lifts, &lift_checks, g,
+                 &cached]() -> std::optional<ObjectSet> {
       if (!lifts[g]) {
         const StageScope stage(Stage::kApproachLift);
         GraspGoal& goal = cached.set.goals[g];
@@ -269,8 +285,8 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
           lifts[g].emplace(std::nullopt);  // no straight lift from this grasp
         } else {
           long checks = 0;
-          lifts[g] = checkLift(world_, request.robot, model, world_.object(request.object), request.object, goal,
-                               kMotionResolution, &checks);
+          lifts[g] = checkLift(world_, request.robot, model, world_.object(request.object),
+                               request.object, goal, kMotionResolution, &checks);
           lift_checks += checks;
         }
       }
@@ -282,14 +298,15 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       if (!goal.approach.empty()) return true;
       if (cached.no_approach[g]) return false;
       const StageScope stage(Stage::kApproachLift);
-      const bool made = planApproach(model, kinematics_[request.robot], world_.object(request.object),
-                                     cached.grasps[goal.grasp], &goal);
+      const bool made =
+          planApproach(model, kinematics_[request.robot], world_.object(request.object),
+                       cached.grasps[goal.grasp], &goal);
       cached.no_approach[g] = made ? 0 : 1;
       return made;
     };
     const GraspGoal& goal = goals.goals[g];
-    goal_of_terminal[graph.addTerminal(pre, goal.q_grasp, {&goal.approach, approach, {known, lift}})] =
-        static_cast<int>(g);
+    goal_of_terminal[graph.addTerminal(
+        pre, goal.q_grasp, {&goal.approach, approach, {known, lift}})] = static_cast<int>(g);
     goal_configurations.push_back(goals.goals[g].q_pre);
   }
 
@@ -300,7 +317,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   SearchResult found;
   std::optional<LabelSearch<SearchGraph>> search;
   bool repair = false;  // the last round's search stands but for the edges it found changed
-  int relabels = 0;  // searches run again because the dense check added objects
+  int relabels = 0;     // searches run again because the dense check added objects
   bool bridged = false;
   int round = 0;
   // Whether any terminal can be reached at all over the edges as they are
@@ -325,271 +342,291 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     return false;
   };
   for (int attempt = 0;; ++attempt) {
-  for (;; ++round) {
-    bool reachable = true;
-    if (repair && exact && options_.repair_search) {
-      search->repair(graph.takeChangedEdges());
-      ++result.stats.repaired_searches;
-    } else {
-      const StageScope stage(Stage::kLabelSearch);
-      reachable = reachesTerminal();
-      graph.takeChangedEdges();
-      if (reachable)
-        search.emplace(graph, start, *at_start,
-                       [&](int v) { return graph.distanceToGoals(v, goal_configurations); }, exact,
-                       options_.max_labels);
-    }
-    repair = false;
-    if (reachable) {
-      const StageScope stage(Stage::kLabelSearch);
-      found = search->run(termination);
-    } else {
-      found = SearchResult{};  // exhausted, as the search would have found
-    }
-    ++result.stats.searches;
-    if (found.outcome == SearchOutcome::kOverBudget) {
-      // A repaired search holds what earlier rounds dominated: a new one
-      // may fit the budget. Only a new one over it gives way to greedy.
-      if (!search->repaired()) exact = false;
-      --round;
-      continue;
-    }
-    if (found.outcome == SearchOutcome::kFound) {
-      // What an edge of the path adds as the graph knows it now (-1: may not be crossed).
-      auto adds = [&](std::size_t e) {
-        const auto view = graph.edgeView(found.edges[e], found.vertices[e], found.vertices[e + 1]);
-        return !view.valid ? -1 : view.obstacles ? view.obstacles->size() : 0;
-      };
-      // Sweep the path's unknown edges from the goal back and stop at the
-      // first that adds an object beyond the path's set (or forbids it); the
-      // search then runs again, and a path whose edges all keep within its
-      // set is the answer (labels only grow: it is still the fewest). The
-      // goal's end is where the clutter is, and a grown edge sends the
-      // search another way, where sweeping the rest of this path would
-      // often be wasted.
-      bool grew = false;
-      for (std::size_t e = found.edges.size(); e-- > 0 && !grew;) {
-        if (graph.refined(found.edges[e])) continue;
-        if (e + 1 < found.edges.size()) {
-          grew = graph.refineWithin(found.edges[e], found.vertices[e], found.vertices[e + 1], found.obstacles);
-          continue;
-        }
-        // The goal's last edge: its approach, then (if the path is still the
-        // fewest) its lift.
-        const int bound = adds(e);
-        while (!grew && !graph.refined(found.edges[e])) {
-          graph.refineStep(found.edges[e], found.vertices[e], found.vertices[e + 1]);
-          grew = graph.grows(found.edges[e], found.vertices[e], found.vertices[e + 1], found.obstacles);
-        }
-        if (!grew) continue;
-        // The goal's approach and lift held two objects or more beyond its
-        // bound (or cannot be used): in clutter the other goals' bounds are
-        // as loose, so make them exact now rather than one search round each.
-        const int swept = adds(e);
-        if (swept < 0 || swept - bound >= kLooseBound) graph.refineCheapestTerminals();
+    for (;; ++round) {
+      bool reachable = true;
+      if (repair && exact && options_.repair_search) {
+        search->repair(graph.takeChangedEdges());
+        ++result.stats.repaired_searches;
+      } else {
+        const StageScope stage(Stage::kLabelSearch);
+        reachable = reachesTerminal();
+        graph.takeChangedEdges();
+        if (reachable)
+          search.emplace(
+              graph, start, *at_start,
+              [&](int v) { return graph.distanceToGoals(v, goal_configurations); }, exact,
+              options_.max_labels);
       }
-      if (grew) {
+      repair = false;
+      if (reachable) {
+        const StageScope stage(Stage::kLabelSearch);
+        found = search->run(termination);
+      } else {
+        found = SearchResult{};  // exhausted, as the search would have found
+      }
+      ++result.stats.searches;
+      if (found.outcome == SearchOutcome::kOverBudget) {
+        // A repaired search holds what earlier rounds dominated: a new one
+        // may fit the budget. Only a new one over it gives way to greedy.
+        if (!search->repaired()) exact = false;
         --round;
-        repair = true;
         continue;
       }
-      break;
-    }
-    if (found.outcome != SearchOutcome::kExhausted) break;
-    if (round == options_.grow_rounds && !bridged) {
-      // Growing did not reach a goal either: throw RRT-Connect bridges from
-      // the start to the nearest goals and search once more over them.
-      bridged = true;
-      bridgeToGoals(graph, start, anchors, goal_configurations, request, termination, memo, model.chain, options,
-                    &result);
-      continue;
-    }
-    if (round >= options_.grow_rounds) break;
-    // The roadmap reaches no goal: grow it around the goals (and the start).
-    // Narrow passages first: the valid neighbourhood of a goal in a slot is
-    // small, so start close and widen each round.
-    const StageScope stage(Stage::kGrowAndBridge);
-    Growth& growth = growth_[{request.robot, request.object}];
-    if (growth.start.size() != request.start.size() || growth.start != request.start ||
-        growth.excluded_grasps != request.excluded_grasps) {
-      growth = Growth{request.start, request.excluded_grasps, {}};
-    }
-    const std::size_t this_round = static_cast<std::size_t>(round);
-    if (this_round < growth.rounds.size() && growth.rounds[this_round].first_vertex == graph.vertexCount() &&
-        growth.rounds[this_round].rng_before == rng) {
-      // Asked before: the same samples and links, in the same order.
-      const GrowthRound& kept = growth.rounds[this_round];
-      for (const Eigen::VectorXd& q : kept.samples) graph.addVertex(q);
-      for (const auto& [a, b] : kept.links) graph.link(a, b);
-      rng = kept.rng_after;
-      continue;
-    }
-    growth.rounds.resize(this_round);  // what follows a round not replayed is made anew
-    GrowthRound made;
-    made.rng_before = rng;
-    made.first_vertex = graph.vertexCount();
-    std::normal_distribution<double> offset(0.0, 0.1 * (1 << round));
-    const auto& joints = model.chain.joints();
-    std::vector<Eigen::VectorXd> centres = goal_configurations;
-    centres.push_back(request.start);
-    std::vector<int> added;
-    for (const auto& centre : centres) {
-      for (int s = 0; s < options_.grow_samples; ++s) {
-        Eigen::VectorXd q = centre;
-        for (int i = 0; i < q.size(); ++i) q[i] = std::clamp(q[i] + offset(rng), joints[i].lower, joints[i].upper);
-        if (memo.segment(q, q, kMotionResolution).valid) {
-          added.push_back(graph.addVertex(q));
-          made.samples.push_back(q);
+      if (found.outcome == SearchOutcome::kFound) {
+        // What an edge of the path adds as the graph knows it now (-1: may not be crossed).
+        auto adds = [&](std::size_t e) {
+          const auto view =
+              graph.edgeView(found.edges[e], found.vertices[e], found.vertices[e + 1]);
+          return !view.valid ? -1 : view.obstacles ? view.obstacles->size() : 0;
+        };
+        // Sweep the path's unknown edges from the goal back and stop at the
+        // first that adds an object beyond the path's set (or forbids it); the
+        // search then runs again, and a path whose edges all keep within its
+        // set is the answer (labels only grow: it is still the fewest). The
+        // goal's end is where the clutter is, and a grown edge sends the
+        // search another way, where sweeping the rest of this path would
+        // often be wasted.
+        bool grew = false;
+        for (std::size_t e = found.edges.size(); e-- > 0 && !grew;) {
+          if (graph.refined(found.edges[e])) continue;
+          if (e + 1 < found.edges.size()) {
+            grew = graph.refineWithin(found.edges[e], found.vertices[e], found.vertices[e + 1],
+                                      found.obstacles);
+            continue;
+          }
+          // The goal's last edge: its approach, then (if the path is still the
+          // fewest) its lift.
+          const int bound = adds(e);
+          while (!grew && !graph.refined(found.edges[e])) {
+            graph.refineStep(found.edges[e], found.vertices[e], found.vertices[e + 1]);
+            grew = graph.grows(found.edges[e], found.vertices[e], found.vertices[e + 1],
+                               found.obstacles);
+          }
+          if (!grew) continue;
+          // The goal's approach and lift held two objects or more beyond its
+          // bound (or cannot be used): in clutter the other goals' bounds are
+          // as loose, so make them exact now rather than one search round each.
+          const int swept = adds(e);
+          if (swept < 0 || swept - bound >= kLooseBound) graph.refineCheapestTerminals();
+        }
+        if (grew) {
+          --round;
+          repair = true;
+          continue;
+        }
+        break;
+      }
+      if (found.outcome != SearchOutcome::kExhausted) break;
+      if (round == options_.grow_rounds && !bridged) {
+        // Growing did not reach a goal either: throw RRT-Connect bridges from
+        // the start to the nearest goals and search once more over them.
+        bridged = true;
+        bridgeToGoals(graph, start, anchors, goal_configurations, request, termination, memo,
+                      model.chain, options, &result);
+        continue;
+      }
+      if (round >= options_.grow_rounds) break;
+      // The roadmap reaches no goal: grow it around the goals (and the start).
+      // Narrow passages first: the valid neighbourhood of a goal in a slot is
+      // small, so start close and widen each round.
+      const StageScope stage(Stage::kGrowAndBridge);
+      Growth& growth = growth_[{request.robot, request.object}];
+      if (growth.start.size() != request.start.size() || growth.start != request.start ||
+          growth.excluded_grasps != request.excluded_grasps) {
+        growth = Growth{request.start, request.excluded_grasps, {}};
+      }
+      const std::size_t this_round = static_cast<std::size_t>(round);
+      if (this_round < growth.rounds.size() &&
+          growth.rounds[this_round].first_vertex == graph.vertexCount() &&
+          growth.rounds[this_round].rng_before == rng) {
+        // Asked before: the same samples and links, in the same order.
+        const GrowthRound& kept = growth.rounds[this_round];
+        for (const Eigen::VectorXd& q : kept.samples) graph.addVertex(q);
+        for (const auto& [a, b] : kept.links) graph.link(a, b);
+        rng = kept.rng_after;
+        continue;
+      }
+      growth.rounds.resize(this_round);  // what follows a round not replayed is made anew
+      GrowthRound made;
+      made.rng_before = rng;
+      made.first_vertex = graph.vertexCount();
+      std::normal_distribution<double> offset(0.0, 0.1 * (1 << round));
+      const auto& joints = model.chain.joints();
+      std::vector<Eigen::VectorXd> centres = goal_configurations;
+      centres.push_back(request.start);
+      std::vector<int> added;
+      for (const auto& centre : centres) {
+        for (int s = 0; s < options_.grow_samples; ++s) {
+          Eigen::VectorXd q = centre;
+          for (int i = 0; i < q.size(); ++i)
+            q[i] = std::clamp(q[i] + offset(rng), joints[i].lower, joints[i].upper);
+          if (memo.segment(q, q, kMotionResolution).valid) {
+            added.push_back(graph.addVertex(q));
+            made.samples.push_back(q);
+          }
         }
       }
-    }
-    auto link = [&](int a, int b) {
-      graph.link(a, b);
-      made.links.emplace_back(a, b);
-    };
-    // Each vertex to its nearest grown samples within 1 rad, each pair
-    // linked once.
-    const GrownSamples grown(graph, added);
-    std::unordered_set<std::uint64_t> linked;
-    auto linkNearest = [&](int v) {
-      for (const int a : grown.nearest(v, static_cast<std::size_t>(std::max(0, options_.grow_neighbours)))) {
-        const std::uint64_t pair =
-            (static_cast<std::uint64_t>(std::min(v, a)) << 32) | static_cast<std::uint32_t>(std::max(v, a));
-        if (linked.insert(pair).second) link(v, a);
+      auto link = [&](int a, int b) {
+        graph.link(a, b);
+        made.links.emplace_back(a, b);
+      };
+      // Each vertex to its nearest grown samples within 1 rad, each pair
+      // linked once.
+      const GrownSamples grown(graph, added);
+      std::unordered_set<std::uint64_t> linked;
+      auto linkNearest = [&](int v) {
+        for (const int a :
+             grown.nearest(v, static_cast<std::size_t>(std::max(0, options_.grow_neighbours)))) {
+          const std::uint64_t pair = (static_cast<std::uint64_t>(std::min(v, a)) << 32) |
+                                     static_cast<std::uint32_t>(std::max(v, a));
+          if (linked.insert(pair).second) link(v, a);
+        }
+      };
+      for (int a : added) {
+        for (int v : map->nearest(graph.vertex(a), options_.start_neighbours)) link(a, v);
+        linkNearest(a);
       }
-    };
-    for (int a : added) {
-      for (int v : map->nearest(graph.vertex(a), options_.start_neighbours)) link(a, v);
-      linkNearest(a);
+      for (int anchor : anchors) linkNearest(anchor);
+      made.rng_after = rng;
+      growth.rounds.push_back(std::move(made));
     }
-    for (int anchor : anchors) linkNearest(anchor);
-    made.rng_after = rng;
-    growth.rounds.push_back(std::move(made));
-  }
-  result.stats.paths = 1;  // one query, one path: what Table I counts
-  result.mode = exact ? SearchMode::kExact : SearchMode::kGreedy;
-  if (found.outcome == SearchOutcome::kStopped) return finish(MotionStatus::kTimeLimit);
-  if (found.outcome != SearchOutcome::kFound) return finish(MotionStatus::kBlockedByFixed);
+    result.stats.paths = 1;  // one query, one path: what Table I counts
+    result.mode = exact ? SearchMode::kExact : SearchMode::kGreedy;
+    if (found.outcome == SearchOutcome::kStopped) return finish(MotionStatus::kTimeLimit);
+    if (found.outcome != SearchOutcome::kFound) return finish(MotionStatus::kBlockedByFixed);
 
-  std::optional<StageScope> dense_stage(Stage::kDenseRecheck);  // to the end of this attempt
-  const GraspGoal& goal = goals.goals[goal_of_terminal.at(found.vertices.back())];
-  std::vector<Eigen::VectorXd> path;
-  for (std::size_t i = 0; i + 1 < found.vertices.size(); ++i) path.push_back(graph.vertex(found.vertices[i]));
-  ObjectSet obstacles = found.obstacles;
-  // The way in must not touch the target at all, and sampling can step
-  // over a graze: each of its segments is proven clear of it.
-  auto clearOfTarget = [&](std::size_t from, std::size_t to) {
-    return world_.segmentClearOf(request.robot, path[from], path[to], request.object);
-  };
-  // Shortened first, greedily, without adding any object to SO: from each
-  // kept waypoint a jump to the farthest one a straight segment reaches
-  // within the path's set, checked at the dense resolution. The edges it
-  // jumps over are not in the answer, and need no dense check below.
-  std::vector<std::size_t> kept = {0};  // indices into `path`
-  for (std::size_t from = 0; from + 1 < path.size();) {
-    std::size_t to = path.size() - 1;
-    for (; to > from + 1; --to) {
-      // The dense sweep would fail where the search's does.
-      if (!graph.segmentWithin(found.vertices[from], found.vertices[to], found.obstacles)) continue;
-      const auto direct = segmentLabel(path[from], path[to], kDenseResolution, false);
-      if (direct && direct->isSubsetOf(found.obstacles) && clearOfTarget(from, to)) break;
+    std::optional<StageScope> dense_stage(Stage::kDenseRecheck);  // to the end of this attempt
+    const GraspGoal& goal = goals.goals[goal_of_terminal.at(found.vertices.back())];
+    std::vector<Eigen::VectorXd> path;
+    for (std::size_t i = 0; i + 1 < found.vertices.size(); ++i)
+      path.push_back(graph.vertex(found.vertices[i]));
+    ObjectSet obstacles = found.obstacles;
+    // The way in must not touch the target at all, and sampling can step
+    // over a graze: each of its segments is proven clear of it.
+    auto clearOfTarget = [&](std::size_t from, std::size_t to) {
+      return world_.segmentClearOf(request.robot, path[from], path[to], request.object);
+    };
+    // Shortened first, greedily, without adding any object to SO: from each
+    // kept waypoint a jump to the farthest one a straight segment reaches
+    // within the path's set, checked at the dense resolution. The edges it
+    // jumps over are not in the answer, and need no dense check below.
+    std::vector<std::size_t> kept = {0};  // indices into `path`
+    for (std::size_t from = 0; from + 1 < path.size();) {
+      std::size_t to = path.size() - 1;
+      for (; to > from + 1; --to) {
+        // The dense sweep would fail where the search's does.
+        if (!graph.segmentWithin(found.vertices[from], found.vertices[to], found.obstacles))
+          continue;
+        const auto direct = segmentLabel(path[from], path[to], kDenseResolution, false);
+        if (direct && direct->isSubsetOf(found.obstacles) && clearOfTarget(from, to)) break;
+      }
+      kept.push_back(to);
+      from = to;
     }
-    kept.push_back(to);
-    from = to;
-  }
-  // The final check, twice as fine as the search's, of the path's edges
-  // the shortcut kept: an edge or approach that clips something fixed
-  // between the search's steps, or grazes the target, is struck out for
-  // this query; one that touches more than the search knew gets the denser
-  // label (the memo keeps the sweep). Either way the search runs again, so
-  // the answer stays the fewest over what was checked densely.
-  int failed_edge = -1;
-  bool grew = false;
-  // The edge `e` of the path learns what its dense sweep found, even where
-  // the path already has it from another edge; the search reruns only if
-  // the path's own set grew.
-  auto learn = [&](std::size_t e, const ObjectSet& dense) {
-    const auto known = graph.edgeView(found.edges[e], found.vertices[e], found.vertices[e + 1]);
-    if (known.obstacles ? !dense.isSubsetOf(*known.obstacles) : !dense.empty()) graph.relabel(found.edges[e]);
-    if (!dense.isSubsetOf(obstacles)) {
-      obstacles |= dense;
-      grew = true;
+    // The final check, twice as fine as the search's, of the path's edges
+    // the shortcut kept: an edge or approach that clips something fixed
+    // between the search's steps, or grazes the target, is struck out for
+    // this query; one that touches more than the search knew gets the denser
+    // label (the memo keeps the sweep). Either way the search runs again, so
+    // the answer stays the fewest over what was checked densely.
+    int failed_edge = -1;
+    bool grew = false;
+    // The edge `e` of the path learns what its dense sweep found, even where
+    // the path already has it from another edge; the search reruns only if
+    // the path's own set grew.
+    auto learn = [&](std::size_t e, const ObjectSet& dense) {
+      const auto known = graph.edgeView(found.edges[e], found.vertices[e], found.vertices[e + 1]);
+      if (known.obstacles ? !dense.isSubsetOf(*known.obstacles) : !dense.empty())
+        graph.relabel(found.edges[e]);
+      if (!dense.isSubsetOf(obstacles)) {
+        obstacles |= dense;
+        grew = true;
+      }
+    };
+    for (std::size_t k = 0; k + 1 < kept.size() && failed_edge < 0; ++k) {
+      const std::size_t i = kept[k];
+      if (kept[k + 1] != i + 1) continue;  // a jump, checked densely already
+      const auto dense = segmentLabel(path[i], path[i + 1], kDenseResolution, false);
+      if (dense && clearOfTarget(i, i + 1))
+        learn(i, *dense);
+      else
+        failed_edge = found.edges[i];
     }
-  };
-  for (std::size_t k = 0; k + 1 < kept.size() && failed_edge < 0; ++k) {
-    const std::size_t i = kept[k];
-    if (kept[k + 1] != i + 1) continue;  // a jump, checked densely already
-    const auto dense = segmentLabel(path[i], path[i + 1], kDenseResolution, false);
-    if (dense && clearOfTarget(i, i + 1)) learn(i, *dense);
-    else failed_edge = found.edges[i];
-  }
-  std::optional<ObjectSet> approach;
-  {
-    const StageScope stage(Stage::kApproachLift);
-    approach = pathLabel(goal.approach, kDenseResolution, true);
-  }
-  if (failed_edge < 0 && !approach) failed_edge = found.edges.back();
-  if (failed_edge >= 0) {
-    if (attempt >= kVerifyAttempts) return finish(MotionStatus::kBlockedByFixed);
-    graph.forbid(failed_edge);
-    continue;
-  }
-  learn(found.edges.size() - 1, *approach);
-  if (grew && relabels < kVerifyAttempts) {  // its own budget: running out of it costs optimality, not the path
-    ++relabels;
-    --attempt;
-    continue;
-  }
-  {
-    // The lift too, as finely as the approach: the search labelled it at
-    // its own resolution. What the dense check adds goes into the goal's
-    // lift label, for this search and every later question.
-    const std::size_t g = static_cast<std::size_t>(goal_of_terminal.at(found.vertices.back()));
-    if (!cached.lift_dense[g]) {
-      cached.lift_dense[g] = 1;
-      long checks = 0;
+    std::optional<ObjectSet> approach;
+    {
       const StageScope stage(Stage::kApproachLift);
-      std::optional<ObjectSet> dense = checkLift(world_, request.robot, model, world_.object(request.object),
-                                                 request.object, goal, kDenseResolution, &checks);
-      lift_checks += checks;
-      std::optional<ObjectSet> merged;
-      if (dense && lifts[g] && *lifts[g]) {
-        merged = **lifts[g];
-        *merged |= *dense;
-      }
-      if (!merged || *merged != **lifts[g]) {
-        lifts[g] = merged;
-        graph.relabel(found.edges.back());
-        if (attempt < kVerifyAttempts) continue;
-        if (!merged) return finish(MotionStatus::kBlockedByFixed);
-        // Out of attempts: the path stands, with the denser lift's objects.
-      }
+      approach = pathLabel(goal.approach, kDenseResolution, true);
     }
-    if (!lifts[g] || !*lifts[g]) return finish(MotionStatus::kBlockedByFixed);  // never chosen so
-    ObjectSet lifted = **lifts[g];
-    if (request.present) lifted &= *request.present;
-    if (request.forbidden && lifted.intersects(*request.forbidden)) return finish(MotionStatus::kBlockedByFixed);
-    obstacles |= lifted;
-  }
-  std::vector<Eigen::VectorXd> shortened;
-  for (std::size_t k : kept) shortened.push_back(path[k]);
-  result.path = std::move(shortened);
-  result.approach_start = static_cast<int>(result.path.size()) - 1;
-  result.path.insert(result.path.end(), goal.approach.begin() + 1, goal.approach.end());
-  result.lift = goal.lift;
-  result.obstacles = obstacles;
-  result.grasp = goal.grasp;
-  result.optimal = exact && obstacles == found.obstacles;
-  return finish(MotionStatus::kFound);
+    if (failed_edge < 0 && !approach) failed_edge = found.edges.back();
+    if (failed_edge >= 0) {
+      if (attempt >= kVerifyAttempts) return finish(MotionStatus::kBlockedByFixed);
+      graph.forbid(failed_edge);
+      continue;
+    }
+    learn(found.edges.size() - 1, *approach);
+    if (grew &&
+        relabels <
+            kVerifyAttempts) {  // its own budget: running out of it costs optimality, not the path
+      ++relabels;
+      --attempt;
+      continue;
+    }
+    {
+      // The lift too, as finely as the approach: the search labelled it at
+      // its own resolution. What the dense check adds goes into the goal's
+      // lift label, for this search and every later question.
+      const std::size_t g = static_cast<std::size_t>(goal_of_terminal.at(found.vertices.back()));
+      if (!cached.lift_dense[g]) {
+        cached.lift_dense[g] = 1;
+        long checks = 0;
+        const StageScope stage(Stage::kApproachLift);
+        std::optional<ObjectSet> dense =
+            checkLift(world_, request.robot, model, world_.object(request.object), request.object,
+                      goal, kDenseResolution, &checks);
+        lift_checks += checks;
+        std::optional<ObjectSet> merged;
+        if (dense && lifts[g] && *lifts[g]) {
+          merged = **lifts[g];
+          *merged |= *dense;
+        }
+        if (!merged || *merged != **lifts[g]) {
+          lifts[g] = merged;
+          graph.relabel(found.edges.back());
+          if (attempt < kVerifyAttempts) continue;
+          if (!merged) return finish(MotionStatus::kBlockedByFixed);
+          // Out of attempts: the path stands, with the denser lift's objects.
+        }
+      }
+      if (!lifts[g] || !*lifts[g]) return finish(MotionStatus::kBlockedByFixed);  // never chosen so
+      ObjectSet lifted = **lifts[g];
+      if (request.present) lifted &= *request.present;
+      if (request.forbidden && lifted.intersects(*request.forbidden))
+        return finish(MotionStatus::kBlockedByFixed);
+      obstacles |= lifted;
+    }
+    std::vector<Eigen::VectorXd> shortened;
+    for (std::size_t k : kept) shortened.push_back(path[k]);
+    result.path = std::move(shortened);
+    result.approach_start = static_cast<int>(result.path.size()) - 1;
+    result.path.insert(result.path.end(), goal.approach.begin() + 1, goal.approach.end());
+    result.lift = goal.lift;
+    result.obstacles = obstacles;
+    result.grasp = goal.grasp;
+    result.optimal = exact && obstacles == found.obstacles;
+    return finish(MotionStatus::kFound);
   }
 }
 
 const char* motionStatusName(MotionStatus status) {
   switch (status) {
-    case MotionStatus::kFound: return "found";
-    case MotionStatus::kUnreachable: return "unreachable";
-    case MotionStatus::kBlockedByFixed: return "blocked_by_fixed";
-    case MotionStatus::kTimeLimit: return "time_limit";
+    case MotionStatus::kFound:
+      return "found";
+    case MotionStatus::kUnreachable:
+      return "unreachable";
+    case MotionStatus::kBlockedByFixed:
+      return "blocked_by_fixed";
+    case MotionStatus::kTimeLimit:
+      return "time_limit";
   }
   return "unknown";
 }

@@ -20,14 +20,15 @@ class ContactMemo;
 
 struct MinRemovalOptions {
   RoadmapOptions roadmap;
-  int start_neighbours = 10;    ///< roadmap vertices the start (and each grown sample) links to
+  int start_neighbours = 10;  ///< roadmap vertices the start (and each grown sample) links to
   /// Roadmap vertices each goal's pre-grasp links to: its ways in, among the
   /// clutter. With ten, one query of motion_bench's 306 needed more
   /// removals than rrt_connect found; with 15, 20 or 30, none.
   int goal_neighbours = 15;
   std::size_t max_labels = 200000;  ///< beyond this the exact search gives way to greedy
-  int removable_limit = 256;    ///< more removable objects than this: greedy from the start
-  int grow_rounds = 3;          ///< rounds of extra samples around goals the roadmap misses (sigma 0.1, 0.2, 0.4 rad)
+  int removable_limit = 256;        ///< more removable objects than this: greedy from the start
+  int grow_rounds =
+      3;  ///< rounds of extra samples around goals the roadmap misses (sigma 0.1, 0.2, 0.4 rad)
   /// Samples per goal per round. 40 cost twice the time for the same
   /// answers: motion_bench's |SO| tallies (306 and 587 queries) and all 24
   /// clutter_bench tables gave the same with 20.
@@ -104,7 +105,8 @@ class MinRemovalPlanner : public MotionPlanner {
   ~MinRemovalPlanner() override;
 
  private:
-  std::vector<std::unique_ptr<detail::ContactMemo>> memos_;  // per robot: its sweeps, kept across requests
+  std::vector<std::unique_ptr<detail::ContactMemo>>
+      memos_;  // per robot: its sweeps, kept across requests
 };
 
 }  // namespace reachgraph

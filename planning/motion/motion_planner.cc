@@ -9,7 +9,8 @@
 
 namespace reachgraph {
 
-void validateMotionRequest(const MotionRequest& request, const Cell& cell, const CollisionWorld& world) {
+void validateMotionRequest(const MotionRequest& request, const Cell& cell,
+                           const CollisionWorld& world) {
   if (request.robot < 0 || request.robot >= static_cast<int>(cell.robots.size()))
     throw std::invalid_argument("motion request for an unknown robot");
   if (request.object < 0 || request.object >= world.objectCount())
@@ -18,8 +19,9 @@ void validateMotionRequest(const MotionRequest& request, const Cell& cell, const
     throw std::invalid_argument("start configuration has the wrong size");
 }
 
-std::optional<ObjectSet> recheckMotion(const CollisionWorld& world, const Cell& cell, const MotionRequest& request,
-                                       const MotionResult& result, double resolution) {
+std::optional<ObjectSet> recheckMotion(const CollisionWorld& world, const Cell& cell,
+                                       const MotionRequest& request, const MotionResult& result,
+                                       double resolution) {
   if (result.status != MotionStatus::kFound || result.path.empty() || result.approach_start < 0 ||
       result.approach_start >= static_cast<int>(result.path.size()))
     return std::nullopt;
@@ -27,17 +29,19 @@ std::optional<ObjectSet> recheckMotion(const CollisionWorld& world, const Cell& 
   options.present = request.present;
   options.grasp_object = request.object;
   const auto pre = result.path.begin() + result.approach_start;
-  const SegmentCheck way = checkPath(world, request.robot, std::vector<Eigen::VectorXd>(result.path.begin(), pre + 1),
-                                     options, GraspObjectRule::kUntouchable, resolution);
+  const SegmentCheck way =
+      checkPath(world, request.robot, std::vector<Eigen::VectorXd>(result.path.begin(), pre + 1),
+                options, GraspObjectRule::kUntouchable, resolution);
   GraspGoal goal;
   goal.approach.assign(pre, result.path.end());
   goal.q_grasp = result.path.back();
   goal.lift = result.lift;
-  const SegmentCheck approach =
-      checkPath(world, request.robot, goal.approach, options, GraspObjectRule::kHandOnly, resolution);
+  const SegmentCheck approach = checkPath(world, request.robot, goal.approach, options,
+                                          GraspObjectRule::kHandOnly, resolution);
   long checks = 0;
-  std::optional<ObjectSet> lifted = checkLift(world, request.robot, cell.robots.at(request.robot),
-                                              world.object(request.object), request.object, goal, resolution, &checks);
+  std::optional<ObjectSet> lifted =
+      checkLift(world, request.robot, cell.robots.at(request.robot), world.object(request.object),
+                request.object, goal, resolution, &checks);
   if (!way.valid || !approach.valid || !lifted) return std::nullopt;
   if (request.present) *lifted &= *request.present;
   ObjectSet all = way.obstacles;
@@ -46,7 +50,8 @@ std::optional<ObjectSet> recheckMotion(const CollisionWorld& world, const Cell& 
   return all;
 }
 
-std::unique_ptr<MotionPlanner> makeMotionPlanner(PlannerKind kind, const Cell& cell, const CollisionWorld& world) {
+std::unique_ptr<MotionPlanner> makeMotionPlanner(PlannerKind kind, const Cell& cell,
+                                                 const CollisionWorld& world) {
   if (kind == PlannerKind::kRrtConnect) return std::make_unique<RrtConnectPlanner>(cell, world);
   return std::make_unique<MinRemovalPlanner>(cell, world);
 }

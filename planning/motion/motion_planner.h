@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "planning/collision/collision_world.h"
 #include "planning/geometry/object_set.h"
 #include "planning/motion/termination.h"
 #include "planning/plan_request.h"
 #include "planning/scene/scene_object.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph {
 
@@ -52,13 +52,14 @@ enum class MotionStatus {
 const char* motionStatusName(MotionStatus status);
 
 struct MotionStats {
-  int paths = 0;                ///< paths computed (the paper's Table I counts these)
-  long validity_checks = 0;     ///< collision checks of single configurations
-  int goals = 0;                ///< grasp configurations that were usable goals
-  int searches = 0;             ///< min_removal: graph searches (one more per path whose labels changed)
-  int repaired_searches = 0;    ///< min_removal: of those, the ones that repaired the last instead of starting over
+  int paths = 0;             ///< paths computed (the paper's Table I counts these)
+  long validity_checks = 0;  ///< collision checks of single configurations
+  int goals = 0;             ///< grasp configurations that were usable goals
+  int searches = 0;  ///< min_removal: graph searches (one more per path whose labels changed)
+  int repaired_searches =
+      0;  ///< min_removal: of those, the ones that repaired the last instead of starting over
   double time_s = 0.0;
-  bool from_memory = false;     ///< answered by MemoizedPlanner: nothing spent
+  bool from_memory = false;  ///< answered by MemoizedPlanner: nothing spent
 };
 
 /// How a motion answer was found: the exact label search over the roadmap,
@@ -68,12 +69,13 @@ enum class SearchMode { kNone, kExact, kGreedy, kRrtConnect };
 struct MotionResult {
   MotionStatus status = MotionStatus::kUnreachable;
   std::vector<Eigen::VectorXd> path;  ///< start ... pre-grasp, grasp; joint waypoints
-  int approach_start = 0;             ///< index of the pre-grasp in `path`: the straight approach follows
-  std::vector<Eigen::VectorXd> lift;  ///< grasp ... lifted: the tip straight up with the object in hand
-  ObjectSet obstacles;                ///< SO: removable objects the path passes through
-  int grasp = -1;                     ///< index into the request's grasps
+  int approach_start = 0;  ///< index of the pre-grasp in `path`: the straight approach follows
+  std::vector<Eigen::VectorXd>
+      lift;             ///< grasp ... lifted: the tip straight up with the object in hand
+  ObjectSet obstacles;  ///< SO: removable objects the path passes through
+  int grasp = -1;       ///< index into the request's grasps
   SearchMode mode = SearchMode::kNone;  ///< how the answer was found
-  bool optimal = false;               ///< fewest obstacles proven over what was searched
+  bool optimal = false;                 ///< fewest obstacles proven over what was searched
   MotionStats stats;
 };
 
@@ -90,7 +92,8 @@ class MotionPlanner {
 
 /// Throws std::invalid_argument when the request names a robot or object
 /// the cell and world do not have, or its start has the wrong size.
-void validateMotionRequest(const MotionRequest& request, const Cell& cell, const CollisionWorld& world);
+void validateMotionRequest(const MotionRequest& request, const Cell& cell,
+                           const CollisionWorld& world);
 
 /// What a found path really passes through, checked afresh every
 /// `resolution` rad, whoever planned it: the way to the pre-grasp (the
@@ -98,8 +101,9 @@ void validateMotionRequest(const MotionRequest& request, const Cell& cell, const
 /// (the object in hand). nullopt when a part touches something fixed, the
 /// arm itself, or the target where it may not. What tests and benchmarks
 /// hold a planner's claimed SO to.
-std::optional<ObjectSet> recheckMotion(const CollisionWorld& world, const Cell& cell, const MotionRequest& request,
-                                       const MotionResult& result, double resolution);
+std::optional<ObjectSet> recheckMotion(const CollisionWorld& world, const Cell& cell,
+                                       const MotionRequest& request, const MotionResult& result,
+                                       double resolution);
 
 /// The planner of `kind` for robots of `cell` over `world` (both must outlive it).
 std::unique_ptr<MotionPlanner> makeMotionPlanner(PlannerKind kind, const Cell& cell,

@@ -72,7 +72,8 @@ ObjectContactCache::~ObjectContactCache() {
 }
 
 int ObjectContactCache::segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  const bool a_first = std::lexicographical_compare(a.data(), a.data() + a.size(), b.data(), b.data() + b.size());
+  const bool a_first =
+      std::lexicographical_compare(a.data(), a.data() + a.size(), b.data(), b.data() + b.size());
   const Eigen::VectorXd& first = a_first ? a : b;
   const Eigen::VectorXd& second = a_first ? b : a;
   if (a.size() + b.size() > kMaxEnds) return -1;

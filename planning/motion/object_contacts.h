@@ -12,9 +12,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "planning/scene/scene_object.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph {
 
@@ -39,8 +39,11 @@ class ObjectContacts {
   ObjectContacts& operator=(const ObjectContacts&) = delete;
 
   std::uint8_t entry(int segment) const {
-    const Block* block = blocks_[static_cast<std::size_t>(segment) / kBlock].load(std::memory_order_acquire);
-    return block ? (*block)[static_cast<std::size_t>(segment) % kBlock].load(std::memory_order_relaxed) : 0;
+    const Block* block =
+        blocks_[static_cast<std::size_t>(segment) / kBlock].load(std::memory_order_acquire);
+    return block ? (*block)[static_cast<std::size_t>(segment) % kBlock].load(
+                       std::memory_order_relaxed)
+                 : 0;
   }
   void setEntry(int segment, std::uint8_t value);
   std::size_t bytes() const { return blocks_made_.load() * kBlock; }
@@ -55,7 +58,7 @@ class ObjectContacts {
 struct ObjectContactStats {
   std::size_t objects = 0;  ///< objects kept, over every roadmap
   std::size_t bytes = 0;
-  std::size_t segments = 0;  ///< segments named beyond the roadmaps' own edges and vertices
+  std::size_t segments = 0;      ///< segments named beyond the roadmaps' own edges and vertices
   std::uint64_t from_cache = 0;  ///< sweeps answered without a check
   std::uint64_t swept = 0;       ///< sweeps made, and kept
 };
@@ -95,7 +98,8 @@ class ObjectContactCache {
     std::array<double, kMaxEnds> ends{};
     int size = 0;
     bool operator==(const SegmentKey& other) const {
-      return size == other.size && std::equal(ends.begin(), ends.begin() + size, other.ends.begin());
+      return size == other.size &&
+             std::equal(ends.begin(), ends.begin() + size, other.ends.begin());
     }
   };
   struct SegmentHash {

@@ -14,13 +14,15 @@ Eigen::VectorXd segmentPoint(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
 }
 
 // Where checkSegment's sample i of `steps` intervals lies on the segment.
-double sampleParameter(int i, int steps) { return steps == 0 ? 0.0 : static_cast<double>(i) / steps; }
+double sampleParameter(int i, int steps) {
+  return steps == 0 ? 0.0 : static_cast<double>(i) / steps;
+}
 
 // Checks a + (b - a) * t for each t of `at`, in order, into `out`.
 template <class Parameters>
-void sweepAt(const CollisionWorld& world, int robot, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-             const RobotCheckOptions& options, GraspObjectRule rule, const ObjectSet* allowed, int count,
-             Parameters&& at, SegmentCheck* out) {
+void sweepAt(const CollisionWorld& world, int robot, const Eigen::VectorXd& a,
+             const Eigen::VectorXd& b, const RobotCheckOptions& options, GraspObjectRule rule,
+             const ObjectSet* allowed, int count, Parameters&& at, SegmentCheck* out) {
   out->obstacles = ObjectSet(world.objectCount());
   out->by_hand = ObjectSet(world.objectCount());
   out->by_arm = ObjectSet(world.objectCount());
@@ -28,7 +30,8 @@ void sweepAt(const CollisionWorld& world, int robot, const Eigen::VectorXd& a, c
     const RobotContacts contacts = world.checkRobot(robot, segmentPoint(a, b, at(i)), options);
     ++out->checks;
     const bool target_violation =
-        contacts.grasp_object_by_arm || (rule == GraspObjectRule::kUntouchable && contacts.grasp_object_by_hand);
+        contacts.grasp_object_by_arm ||
+        (rule == GraspObjectRule::kUntouchable && contacts.grasp_object_by_hand);
     if (!contacts.valid() || target_violation) {
       out->valid = false;
       out->blocked_by_fixed = !contacts.valid();
@@ -51,7 +54,8 @@ int segmentSteps(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double reso
   return span > 0.0 ? std::max(1, static_cast<int>(std::ceil(span / resolution))) : 0;
 }
 
-Eigen::VectorXd segmentSample(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int i, int steps) {
+Eigen::VectorXd segmentSample(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int i,
+                              int steps) {
   return segmentPoint(a, b, sampleParameter(i, steps));
 }
 
@@ -61,29 +65,33 @@ SegmentCheck checkSegment(const CollisionWorld& world, int robot, const Eigen::V
   SegmentCheck out;
   // Both ends included; a single configuration (a == b) is one check.
   const int steps = segmentSteps(a, b, resolution);
-  sweepAt(world, robot, a, b, options, rule, allowed, steps + 1,
-          [steps](int i) { return sampleParameter(i, steps); }, &out);
+  sweepAt(
+      world, robot, a, b, options, rule, allowed, steps + 1,
+      [steps](int i) { return sampleParameter(i, steps); }, &out);
   return out;
 }
 
 SegmentCheck checkSegmentMidpoints(const CollisionWorld& world, int robot, const Eigen::VectorXd& a,
-                                   const Eigen::VectorXd& b, const RobotCheckOptions& options, GraspObjectRule rule,
-                                   double resolution) {
+                                   const Eigen::VectorXd& b, const RobotCheckOptions& options,
+                                   GraspObjectRule rule, double resolution) {
   SegmentCheck out;
   const int steps = segmentSteps(a, b, resolution);
-  sweepAt(world, robot, a, b, options, rule, nullptr, steps,
-          [steps](int i) { return (i + 0.5) / steps; }, &out);
+  sweepAt(
+      world, robot, a, b, options, rule, nullptr, steps,
+      [steps](int i) { return (i + 0.5) / steps; }, &out);
   return out;
 }
 
-SegmentCheck checkPath(const CollisionWorld& world, int robot, const std::vector<Eigen::VectorXd>& path,
-                       const RobotCheckOptions& options, GraspObjectRule rule, double resolution,
-                       const ObjectSet* allowed) {
+SegmentCheck checkPath(const CollisionWorld& world, int robot,
+                       const std::vector<Eigen::VectorXd>& path, const RobotCheckOptions& options,
+                       GraspObjectRule rule, double resolution, const ObjectSet* allowed) {
   SegmentCheck out;
   out.obstacles = ObjectSet(world.objectCount());
-  if (path.size() == 1) return checkSegment(world, robot, path[0], path[0], options, rule, resolution, allowed);
+  if (path.size() == 1)
+    return checkSegment(world, robot, path[0], path[0], options, rule, resolution, allowed);
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const SegmentCheck segment = checkSegment(world, robot, path[i], path[i + 1], options, rule, resolution, allowed);
+    const SegmentCheck segment =
+        checkSegment(world, robot, path[i], path[i + 1], options, rule, resolution, allowed);
     out.checks += segment.checks;
     out.obstacles |= segment.obstacles;
     out.by_hand |= segment.by_hand;

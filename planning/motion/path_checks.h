@@ -2,9 +2,9 @@
 
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "planning/collision/collision_world.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph {
 
@@ -18,11 +18,11 @@ constexpr double kDenseResolution = 0.01;
 
 /// What a straight joint-space segment passes through.
 struct SegmentCheck {
-  bool valid = true;     ///< never fixed, never itself, never the protected object by a non-hand body
+  bool valid = true;  ///< never fixed, never itself, never the protected object by a non-hand body
   bool blocked_by_fixed = false;  ///< invalid because of fixed geometry or self-collision
-  ObjectSet obstacles;   ///< removable objects touched
-  ObjectSet by_hand;     ///< of those, touched by the hand
-  ObjectSet by_arm;      ///< of those, touched by another body
+  ObjectSet obstacles;            ///< removable objects touched
+  ObjectSet by_hand;              ///< of those, touched by the hand
+  ObjectSet by_arm;               ///< of those, touched by another body
   long checks = 0;
 };
 
@@ -51,12 +51,12 @@ SegmentCheck checkSegment(const CollisionWorld& world, int robot, const Eigen::V
 /// with them, the segment is checked at half that step, and a sweep made at
 /// `resolution` before is not paid twice.
 SegmentCheck checkSegmentMidpoints(const CollisionWorld& world, int robot, const Eigen::VectorXd& a,
-                                   const Eigen::VectorXd& b, const RobotCheckOptions& options, GraspObjectRule rule,
-                                   double resolution);
+                                   const Eigen::VectorXd& b, const RobotCheckOptions& options,
+                                   GraspObjectRule rule, double resolution);
 
 /// The same over a whole waypoint path.
-SegmentCheck checkPath(const CollisionWorld& world, int robot, const std::vector<Eigen::VectorXd>& path,
-                       const RobotCheckOptions& options, GraspObjectRule rule, double resolution,
-                       const ObjectSet* allowed = nullptr);
+SegmentCheck checkPath(const CollisionWorld& world, int robot,
+                       const std::vector<Eigen::VectorXd>& path, const RobotCheckOptions& options,
+                       GraspObjectRule rule, double resolution, const ObjectSet* allowed = nullptr);
 
 }  // namespace reachgraph

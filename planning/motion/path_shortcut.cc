@@ -11,8 +11,9 @@ long shortcutPath(const CollisionWorld& world, int robot, const RobotCheckOption
   while (from + 1 < path->size()) {
     std::size_t to = path->size() - 1;
     for (; to > from + 1; --to) {
-      const SegmentCheck direct = checkSegment(world, robot, (*path)[from], (*path)[to], options,
-                                               GraspObjectRule::kUntouchable, kMotionResolution, &allowed);
+      const SegmentCheck direct =
+          checkSegment(world, robot, (*path)[from], (*path)[to], options,
+                       GraspObjectRule::kUntouchable, kMotionResolution, &allowed);
       checks += direct.checks;
       if (direct.valid) break;
     }

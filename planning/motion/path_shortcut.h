@@ -2,9 +2,9 @@
 
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "planning/motion/path_checks.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph {
 

@@ -4,28 +4,27 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
 #include <list>
 #include <map>
 #include <mutex>
 #include <random>
-#include <filesystem>
-#include <fstream>
-#include <functional>
 #include <set>
 #include <sstream>
 #include <string_view>
 #include <thread>
-
 #include <unistd.h>
 
 // OMPL 1.5's GNAT header uses std::cout without including <iostream>.
 #include <iostream>
 
-#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
-
 #include "planning/detail/digest_builder.h"
 #include "planning/detail/sha256.h"
 #include "planning/robot/robot_digest.h"
+
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 
 namespace reachgraph {
 
@@ -49,8 +48,8 @@ Digest256 roadmapDigest(const RobotModel& model, const std::vector<const SceneOb
   return hash.value();
 }
 
-std::shared_ptr<Roadmap> Roadmap::build(const CollisionWorld& world, int robot, const RobotModel& model,
-                                        const RoadmapOptions& options) {
+std::shared_ptr<Roadmap> Roadmap::build(const CollisionWorld& world, int robot,
+                                        const RobotModel& model, const RoadmapOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   auto roadmap = std::shared_ptr<Roadmap>(new Roadmap());
   const int dof = model.chain.dof();
@@ -64,7 +63,8 @@ std::shared_ptr<Roadmap> Roadmap::build(const CollisionWorld& world, int robot, 
   RobotCheckOptions check;
   check.present = &none;
   const int max_attempts = options.vertices * 200;
-  for (int attempt = 0; attempt < max_attempts && roadmap->vertexCount() < options.vertices; ++attempt) {
+  for (int attempt = 0; attempt < max_attempts && roadmap->vertexCount() < options.vertices;
+       ++attempt) {
     Eigen::VectorXd q(dof);
     for (int i = 0; i < dof; ++i) q[i] = uniform[i](rng);
     if (world.checkRobot(robot, q, check).valid()) roadmap->vertices_.push_back(q);
@@ -72,7 +72,8 @@ std::shared_ptr<Roadmap> Roadmap::build(const CollisionWorld& world, int robot, 
 
   ompl::NearestNeighborsGNATNoThreadSafety<int> nn;
   const auto& vertices = roadmap->vertices_;
-  nn.setDistanceFunction([&vertices](const int& a, const int& b) { return (vertices[a] - vertices[b]).norm(); });
+  nn.setDistanceFunction(
+      [&vertices](const int& a, const int& b) { return (vertices[a] - vertices[b]).norm(); });
   roadmap->adjacency_.resize(vertices.size());
   std::set<std::pair<int, int>> linked;
   std::vector<int> found;
@@ -114,7 +115,8 @@ std::vector<int> Roadmap::keptNearest(const Eigen::VectorXd& q, int count) const
     if (const std::vector<int>* kept = nearest_kept_.find(key)) return *kept;
   }
   std::vector<int> found = nearest(q, count);
-  const std::size_t cost = kNearestOverhead + key.size() * sizeof(double) + found.size() * sizeof(int);
+  const std::size_t cost =
+      kNearestOverhead + key.size() * sizeof(double) + found.size() * sizeof(int);
   std::lock_guard<std::mutex> lock(nearest_mutex_);
   nearest_kept_.insert(std::move(key), found, cost);
   return found;
@@ -209,7 +211,8 @@ bool take(std::string_view bytes, std::size_t* at, T* value) {
 std::string Roadmap::serialized(const Digest256& key) const {
   std::string out(kMagic);
   out.append(reinterpret_cast<const char*>(key.data()), key.size());
-  const std::int32_t dof = vertices_.empty() ? 0 : static_cast<std::int32_t>(vertices_.front().size());
+  const std::int32_t dof =
+      vertices_.empty() ? 0 : static_cast<std::int32_t>(vertices_.front().size());
   put(&out, dof);
   put(&out, static_cast<std::int32_t>(vertices_.size()));
   put(&out, static_cast<std::int32_t>(edge_count_));
@@ -228,7 +231,8 @@ std::string Roadmap::serialized(const Digest256& key) const {
   return out;
 }
 
-std::shared_ptr<Roadmap> Roadmap::deserialized(const std::string& bytes, const Digest256& key, int dof) {
+std::shared_ptr<Roadmap> Roadmap::deserialized(const std::string& bytes, const Digest256& key,
+                                               int dof) {
   const std::size_t magic = sizeof kMagic - 1;
   if (bytes.size() < magic + 2 * key.size() || bytes.compare(0, magic, kMagic) != 0) return nullptr;
   const std::string_view body(bytes.data(), bytes.size() - key.size());
@@ -243,8 +247,10 @@ std::shared_ptr<Roadmap> Roadmap::deserialized(const std::string& bytes, const D
   std::size_t at = magic + key.size();
   const std::string_view whole = body;  // the checksum not read as data
   std::int32_t stored_dof = 0, vertices = 0, edges = 0;
-  if (!take(whole, &at, &stored_dof) || !take(whole, &at, &vertices) || !take(whole, &at, &edges)) return nullptr;
-  if (stored_dof != dof || vertices < 0 || edges < 0 || vertices > 10000000 || edges > 100000000) return nullptr;
+  if (!take(whole, &at, &stored_dof) || !take(whole, &at, &vertices) || !take(whole, &at, &edges))
+    return nullptr;
+  if (stored_dof != dof || vertices < 0 || edges < 0 || vertices > 10000000 || edges > 100000000)
+    return nullptr;
   auto roadmap = std::shared_ptr<Roadmap>(new Roadmap());
   roadmap->vertices_.assign(static_cast<std::size_t>(vertices), Eigen::VectorXd(dof));
   for (Eigen::VectorXd& q : roadmap->vertices_) {
@@ -258,8 +264,10 @@ std::shared_ptr<Roadmap> Roadmap::deserialized(const std::string& bytes, const D
     for (std::int32_t k = 0; k < count; ++k) {
       std::int32_t to = 0, id = 0;
       double length = 0.0;
-      if (!take(whole, &at, &to) || !take(whole, &at, &id) || !take(whole, &at, &length)) return nullptr;
-      if (to < 0 || to >= vertices || id < 0 || id >= edges || !std::isfinite(length)) return nullptr;
+      if (!take(whole, &at, &to) || !take(whole, &at, &id) || !take(whole, &at, &length))
+        return nullptr;
+      if (to < 0 || to >= vertices || id < 0 || id >= edges || !std::isfinite(length))
+        return nullptr;
       list.push_back(RoadmapEdge{to, id, length});
     }
   }
@@ -287,7 +295,8 @@ std::string hex(const Digest256& digest) {
 
 std::string roadmapPath(const Digest256& key) {
   std::lock_guard<std::mutex> lock(directory_mutex);
-  return roadmap_directory.empty() ? std::string() : roadmap_directory + "/" + hex(key) + ".roadmap";
+  return roadmap_directory.empty() ? std::string()
+                                   : roadmap_directory + "/" + hex(key) + ".roadmap";
 }
 
 std::shared_ptr<Roadmap> loadRoadmap(const Digest256& key, int dof) {
@@ -313,8 +322,9 @@ void saveRoadmap(const Roadmap& roadmap, const Digest256& key) {
   if (path.empty()) return;
   std::error_code error;
   std::filesystem::create_directories(std::filesystem::path(path).parent_path(), error);
-  const std::string temporary = path + ".tmp" + std::to_string(::getpid()) + "-" +
-                                std::to_string(std::hash<std::thread::id>()(std::this_thread::get_id()));
+  const std::string temporary =
+      path + ".tmp" + std::to_string(::getpid()) + "-" +
+      std::to_string(std::hash<std::thread::id>()(std::this_thread::get_id()));
   {
     std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
     if (!file) return;
@@ -326,8 +336,10 @@ void saveRoadmap(const Roadmap& roadmap, const Digest256& key) {
     }
   }
   std::filesystem::rename(temporary, path, error);
-  if (error) std::filesystem::remove(temporary, error);
-  else ++files_saved;
+  if (error)
+    std::filesystem::remove(temporary, error);
+  else
+    ++files_saved;
 }
 
 }  // namespace
@@ -337,21 +349,26 @@ void setRoadmapDirectory(const std::string& directory) {
   roadmap_directory = directory;
 }
 
-RoadmapFileStats roadmapFileStats() { return {files_loaded.load(), files_saved.load(), files_refused.load()}; }
+RoadmapFileStats roadmapFileStats() {
+  return {files_loaded.load(), files_saved.load(), files_refused.load()};
+}
 
 std::size_t Roadmap::memoryBytes() const {
   std::size_t bytes = sizeof(*this);
   for (const auto& v : vertices_) bytes += sizeof(v) + v.size() * sizeof(double);
   bytes += packed_.capacity() * sizeof(double);
-  for (const auto& edges : adjacency_) bytes += sizeof(edges) + edges.capacity() * sizeof(RoadmapEdge);
+  for (const auto& edges : adjacency_)
+    bytes += sizeof(edges) + edges.capacity() * sizeof(RoadmapEdge);
   return bytes + edge_count_;
 }
 
-std::shared_ptr<const Roadmap> cachedRoadmap(const Digest256& digest, const CollisionWorld& world, int robot,
-                                             const RobotModel& model, const RoadmapOptions& options, bool* built) {
+std::shared_ptr<const Roadmap> cachedRoadmap(const Digest256& digest, const CollisionWorld& world,
+                                             int robot, const RobotModel& model,
+                                             const RoadmapOptions& options, bool* built) {
   constexpr std::size_t kCapacity = 16;
   static std::mutex mutex;
-  static std::list<std::pair<Digest256, std::shared_ptr<const Roadmap>>> recent;  // most recent first
+  static std::list<std::pair<Digest256, std::shared_ptr<const Roadmap>>>
+      recent;  // most recent first
   detail::DigestBuilder key;
   key.add(digest);
   key.add(static_cast<double>(options.vertices));

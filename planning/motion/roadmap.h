@@ -7,8 +7,6 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "planning/collision/collision_world.h"
 #include "planning/detail/double_hash.h"
 #include "planning/detail/lru_cache.h"
@@ -16,6 +14,8 @@
 #include "planning/motion/object_contacts.h"
 #include "planning/robot/robot_model.h"
 #include "planning/scene/scene_object.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph {
 
@@ -40,8 +40,8 @@ class Roadmap {
   /// Samples `options.vertices` valid configurations within the joint limits
   /// (each joint also within +-pi: the turn IK goals and homes live in) and
   /// links each to its nearest neighbours with OMPL's GNAT.
-  static std::shared_ptr<Roadmap> build(const CollisionWorld& world, int robot, const RobotModel& model,
-                                        const RoadmapOptions& options);
+  static std::shared_ptr<Roadmap> build(const CollisionWorld& world, int robot,
+                                        const RobotModel& model, const RoadmapOptions& options);
 
   int vertexCount() const { return static_cast<int>(vertices_.size()); }
   int edgeCount() const { return edge_count_; }
@@ -60,7 +60,9 @@ class Roadmap {
   std::size_t keptNearestCount() const;
 
   enum class EdgeState : std::int8_t { kUnknown = 0, kFree = 1, kBlocked = 2 };
-  EdgeState edgeState(int edge) const { return static_cast<EdgeState>(edge_state_[edge].load(std::memory_order_relaxed)); }
+  EdgeState edgeState(int edge) const {
+    return static_cast<EdgeState>(edge_state_[edge].load(std::memory_order_relaxed));
+  }
   void setEdgeState(int edge, EdgeState state) const {
     edge_state_[edge].store(static_cast<std::int8_t>(state), std::memory_order_relaxed);
   }
@@ -77,7 +79,8 @@ class Roadmap {
   std::string serialized(const Digest256& key) const;
   /// A roadmap from serialized() bytes; nullptr unless they are whole, say
   /// `key`, hold configurations of `dof` joints and edges between them.
-  static std::shared_ptr<Roadmap> deserialized(const std::string& bytes, const Digest256& key, int dof);
+  static std::shared_ptr<Roadmap> deserialized(const std::string& bytes, const Digest256& key,
+                                               int dof);
 
  private:
   void finish();  // what build and load both make from vertices and edges
@@ -91,8 +94,8 @@ class Roadmap {
   // Some 16 000 answers: the pre-grasps of a few dozen objects' grasps.
   static constexpr std::size_t kNearestBytes = 4u << 20;
   mutable std::mutex nearest_mutex_;
-  mutable detail::LruCache<std::vector<double>, std::vector<int>, detail::DoubleVectorHash> nearest_kept_{
-      kNearestBytes};
+  mutable detail::LruCache<std::vector<double>, std::vector<int>, detail::DoubleVectorHash>
+      nearest_kept_{kNearestBytes};
 };
 
 /// A digest of everything a roadmap depends on: the robot (URDF, links, base
@@ -104,9 +107,9 @@ Digest256 roadmapDigest(const RobotModel& model, const std::vector<const SceneOb
 /// written there, and one not in memory is read from there first (checked:
 /// its key, its checksum, its sizes), so that a restarted server or a new
 /// CLI process starts warm.
-std::shared_ptr<const Roadmap> cachedRoadmap(const Digest256& digest, const CollisionWorld& world, int robot,
-                                             const RobotModel& model, const RoadmapOptions& options,
-                                             bool* built = nullptr);
+std::shared_ptr<const Roadmap> cachedRoadmap(const Digest256& digest, const CollisionWorld& world,
+                                             int robot, const RobotModel& model,
+                                             const RoadmapOptions& options, bool* built = nullptr);
 
 /// Where cachedRoadmap keeps roadmaps on disk ("" for nowhere, the default).
 /// Made when first written to.

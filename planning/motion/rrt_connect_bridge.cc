@@ -1,13 +1,13 @@
 #include "planning/motion/rrt_connect_bridge.h"
 
+#include "planning/motion/path_checks.h"
+
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
-
-#include "planning/motion/path_checks.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -20,13 +20,15 @@ namespace {
 // process-wide seed, which would make results depend on what ran before.
 class SeededSampler : public ob::RealVectorStateSampler {
  public:
-  SeededSampler(const ob::StateSpace* space, std::uint32_t seed) : ob::RealVectorStateSampler(space) {
+  SeededSampler(const ob::StateSpace* space, std::uint32_t seed)
+      : ob::RealVectorStateSampler(space) {
     rng_.setLocalSeed(seed);
   }
 };
 
 Eigen::VectorXd toVector(const ob::State* state, int dof) {
-  return Eigen::Map<const Eigen::VectorXd>(state->as<ob::RealVectorStateSpace::StateType>()->values, dof);
+  return Eigen::Map<const Eigen::VectorXd>(state->as<ob::RealVectorStateSpace::StateType>()->values,
+                                           dof);
 }
 
 }  // namespace
@@ -50,8 +52,9 @@ RrtConnectBridge::RrtConnectBridge(const KinematicChain& chain, Validity valid, 
   }
   impl_->space->setBounds(bounds);
   const auto sampler_seed = static_cast<std::uint32_t>(seed ^ (seed >> 32));
-  impl_->space->setStateSamplerAllocator(
-      [sampler_seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, sampler_seed); });
+  impl_->space->setStateSamplerAllocator([sampler_seed](const ob::StateSpace* s) {
+    return std::make_shared<SeededSampler>(s, sampler_seed);
+  });
   impl_->si = std::make_shared<ob::SpaceInformation>(impl_->space);
   const int dof = impl_->dof;
   impl_->si->setStateValidityChecker([this, dof, valid = std::move(valid)](const ob::State* state) {
@@ -59,15 +62,16 @@ RrtConnectBridge::RrtConnectBridge(const KinematicChain& chain, Validity valid, 
     return valid(toVector(state, dof));
   });
   // The L2 step bounds every joint's step too.
-  impl_->si->setStateValidityCheckingResolution(kMotionResolution / impl_->space->getMaximumExtent());
+  impl_->si->setStateValidityCheckingResolution(kMotionResolution /
+                                                impl_->space->getMaximumExtent());
   impl_->si->setup();
 }
 
 RrtConnectBridge::~RrtConnectBridge() = default;
 
-std::optional<std::vector<Eigen::VectorXd>> RrtConnectBridge::connect(const Eigen::VectorXd& start,
-                                                                      const Eigen::VectorXd& goal, long max_checks,
-                                                                      const Termination& termination) {
+std::optional<std::vector<Eigen::VectorXd>> RrtConnectBridge::connect(
+    const Eigen::VectorXd& start, const Eigen::VectorXd& goal, long max_checks,
+    const Termination& termination) {
   auto pdef = std::make_shared<ob::ProblemDefinition>(impl_->si);
   ob::ScopedState<> from(impl_->space), to(impl_->space);
   for (int i = 0; i < impl_->dof; ++i) from[i] = start[i], to[i] = goal[i];
@@ -85,7 +89,8 @@ std::optional<std::vector<Eigen::VectorXd>> RrtConnectBridge::connect(const Eige
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) return std::nullopt;
   const auto& geometric = *pdef->getSolutionPath()->as<og::PathGeometric>();
   std::vector<Eigen::VectorXd> path;
-  for (std::size_t i = 0; i < geometric.getStateCount(); ++i) path.push_back(toVector(geometric.getState(i), impl_->dof));
+  for (std::size_t i = 0; i < geometric.getStateCount(); ++i)
+    path.push_back(toVector(geometric.getState(i), impl_->dof));
   return path;
 }
 

@@ -6,10 +6,10 @@
 #include <optional>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "planning/kinematics/kinematic_chain.h"
 #include "planning/motion/termination.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph {
 
@@ -30,8 +30,9 @@ class RrtConnectBridge {
   /// `termination`). A budget of checks, not seconds: the same request
   /// gets the same answer on a loaded machine or under a sanitizer. An
   /// approximate OMPL solution is never returned.
-  std::optional<std::vector<Eigen::VectorXd>> connect(const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
-                                                      long max_checks, const Termination& termination);
+  std::optional<std::vector<Eigen::VectorXd>> connect(const Eigen::VectorXd& start,
+                                                      const Eigen::VectorXd& goal, long max_checks,
+                                                      const Termination& termination);
 
   /// States checked so far.
   long checks() const { return checks_; }

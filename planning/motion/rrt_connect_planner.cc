@@ -3,13 +3,11 @@
 #include <chrono>
 #include <limits>
 
-
-#include "planning/motion/grasp_goals.h"
 #include "planning/detail/seconds_since.h"
+#include "planning/motion/grasp_goals.h"
 #include "planning/motion/path_checks.h"
 #include "planning/motion/path_shortcut.h"
 #include "planning/motion/rrt_connect_bridge.h"
-
 
 namespace reachgraph {
 
@@ -25,13 +23,15 @@ constexpr long kPerGoalChecks = 6000;
 // One goal per grasp, its IK solution nearest the start (the paper's "a path
 // for each goal configuration", one per grasp): every solution of every
 // grasp would multiply the paper's 16-29 paths per arm by up to eight.
-std::vector<const GraspGoal*> nearestGoalPerGrasp(const GraspGoalSet& goals, const MotionRequest& request) {
+std::vector<const GraspGoal*> nearestGoalPerGrasp(const GraspGoalSet& goals,
+                                                  const MotionRequest& request) {
   const Eigen::VectorXd& start = request.start;
   std::vector<const GraspGoal*> chosen;
   for (const GraspGoal& goal : goals.goals) {
     if (request.graspExcluded(goal.grasp)) continue;
     if (!chosen.empty() && chosen.back()->grasp == goal.grasp) {
-      if ((goal.q_pre - start).norm() < (chosen.back()->q_pre - start).norm()) chosen.back() = &goal;
+      if ((goal.q_pre - start).norm() < (chosen.back()->q_pre - start).norm())
+        chosen.back() = &goal;
     } else {
       chosen.push_back(&goal);
     }
@@ -41,7 +41,8 @@ std::vector<const GraspGoal*> nearestGoalPerGrasp(const GraspGoalSet& goals, con
 
 }  // namespace
 
-RrtConnectPlanner::RrtConnectPlanner(const Cell& cell, const CollisionWorld& world) : cell_(cell), world_(world) {
+RrtConnectPlanner::RrtConnectPlanner(const Cell& cell, const CollisionWorld& world)
+    : cell_(cell), world_(world) {
   for (const RobotModel& robot : cell.robots) kinematics_.emplace_back(robot.chain);
 }
 
@@ -63,9 +64,9 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
   options.forbidden = request.forbidden;  // walls, like fixed geometry
   options.grasp_object = request.object;
 
-  const GraspGoalSet goals = computeGraspGoals(world_, request.robot, model, kinematics_[request.robot],
-                                               world_.object(request.object), request.object, request.grasps,
-                                               request.present);
+  const GraspGoalSet goals = computeGraspGoals(
+      world_, request.robot, model, kinematics_[request.robot], world_.object(request.object),
+      request.object, request.grasps, request.present);
   result.stats.validity_checks += goals.checks;
   result.stats.goals = static_cast<int>(goals.goals.size());
   if (goals.goals.empty()) {
@@ -82,8 +83,9 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
       },
       request.seed);
 
-  const SegmentCheck at_start = checkSegment(world_, request.robot, request.start, request.start, options,
-                                             GraspObjectRule::kUntouchable, kMotionResolution);
+  const SegmentCheck at_start =
+      checkSegment(world_, request.robot, request.start, request.start, options,
+                   GraspObjectRule::kUntouchable, kMotionResolution);
   result.stats.validity_checks += at_start.checks;
   if (!at_start.valid) {
     result.status = MotionStatus::kBlockedByFixed;
@@ -104,16 +106,17 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
     if (!connected) continue;
     std::vector<Eigen::VectorXd> path = *connected;
 
-    SegmentCheck swept = checkPath(world_, request.robot, path, options, GraspObjectRule::kUntouchable,
-                                   kMotionResolution);
+    SegmentCheck swept = checkPath(world_, request.robot, path, options,
+                                   GraspObjectRule::kUntouchable, kMotionResolution);
     // The approach is short and final: checked densely at once.
     const SegmentCheck approach = checkPath(world_, request.robot, goal.approach, options,
                                             GraspObjectRule::kHandOnly, kDenseResolution);
     result.stats.validity_checks += swept.checks + approach.checks;
     if (!swept.valid || !approach.valid) continue;
     long lift_checks = 0;
-    std::optional<ObjectSet> lifted = checkLift(world_, request.robot, model, world_.object(request.object),
-                                                request.object, goal, kDenseResolution, &lift_checks);
+    std::optional<ObjectSet> lifted =
+        checkLift(world_, request.robot, model, world_.object(request.object), request.object, goal,
+                  kDenseResolution, &lift_checks);
     result.stats.validity_checks += lift_checks;
     if (!lifted) continue;
     if (request.present) *lifted &= *request.present;
@@ -123,14 +126,17 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
     obstacles |= *lifted;
     // Shorten without adding any object to SO, then check densely.
     std::vector<Eigen::VectorXd> shortened = path;
-    result.stats.validity_checks += shortcutPath(world_, request.robot, options, obstacles, &shortened);
-    const SegmentCheck dense = checkPath(world_, request.robot, shortened, options, GraspObjectRule::kUntouchable,
-                                         kDenseResolution, &obstacles);
+    result.stats.validity_checks +=
+        shortcutPath(world_, request.robot, options, obstacles, &shortened);
+    const SegmentCheck dense =
+        checkPath(world_, request.robot, shortened, options, GraspObjectRule::kUntouchable,
+                  kDenseResolution, &obstacles);
     result.stats.validity_checks += dense.checks;
-    if (dense.valid) path = std::move(shortened);
+    if (dense.valid)
+      path = std::move(shortened);
     else {
-      const SegmentCheck dense_raw = checkPath(world_, request.robot, path, options, GraspObjectRule::kUntouchable,
-                                               kDenseResolution);
+      const SegmentCheck dense_raw = checkPath(world_, request.robot, path, options,
+                                               GraspObjectRule::kUntouchable, kDenseResolution);
       result.stats.validity_checks += dense_raw.checks;
       if (!dense_raw.valid) continue;
       obstacles |= dense_raw.obstacles;
@@ -153,7 +159,8 @@ MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termina
   if (result.grasp >= 0) {
     result.status = MotionStatus::kFound;
   } else {
-    result.status = stopped || termination.shouldStop() ? MotionStatus::kTimeLimit : MotionStatus::kBlockedByFixed;
+    result.status = stopped || termination.shouldStop() ? MotionStatus::kTimeLimit
+                                                        : MotionStatus::kBlockedByFixed;
   }
   return result;
 }

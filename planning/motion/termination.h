@@ -20,7 +20,7 @@ class Termination {
   static Termination after(double seconds) {
     Termination termination;
     termination.deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                std::chrono::duration<double>(seconds));
+                                               std::chrono::duration<double>(seconds));
     return termination;
   }
 

@@ -21,7 +21,8 @@ ReachabilityReport checkReachability(const PlanRequest& request) {
   ReachabilityReport report;
   for (const Target& target : request.targets) {
     const int object_index = request.objectIndex(target.object);
-    if (object_index < 0) throw std::invalid_argument("target names unknown object " + target.object);
+    if (object_index < 0)
+      throw std::invalid_argument("target names unknown object " + target.object);
     const SceneObject& object = request.objects[object_index];
     const std::vector<Grasp> grasps = graspsOf(object, grasp_options);
     for (std::size_t r = 0; r < cell.robots.size(); ++r) {

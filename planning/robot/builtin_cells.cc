@@ -69,11 +69,11 @@ std::vector<HandShape> allegroLikeHand() {
   auto box = [&](Eigen::Vector3d size, Eigen::Vector3d centre) {
     hand.push_back(HandShape{Box{size}, makePose(centre)});
   };
-  box({0.10, 0.10, 0.04}, {0.0, 0.0, -kTcpOffset + 0.02});   // palm, flange to 4 cm out
+  box({0.10, 0.10, 0.04}, {0.0, 0.0, -kTcpOffset + 0.02});  // palm, flange to 4 cm out
   for (double y : {-0.032, 0.0, 0.032}) {
-    box({0.02, 0.024, 0.10}, {0.055, y, -0.01});              // index, middle, ring
+    box({0.02, 0.024, 0.10}, {0.055, y, -0.01});  // index, middle, ring
   }
-  box({0.02, 0.024, 0.10}, {-0.055, 0.0, -0.01});             // thumb
+  box({0.02, 0.024, 0.10}, {-0.055, 0.0, -0.01});  // thumb
   return hand;
 }
 
@@ -113,8 +113,8 @@ std::string ur5Urdf(const std::string& prefix) {
                 "0 0 0.09465", "0 0 0", "0 1 0", two_pi);
   urdf << joint(p + "flange", "fixed", p + "wrist_3_link", p + "tool0", "0 0.0823 0",
                 "-1.5707963267948966 0 0", "", 0);
-  urdf << joint(p + "tcp_joint", "fixed", p + "tool0", p + "tcp", "0 0 " + std::to_string(kTcpOffset),
-                "0 0 0", "", 0);
+  urdf << joint(p + "tcp_joint", "fixed", p + "tool0", p + "tcp",
+                "0 0 " + std::to_string(kTcpOffset), "0 0 0", "", 0);
   urdf << "</robot>\n";
   return urdf.str();
 }
@@ -151,8 +151,8 @@ std::shared_ptr<const Cell> makeDualUr5() {
     R_WT.col(2) = Eigen::Vector3d(0, out, 0);  // approach: outwards
     R_WT.col(1) = Eigen::Vector3d(0, 0, 1);    // object axis: up
     R_WT.col(0) = R_WT.col(1).cross(R_WT.col(2));
-    description.X_W_disposal = makePose(Eigen::Vector3d(0.25, arm.disposal_y, 0.20),
-                                        Eigen::Quaterniond(R_WT));
+    description.X_W_disposal =
+        makePose(Eigen::Vector3d(0.25, arm.disposal_y, 0.20), Eigen::Quaterniond(R_WT));
     cell->robots.push_back(loadRobotModel(description));
   }
   // The table: top at z = 0, from 0.15 m to 1.0 m in front of the bases.
@@ -163,7 +163,8 @@ std::shared_ptr<const Cell> makeDualUr5() {
   table.X_WO = makePose(Eigen::Vector3d(0.575, 0.0, -0.025));
   cell->fixed.push_back(table);
   // Each arm's pedestal ends 2 mm below its base; the floor is 0.8 m down.
-  for (const auto& [id, y] : {std::pair<const char*, double>{"pedestal_R1", 0.35}, {"pedestal_R2", -0.35}}) {
+  for (const auto& [id, y] :
+       {std::pair<const char*, double>{"pedestal_R1", 0.35}, {"pedestal_R2", -0.35}}) {
     SceneObject pedestal;
     pedestal.id = id;
     pedestal.movable = false;
@@ -182,7 +183,9 @@ std::shared_ptr<const Cell> makeDualUr5() {
 
 }  // namespace
 
-std::vector<std::string> builtinCellNames() { return {"dual_ur5"}; }
+std::vector<std::string> builtinCellNames() {
+  return {"dual_ur5"};
+}
 
 std::shared_ptr<const Cell> builtinCell(const std::string& name) {
   if (name != "dual_ur5") return nullptr;

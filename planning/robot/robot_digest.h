@@ -1,7 +1,6 @@
 #pragma once
 
 #include "planning/detail/sha256.h"
-
 #include "planning/robot/robot_model.h"
 
 namespace reachgraph {

@@ -1,18 +1,18 @@
 #include "planning/robot/robot_model.h"
 
 #include <cmath>
+#include <console_bridge/console.h>
 #include <map>
 #include <mutex>
 #include <set>
 #include <sstream>
-
-#include <console_bridge/console.h>
 #include <tinyxml.h>
-#include <urdf_model/model.h>
-#include <urdf_parser/urdf_parser.h>
 
 #include "planning/detail/utf8.h"
 #include "planning/geometry/mesh_loader.h"
+
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
 
 namespace reachgraph {
 
@@ -46,7 +46,8 @@ void checkLinkTree(const std::string& urdf) {
   const TiXmlElement* robot = document.FirstChildElement("robot");
   if (robot == nullptr) return;
   std::set<std::string> links;
-  for (const TiXmlElement* link = robot->FirstChildElement("link"); link; link = link->NextSiblingElement("link"))
+  for (const TiXmlElement* link = robot->FirstChildElement("link"); link;
+       link = link->NextSiblingElement("link"))
     if (const char* name = link->Attribute("name")) links.insert(name);
   std::map<std::string, std::string> parent_of;
   for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint;
@@ -57,12 +58,14 @@ void checkLinkTree(const std::string& urdf) {
     const char* child_name = child ? child->Attribute("link") : nullptr;
     if (parent_name == nullptr || child_name == nullptr) continue;  // urdfdom names it
     const char* joint_name = joint->Attribute("name");
-    const std::string named = joint_name ? std::string("joint '") + joint_name + "'" : std::string("a joint");
+    const std::string named =
+        joint_name ? std::string("joint '") + joint_name + "'" : std::string("a joint");
     if (std::string(parent_name) == child_name) {
       throw RobotModelError("urdf", named + " makes link '" + child_name + "' its own parent");
     }
     if (!parent_of.emplace(child_name, parent_name).second) {
-      throw RobotModelError("urdf", "link '" + std::string(child_name) + "' is the child of more than one joint");
+      throw RobotModelError(
+          "urdf", "link '" + std::string(child_name) + "' is the child of more than one joint");
     }
   }
   // Each link walked up until a root or a link already known to reach one:
@@ -72,7 +75,8 @@ void checkLinkTree(const std::string& urdf) {
     std::set<std::string> on_walk;
     std::string at = entry.first;
     while (!reaches_root.count(at)) {
-      if (!on_walk.insert(at).second) throw RobotModelError("urdf", "the joints above link '" + at + "' form a cycle");
+      if (!on_walk.insert(at).second)
+        throw RobotModelError("urdf", "the joints above link '" + at + "' form a cycle");
       const auto up = parent_of.find(at);
       if (up == parent_of.end()) break;  // a root
       at = up->second;
@@ -117,9 +121,9 @@ urdf::ModelInterfaceSharedPtr parseUrdfText(const std::string& urdf) {
   }
   console_bridge::restorePreviousOutputHandler();
   if (!model) {
-    throw RobotModelError("urdf", "URDF does not parse" +
-                                      (handler.messages().empty() ? std::string()
-                                                                  : ": " + handler.messages()));
+    throw RobotModelError(
+        "urdf", "URDF does not parse" +
+                    (handler.messages().empty() ? std::string() : ": " + handler.messages()));
   }
   return model;
 }
@@ -138,13 +142,20 @@ bool isMoving(const urdf::Joint& joint) {
 
 std::string jointTypeName(const urdf::Joint& joint) {
   switch (joint.type) {
-    case urdf::Joint::FLOATING: return "floating";
-    case urdf::Joint::PLANAR: return "planar";
-    case urdf::Joint::REVOLUTE: return "revolute";
-    case urdf::Joint::CONTINUOUS: return "continuous";
-    case urdf::Joint::PRISMATIC: return "prismatic";
-    case urdf::Joint::FIXED: return "fixed";
-    default: return "unknown";
+    case urdf::Joint::FLOATING:
+      return "floating";
+    case urdf::Joint::PLANAR:
+      return "planar";
+    case urdf::Joint::REVOLUTE:
+      return "revolute";
+    case urdf::Joint::CONTINUOUS:
+      return "continuous";
+    case urdf::Joint::PRISMATIC:
+      return "prismatic";
+    case urdf::Joint::FIXED:
+      return "fixed";
+    default:
+      return "unknown";
   }
 }
 
@@ -154,7 +165,8 @@ ChainJoint toChainJoint(const urdf::Joint& joint, const Pose& X_PJ) {
   out.type = joint.type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
   out.X_PJ = X_PJ;
   out.axis = Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z);
-  if (out.axis.norm() < 1e-9) throw RobotModelError("urdf", "joint " + joint.name + " has a zero axis");
+  if (out.axis.norm() < 1e-9)
+    throw RobotModelError("urdf", "joint " + joint.name + " has a zero axis");
   if (joint.type == urdf::Joint::CONTINUOUS) {
     // Unlimited in the URDF; bounded to one turn each way so the planners'
     // spaces stay finite.
@@ -210,7 +222,8 @@ Shape toShape(const urdf::Geometry& geometry, const std::string& link_name,
       }
       const Eigen::Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
       if (!(scale.minCoeff() > 0.0)) {
-        throw RobotModelError("urdf", "link " + link_name + " has a mesh scale that is not positive");
+        throw RobotModelError("urdf",
+                              "link " + link_name + " has a mesh scale that is not positive");
       }
       auto scaled = std::make_shared<TriangleMesh>(*loaded.triangles);
       for (auto& vertex : scaled->vertices) vertex = vertex.cwiseProduct(scale);
@@ -223,7 +236,8 @@ Shape toShape(const urdf::Geometry& geometry, const std::string& link_name,
 void checkPositive(const Shape& shape, const std::string& where) {
   const Eigen::Vector3d extent = localHalfExtents(shape);
   if (!(extent.minCoeff() > 0.0) && !std::holds_alternative<Mesh>(shape)) {
-    throw RobotModelError(where == "hand" ? "hand" : "urdf", where + " has a shape with a size that is not positive");
+    throw RobotModelError(where == "hand" ? "hand" : "urdf",
+                          where + " has a shape with a size that is not positive");
   }
 }
 
@@ -244,13 +258,15 @@ RobotModel loadRobotModel(const RobotDescription& description, const MeshLimits&
 
   // The links from the tip up to the base; the tip must hang below the base.
   std::vector<urdf::LinkConstSharedPtr> path;  // base first after reversal
-  for (urdf::LinkConstSharedPtr link = tip; link; link = link->getParent()) {  // a tree: checkLinkTree
+  for (urdf::LinkConstSharedPtr link = tip; link;
+       link = link->getParent()) {  // a tree: checkLinkTree
     path.push_back(link);
     if (link == base) break;
   }
   if (path.back() != base) {
-    throw RobotModelError("tip_link", "tip link '" + description.tip_link + "' is not below base link '" +
-                                          description.base_link + "'");
+    throw RobotModelError("tip_link", "tip link '" + description.tip_link +
+                                          "' is not below base link '" + description.base_link +
+                                          "'");
   }
   std::reverse(path.begin(), path.end());
 
@@ -273,7 +289,8 @@ RobotModel loadRobotModel(const RobotDescription& description, const MeshLimits&
     } else if (joint.type == urdf::Joint::FIXED) {
       link_frames[path[i]->name] = {parent_frame, X_FJ};
     } else {
-      throw RobotModelError("urdf", "joint " + joint.name + " on the chain is " + jointTypeName(joint) +
+      throw RobotModelError("urdf", "joint " + joint.name + " on the chain is " +
+                                        jointTypeName(joint) +
                                         ": only revolute, continuous, prismatic and fixed joints");
     }
   }
@@ -296,12 +313,15 @@ RobotModel loadRobotModel(const RobotDescription& description, const MeshLimits&
       if (on_chain.count(child)) continue;
       if (child_joint->type != urdf::Joint::FIXED) {
         throw RobotModelError("urdf", "link '" + child + "' hangs off the chain by " +
-                                          jointTypeName(*child_joint) + " joint " + child_joint->name +
-                                          ": the chain from '" + description.base_link + "' to '" +
-                                          description.tip_link + "' must be serial");
+                                          jointTypeName(*child_joint) + " joint " +
+                                          child_joint->name + ": the chain from '" +
+                                          description.base_link + "' to '" + description.tip_link +
+                                          "' must be serial");
       }
       const urdf::LinkConstSharedPtr child_link = model->getLink(child);
-      if (!child_link) throw RobotModelError("urdf", "joint " + child_joint->name + " names no link '" + child + "'");
+      if (!child_link)
+        throw RobotModelError("urdf",
+                              "joint " + child_joint->name + " names no link '" + child + "'");
       const auto [frame, X_FL] = link_frames.at(link->name);
       link_frames[child] = {frame, X_FL * toPose(child_joint->parent_to_joint_origin_transform)};
       pending.push_back(child_link);
@@ -354,8 +374,9 @@ RobotModel loadRobotModel(const RobotDescription& description, const MeshLimits&
   const int dof = robot.chain.dof();
   if (description.home.size() != dof) {
     std::ostringstream message;
-    message << "home has " << description.home.size() << " values; the chain from '" << description.base_link
-            << "' to '" << description.tip_link << "' has " << dof << " moving joints";
+    message << "home has " << description.home.size() << " values; the chain from '"
+            << description.base_link << "' to '" << description.tip_link << "' has " << dof
+            << " moving joints";
     throw RobotModelError("home", message.str());
   }
   for (int i = 0; i < dof; ++i) {
@@ -363,15 +384,15 @@ RobotModel loadRobotModel(const RobotDescription& description, const MeshLimits&
     if (!std::isfinite(description.home[i]) || description.home[i] < joint.lower ||
         description.home[i] > joint.upper) {
       std::ostringstream message;
-      message << "home value " << description.home[i] << " of joint " << joint.name << " is outside its limits ["
-              << joint.lower << ", " << joint.upper << "]";
+      message << "home value " << description.home[i] << " of joint " << joint.name
+              << " is outside its limits [" << joint.lower << ", " << joint.upper << "]";
       throw RobotModelError("home", message.str());
     }
   }
   robot.home = description.home;
   robot.max_joint_acceleration = description.max_joint_acceleration;
   robot.X_W_disposal = description.X_W_disposal ? *description.X_W_disposal
-                                                 : robot.X_WB * robot.chain.tipPose(robot.home);
+                                                : robot.X_WB * robot.chain.tipPose(robot.home);
   return robot;
 }
 

@@ -7,12 +7,12 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "planning/geometry/mesh_loader.h"
 #include "planning/geometry/pose.h"
 #include "planning/geometry/shape.h"
 #include "planning/kinematics/kinematic_chain.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph {
 
@@ -36,7 +36,7 @@ struct RobotDescription {
   std::string name;
   std::string urdf;  ///< the URDF text; never a path
   std::string base_link;
-  std::string tip_link;  ///< the TCP: grasp centre at its origin, approach along its z
+  std::string tip_link;          ///< the TCP: grasp centre at its origin, approach along its z
   Pose X_WB = Pose::Identity();  ///< the base link in the world
   Eigen::VectorXd home;          ///< joint values, one per moving joint of the chain
   std::vector<HandShape> hand;   ///< extra shapes fixed to the tip
@@ -50,8 +50,8 @@ struct RobotDescription {
 
 /// A collision shape of the robot, fixed to one frame of the chain.
 struct CollisionBody {
-  std::string link;  ///< the URDF link it comes from, or "hand" for a hand shape
-  int frame = 0;     ///< chain frame 0..n it is fixed to
+  std::string link;              ///< the URDF link it comes from, or "hand" for a hand shape
+  int frame = 0;                 ///< chain frame 0..n it is fixed to
   Pose X_FS = Pose::Identity();  ///< the shape in that frame
   Shape shape;
   bool is_hand = false;  ///< fixed to the tip's frame: may touch an object it grasps

@@ -22,9 +22,9 @@ std::vector<Grasp> autoGrasps(const SceneObject& object, const AutoGraspOptions&
     // Angles interleave across heights so any prefix of the list stays spread out.
     const int level = i % heights;
     const double angle = 2.0 * M_PI * i / count;
-    const double z = heights == 1 ? 0.0
-                                  : half_height * options.height_fraction *
-                                        (2.0 * level / (heights - 1) - 1.0);
+    const double z =
+        heights == 1 ? 0.0
+                     : half_height * options.height_fraction * (2.0 * level / (heights - 1) - 1.0);
     // The tip sits on the object's axis (the grasp centre is where the axis
     // passes between the fingers); it approaches horizontally from direction
     // `angle`, so its z axis points from outside towards the axis.

@@ -15,10 +15,10 @@ constexpr double kLiftOffHeight = 0.005;  // m
 
 /// How automatic side grasps are laid out.
 struct AutoGraspOptions {
-  int count = 35;                ///< grasps per object, as in the paper's experiments
+  int count = 35;                  ///< grasps per object, as in the paper's experiments
   double pre_grasp_offset = 0.10;  ///< metres the pre-grasp backs off along the approach
-  int heights = 1;               ///< grasp heights along the axis (1: the centre)
-  double height_fraction = 0.5;  ///< the heights span this fraction of the object's height
+  int heights = 1;                 ///< grasp heights along the axis (1: the centre)
+  double height_fraction = 0.5;    ///< the heights span this fraction of the object's height
 };
 
 /// Side grasps wrapping the object's vertical (z) axis at evenly spaced

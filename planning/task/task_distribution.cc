@@ -70,7 +70,8 @@ TaskSequence greedyDistribution(const TaskPlan& plan, int robots) {
     step.action.assign(robots, -1);
     const std::vector<char> done_before = done;
     int removals_left = 0;
-    for (int i = 0; i < n; ++i) removals_left += (!done[i] && !plan.actions[i].grasp_target) ? 1 : 0;
+    for (int i = 0; i < n; ++i)
+      removals_left += (!done[i] && !plan.actions[i].grasp_target) ? 1 : 0;
     // Targets that stand in the way of an action still to do, per arm whose
     // way they block: taken first, by another arm.
     std::vector<std::vector<char>> in_the_way(robots, std::vector<char>(n, 0));
@@ -93,7 +94,8 @@ TaskSequence greedyDistribution(const TaskPlan& plan, int robots) {
       int best = -1;
       for (int i = 0; i < n; ++i) {
         const TaskAction& action = plan.actions[i];
-        if (done[i] || !capable(action, r) || !ready(action, r, done_before, action_of_object)) continue;
+        if (done[i] || !capable(action, r) || !ready(action, r, done_before, action_of_object))
+          continue;
         // A grasp ends the arm's work: never of a target in this arm's own
         // way, and only once no removal is left to do unless the target is
         // in another arm's way.
@@ -111,25 +113,31 @@ TaskSequence greedyDistribution(const TaskPlan& plan, int robots) {
       step.action[r] = best;
       done[best] = 1;
       sequence.robot_of_action[best] = r;
-      if (plan.actions[best].grasp_target) holding[r] = 1;
-      else --removals_left;
+      if (plan.actions[best].grasp_target)
+        holding[r] = 1;
+      else
+        --removals_left;
       --remaining;
     }
-    if (std::all_of(step.action.begin(), step.action.end(), [](int a) { return a < 0; })) break;  // stuck
+    if (std::all_of(step.action.begin(), step.action.end(), [](int a) { return a < 0; }))
+      break;  // stuck
     sequence.steps.push_back(step);
   }
   sequence.complete = remaining == 0;
   return sequence;
 }
 
-std::optional<TaskSequence> exactDistribution(const TaskPlan& plan, int robots, const DistributionOptions& options) {
+std::optional<TaskSequence> exactDistribution(const TaskPlan& plan, int robots,
+                                              const DistributionOptions& options) {
   const int n = static_cast<int>(plan.actions.size());
   if (n > options.exact_max_actions || n > 30 || robots > 4) return std::nullopt;
   std::map<int, int> action_of_object;
   for (int i = 0; i < n; ++i) action_of_object[plan.actions[i].object] = i;
   // State: which actions are done and which arms hold their target.
   using State = std::uint64_t;
-  auto key = [&](std::uint32_t done, std::uint32_t holding) { return (State(holding) << 32) | done; };
+  auto key = [&](std::uint32_t done, std::uint32_t holding) {
+    return (State(holding) << 32) | done;
+  };
   struct Visit {
     State parent;
     std::vector<int> step;  // action per robot
@@ -155,7 +163,9 @@ std::optional<TaskSequence> exactDistribution(const TaskPlan& plan, int robots, 
       options_per_robot[r].push_back(-1);
       if ((holding >> r) & 1u) continue;
       for (int i = 0; i < n; ++i) {
-        if (removed[i] || !capable(plan.actions[i], r) || !ready(plan.actions[i], r, removed, action_of_object)) continue;
+        if (removed[i] || !capable(plan.actions[i], r) ||
+            !ready(plan.actions[i], r, removed, action_of_object))
+          continue;
         options_per_robot[r].push_back(i);
       }
     }
@@ -235,7 +245,8 @@ TaskSequence compactSequence(const TaskPlan& plan, TaskSequence sequence) {
   }
   steps.erase(std::remove_if(steps.begin(), steps.end(),
                              [](const TaskStep& step) {
-                               return std::all_of(step.action.begin(), step.action.end(), [](int a) { return a < 0; });
+                               return std::all_of(step.action.begin(), step.action.end(),
+                                                  [](int a) { return a < 0; });
                              }),
               steps.end());
   return sequence;

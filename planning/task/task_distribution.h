@@ -39,7 +39,8 @@ TaskSequence greedyDistribution(const TaskPlan& plan, int robots);
 /// Fewest steps, by breadth-first search over which actions are done; the
 /// arm of each action is free among those capable of it. Returns nullopt
 /// beyond the options' budget.
-std::optional<TaskSequence> exactDistribution(const TaskPlan& plan, int robots, const DistributionOptions& options = {});
+std::optional<TaskSequence> exactDistribution(const TaskPlan& plan, int robots,
+                                              const DistributionOptions& options = {});
 
 /// Moves each action to the earliest step from which its arm has nothing
 /// else to do and everything its path needs gone is gone, keeping each
@@ -49,6 +50,7 @@ TaskSequence compactSequence(const TaskPlan& plan, TaskSequence sequence);
 
 /// The exact schedule when the instance fits the budget, else the greedy;
 /// compacted unless the options say not.
-TaskSequence distributeTasks(const TaskPlan& plan, int robots, const DistributionOptions& options = {});
+TaskSequence distributeTasks(const TaskPlan& plan, int robots,
+                             const DistributionOptions& options = {});
 
 }  // namespace reachgraph

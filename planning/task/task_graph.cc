@@ -4,10 +4,14 @@ namespace reachgraph {
 
 const char* armStateName(ArmState state) {
   switch (state) {
-    case ArmState::kUnexplored: return "unexplored";
-    case ArmState::kUnreachable: return "unreachable";
-    case ArmState::kFree: return "free";
-    case ArmState::kBlocked: return "blocked";
+    case ArmState::kUnexplored:
+      return "unexplored";
+    case ArmState::kUnreachable:
+      return "unreachable";
+    case ArmState::kFree:
+      return "free";
+    case ArmState::kBlocked:
+      return "blocked";
   }
   return "unexplored";
 }

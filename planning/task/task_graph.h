@@ -41,13 +41,13 @@ struct TaskWay {
 
 /// One object of the manipulation task graph.
 struct TaskNode {
-  int object = -1;      ///< scene index
-  bool target = false;  ///< a root
-  int root = -1;        ///< the target (scene index) it was first reached from
-  int root_cost = 0;    ///< nodes to remove between it and its root
-  std::vector<int> parents;                  ///< node indices
-  std::vector<ArmState> state;               ///< per robot
-  std::vector<UnreachableReason> reason;     ///< per robot, when unreachable
+  int object = -1;                        ///< scene index
+  bool target = false;                    ///< a root
+  int root = -1;                          ///< the target (scene index) it was first reached from
+  int root_cost = 0;                      ///< nodes to remove between it and its root
+  std::vector<int> parents;               ///< node indices
+  std::vector<ArmState> state;            ///< per robot
+  std::vector<UnreachableReason> reason;  ///< per robot, when unreachable
   /// Per robot: its ways in the order found, each an OR branch of its own:
   /// the planner's first, then those asked around dead ends. An arm that is
   /// Free has one empty way; one that is Null may keep ways found dead.
@@ -67,7 +67,7 @@ struct TaskArc {
   int parent = -1;  ///< node index
   int child = -1;   ///< node index
   int robot = 0;
-  int way = 0;      ///< index into the parent's ways[robot]
+  int way = 0;  ///< index into the parent's ways[robot]
   bool is_and = false;
 };
 

@@ -19,11 +19,13 @@ constexpr int kMaxAlternatives = 4;
 constexpr int kMaxImprovingExplorations = 32;
 
 bool nullForEveryArm(const TaskNode& node) {
-  return std::all_of(node.state.begin(), node.state.end(), [](ArmState s) { return s == ArmState::kUnreachable; });
+  return std::all_of(node.state.begin(), node.state.end(),
+                     [](ArmState s) { return s == ArmState::kUnreachable; });
 }
 
 bool isUnexplored(const TaskNode& node) {
-  return std::all_of(node.state.begin(), node.state.end(), [](ArmState s) { return s == ArmState::kUnexplored; });
+  return std::all_of(node.state.begin(), node.state.end(),
+                     [](ArmState s) { return s == ArmState::kUnexplored; });
 }
 
 // A choice at a node: the arm that acts there and which of its ways it takes.
@@ -56,9 +58,13 @@ class Backtracking {
  public:
   /// `done`: the nodes already in the solution of an earlier target, with
   /// their arms; they cost nothing more.
-  Backtracking(const TaskGraph& graph, const std::vector<int>& allowed_robot, const std::map<int, int>& done,
-               BacktrackingOptions options = {})
-      : graph_(graph), allowed_robot_(allowed_robot), done_(done), options_(options), choice_(graph.nodes().size()) {}
+  Backtracking(const TaskGraph& graph, const std::vector<int>& allowed_robot,
+               const std::map<int, int>& done, BacktrackingOptions options = {})
+      : graph_(graph),
+        allowed_robot_(allowed_robot),
+        done_(done),
+        options_(options),
+        choice_(graph.nodes().size()) {}
 
   /// `busy`: the arms (a bit each) with work above `node` on this branch,
   /// which must wait for it to be gone. A target is held to the end by the
@@ -76,7 +82,8 @@ class Backtracking {
     if (options_.share_nodes && choice_[node].robot != WayChoice::kNone) {
       // Met again: free, unless an arm with work above it here holds a
       // target by then (the node's own, or one taken first below it).
-      if (choice_[node].robot == WayChoice::kUnexplored) return n.target && (allowed & ~busy) == 0 ? kUnsolvable : 0;
+      if (choice_[node].robot == WayChoice::kUnexplored)
+        return n.target && (allowed & ~busy) == 0 ? kUnsolvable : 0;
       return (choice_[node].holders & busy) != 0 ? kUnsolvable : 0;
     }
     if (bound <= 1) return kUnsolvable;  // every node costs an action
@@ -105,7 +112,8 @@ class Backtracking {
           const int child = graph_.nodeOf(object);
           // A target in the way cannot be thrown out, but taken first by an
           // arm with no work above it: its own grasp clears the way.
-          const int child_cost = child < 0 ? kUnsolvable : cost(child, on_branch, busy | (1u << r), best - total);
+          const int child_cost =
+              child < 0 ? kUnsolvable : cost(child, on_branch, busy | (1u << r), best - total);
           if (child_cost >= best - total) {
             total = kUnsolvable;
             break;
@@ -156,7 +164,8 @@ class Backtracking {
     seen->insert(node);
     const WayChoice choice = choice_.at(node);
     const TaskNode& n = graph_.nodes()[node];
-    for (int object : n.ways[choice.robot][choice.way].obstacles) collect(graph_.nodeOf(object), seen, out);
+    for (int object : n.ways[choice.robot][choice.way].obstacles)
+      collect(graph_.nodeOf(object), seen, out);
     out->emplace_back(node, choice);
   }
 
@@ -172,15 +181,16 @@ class Backtracking {
     choice_[node] = choice;
   }
   void undo(std::size_t mark) {
-    for (; trail_.size() > mark; trail_.pop_back()) choice_[trail_.back().first] = trail_.back().second;
+    for (; trail_.size() > mark; trail_.pop_back())
+      choice_[trail_.back().first] = trail_.back().second;
   }
 
   const TaskGraph& graph_;
   const std::vector<int>& allowed_robot_;
   const std::map<int, int>& done_;
   const BacktrackingOptions options_;
-  std::vector<WayChoice> choice_;                     // per node
-  std::vector<std::pair<int, WayChoice>> trail_;     // (node, its choice before), to undo
+  std::vector<WayChoice> choice_;                 // per node
+  std::vector<std::pair<int, WayChoice>> trail_;  // (node, its choice before), to undo
 };
 
 // Null for every arm: the arcs into it cannot be satisfied, so each parent
@@ -199,12 +209,16 @@ void propagateUnreachable(TaskGraph* graph, int node) {
 }  // namespace
 
 const MotionResult& TaskPlan::motion(const TaskAction& action, int robot) const {
-  const int way = robot >= 0 && robot < static_cast<int>(action.way.size()) ? action.way[robot] : -1;
-  if (way < 0) throw std::logic_error("a robot not capable of the action on object " + std::to_string(action.object));
+  const int way =
+      robot >= 0 && robot < static_cast<int>(action.way.size()) ? action.way[robot] : -1;
+  if (way < 0)
+    throw std::logic_error("a robot not capable of the action on object " +
+                           std::to_string(action.object));
   return graph.nodes()[graph.nodeOf(action.object)].ways[robot][way].motion;
 }
 
-TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, const Termination& termination) {
+TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots,
+                   const Termination& termination) {
   TaskPlan plan;
   plan.graph = TaskGraph(robots);
   plan.paths.assign(robots, 0);
@@ -230,7 +244,8 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
     ObjectSet out;
     for (std::size_t i = 0; i < graph.nodes().size(); ++i) {
       const TaskNode& n = graph.nodes()[i];
-      if ((with_targets && n.target) || nullForEveryArm(n) || graph.isAncestor(static_cast<int>(i), node))
+      if ((with_targets && n.target) || nullForEveryArm(n) ||
+          graph.isAncestor(static_cast<int>(i), node))
         out.insert(n.object);
     }
     out.erase(graph.nodes()[node].object);
@@ -245,7 +260,7 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
     return false;
   };
   std::vector<std::pair<int, WayChoice>> solution;  // SA in removal order: node, arm, way
-  std::map<int, int> in_solution;                    // node -> robot, the same
+  std::map<int, int> in_solution;                   // node -> robot, the same
   auto ask = [&](int node, int r, const ObjectSet* forbidden) {
     MotionRequest request;
     request.robot = r;
@@ -253,7 +268,8 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
     request.object = graph.nodes()[node].object;
     request.grasps = query.grasps[request.object];
     request.forbidden = forbidden;
-    if (const auto excluded = query.excluded_grasps.find({request.object, r}); excluded != query.excluded_grasps.end())
+    if (const auto excluded = query.excluded_grasps.find({request.object, r});
+        excluded != query.excluded_grasps.end())
       request.excluded_grasps = excluded->second;
     request.seed = query.seed;
     MotionResult result = planner.plan(request, termination);
@@ -336,19 +352,21 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
   // `dead_end`: the answer to a question around dead ends (`forbidden`),
   // whose failure is told as `dead_end_reason`. Returns true when the arm
   // ended Null through a loop or a dead end.
-  auto adoptWay = [&](int node, int r, const MotionResult& result, bool dead_end, const ObjectSet& forbidden,
-                      UnreachableReason dead_end_reason) {
+  auto adoptWay = [&](int node, int r, const MotionResult& result, bool dead_end,
+                      const ObjectSet& forbidden, UnreachableReason dead_end_reason) {
     TaskNode& explored = graph.nodes()[node];
     const bool has_way = !explored.ways[r].empty();
     // A planner that cannot avoid what it was told to: no way either.
-    const bool found = result.status == MotionStatus::kFound && !result.obstacles.intersects(forbidden);
+    const bool found =
+        result.status == MotionStatus::kFound && !result.obstacles.intersects(forbidden);
     if (!found) {
       if (has_way) return false;
       explored.state[r] = ArmState::kUnreachable;
-      explored.reason[r] = dead_end                                          ? dead_end_reason
-                           : result.status == MotionStatus::kBlockedByFixed ? UnreachableReason::kBlockedByFixed
-                           : result.status == MotionStatus::kTimeLimit      ? UnreachableReason::kTimeLimit
-                                                                             : UnreachableReason::kUnreachable;
+      explored.reason[r] =
+          dead_end                                         ? dead_end_reason
+          : result.status == MotionStatus::kBlockedByFixed ? UnreachableReason::kBlockedByFixed
+          : result.status == MotionStatus::kTimeLimit      ? UnreachableReason::kTimeLimit
+                                                           : UnreachableReason::kUnreachable;
       return dead_end;
     }
     if (!result.obstacles.empty() && loopsBack(result.obstacles, node)) {
@@ -375,7 +393,8 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
       return adoptWay(node, r, first, false, ObjectSet(), UnreachableReason::kLoop);
     }
     auto [result, forbidden] = askAround(node, r, &first);
-    const bool avoided = result.status == MotionStatus::kFound && !result.obstacles.intersects(forbidden);
+    const bool avoided =
+        result.status == MotionStatus::kFound && !result.obstacles.intersects(forbidden);
     // No way around. A first way blocked by a target or by an object no arm
     // can take away stays in the graph, as the paper draws it (the search
     // takes the target first, or cannot choose it); only a loop makes the
@@ -383,7 +402,8 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
     if (!avoided && !loopsBack(first.obstacles, node)) {
       return adoptWay(node, r, first, false, ObjectSet(), UnreachableReason::kLoop);
     }
-    if (avoided && !loopsBack(first.obstacles, node) && !throughNull(first.obstacles)) addWay(node, r, first);
+    if (avoided && !loopsBack(first.obstacles, node) && !throughNull(first.obstacles))
+      addWay(node, r, first);
     return adoptWay(node, r, result, true, forbidden, UnreachableReason::kLoop);
   };
   // Forgets arm r's ways to `node` that pass through `object`: their arcs,
@@ -394,7 +414,9 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
     std::vector<int> renumbered(ways.size(), -1);
     std::vector<TaskWay> kept;
     for (std::size_t w = 0; w < ways.size(); ++w) {
-      if (std::find(ways[w].obstacles.begin(), ways[w].obstacles.end(), object) != ways[w].obstacles.end()) continue;
+      if (std::find(ways[w].obstacles.begin(), ways[w].obstacles.end(), object) !=
+          ways[w].obstacles.end())
+        continue;
       renumbered[w] = static_cast<int>(kept.size());
       kept.push_back(std::move(ways[w]));
     }
@@ -403,7 +425,8 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
     // one through the dead node, which was unexplored then): it follows.
     for (auto& [chosen, choice] : solution)
       if (chosen == node && choice.robot == r) {
-        if (renumbered[choice.way] < 0) throw std::logic_error("a way the solution takes was dropped");
+        if (renumbered[choice.way] < 0)
+          throw std::logic_error("a way the solution takes was dropped");
         choice.way = renumbered[choice.way];
       }
     std::vector<TaskArc>& arcs = graph.arcs();
@@ -413,10 +436,13 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
       if (renumbered[arc.way] < 0) children.push_back(arc.child);
       arc.way = renumbered[arc.way];
     }
-    arcs.erase(std::remove_if(arcs.begin(), arcs.end(), [](const TaskArc& arc) { return arc.way < 0; }), arcs.end());
+    arcs.erase(
+        std::remove_if(arcs.begin(), arcs.end(), [](const TaskArc& arc) { return arc.way < 0; }),
+        arcs.end());
     for (int child : children) {
-      const bool still = std::any_of(arcs.begin(), arcs.end(),
-                                     [&](const TaskArc& arc) { return arc.parent == node && arc.child == child; });
+      const bool still = std::any_of(arcs.begin(), arcs.end(), [&](const TaskArc& arc) {
+        return arc.parent == node && arc.child == child;
+      });
       std::vector<int>& parents = graph.nodes()[child].parents;
       if (!still) parents.erase(std::remove(parents.begin(), parents.end(), node), parents.end());
     }
@@ -447,7 +473,8 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
         } else {
           node.state[r] = ArmState::kUnexplored;
           const auto [result, forbidden] = askAround(parent, r, nullptr);
-          if (adoptWay(parent, r, result, true, forbidden, UnreachableReason::kChildUnreachable)) dead_end = true;
+          if (adoptWay(parent, r, result, true, forbidden, UnreachableReason::kChildUnreachable))
+            dead_end = true;
         }
         if (nullForEveryArm(graph.nodes()[parent])) pending.push_back(parent);
       }
@@ -485,7 +512,8 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
           const int bound = hopeful.cost(target_node, &on_branch);
           if (bound < cost) {
             for (int node : hopeful.unexplored(target_node))
-              if (aux < 0 || graph.nodes()[node].root_cost < graph.nodes()[aux].root_cost) aux = node;
+              if (aux < 0 || graph.nodes()[node].root_cost < graph.nodes()[aux].root_cost)
+                aux = node;
             ++improving;
           }
         }
@@ -494,7 +522,8 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
           std::vector<std::pair<int, WayChoice>> actions;
           search.collect(target_node, &seen, &actions);
           for (const auto& action : actions) {
-            if (in_solution.emplace(action.first, action.second.robot).second) solution.push_back(action);
+            if (in_solution.emplace(action.first, action.second.robot).second)
+              solution.push_back(action);
           }
           outcome.solved = true;
           break;
@@ -515,7 +544,8 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
           std::size_t smallest = std::numeric_limits<std::size_t>::max();
           for (const TaskArc& arc : graph.arcs())
             if (arc.child == n)
-              smallest = std::min(smallest, graph.nodes()[arc.parent].ways[arc.robot][arc.way].obstacles.size());
+              smallest = std::min(
+                  smallest, graph.nodes()[arc.parent].ways[arc.robot][arc.way].obstacles.size());
           return smallest;
         };
         const int candidate = static_cast<int>(i);
@@ -567,19 +597,26 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
             blocking.insert(object);
         }
       }
-      if (stopped) outcome.reason = TargetFailure::kTimeLimit;
-      else if (query.alternatives && not_executable) outcome.reason = TargetFailure::kNoTransport;
-      else if (query.alternatives && !any_grasp) outcome.reason = TargetFailure::kUnreachable;
-      else if (query.alternatives && !any_way) outcome.reason = TargetFailure::kBlockedByFixed;
+      if (stopped)
+        outcome.reason = TargetFailure::kTimeLimit;
+      else if (query.alternatives && not_executable)
+        outcome.reason = TargetFailure::kNoTransport;
+      else if (query.alternatives && !any_grasp)
+        outcome.reason = TargetFailure::kUnreachable;
+      else if (query.alternatives && !any_way)
+        outcome.reason = TargetFailure::kBlockedByFixed;
       else if (query.alternatives) {
         outcome.reason = TargetFailure::kBlockedByUnremovable;
         outcome.blocking = blocking.elements();
-      } else if (loop_seen) outcome.reason = TargetFailure::kLoop;
+      } else if (loop_seen)
+        outcome.reason = TargetFailure::kLoop;
       else {
         outcome.reason = TargetFailure::kUnreachable;
         for (int r = 0; r < robots; ++r) {
-          if (target.reason[r] == UnreachableReason::kBlockedByFixed) outcome.reason = TargetFailure::kBlockedByFixed;
-          if (target.reason[r] == UnreachableReason::kNotExecutable) outcome.reason = TargetFailure::kNoTransport;
+          if (target.reason[r] == UnreachableReason::kBlockedByFixed)
+            outcome.reason = TargetFailure::kBlockedByFixed;
+          if (target.reason[r] == UnreachableReason::kNotExecutable)
+            outcome.reason = TargetFailure::kNoTransport;
         }
         for (int r = 0; r < robots; ++r)
           if (target.state[r] == ArmState::kBlocked) outcome.reason = TargetFailure::kUnreachable;
@@ -593,7 +630,8 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
   for (int object : query.target_objects) is_target[graph.nodeOf(object)] = 1;
   std::set<int> removed;
   for (const auto& [node, choice] : solution) removed.insert(graph.nodes()[node].object);
-  for (const auto& [node, choice] : solution) graph.nodes()[node].chosen_way[choice.robot] = choice.way;
+  for (const auto& [node, choice] : solution)
+    graph.nodes()[node].chosen_way[choice.robot] = choice.way;
   auto makeAction = [&](int node, WayChoice choice) {
     const TaskNode& n = graph.nodes()[node];
     TaskAction action;
@@ -610,7 +648,8 @@ TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, c
       int way = r == choice.robot ? choice.way : -1;
       for (std::size_t w = 0; way < 0 && w < n.ways[r].size(); ++w) {
         const std::vector<int>& so = n.ways[r][w].obstacles;
-        if (std::all_of(so.begin(), so.end(), [&](int o) { return removed.count(o) > 0; })) way = static_cast<int>(w);
+        if (std::all_of(so.begin(), so.end(), [&](int o) { return removed.count(o) > 0; }))
+          way = static_cast<int>(w);
       }
       if (way < 0) continue;
       action.capable.push_back(r);

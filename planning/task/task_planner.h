@@ -2,15 +2,15 @@
 
 #include <cstdint>
 #include <map>
-#include <set>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "planning/motion/motion_planner.h"
 #include "planning/task/task_graph.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph {
 
@@ -45,15 +45,15 @@ struct TargetOutcome {
   int object = -1;
   bool solved = false;
   TargetFailure reason = TargetFailure::kNone;  ///< when unsolved
-  std::vector<int> blocking;  ///< scene indices, with blocked_by_unremovable
+  std::vector<int> blocking;                    ///< scene indices, with blocked_by_unremovable
 };
 
 /// What Algorithm 1 asks the motion planner with.
 struct TaskQuery {
-  std::vector<Eigen::VectorXd> starts;         ///< per robot
-  std::vector<std::vector<Grasp>> grasps;      ///< per scene object
-  std::vector<int> target_objects;             ///< scene indices, in request order
-  std::vector<int> target_robots;              ///< per target: a robot index, or -1 for either
+  std::vector<Eigen::VectorXd> starts;     ///< per robot
+  std::vector<std::vector<Grasp>> grasps;  ///< per scene object
+  std::vector<int> target_objects;         ///< scene indices, in request order
+  std::vector<int> target_robots;          ///< per target: a robot index, or -1 for either
   std::uint64_t seed = 0;
   /// Ask an arm again, with the dead ends forbidden, when its way to a node
   /// runs through an object that can be in no solution (the node or one
@@ -77,7 +77,7 @@ struct TaskPlan {
   TaskGraph graph{2};
   std::vector<TaskAction> actions;  ///< SA, targets last
   std::vector<TargetOutcome> targets;
-  std::vector<int> paths;            ///< per robot: motion plans computed (Table I)
+  std::vector<int> paths;               ///< per robot: motion plans computed (Table I)
   std::vector<double> planning_time_s;  ///< per robot
   /// Each motion question the planner answered (not its memory), in order:
   /// its time, for the distribution of a query's cost inside a plan.
@@ -99,6 +99,7 @@ struct TaskPlan {
 /// planner for each arm, until a backtracking search finds every obstacle
 /// of a target removable; then the next target. Talks to the motion
 /// planner only through MotionPlanner, so tests can script it.
-TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots, const Termination& termination);
+TaskPlan planTasks(const TaskQuery& query, MotionPlanner& planner, int robots,
+                   const Termination& termination);
 
 }  // namespace reachgraph

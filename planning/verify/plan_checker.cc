@@ -41,7 +41,7 @@ struct Replay {
   double release_end = kInfinity;  // the hand has opened at the disposal pose
   double z_grasp = 0.0;            // tip height at the grasp
   HeldObject held;
-  bool lifted = false;             // latched when the object leaves its support
+  bool lifted = false;  // latched when the object leaves its support
 
   double end() const { return points.empty() ? 0.0 : points.back().t; }
 
@@ -50,7 +50,8 @@ struct Replay {
     if (t <= points.front().t) return points.front().q;
     if (t >= points.back().t) return points.back().q;
     const std::size_t i = static_cast<std::size_t>(
-        std::lower_bound(points.begin(), points.end(), t, [](const TrajectoryPoint& p, double v) { return p.t < v; }) -
+        std::lower_bound(points.begin(), points.end(), t,
+                         [](const TrajectoryPoint& p, double v) { return p.t < v; }) -
         points.begin());
     const double span = points[i].t - points[i - 1].t;
     if (span <= 0.0) return points[i].q;
@@ -60,39 +61,50 @@ struct Replay {
   SegmentKind kindAt(double t) const {
     const auto after = std::upper_bound(points.begin(), points.end(), t,
                                         [](double v, const TrajectoryPoint& p) { return v < p.t; });
-    return kinds[after == points.begin() ? 0 : static_cast<std::size_t>(after - points.begin()) - 1];
+    return kinds[after == points.begin() ? 0
+                                         : static_cast<std::size_t>(after - points.begin()) - 1];
   }
 };
 
 class Checker {
  public:
   Checker(const PlanRequest& request, const PlanCheckOptions& options, PlanCheckReport* report)
-      : request_(request), cell_(*request.cell), options_(options), report_(report),
-        world_(cell_, request.objects), objects_(request.objects.size()) {
+      : request_(request),
+        cell_(*request.cell),
+        options_(options),
+        report_(report),
+        world_(cell_, request.objects),
+        objects_(request.objects.size()) {
     for (const RobotModel& robot : cell_.robots) arms_.push_back(robot.home);
     for (std::size_t i = 0; i < request.objects.size(); ++i)
-      if (!request.objects[i].movable) objects_[i].place = Place::kGone;  // never "on the table" as removable
+      if (!request.objects[i].movable)
+        objects_[i].place = Place::kGone;  // never "on the table" as removable
   }
 
   void run(const ExecutablePlan& plan) {
-    for (std::size_t s = 0; s < plan.steps.size(); ++s) runStep(static_cast<int>(s) + 1, plan.steps[s]);
+    for (std::size_t s = 0; s < plan.steps.size(); ++s)
+      runStep(static_cast<int>(s) + 1, plan.steps[s]);
     for (const Target& target : request_.targets) {
       const auto& expected = options_.held_targets;
-      if (!expected.empty() && std::find(expected.begin(), expected.end(), target.object) == expected.end()) continue;
+      if (!expected.empty() &&
+          std::find(expected.begin(), expected.end(), target.object) == expected.end())
+        continue;
       const int object = request_.objectIndex(target.object);
       const ObjectState& state = objects_.at(static_cast<std::size_t>(object));
       if (state.place != Place::kHeld) {
-        add(0, "", 0.0, ViolationKind::kTargetNotHeld, {target.object}, "target " + target.object + " is not in a hand at the end");
+        add(0, "", 0.0, ViolationKind::kTargetNotHeld, {target.object},
+            "target " + target.object + " is not in a hand at the end");
       } else if (target.robot && cell_.robots[state.robot].name != *target.robot) {
         add(0, cell_.robots[state.robot].name, 0.0, ViolationKind::kWrongRobot, {target.object},
-            "target " + target.object + " ends in " + cell_.robots[state.robot].name + "'s hand, not " + *target.robot + "'s");
+            "target " + target.object + " ends in " + cell_.robots[state.robot].name +
+                "'s hand, not " + *target.robot + "'s");
       }
     }
   }
 
  private:
-  void add(int step, const std::string& robot, double t, ViolationKind kind, std::vector<std::string> objects,
-           const std::string& message) {
+  void add(int step, const std::string& robot, double t, ViolationKind kind,
+           std::vector<std::string> objects, const std::string& message) {
     report_->violations.push_back({step, robot, t, t, kind, std::move(objects), message});
   }
 
@@ -108,16 +120,19 @@ class Checker {
     const std::string& arm = name(robot);
     replay->action = &action;
     if (action.object < 0 || action.object >= static_cast<int>(request_.objects.size())) {
-      add(step, arm, 0.0, ViolationKind::kMalformed, {}, "the action names no object of the request");
+      add(step, arm, 0.0, ViolationKind::kMalformed, {},
+          "the action names no object of the request");
       return false;
     }
     const SceneObject& object = request_.objects[action.object];
     if (!object.movable) {
-      add(step, arm, 0.0, ViolationKind::kAbsentObject, {object.id}, object.id + " is fixed: it cannot be taken");
+      add(step, arm, 0.0, ViolationKind::kAbsentObject, {object.id},
+          object.id + " is fixed: it cannot be taken");
       return false;
     }
     if (objects_[action.object].place != Place::kOnTable) {
-      add(step, arm, 0.0, ViolationKind::kAbsentObject, {object.id}, object.id + " is no longer on the table");
+      add(step, arm, 0.0, ViolationKind::kAbsentObject, {object.id},
+          object.id + " is no longer on the table");
       return false;
     }
     for (const ObjectState& other : objects_) {
@@ -132,39 +147,50 @@ class Checker {
       if (target.object != object.id) continue;
       is_target = true;
       if (target.robot && *target.robot != arm)
-        add(step, arm, 0.0, ViolationKind::kWrongRobot, {object.id}, "target " + object.id + " is for " + *target.robot);
+        add(step, arm, 0.0, ViolationKind::kWrongRobot, {object.id},
+            "target " + object.id + " is for " + *target.robot);
     }
     if (action.kind == ActionKind::kGrasp && !is_target)
-      add(step, arm, 0.0, ViolationKind::kNotATarget, {object.id}, object.id + " is grasped to hold, but it is no target");
+      add(step, arm, 0.0, ViolationKind::kNotATarget, {object.id},
+          object.id + " is grasped to hold, but it is no target");
     if (action.kind == ActionKind::kRemove && is_target)
-      add(step, arm, 0.0, ViolationKind::kNotATarget, {object.id}, "target " + object.id + " is thrown away");
+      add(step, arm, 0.0, ViolationKind::kNotATarget, {object.id},
+          "target " + object.id + " is thrown away");
 
     const std::vector<SegmentKind> expected =
         action.kind == ActionKind::kGrasp
-            ? std::vector<SegmentKind>{SegmentKind::kApproach, SegmentKind::kGrasp, SegmentKind::kLift}
-            : std::vector<SegmentKind>{SegmentKind::kApproach, SegmentKind::kGrasp,    SegmentKind::kLift,
-                                       SegmentKind::kTransport, SegmentKind::kRelease, SegmentKind::kRetreat};
+            ? std::vector<SegmentKind>{SegmentKind::kApproach, SegmentKind::kGrasp,
+                                       SegmentKind::kLift}
+            : std::vector<SegmentKind>{SegmentKind::kApproach, SegmentKind::kGrasp,
+                                       SegmentKind::kLift,     SegmentKind::kTransport,
+                                       SegmentKind::kRelease,  SegmentKind::kRetreat};
     // A target may be carried home after its lift, out of the other arm's way.
     std::vector<SegmentKind> wanted = expected;
-    if (action.kind == ActionKind::kGrasp && action.segments.size() == 4) wanted.push_back(SegmentKind::kTransport);
+    if (action.kind == ActionKind::kGrasp && action.segments.size() == 4)
+      wanted.push_back(SegmentKind::kTransport);
     bool same = action.segments.size() == wanted.size();
-    for (std::size_t i = 0; same && i < wanted.size(); ++i) same = action.segments[i].kind == wanted[i];
+    for (std::size_t i = 0; same && i < wanted.size(); ++i)
+      same = action.segments[i].kind == wanted[i];
     if (!same) {
       std::string names;
-      for (SegmentKind kind : expected) names += std::string(names.empty() ? "" : ", ") + segmentKindName(kind);
+      for (SegmentKind kind : expected)
+        names += std::string(names.empty() ? "" : ", ") + segmentKindName(kind);
       add(step, arm, 0.0, ViolationKind::kMalformed, {object.id},
-          "the segments must be " + names + (action.kind == ActionKind::kGrasp ? " (and may end with transport)" : ""));
+          "the segments must be " + names +
+              (action.kind == ActionKind::kGrasp ? " (and may end with transport)" : ""));
       return false;
     }
     const int dof = cell_.robots[robot].chain.dof();
     for (const TrajectorySegment& segment : action.segments) {
       if (segment.points.empty()) {
-        add(step, arm, 0.0, ViolationKind::kMalformed, {object.id}, std::string(segmentKindName(segment.kind)) + " has no points");
+        add(step, arm, 0.0, ViolationKind::kMalformed, {object.id},
+            std::string(segmentKindName(segment.kind)) + " has no points");
         return false;
       }
       for (const TrajectoryPoint& point : segment.points) {
         if (point.q.size() != dof || !point.q.allFinite() || !std::isfinite(point.t)) {
-          add(step, arm, point.t, ViolationKind::kMalformed, {object.id}, "a point without " + std::to_string(dof) + " finite joint values");
+          add(step, arm, point.t, ViolationKind::kMalformed, {object.id},
+              "a point without " + std::to_string(dof) + " finite joint values");
           return false;
         }
       }
@@ -173,7 +199,8 @@ class Checker {
         const TrajectoryPoint& first = segment.points.front();
         if (first.t != last.t || (first.q - last.q).cwiseAbs().maxCoeff() > kSameConfiguration)
           add(step, arm, first.t, ViolationKind::kDiscontinuity, {object.id},
-              std::string(segmentKindName(segment.kind)) + " does not begin where the segment before ends");
+              std::string(segmentKindName(segment.kind)) +
+                  " does not begin where the segment before ends");
       }
       for (const TrajectoryPoint& point : segment.points) {
         replay->points.push_back(point);
@@ -183,7 +210,8 @@ class Checker {
       if (segment.kind == SegmentKind::kRelease) replay->release_end = segment.points.back().t;
     }
     if (replay->points.front().t < 0.0)
-      add(step, arm, replay->points.front().t, ViolationKind::kMalformed, {object.id}, "a point before the step starts");
+      add(step, arm, replay->points.front().t, ViolationKind::kMalformed, {object.id},
+          "a point before the step starts");
     if ((replay->points.front().q - arms_[robot]).cwiseAbs().maxCoeff() > kSameConfiguration)
       add(step, arm, replay->points.front().t, ViolationKind::kDiscontinuity, {object.id},
           "the action does not start where " + arm + " stands");
@@ -196,26 +224,29 @@ class Checker {
     const std::vector<Grasp> grasps = graspsOf(object, grasp_options);
     if (action.grasp < 0 || action.grasp >= static_cast<int>(grasps.size())) {
       add(step, arm, replay->grasp_end, ViolationKind::kWrongGrasp, {object.id},
-          "grasp " + std::to_string(action.grasp) + " is not one of " + object.id + "'s " + std::to_string(grasps.size()));
+          "grasp " + std::to_string(action.grasp) + " is not one of " + object.id + "'s " +
+              std::to_string(grasps.size()));
     } else {
       const Pose X_WG = object.X_WO * grasps[action.grasp].X_OG;
       if (translationDistance(X_WT, X_WG) > options_.pose_tolerance ||
           rotationDistance(X_WT, X_WG) > 10 * options_.pose_tolerance)
         add(step, arm, replay->grasp_end, ViolationKind::kWrongGrasp, {object.id},
-            "the hand closes " + fixed3(1000 * translationDistance(X_WT, X_WG)) + " mm from grasp " +
-                std::to_string(action.grasp) + " of " + object.id);
+            "the hand closes " + fixed3(1000 * translationDistance(X_WT, X_WG)) +
+                " mm from grasp " + std::to_string(action.grasp) + " of " + object.id);
     }
     if (action.kind == ActionKind::kRemove) {
       const Pose X_WD = request_.disposalPose(robot);
       const Pose X_WR = tipPose(robot, action.segments[4].points.front().q);
       if (translationDistance(X_WR, X_WD) > options_.pose_tolerance ||
           rotationDistance(X_WR, X_WD) > 10 * options_.pose_tolerance)
-        add(step, arm, action.segments[4].points.front().t, ViolationKind::kWrongDisposal, {object.id},
-            object.id + " is released " + fixed3(100 * translationDistance(X_WR, X_WD)) + " cm from " + arm +
-                "'s disposal pose");
+        add(step, arm, action.segments[4].points.front().t, ViolationKind::kWrongDisposal,
+            {object.id},
+            object.id + " is released " + fixed3(100 * translationDistance(X_WR, X_WD)) +
+                " cm from " + arm + "'s disposal pose");
     }
     replay->z_grasp = X_WT.translation().z();
-    const double rise = tipPose(robot, action.segments[2].points.back().q).translation().z() - replay->z_grasp;
+    const double rise =
+        tipPose(robot, action.segments[2].points.back().q).translation().z() - replay->z_grasp;
     if (rise < kLiftHeight - options_.pose_tolerance)
       add(step, arm, action.segments[2].points.back().t, ViolationKind::kNotLifted, {object.id},
           object.id + " is lifted " + fixed3(100 * rise) + " cm, not " + fixed3(100 * kLiftHeight));
@@ -228,7 +259,8 @@ class Checker {
   // False when a point is outside the joint limits.
   bool checkLimits(int step, int robot, const Replay& replay) {
     const KinematicChain& chain = cell_.robots[robot].chain;
-    const double accel = cell_.robots[robot].max_joint_acceleration * (1 + options_.limit_tolerance) + 1e-9;
+    const double accel =
+        cell_.robots[robot].max_joint_acceleration * (1 + options_.limit_tolerance) + 1e-9;
     const std::string& arm = name(robot);
     const std::string& object = id(replay.action->object);
     std::set<ViolationKind> reported;
@@ -240,7 +272,8 @@ class Checker {
       for (int j = 0; j < chain.dof(); ++j) {
         const ChainJoint& joint = chain.joints()[j];
         if (point.q[j] < joint.lower - 1e-9 || point.q[j] > joint.upper + 1e-9)
-          once(ViolationKind::kJointLimit, point.t, joint.name + " at " + fixed3(point.q[j]) + " is outside its limits");
+          once(ViolationKind::kJointLimit, point.t,
+               joint.name + " at " + fixed3(point.q[j]) + " is outside its limits");
       }
     }
     // Velocities over each interval (zero-length ones are the same instant),
@@ -256,18 +289,20 @@ class Checker {
         continue;
       }
       if (dt == 0.0) {
-        if (dq.cwiseAbs().maxCoeff() > kSameConfiguration) once(ViolationKind::kDiscontinuity, p[i].t, "the arm jumps with no time to move");
+        if (dq.cwiseAbs().maxCoeff() > kSameConfiguration)
+          once(ViolationKind::kDiscontinuity, p[i].t, "the arm jumps with no time to move");
         continue;
       }
       if (dt > options_.max_point_interval && dq.cwiseAbs().maxCoeff() > kSameConfiguration)
         once(ViolationKind::kSparsePoints, p[i - 1].t,
-             "points " + fixed3(dt) + " s apart while moving: speeds and accelerations between them are not known");
+             "points " + fixed3(dt) +
+                 " s apart while moving: speeds and accelerations between them are not known");
       const Eigen::VectorXd v = dq / dt;
       for (int j = 0; j < chain.dof(); ++j) {
         if (std::abs(v[j]) > chain.joints()[j].velocity * (1 + options_.limit_tolerance) + 1e-9)
           once(ViolationKind::kVelocityLimit, p[i - 1].t,
-               chain.joints()[j].name + " moves at " + fixed3(std::abs(v[j])) + " rad/s, over its " +
-                   fixed3(chain.joints()[j].velocity));
+               chain.joints()[j].name + " moves at " + fixed3(std::abs(v[j])) +
+                   " rad/s, over its " + fixed3(chain.joints()[j].velocity));
       }
       if (first) {
         if ((v.cwiseAbs().array() > 0.5 * accel * dt).any())
@@ -291,7 +326,8 @@ class Checker {
   void runStep(int step, const PlanStep& plan_step) {
     const int robots = static_cast<int>(cell_.robots.size());
     if (static_cast<int>(plan_step.arms.size()) != robots) {
-      add(step, "", 0.0, ViolationKind::kMalformed, {}, "the step does not have one entry per robot");
+      add(step, "", 0.0, ViolationKind::kMalformed, {},
+          "the step does not have one entry per robot");
       return;
     }
     std::vector<std::optional<Replay>> replays(robots);
@@ -299,8 +335,10 @@ class Checker {
     for (int r = 0; r < robots; ++r) {
       if (!plan_step.arms[r]) continue;
       const int object = plan_step.arms[r]->object;
-      if (object >= 0 && object < static_cast<int>(request_.objects.size()) && !taken.insert(object).second) {
-        add(step, name(r), 0.0, ViolationKind::kAbsentObject, {id(plan_step.arms[r]->object)}, "both arms take the same object");
+      if (object >= 0 && object < static_cast<int>(request_.objects.size()) &&
+          !taken.insert(object).second) {
+        add(step, name(r), 0.0, ViolationKind::kAbsentObject, {id(plan_step.arms[r]->object)},
+            "both arms take the same object");
         continue;
       }
       Replay replay;
@@ -311,7 +349,8 @@ class Checker {
       if (replay) end = std::max(end, replay->end());
     if (plan_step.duration_s + 1e-9 < end)
       add(step, "", plan_step.duration_s, ViolationKind::kStepDuration, {},
-          "the step lasts " + fixed3(plan_step.duration_s) + " s but its trajectories run " + fixed3(end) + " s");
+          "the step lasts " + fixed3(plan_step.duration_s) + " s but its trajectories run " +
+              fixed3(end) + " s");
     replayCollisions(step, replays, end);
     for (int r = 0; r < robots; ++r) {
       if (!replays[r]) continue;
@@ -319,9 +358,12 @@ class Checker {
       arms_[r] = replay.points.back().q;
       // Taken only if it was lifted off the table; else it stays there.
       ObjectState& state = objects_[replay.action->object];
-      if (!replay.lifted) state.place = Place::kOnTable;
-      else if (replay.action->kind == ActionKind::kRemove) state.place = Place::kGone;
-      else state = ObjectState{Place::kHeld, r, replay.held};
+      if (!replay.lifted)
+        state.place = Place::kOnTable;
+      else if (replay.action->kind == ActionKind::kRemove)
+        state.place = Place::kGone;
+      else
+        state = ObjectState{Place::kHeld, r, replay.held};
     }
   }
 
@@ -335,14 +377,17 @@ class Checker {
     std::vector<double> times = {0.0, end};
     for (const auto& replay : replays)
       if (replay)
-        for (const TrajectoryPoint& point : replay->points) times.push_back(std::clamp(point.t, 0.0, end));
+        for (const TrajectoryPoint& point : replay->points)
+          times.push_back(std::clamp(point.t, 0.0, end));
     std::sort(times.begin(), times.end());
     times.erase(std::unique(times.begin(), times.end()), times.end());
 
-    std::map<std::string, std::size_t> open;  // violations seen at the sample before, by what they are
+    std::map<std::string, std::size_t>
+        open;  // violations seen at the sample before, by what they are
     auto sampleAt = [&](double t) {
       std::map<std::string, std::size_t> now;
-      auto report = [&](int robot, ViolationKind kind, std::vector<std::string> objects, const std::string& message) {
+      auto report = [&](int robot, ViolationKind kind, std::vector<std::string> objects,
+                        const std::string& message) {
         std::string key = std::to_string(robot) + "/" + std::to_string(static_cast<int>(kind));
         for (const auto& o : objects) key += "/" + o;
         const auto found = open.find(key);
@@ -392,22 +437,27 @@ class Checker {
           contacts = world_.checkRobot(r, q[r], check);
           std::vector<std::string> hit;
           for (int f : contacts.fixed_hits) hit.push_back(world_.fixedId(f));
-          report(r, ViolationKind::kFixed, hit, name(r) + (held[r] ? " or what it holds" : "") + " touches fixed geometry");
+          report(r, ViolationKind::kFixed, hit,
+                 name(r) + (held[r] ? " or what it holds" : "") + " touches fixed geometry");
         }
         if (contacts.self) report(r, ViolationKind::kSelf, {}, name(r) + " touches itself");
         if (!contacts.removable.empty()) {
           std::vector<std::string> ids;
           for (int o : contacts.removable.elements()) ids.push_back(id(o));
-          report(r, ViolationKind::kObject, ids, name(r) + (held[r] ? " or what it holds" : "") + " touches objects on the table");
+          report(r, ViolationKind::kObject, ids,
+                 name(r) + (held[r] ? " or what it holds" : "") + " touches objects on the table");
         }
         const bool hand_may_touch = kind == SegmentKind::kGrasp || kind == SegmentKind::kLift;
-        if (check.grasp_object >= 0 && (contacts.grasp_object_by_arm || (contacts.grasp_object_by_hand && !hand_may_touch)))
+        if (check.grasp_object >= 0 &&
+            (contacts.grasp_object_by_arm || (contacts.grasp_object_by_hand && !hand_may_touch)))
           report(r, ViolationKind::kGraspedObject, {id(check.grasp_object)},
-                 name(r) + " touches " + id(check.grasp_object) + (contacts.grasp_object_by_arm ? " with its arm" : " before the grasp"));
+                 name(r) + " touches " + id(check.grasp_object) +
+                     (contacts.grasp_object_by_arm ? " with its arm" : " before the grasp"));
       }
       if (robots == 2) {
         ++report_->collision_checks;
-        if (world_.robotsCollide(q[0], q[1], held[0], held[1])) report(-1, ViolationKind::kArms, {}, "the arms touch each other");
+        if (world_.robotsCollide(q[0], q[1], held[0], held[1]))
+          report(-1, ViolationKind::kArms, {}, "the arms touch each other");
       }
       open = std::move(now);
     };
@@ -419,7 +469,8 @@ class Checker {
         if (!replays[r]) continue;
         const Eigen::VectorXd qa = replays[r]->at(ta), qb = replays[r]->at(tb);
         const double joint = (qb - qa).cwiseAbs().maxCoeff() / options_.joint_resolution;
-        const double tool = (tipPose(r, qb).translation() - tipPose(r, qa).translation()).norm() / options_.tool_resolution;
+        const double tool = (tipPose(r, qb).translation() - tipPose(r, qa).translation()).norm() /
+                            options_.tool_resolution;
         pieces = std::max(pieces, static_cast<int>(std::ceil(std::max(joint, tool))));
       }
       for (int k = 0; k < pieces; ++k) sampleAt(ta + (tb - ta) * k / pieces);
@@ -438,15 +489,18 @@ class Checker {
 
 }  // namespace
 
-PlanCheckReport checkPlan(const PlanRequest& request, const ExecutablePlan& plan, const PlanCheckOptions& options) {
+PlanCheckReport checkPlan(const PlanRequest& request, const ExecutablePlan& plan,
+                          const PlanCheckOptions& options) {
   PlanCheckReport report;
   Checker checker(request, options, &report);
   checker.run(plan);
   return report;
 }
 
-const ArmAction* violatedAction(const ExecutablePlan& plan, const Cell& cell, const PlanViolation& violation) {
-  if (violation.step < 1 || static_cast<std::size_t>(violation.step) > plan.steps.size()) return nullptr;
+const ArmAction* violatedAction(const ExecutablePlan& plan, const Cell& cell,
+                                const PlanViolation& violation) {
+  if (violation.step < 1 || static_cast<std::size_t>(violation.step) > plan.steps.size())
+    return nullptr;
   const int robot = violation.robot.empty() ? -1 : cell.robotIndex(violation.robot);
   if (robot < 0) return nullptr;
   const auto& action = plan.steps[violation.step - 1].arms[robot];

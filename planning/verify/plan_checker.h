@@ -44,10 +44,10 @@ enum class ViolationKind {
 /// One thing wrong with a plan: where (step, robot, time from the step's
 /// start), what kind, and the objects involved.
 struct PlanViolation {
-  int step = 0;           ///< 1-based; 0: the plan as a whole
-  std::string robot;      ///< empty when it concerns no arm or both
-  double t = 0.0;         ///< first moment it happens, from the step's start
-  double until = 0.0;     ///< last moment it was seen (the same for an instant)
+  int step = 0;        ///< 1-based; 0: the plan as a whole
+  std::string robot;   ///< empty when it concerns no arm or both
+  double t = 0.0;      ///< first moment it happens, from the step's start
+  double until = 0.0;  ///< last moment it was seen (the same for an instant)
   ViolationKind kind = ViolationKind::kMalformed;
   std::vector<std::string> objects;
   std::string message;
@@ -56,8 +56,9 @@ struct PlanViolation {
 struct PlanCheckOptions {
   double joint_resolution = 0.01;  ///< rad of any joint between collision checks, at most
   double tool_resolution = 0.01;   ///< m of tool (TCP) motion between collision checks, at most
-  double pose_tolerance = 1e-3;    ///< m (and 10× that in rad) between a grasp or release and its pose
-  double limit_tolerance = 1e-6;   ///< relative slack on velocity and acceleration limits
+  double pose_tolerance =
+      1e-3;  ///< m (and 10× that in rad) between a grasp or release and its pose
+  double limit_tolerance = 1e-6;  ///< relative slack on velocity and acceleration limits
   /// The most time between two points while the arm moves: about a
   /// controller's smoothing horizon (servoj's lookahead), so that finite
   /// differences say what the arm does.
@@ -76,7 +77,8 @@ struct PlanCheckReport {
 /// The action `violation` concerns: its step's action of its arm, or
 /// nullptr when it concerns the plan as a whole, both arms, or an arm
 /// that did nothing in that step.
-const ArmAction* violatedAction(const ExecutablePlan& plan, const Cell& cell, const PlanViolation& violation);
+const ArmAction* violatedAction(const ExecutablePlan& plan, const Cell& cell,
+                                const PlanViolation& violation);
 
 /// Replays `plan` over the request's scene and reports everything that
 /// would go wrong in the cell. Objects are on the table until lifted

@@ -7,7 +7,6 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-
 namespace reachgraph {
 namespace {
 
@@ -20,7 +19,8 @@ std::set<std::string> schemaReasons() {
   // Found wherever the schema spells the enum out (one place today).
   auto walk = [&reasons](const nlohmann::json& value, const auto& self) -> void {
     if (value.is_object()) {
-      if (const auto reason = value.find("reason"); reason != value.end() && reason->contains("enum"))
+      if (const auto reason = value.find("reason");
+          reason != value.end() && reason->contains("enum"))
         for (const auto& word : (*reason)["enum"]) reasons.insert(word.get<std::string>());
       for (const auto& [key, child] : value.items()) self(child, self);
     } else if (value.is_array()) {
@@ -35,8 +35,9 @@ TEST_CASE("every outcome code has its word, the one the result schema allows", "
   const std::set<std::string> allowed = schemaReasons();
   REQUIRE_FALSE(allowed.empty());
   for (TargetFailure failure :
-       {TargetFailure::kUnreachable, TargetFailure::kBlockedByFixed, TargetFailure::kBlockedByUnremovable,
-        TargetFailure::kLoop, TargetFailure::kNoTransport, TargetFailure::kNoFreeArm, TargetFailure::kTimeLimit}) {
+       {TargetFailure::kUnreachable, TargetFailure::kBlockedByFixed,
+        TargetFailure::kBlockedByUnremovable, TargetFailure::kLoop, TargetFailure::kNoTransport,
+        TargetFailure::kNoFreeArm, TargetFailure::kTimeLimit}) {
     INFO(api::reasonName(failure));
     CHECK(allowed.count(api::reasonName(failure)) == 1);
   }

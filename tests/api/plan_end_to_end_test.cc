@@ -2,8 +2,6 @@
 #include <set>
 #include <sstream>
 
-#include <catch2/catch.hpp>
-
 #include "api/request_reader.h"
 #include "api/result_writer.h"
 #include "planning/kinematics/kinematics_memory.h"
@@ -12,10 +10,14 @@
 #include "planning/verify/plan_checker.h"
 #include "tests/support/example_file.h"
 
+#include <catch2/catch.hpp>
+
 namespace reachgraph {
 namespace {
 
-std::string example(const std::string& name) { return testing::exampleFile(name); }
+std::string example(const std::string& name) {
+  return testing::exampleFile(name);
+}
 
 // Far beyond what a plan takes here, so that a machine 10x slower (the
 // sanitizer build) still finishes: the assertions are about answers, not speed.
@@ -23,7 +25,8 @@ constexpr double kTimeLimit = 900;
 
 // Solved, every removal was in some arm's SO of a node of the graph, and
 // every step's paths start where the arm is (home) and are timed forwards.
-void checkSolvedHonestly(const std::string& name, const api::ReadRequest& read, const PlanResult& result) {
+void checkSolvedHonestly(const std::string& name, const api::ReadRequest& read,
+                         const PlanResult& result) {
   INFO(name);
   REQUIRE(result.solved());
   const nlohmann::json json = api::resultJson(read.request, result);
@@ -38,7 +41,8 @@ void checkSolvedHonestly(const std::string& name, const api::ReadRequest& read, 
       const std::string& robot = model.name;
       if (step[robot].is_null()) continue;
       const auto& action = step[robot];
-      if (action["action"] == "remove") CHECK(in_some_so.count(action["object"].get<std::string>()));
+      if (action["action"] == "remove")
+        CHECK(in_some_so.count(action["object"].get<std::string>()));
       if (action["action"] == "grasp") grasped.insert(action["object"].get<std::string>());
       double last_t = -1.0;
       for (const auto& segment : action["trajectory"]["segments"])
@@ -58,8 +62,8 @@ void checkSolvedHonestly(const std::string& name, const api::ReadRequest& read, 
   double staged = 0.0;
   for (double seconds : result.stages.seconds) staged += seconds;
   CHECK(staged <= result.total_time_s);
-  for (Stage stage : {Stage::kSetup, Stage::kTaskGraph, Stage::kSchedule, Stage::kSegments, Stage::kTiming,
-                      Stage::kCheck}) {
+  for (Stage stage : {Stage::kSetup, Stage::kTaskGraph, Stage::kSchedule, Stage::kSegments,
+                      Stage::kTiming, Stage::kCheck}) {
     INFO(stageName(stage));
     CHECK(result.stages[stage] > 0.0);
   }
@@ -86,8 +90,8 @@ TEST_CASE("end to end with the real planner: the examples are solved honestly", 
 // checks and of paths (what the kept contacts of earlier requests save).
 nlohmann::json withoutWork(nlohmann::json result) {
   nlohmann::json& stats = result["stats"];
-  for (const char* work : {"planning_time_s", "average_time_per_path_s", "total_time_s", "collision_checks",
-                           "execution", "check"})
+  for (const char* work : {"planning_time_s", "average_time_per_path_s", "total_time_s",
+                           "collision_checks", "execution", "check"})
     stats.erase(work);
   return result;
 }
@@ -101,7 +105,8 @@ TEST_CASE("a table planned again, on what earlier requests swept, gets the same 
     const KinematicsMemory::Stats kinematics_before = KinematicsMemory::shared().stats();
     const PlanResult again = solvePlan(read.request, Termination::after(kTimeLimit));
     REQUIRE(first.solved());
-    CHECK(withoutWork(api::resultJson(read.request, again)) == withoutWork(api::resultJson(read.request, first)));
+    CHECK(withoutWork(api::resultJson(read.request, again)) ==
+          withoutWork(api::resultJson(read.request, first)));
     CHECK(again.tasks.collision_checks <= first.tasks.collision_checks);
     CHECK(objectContactStats().from_cache > before.from_cache);
     // Every IK solution and tip line of the first plan was kept: the second asks nothing new.
@@ -147,7 +152,8 @@ TEST_CASE("a target that cannot be had leaves a plan for the others", "[e2e]") {
   bool grasped_near = false;
   for (const RobotModel& model : read.request.cell->robots) {
     const auto& action = json["sequence"][0][model.name];
-    if (!action.is_null() && action["action"] == "grasp" && action["object"] == "near") grasped_near = true;
+    if (!action.is_null() && action["action"] == "grasp" && action["object"] == "near")
+      grasped_near = true;
   }
   CHECK(grasped_near);
   // Checked for the target it reached; the whole request's check names the other.

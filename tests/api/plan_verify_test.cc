@@ -4,8 +4,6 @@
 #include <regex>
 #include <sstream>
 
-#include <catch2/catch.hpp>
-
 #include "api/outcome_names.h"
 #include "api/request_error.h"
 #include "api/request_reader.h"
@@ -14,13 +12,17 @@
 #include "api/urscript_writer.h"
 #include "planning/collision/collision_world.h"
 #include "planning/plan_solver.h"
-#include "tests/support/example_file.h"
 #include "planning/verify/plan_checker.h"
+#include "tests/support/example_file.h"
+
+#include <catch2/catch.hpp>
 
 namespace reachgraph {
 namespace {
 
-std::string example(const std::string& name) { return testing::exampleFile(name); }
+std::string example(const std::string& name) {
+  return testing::exampleFile(name);
+}
 
 struct Planned {
   PlanRequest request;
@@ -46,18 +48,19 @@ std::string pinnedPair(double ax, double ay, double bx, double by) {
                           {"shape", {{"type", "cylinder"}, {"radius", 0.03}, {"height", 0.12}}},
                           {"pose", {{"position", {{"x", x}, {"y", y}, {"z", 0.06}}}}}};
   };
-  return nlohmann::json{{"cell", "dual_ur5"},
-                        {"objects", {cylinder("A", ax, ay), cylinder("B", bx, by)}},
-                        {"targets", {{{"object", "A"}, {"robot", "R1"}}, {{"object", "B"}, {"robot", "R2"}}}},
-                        {"options", {{"seed", 1}}}}
+  return nlohmann::json{
+      {"cell", "dual_ur5"},
+      {"objects", {cylinder("A", ax, ay), cylinder("B", bx, by)}},
+      {"targets", {{{"object", "A"}, {"robot", "R1"}}, {{"object", "B"}, {"robot", "R2"}}}},
+      {"options", {{"seed", 1}}}}
       .dump();
 }
 
 std::string describe(const PlanCheckReport& report) {
   std::string text;
   for (const PlanViolation& v : report.violations)
-    text += "step " + std::to_string(v.step) + " " + v.robot + " t=" + std::to_string(v.t) + " " + api::violationKindName(v.kind) + ": " +
-            v.message + "\n";
+    text += "step " + std::to_string(v.step) + " " + v.robot + " t=" + std::to_string(v.t) + " " +
+            api::violationKindName(v.kind) + ": " + v.message + "\n";
   return text;
 }
 
@@ -106,13 +109,16 @@ TEST_CASE("every plan the planners make verifies: segments, timing, coordination
     for (const PlanStep& step : p.plan.steps)
       for (const auto& action : step.arms) {
         if (!action) continue;
-        if (action->kind == ActionKind::kRemove) CHECK(action->segments.size() == 6u);
-        else CHECK((action->segments.size() == 3u || action->segments.size() == 4u));
+        if (action->kind == ActionKind::kRemove)
+          CHECK(action->segments.size() == 6u);
+        else
+          CHECK((action->segments.size() == 3u || action->segments.size() == 4u));
       }
   }
 }
 
-TEST_CASE("two arms whose paths cross in the middle of the table: one waits, and the plan verifies", "[verify]") {
+TEST_CASE("two arms whose paths cross in the middle of the table: one waits, and the plan verifies",
+          "[verify]") {
   // R1 (at y = +0.35) must take A on R2's side, R2 must take B far out on
   // R1's side: both reach across the middle at once.
   const Planned p = planned(pinnedPair(0.30, -0.10, 0.80, 0.10));
@@ -134,7 +140,10 @@ TEST_CASE("two arms whose paths cross in the middle of the table: one waits, and
   CHECK(find(checkPlan(p.request, together), "arms") != nullptr);
 }
 
-TEST_CASE("targets whose holding arms would lie across each other are carried home, and the plan verifies", "[verify]") {
+TEST_CASE(
+    "targets whose holding arms would lie across each other are carried home, and the plan "
+    "verifies",
+    "[verify]") {
   // Each arm must end holding an object on the other's side: held where
   // they were lifted, the two arms would lie across each other.
   const Planned p = planned(pinnedPair(0.45, -0.15, 0.45, 0.15));
@@ -179,15 +188,19 @@ TEST_CASE("verify catches corrupted plans", "[verify]") {
     std::swap(bad.steps[0], bad.steps[1]);
     std::string cleared;
     for (const auto& action : bad.steps[0].arms)
-      if (action && !action->obstacles_cleared.empty()) cleared = p.request.objects[action->obstacles_cleared[0]].id;
+      if (action && !action->obstacles_cleared.empty())
+        cleared = p.request.objects[action->obstacles_cleared[0]].id;
     REQUIRE_FALSE(cleared.empty());
     const PlanCheckReport report = checkPlan(p.request, bad);
     bool passes_it = false;
     for (const PlanViolation& v : report.violations)
-      if (v.step == 1 && v.kind == ViolationKind::kObject && std::count(v.objects.begin(), v.objects.end(), cleared)) passes_it = true;
+      if (v.step == 1 && v.kind == ViolationKind::kObject &&
+          std::count(v.objects.begin(), v.objects.end(), cleared))
+        passes_it = true;
     INFO(describe(report));
     CHECK(passes_it);
-    CHECK(find(report, "hand_occupied") != nullptr);  // R2, holding its target, is sent to remove an obstacle
+    CHECK(find(report, "hand_occupied") !=
+          nullptr);  // R2, holding its target, is sent to remove an obstacle
   }
 
   SECTION("a segment sped up past its limits") {
@@ -205,8 +218,9 @@ TEST_CASE("verify catches corrupted plans", "[verify]") {
     ExecutablePlan bad = p.plan;
     auto [step, action] = firstAction(&bad, 0);
     auto& points = action->segments[0].points;
-    const Eigen::VectorXd other = bad.steps[step].arms[1] ? bad.steps[step].arms[1]->segments[0].points.front().q
-                                                          : p.request.cell->robots[1].home;
+    const Eigen::VectorXd other = bad.steps[step].arms[1]
+                                      ? bad.steps[step].arms[1]->segments[0].points.front().q
+                                      : p.request.cell->robots[1].home;
     // R1's base turned towards R2, the arm stretched out over it.
     Eigen::VectorXd reach = p.request.cell->robots[0].home;
     bool found = false;
@@ -246,7 +260,8 @@ TEST_CASE("verify catches corrupted plans", "[verify]") {
     INFO(describe(report));
     CHECK(find(report, "not_lifted") != nullptr);
     CHECK(find(report, "sparse_points") != nullptr);
-    CHECK(find(report, "discontinuity") != nullptr);  // the lift no longer ends where the transport begins
+    CHECK(find(report, "discontinuity") !=
+          nullptr);  // the lift no longer ends where the transport begins
   }
 
   SECTION("a target never grasped, an object removed twice") {
@@ -280,8 +295,10 @@ TEST_CASE("a malformed result is refused with the pointer of each broken field",
   } catch (const api::RequestError& error) {
     std::vector<std::string> pointers;
     for (const auto& e : error.errors()) pointers.push_back(e.pointer);
-    CHECK(std::count(pointers.begin(), pointers.end(), "/sequence/0/R2/trajectory/segments/0/kind"));
-    CHECK(std::count(pointers.begin(), pointers.end(), "/sequence/0/R2/trajectory/segments/1/points/0"));
+    CHECK(
+        std::count(pointers.begin(), pointers.end(), "/sequence/0/R2/trajectory/segments/0/kind"));
+    CHECK(std::count(pointers.begin(), pointers.end(),
+                     "/sequence/0/R2/trajectory/segments/1/points/0"));
     CHECK(std::count(pointers.begin(), pointers.end(), "/sequence/0/R3"));
   }
 }
@@ -291,12 +308,15 @@ double programSeconds(const std::string& program, int* servos, int* grips, int* 
   double total = 0.0;
   std::istringstream lines(program);
   std::string line;
-  const std::regex servo(R"(^  servoj\(\[[^\]]*\], t=([0-9.]+), lookahead_time)"), wait(R"(^  sleep\(([0-9.]+)\))");
+  const std::regex servo(R"(^  servoj\(\[[^\]]*\], t=([0-9.]+), lookahead_time)"),
+      wait(R"(^  sleep\(([0-9.]+)\))");
   std::smatch match;
   while (std::getline(lines, line)) {
     double seconds = -1.0;
-    if (std::regex_search(line, match, servo)) seconds = std::stod(match[1]), ++*servos;
-    else if (std::regex_search(line, match, wait)) seconds = std::stod(match[1]);
+    if (std::regex_search(line, match, servo))
+      seconds = std::stod(match[1]), ++*servos;
+    else if (std::regex_search(line, match, wait))
+      seconds = std::stod(match[1]);
     if (seconds >= 0) {
       total += seconds;
       const double cycles = seconds / 0.008;  // whole controller cycles, or the arms drift apart
@@ -308,7 +328,8 @@ double programSeconds(const std::string& program, int* servos, int* grips, int* 
   return total;
 }
 
-TEST_CASE("URScript programs follow each arm's points and stay in step at every boundary", "[urscript]") {
+TEST_CASE("URScript programs follow each arm's points and stay in step at every boundary",
+          "[urscript]") {
   const Planned p = planned(example("experiment1.json"));
   const double total = p.result["stats"]["sequence_duration_s"].get<double>();
   for (int robot = 0; robot < 2; ++robot) {
@@ -324,7 +345,8 @@ TEST_CASE("URScript programs follow each arm's points and stay in step at every 
       ++actions;
       removals += step.arms[robot]->kind == ActionKind::kRemove;
       std::vector<TrajectoryPoint> all;
-      for (const auto& segment : step.arms[robot]->segments) all.insert(all.end(), segment.points.begin(), segment.points.end());
+      for (const auto& segment : step.arms[robot]->segments)
+        all.insert(all.end(), segment.points.begin(), segment.points.end());
       for (std::size_t i = 1; i < all.size(); ++i)
         if (all[i].t > all[i - 1].t && all[i].q != all[i - 1].q) ++moving_intervals;
     }

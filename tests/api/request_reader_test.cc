@@ -485,7 +485,8 @@ TEST_CASE("grasps are \"auto\" or a non-empty list of tip poses") {
     CHECK(g.X_OG.translation().isApprox(Eigen::Vector3d(0, 0, 0.01)));
     // The pre-grasp backs off 8 cm against the approach (the tip's z, here the object's x).
     const Eigen::Vector3d back_off = g.X_OPre.translation() - g.X_OG.translation();
-    CHECK(back_off.isApprox(Eigen::Vector3d(-reachgraph::AutoGraspOptions{}.pre_grasp_offset, 0, 0), 1e-9));
+    CHECK(back_off.isApprox(Eigen::Vector3d(-reachgraph::AutoGraspOptions{}.pre_grasp_offset, 0, 0),
+                            1e-9));
   }
   SECTION("wrong forms") {
     requireOnlyError(withMember(body, pointer, "some"), pointer, "\"auto\" or an array");

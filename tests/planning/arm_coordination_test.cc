@@ -1,11 +1,12 @@
-#include <catch2/catch.hpp>
+#include "planning/execution/arm_coordination.h"
 
 #include "planning/collision/collision_world.h"
-#include "planning/execution/arm_coordination.h"
 #include "planning/execution/swept_bounds.h"
 #include "planning/execution/time_parameterization.h"
 #include "planning/robot/builtin_cells.h"
 #include "tests/support/test_scenes.h"
+
+#include <catch2/catch.hpp>
 
 namespace reachgraph {
 namespace {
@@ -18,7 +19,8 @@ std::vector<TrajectoryPoint> sweepToMiddle(const RobotModel& robot, double turn)
   return timePath({robot.home, out, robot.home}, jointLimitsOf(robot), 0.0);
 }
 
-TEST_CASE("arms that cross in the middle of the table: one waits, then both run", "[coordination]") {
+TEST_CASE("arms that cross in the middle of the table: one waits, then both run",
+          "[coordination]") {
   const auto cell = builtinCell("dual_ur5");
   const CollisionWorld world(*cell, {});
   // R1 stands at y = +0.35 and turns right, R2 at y = -0.35 turns left:
@@ -38,11 +40,12 @@ TEST_CASE("arms that cross in the middle of the table: one waits, then both run"
   CHECK(armsStayApart(world, r1, d0, r2, d1, 0.001, &checks));
   // Shortest: the delay one step shorter collides.
   const double shorter = timing.delay_s - 0.1;
-  CHECK_FALSE(armsStayApart(world, r1, timing.delayed == 0 ? shorter : 0.0, r2, timing.delayed == 1 ? shorter : 0.0,
-                            0.003, &checks));
+  CHECK_FALSE(armsStayApart(world, r1, timing.delayed == 0 ? shorter : 0.0, r2,
+                            timing.delayed == 1 ? shorter : 0.0, 0.003, &checks));
 }
 
-TEST_CASE("arms whose paths never meet start together; one parked in the way cannot be waited out", "[coordination]") {
+TEST_CASE("arms whose paths never meet start together; one parked in the way cannot be waited out",
+          "[coordination]") {
   const auto cell = builtinCell("dual_ur5");
   const CollisionWorld world(*cell, {});
   // Both turn outwards: they never meet.
@@ -73,7 +76,8 @@ TEST_CASE("an arm's swept boxes hold it, and what it holds, at every moment", "[
   held.object = 0;
   held.X_TO.translation() = Eigen::Vector3d(0.0, 0.0, 0.15);
   for (int robot : {0, 1}) {
-    const ArmMotion arm(sweepToMiddle(cell->robots[robot], robot == 0 ? -0.9 : 0.9), held, 0.4, 1.2);
+    const ArmMotion arm(sweepToMiddle(cell->robots[robot], robot == 0 ? -0.9 : 0.9), held, 0.4,
+                        1.2);
     const SweptBounds swept(world, robot, arm, 0.025);
     REQUIRE(swept.windowCount() >= 2);
     for (int k = 0; k <= 2000; ++k) {

@@ -2,10 +2,10 @@
 
 #include <vector>
 
+#include "tests/support/ur5_chain.h"
+
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
-
-#include "tests/support/ur5_chain.h"
 
 namespace reachgraph {
 namespace {
@@ -20,7 +20,8 @@ Pose poseInFront(double x) {
   return X;
 }
 
-TEST_CASE("kinematics answers come from the memory the second time, the same as solved", "[kinematics]") {
+TEST_CASE("kinematics answers come from the memory the second time, the same as solved",
+          "[kinematics]") {
   KinematicsMemory memory(1u << 20);
   const KinematicChain chain = ur5Chain();
   const ArmKinematics unkept(chain, {}, nullptr);
@@ -49,7 +50,8 @@ TEST_CASE("kinematics answers come from the memory the second time, the same as 
     CHECK(kept.solve(poseInFront(3.0)).empty());
 
     const KinematicsMemory::Stats stats = memory.stats();
-    CHECK(stats.answers == 4);  // two solves, the branch, the line: straightMove asked the last two again
+    CHECK(stats.answers ==
+          4);  // two solves, the branch, the line: straightMove asked the last two again
     if (round == 0) {
       CHECK(stats.misses == 4);
       CHECK(stats.hits == 2);
@@ -81,7 +83,8 @@ TEST_CASE("kinematics answers of one arm are never taken for another's", "[kinem
   CHECK(memory.stats().hits == 1);
 }
 
-TEST_CASE("the kinematics memory keeps within its bytes, the least recently asked going first", "[kinematics]") {
+TEST_CASE("the kinematics memory keeps within its bytes, the least recently asked going first",
+          "[kinematics]") {
   KinematicsMemory memory(4096);
   const ArmKinematics kept(ur5Chain(), {}, &memory);
   for (int i = 0; i < 40; ++i) kept.solve(poseInFront(0.30 + 0.005 * i));

@@ -1,9 +1,9 @@
 #include "planning/robot/builtin_cells.h"
 
-#include <catch2/catch.hpp>
-
 #include "planning/collision/collision_world.h"
 #include "planning/kinematics/inverse_kinematics.h"
+
+#include <catch2/catch.hpp>
 
 namespace reachgraph {
 namespace {
@@ -41,7 +41,8 @@ TEST_CASE("each arm can put an object down at its disposal pose") {
     const auto ik = makeInverseKinematics(robot.chain);
     const Pose X_BD = robot.X_WB.inverse() * robot.X_W_disposal;
     int usable = 0;
-    for (const Eigen::VectorXd& q : ik->solve(X_BD)) usable += world.checkRobot(r, q).valid() ? 1 : 0;
+    for (const Eigen::VectorXd& q : ik->solve(X_BD))
+      usable += world.checkRobot(r, q).valid() ? 1 : 0;
     CHECK(usable > 0);
     // Off the table: beyond its side edge at |y| = 0.6.
     CHECK(std::abs(robot.X_W_disposal.translation().y()) > 0.6);

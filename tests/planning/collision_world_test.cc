@@ -4,10 +4,10 @@
 #include <random>
 #include <stdexcept>
 
-#include <catch2/catch.hpp>
-
 #include "planning/robot/builtin_cells.h"
 #include "tests/support/test_scenes.h"
+
+#include <catch2/catch.hpp>
 
 namespace reachgraph {
 namespace {
@@ -69,8 +69,9 @@ TEST_CASE("the touched set holds every removable object, not the first one found
   r1.chain.framePoses(r1.home, &X_BF);
   const Eigen::Vector3d upper_arm = r1.X_WB * X_BF[2] * Eigen::Vector3d(0, 0, 0.2);
   const Eigen::Vector3d wrist = r1.X_WB * X_BF[5] * Eigen::Vector3d(0, 0, 0);
-  std::vector<SceneObject> objects = {cylinderAt("O1", upper_arm), cylinderAt("O2", forearmMidpoint(r1, r1.home)),
-                                      cylinderAt("O3", wrist), cylinderAt("O4", Eigen::Vector3d(0.9, 0.0, 0.05))};
+  std::vector<SceneObject> objects = {
+      cylinderAt("O1", upper_arm), cylinderAt("O2", forearmMidpoint(r1, r1.home)),
+      cylinderAt("O3", wrist), cylinderAt("O4", Eigen::Vector3d(0.9, 0.0, 0.05))};
   const CollisionWorld dut(*cell, objects);
   CHECK(dut.checkRobot(0, r1.home).removable.elements() == std::vector<int>{0, 1, 2});
 
@@ -95,7 +96,8 @@ TEST_CASE("the touched set holds every removable object, not the first one found
 TEST_CASE("fixed objects make a configuration invalid and are named") {
   const auto cell = builtinCell("dual_ur5");
   const RobotModel& r1 = cell->robots[0];
-  const CollisionWorld dut(*cell, {cylinderAt("post", forearmMidpoint(r1, r1.home), 0.01, 0.05, false)});
+  const CollisionWorld dut(*cell,
+                           {cylinderAt("post", forearmMidpoint(r1, r1.home), 0.01, 0.05, false)});
   RobotCheckOptions options;
   options.collect_fixed = true;
   const RobotContacts contacts = dut.checkRobot(0, r1.home, options);
@@ -110,7 +112,9 @@ TEST_CASE("fixed objects make a configuration invalid and are named") {
   CHECK(dut.checkRobot(0, down).fixed);
 }
 
-TEST_CASE("with the other arms parked, reaching into the other arm's home is a fixed contact that names it") {
+TEST_CASE(
+    "with the other arms parked, reaching into the other arm's home is a fixed contact that names "
+    "it") {
   const auto cell = builtinCell("dual_ur5");
   const CollisionWorld plain(*cell, {});
   CollisionWorldOptions options;
@@ -149,7 +153,8 @@ TEST_CASE("a held object collides with what the hand alone clears") {
   const RobotModel& r1 = cell->robots[0];
   SceneObject long_bar = cylinderAt("bar", Eigen::Vector3d(2, 2, 2), 0.02, 2.0);
   const CollisionWorld dut(*cell, {long_bar});
-  HeldObject held{0, Pose::Identity()};  // a 2 m bar through the TCP, along the tip's z: reaches the table
+  HeldObject held{
+      0, Pose::Identity()};  // a 2 m bar through the TCP, along the tip's z: reaches the table
   RobotCheckOptions options;
   options.held = held;
   CHECK_FALSE(dut.checkRobot(0, r1.home).fixed);
@@ -173,15 +178,18 @@ namespace reachgraph {
 namespace {
 
 // Whether any sample of qa -> qb, `step` rad apart at most, has the arm touch object 0.
-bool sampledTouch(const CollisionWorld& world, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, double step) {
+bool sampledTouch(const CollisionWorld& world, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
+                  double step) {
   RobotCheckOptions target_only;
   target_only.grasp_object = 0;
   target_only.check_fixed = false;
   target_only.check_self = false;
   target_only.list_removable = false;
-  const int steps = std::max(1, static_cast<int>(std::ceil((qb - qa).cwiseAbs().maxCoeff() / step)));
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil((qb - qa).cwiseAbs().maxCoeff() / step)));
   for (int i = 0; i <= steps; ++i) {
-    const RobotContacts contacts = world.checkRobot(0, qa + (qb - qa) * (double(i) / steps), target_only);
+    const RobotContacts contacts =
+        world.checkRobot(0, qa + (qb - qa) * (double(i) / steps), target_only);
     if (contacts.grasp_object_by_arm || contacts.grasp_object_by_hand) return true;
   }
   return false;
@@ -194,8 +202,9 @@ TEST_CASE("a segment is proven clear of an object, or not, whatever sampling mis
   // mostly (the proof may be cautious, never wrong).
   const auto cell = builtinCell("dual_ur5");
   const RobotModel& arm = cell->robots[0];
-  const CollisionWorld world(*cell, {cylinderAt("T", forearmMidpoint(arm, arm.home) + Eigen::Vector3d(0, 0, 0.08),
-                                                0.003, 0.01)});
+  const CollisionWorld world(
+      *cell,
+      {cylinderAt("T", forearmMidpoint(arm, arm.home) + Eigen::Vector3d(0, 0, 0.08), 0.003, 0.01)});
   std::mt19937 rng(3);
   std::normal_distribution<double> around(0.0, 0.15);
   int touching = 0, clear = 0, proven = 0;
@@ -213,9 +222,12 @@ TEST_CASE("a segment is proven clear of an object, or not, whatever sampling mis
   }
   CHECK(touching > 20);
   CHECK(proven >= 0.9 * clear);
-  CHECK(world.segmentClearOf(0, arm.home, arm.home, 5));  // not an object of the scene: nothing to keep clear of
-  CHECK_THROWS_AS(world.segmentClearOf(7, arm.home, arm.home, 0), std::out_of_range);  // no such robot
-  CHECK_THROWS_AS(world.segmentClearOf(0, Eigen::VectorXd::Zero(3), arm.home, 0), std::invalid_argument);
+  CHECK(world.segmentClearOf(0, arm.home, arm.home,
+                             5));  // not an object of the scene: nothing to keep clear of
+  CHECK_THROWS_AS(world.segmentClearOf(7, arm.home, arm.home, 0),
+                  std::out_of_range);  // no such robot
+  CHECK_THROWS_AS(world.segmentClearOf(0, Eigen::VectorXd::Zero(3), arm.home, 0),
+                  std::invalid_argument);
 }
 
 TEST_CASE("a graze that samples 0.01 rad apart step over is no proof of clearance") {
@@ -246,9 +258,11 @@ TEST_CASE("a graze that samples 0.01 rad apart step over is no proof of clearanc
   }
   const CollisionWorld grazed = worldWithPinAt(touches);
   REQUIRE(sampledTouch(grazed, qa, qb, kFine));
-  CHECK_FALSE(sampledTouch(grazed, qa, qb, 0.01));  // what a sweep at the planners' dense step would say
+  CHECK_FALSE(
+      sampledTouch(grazed, qa, qb, 0.01));  // what a sweep at the planners' dense step would say
   CHECK_FALSE(grazed.segmentClearOf(0, qa, qb, 0));
-  CHECK(worldWithPinAt(touches + 0.01).segmentClearOf(0, qa, qb, 0));  // a centimetre out, proven clear
+  CHECK(worldWithPinAt(touches + 0.01)
+            .segmentClearOf(0, qa, qb, 0));  // a centimetre out, proven clear
 }
 
 }  // namespace

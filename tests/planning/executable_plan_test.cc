@@ -1,14 +1,13 @@
-#include "planning/execution/executable_plan_builder.h"
-
 #include <algorithm>
 #include <string>
 
-#include <catch2/catch.hpp>
-
+#include "planning/execution/executable_plan_builder.h"
 #include "planning/motion/motion_planner.h"
 #include "planning/scene/grasps.h"
 #include "planning/verify/plan_checker.h"
 #include "tests/support/test_scenes.h"
+
+#include <catch2/catch.hpp>
 
 namespace reachgraph {
 namespace {
@@ -19,7 +18,8 @@ using testing::standingCylinder;
 // T in a fixed box open towards the arms, O in its doorway: whichever arm
 // grasps T, O goes first.
 PlanRequest doorwayRequest() {
-  std::vector<SceneObject> objects = {standingCylinder("T", 0.55, 0.0), standingCylinder("O", 0.45, 0.0)};
+  std::vector<SceneObject> objects = {standingCylinder("T", 0.55, 0.0),
+                                      standingCylinder("O", 0.45, 0.0)};
   objects.push_back(fixedBox("wall_left", {0.555, 0.12, 0.13}, {0.23, 0.02, 0.26}));
   objects.push_back(fixedBox("wall_right", {0.555, -0.12, 0.13}, {0.23, 0.02, 0.26}));
   objects.push_back(fixedBox("wall_back", {0.68, 0.0, 0.13}, {0.02, 0.26, 0.26}));
@@ -33,7 +33,8 @@ struct Planned {
   TaskPlan tasks;
   int remove_o = -1, grasp_t = -1;  // action indices
 
-  explicit Planned(PlanRequest scene) : request(std::move(scene)), world(*request.cell, request.objects, parked()) {
+  explicit Planned(PlanRequest scene)
+      : request(std::move(scene)), world(*request.cell, request.objects, parked()) {
     auto planner = makeMotionPlanner(PlannerKind::kMinRemoval, *request.cell, world);
     TaskQuery query;
     for (const RobotModel& robot : request.cell->robots) query.starts.push_back(robot.home);
@@ -66,7 +67,8 @@ struct Planned {
 // Which arm acts in the plan's step `s` on `object`, or -1.
 int armActingOn(const ExecutablePlan& plan, std::size_t s, int object) {
   for (std::size_t r = 0; r < plan.steps.at(s).arms.size(); ++r)
-    if (plan.steps[s].arms[r] && plan.steps[s].arms[r]->object == object) return static_cast<int>(r);
+    if (plan.steps[s].arms[r] && plan.steps[s].arms[r]->object == object)
+      return static_cast<int>(r);
   return -1;
 }
 
@@ -83,8 +85,9 @@ TEST_CASE("a removal its arm cannot carry away goes to the other arm", "[executi
   const std::vector<int>& capable = planned.tasks.actions[planned.remove_o].capable;
   REQUIRE(std::find(capable.begin(), capable.end(), 1) != capable.end());
 
-  const ExecutionOutcome outcome = buildExecutablePlan(planned.request, planned.world, planned.tasks,
-                                                       planned.oneByR1ThenR2(), Termination::after(900));
+  const ExecutionOutcome outcome =
+      buildExecutablePlan(planned.request, planned.world, planned.tasks, planned.oneByR1ThenR2(),
+                          Termination::after(900));
   INFO(static_cast<int>(outcome.reason) << ": " << outcome.detail);
   REQUIRE(outcome.executable);
   REQUIRE(outcome.plan.steps.size() >= 2);
@@ -94,7 +97,9 @@ TEST_CASE("a removal its arm cannot carry away goes to the other arm", "[executi
   CHECK(armActingOn(outcome.plan, outcome.plan.steps.size() - 1, t) == 1);
   const PlanCheckReport report = checkPlan(planned.request, outcome.plan);
   std::string violations;
-  for (const PlanViolation& violation : report.violations) violations += std::to_string(static_cast<int>(violation.kind)) + ": " + violation.message + "\n";
+  for (const PlanViolation& violation : report.violations)
+    violations +=
+        std::to_string(static_cast<int>(violation.kind)) + ": " + violation.message + "\n";
   INFO(violations);
   CHECK(report.ok());
 }
@@ -103,8 +108,9 @@ TEST_CASE("a step runs on the arm it was given when that arm can", "[execution]"
   const Planned planned(doorwayRequest());
   REQUIRE(planned.tasks.solved());
   REQUIRE(planned.remove_o >= 0);
-  const ExecutionOutcome outcome = buildExecutablePlan(planned.request, planned.world, planned.tasks,
-                                                       planned.oneByR1ThenR2(), Termination::after(900));
+  const ExecutionOutcome outcome =
+      buildExecutablePlan(planned.request, planned.world, planned.tasks, planned.oneByR1ThenR2(),
+                          Termination::after(900));
   INFO(static_cast<int>(outcome.reason) << ": " << outcome.detail);
   REQUIRE(outcome.executable);
   CHECK(armActingOn(outcome.plan, 0, planned.request.objectIndex("O")) == 0);
@@ -118,8 +124,9 @@ TEST_CASE("when neither arm can carry a removal away, the plan names it and why"
   const Planned planned(request);
   REQUIRE(planned.tasks.solved());
   REQUIRE(planned.remove_o >= 0);
-  const ExecutionOutcome outcome = buildExecutablePlan(planned.request, planned.world, planned.tasks,
-                                                       planned.oneByR1ThenR2(), Termination::after(900));
+  const ExecutionOutcome outcome =
+      buildExecutablePlan(planned.request, planned.world, planned.tasks, planned.oneByR1ThenR2(),
+                          Termination::after(900));
   CHECK_FALSE(outcome.executable);
   CHECK(outcome.reason == ExecutionFailure::kNoTransport);
   CHECK(outcome.failed_object == planned.request.objectIndex("O"));

@@ -1,10 +1,10 @@
 #include "planning/motion/grasp_goals.h"
 
-#include <catch2/catch.hpp>
-
 #include "planning/robot/builtin_cells.h"
 #include "planning/scene/grasps.h"
 #include "tests/support/test_scenes.h"
+
+#include <catch2/catch.hpp>
 
 namespace reachgraph {
 namespace {
@@ -20,15 +20,19 @@ TEST_CASE("goals made without their lines get, on request, the lines made with t
     const RobotModel& model = cell->robots[robot];
     const ArmKinematics kinematics(model.chain);
     const std::vector<Grasp> grasps = graspsOf(objects[0]);
-    const GraspGoalSet eager = computeGraspGoals(world, robot, model, kinematics, objects[0], 0, grasps, nullptr);
-    GraspGoalSet lazy = computeGraspGoals(world, robot, model, kinematics, objects[0], 0, grasps, nullptr, {/*lines=*/false});
+    const GraspGoalSet eager =
+        computeGraspGoals(world, robot, model, kinematics, objects[0], 0, grasps, nullptr);
+    GraspGoalSet lazy = computeGraspGoals(world, robot, model, kinematics, objects[0], 0, grasps,
+                                          nullptr, {/*lines=*/false});
     REQUIRE_FALSE(eager.goals.empty());
     CHECK(lazy.checks == eager.checks);
     std::size_t matched = 0;
     for (GraspGoal& goal : lazy.goals) {
       CHECK(goal.approach.empty());
       CHECK(goal.lift.empty());
-      if (!planApproach(model, kinematics, objects[0], grasps[goal.grasp], &goal) || !planLift(model, kinematics, &goal)) continue;
+      if (!planApproach(model, kinematics, objects[0], grasps[goal.grasp], &goal) ||
+          !planLift(model, kinematics, &goal))
+        continue;
       // The eager set holds exactly the goals whose lines could be made, in order.
       REQUIRE(matched < eager.goals.size());
       const GraspGoal& same = eager.goals[matched++];
@@ -39,7 +43,8 @@ TEST_CASE("goals made without their lines get, on request, the lines made with t
       // The lift starts from the pose the grasp reaches rather than the one
       // asked for: the same line, to rounding.
       REQUIRE(goal.lift.size() == same.lift.size());
-      for (std::size_t i = 0; i < goal.lift.size(); ++i) CHECK((goal.lift[i] - same.lift[i]).norm() < 1e-9);
+      for (std::size_t i = 0; i < goal.lift.size(); ++i)
+        CHECK((goal.lift[i] - same.lift[i]).norm() < 1e-9);
       CHECK(goal.approach.front() == goal.q_pre);
       CHECK(goal.approach.back() == goal.q_grasp);
     }
@@ -63,15 +68,16 @@ TEST_CASE("goals asked to list what their ends touch list what a check of them f
     const ArmKinematics kinematics(model.chain);
     GraspGoalOptions listing;
     listing.list_removable = true;
-    const GraspGoalSet goals = computeGraspGoals(world, robot, model, kinematics, objects[0], 0, graspsOf(objects[0]),
-                                                 nullptr, listing);
+    const GraspGoalSet goals = computeGraspGoals(world, robot, model, kinematics, objects[0], 0,
+                                                 graspsOf(objects[0]), nullptr, listing);
     REQUIRE_FALSE(goals.goals.empty());
     RobotCheckOptions removable_only;  // as the planner's memo asks: every object, no target
     removable_only.check_fixed = false;
     removable_only.check_self = false;
     for (const GraspGoal& goal : goals.goals) {
       REQUIRE(goal.listed);
-      for (const auto& [q, listed] : {std::pair{&goal.q_pre, &goal.at_pre}, {&goal.q_grasp, &goal.at_grasp}}) {
+      for (const auto& [q, listed] :
+           {std::pair{&goal.q_pre, &goal.at_pre}, {&goal.q_grasp, &goal.at_grasp}}) {
         const RobotContacts checked = world.checkRobot(robot, *q, removable_only);
         CHECK(listed->valid());
         CHECK_FALSE(listed->removable.contains(0));

@@ -1,8 +1,8 @@
 #include "planning/scene/grasps.h"
 
-#include <catch2/catch.hpp>
-
 #include "tests/support/test_scenes.h"
+
+#include <catch2/catch.hpp>
 
 namespace reachgraph {
 namespace {
@@ -13,7 +13,7 @@ TEST_CASE("automatic grasps wrap the vertical axis, never from the top") {
   REQUIRE(dut.size() == 35);
   for (const Grasp& grasp : dut) {
     const Eigen::Matrix3d R = grasp.X_OG.linear();
-    CHECK(std::abs(R.col(2).z()) < 1e-12);                     // approach horizontal
+    CHECK(std::abs(R.col(2).z()) < 1e-12);                        // approach horizontal
     CHECK((R.col(1) - Eigen::Vector3d::UnitZ()).norm() < 1e-12);  // fingers wrap the axis
     CHECK(R.determinant() == Approx(1.0));
     CHECK(grasp.X_OG.translation().head<2>().norm() < 1e-12);  // the grasp centre is on the axis

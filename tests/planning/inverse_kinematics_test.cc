@@ -14,11 +14,10 @@
 #include "planning/kinematics/kinematic_chain.h"
 #include "planning/kinematics/numeric_inverse_kinematics.h"
 #include "planning/kinematics/ur_inverse_kinematics.h"
+#include "tests/support/ur5_chain.h"
 
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
-
-#include "tests/support/ur5_chain.h"
 
 namespace reachgraph {
 namespace {
@@ -27,8 +26,8 @@ constexpr double kPositionTolerance = 1e-6;  // m: what the tests demand of ever
 constexpr double kRotationTolerance = 1e-6;  // rad
 constexpr double kSameJoint = 1e-6;          // rad: "the source configuration is among them"
 
-using testing::revolute;
 using testing::configuration;
+using testing::revolute;
 using testing::ur5Chain;
 
 // A UR arm laid out as its DH table (every axis z, like the ROS 2

@@ -7,11 +7,10 @@
 #include <vector>
 
 #include "planning/geometry/pose.h"
+#include "tests/support/ur5_chain.h"
 
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
-
-#include "tests/support/ur5_chain.h"
 
 namespace reachgraph {
 namespace {

@@ -56,11 +56,13 @@ struct ScriptedGraph {
   bool isTerminal(int v) const { return terminal[v] != 0; }
   template <class Visit>
   void forEachEdge(int v, Visit&& visit) const {
-    for (int id : out[v]) visit(edges[id].from == v ? edges[id].to : edges[id].from, id, edges[id].length);
+    for (int id : out[v])
+      visit(edges[id].from == v ? edges[id].to : edges[id].from, id, edges[id].length);
   }
   template <class Visit>
   void forEachEdgeInto(int v, Visit&& visit) const {
-    for (int id : in[v]) visit(edges[id].to == v ? edges[id].from : edges[id].to, id, edges[id].length);
+    for (int id : in[v])
+      visit(edges[id].to == v ? edges[id].from : edges[id].to, id, edges[id].length);
   }
   View edgeView(int id, int, int) const {
     const Edge& e = edges[id];
@@ -112,7 +114,8 @@ int fewestByEnumeration(const ScriptedGraph& graph) {
 }
 
 SearchResult searchFresh(ScriptedGraph& graph, bool exact) {
-  LabelSearch<ScriptedGraph> search(graph, 0, ObjectSet(kObjects), [](int) { return 0.0; }, exact, 1000000);
+  LabelSearch<ScriptedGraph> search(
+      graph, 0, ObjectSet(kObjects), [](int) { return 0.0; }, exact, 1000000);
   return search.run(Termination());
 }
 
@@ -184,13 +187,16 @@ TEST_CASE("a repaired label search answers as a new one on the changed graph", "
         const int v = r * kSide + c;
         if (c + 1 < kSide) graph.connect(v, v + 1, length(rng), randomObstacles());
         if (r + 1 < kSide) graph.connect(v, v + kSide, length(rng), randomObstacles());
-        if (r + 1 < kSide && c + 1 < kSide && touches(rng)) graph.connect(v, v + kSide + 1, length(rng) * 1.4);
+        if (r + 1 < kSide && c + 1 < kSide && touches(rng))
+          graph.connect(v, v + kSide + 1, length(rng) * 1.4);
       }
     }
     std::uniform_int_distribution<int> far(kSide * kSide / 2, kSide * kSide - 1);
-    for (int g = 0; g < kGoals; ++g) graph.finish(far(rng), kSide * kSide + g, length(rng), randomObstacles());
+    for (int g = 0; g < kGoals; ++g)
+      graph.finish(far(rng), kSide * kSide + g, length(rng), randomObstacles());
 
-    LabelSearch<ScriptedGraph> repaired(graph, 0, ObjectSet(kObjects), [](int) { return 0.0; }, true, 1000000);
+    LabelSearch<ScriptedGraph> repaired(
+        graph, 0, ObjectSet(kObjects), [](int) { return 0.0; }, true, 1000000);
     std::uniform_int_distribution<int> any_edge(0, static_cast<int>(graph.edges.size()) - 1);
     std::bernoulli_distribution forbid(0.15);
     for (int round = 0; round < 8; ++round) {
@@ -206,8 +212,10 @@ TEST_CASE("a repaired label search answers as a new one on the changed graph", "
       CHECK(fresh.obstacles.size() == fewestByEnumeration(graph));
       std::vector<int> changed;
       auto grow = [&](int id) {
-        if (forbid(rng)) graph.edges[id].valid = false;
-        else graph.edges[id].obstacles.insert(object(rng));
+        if (forbid(rng))
+          graph.edges[id].valid = false;
+        else
+          graph.edges[id].obstacles.insert(object(rng));
         changed.push_back(id);
       };
       std::uniform_int_distribution<std::size_t> on_path(0, kept.edges.size() - 1);

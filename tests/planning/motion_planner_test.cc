@@ -5,14 +5,14 @@
 #include <chrono>
 #include <thread>
 
-#include <catch2/catch.hpp>
-
 #include "planning/motion/min_removal_planner.h"
 #include "planning/motion/object_contacts.h"
 #include "planning/motion/path_checks.h"
 #include "planning/robot/builtin_cells.h"
 #include "planning/scene/grasps.h"
 #include "tests/support/test_scenes.h"
+
+#include <catch2/catch.hpp>
 // The benchmark's clutter generator, for a scene where a regression was found.
 #include "bench/bench_scenes.h"
 
@@ -40,7 +40,8 @@ void addEnclosure(std::vector<SceneObject>* objects, double x, double y, double 
 }
 
 struct Fixture {
-  explicit Fixture(std::vector<SceneObject> scene) : objects(std::move(scene)), world(*cell, objects) {}
+  explicit Fixture(std::vector<SceneObject> scene)
+      : objects(std::move(scene)), world(*cell, objects) {}
   MotionRequest request(int robot, const std::string& object_id, std::uint64_t seed = 7) const {
     MotionRequest request;
     request.robot = robot;
@@ -62,19 +63,22 @@ struct Fixture {
 };
 
 // Every returned path is checked densely here, independently of the planner.
-void checkPathIsHonest(const Fixture& fixture, const MotionRequest& request, const MotionResult& result) {
+void checkPathIsHonest(const Fixture& fixture, const MotionRequest& request,
+                       const MotionResult& result) {
   REQUIRE(result.status == MotionStatus::kFound);
   REQUIRE(result.path.size() >= 2);
   CHECK((result.path.front() - request.start).norm() < 1e-12);
   // Twice as finely as the planners' own final check.
-  const std::optional<ObjectSet> touched = recheckMotion(fixture.world, *fixture.cell, request, result, 0.005);
+  const std::optional<ObjectSet> touched =
+      recheckMotion(fixture.world, *fixture.cell, request, result, 0.005);
   REQUIRE(touched.has_value());
   CHECK(touched->isSubsetOf(result.obstacles));
   CHECK_FALSE(result.obstacles.contains(request.object));
 }
 
 // Both planners, arm R1, grasping `target`: an honest path whose SO is `expected`.
-void checkBothPlannersFind(const Fixture& fixture, const std::string& target, const std::vector<std::string>& expected) {
+void checkBothPlannersFind(const Fixture& fixture, const std::string& target,
+                           const std::vector<std::string>& expected) {
   for (PlannerKind kind : {PlannerKind::kMinRemoval, PlannerKind::kRrtConnect}) {
     auto dut = makeMotionPlanner(kind, *fixture.cell, fixture.world);
     const MotionRequest request = fixture.request(0, target);
@@ -112,25 +116,30 @@ TEST_CASE("excluded grasps are never the answer's; with all excluded, no way", "
     checkPathIsHonest(fixture, request, second);
     CHECK(second.grasp != first.grasp);
     request.excluded_grasps.clear();
-    for (std::size_t g = 0; g < request.grasps.size(); ++g) request.excluded_grasps.push_back(static_cast<int>(g));
+    for (std::size_t g = 0; g < request.grasps.size(); ++g)
+      request.excluded_grasps.push_back(static_cast<int>(g));
     CHECK(dut->plan(request, Termination::after(kTimeLimit)).status != MotionStatus::kFound);
   }
 }
 
-TEST_CASE("a target behind one removable cylinder inside fixed walls: SO is that cylinder", "[motion]") {
-  std::vector<SceneObject> scene = {standingCylinder("T", 0.55, 0.10), standingCylinder("B", 0.45, 0.10)};
+TEST_CASE("a target behind one removable cylinder inside fixed walls: SO is that cylinder",
+          "[motion]") {
+  std::vector<SceneObject> scene = {standingCylinder("T", 0.55, 0.10),
+                                    standingCylinder("B", 0.45, 0.10)};
   addEnclosure(&scene, 0.55, 0.10, 0.42);
   const Fixture fixture(scene);
   checkBothPlannersFind(fixture, "T", {"B"});
 }
 
-TEST_CASE("a corridor of k removable cylinders in front of a walled target: SO is all k", "[motion]") {
+TEST_CASE("a corridor of k removable cylinders in front of a walled target: SO is all k",
+          "[motion]") {
   // A slot 16 cm wide (the fingers span 13 cm) between tall walls around the
   // target and K1, closed at the back: only near-straight approaches along
   // x fit, and on those the palm sweeps K1, the palm at the pre-grasp
   // touches K2 and the wrist behind it K3, whatever the path to it.
-  std::vector<SceneObject> scene = {standingCylinder("T", 0.55, 0.10), standingCylinder("K1", 0.45, 0.10),
-                                    standingCylinder("K2", 0.39, 0.10), standingCylinder("K3", 0.33, 0.10)};
+  std::vector<SceneObject> scene = {
+      standingCylinder("T", 0.55, 0.10), standingCylinder("K1", 0.45, 0.10),
+      standingCylinder("K2", 0.39, 0.10), standingCylinder("K3", 0.33, 0.10)};
   scene.push_back(fixedBox("wall_left", {0.535, 0.19, 0.225}, {0.27, 0.02, 0.45}));
   scene.push_back(fixedBox("wall_right", {0.535, 0.01, 0.225}, {0.27, 0.02, 0.45}));
   scene.push_back(fixedBox("wall_back", {0.68, 0.10, 0.225}, {0.02, 0.20, 0.45}));
@@ -142,9 +151,10 @@ TEST_CASE("two ways in, through 1 object or through 3: min_removal takes the one
   // Walls at the back and on R2's side, too tall to reach over: open at the
   // front, where three cylinders stand across the opening, and on R1's side,
   // where one does. (A roof would also shut the side: the wrist needs the height.)
-  std::vector<SceneObject> scene = {standingCylinder("T", 0.55, 0.0),
-                                    standingCylinder("F1", 0.45, -0.065), standingCylinder("F2", 0.45, 0.0),
-                                    standingCylinder("F3", 0.45, 0.065), standingCylinder("S", 0.56, 0.10)};
+  std::vector<SceneObject> scene = {
+      standingCylinder("T", 0.55, 0.0), standingCylinder("F1", 0.45, -0.065),
+      standingCylinder("F2", 0.45, 0.0), standingCylinder("F3", 0.45, 0.065),
+      standingCylinder("S", 0.56, 0.10)};
   scene.push_back(fixedBox("wall_right", {0.55, -0.12, 0.225}, {0.26, 0.02, 0.45}));
   scene.push_back(fixedBox("wall_back", {0.68, 0.0, 0.225}, {0.02, 0.26, 0.45}));
   const Fixture fixture(scene);
@@ -155,8 +165,9 @@ TEST_CASE("two ways in, through 1 object or through 3: min_removal takes the one
   CHECK(fixture.ids(result.obstacles) == std::vector<std::string>{"S"});
   CHECK(result.mode == SearchMode::kExact);
   CHECK(result.optimal);
-  const MotionResult baseline = makeMotionPlanner(PlannerKind::kRrtConnect, *fixture.cell, fixture.world)
-                                    ->plan(request, Termination::after(kTimeLimit));
+  const MotionResult baseline =
+      makeMotionPlanner(PlannerKind::kRrtConnect, *fixture.cell, fixture.world)
+          ->plan(request, Termination::after(kTimeLimit));
   INFO("min_removal " << result.obstacles.size() << ", rrt_connect " << baseline.obstacles.size());
   CHECK(result.obstacles.size() <= baseline.obstacles.size());
 }
@@ -170,12 +181,16 @@ std::vector<SceneObject> oneGraspTwoWays() {
   R_OG.col(2) = Eigen::Vector3d::UnitX();  // approach
   R_OG.col(1) = Eigen::Vector3d::UnitZ();  // along the cylinder's axis
   R_OG.col(0) = R_OG.col(1).cross(R_OG.col(2));
-  target.grasps = std::vector<Grasp>{graspWithPreGrasp(makePose(Eigen::Vector3d::Zero(), Eigen::Quaterniond(R_OG)), 0.10)};
+  target.grasps = std::vector<Grasp>{
+      graspWithPreGrasp(makePose(Eigen::Vector3d::Zero(), Eigen::Quaterniond(R_OG)), 0.10)};
   return {target, standingCylinder("F1", 0.20, 0.20), standingCylinder("F2", 0.30, 0.20),
           standingCylinder("F3", 0.35, 0.27), standingCylinder("S", 0.30, 0.50)};
 }
 
-TEST_CASE("two ways to one grasp, through 3 objects or 1: min_removal takes the one, the paper's planner the three", "[motion]") {
+TEST_CASE(
+    "two ways to one grasp, through 3 objects or 1: min_removal takes the one, the paper's planner "
+    "the three",
+    "[motion]") {
   const Fixture fixture(oneGraspTwoWays());
   const MotionRequest request = fixture.request(0, "T");
   MinRemovalPlanner fewest(*fixture.cell, fixture.world);
@@ -191,7 +206,8 @@ TEST_CASE("two ways to one grasp, through 3 objects or 1: min_removal takes the 
   for (const char* id : {"F1", "F2", "F3"}) CHECK(std::count(swept.begin(), swept.end(), id) == 1);
 }
 
-TEST_CASE("a contact the search steps over, found by the final check, sends the search another way", "[motion]") {
+TEST_CASE("a contact the search steps over, found by the final check, sends the search another way",
+          "[motion]") {
   // motion_bench's clutter of 10: R2's direct move to the pre-grasp nearest
   // home grazes C7 between the search's 0.02 rad steps. The dense check
   // used to add C7 and return; now the denser label goes back into the
@@ -236,7 +252,8 @@ TEST_CASE("min_removal's answer does not depend on what it was asked before", "[
   CHECK(compared >= 6);
 }
 
-TEST_CASE("questions about one object around ever more walls answer as a new planner would", "[motion]") {
+TEST_CASE("questions about one object around ever more walls answer as a new planner would",
+          "[motion]") {
   // Asked again with what the last answer passed through forbidden, one
   // planner replays the growth it made for that object and skips searches
   // no terminal can be reached in: the answers are a new planner's.
@@ -272,7 +289,9 @@ TEST_CASE("questions about one object around ever more walls answer as a new pla
   CHECK(walled >= 1);
 }
 
-TEST_CASE("what a request swept of each object, a later request's planner reads instead of sweeping", "[motion]") {
+TEST_CASE(
+    "what a request swept of each object, a later request's planner reads instead of sweeping",
+    "[motion]") {
   // Each request has a world and a planner of its own; the roadmap, shared,
   // keeps what its edges touch of each object by the object's shape and pose.
   std::mt19937_64 rng(4242);
@@ -286,11 +305,13 @@ TEST_CASE("what a request swept of each object, a later request's planner reads 
 
   const Fixture again(table);  // the same table sent again
   MinRemovalPlanner again_planner(*again.cell, again.world);
-  const MotionResult warm = again_planner.plan(again.request(0, "C5", 3), Termination::after(kTimeLimit));
+  const MotionResult warm =
+      again_planner.plan(again.request(0, "C5", 3), Termination::after(kTimeLimit));
   REQUIRE(warm.status == MotionStatus::kFound);
   CHECK(again.ids(warm.obstacles) == first.ids(cold.obstacles));
   CHECK(warm.path.size() == cold.path.size());
-  for (std::size_t i = 0; i < std::min(warm.path.size(), cold.path.size()); ++i) CHECK(warm.path[i] == cold.path[i]);
+  for (std::size_t i = 0; i < std::min(warm.path.size(), cold.path.size()); ++i)
+    CHECK(warm.path[i] == cold.path[i]);
   CHECK(warm.stats.validity_checks < cold.stats.validity_checks);
 
   // One object gone that the answer did not need: what is known of the
@@ -298,7 +319,8 @@ TEST_CASE("what a request swept of each object, a later request's planner reads 
   const std::vector<std::string> so = first.ids(cold.obstacles);
   std::string gone;
   for (const SceneObject& object : table)
-    if (object.id != "C5" && std::find(so.begin(), so.end(), object.id) == so.end()) gone = object.id;
+    if (object.id != "C5" && std::find(so.begin(), so.end(), object.id) == so.end())
+      gone = object.id;
   REQUIRE_FALSE(gone.empty());
   std::vector<SceneObject> fewer;
   for (const SceneObject& object : table)
@@ -306,7 +328,8 @@ TEST_CASE("what a request swept of each object, a later request's planner reads 
   const Fixture smaller(fewer);
   MinRemovalPlanner smaller_planner(*smaller.cell, smaller.world);
   const MotionRequest asked_smaller = smaller.request(0, "C5", 3);
-  const MotionResult after_removal = smaller_planner.plan(asked_smaller, Termination::after(kTimeLimit));
+  const MotionResult after_removal =
+      smaller_planner.plan(asked_smaller, Termination::after(kTimeLimit));
   REQUIRE(after_removal.status == MotionStatus::kFound);
   checkPathIsHonest(smaller, asked_smaller, after_removal);
   CHECK(after_removal.obstacles.size() <= cold.obstacles.size());
@@ -368,14 +391,17 @@ TEST_CASE("min_removal's way in does not graze the target between samples", "[mo
 }
 
 TEST_CASE("out of reach and walled in: the right status, fast", "[motion]") {
-  std::vector<SceneObject> scene = {standingCylinder("far", 2.0, 0.0), standingCylinder("boxed", 0.55, 0.0)};
+  std::vector<SceneObject> scene = {standingCylinder("far", 2.0, 0.0),
+                                    standingCylinder("boxed", 0.55, 0.0)};
   addEnclosure(&scene, 0.55, 0.0, 0.42);
   scene.push_back(fixedBox("door", {0.41, 0.0, 0.11}, {0.02, 0.26, 0.22}));
   const Fixture fixture(scene);
   for (PlannerKind kind : {PlannerKind::kMinRemoval, PlannerKind::kRrtConnect}) {
     auto dut = makeMotionPlanner(kind, *fixture.cell, fixture.world);
-    CHECK(dut->plan(fixture.request(0, "far"), Termination::after(kTimeLimit)).status == MotionStatus::kUnreachable);
-    const MotionStatus boxed = dut->plan(fixture.request(0, "boxed"), Termination::after(kTimeLimit)).status;
+    CHECK(dut->plan(fixture.request(0, "far"), Termination::after(kTimeLimit)).status ==
+          MotionStatus::kUnreachable);
+    const MotionStatus boxed =
+        dut->plan(fixture.request(0, "boxed"), Termination::after(kTimeLimit)).status;
     CHECK((boxed == MotionStatus::kUnreachable || boxed == MotionStatus::kBlockedByFixed));
   }
 }
@@ -385,20 +411,22 @@ TEST_CASE("a cancelled call returns promptly", "[motion]") {
   std::atomic<bool> cancel{true};
   for (PlannerKind kind : {PlannerKind::kMinRemoval, PlannerKind::kRrtConnect}) {
     auto dut = makeMotionPlanner(kind, *fixture.cell, fixture.world);
-    const MotionResult result = dut->plan(fixture.request(1, "T"), Termination::after(kTimeLimit).withCancelFlag(&cancel));
+    const MotionResult result =
+        dut->plan(fixture.request(1, "T"), Termination::after(kTimeLimit).withCancelFlag(&cancel));
     CHECK(result.status == MotionStatus::kTimeLimit);
   }
 }
 
 TEST_CASE("the same seed twice gives identical paths", "[motion]") {
-  std::vector<SceneObject> scene = {standingCylinder("T", 0.55, 0.10), standingCylinder("B", 0.45, 0.10)};
+  std::vector<SceneObject> scene = {standingCylinder("T", 0.55, 0.10),
+                                    standingCylinder("B", 0.45, 0.10)};
   addEnclosure(&scene, 0.55, 0.10, 0.42);
   const Fixture fixture(scene);
   for (PlannerKind kind : {PlannerKind::kMinRemoval, PlannerKind::kRrtConnect}) {
-    const MotionResult first =
-        makeMotionPlanner(kind, *fixture.cell, fixture.world)->plan(fixture.request(0, "T", 3), Termination());
-    const MotionResult second =
-        makeMotionPlanner(kind, *fixture.cell, fixture.world)->plan(fixture.request(0, "T", 3), Termination());
+    const MotionResult first = makeMotionPlanner(kind, *fixture.cell, fixture.world)
+                                   ->plan(fixture.request(0, "T", 3), Termination());
+    const MotionResult second = makeMotionPlanner(kind, *fixture.cell, fixture.world)
+                                    ->plan(fixture.request(0, "T", 3), Termination());
     REQUIRE(first.path.size() == second.path.size());
     for (std::size_t i = 0; i < first.path.size(); ++i) CHECK(first.path[i] == second.path[i]);
     CHECK(first.grasp == second.grasp);
@@ -437,7 +465,10 @@ namespace {
 
 // Grows a primitive shape by a fifth.
 struct GrowByAFifth {
-  void operator()(Cylinder& c) const { c.radius *= 1.2; c.height *= 1.2; }
+  void operator()(Cylinder& c) const {
+    c.radius *= 1.2;
+    c.height *= 1.2;
+  }
   void operator()(Box& b) const { b.size *= 1.2; }
   void operator()(Sphere& s) const { s.radius *= 1.2; }
   void operator()(Mesh&) const { FAIL("the built-in hand has no mesh"); }

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
-#include <catch2/catch.hpp>
-
 #include "tests/support/test_scenes.h"
+
+#include <catch2/catch.hpp>
 
 namespace reachgraph {
 namespace {
@@ -43,8 +43,9 @@ TEST_CASE("a target in the shared middle of the table is reachable by both arms"
 
 TEST_CASE("grasps through a removable cylinder report it as touched") {
   // O3 stands right in front of O1, between it and the arms.
-  const ReachabilityReport dut = checkReachability(dualUr5Request(
-      {standingCylinder("O1", 0.60, 0.0), standingCylinder("O3", 0.52, 0.0)}, {Target{"O1", "R2"}}));
+  const ReachabilityReport dut = checkReachability(
+      dualUr5Request({standingCylinder("O1", 0.60, 0.0), standingCylinder("O3", 0.52, 0.0)},
+                     {Target{"O1", "R2"}}));
   CHECK(anySolutionTouches(entryFor(dut, "O1", "R1"), "O3"));
   CHECK(anySolutionTouches(entryFor(dut, "O1", "R2"), "O3"));
   CHECK_FALSE(entryFor(dut, "O1", "R1").assigned);

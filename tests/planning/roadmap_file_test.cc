@@ -1,16 +1,16 @@
 #include <cstdio>
-#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include <catch2/catch.hpp>
+#include <unistd.h>
 
 #include "planning/collision/collision_world.h"
 #include "planning/detail/digest_builder.h"
 #include "planning/motion/roadmap.h"
 #include "planning/robot/builtin_cells.h"
+
+#include <catch2/catch.hpp>
 
 namespace reachgraph {
 namespace {
@@ -33,7 +33,8 @@ Digest256 keyOf(const char* text) {
   return key.value();
 }
 
-TEST_CASE("a roadmap read back from its bytes is the same; bytes that do not check out are refused") {
+TEST_CASE(
+    "a roadmap read back from its bytes is the same; bytes that do not check out are refused") {
   const auto cell = builtinCell("dual_ur5");
   const CollisionWorld world(*cell, {});
   RoadmapOptions options;
@@ -56,8 +57,8 @@ TEST_CASE("a roadmap read back from its bytes is the same; bytes that do not che
 }
 
 TEST_CASE("with a roadmap directory, a roadmap built is written there for the next process") {
-  const std::filesystem::path directory =
-      std::filesystem::temp_directory_path() / ("reachgraph-roadmaps-" + std::to_string(::getpid()));
+  const std::filesystem::path directory = std::filesystem::temp_directory_path() /
+                                          ("reachgraph-roadmaps-" + std::to_string(::getpid()));
   std::filesystem::remove_all(directory);
   setRoadmapDirectory(directory.string());
   const auto cell = builtinCell("dual_ur5");
@@ -67,7 +68,8 @@ TEST_CASE("with a roadmap directory, a roadmap built is written there for the ne
   options.seed = 424242;  // a key no other test uses
   const RoadmapFileStats before = roadmapFileStats();
   bool built = false;
-  const auto roadmap = cachedRoadmap(keyOf("roadmap file test"), world, 0, cell->robots[0], options, &built);
+  const auto roadmap =
+      cachedRoadmap(keyOf("roadmap file test"), world, 0, cell->robots[0], options, &built);
   setRoadmapDirectory("");
   CHECK(built);
   CHECK(roadmapFileStats().saved == before.saved + 1);

@@ -5,10 +5,10 @@
 #include <random>
 #include <vector>
 
-#include <catch2/catch.hpp>
-
 #include "planning/collision/collision_world.h"
 #include "planning/robot/builtin_cells.h"
+
+#include <catch2/catch.hpp>
 
 namespace reachgraph {
 namespace {
@@ -24,7 +24,8 @@ std::vector<int> sortedNearest(const Roadmap& roadmap, const Eigen::VectorXd& q,
   return all;
 }
 
-TEST_CASE("a roadmap's nearest vertices are those a sort finds, and asked again they are kept", "[motion]") {
+TEST_CASE("a roadmap's nearest vertices are those a sort finds, and asked again they are kept",
+          "[motion]") {
   const auto cell = builtinCell("dual_ur5");
   const CollisionWorld world(*cell, {});
   RoadmapOptions options;
@@ -38,9 +39,11 @@ TEST_CASE("a roadmap's nearest vertices are those a sort finds, and asked again 
     for (int j = 0; j < 6; ++j) q[j] = joint(rng);
     asked.push_back(q);
   }
-  for (const Eigen::VectorXd& q : asked) CHECK(roadmap->keptNearest(q, 15) == sortedNearest(*roadmap, q, 15));
+  for (const Eigen::VectorXd& q : asked)
+    CHECK(roadmap->keptNearest(q, 15) == sortedNearest(*roadmap, q, 15));
   CHECK(roadmap->keptNearestCount() == asked.size());
-  for (const Eigen::VectorXd& q : asked) CHECK(roadmap->keptNearest(q, 15) == sortedNearest(*roadmap, q, 15));
+  for (const Eigen::VectorXd& q : asked)
+    CHECK(roadmap->keptNearest(q, 15) == sortedNearest(*roadmap, q, 15));
   CHECK(roadmap->keptNearestCount() == asked.size());  // answered from what was kept
   // Another count is another question.
   CHECK(roadmap->keptNearest(asked[0], 4) == sortedNearest(*roadmap, asked[0], 4));

@@ -2,14 +2,15 @@
 
 #include <memory>
 
-#include <catch2/catch.hpp>
-
 #include "planning/robot/builtin_cells.h"
+
+#include <catch2/catch.hpp>
 
 namespace reachgraph {
 namespace {
 
-TEST_CASE("a robot's digest follows what makes it move and collide, not where it stands", "[robot]") {
+TEST_CASE("a robot's digest follows what makes it move and collide, not where it stands",
+          "[robot]") {
   // Caches of what a robot alone decides (the body pairs that never touch)
   // key on this digest: a robot that collides otherwise must miss them.
   const auto cell = builtinCell("dual_ur5");

@@ -1,8 +1,8 @@
 #include "planning/robot/robot_model.h"
 
-#include <catch2/catch.hpp>
-
 #include "planning/robot/builtin_cells.h"
+
+#include <catch2/catch.hpp>
 
 namespace reachgraph {
 namespace {
@@ -41,17 +41,22 @@ std::string insertBeforeRobotEnd(std::string urdf, const std::string& text) {
 
 const char* kTetrahedronStl =
     "solid t\n"
-    "facet normal 0 0 -1\n outer loop\n vertex 0 0 0\n vertex 0.05 0 0\n vertex 0 0.05 0\n endloop\nendfacet\n"
-    "facet normal 0 -1 0\n outer loop\n vertex 0 0 0\n vertex 0 0 0.05\n vertex 0.05 0 0\n endloop\nendfacet\n"
-    "facet normal -1 0 0\n outer loop\n vertex 0 0 0\n vertex 0 0.05 0\n vertex 0 0 0.05\n endloop\nendfacet\n"
-    "facet normal 1 1 1\n outer loop\n vertex 0.05 0 0\n vertex 0 0 0.05\n vertex 0 0.05 0\n endloop\nendfacet\n"
+    "facet normal 0 0 -1\n outer loop\n vertex 0 0 0\n vertex 0.05 0 0\n vertex 0 0.05 0\n "
+    "endloop\nendfacet\n"
+    "facet normal 0 -1 0\n outer loop\n vertex 0 0 0\n vertex 0 0 0.05\n vertex 0.05 0 0\n "
+    "endloop\nendfacet\n"
+    "facet normal -1 0 0\n outer loop\n vertex 0 0 0\n vertex 0 0.05 0\n vertex 0 0 0.05\n "
+    "endloop\nendfacet\n"
+    "facet normal 1 1 1\n outer loop\n vertex 0.05 0 0\n vertex 0 0 0.05\n vertex 0 0.05 0\n "
+    "endloop\nendfacet\n"
     "endsolid t\n";
 
 TEST_CASE("the UR5 URDF gives a six-joint chain with the published limits") {
   const RobotModel dut = loadRobotModel(ur5Description());
   REQUIRE(dut.chain.dof() == 6);
-  CHECK(dut.jointNames() == std::vector<std::string>{"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
-                                                     "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"});
+  CHECK(dut.jointNames() == std::vector<std::string>{"shoulder_pan_joint", "shoulder_lift_joint",
+                                                     "elbow_joint", "wrist_1_joint",
+                                                     "wrist_2_joint", "wrist_3_joint"});
   for (const ChainJoint& joint : dut.chain.joints()) {
     CHECK(joint.velocity == Approx(3.15));
     const double limit = joint.name == "elbow_joint" ? M_PI : 2 * M_PI;
@@ -83,7 +88,8 @@ TEST_CASE("hand shapes and URDF links below the TCP are the hand") {
   RobotDescription description = ur5Description();
   description.urdf = insertBeforeRobotEnd(
       description.urdf,
-      "<link name=\"palm\"><collision><geometry><box size=\"0.1 0.1 0.04\"/></geometry></collision></link>\n"
+      "<link name=\"palm\"><collision><geometry><box size=\"0.1 0.1 "
+      "0.04\"/></geometry></collision></link>\n"
       "<joint name=\"palm_joint\" type=\"fixed\"><parent link=\"tcp\"/><child link=\"palm\"/>"
       "<origin xyz=\"0 0 -0.08\"/></joint>\n");
   description.hand.push_back(HandShape{Sphere{0.02}, makePose(Eigen::Vector3d(0, 0, -0.02))});
@@ -99,11 +105,12 @@ TEST_CASE("hand shapes and URDF links below the TCP are the hand") {
 
 TEST_CASE("a URDF mesh is used only with its bytes supplied") {
   RobotDescription description = ur5Description();
-  description.urdf = insertBeforeRobotEnd(
-      description.urdf,
-      "<link name=\"cover\"><collision><geometry><mesh filename=\"package://cell/cover.stl\"/></geometry>"
-      "</collision></link>\n<joint name=\"cover_joint\" type=\"fixed\"><parent link=\"forearm_link\"/>"
-      "<child link=\"cover\"/></joint>\n");
+  description.urdf = insertBeforeRobotEnd(description.urdf,
+                                          "<link name=\"cover\"><collision><geometry><mesh "
+                                          "filename=\"package://cell/cover.stl\"/></geometry>"
+                                          "</collision></link>\n<joint name=\"cover_joint\" "
+                                          "type=\"fixed\"><parent link=\"forearm_link\"/>"
+                                          "<child link=\"cover\"/></joint>\n");
   std::string message;
   CHECK(fieldOfError(description, &message) == "meshes");
   CHECK_THAT(message, Catch::Contains("package://cell/cover.stl"));
@@ -111,7 +118,8 @@ TEST_CASE("a URDF mesh is used only with its bytes supplied") {
   description.meshes["package://cell/cover.stl"] = MeshResource{"stl", kTetrahedronStl};
   const RobotModel dut = loadRobotModel(description);
   bool found = false;
-  for (const CollisionBody& body : dut.bodies) found = found || (body.link == "cover" && body.frame == 3);
+  for (const CollisionBody& body : dut.bodies)
+    found = found || (body.link == "cover" && body.frame == 3);
   CHECK(found);
 
   description.meshes["package://cell/cover.stl"] = MeshResource{"stl", "not a mesh at all"};
@@ -128,20 +136,25 @@ TEST_CASE("a bad robot description says what is wrong") {
   }
   SECTION("a '%' anywhere (found by fuzzing: urdfdom uses unparsable text as a printf format)") {
     RobotDescription description = ur5Description();
-    description.urdf = replacedOnce(description.urdf, "xyz=\"0 0 0.043\"", "xyz=\"0 0 0.09%n%s%s\"");
+    description.urdf =
+        replacedOnce(description.urdf, "xyz=\"0 0 0.043\"", "xyz=\"0 0 0.09%n%s%s\"");
     CHECK(fieldOfError(description, &message) == "urdf");
     CHECK_THAT(message, Catch::Contains("'%'"));
   }
-  SECTION("text that is not UTF-8 (found by fuzzing: TinyXML read past a sequence cut short at the end)") {
+  SECTION(
+      "text that is not UTF-8 (found by fuzzing: TinyXML read past a sequence cut short at the "
+      "end)") {
     RobotDescription description = ur5Description();
     description.urdf = description.urdf.substr(0, description.urdf.rfind("</robot>")) + "<l\xE9";
     CHECK(fieldOfError(description, &message) == "urdf");
     CHECK_THAT(message, Catch::Contains("UTF-8"));
     description = ur5Description();
-    description.urdf = replacedOnce(description.urdf, "xyz=\"0 0 0.043\"", "xyz=\"0 0 0.043\" note=\"\xC0\xAF\"");
+    description.urdf =
+        replacedOnce(description.urdf, "xyz=\"0 0 0.043\"", "xyz=\"0 0 0.043\" note=\"\xC0\xAF\"");
     CHECK(fieldOfError(description, &message) == "urdf");  // an overlong '/'
     description = ur5Description();
-    description.urdf = replacedOnce(description.urdf, "xyz=\"0 0 0.043\"", "xyz=\"0 0 0.043\" note=\"\xC3\xA9\xE2\x82\xAC\"");
+    description.urdf = replacedOnce(description.urdf, "xyz=\"0 0 0.043\"",
+                                    "xyz=\"0 0 0.043\" note=\"\xC3\xA9\xE2\x82\xAC\"");
     CHECK_NOTHROW(loadRobotModel(description));  // well-formed UTF-8 is fine
   }
   SECTION("a DTD or an entity") {
@@ -170,18 +183,21 @@ TEST_CASE("a bad robot description says what is wrong") {
   }
   SECTION("a joint that makes a link its own parent (found by fuzzing: urdfdom leaked the model)") {
     RobotDescription description = ur5Description();
-    description.urdf = replacedOnce(description.urdf, "<child link=\"wrist_2_link\"/>", "<child link=\"wrist_1_link\"/>");
+    description.urdf = replacedOnce(description.urdf, "<child link=\"wrist_2_link\"/>",
+                                    "<child link=\"wrist_1_link\"/>");
     CHECK(fieldOfError(description, &message) == "urdf");
     CHECK_THAT(message, Catch::Contains("its own parent"));
   }
-  SECTION("links that form a cycle above the tip (found by fuzzing: the walk up grew without end)") {
+  SECTION(
+      "links that form a cycle above the tip (found by fuzzing: the walk up grew without end)") {
     RobotDescription description = ur5Description();
     description.urdf =
         "<robot name=\"loop\"><link name=\"base_link\"/><link name=\"a\"/><link name=\"b\"/>"
         "<joint name=\"ab\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
         "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>"
         "<joint name=\"ba\" type=\"revolute\"><parent link=\"b\"/><child link=\"a\"/>"
-        "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>";
+        "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" "
+        "velocity=\"1\"/></joint></robot>";
     description.tip_link = "b";
     const std::string field = fieldOfError(description, &message);
     // urdfdom may refuse it itself (no single root); either way a named error.
@@ -193,7 +209,8 @@ TEST_CASE("a bad robot description says what is wrong") {
     description.urdf = insertBeforeRobotEnd(
         description.urdf,
         "<link name=\"c1\"/><link name=\"c2\"/>"
-        "<joint name=\"fc1\" type=\"fixed\"><parent link=\"forearm_link\"/><child link=\"c1\"/></joint>"
+        "<joint name=\"fc1\" type=\"fixed\"><parent link=\"forearm_link\"/><child "
+        "link=\"c1\"/></joint>"
         "<joint name=\"c1c2\" type=\"fixed\"><parent link=\"c1\"/><child link=\"c2\"/></joint>"
         "<joint name=\"c2c1\" type=\"fixed\"><parent link=\"c2\"/><child link=\"c1\"/></joint>");
     CHECK(fieldOfError(description, &message) == "urdf");
@@ -203,7 +220,8 @@ TEST_CASE("a bad robot description says what is wrong") {
     RobotDescription description = ur5Description();
     description.urdf = insertBeforeRobotEnd(
         description.urdf,
-        "<link name=\"camera\"/><joint name=\"camera_tilt\" type=\"revolute\"><parent link=\"forearm_link\"/>"
+        "<link name=\"camera\"/><joint name=\"camera_tilt\" type=\"revolute\"><parent "
+        "link=\"forearm_link\"/>"
         "<child link=\"camera\"/><axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" "
         "velocity=\"1\"/></joint>\n");
     CHECK(fieldOfError(description, &message) == "urdf");

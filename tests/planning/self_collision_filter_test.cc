@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <random>
 
-#include <catch2/catch.hpp>
-#include <fcl/fcl.h>
-
 #include "planning/collision/detail/fcl_geometry.h"
 #include "planning/robot/builtin_cells.h"
+
+#include <catch2/catch.hpp>
+#include <fcl/fcl.h>
 
 namespace reachgraph {
 namespace {
@@ -35,7 +35,8 @@ Eigen::VectorXd randomConfiguration(const RobotModel& robot, std::mt19937_64* rn
   return q;
 }
 
-TEST_CASE("pairs proven apart are two joints apart and never touch at sampled joint values", "[collision]") {
+TEST_CASE("pairs proven apart are two joints apart and never touch at sampled joint values",
+          "[collision]") {
   const RobotModel& ur5 = builtinCell("dual_ur5")->robots[0];
   const auto pairs = pairsThatNeverTouch(ur5);
   REQUIRE_FALSE(pairs.empty());
@@ -63,7 +64,8 @@ TEST_CASE("a pair two joints apart that can touch is not proven apart", "[collis
       if (std::abs(ur5.bodies[a].frame - ur5.bodies[b].frame) != 2) continue;
       bool touched = false;
       for (int sample = 0; sample < 4000 && !touched; ++sample)
-        touched = bodiesTouch(ur5, static_cast<int>(a), static_cast<int>(b), randomConfiguration(ur5, &rng));
+        touched = bodiesTouch(ur5, static_cast<int>(a), static_cast<int>(b),
+                              randomConfiguration(ur5, &rng));
       if (!touched) continue;
       ++touching_pairs;
       INFO("bodies " << a << " and " << b << " touch");

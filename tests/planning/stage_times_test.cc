@@ -16,7 +16,8 @@ void spinAWhile() {
   }
 }
 
-TEST_CASE("stage scopes count their time exclusive of the scopes inside them, only while recorded") {
+TEST_CASE(
+    "stage scopes count their time exclusive of the scopes inside them, only while recorded") {
   {
     const StageScope unrecorded(Stage::kCheck);  // no recording: nothing to count into
     spinAWhile();
@@ -38,9 +39,10 @@ TEST_CASE("stage scopes count their time exclusive of the scopes inside them, on
     }
     spinAWhile();
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  CHECK(times[Stage::kTaskGraph] >= 400e-6);    // two spins of its own
-  CHECK(times[Stage::kLabelSweep] >= 400e-6);   // two of its own, not the deeper one's
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  CHECK(times[Stage::kTaskGraph] >= 400e-6);   // two spins of its own
+  CHECK(times[Stage::kLabelSweep] >= 400e-6);  // two of its own, not the deeper one's
   CHECK(times[Stage::kLabelSearch] >= 200e-6);
   double sum = 0.0;
   for (double seconds : times.seconds) sum += seconds;

@@ -47,32 +47,33 @@ TaskPlan randomPlan(std::mt19937_64& rng) {
 // an increasing step limit; a step gives each arm any ready action or none.
 int bruteForceSteps(const TaskPlan& plan) {
   const int n = static_cast<int>(plan.actions.size());
-  std::function<bool(std::vector<char>&, std::vector<char>&, int)> solve = [&](std::vector<char>& done,
-                                                                              std::vector<char>& holding, int left) {
-    if (std::all_of(done.begin(), done.end(), [](char d) { return d != 0; })) return true;
-    if (left == 0) return false;
-    auto ready = [&](int a, int r) {
-      const TaskAction& action = plan.actions[a];
-      if (done[a] || holding[r]) return false;
-      if (std::find(action.capable.begin(), action.capable.end(), r) == action.capable.end()) return false;
-      for (int o : action.after[r])
-        if (!done[o]) return false;
-      return true;
-    };
-    for (int a0 = -1; a0 < n; ++a0) {
-      if (a0 >= 0 && !ready(a0, 0)) continue;
-      for (int a1 = -1; a1 < n; ++a1) {
-        if ((a1 >= 0 && !ready(a1, 1)) || (a0 < 0 && a1 < 0) || (a0 >= 0 && a0 == a1)) continue;
-        std::vector<char> next_done = done, next_holding = holding;
-        if (a0 >= 0) next_done[a0] = 1, next_holding[0] = plan.actions[a0].grasp_target ? 1 : 0;
-        if (a1 >= 0) next_done[a1] = 1, next_holding[1] = plan.actions[a1].grasp_target ? 1 : 0;
-        next_holding[0] = next_holding[0] || holding[0];
-        next_holding[1] = next_holding[1] || holding[1];
-        if (solve(next_done, next_holding, left - 1)) return true;
-      }
-    }
-    return false;
-  };
+  std::function<bool(std::vector<char>&, std::vector<char>&, int)> solve =
+      [&](std::vector<char>& done, std::vector<char>& holding, int left) {
+        if (std::all_of(done.begin(), done.end(), [](char d) { return d != 0; })) return true;
+        if (left == 0) return false;
+        auto ready = [&](int a, int r) {
+          const TaskAction& action = plan.actions[a];
+          if (done[a] || holding[r]) return false;
+          if (std::find(action.capable.begin(), action.capable.end(), r) == action.capable.end())
+            return false;
+          for (int o : action.after[r])
+            if (!done[o]) return false;
+          return true;
+        };
+        for (int a0 = -1; a0 < n; ++a0) {
+          if (a0 >= 0 && !ready(a0, 0)) continue;
+          for (int a1 = -1; a1 < n; ++a1) {
+            if ((a1 >= 0 && !ready(a1, 1)) || (a0 < 0 && a1 < 0) || (a0 >= 0 && a0 == a1)) continue;
+            std::vector<char> next_done = done, next_holding = holding;
+            if (a0 >= 0) next_done[a0] = 1, next_holding[0] = plan.actions[a0].grasp_target ? 1 : 0;
+            if (a1 >= 0) next_done[a1] = 1, next_holding[1] = plan.actions[a1].grasp_target ? 1 : 0;
+            next_holding[0] = next_holding[0] || holding[0];
+            next_holding[1] = next_holding[1] || holding[1];
+            if (solve(next_done, next_holding, left - 1)) return true;
+          }
+        }
+        return false;
+      };
   for (int limit = 1; limit <= n; ++limit) {
     std::vector<char> done(n, 0), holding(2, 0);
     if (solve(done, holding, limit)) return limit;
@@ -104,8 +105,9 @@ TEST_CASE("the exact scheduler against brute force and the paper's greedy", "[ta
     CHECK((!greedy_complete || exact->steps.size() <= greedy.steps.size()));
     if (!greedy_complete || exact->steps.size() < greedy.steps.size()) ++strictly_better;
   }
-  std::printf("exact scheduler: %d of %d solvable random instances strictly fewer steps than the greedy\n",
-              strictly_better, solvable);
+  std::printf(
+      "exact scheduler: %d of %d solvable random instances strictly fewer steps than the greedy\n",
+      strictly_better, solvable);
   CHECK(solvable > 100);
   (void)instances;
 }
@@ -126,7 +128,8 @@ TEST_CASE("over the exact budget the greedy runs and says so", "[task]") {
   CHECK(sequence.complete);
 }
 
-TEST_CASE("compacting: an arm that waited takes its grasp beside the other arm's removal", "[task]") {
+TEST_CASE("compacting: an arm that waited takes its grasp beside the other arm's removal",
+          "[task]") {
   // R2 must remove X before grasping G2; R1's grasp of G1 needs nothing.
   TaskPlan plan;
   auto action = [&](int object, bool grasp, int robot, std::vector<int> after) {
@@ -168,7 +171,8 @@ TEST_CASE("compacting: an arm that waited takes its grasp beside the other arm's
   CHECK(distributeTasks(plan, 2).steps[0].action[0] == 1);
 }
 
-TEST_CASE("two targets only one arm can reach: no schedule holds both, and the sequence says so", "[task]") {
+TEST_CASE("two targets only one arm can reach: no schedule holds both, and the sequence says so",
+          "[task]") {
   TaskPlan plan;
   for (int i = 0; i < 2; ++i) {
     TaskAction action;

@@ -4,9 +4,9 @@
 #include <map>
 #include <set>
 
-#include <catch2/catch.hpp>
-
 #include "planning/task/task_distribution.h"
+
+#include <catch2/catch.hpp>
 
 namespace reachgraph {
 namespace {
@@ -17,7 +17,9 @@ namespace {
 class ScriptedPlanner : public MotionPlanner {
  public:
   void free(int robot, int object) { script_[{robot, object - 1}] = std::vector<int>{}; }
-  void blocked(int robot, int object, std::vector<int> obstacles) { script_[{robot, object - 1}] = obstacles; }
+  void blocked(int robot, int object, std::vector<int> obstacles) {
+    script_[{robot, object - 1}] = obstacles;
+  }
   // The way asked for when the first one is forbidden: the next one in the
   // list whose obstacles avoid every forbidden object, as a planner that
   // treats them as fixed would find.
@@ -37,7 +39,8 @@ class ScriptedPlanner : public MotionPlanner {
     }
     std::vector<std::vector<int>> ways = {found->second};
     const auto more = alternatives_.find({request.robot, request.object});
-    if (more != alternatives_.end()) ways.insert(ways.end(), more->second.begin(), more->second.end());
+    if (more != alternatives_.end())
+      ways.insert(ways.end(), more->second.begin(), more->second.end());
     for (const std::vector<int>& way : ways) {
       const bool avoids = std::none_of(way.begin(), way.end(), [&](int o) {
         return request.forbidden && request.forbidden->contains(o - 1);
@@ -85,7 +88,8 @@ std::vector<int> names(const std::vector<int>& objects) {
 // Which arm ends up doing what, by object number.
 std::map<int, int> assignment(const TaskPlan& plan, const TaskSequence& sequence) {
   std::map<int, int> out;
-  for (std::size_t i = 0; i < plan.actions.size(); ++i) out[plan.actions[i].object + 1] = sequence.robot_of_action[i];
+  for (std::size_t i = 0; i < plan.actions.size(); ++i)
+    out[plan.actions[i].object + 1] = sequence.robot_of_action[i];
   return out;
 }
 
@@ -118,12 +122,12 @@ TEST_CASE("paper experiment 1: the graph of Fig. 2(b) and a sequence as Fig. 4(a
   planner.blocked(1, 1, {4, 5});     // R2 to O1: O4, O5
   planner.free(1, 4);                // O4, O5: free for R2, out of R1's reach
   planner.free(1, 5);
-  planner.blocked(0, 2, {3, 7});     // R1 to O2: O3, O7
-  planner.blocked(1, 2, {1});        // R2 to O2: O1 -- the O1-O2 loop
-  planner.blocked(0, 3, {7});        // R1 to O3: O7
-  planner.blocked(1, 3, {2});        // R2 to O3: a loop again (O2 is above O3)
-  planner.free(1, 7);                // O7: free for R2 ...
-  planner.free(0, 7);                // ... and, as Fig. 4(b) shows R1 taking it, for R1
+  planner.blocked(0, 2, {3, 7});  // R1 to O2: O3, O7
+  planner.blocked(1, 2, {1});     // R2 to O2: O1 -- the O1-O2 loop
+  planner.blocked(0, 3, {7});     // R1 to O3: O7
+  planner.blocked(1, 3, {2});     // R2 to O3: a loop again (O2 is above O3)
+  planner.free(1, 7);             // O7: free for R2 ...
+  planner.free(0, 7);             // ... and, as Fig. 4(b) shows R1 taking it, for R1
   const TaskPlan plan = planTasks(query({1, 2}), planner, 2, Termination());
   REQUIRE(plan.solved());
   // Fig. 2(b): O1 blocked for both; O4, O5 free for R2 only; O2's R2 state
@@ -196,8 +200,8 @@ TEST_CASE("Section IV.B's example (Fig. 1): O4 serves both targets, removed once
   planner.blocked(1, 1, {5, 7});  // R2 to O1: O5, O7
   planner.free(0, 4);
   planner.free(1, 4);
-  planner.blocked(0, 2, {6});     // R1 to O2: O6
-  planner.blocked(1, 2, {4});     // R2 to O2: O4, already in G with a free path
+  planner.blocked(0, 2, {6});  // R1 to O2: O6
+  planner.blocked(1, 2, {4});  // R2 to O2: O4, already in G with a free path
   const TaskPlan plan = planTasks(query({1, 2}), planner, 2, Termination());
   REQUIRE(plan.solved());
   int removals_of_o4 = 0;
@@ -244,7 +248,8 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
     CHECK_FALSE(plan.targets[0].solved);
     CHECK(plan.targets[0].reason == TargetFailure::kUnreachable);
     CHECK(plan.targets[1].solved);
-    CHECK(node(plan, 1).state == std::vector<ArmState>{ArmState::kUnreachable, ArmState::kUnreachable});
+    CHECK(node(plan, 1).state ==
+          std::vector<ArmState>{ArmState::kUnreachable, ArmState::kUnreachable});
   }
   SECTION("a target fixed to an arm stays with it") {
     ScriptedPlanner planner;
@@ -262,7 +267,7 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
   SECTION("a loop is resolved by asking the arm again with the loop forbidden") {
     ScriptedPlanner planner;
     planner.blocked(0, 1, {2});
-    planner.blocked(0, 2, {1});   // R1 to O2 through O1: the loop
+    planner.blocked(0, 2, {1});    // R1 to O2 through O1: the loop
     planner.otherwise(0, 2, {3});  // ... or around O1, through O3
     planner.free(0, 3);
     const TaskPlan plan = planTasks(query({1}), planner, 2, Termination());
@@ -302,7 +307,7 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
     ScriptedPlanner planner;
     planner.blocked(0, 1, {2, 3});  // R1 to target O1 only through target O2 and O3
     planner.free(0, 3);
-    planner.free(1, 2);             // R2 takes O2; R2 cannot reach O1, R1 not O2
+    planner.free(1, 2);  // R2 takes O2; R2 cannot reach O1, R1 not O2
     const TaskPlan plan = planTasks(query({1, 2}), planner, 2, Termination());
     REQUIRE(plan.solved());
     CHECK(plan.actions.size() == 3);
@@ -371,9 +376,12 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
     REQUIRE(plan.solved());
     CHECK(node(plan, 1).state[0] == ArmState::kBlocked);
     CHECK(names(node(plan, 1).obstacles(0)) == std::vector<int>{3});
-    for (const TaskArc& arc : plan.graph.arcs()) CHECK(plan.graph.nodes()[arc.child].object != 1);  // O2's arc dropped
+    for (const TaskArc& arc : plan.graph.arcs())
+      CHECK(plan.graph.nodes()[arc.child].object != 1);  // O2's arc dropped
   }
-  SECTION("a way through a target and the way around it are OR branches: the search takes the cheaper") {
+  SECTION(
+      "a way through a target and the way around it are OR branches: the search takes the "
+      "cheaper") {
     // R1 reaches target O1 through target O2, or around it through O3 and
     // O4. R2 takes O2 free: taking O2 first costs 2 actions, going around 4.
     ScriptedPlanner planner;
@@ -424,7 +432,9 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
       CHECK(node(one, 1).ways[0].size() == 1);
     }
   }
-  SECTION("an object two obstacles share counts once: the fewest actions, not the fewest paths in the tree") {
+  SECTION(
+      "an object two obstacles share counts once: the fewest actions, not the fewest paths in the "
+      "tree") {
     // R1: O2 and O3, which both need O4, which needs O5: 5 actions (a tree
     // count says 7). R2: five free obstacles, 6 actions.
     ScriptedPlanner planner;

@@ -1,9 +1,10 @@
+#include "planning/execution/time_parameterization.h"
+
 #include <cmath>
 
-#include <catch2/catch.hpp>
-
-#include "planning/execution/time_parameterization.h"
 #include "planning/robot/builtin_cells.h"
+
+#include <catch2/catch.hpp>
 
 namespace reachgraph {
 namespace {
@@ -24,9 +25,14 @@ Derivatives derivativesOf(const std::vector<TrajectoryPoint>& points, const Join
     const double dt = points[i].t - points[i - 1].t;
     REQUIRE(dt > 0.0);
     const Eigen::VectorXd v = (points[i].q - points[i - 1].q) / dt;
-    out.max_speed_share = std::max(out.max_speed_share, (v.cwiseAbs().array() / limits.velocity.array()).maxCoeff());
-    if (i == 1) out.first_speed = v.cwiseAbs().maxCoeff(), out.first_dt = dt;
-    else out.max_acceleration = std::max(out.max_acceleration, ((v - previous) / (0.5 * (dt + previous_dt))).cwiseAbs().maxCoeff());
+    out.max_speed_share =
+        std::max(out.max_speed_share, (v.cwiseAbs().array() / limits.velocity.array()).maxCoeff());
+    if (i == 1)
+      out.first_speed = v.cwiseAbs().maxCoeff(), out.first_dt = dt;
+    else
+      out.max_acceleration =
+          std::max(out.max_acceleration,
+                   ((v - previous) / (0.5 * (dt + previous_dt))).cwiseAbs().maxCoeff());
     previous = v;
     previous_dt = dt;
     out.last_speed = v.cwiseAbs().maxCoeff(), out.last_dt = dt;
@@ -34,9 +40,12 @@ Derivatives derivativesOf(const std::vector<TrajectoryPoint>& points, const Join
   return out;
 }
 
-JointLimits ur5Limits() { return jointLimitsOf(builtinCell("dual_ur5")->robots[0]); }
+JointLimits ur5Limits() {
+  return jointLimitsOf(builtinCell("dual_ur5")->robots[0]);
+}
 
-TEST_CASE("timed paths stay within velocity and acceleration limits and start and end at rest", "[timing]") {
+TEST_CASE("timed paths stay within velocity and acceleration limits and start and end at rest",
+          "[timing]") {
   const JointLimits limits = ur5Limits();
   REQUIRE(limits.acceleration == Approx(1.4));
   REQUIRE(limits.velocity[0] == Approx(3.15));
@@ -71,7 +80,9 @@ TEST_CASE("timed paths stay within velocity and acceleration limits and start an
   CHECK(points.back().t - 2.0 > long_piece);
 }
 
-TEST_CASE("gentle bends (a Cartesian line in joint space) are taken moving: faster, still within limits", "[timing]") {
+TEST_CASE(
+    "gentle bends (a Cartesian line in joint space) are taken moving: faster, still within limits",
+    "[timing]") {
   const JointLimits limits = ur5Limits();
   // Twelve pieces of 0.03 rad, each turned 0.02 rad from the last.
   std::vector<Eigen::VectorXd> path = {Eigen::VectorXd::Zero(6)};
@@ -83,7 +94,8 @@ TEST_CASE("gentle bends (a Cartesian line in joint space) are taken moving: fast
   }
   const std::vector<TrajectoryPoint> points = timePath(path, limits, 0.0);
   double stopping = 0.0;  // rest to rest on each piece: 2 sqrt(d / a)
-  for (std::size_t i = 1; i < path.size(); ++i) stopping += 2 * std::sqrt((path[i] - path[i - 1]).norm() / limits.acceleration);
+  for (std::size_t i = 1; i < path.size(); ++i)
+    stopping += 2 * std::sqrt((path[i] - path[i - 1]).norm() / limits.acceleration);
   CHECK(points.back().t < 0.5 * stopping);
   const Derivatives d = derivativesOf(points, limits);
   CHECK(d.max_speed_share <= 1.0 + 1e-9);
@@ -98,7 +110,8 @@ TEST_CASE("gentle bends (a Cartesian line in joint space) are taken moving: fast
   }
 }
 
-TEST_CASE("a repeated waypoint adds no time, and a single point is a still trajectory", "[timing]") {
+TEST_CASE("a repeated waypoint adds no time, and a single point is a still trajectory",
+          "[timing]") {
   const JointLimits limits = ur5Limits();
   const Eigen::VectorXd a = Eigen::VectorXd::Constant(6, 0.3);
   CHECK(timePath({a}, limits, 1.0).size() == 1);

@@ -2,29 +2,27 @@
 // media types, query ranges, non-UTF-8 text in every place a request can
 // carry it, and a mesh that hangs the importer. Each exchange is one raw
 // connection with a bounded receive time, so no test can hang.
-#include "server/http_service.h"
-
-#include <chrono>
-#include <memory>
-#include <cstring>
-#include <string>
-#include <thread>
-#include <vector>
-
 #include <arpa/inet.h>
+#include <chrono>
+#include <cstring>
+#include <memory>
 #include <netinet/in.h>
+#include <string>
 #include <sys/socket.h>
+#include <thread>
 #include <unistd.h>
-
-#include <catch2/catch.hpp>
-#include <nlohmann/json.hpp>
+#include <vector>
 
 #include "api/base64.h"
 #include "planning/geometry/mesh_loader.h"
+#include "server/http_service.h"
 #include "server/job_store.h"
 #include "server/service_metrics.h"
 #include "server/worker_pool.h"
 #include "tests/support/example_file.h"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 namespace reachgraph::server {
 namespace {
@@ -32,7 +30,9 @@ namespace {
 using nlohmann::json;
 
 // Jobs are not planned here: these tests are about what reaches the routes.
-JobOutcome succeedAtOnce(const JobRecord&, const std::atomic<bool>*) { return {JobStatus::kSucceeded, "{}", ""}; }
+JobOutcome succeedAtOnce(const JobRecord&, const std::atomic<bool>*) {
+  return {JobStatus::kSucceeded, "{}", ""};
+}
 
 // Holds every job while `holding` (or until cancelled): a plan that runs long.
 std::atomic<bool> holding{false};
@@ -50,7 +50,9 @@ struct Reply {
 class LiveService {
  public:
   explicit LiveService(HttpOptions options = {}, JobRunner runner = succeedAtOnce)
-      : store_(":memory:"), pool_(store_, std::move(runner), 1, 16), service_(store_, pool_, metrics_, [&] {
+      : store_(":memory:"),
+        pool_(store_, std::move(runner), 1, 16),
+        service_(store_, pool_, metrics_, [&] {
           options.port = 0;
           return options;
         }()) {
@@ -69,7 +71,8 @@ class LiveService {
     Reply reply;
     const int fd = socket(AF_INET, SOCK_STREAM, 0);
     REQUIRE(fd >= 0);
-    timeval timeout{static_cast<long>(seconds), static_cast<long>((seconds - static_cast<long>(seconds)) * 1e6)};
+    timeval timeout{static_cast<long>(seconds),
+                    static_cast<long>((seconds - static_cast<long>(seconds)) * 1e6)};
     setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
     setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &timeout, sizeof timeout);
     sockaddr_in address{};
@@ -106,10 +109,13 @@ class LiveService {
     return reply;
   }
 
-  Reply request(const std::string& method, const std::string& target, const std::string& headers = "",
-                const std::string& body = "", double seconds = 10.0) const {
-    std::string bytes = method + " " + target + " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n" + headers;
-    if (method == "POST" || !body.empty()) bytes += "Content-Length: " + std::to_string(body.size()) + "\r\n";
+  Reply request(const std::string& method, const std::string& target,
+                const std::string& headers = "", const std::string& body = "",
+                double seconds = 10.0) const {
+    std::string bytes =
+        method + " " + target + " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n" + headers;
+    if (method == "POST" || !body.empty())
+      bytes += "Content-Length: " + std::to_string(body.size()) + "\r\n";
     return exchange(bytes + "\r\n" + body, seconds);
   }
 
@@ -136,22 +142,36 @@ void requireProblem(const Reply& reply, int status) {
 
 const std::string kJson = "Content-Type: application/json\r\n";
 
-std::string exampleBody() { return testing::exampleFile("experiment1.json"); }
+std::string exampleBody() {
+  return testing::exampleFile("experiment1.json");
+}
 
-TEST_CASE("bytes that are not UTF-8 in a path, a query or a header never take the server down", "[server]") {
+TEST_CASE("bytes that are not UTF-8 in a path, a query or a header never take the server down",
+          "[server]") {
   HttpOptions options;
   const LiveService dut(options);
   const std::string id = "0123456789abcdef0123456789abcdef";
-  const std::vector<std::string> targets = {
-      "/%FF", "/v1/%C3%28", "/v1/plans/%FF%FE", "/v1/cells/%ED%A0%80", "/v1/plans?status=%FF",
-      "/v1/plans?limit=%FF", "/v1/plans?cursor=%C0%AF", "/v1/plans/" + id + "?wait=%FF",
-      "/v1/plans/" + id + "/graph?format=%FF", "/v1/plans/" + id + "/sequence?format=%FE",
-      "/v1/plans/" + id + "/urscript?robot=%FF", "/v1/validate?x=%FF", "/healthz?%FF=%FF", "/\xFF\xFE"};
+  const std::vector<std::string> targets = {"/%FF",
+                                            "/v1/%C3%28",
+                                            "/v1/plans/%FF%FE",
+                                            "/v1/cells/%ED%A0%80",
+                                            "/v1/plans?status=%FF",
+                                            "/v1/plans?limit=%FF",
+                                            "/v1/plans?cursor=%C0%AF",
+                                            "/v1/plans/" + id + "?wait=%FF",
+                                            "/v1/plans/" + id + "/graph?format=%FF",
+                                            "/v1/plans/" + id + "/sequence?format=%FE",
+                                            "/v1/plans/" + id + "/urscript?robot=%FF",
+                                            "/v1/validate?x=%FF",
+                                            "/healthz?%FF=%FF",
+                                            "/\xFF\xFE"};
   for (const std::string& target : targets) {
     for (const std::string method : {"GET", "POST", "DELETE", "PUT", "PATCH"}) {
-      for (const std::string header : {"", "X-Junk: \xFF\xFE\r\n", "Prefer: wait=\xC3\x28\r\n",
-                                       "Idempotency-Key: \xFF\r\n", "Content-Type: \xFF/json\r\n"}) {
-        const Reply reply = dut.request(method, target, header + (method == "POST" ? kJson : ""), "{}");
+      for (const std::string header :
+           {"", "X-Junk: \xFF\xFE\r\n", "Prefer: wait=\xC3\x28\r\n", "Idempotency-Key: \xFF\r\n",
+            "Content-Type: \xFF/json\r\n"}) {
+        const Reply reply =
+            dut.request(method, target, header + (method == "POST" ? kJson : ""), "{}");
         INFO(method << " " << target << " " << header);
         REQUIRE(reply.status >= 200);
         REQUIRE(reply.status < 500);
@@ -161,7 +181,8 @@ TEST_CASE("bytes that are not UTF-8 in a path, a query or a header never take th
   }
   const Reply unknown = dut.request("GET", "/%FF");
   requireProblem(unknown, 404);
-  CHECK_THAT(json::parse(unknown.body).at("detail").get<std::string>(), Catch::Contains("\xEF\xBF\xBD"));
+  CHECK_THAT(json::parse(unknown.body).at("detail").get<std::string>(),
+             Catch::Contains("\xEF\xBF\xBD"));
   CHECK(dut.healthy());
 }
 
@@ -173,12 +194,13 @@ TEST_CASE("a bad key's bytes are not UTF-8 either", "[server]") {
   CHECK(dut.request("GET", "/v1/plans", "Authorization: Bearer secret\r\n").status == 200);
 }
 
-TEST_CASE("a message whose length is in doubt is refused before routing, and the connection closes", "[server]") {
+TEST_CASE("a message whose length is in doubt is refused before routing, and the connection closes",
+          "[server]") {
   const LiveService dut;
   const std::string head = "POST /v1/validate HTTP/1.1\r\nHost: x\r\n" + kJson;
   for (const std::string lengths : {"Content-Length: +2\r\n", "Content-Length: 2, 2\r\n",
-                                    "Content-Length: 2\r\nContent-Length: 3\r\n", "Content-Length: 0x2\r\n",
-                                    "Content-Length: 2 2\r\n"}) {
+                                    "Content-Length: 2\r\nContent-Length: 3\r\n",
+                                    "Content-Length: 0x2\r\n", "Content-Length: 2 2\r\n"}) {
     INFO(lengths);
     const Reply reply = dut.exchange(head + lengths + "\r\n{}");
     requireProblem(reply, 400);
@@ -186,7 +208,8 @@ TEST_CASE("a message whose length is in doubt is refused before routing, and the
     CHECK(json::parse(reply.body).at("type") == "urn:reachgraph:problem:bad-content-length");
   }
   // The same length twice is one length (RFC 9112 §6.3).
-  CHECK(dut.exchange(head + "Content-Length: 2\r\nContent-Length: 2\r\nConnection: close\r\n\r\n{}").status == 422);
+  CHECK(dut.exchange(head + "Content-Length: 2\r\nContent-Length: 2\r\nConnection: close\r\n\r\n{}")
+            .status == 422);
   CHECK(dut.healthy());
 }
 
@@ -196,10 +219,12 @@ TEST_CASE("too many header fields or too many header bytes get 431", "[server]")
   for (int i = 0; i < 5000; ++i) many += "X-Field-" + std::to_string(i) + ": y\r\n";
   requireProblem(dut.request("GET", "/healthz", many), 431);
   std::string hundred;
-  for (int i = 0; i < 97; ++i) hundred += "X-Field-" + std::to_string(i) + ": y\r\n";  // with Host, Connection
+  for (int i = 0; i < 97; ++i)
+    hundred += "X-Field-" + std::to_string(i) + ": y\r\n";  // with Host, Connection
   CHECK(dut.request("GET", "/healthz", hundred).status == 200);
   std::string large;
-  for (int i = 0; i < 20; ++i) large += "X-Large-" + std::to_string(i) + ": " + std::string(4000, 'a') + "\r\n";
+  for (int i = 0; i < 20; ++i)
+    large += "X-Large-" + std::to_string(i) + ": " + std::string(4000, 'a') + "\r\n";
   requireProblem(dut.request("GET", "/healthz", large), 431);
   CHECK(dut.healthy());
 }
@@ -207,17 +232,20 @@ TEST_CASE("too many header fields or too many header bytes get 431", "[server]")
 TEST_CASE("a POST body that is not declared JSON gets 415", "[server]") {
   const LiveService dut;
   for (const std::string route : {"/v1/plans", "/v1/validate"}) {
-    for (const std::string type : {"", "Content-Type: text/plain\r\n", "Content-Type: multipart/form-data\r\n",
-                                   "Content-Type: application/jsonx\r\n", "Content-Type: application/json-seq\r\n",
-                                   "Content-Type: text/json\r\n"}) {
+    for (const std::string type :
+         {"", "Content-Type: text/plain\r\n", "Content-Type: multipart/form-data\r\n",
+          "Content-Type: application/jsonx\r\n", "Content-Type: application/json-seq\r\n",
+          "Content-Type: text/json\r\n"}) {
       INFO(route << " " << type);
       requireProblem(dut.request("POST", route, type, "{}"), 415);
     }
-    for (const std::string type : {"Content-Type: application/json\r\n", "Content-Type: Application/JSON\r\n",
-                                   "Content-Type: application/json; charset=utf-8\r\n",
-                                   "Content-Type: application/vnd.cell+json\r\n"}) {
+    for (const std::string type :
+         {"Content-Type: application/json\r\n", "Content-Type: Application/JSON\r\n",
+          "Content-Type: application/json; charset=utf-8\r\n",
+          "Content-Type: application/vnd.cell+json\r\n"}) {
       INFO(route << " " << type);
-      requireProblem(dut.request("POST", route, type, "{}"), 422);  // read as JSON, and found wanting
+      requireProblem(dut.request("POST", route, type, "{}"),
+                     422);  // read as JSON, and found wanting
     }
   }
 }
@@ -225,13 +253,20 @@ TEST_CASE("a POST body that is not declared JSON gets 415", "[server]") {
 TEST_CASE("every query parameter is range-checked and named when wrong", "[server]") {
   const LiveService dut;
   const std::vector<std::pair<std::string, std::string>> bad = {
-      {"/v1/plans?limit=99999999999999999999", "limit"}, {"/v1/plans?limit=5abc", "limit"},
-      {"/v1/plans?limit=", "limit"},                     {"/v1/plans?limit=0", "limit"},
-      {"/v1/plans?limit=101", "limit"},                  {"/v1/plans?limit=%2B5", "limit"},
-      {"/v1/plans?limit=5&limit=6", "limit"},            {"/v1/plans?cursor=-1", "cursor"},
-      {"/v1/plans?cursor=1e3", "cursor"},                {"/v1/plans?status=done", "status"},
-      {"/v1/plans?wait=61", "wait"},                     {"/v1/plans?wait=0x10", "wait"},
-      {"/v1/plans?wait=1e1", "wait"},                    {"/v1/plans?wait=inf", "wait"}};
+      {"/v1/plans?limit=99999999999999999999", "limit"},
+      {"/v1/plans?limit=5abc", "limit"},
+      {"/v1/plans?limit=", "limit"},
+      {"/v1/plans?limit=0", "limit"},
+      {"/v1/plans?limit=101", "limit"},
+      {"/v1/plans?limit=%2B5", "limit"},
+      {"/v1/plans?limit=5&limit=6", "limit"},
+      {"/v1/plans?cursor=-1", "cursor"},
+      {"/v1/plans?cursor=1e3", "cursor"},
+      {"/v1/plans?status=done", "status"},
+      {"/v1/plans?wait=61", "wait"},
+      {"/v1/plans?wait=0x10", "wait"},
+      {"/v1/plans?wait=1e1", "wait"},
+      {"/v1/plans?wait=inf", "wait"}};
   for (const auto& [target, name] : bad) {
     INFO(target);
     const Reply reply = target.find("wait") != std::string::npos
@@ -243,13 +278,18 @@ TEST_CASE("every query parameter is range-checked and named when wrong", "[serve
   CHECK(dut.request("GET", "/v1/plans?limit=100&cursor=0&status=queued").status == 200);
 }
 
-TEST_CASE("a mesh that hangs the importer is a 422 at its pointer, and the server answers meanwhile", "[server]") {
+TEST_CASE(
+    "a mesh that hangs the importer is a 422 at its pointer, and the server answers meanwhile",
+    "[server]") {
   const LiveService dut;
   json body = json::parse(exampleBody());
   body["objects"][0]["shape"] = {
-      {"type", "mesh"}, {"format", "ply"}, {"data_base64", api::encodeBase64("ply\nformat ascii 1.0\nelement vertex 3\n")}};
+      {"type", "mesh"},
+      {"format", "ply"},
+      {"data_base64", api::encodeBase64("ply\nformat ascii 1.0\nelement vertex 3\n")}};
   Reply reply;  // Catch2 asserts on this thread only
-  std::thread hostile([&] { reply = dut.request("POST", "/v1/validate", kJson, body.dump(), 30.0); });
+  std::thread hostile(
+      [&] { reply = dut.request("POST", "/v1/validate", kJson, body.dump(), 30.0); });
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const bool healthy_meanwhile = dut.healthy();  // while the child spins
   hostile.join();
@@ -259,23 +299,31 @@ TEST_CASE("a mesh that hangs the importer is a 422 at its pointer, and the serve
   CHECK(dut.healthy());
 }
 
-TEST_CASE("while meshes hold every importer, another mesh gets 503 with Retry-After; the same bytes again cost nothing", "[server]") {
+TEST_CASE(
+    "while meshes hold every importer, another mesh gets 503 with Retry-After; the same bytes "
+    "again cost nothing",
+    "[server]") {
   const LiveService dut;
   json hanging = json::parse(exampleBody());
   hanging["objects"][0]["shape"] = {
-      {"type", "mesh"}, {"format", "ply"}, {"data_base64", api::encodeBase64("ply\nformat ascii 1.0\nelement vertex 4\n")}};
+      {"type", "mesh"},
+      {"format", "ply"},
+      {"data_base64", api::encodeBase64("ply\nformat ascii 1.0\nelement vertex 4\n")}};
   const MeshCacheStats at_start = meshCacheStats();
   std::vector<std::thread> spinning;
   std::vector<Reply> hung(kMeshImportSlots);  // Catch2 asserts on this thread only
   for (std::size_t i = 0; i < kMeshImportSlots; ++i) {
-    spinning.emplace_back([&, i] { hung[i] = dut.request("POST", "/v1/validate", kJson, hanging.dump(), 30.0); });
+    spinning.emplace_back(
+        [&, i] { hung[i] = dut.request("POST", "/v1/validate", kJson, hanging.dump(), 30.0); });
   }
   // Until both have taken an importer (a slot is taken before its child starts).
   for (int i = 0; i < 3000 && meshCacheStats().misses < at_start.misses + kMeshImportSlots; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   json other = json::parse(exampleBody());
   other["objects"][0]["shape"] = {
-      {"type", "mesh"}, {"format", "obj"}, {"data_base64", api::encodeBase64("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")}};
+      {"type", "mesh"},
+      {"format", "obj"},
+      {"data_base64", api::encodeBase64("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")}};
   const Reply busy = dut.request("POST", "/v1/validate", kJson, other.dump());
   CHECK(dut.healthy());
   for (auto& thread : spinning) thread.join();
@@ -287,7 +335,8 @@ TEST_CASE("while meshes hold every importer, another mesh gets 503 with Retry-Af
   // Where the importer spins (not under ASan, which can stop it at once on
   // these bytes) both children were busy for their seconds of CPU. The
   // bytes are this test's own: the outcome of others' is kept already.
-  const bool spun = reasons[0].find("CPU time") != std::string::npos && reasons[1].find("CPU time") != std::string::npos;
+  const bool spun = reasons[0].find("CPU time") != std::string::npos &&
+                    reasons[1].find("CPU time") != std::string::npos;
   if (spun || busy.status == 503) {
     requireProblem(busy, 503);
     CHECK(json::parse(busy.body).at("type") == "urn:reachgraph:problem:busy");
@@ -301,8 +350,9 @@ TEST_CASE("while meshes hold every importer, another mesh gets 503 with Retry-Af
   CHECK(meshCacheStats().hits == before.hits + 1);
   CHECK(meshCacheStats().misses == before.misses);
   const Reply metrics = dut.request("GET", "/metrics");
-  CHECK_THAT(metrics.body, Catch::Contains(spun ? "reachgraph_mesh_imports_total{outcome=\"busy\"} 1"
-                                                : "reachgraph_mesh_imports_total{outcome=\"busy\"}"));
+  CHECK_THAT(metrics.body,
+             Catch::Contains(spun ? "reachgraph_mesh_imports_total{outcome=\"busy\"} 1"
+                                  : "reachgraph_mesh_imports_total{outcome=\"busy\"}"));
 }
 
 // One client connection kept open between sends; every receive is bounded.
@@ -320,13 +370,16 @@ class OpenConnection {
   OpenConnection(const OpenConnection&) = delete;
   OpenConnection& operator=(const OpenConnection&) = delete;
 
-  void send(const std::string& bytes) const { ::send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL); }
+  void send(const std::string& bytes) const {
+    ::send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL);
+  }
   // What arrives within `seconds`, until the server closes or `until` is seen.
   std::string receive(double seconds, const std::string& until = "") const {
     std::string raw;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     char buffer[65536];
-    while (std::chrono::steady_clock::now() < deadline && (until.empty() || raw.find(until) == std::string::npos)) {
+    while (std::chrono::steady_clock::now() < deadline &&
+           (until.empty() || raw.find(until) == std::string::npos)) {
       timeval step{0, 100000};
       setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &step, sizeof step);
       const ssize_t n = recv(fd_, buffer, sizeof buffer, 0);
@@ -342,11 +395,13 @@ class OpenConnection {
 
 int countOf(const std::string& text, const std::string& part) {
   int count = 0;
-  for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++count;
+  for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1))
+    ++count;
   return count;
 }
 
-TEST_CASE("clients that trickle a header or a body, or send nothing, take no thread and get 408", "[server]") {
+TEST_CASE("clients that trickle a header or a body, or send nothing, take no thread and get 408",
+          "[server]") {
   HttpOptions options;
   options.http_threads = 1;  // one slow client would have taken the only thread
   options.header_timeout_s = 1;
@@ -358,7 +413,8 @@ TEST_CASE("clients that trickle a header or a body, or send nothing, take no thr
     trickling.push_back(std::make_unique<OpenConnection>(dut.port()));
     trickling.back()->send("GET /healthz HTTP/1.1\r\nHost: x\r\nX-Slow: ");
     short_body.push_back(std::make_unique<OpenConnection>(dut.port()));
-    short_body.back()->send("POST /v1/validate HTTP/1.1\r\nHost: x\r\n" + kJson + "Content-Length: 100\r\n\r\n{\"cell\"");
+    short_body.back()->send("POST /v1/validate HTTP/1.1\r\nHost: x\r\n" + kJson +
+                            "Content-Length: 100\r\n\r\n{\"cell\"");
   }
   CHECK(dut.healthy());
   trickling[0]->send("a");  // bytes inside the deadline do not extend it
@@ -375,15 +431,18 @@ TEST_CASE("clients that trickle a header or a body, or send nothing, take no thr
   CHECK_THAT(body_late, Catch::Contains("body did not arrive"));
 
   const Reply metrics = dut.request("GET", "/metrics");
-  CHECK_THAT(metrics.body, Catch::Contains("reachgraph_http_refused_total{reason=\"request-timeout\"}"));
+  CHECK_THAT(metrics.body,
+             Catch::Contains("reachgraph_http_refused_total{reason=\"request-timeout\"}"));
   CHECK_THAT(metrics.body, Catch::Contains("reachgraph_http_connections_waiting"));
   CHECK(dut.healthy());
 }
 
-TEST_CASE("requests sent together on one kept-alive connection are each answered, in order", "[server]") {
+TEST_CASE("requests sent together on one kept-alive connection are each answered, in order",
+          "[server]") {
   const LiveService dut;
   const OpenConnection connection(dut.port());
-  const std::string validate = "POST /v1/validate HTTP/1.1\r\nHost: x\r\n" + kJson + "Content-Length: 2\r\n\r\n{}";
+  const std::string validate =
+      "POST /v1/validate HTTP/1.1\r\nHost: x\r\n" + kJson + "Content-Length: 2\r\n\r\n{}";
   connection.send("GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n" + validate +
                   "GET /nowhere HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
   const std::string answers = connection.receive(10.0);
@@ -403,7 +462,8 @@ TEST_CASE("requests sent together on one kept-alive connection are each answered
   CHECK(dut.healthy());
 }
 
-TEST_CASE("connections over the limit get 503, and the server serves again when they go", "[server]") {
+TEST_CASE("connections over the limit get 503, and the server serves again when they go",
+          "[server]") {
   HttpOptions options;
   options.max_connections = 2;
   const LiveService dut(options);
@@ -421,13 +481,17 @@ TEST_CASE("connections over the limit get 503, and the server serves again when 
   CHECK(served);
 }
 
-TEST_CASE("a body over the limit is refused from its header, a bare LF at once, and doubtful framing closes", "[server]") {
+TEST_CASE(
+    "a body over the limit is refused from its header, a bare LF at once, and doubtful framing "
+    "closes",
+    "[server]") {
   HttpOptions options;
   options.max_body_bytes = 1000;
   const LiveService dut(options);
   {  // 413 as soon as the header says so: the body is never waited for
     const OpenConnection connection(dut.port());
-    connection.send("POST /v1/plans HTTP/1.1\r\nHost: x\r\n" + kJson + "Content-Length: 999999999\r\n\r\n{");
+    connection.send("POST /v1/plans HTTP/1.1\r\nHost: x\r\n" + kJson +
+                    "Content-Length: 999999999\r\n\r\n{");
     const std::string answer = connection.receive(5.0);
     CHECK(answer.rfind("HTTP/1.1 413 ", 0) == 0);
     CHECK_THAT(answer, Catch::Contains("urn:reachgraph:problem:too-large"));
@@ -442,7 +506,8 @@ TEST_CASE("a body over the limit is refused from its header, a bare LF at once, 
   {  // after a Transfer-Encoding refusal nothing more is read as a request
     const OpenConnection connection(dut.port());
     connection.send("POST /v1/validate HTTP/1.1\r\nHost: x\r\n" + kJson +
-                    "Transfer-Encoding: chunked\r\n\r\n2\r\n{}\r\n0\r\n\r\nGET /healthz HTTP/1.1\r\nHost: x\r\n\r\n");
+                    "Transfer-Encoding: chunked\r\n\r\n2\r\n{}\r\n0\r\n\r\nGET /healthz "
+                    "HTTP/1.1\r\nHost: x\r\n\r\n");
     const std::string answers = connection.receive(5.0);
     INFO(answers);
     CHECK(answers.rfind("HTTP/1.1 400 ", 0) == 0);
@@ -451,7 +516,8 @@ TEST_CASE("a body over the limit is refused from its header, a bare LF at once, 
   CHECK(dut.healthy());
 }
 
-TEST_CASE("long polls never take every HTTP thread: past half of them, a wait answers at once", "[server]") {
+TEST_CASE("long polls never take every HTTP thread: past half of them, a wait answers at once",
+          "[server]") {
   HttpOptions options;
   options.http_threads = 2;  // one may wait
   holding = true;

@@ -107,15 +107,17 @@ TEST_CASE("listing newest first with a cursor, counts, and retention", "[server]
   CHECK(next[0].id == ids[2]);
   CHECK(dut.list(JobStatus::kCancelled, 10, 0).size() == 2);
   const auto counts = dut.countByStatus();
-  CHECK(counts == std::vector<std::pair<JobStatus, long>>{{JobStatus::kCancelled, 2}, {JobStatus::kQueued, 3}});
+  CHECK(counts == std::vector<std::pair<JobStatus, long>>{{JobStatus::kCancelled, 2},
+                                                          {JobStatus::kQueued, 3}});
   CHECK(dut.purgeFinished(1) == 1);
   CHECK_FALSE(dut.get(ids[0]));
   CHECK(dut.get(ids[1]));
 }
 
-TEST_CASE("a job status is the same word in the store and the API, and no other word is one", "[server]") {
-  for (JobStatus status : {JobStatus::kQueued, JobStatus::kRunning, JobStatus::kSucceeded, JobStatus::kFailed,
-                           JobStatus::kCancelled})
+TEST_CASE("a job status is the same word in the store and the API, and no other word is one",
+          "[server]") {
+  for (JobStatus status : {JobStatus::kQueued, JobStatus::kRunning, JobStatus::kSucceeded,
+                           JobStatus::kFailed, JobStatus::kCancelled})
     CHECK(jobStatusFromName(jobStatusName(status)) == status);
   CHECK_FALSE(jobStatusFromName(""));
   CHECK_FALSE(jobStatusFromName("Queued"));
@@ -124,7 +126,8 @@ TEST_CASE("a job status is the same word in the store and the API, and no other 
   CHECK_FALSE(isFinal(JobStatus::kRunning));
 }
 
-TEST_CASE("a row whose status the store does not know is an error that names it, not a guess", "[server]") {
+TEST_CASE("a row whose status the store does not know is an error that names it, not a guess",
+          "[server]") {
   char path[] = "/tmp/reachgraph-store-test-XXXXXX";
   const int fd = mkstemp(path);
   REQUIRE(fd >= 0);
@@ -136,7 +139,8 @@ TEST_CASE("a row whose status the store does not know is an error that names it,
   }
   sqlite3* db = nullptr;
   REQUIRE(sqlite3_open(path, &db) == SQLITE_OK);
-  REQUIRE(sqlite3_exec(db, "UPDATE jobs SET status = 'done';", nullptr, nullptr, nullptr) == SQLITE_OK);
+  REQUIRE(sqlite3_exec(db, "UPDATE jobs SET status = 'done';", nullptr, nullptr, nullptr) ==
+          SQLITE_OK);
   sqlite3_close(db);
   {
     JobStore dut(path);
@@ -147,7 +151,8 @@ TEST_CASE("a row whose status the store does not know is an error that names it,
 }
 
 TEST_CASE("a database that cannot be opened says which", "[server]") {
-  CHECK_THROWS_WITH(JobStore("/nonexistent-directory/jobs.db"), Catch::Contains("/nonexistent-directory/jobs.db"));
+  CHECK_THROWS_WITH(JobStore("/nonexistent-directory/jobs.db"),
+                    Catch::Contains("/nonexistent-directory/jobs.db"));
 }
 
 }  // namespace

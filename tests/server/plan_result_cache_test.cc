@@ -2,11 +2,11 @@
 
 #include <string>
 
-#include <catch2/catch.hpp>
-#include <nlohmann/json.hpp>
-
 #include "server/plan_runner.h"
 #include "tests/support/example_file.h"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 namespace reachgraph::server {
 namespace {

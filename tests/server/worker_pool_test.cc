@@ -63,8 +63,9 @@ TEST_CASE("a wait for a job that finishes at once never sleeps to its deadline",
       ++waited;
     }
   });
-  const bool finished = eventually([&] { return waited == 300; });  // 30 s for what takes milliseconds
-  give_up = true;  // an asleep waiter wakes at its 40 s and stops
+  const bool finished =
+      eventually([&] { return waited == 300; });  // 30 s for what takes milliseconds
+  give_up = true;                                 // an asleep waiter wakes at its 40 s and stops
   waiter.join();
   CHECK(finished);
   CHECK(all_final);

@@ -11,7 +11,8 @@ Eigen::VectorXd configuration(std::initializer_list<double> values) {
   return q;
 }
 
-ChainJoint revolute(const std::string& name, const Pose& X_PJ, const Eigen::Vector3d& axis, double limit) {
+ChainJoint revolute(const std::string& name, const Pose& X_PJ, const Eigen::Vector3d& axis,
+                    double limit) {
   ChainJoint joint;
   joint.name = name;
   joint.X_PJ = X_PJ;

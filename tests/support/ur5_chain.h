@@ -11,7 +11,8 @@ namespace reachgraph::testing {
 Eigen::VectorXd configuration(std::initializer_list<double> values);
 
 /// A revolute joint with limits +-limit and the UR5's 3.15 rad/s.
-ChainJoint revolute(const std::string& name, const Pose& X_PJ, const Eigen::Vector3d& axis, double limit);
+ChainJoint revolute(const std::string& name, const Pose& X_PJ, const Eigen::Vector3d& axis,
+                    double limit);
 
 /// The classic ur_description UR5 straight from the joint origins of
 /// shared/ur5.md (arm stretched along +x at q = 0; limits +-2 pi, the elbow

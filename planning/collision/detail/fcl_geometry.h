@@ -2,9 +2,9 @@
 
 #include <memory>
 
-#include <fcl/fcl.h>
-
 #include "planning/geometry/shape.h"
+
+#include <fcl/fcl.h>
 
 namespace reachgraph::detail {
 

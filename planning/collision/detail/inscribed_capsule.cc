@@ -37,8 +37,8 @@ std::optional<Capsule> inscribedCapsule(const fcl::CollisionObjectd& object) {
   return Capsule{centre - along, centre + along, radius};
 }
 
-double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
-                       const Eigen::Vector3d& q1) {
+double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                       const Eigen::Vector3d& q0, const Eigen::Vector3d& q1) {
   // The closest points p0 + s d1 and q0 + t d2, s and t clamped to [0, 1]
   // (Ericson, Real-Time Collision Detection, 5.1.9).
   constexpr double kTiny = 1e-18;

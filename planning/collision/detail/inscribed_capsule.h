@@ -21,8 +21,8 @@ struct Capsule {
 std::optional<Capsule> inscribedCapsule(const fcl::CollisionObjectd& object);
 
 /// The distance between the segments p0-p1 and q0-q1.
-double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
-                       const Eigen::Vector3d& q1);
+double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                       const Eigen::Vector3d& q0, const Eigen::Vector3d& q1);
 
 /// True when the capsules share a point: the shapes they lie in overlap.
 inline bool capsulesOverlap(const Capsule& c, const Capsule& d) {

@@ -67,10 +67,14 @@ class MemoryOnlyIoSystem : public Assimp::IOSystem {
 
 const char* meshExtension(MeshFormat format) {
   switch (format) {
-    case MeshFormat::kStl: return "stl";
-    case MeshFormat::kObj: return "obj";
-    case MeshFormat::kPly: return "ply";
-    case MeshFormat::kCollada: return "dae";
+    case MeshFormat::kStl:
+      return "stl";
+    case MeshFormat::kObj:
+      return "obj";
+    case MeshFormat::kPly:
+      return "ply";
+    case MeshFormat::kCollada:
+      return "dae";
   }
   return "stl";
 }
@@ -80,10 +84,11 @@ TriangleMesh importMeshBytes(std::string_view bytes, MeshFormat format, const Me
   Assimp::Importer importer;
   importer.SetIOHandler(new MemoryOnlyIoSystem(name, bytes));  // the importer owns it
   const aiScene* scene = importer.ReadFile(
-      name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
-                aiProcess_FindDegenerates | aiProcess_SortByPType);
+      name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                aiProcess_PreTransformVertices | aiProcess_FindDegenerates | aiProcess_SortByPType);
   if (scene == nullptr) {
-    throw MeshError(std::string("not a readable ") + meshExtension(format) + " mesh: " + importer.GetErrorString());
+    throw MeshError(std::string("not a readable ") + meshExtension(format) +
+                    " mesh: " + importer.GetErrorString());
   }
   TriangleMesh triangles;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
@@ -102,11 +107,13 @@ TriangleMesh importMeshBytes(std::string_view bytes, MeshFormat format, const Me
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines carry no volume
       if (triangles.triangles.size() >= limits.max_triangles) {
-        throw MeshError("mesh has more than " + std::to_string(limits.max_triangles) + " triangles");
+        throw MeshError("mesh has more than " + std::to_string(limits.max_triangles) +
+                        " triangles");
       }
       std::array<int, 3> triangle{};
       for (int k = 0; k < 3; ++k) {
-        if (face.mIndices[k] >= mesh->mNumVertices) throw MeshError("mesh has a face with a vertex it does not hold");
+        if (face.mIndices[k] >= mesh->mNumVertices)
+          throw MeshError("mesh has a face with a vertex it does not hold");
         triangle[k] = static_cast<int>(base + face.mIndices[k]);
       }
       triangles.triangles.push_back(triangle);

@@ -20,8 +20,8 @@ std::size_t outcomeBytes(const MeshImportGate::Outcome& outcome) {
 
 bool MeshImportGate::Key::operator<(const Key& other) const {
   return std::tie(digest, format, max_vertices, max_triangles, memory_bytes, cpu_seconds) <
-         std::tie(other.digest, other.format, other.max_vertices, other.max_triangles, other.memory_bytes,
-                  other.cpu_seconds);
+         std::tie(other.digest, other.format, other.max_vertices, other.max_triangles,
+                  other.memory_bytes, other.cpu_seconds);
 }
 
 MeshImportGate::MeshImportGate(std::size_t slots, std::size_t max_cached_bytes)
@@ -32,11 +32,12 @@ MeshImportGate& MeshImportGate::shared() {
   return gate;
 }
 
-MeshImportGate::Outcome MeshImportGate::outcome(std::string_view bytes, MeshFormat format, const MeshLimits& limits,
+MeshImportGate::Outcome MeshImportGate::outcome(std::string_view bytes, MeshFormat format,
+                                                const MeshLimits& limits,
                                                 std::chrono::milliseconds wait,
                                                 const std::function<Imported()>& import) {
-  const Key key{sha256(bytes), static_cast<int>(format), limits.max_vertices, limits.max_triangles,
-                limits.memory_bytes, limits.cpu_seconds};
+  const Key key{sha256(bytes),        static_cast<int>(format), limits.max_vertices,
+                limits.max_triangles, limits.memory_bytes,      limits.cpu_seconds};
   {
     std::unique_lock<std::mutex> lock(mutex_);
     if (const auto found = cache_.find(key); found != cache_.end()) {

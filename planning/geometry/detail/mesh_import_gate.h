@@ -1,6 +1,7 @@
 #pragma once
 
 #include <chrono>
+#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -8,7 +9,6 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <condition_variable>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -30,7 +30,8 @@ namespace reachgraph::detail {
 /// for everyone else.
 class MeshImportGate {
  public:
-  using Outcome = std::variant<std::shared_ptr<const TriangleMesh>, std::string>;  // triangles or why not
+  using Outcome =
+      std::variant<std::shared_ptr<const TriangleMesh>, std::string>;  // triangles or why not
   struct Imported {
     Outcome outcome;
     /// False for an outcome that says more about the machine than about the

@@ -7,14 +7,14 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "planning/collision/collision_world.h"
 #include "planning/detail/double_hash.h"
 #include "planning/geometry/object_set.h"
 #include "planning/motion/path_checks.h"
 #include "planning/motion/roadmap.h"
 #include "planning/stage_times.h"
+
+#include <Eigen/Core>
 
 namespace reachgraph::detail {
 
@@ -36,7 +36,10 @@ struct Contact {
 class ContactMemo {
  public:
   ContactMemo(const CollisionWorld& world, int robot, const Roadmap& roadmap)
-      : world_(world), robot_(robot), roadmap_(roadmap), vertex_known_(roadmap.vertexCount(), 0),
+      : world_(world),
+        robot_(robot),
+        roadmap_(roadmap),
+        vertex_known_(roadmap.vertexCount(), 0),
         vertices_(roadmap.vertexCount()) {
     // The roadmap keeps what earlier requests swept of each object; a sweep
     // can be skipped only where every removable object's part is known.
@@ -102,21 +105,27 @@ class ContactMemo {
     const Eigen::VectorXd& b = roadmap_.vertex(to);
     Contact from_kept;
     const int kept_as = roadmap_.objectContacts().edgeSegment(id);
-    if (roadmap_.edgeState(id) == Roadmap::EdgeState::kFree && !knownSegment(a, b, kMotionResolution) &&
-        assembled(&from_kept, kept_as)) {
+    if (roadmap_.edgeState(id) == Roadmap::EdgeState::kFree &&
+        !knownSegment(a, b, kMotionResolution) && assembled(&from_kept, kept_as)) {
       return edges_.emplace(id, store(a, b, kMotionResolution, std::move(from_kept))).first->second;
     }
-    const Contact& contact = segment(a, b, kMotionResolution, &roadmapVertex(from), &roadmapVertex(to));
-    roadmap_.setEdgeState(id, contact.valid ? Roadmap::EdgeState::kFree : Roadmap::EdgeState::kBlocked);
-    if (contact.valid) keep(contact, kept_as);  // a sweep that met fixed geometry stopped there, its objects unknown
+    const Contact& contact =
+        segment(a, b, kMotionResolution, &roadmapVertex(from), &roadmapVertex(to));
+    roadmap_.setEdgeState(id,
+                          contact.valid ? Roadmap::EdgeState::kFree : Roadmap::EdgeState::kBlocked);
+    if (contact.valid)
+      keep(contact, kept_as);  // a sweep that met fixed geometry stopped there, its objects unknown
     return edges_.emplace(id, contact).first->second;
   }
   // A segment swept before (either way: the same configurations), or nullptr.
-  const Contact* knownSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution) const {
-    for (const auto& [from, to] : {std::pair<const Eigen::VectorXd*, const Eigen::VectorXd*>{&a, &b}, {&b, &a}}) {
-      const Segment* found = segments_.find(hash(*from, *to, resolution), [&](const Segment& entry) {
-        return entry.resolution == resolution && entry.a == *from && entry.b == *to;
-      });
+  const Contact* knownSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                              double resolution) const {
+    for (const auto& [from, to] :
+         {std::pair<const Eigen::VectorXd*, const Eigen::VectorXd*>{&a, &b}, {&b, &a}}) {
+      const Segment* found =
+          segments_.find(hash(*from, *to, resolution), [&](const Segment& entry) {
+            return entry.resolution == resolution && entry.a == *from && entry.b == *to;
+          });
       if (found) return &found->contact;
     }
     return nullptr;
@@ -137,8 +146,8 @@ class ContactMemo {
   // roadmap keeps. A sweep that stops early (a shortcut refused at its
   // first outside sample) does not ask: in clutter most do, and asking
   // cost more than it saved.
-  bool sweepFromEnd(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Contact* at_a, const Contact* at_b,
-                    Settled&& settled, bool from_kept = false) {
+  bool sweepFromEnd(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Contact* at_a,
+                    const Contact* at_b, Settled&& settled, bool from_kept = false) {
     if (knownSegment(a, b, kMotionResolution)) return true;
     PartialSweep* partial = findPartial(a, b);
     int kept_as = -1;  // its number among what the roadmap keeps of each object
@@ -168,8 +177,8 @@ class ContactMemo {
     const RobotCheckOptions everything;  // every object present, no target
     const StageScope stage(Stage::kLabelSweep);
     while (partial->next >= partial->last) {
-      const RobotContacts contacts =
-          world_.checkRobot(robot_, segmentSample(partial->a, partial->b, partial->next, partial->steps), everything);
+      const RobotContacts contacts = world_.checkRobot(
+          robot_, segmentSample(partial->a, partial->b, partial->next, partial->steps), everything);
       ++checks_;
       --partial->next;
       if (!contacts.valid()) {
@@ -198,18 +207,21 @@ class ContactMemo {
   // configurations checked before.
   const Contact& segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution,
                          const Contact* at_a = nullptr, const Contact* at_b = nullptr) {
-    static_assert(kDenseResolution * 2 == kMotionResolution, "dense sweeps reuse the search's samples");
+    static_assert(kDenseResolution * 2 == kMotionResolution,
+                  "dense sweeps reuse the search's samples");
     if (const Contact* known = knownSegment(a, b, resolution)) return *known;
     if (!at_a) at_a = knownSegment(a, a, kMotionResolution);
     if (!at_b) at_b = knownSegment(b, b, kMotionResolution);
     if (resolution == kMotionResolution) {  // begun or not, swept to the end
-      sweepFromEnd(a, b, at_a, at_b, [](const Contact&) { return false; }, /*from_kept=*/true);
+      sweepFromEnd(
+          a, b, at_a, at_b, [](const Contact&) { return false; }, /*from_kept=*/true);
       return *knownSegment(a, b, resolution);
     }
     Contact contact = segment(a, b, kMotionResolution, at_a, at_b);
     if (contact.valid) {
-      const SegmentCheck between = checkSegmentMidpoints(world_, robot_, a, b, RobotCheckOptions{},
-                                                         GraspObjectRule::kUntouchable, kMotionResolution);
+      const SegmentCheck between =
+          checkSegmentMidpoints(world_, robot_, a, b, RobotCheckOptions{},
+                                GraspObjectRule::kUntouchable, kMotionResolution);
       checks_ += between.checks;
       contact.valid = between.valid;
       contact.by_hand |= between.by_hand;
@@ -242,7 +254,8 @@ class ContactMemo {
     }
     void insert(std::uint64_t hash, const Segment* segment) {
       if (2 * (count_ + 1) > slots_.size()) {
-        std::vector<Slot> old = std::exchange(slots_, std::vector<Slot>(std::max<std::size_t>(64, 2 * slots_.size())));
+        std::vector<Slot> old =
+            std::exchange(slots_, std::vector<Slot>(std::max<std::size_t>(64, 2 * slots_.size())));
         for (const Slot& slot : old)  // in slot order: entries of one hash keep their order
           if (slot.segment) place(slot);
       }
@@ -272,19 +285,20 @@ class ContactMemo {
   };
 
   const PartialSweep* findPartial(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
-    auto same = [](const PartialSweep& entry, const Eigen::VectorXd& from, const Eigen::VectorXd& to) {
-      return entry.a == from && entry.b == to;
-    };
+    auto same = [](const PartialSweep& entry, const Eigen::VectorXd& from,
+                   const Eigen::VectorXd& to) { return entry.a == from && entry.b == to; };
     return findEitherWay(partials_, a, b, kMotionResolution, same);
   }
   // The entry of `buckets` that `matches` a -> b or b -> a, or nullptr: a
   // segment is the same configurations whichever way it was swept.
   template <class Buckets, class Matches>
   static const typename Buckets::mapped_type::value_type* findEitherWay(const Buckets& buckets,
-                                                                       const Eigen::VectorXd& a,
-                                                                       const Eigen::VectorXd& b, double resolution,
-                                                                       Matches&& matches) {
-    for (const auto& [from, to] : {std::pair<const Eigen::VectorXd*, const Eigen::VectorXd*>{&a, &b}, {&b, &a}}) {
+                                                                        const Eigen::VectorXd& a,
+                                                                        const Eigen::VectorXd& b,
+                                                                        double resolution,
+                                                                        Matches&& matches) {
+    for (const auto& [from, to] :
+         {std::pair<const Eigen::VectorXd*, const Eigen::VectorXd*>{&a, &b}, {&b, &a}}) {
       const auto bucket = buckets.find(hash(*from, *to, resolution));
       if (bucket == buckets.end()) continue;
       for (const auto& entry : bucket->second)
@@ -298,7 +312,8 @@ class ContactMemo {
 
   // Kept where no later insertion moves it: callers hold a sweep's contact
   // while they ask for the next.
-  const Contact& store(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution, Contact contact) {
+  const Contact& store(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution,
+                       Contact contact) {
     store_.push_back(Segment{a, b, resolution, std::move(contact)});
     segments_.insert(hash(a, b, resolution), &store_.back());
     return store_.back().contact;

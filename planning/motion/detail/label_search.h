@@ -47,9 +47,12 @@ template <class Graph>
 class LabelSearch {
  public:
   /// `heuristic(v)`: a consistent lower bound on the length from v to a terminal.
-  LabelSearch(Graph& graph, int start, const ObjectSet& start_obstacles, std::function<double(int)> heuristic,
-              bool exact, std::size_t max_labels)
-      : graph_(graph), heuristic_(std::move(heuristic)), exact_(exact), max_labels_(max_labels),
+  LabelSearch(Graph& graph, int start, const ObjectSet& start_obstacles,
+              std::function<double(int)> heuristic, bool exact, std::size_t max_labels)
+      : graph_(graph),
+        heuristic_(std::move(heuristic)),
+        exact_(exact),
+        max_labels_(max_labels),
         at_vertex_(graph.vertexCount(), -1) {
     refreshBounds();
     labels_.push_back(Label{start, -1, -1, 0.0, start_obstacles, start_obstacles.size()});
@@ -116,7 +119,8 @@ class LabelSearch {
     refreshBounds();
     std::sort(changed.begin(), changed.end());
     auto crossesChanged = [&](const Label& label) {
-      return label.via_edge >= 0 && std::binary_search(changed.begin(), changed.end(), label.via_edge);
+      return label.via_edge >= 0 &&
+             std::binary_search(changed.begin(), changed.end(), label.via_edge);
     };
     // Parents come before their children, so one pass finds every label
     // built on a changed edge. A vertex that held one living is reached
@@ -136,8 +140,10 @@ class LabelSearch {
     }
     for (int v : vertices) {
       for (int* link = &at_vertex_[v]; *link >= 0;) {
-        if (labels_[*link].dead) *link = labels_[*link].next_here;
-        else link = &labels_[*link].next_here;
+        if (labels_[*link].dead)
+          *link = labels_[*link].next_here;
+        else
+          link = &labels_[*link].next_here;
       }
     }
     // What the removed labels held or kept out: every expanded label next
@@ -223,9 +229,10 @@ class LabelSearch {
     int& here = at_vertex_[w];
     // A subset of obstacles dominates whatever its length: every way on
     // from here costs it no more removals. Equal sets compare by length.
-    auto dominates = [](const ObjectSet& a, double a_length, int a_size, const ObjectSet& b, double b_length,
-                        int b_size) {
-      if (a_size > b_size || (a_size == b_size && a_length > b_length)) return false;  // cheap test first
+    auto dominates = [](const ObjectSet& a, double a_length, int a_size, const ObjectSet& b,
+                        double b_length, int b_size) {
+      if (a_size > b_size || (a_size == b_size && a_length > b_length))
+        return false;  // cheap test first
       return a.isSubsetOf(b);
     };
     for (int other = here; other >= 0; other = labels_[other].next_here) {
@@ -267,6 +274,5 @@ class LabelSearch {
   bool repaired_ = false;
   ObjectSet scratch_;  // the union an edge makes, reused across relaxations
 };
-
 
 }  // namespace reachgraph::detail

@@ -8,22 +8,24 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "planning/collision/collision_world.h"
 #include "planning/geometry/object_set.h"
 #include "planning/motion/detail/contact_memo.h"
 #include "planning/motion/path_checks.h"
 #include "planning/motion/roadmap.h"
 
+#include <Eigen/Core>
+
 namespace reachgraph::detail {
 
 /// A memoised contact as one query sees it: only objects still present, the
-/// target never an obstacle, a forbidden object a wall, touching the target (with the arm, or with the
-/// hand where the hand may not touch it) disqualifies.
-inline std::optional<ObjectSet> labelFor(const Contact& contact, const RobotCheckOptions& query, bool hand_may_touch) {
+/// target never an obstacle, a forbidden object a wall, touching the target (with the arm, or with
+/// the hand where the hand may not touch it) disqualifies.
+inline std::optional<ObjectSet> labelFor(const Contact& contact, const RobotCheckOptions& query,
+                                         bool hand_may_touch) {
   const int target = query.grasp_object;
-  if (!contact.valid || contact.by_arm.contains(target) || (!hand_may_touch && contact.by_hand.contains(target)))
+  if (!contact.valid || contact.by_arm.contains(target) ||
+      (!hand_may_touch && contact.by_hand.contains(target)))
     return std::nullopt;
   ObjectSet label = contact.by_arm;
   label |= contact.by_hand;
@@ -90,24 +92,32 @@ class SearchGraph {
     terminal_edges_.push_back({from, terminal, id});
     const int local = terminal - roadmap_.vertexCount();
     if (static_cast<int>(terminal_flags_.size()) <= local) terminal_flags_.resize(local + 1, 0);
-    terminal_flags_[local] = static_cast<int>(terminal_edges_.size());  // its edge's place, plus one
+    terminal_flags_[local] =
+        static_cast<int>(terminal_edges_.size());  // its edge's place, plus one
     addLocalEdge(from, terminal, id, (vertex(from) - q_grasp).norm(), /*both_ways=*/false);
     return terminal;
   }
-  void link(int a, int b) { addLocalEdge(a, b, newLocalEdgeId(), (vertex(a) - vertex(b)).norm(), true); }
-  void linkToRoadmap(int local, int count) { linkTo(local, roadmap_.nearest(vertex(local), count)); }
+  void link(int a, int b) {
+    addLocalEdge(a, b, newLocalEdgeId(), (vertex(a) - vertex(b)).norm(), true);
+  }
+  void linkToRoadmap(int local, int count) {
+    linkTo(local, roadmap_.nearest(vertex(local), count));
+  }
   void linkTo(int local, const std::vector<int>& vertices) {
     for (int v : vertices) link(local, v);
   }
 
   const Eigen::VectorXd& vertex(int v) const {
-    return v < roadmap_.vertexCount() ? roadmap_.vertex(v) : local_vertices_[v - roadmap_.vertexCount()];
+    return v < roadmap_.vertexCount() ? roadmap_.vertex(v)
+                                      : local_vertices_[v - roadmap_.vertexCount()];
   }
   bool isTerminal(int v) const {
     const int local = v - roadmap_.vertexCount();
     return local >= 0 && local < static_cast<int>(terminal_flags_.size()) && terminal_flags_[local];
   }
-  int vertexCount() const { return roadmap_.vertexCount() + static_cast<int>(local_vertices_.size()); }
+  int vertexCount() const {
+    return roadmap_.vertexCount() + static_cast<int>(local_vertices_.size());
+  }
 
   template <class Visit>
   void forEachEdge(int v, Visit&& visit) const {
@@ -117,7 +127,8 @@ class SearchGraph {
       if (extra != roadmap_links_.end())
         for (const LocalEdge& e : extra->second) visit(e.to, e.id, e.length);
     } else {
-      for (const LocalEdge& e : local_adjacency_[v - roadmap_.vertexCount()]) visit(e.to, e.id, e.length);
+      for (const LocalEdge& e : local_adjacency_[v - roadmap_.vertexCount()])
+        visit(e.to, e.id, e.length);
     }
   }
   // The edges into `v`: its own but a goal's last (one way, out of the
@@ -257,15 +268,20 @@ class SearchGraph {
     const bool on_roadmap = id < roadmap_.edgeCount();
     if (on_roadmap && !roadmap_state_.empty() && roadmap_state_[id] != kUnknown) {
       switch (roadmap_shape_[id]) {
-        case kNoObjects: return {true, nullptr};
-        case kSomeObjects: return {true, &roadmap_labels_[id].obstacles};
-        case kCrossingForbidden: return {false, nullptr};
-        default: break;
+        case kNoObjects:
+          return {true, nullptr};
+        case kSomeObjects:
+          return {true, &roadmap_labels_[id].obstacles};
+        case kCrossingForbidden:
+          return {false, nullptr};
+        default:
+          break;
       }
     }
     const EdgeLabel& label = edgeLabel(id, from, to);
     const bool touches = label.valid && !label.obstacles.empty();
-    if (on_roadmap) roadmap_shape_[id] = !label.valid ? kCrossingForbidden : touches ? kSomeObjects : kNoObjects;
+    if (on_roadmap)
+      roadmap_shape_[id] = !label.valid ? kCrossingForbidden : touches ? kSomeObjects : kNoObjects;
     return {label.valid, touches ? &label.obstacles : nullptr};
   }
 
@@ -280,9 +296,12 @@ class SearchGraph {
       if (!label.valid) continue;
       bool covered = false;
       for (auto kept = bounds.begin(); kept != bounds.end() && !covered;) {
-        if (kept->isSubsetOf(label.obstacles)) covered = true;
-        else if (label.obstacles.isSubsetOf(*kept)) kept = bounds.erase(kept);
-        else ++kept;
+        if (kept->isSubsetOf(label.obstacles))
+          covered = true;
+        else if (label.obstacles.isSubsetOf(*kept))
+          kept = bounds.erase(kept);
+        else
+          ++kept;
       }
       if (!covered) bounds.push_back(label.obstacles);
     }
@@ -325,7 +344,8 @@ class SearchGraph {
 
   bool refined(int id) const {
     if (id < roadmap_.edgeCount())
-      return (!roadmap_state_.empty() && roadmap_state_[id] == kFine) || memo_->knownRoadmapEdge(id) != nullptr;
+      return (!roadmap_state_.empty() && roadmap_state_[id] == kFine) ||
+             memo_->knownRoadmapEdge(id) != nullptr;
     const LocalLabel* found = local_labels_.find(id);
     return found && found->first == kFine;
   }
@@ -342,15 +362,18 @@ class SearchGraph {
     edgeLabel(id, from, to);  // the entry exists
     changed_.push_back(id);
     auto& entry = local_labels_[id];
-    if (entry.first == kCoarse) entry = {kApproachOnly, approachLabel(id, from, to)};
-    else entry = {kFine, exactLabel(id, from, to)};
+    if (entry.first == kCoarse)
+      entry = {kApproachOnly, approachLabel(id, from, to)};
+    else
+      entry = {kFine, exactLabel(id, from, to)};
   }
 
   // Sweeps the edge, and notes it changed when its label did.
   void refine(int id, int from, int to) {
     const EdgeLabel before = edgeLabel(id, from, to);  // a copy: the slot is overwritten below
     EdgeLabel label = exactLabel(id, from, to);
-    const bool changed = label.valid != before.valid || (label.valid && label.obstacles != before.obstacles);
+    const bool changed =
+        label.valid != before.valid || (label.valid && label.obstacles != before.obstacles);
     if (changed) changed_.push_back(id);
     if (id < roadmap_.edgeCount()) {
       roadmap_labels_[id] = std::move(label);
@@ -381,9 +404,9 @@ class SearchGraph {
       }
     } else {
       const Contact* known = memo_->knownSegment(vertex(from), vertex(to), kMotionResolution);
-      const Contact& swept =
-          known ? *known
-                : memo_->segment(vertex(from), vertex(to), kMotionResolution, &vertexContact(from), &vertexContact(to));
+      const Contact& swept = known ? *known
+                                   : memo_->segment(vertex(from), vertex(to), kMotionResolution,
+                                                    &vertexContact(from), &vertexContact(to));
       label = fromContact(labelFor(swept, query_, false));
       addDense(&label, vertex(from), vertex(to), false);
     }
@@ -401,16 +424,22 @@ class SearchGraph {
     // The waypoints once each: every one but the ends begins one segment
     // and ends another.
     auto at = [&](std::size_t i) -> const Contact& {
-      return i == 0 ? vertexContact(from) : i + 1 == way.size() ? vertexContact(to) : memo_->configuration(way[i]);
+      return i == 0                ? vertexContact(from)
+             : i + 1 == way.size() ? vertexContact(to)
+                                   : memo_->configuration(way[i]);
     };
     for (std::size_t i = 0; i + 1 < way.size() && label.valid; ++i) {
       // A segment in the memo needs no contact at its waypoints (asking
       // for one would check it).
       const Contact* known = memo_->knownSegment(way[i], way[i + 1], kMotionResolution);
-      const Contact& swept = known ? *known : memo_->segment(way[i], way[i + 1], kMotionResolution, &at(i), &at(i + 1));
+      const Contact& swept =
+          known ? *known
+                : memo_->segment(way[i], way[i + 1], kMotionResolution, &at(i), &at(i + 1));
       const auto part = labelFor(swept, query_, true);
-      if (part) label.obstacles |= *part;
-      else label.valid = false;
+      if (part)
+        label.obstacles |= *part;
+      else
+        label.valid = false;
       addDense(&label, way[i], way[i + 1], true);
     }
     return label;
@@ -421,7 +450,8 @@ class SearchGraph {
   void relabel(int id) {
     changed_.push_back(id);
     if (id < roadmap_.edgeCount()) {
-      if (!roadmap_state_.empty()) roadmap_state_[id] = kUnknown, roadmap_shape_[id] = kShapeUnknown;
+      if (!roadmap_state_.empty())
+        roadmap_state_[id] = kUnknown, roadmap_shape_[id] = kShapeUnknown;
     } else {
       local_labels_.erase(id);
     }
@@ -463,13 +493,16 @@ class SearchGraph {
  private:
   // A sweep at the final check's resolution sees what the search's may
   // step over: it can only add to a label, or take its validity away.
-  void addDense(EdgeLabel* label, const Eigen::VectorXd& a, const Eigen::VectorXd& b, bool hand_may_touch) const {
+  void addDense(EdgeLabel* label, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                bool hand_may_touch) const {
     if (!label->valid) return;
     const Contact* dense = memo_->knownSegment(a, b, kDenseResolution);
     if (!dense) return;
     const auto part = labelFor(*dense, query_, hand_may_touch);
-    if (part) label->obstacles |= *part;
-    else *label = EdgeLabel{};
+    if (part)
+      label->obstacles |= *part;
+    else
+      *label = EdgeLabel{};
   }
   // Whether a sample away from the goal's hand (the target untouchable)
   // may not be crossed or touches an object outside `allowed`.
@@ -484,8 +517,10 @@ class SearchGraph {
     if (!partial) return;
     auto& entry = local_labels_[id];
     const auto seen = labelFor(*partial, query_, false);
-    if (!seen) entry = {kFine, EdgeLabel{}};
-    else entry.second.obstacles |= *seen;
+    if (!seen)
+      entry = {kFine, EdgeLabel{}};
+    else
+      entry.second.obstacles |= *seen;
   }
   static EdgeLabel fromContact(std::optional<ObjectSet> derived) {
     EdgeLabel label;
@@ -496,14 +531,17 @@ class SearchGraph {
   // Local edge ids count up from kFirstLocalEdge, so their labels and flags
   // live in arrays by id: the search reads them for every local edge it
   // relaxes, and a hash map's lookups were a fifth of a clutter plan.
-  static constexpr int kFirstLocalEdge = std::numeric_limits<int>::max() / 2;  // above every roadmap edge id
+  static constexpr int kFirstLocalEdge =
+      std::numeric_limits<int>::max() / 2;  // above every roadmap edge id
   int newLocalEdgeId() {
     const int id = next_edge_id_++;
     local_labels_.grow();
     local_is_approach_.push_back(0);
     return id;
   }
-  bool isApproach(int id) const { return id >= kFirstLocalEdge && local_is_approach_[id - kFirstLocalEdge]; }
+  bool isApproach(int id) const {
+    return id >= kFirstLocalEdge && local_is_approach_[id - kFirstLocalEdge];
+  }
 
   using LocalLabel = std::pair<char, EdgeLabel>;  // state, label
   // The labels of local edges by id, those derived so far: the interface of
@@ -514,7 +552,9 @@ class SearchGraph {
       labels_.emplace_back();
       known_.push_back(0);
     }
-    LocalLabel* find(int id) { return known_[id - kFirstLocalEdge] ? &labels_[id - kFirstLocalEdge] : nullptr; }
+    LocalLabel* find(int id) {
+      return known_[id - kFirstLocalEdge] ? &labels_[id - kFirstLocalEdge] : nullptr;
+    }
     const LocalLabel* find(int id) const {
       return known_[id - kFirstLocalEdge] ? &labels_[id - kFirstLocalEdge] : nullptr;
     }
@@ -534,8 +574,10 @@ class SearchGraph {
 
   void addLocalEdge(int a, int b, int id, double length, bool both_ways) {
     auto attach = [&](int from, int to) {
-      if (from < roadmap_.vertexCount()) roadmap_links_[from].push_back(LocalEdge{to, id, length});
-      else local_adjacency_[from - roadmap_.vertexCount()].push_back(LocalEdge{to, id, length});
+      if (from < roadmap_.vertexCount())
+        roadmap_links_[from].push_back(LocalEdge{to, id, length});
+      else
+        local_adjacency_[from - roadmap_.vertexCount()].push_back(LocalEdge{to, id, length});
     };
     attach(a, b);
     if (both_ways) attach(b, a);
@@ -549,7 +591,8 @@ class SearchGraph {
   std::vector<char> proven_valid_;  // per local vertex
   std::unordered_map<int, std::vector<LocalEdge>> roadmap_links_;
   std::unordered_map<int, Approach> approaches_;
-  std::vector<int> terminal_flags_;  // per local vertex: a goal's terminal (its edge's place, plus one), or 0
+  std::vector<int>
+      terminal_flags_;  // per local vertex: a goal's terminal (its edge's place, plus one), or 0
   struct TerminalEdge {
     int from, terminal, id;
   };

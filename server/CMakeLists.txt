@@ -22,6 +22,7 @@ configure_file(openapi_document.cc.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_docume
 
 add_library(reachgraph_server
   job_status.cc
+  svg_renderer.cc
   job_store.cc
   worker_pool.cc
   plan_runner.cc

@@ -3,6 +3,7 @@
 add_library(reachgraph_api
   base64.cc
   outcome_names.cc
+  problem.cc
   cell_writer.cc
   reachability_writer.cc
   request_error.cc

@@ -2,32 +2,9 @@
 
 #include <utility>
 
-#include "planning/detail/utf8.h"
+#include "api/problem.h"
 
 namespace reachgraph::api {
-
-namespace {
-
-// Messages quote request content (member names, ids); nlohmann's dump() throws on invalid
-// UTF-8, so a problem body must never carry any. Invalid bytes become U+FFFD.
-std::string validUtf8(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const std::size_t length = reachgraph::detail::utf8SequenceLength(text, i);
-    if (length > 0) {
-      out.append(text.substr(i, length));
-      i += length;
-    } else {
-      out += "\xEF\xBF\xBD";
-      ++i;
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 std::string escapePointerToken(std::string_view token) {
   std::string out;
@@ -48,25 +25,17 @@ RequestError::RequestError(Kind kind, const std::string& detail, std::vector<Fie
     : std::runtime_error(detail), kind_(kind), errors_(std::move(errors)) {}
 
 nlohmann::json problemJson(const RequestError& error) {
-  const bool syntax = error.kind() == RequestError::Kind::kSyntax;
+  nlohmann::json problem;
   if (error.kind() == RequestError::Kind::kBusy) {
-    return {{"type", "urn:reachgraph:problem:busy"},
-            {"title", "The request cannot be judged now"},
-            {"detail", validUtf8(error.what())},
-            {"errors", nlohmann::json::array()}};
+    problem = problemDocument("busy", "The request cannot be judged now", 0, error.what());
+  } else if (error.kind() == RequestError::Kind::kSyntax) {
+    problem = problemDocument("invalid-json", "The body is not valid JSON", 0, error.what());
+  } else {
+    problem = problemDocument("invalid-request", "The request breaks the API contract", 0,
+                              error.what(), error.errors());
   }
-  nlohmann::json errors = nlohmann::json::array();
-  for (const FieldError& field : error.errors()) {
-    errors.push_back(
-        {{"pointer", validUtf8(field.pointer)}, {"message", validUtf8(field.message)}});
-  }
-  return {
-      {"type",
-       syntax ? "urn:reachgraph:problem:invalid-json" : "urn:reachgraph:problem:invalid-request"},
-      {"title", syntax ? "The body is not valid JSON" : "The request breaks the API contract"},
-      {"detail", validUtf8(error.what())},
-      {"errors", std::move(errors)},
-  };
+  problem.erase("status");  // the caller's: an HTTP answer, a stored job's, none for the CLI
+  return problem;
 }
 
 }  // namespace reachgraph::api

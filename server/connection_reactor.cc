@@ -10,6 +10,9 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include "api/json_text.h"
+#include "api/problem.h"
+
 namespace reachgraph::server {
 
 namespace {
@@ -107,9 +110,7 @@ HeadFacts readHead(std::string_view head, std::size_t max_body) {
 // The reactor's own answers: a connection it gives up on is told why.
 std::string problemResponse(int status, const char* phrase, const char* type,
                             const std::string& detail) {
-  const std::string body = std::string("{\"type\":\"urn:reachgraph:problem:") + type +
-                           "\",\"title\":\"" + phrase + "\",\"status\":" + std::to_string(status) +
-                           ",\"detail\":\"" + detail + "\",\"errors\":[]}";
+  const std::string body = api::jsonText(api::problemDocument(type, phrase, status, detail));
   return "HTTP/1.1 " + std::to_string(status) + " " + phrase +
          "\r\nContent-Type: application/problem+json\r\nContent-Length: " +
          std::to_string(body.size()) + "\r\nConnection: close\r\n\r\n" + body;

@@ -13,6 +13,7 @@
 
 #include "api/cell_writer.h"
 #include "api/json_text.h"
+#include "api/problem.h"
 #include "api/request_error.h"
 #include "api/request_reader.h"
 #include "api/result_writer.h"
@@ -44,14 +45,10 @@ constexpr std::size_t kMaxHeaderBytes = 64 * 1024;
 constexpr std::size_t kMaxSvgBytes = 64 * 1024 * 1024;
 
 void sendProblem(httplib::Response& response, int status, const std::string& type,
-                 const std::string& title, const std::string& detail, json errors = json::array()) {
-  const json problem = {{"type", "urn:reachgraph:problem:" + type},
-                        {"title", title},
-                        {"status", status},
-                        {"detail", detail},
-                        {"errors", std::move(errors)}};
+                 const std::string& title, const std::string& detail) {
   response.status = status;
-  response.set_content(api::jsonText(problem), "application/problem+json");
+  response.set_content(api::jsonText(api::problemDocument(type, title, status, detail)),
+                       "application/problem+json");
 }
 
 // A thread that reads requests for every client never waits for the mesh
@@ -64,14 +61,10 @@ api::ReadOptions readOptionsForHttp() {
 
 void sendRequestError(httplib::Response& response, const api::RequestError& error,
                       int retry_after_s) {
-  json problem = api::problemJson(error);
-  const int status = error.kind() == api::RequestError::Kind::kSyntax ? 400
-                     : error.kind() == api::RequestError::Kind::kBusy ? 503
-                                                                      : 422;
+  const int status = api::problemStatus(error);
   if (status == 503) response.set_header("Retry-After", std::to_string(retry_after_s));
-  problem["status"] = status;
   response.status = status;
-  response.set_content(api::jsonText(problem), "application/problem+json");
+  response.set_content(api::jsonText(api::problemDocument(error)), "application/problem+json");
 }
 
 // Constant-time comparison: the time taken says nothing about the key.

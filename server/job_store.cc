@@ -7,6 +7,9 @@
 #include <mutex>
 #include <sys/random.h>
 
+#include "api/json_text.h"
+#include "api/problem.h"
+
 #include <sqlite3.h>
 
 namespace reachgraph::server {
@@ -251,12 +254,9 @@ std::vector<std::string> JobStore::recover(int max_attempts) {
                    "UPDATE jobs SET status = 'failed', finished_at = ?, error_json = ?"
                    " WHERE status = 'running' AND attempts >= ?;");
     fail.bind(1, nowRfc3339())
-        .bind(
-            2,
-            std::string(
-                R"({"type":"urn:reachgraph:problem:attempts-exhausted","title":"The job was interrupted)"
-                R"( too often","status":500,"detail":"the server stopped while running this job on )"
-                R"(each of its attempts"})"))
+        .bind(2, api::jsonText(api::problemDocument(
+                     "attempts-exhausted", "The job was interrupted too often", 500,
+                     "the server stopped while running this job on each of its attempts")))
         .bind(3, static_cast<std::int64_t>(max_attempts));
     fail.step();
     Statement requeue(impl_->db, "UPDATE jobs SET status = 'queued' WHERE status = 'running';");

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "api/json_text.h"
+#include "api/problem.h"
 #include "api/request_error.h"
 #include "api/request_reader.h"
 #include "api/result_writer.h"
@@ -27,7 +28,7 @@ JobOutcome runPlanJob(const JobRecord& job, const std::atomic<bool>* cancel) {
   // waits for the mesh importer (MeshLimits' default wait); busy past that
   // is the machine's fault, not the request's.
   auto refused = [](const api::RequestError& error) {
-    nlohmann::json problem = api::problemJson(error);
+    nlohmann::json problem = api::problemDocument(error);
     problem["status"] = error.kind() == api::RequestError::Kind::kBusy ? 503 : 422;
     return JobOutcome{JobStatus::kFailed, "", api::jsonText(problem)};
   };
@@ -56,13 +57,11 @@ JobOutcome runPlanJob(const JobRecord& job, const std::atomic<bool>* cancel) {
       Termination::after(read.request.options.time_limit_s).withCancelFlag(cancel);
   const PlanResult result = solvePlan(read.request, termination);
   if (result.timed_out && !termination.cancelled()) {
-    const nlohmann::json problem = {
-        {"type", "urn:reachgraph:problem:time-limit"},
-        {"title", "The time limit ran out"},
-        {"status", 500},
-        {"detail", "planning stopped after " + std::to_string(read.request.options.time_limit_s) +
-                       " s; seed " + std::to_string(read.request.options.seed) +
-                       ", request digest " + job.request_digest}};
+    const nlohmann::json problem = api::problemDocument(
+        "time-limit", "The time limit ran out", 500,
+        "planning stopped after " + std::to_string(read.request.options.time_limit_s) +
+            " s; seed " + std::to_string(read.request.options.seed) + ", request digest " +
+            job.request_digest);
     return {JobStatus::kFailed, "", api::jsonText(problem)};
   }
   std::string text = api::jsonText(api::resultJson(read.request, result));

@@ -1,7 +1,6 @@
 #include "server/svg_renderer.h"
 
 #include <cerrno>
-
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <chrono>
 
+#include "api/json_text.h"
+#include "api/problem.h"
+
 namespace reachgraph::server {
 
 WorkerPool::WorkerPool(JobStore& store, JobRunner runner, int workers, std::size_t capacity)
@@ -115,8 +118,9 @@ void WorkerPool::work() {
         // The detail stays generic: exception text is for the log, not clients.
         outcome = {
             JobStatus::kFailed, "",
-            R"({"type":"urn:reachgraph:problem:internal","title":"Internal error","status":500,)"
-            R"("detail":"the planner failed on this job; its seed and request digest reproduce it"})"};
+            api::jsonText(api::problemDocument(
+                "internal", "Internal error", 500,
+                "the planner failed on this job; its seed and request digest reproduce it"))};
       }
       std::lock_guard<std::mutex> lock(mutex_);
       if (running->stopped_by_shutdown && !running->cancelled_by_user) {

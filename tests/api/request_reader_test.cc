@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "api/base64.h"
+#include "api/problem.h"
 #include "planning/robot/builtin_cells.h"
 #include "planning/scene/grasps.h"
 
@@ -782,6 +783,20 @@ TEST_CASE("problem bodies follow api-v1 Errors, without status") {
       problemJson(RequestError(RequestError::Kind::kInvalid, "x\xFF", {{"/\xC3", "y"}}));
   CHECK_NOTHROW(odd.dump());
   CHECK(escapePointerToken("a/b~c") == "a~1b~0c");
+}
+
+TEST_CASE("every problem document is written by one writer, with its status") {
+  const Json plain = problemDocument("time-limit", "The time limit ran out", 500, "after 30 s\xFF");
+  CHECK(plain["type"] == "urn:reachgraph:problem:time-limit");
+  CHECK(plain["status"] == 500);
+  CHECK(plain["errors"] == Json::array());
+  CHECK(plain["detail"] == "after 30 s\xEF\xBF\xBD");
+  CHECK(problemDocument(RequestError(RequestError::Kind::kSyntax, "x"))["status"] == 400);
+  CHECK(problemDocument(RequestError(RequestError::Kind::kBusy, "x"))["status"] == 503);
+  const Json invalid =
+      problemDocument(RequestError(RequestError::Kind::kInvalid, "1 error", {{"/a", "b"}}));
+  CHECK(invalid["status"] == 422);
+  CHECK(invalid["errors"][0]["pointer"] == "/a");
 }
 
 TEST_CASE("the errors of a real request name the pointer escaped per RFC 6901") {

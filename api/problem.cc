@@ -25,7 +25,8 @@ nlohmann::json problemDocument(std::string_view type, const std::string& title, 
                                const std::string& detail, const std::vector<FieldError>& errors) {
   nlohmann::json fields = nlohmann::json::array();
   for (const FieldError& field : errors)
-    fields.push_back({{"pointer", validUtf8(field.pointer)}, {"message", validUtf8(field.message)}});
+    fields.push_back(
+        {{"pointer", validUtf8(field.pointer)}, {"message", validUtf8(field.message)}});
   return {{"type", "urn:reachgraph:problem:" + std::string(type)},
           {"title", validUtf8(title)},
           {"status", status},
@@ -35,9 +36,12 @@ nlohmann::json problemDocument(std::string_view type, const std::string& title, 
 
 int problemStatus(const RequestError& error) {
   switch (error.kind()) {
-    case RequestError::Kind::kSyntax: return 400;
-    case RequestError::Kind::kInvalid: return 422;
-    case RequestError::Kind::kBusy: return 503;
+    case RequestError::Kind::kSyntax:
+      return 400;
+    case RequestError::Kind::kInvalid:
+      return 422;
+    case RequestError::Kind::kBusy:
+      return 503;
   }
   return 422;
 }

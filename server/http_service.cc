@@ -5,6 +5,7 @@
 #include <chrono>
 #include <functional>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <regex>
@@ -217,8 +218,15 @@ void HttpService::Impl::routes() {
   http.start(options.http_threads, limits,
              [this](const char* reason) { metrics.countRefusal(reason); });
 
-  http.set_exception_handler([](const httplib::Request&, httplib::Response& response,
-                                std::exception_ptr) {
+  http.set_exception_handler([this](const httplib::Request&, httplib::Response& response,
+                                    std::exception_ptr thrown) {
+    // A request refused as it was read, from whichever route read it.
+    try {
+      if (thrown) std::rethrow_exception(thrown);
+    } catch (const api::RequestError& error) {
+      return sendRequestError(response, error, options.retry_after_s);
+    } catch (...) {
+    }
     // Never the exception's text: clients get a generic problem.
     sendProblem(response, 500, "internal", "Internal error", "the server failed on this request");
   });
@@ -301,8 +309,22 @@ void HttpService::Impl::routes() {
     return httplib::Server::HandlerResponse::Unhandled;
   });
 
-  http.Post("/v1/plans", [this](const httplib::Request& q, httplib::Response& r) { submit(q, r); });
-  http.Get("/v1/plans", [this](const httplib::Request& request, httplib::Response& response) {
+  // Every route once, in this table: registered with httplib, and what the
+  // 405 answers (with Allow) and the request metrics' labels are made from.
+  std::map<std::string, std::set<std::string>> methods_of;  // pattern -> its methods
+  std::vector<std::string> patterns;                        // in the order registered
+  auto route = [&](const std::string& method, const std::string& pattern,
+                   httplib::Server::Handler handler) {
+    if (method == "GET") http.Get(pattern, std::move(handler));
+    if (method == "POST") http.Post(pattern, std::move(handler));
+    if (method == "DELETE") http.Delete(pattern, std::move(handler));
+    if (methods_of[pattern].empty()) patterns.push_back(pattern);
+    methods_of[pattern].insert(method);
+  };
+
+  route("POST", "/v1/plans",
+        [this](const httplib::Request& q, httplib::Response& r) { submit(q, r); });
+  route("GET", "/v1/plans", [this](const httplib::Request& request, httplib::Response& response) {
     bool repeated = false;
     const std::string status_word = queryParameter(request, "status", &repeated).value_or("");
     const std::optional<JobStatus> status = jobStatusFromName(status_word);  // "": every status
@@ -338,20 +360,19 @@ void HttpService::Impl::routes() {
       out["next_cursor"] = std::to_string(page.back().sequence);
     response.set_content(api::jsonText(out), "application/json");
   });
-  http.Get(R"(/v1/plans/([0-9a-f]{32}))",
-           [this](const httplib::Request& q, httplib::Response& r) { getJob(q, r); });
-  http.Delete(R"(/v1/plans/([0-9a-f]{32}))",
-              [this](const httplib::Request& request, httplib::Response& response) {
-                const std::string id = request.matches[1];
-                const auto job = store.get(id);
-                if (!job)
-                  return sendProblem(response, 404, "not-found", "Unknown job", "no job " + id);
-                if (!pool.cancel(id)) {
-                  return sendProblem(response, 409, "finished", "Job already finished",
-                                     "job " + id + " is " + jobStatusName(job->status));
-                }
-                response.set_content(api::jsonText(jobJson(*store.get(id))), "application/json");
-              });
+  route("GET", R"(/v1/plans/([0-9a-f]{32}))",
+        [this](const httplib::Request& q, httplib::Response& r) { getJob(q, r); });
+  route("DELETE", R"(/v1/plans/([0-9a-f]{32}))",
+        [this](const httplib::Request& request, httplib::Response& response) {
+          const std::string id = request.matches[1];
+          const auto job = store.get(id);
+          if (!job) return sendProblem(response, 404, "not-found", "Unknown job", "no job " + id);
+          if (!pool.cancel(id)) {
+            return sendProblem(response, 409, "finished", "Job already finished",
+                               "job " + id + " is " + jobStatusName(job->status));
+          }
+          response.set_content(api::jsonText(jobJson(*store.get(id))), "application/json");
+        });
   // The graph and the sequence of a succeeded job, in several forms.
   auto resultOf = [this](const httplib::Request& request,
                          httplib::Response& response) -> std::optional<json> {
@@ -368,142 +389,99 @@ void HttpService::Impl::routes() {
     }
     return json::parse(job->result_json);
   };
-  http.Get(R"(/v1/plans/([0-9a-f]{32})/graph)", [this, resultOf](const httplib::Request& request,
-                                                                 httplib::Response& response) {
-    bool repeated = false;
-    const std::string format = queryParameter(request, "format", &repeated).value_or("json");
-    if (repeated || (format != "json" && format != "dot" && format != "svg")) {
-      return sendProblem(response, 400, "bad-query", "Bad format",
-                         "format must be given once: json, dot or svg");
-    }
-    const auto result = resultOf(request, response);
-    if (!result) return;
-    if (format == "json")
-      return response.set_content(api::jsonText((*result)["graph"]), "application/json");
-    const std::string dot = api::graphDot((*result)["graph"]);
-    if (format == "dot") return response.set_content(dot, "text/vnd.graphviz");
-    std::string svg;
-    const SvgOutcome rendered = renderSvg(dot, &svg, options.svg_time_limit, kMaxSvgBytes);
-    if (rendered == SvgOutcome::kTimedOut) {
-      response.set_header("Retry-After", std::to_string(options.retry_after_s));
-      return sendProblem(
-          response, 503, "svg-timeout", "SVG took too long",
-          "Graphviz's dot did not finish within the server's limit; ask for format=dot");
-    }
-    if (rendered != SvgOutcome::kRendered) {
-      return sendProblem(response, 501, "no-graphviz", "SVG unavailable",
-                         "Graphviz's dot is not installed on the server; ask for format=dot");
-    }
-    response.set_content(svg, "image/svg+xml");
-  });
-  http.Get(R"(/v1/plans/([0-9a-f]{32})/sequence)", [this, resultOf](const httplib::Request& request,
-                                                                    httplib::Response& response) {
-    bool repeated = false;
-    const std::string format = queryParameter(request, "format", &repeated).value_or("json");
-    if (repeated || (format != "json" && format != "csv")) {
-      return sendProblem(response, 400, "bad-query", "Bad format",
-                         "format must be given once: json or csv");
-    }
-    const auto result = resultOf(request, response);
-    if (!result) return;
-    if (format == "csv") return response.set_content(api::sequenceCsv(*result), "text/csv");
-    response.set_content(api::jsonText(json{{"rows", api::sequenceRows(*result)}}),
-                         "application/json");
-  });
-  http.Get(R"(/v1/plans/([0-9a-f]{32})/urscript)",
-           [this, resultOf](const httplib::Request& request, httplib::Response& response) {
-             bool repeated = false;
-             const std::string robot = queryParameter(request, "robot", &repeated).value_or("");
-             if (repeated || robot.empty()) {
-               return sendProblem(response, 400, "bad-query", "Bad robot",
-                                  "robot is required, once: the arm whose program to send");
-             }
-             const auto result = resultOf(request, response);
-             if (!result) return;
-             // A partial plan runs for the targets it reached; no sequence, no program.
-             const auto sequence = result->find("sequence");
-             if (sequence == result->end() || !sequence->is_array() || sequence->empty()) {
-               return sendProblem(response, 409, "unsolved", "Plan not solved",
-                                  "the plan is not solved: there is no program to run");
-             }
-             const auto program = api::urscriptProgram(*result, robot);
-             if (!program)
-               return sendProblem(response, 400, "bad-query", "Bad robot",
-                                  "the plan has no robot named " + robot);
-             response.set_content(*program, "text/plain; charset=utf-8");
-           });
-  // A known route with the wrong method: 405 and what is allowed.
-  const std::vector<std::pair<std::string, std::set<std::string>>> known = {
-      {"/v1/plans", {"GET", "POST"}},
-      {R"(/v1/plans/[0-9a-f]{32})", {"GET", "DELETE"}},
-      {R"(/v1/plans/[0-9a-f]{32}/graph)", {"GET"}},
-      {R"(/v1/plans/[0-9a-f]{32}/sequence)", {"GET"}},
-      {R"(/v1/plans/[0-9a-f]{32}/urscript)", {"GET"}},
-      {"/v1/validate", {"POST"}},
-      {"/v1/cells", {"GET"}},
-      {R"(/v1/cells/[A-Za-z0-9_.-]{1,64})", {"GET"}},
-      {"/v1/openapi.json", {"GET"}},
-      {"/healthz", {"GET"}},
-      {"/readyz", {"GET"}},
-      {"/metrics", {"GET"}}};
-  // Requests are counted by route template, never by job id.
-  auto templates = std::make_shared<std::vector<std::pair<std::regex, std::string>>>();
-  for (const auto& [pattern, allowed] : known) {
-    std::string name = std::regex_replace(pattern, std::regex(R"(\[0-9a-f\]\{32\})"), "{id}");
-    name = std::regex_replace(name, std::regex(R"(\[A-Za-z0-9_\.-\]\{1,64\})"), "{name}");
-    templates->emplace_back(std::regex(pattern), name);
-  }
-  http.set_logger(
-      [this, templates](const httplib::Request& request, const httplib::Response& response) {
-        std::string route = "other";
-        for (const auto& [regex, name] : *templates)
-          if (std::regex_match(request.path, regex)) route = name;
-        metrics.countRequest(route, response.status);
-      });
-  for (const auto& [pattern, allowed] : known) {
-    std::string allow;
-    for (const auto& method : allowed) allow += (allow.empty() ? "" : ", ") + method;
-    const auto refuse = [allow](const httplib::Request& request, httplib::Response& response) {
-      response.set_header("Allow", allow);
-      sendProblem(response, 405, "method-not-allowed", "Method not allowed",
-                  request.method + " is not one of " + allow);
-    };
-    if (!allowed.count("GET")) http.Get(pattern, refuse);
-    if (!allowed.count("POST")) http.Post(pattern, refuse);
-    if (!allowed.count("DELETE")) http.Delete(pattern, refuse);
-    http.Put(pattern, refuse);
-    http.Patch(pattern, refuse);
-  }
-  http.Post("/v1/validate", [this](const httplib::Request& request, httplib::Response& response) {
-    try {
-      const api::ReadRequest read = api::parsePlanRequest(request.body, readOptionsForHttp());
-      json warnings = json::array();
-      for (const auto& warning : read.warnings)
-        warnings.push_back({{"pointer", warning.pointer}, {"message", warning.message}});
-      response.set_content(api::jsonText(json{{"valid", true}, {"warnings", std::move(warnings)}}),
-                           "application/json");
-    } catch (const api::RequestError& error) {
-      sendRequestError(response, error, options.retry_after_s);
-    }
-  });
-  http.Get("/v1/cells", [](const httplib::Request&, httplib::Response& response) {
+  route("GET", R"(/v1/plans/([0-9a-f]{32})/graph)",
+        [this, resultOf](const httplib::Request& request, httplib::Response& response) {
+          bool repeated = false;
+          const std::string format = queryParameter(request, "format", &repeated).value_or("json");
+          if (repeated || (format != "json" && format != "dot" && format != "svg")) {
+            return sendProblem(response, 400, "bad-query", "Bad format",
+                               "format must be given once: json, dot or svg");
+          }
+          const auto result = resultOf(request, response);
+          if (!result) return;
+          if (format == "json")
+            return response.set_content(api::jsonText((*result)["graph"]), "application/json");
+          const std::string dot = api::graphDot((*result)["graph"]);
+          if (format == "dot") return response.set_content(dot, "text/vnd.graphviz");
+          std::string svg;
+          const SvgOutcome rendered = renderSvg(dot, &svg, options.svg_time_limit, kMaxSvgBytes);
+          if (rendered == SvgOutcome::kTimedOut) {
+            response.set_header("Retry-After", std::to_string(options.retry_after_s));
+            return sendProblem(
+                response, 503, "svg-timeout", "SVG took too long",
+                "Graphviz's dot did not finish within the server's limit; ask for format=dot");
+          }
+          if (rendered != SvgOutcome::kRendered) {
+            return sendProblem(response, 501, "no-graphviz", "SVG unavailable",
+                               "Graphviz's dot is not installed on the server; ask for format=dot");
+          }
+          response.set_content(svg, "image/svg+xml");
+        });
+  route("GET", R"(/v1/plans/([0-9a-f]{32})/sequence)",
+        [this, resultOf](const httplib::Request& request, httplib::Response& response) {
+          bool repeated = false;
+          const std::string format = queryParameter(request, "format", &repeated).value_or("json");
+          if (repeated || (format != "json" && format != "csv")) {
+            return sendProblem(response, 400, "bad-query", "Bad format",
+                               "format must be given once: json or csv");
+          }
+          const auto result = resultOf(request, response);
+          if (!result) return;
+          if (format == "csv") return response.set_content(api::sequenceCsv(*result), "text/csv");
+          response.set_content(api::jsonText(json{{"rows", api::sequenceRows(*result)}}),
+                               "application/json");
+        });
+  route("GET", R"(/v1/plans/([0-9a-f]{32})/urscript)",
+        [this, resultOf](const httplib::Request& request, httplib::Response& response) {
+          bool repeated = false;
+          const std::string robot = queryParameter(request, "robot", &repeated).value_or("");
+          if (repeated || robot.empty()) {
+            return sendProblem(response, 400, "bad-query", "Bad robot",
+                               "robot is required, once: the arm whose program to send");
+          }
+          const auto result = resultOf(request, response);
+          if (!result) return;
+          // A partial plan runs for the targets it reached; no sequence, no program.
+          const auto sequence = result->find("sequence");
+          if (sequence == result->end() || !sequence->is_array() || sequence->empty()) {
+            return sendProblem(response, 409, "unsolved", "Plan not solved",
+                               "the plan is not solved: there is no program to run");
+          }
+          const auto program = api::urscriptProgram(*result, robot);
+          if (!program)
+            return sendProblem(response, 400, "bad-query", "Bad robot",
+                               "the plan has no robot named " + robot);
+          response.set_content(*program, "text/plain; charset=utf-8");
+        });
+  route("POST", "/v1/validate",
+        [this](const httplib::Request& request, httplib::Response& response) {
+          // A refused request is thrown to the exception handler.
+          const api::ReadRequest read = api::parsePlanRequest(request.body, readOptionsForHttp());
+          json warnings = json::array();
+          for (const auto& warning : read.warnings)
+            warnings.push_back({{"pointer", warning.pointer}, {"message", warning.message}});
+          response.set_content(
+              api::jsonText(json{{"valid", true}, {"warnings", std::move(warnings)}}),
+              "application/json");
+        });
+  route("GET", "/v1/cells", [](const httplib::Request&, httplib::Response& response) {
     response.set_content(api::jsonText(api::cellsJson()), "application/json");
   });
-  http.Get(R"(/v1/cells/([A-Za-z0-9_.-]{1,64}))",
-           [](const httplib::Request& request, httplib::Response& response) {
-             const auto cell = builtinCell(request.matches[1]);
-             if (!cell)
-               return sendProblem(response, 404, "not-found", "Unknown cell",
-                                  "no built-in cell " + std::string(request.matches[1]));
-             response.set_content(api::jsonText(api::cellJson(*cell, true)), "application/json");
-           });
-  http.Get("/v1/openapi.json", [](const httplib::Request&, httplib::Response& response) {
+  route("GET", R"(/v1/cells/([A-Za-z0-9_.-]{1,64}))",
+        [](const httplib::Request& request, httplib::Response& response) {
+          const auto cell = builtinCell(request.matches[1]);
+          if (!cell)
+            return sendProblem(response, 404, "not-found", "Unknown cell",
+                               "no built-in cell " + std::string(request.matches[1]));
+          response.set_content(api::jsonText(api::cellJson(*cell, true)), "application/json");
+        });
+  route("GET", "/v1/openapi.json", [](const httplib::Request&, httplib::Response& response) {
     response.set_content(openApiDocument(), "application/json");
   });
-  http.Get("/healthz", [](const httplib::Request&, httplib::Response& response) {
+  route("GET", "/healthz", [](const httplib::Request&, httplib::Response& response) {
     response.set_content(R"({"status":"ok"})", "application/json");
   });
-  http.Get("/readyz", [this](const httplib::Request&, httplib::Response& response) {
+  route("GET", "/readyz", [this](const httplib::Request&, httplib::Response& response) {
     const bool ready = !draining && !pool.stopping() && pool.depth() < pool.capacity();
     response.status = ready ? 200 : 503;
     if (!ready) response.set_header("Retry-After", std::to_string(options.retry_after_s));
@@ -512,7 +490,7 @@ void HttpService::Impl::routes() {
             json{{"ready", ready}, {"queue_depth", pool.depth()}, {"workers", pool.workers()}}),
         "application/json");
   });
-  http.Get("/metrics", [this](const httplib::Request&, httplib::Response& response) {
+  route("GET", "/metrics", [this](const httplib::Request&, httplib::Response& response) {
     std::string out =
         "# HELP reachgraph_jobs Jobs in the store by status.\n# TYPE reachgraph_jobs gauge\n";
     for (const auto& [status, count] : store.countByStatus())
@@ -570,6 +548,37 @@ void HttpService::Impl::routes() {
     out += metrics.text();
     response.set_content(out, "text/plain; version=0.0.4");
   });
+
+  // Requests are counted by route template ({id}, {name}), never by job id.
+  auto templates = std::make_shared<std::vector<std::pair<std::regex, std::string>>>();
+  for (const std::string& pattern : patterns) {
+    std::string name = std::regex_replace(pattern, std::regex(R"(\(\[0-9a-f\]\{32\}\))"), "{id}");
+    name = std::regex_replace(name, std::regex(R"(\(\[A-Za-z0-9_\.-\]\{1,64\}\))"), "{name}");
+    templates->emplace_back(std::regex(pattern), name);
+  }
+  http.set_logger(
+      [this, templates](const httplib::Request& request, const httplib::Response& response) {
+        std::string route = "other";
+        for (const auto& [regex, name] : *templates)
+          if (std::regex_match(request.path, regex)) route = name;
+        metrics.countRequest(route, response.status);
+      });
+  // A known route with the wrong method: 405 and what is allowed.
+  for (const std::string& pattern : patterns) {
+    const std::set<std::string>& allowed = methods_of[pattern];
+    std::string allow;
+    for (const auto& method : allowed) allow += (allow.empty() ? "" : ", ") + method;
+    const auto refuse = [allow](const httplib::Request& request, httplib::Response& response) {
+      response.set_header("Allow", allow);
+      sendProblem(response, 405, "method-not-allowed", "Method not allowed",
+                  request.method + " is not one of " + allow);
+    };
+    if (!allowed.count("GET")) http.Get(pattern, refuse);
+    if (!allowed.count("POST")) http.Post(pattern, refuse);
+    if (!allowed.count("DELETE")) http.Delete(pattern, refuse);
+    http.Put(pattern, refuse);
+    http.Patch(pattern, refuse);
+  }
 }
 
 void HttpService::Impl::submit(const httplib::Request& request, httplib::Response& response) {
@@ -583,12 +592,8 @@ void HttpService::Impl::submit(const httplib::Request& request, httplib::Respons
   if (bad_wait)
     return sendProblem(response, 400, "bad-query", "Bad wait",
                        "wait must be a number of seconds, 0-60");
-  api::ReadRequest read;
-  try {
-    read = api::parsePlanRequest(request.body, readOptionsForHttp());
-  } catch (const api::RequestError& error) {
-    return sendRequestError(response, error, options.retry_after_s);
-  }
+  // A refused request is thrown to the exception handler.
+  const api::ReadRequest read = api::parsePlanRequest(request.body, readOptionsForHttp());
   const std::string digest = requestDigest(request.body);
   const std::string key = request.get_header_value("Idempotency-Key");
   std::string id;

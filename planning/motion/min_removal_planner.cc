@@ -37,7 +37,8 @@ MinRemovalPlanner::MinRemovalPlanner(const Cell& cell, const CollisionWorld& wor
       world_(world),
       options_(options),
       roadmaps_(cell.robots.size()),
-      memos_(cell.robots.size()) {
+      memos_(cell.robots.size()),
+      edge_labels_(cell.robots.size()) {
   for (const RobotModel& robot : cell.robots) kinematics_.emplace_back(robot.chain);
 }
 
@@ -66,6 +67,7 @@ std::shared_ptr<const Roadmap> MinRemovalPlanner::roadmap(int robot, bool* built
     roadmaps_[robot] =
         cachedRoadmap(digest, world_, robot, cell_.robots[robot], options_.roadmap, built);
     memos_[robot] = std::make_unique<ContactMemo>(world_, robot, *roadmaps_[robot]);
+    edge_labels_[robot] = std::make_unique<detail::RoadmapEdgeLabels>();
   }
   return roadmaps_[robot];
 }
@@ -261,7 +263,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
   const auto at_start = segmentLabel(request.start, request.start, kMotionResolution, false);
   if (!at_start) return finish(MotionStatus::kBlockedByFixed);
 
-  SearchGraph graph(*map, &memo, options);
+  SearchGraph graph(*map, &memo, edge_labels_[request.robot].get(), options);
   const int start = graph.addVertex(request.start);
   graph.linkToRoadmap(start, options_.start_neighbours);
   std::vector<Eigen::VectorXd> goal_configurations;

@@ -16,7 +16,8 @@ namespace reachgraph {
 
 namespace detail {
 class ContactMemo;
-}
+class RoadmapEdgeLabels;
+}  // namespace detail
 
 struct MinRemovalOptions {
   RoadmapOptions roadmap;
@@ -105,8 +106,10 @@ class MinRemovalPlanner : public MotionPlanner {
   ~MinRemovalPlanner() override;
 
  private:
-  std::vector<std::unique_ptr<detail::ContactMemo>>
-      memos_;  // per robot: its sweeps, kept across requests
+  // Per robot: its sweeps, kept across requests; its roadmap's edge labels
+  // for one query, reused by the next.
+  std::vector<std::unique_ptr<detail::ContactMemo>> memos_;
+  std::vector<std::unique_ptr<detail::RoadmapEdgeLabels>> edge_labels_;
 };
 
 }  // namespace reachgraph

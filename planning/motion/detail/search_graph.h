@@ -48,14 +48,64 @@ struct EdgeLabel {
   ObjectSet obstacles;
 };
 
+/// The labels of a roadmap's edges for one query, in arrays by edge id that
+/// outlive the query: a stamp per edge says which entries the current query
+/// wrote, so beginning a query clears nothing. Made new for each query (an
+/// ObjectSet per edge, most never touched), the arrays cost more than the
+/// label search in the experiment scenes, most of it page faults.
+class RoadmapEdgeLabels {
+ public:
+  enum : char { kUnknown = 0, kCoarse = 1, kFine = 2 };
+  enum : char { kShapeUnknown = 0, kNoObjects = 1, kSomeObjects = 2, kCrossingForbidden = 3 };
+
+  void begin(int edges) {
+    if (static_cast<int>(stamps_.size()) != edges) {
+      stamps_.assign(static_cast<std::size_t>(edges), 0);
+      states_.assign(static_cast<std::size_t>(edges), kUnknown);
+      shapes_.assign(static_cast<std::size_t>(edges), kShapeUnknown);
+      labels_.assign(static_cast<std::size_t>(edges), EdgeLabel{});
+      stamp_ = 0;
+    }
+    if (++stamp_ == 0) {  // wrapped: every entry is old again
+      std::fill(stamps_.begin(), stamps_.end(), 0);
+      stamp_ = 1;
+    }
+  }
+  char state(int id) const { return stamps_[id] == stamp_ ? states_[id] : char{kUnknown}; }
+  /// The shape of an edge whose state is known.
+  char shape(int id) const { return shapes_[id]; }
+  void setShape(int id, char shape) { shapes_[id] = shape; }
+  /// Sets the state; an entry new to this query starts with no shape.
+  void setState(int id, char state) {
+    if (stamps_[id] != stamp_) {
+      stamps_[id] = stamp_;
+      shapes_[id] = kShapeUnknown;
+    }
+    states_[id] = state;
+  }
+  EdgeLabel& label(int id) { return labels_[id]; }
+
+ private:
+  std::uint32_t stamp_ = 0;
+  std::vector<std::uint32_t> stamps_;
+  std::vector<char> states_;
+  std::vector<char> shapes_;
+  std::vector<EdgeLabel> labels_;
+};
+
 /// min_removal's graph for one query: the roadmap plus the query's own
 /// vertices (start, goals, grown samples), with the edge labels the query
 /// derived from the memo so far. It is the graph LabelSearch reads, and
 /// records which labels changed for the search's repair.
 class SearchGraph {
  public:
-  SearchGraph(const Roadmap& roadmap, ContactMemo* memo, const RobotCheckOptions& query)
-      : roadmap_(roadmap), memo_(memo), query_(query) {}
+  // `edges`: the roadmap's edge labels, kept by the planner for its next
+  // query; begun anew here.
+  SearchGraph(const Roadmap& roadmap, ContactMemo* memo, RoadmapEdgeLabels* edges,
+              const RobotCheckOptions& query)
+      : roadmap_(roadmap), memo_(memo), edges_(*edges), query_(query) {
+    edges_.begin(roadmap_.edgeCount());
+  }
 
   // `proven_valid`: the configuration is known clear of fixed geometry and
   // of the arm itself (a goal's), so its label asks only removable objects.
@@ -170,22 +220,17 @@ class SearchGraph {
   const EdgeLabel& edgeLabel(int id, int from, int to) {
     EdgeLabel* slot;
     if (id < roadmap_.edgeCount()) {
-      if (roadmap_state_.empty()) {
-        roadmap_state_.assign(roadmap_.edgeCount(), kUnknown);
-        roadmap_shape_.assign(roadmap_.edgeCount(), kShapeUnknown);
-        roadmap_labels_.resize(roadmap_.edgeCount());
-      }
-      slot = &roadmap_labels_[id];
-      if (roadmap_state_[id] != kUnknown) return *slot;
-      roadmap_state_[id] = kCoarse;
+      slot = &edges_.label(id);
+      if (edges_.state(id) != kUnknown) return *slot;
+      edges_.setState(id, kCoarse);
       if (roadmap_.edgeState(id) == Roadmap::EdgeState::kBlocked) {
         *slot = EdgeLabel{};
-        roadmap_state_[id] = kFine;
+        edges_.setState(id, kFine);
         return *slot;
       }
       if (memo_->knownRoadmapEdge(id)) {
         *slot = exactLabel(id, from, to);
-        roadmap_state_[id] = kFine;
+        edges_.setState(id, kFine);
         return *slot;
       }
     } else {
@@ -266,12 +311,12 @@ class SearchGraph {
   };
   EdgeView edgeView(int id, int from, int to) {
     const bool on_roadmap = id < roadmap_.edgeCount();
-    if (on_roadmap && !roadmap_state_.empty() && roadmap_state_[id] != kUnknown) {
-      switch (roadmap_shape_[id]) {
+    if (on_roadmap && edges_.state(id) != kUnknown) {
+      switch (edges_.shape(id)) {
         case kNoObjects:
           return {true, nullptr};
         case kSomeObjects:
-          return {true, &roadmap_labels_[id].obstacles};
+          return {true, &edges_.label(id).obstacles};
         case kCrossingForbidden:
           return {false, nullptr};
         default:
@@ -281,7 +326,7 @@ class SearchGraph {
     const EdgeLabel& label = edgeLabel(id, from, to);
     const bool touches = label.valid && !label.obstacles.empty();
     if (on_roadmap)
-      roadmap_shape_[id] = !label.valid ? kCrossingForbidden : touches ? kSomeObjects : kNoObjects;
+      edges_.setShape(id, !label.valid ? kCrossingForbidden : touches ? kSomeObjects : kNoObjects);
     return {label.valid, touches ? &label.obstacles : nullptr};
   }
 
@@ -344,8 +389,7 @@ class SearchGraph {
 
   bool refined(int id) const {
     if (id < roadmap_.edgeCount())
-      return (!roadmap_state_.empty() && roadmap_state_[id] == kFine) ||
-             memo_->knownRoadmapEdge(id) != nullptr;
+      return edges_.state(id) == kFine || memo_->knownRoadmapEdge(id) != nullptr;
     const LocalLabel* found = local_labels_.find(id);
     return found && found->first == kFine;
   }
@@ -376,9 +420,9 @@ class SearchGraph {
         label.valid != before.valid || (label.valid && label.obstacles != before.obstacles);
     if (changed) changed_.push_back(id);
     if (id < roadmap_.edgeCount()) {
-      roadmap_labels_[id] = std::move(label);
-      roadmap_state_[id] = kFine;
-      roadmap_shape_[id] = kShapeUnknown;
+      edges_.label(id) = std::move(label);
+      edges_.setState(id, kFine);
+      edges_.setShape(id, kShapeUnknown);
     } else {
       local_labels_[id] = {kFine, std::move(label)};
     }
@@ -450,8 +494,10 @@ class SearchGraph {
   void relabel(int id) {
     changed_.push_back(id);
     if (id < roadmap_.edgeCount()) {
-      if (!roadmap_state_.empty())
-        roadmap_state_[id] = kUnknown, roadmap_shape_[id] = kShapeUnknown;
+      if (edges_.state(id) != kUnknown) {
+        edges_.setState(id, kUnknown);
+        edges_.setShape(id, kShapeUnknown);
+      }
     } else {
       local_labels_.erase(id);
     }
@@ -461,14 +507,9 @@ class SearchGraph {
   void forbid(int id) {
     changed_.push_back(id);
     if (id < roadmap_.edgeCount()) {
-      if (roadmap_state_.empty()) {
-        roadmap_state_.assign(roadmap_.edgeCount(), kUnknown);
-        roadmap_shape_.assign(roadmap_.edgeCount(), kShapeUnknown);
-        roadmap_labels_.resize(roadmap_.edgeCount());
-      }
-      roadmap_labels_[id] = EdgeLabel{};
-      roadmap_state_[id] = kFine;
-      roadmap_shape_[id] = kShapeUnknown;
+      edges_.label(id) = EdgeLabel{};
+      edges_.setState(id, kFine);
+      edges_.setShape(id, kShapeUnknown);
     } else {
       local_labels_[id] = {kFine, EdgeLabel{}};
     }
@@ -585,6 +626,7 @@ class SearchGraph {
 
   const Roadmap& roadmap_;
   ContactMemo* memo_;
+  RoadmapEdgeLabels& edges_;
   RobotCheckOptions query_;
   std::vector<Eigen::VectorXd> local_vertices_;
   std::vector<std::vector<LocalEdge>> local_adjacency_;
@@ -599,11 +641,19 @@ class SearchGraph {
   std::vector<TerminalEdge> terminal_edges_;
   // kApproachOnly: a goal's last edge with its approach swept and its lift
   // not yet, a lower bound like kCoarse.
-  enum : char { kUnknown = 0, kCoarse = 1, kFine = 2, kApproachOnly = 3 };
-  std::vector<char> roadmap_state_;
-  enum : char { kShapeUnknown = 0, kNoObjects = 1, kSomeObjects = 2, kCrossingForbidden = 3 };
-  std::vector<char> roadmap_shape_;  // per roadmap edge, read where roadmap_state_ is known
-  std::vector<EdgeLabel> roadmap_labels_;
+  enum : char {
+    kUnknown = RoadmapEdgeLabels::kUnknown,
+    kCoarse = RoadmapEdgeLabels::kCoarse,
+    kFine = RoadmapEdgeLabels::kFine,
+    kApproachOnly = 3
+  };
+  enum : char {
+    kShapeUnknown = RoadmapEdgeLabels::kShapeUnknown,
+    kNoObjects = RoadmapEdgeLabels::kNoObjects,
+    kSomeObjects = RoadmapEdgeLabels::kSomeObjects,
+    kCrossingForbidden = RoadmapEdgeLabels::kCrossingForbidden
+  };
+
   LocalLabels local_labels_;
   std::vector<char> local_is_approach_;  // per local edge
   std::vector<std::optional<ObjectSet>> vertex_labels_;

@@ -48,10 +48,11 @@ struct EdgeLabel {
   ObjectSet obstacles;
 };
 
-/// The labels of a roadmap's edges for one query, in arrays by edge id that
-/// outlive the query: a stamp per edge says which entries the current query
-/// wrote, so beginning a query clears nothing. Made new for each query (an
-/// ObjectSet per edge, most never touched), the arrays cost more than the
+/// The labels of a roadmap's edges for one query, kept by the planner for
+/// its next: a stamp per edge says which entries the current query wrote,
+/// so beginning a query clears nothing, and full labels (an ObjectSet each)
+/// are held only for the edges a query touches, in slots reused by the
+/// next. Made new for each query, an ObjectSet per edge cost more than the
 /// label search in the experiment scenes, most of it page faults.
 class RoadmapEdgeLabels {
  public:
@@ -63,34 +64,48 @@ class RoadmapEdgeLabels {
       stamps_.assign(static_cast<std::size_t>(edges), 0);
       states_.assign(static_cast<std::size_t>(edges), kUnknown);
       shapes_.assign(static_cast<std::size_t>(edges), kShapeUnknown);
-      labels_.assign(static_cast<std::size_t>(edges), EdgeLabel{});
+      slots_.assign(static_cast<std::size_t>(edges), 0);
       stamp_ = 0;
     }
     if (++stamp_ == 0) {  // wrapped: every entry is old again
       std::fill(stamps_.begin(), stamps_.end(), 0);
       stamp_ = 1;
     }
+    used_ = 0;
   }
   char state(int id) const { return stamps_[id] == stamp_ ? states_[id] : char{kUnknown}; }
   /// The shape of an edge whose state is known.
   char shape(int id) const { return shapes_[id]; }
   void setShape(int id, char shape) { shapes_[id] = shape; }
-  /// Sets the state; an entry new to this query starts with no shape.
+  /// Sets the state; an entry new to this query starts with no shape and
+  /// an empty label.
   void setState(int id, char state) {
-    if (stamps_[id] != stamp_) {
-      stamps_[id] = stamp_;
-      shapes_[id] = kShapeUnknown;
-    }
+    touch(id);
     states_[id] = state;
   }
-  EdgeLabel& label(int id) { return labels_[id]; }
+  EdgeLabel& label(int id) {
+    touch(id);
+    return labels_[slots_[id]];
+  }
 
  private:
+  void touch(int id) {
+    if (stamps_[id] == stamp_) return;
+    stamps_[id] = stamp_;
+    states_[id] = kUnknown;
+    shapes_[id] = kShapeUnknown;
+    if (used_ == labels_.size()) labels_.emplace_back();
+    labels_[used_] = EdgeLabel{};
+    slots_[id] = static_cast<std::uint32_t>(used_++);
+  }
+
   std::uint32_t stamp_ = 0;
   std::vector<std::uint32_t> stamps_;
   std::vector<char> states_;
   std::vector<char> shapes_;
-  std::vector<EdgeLabel> labels_;
+  std::vector<std::uint32_t> slots_;  // where the label of an edge touched this query is
+  std::deque<EdgeLabel> labels_;      // a deque: a label's address holds while more are made
+  std::size_t used_ = 0;
 };
 
 /// min_removal's graph for one query: the roadmap plus the query's own

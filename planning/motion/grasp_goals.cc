@@ -71,6 +71,9 @@ GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const Rob
   options.present = present;
   options.grasp_object = object_index;
   options.list_removable = goal_options.list_removable;  // else the planner's question, asked later
+  auto checkEnd = [&](const Eigen::VectorXd& q) {
+    return goal_options.check ? goal_options.check(q) : world.checkRobot(robot, q, options);
+  };
   for (std::size_t g = 0; g < grasps.size(); ++g) {
     const Pose X_BG = X_BW * object.X_WO * grasps[g].X_OG;
     const Pose X_BPre = X_BW * object.X_WO * grasps[g].X_OPre;
@@ -78,14 +81,14 @@ GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const Rob
     out.ik_solutions += static_cast<int>(grasp_solutions.size());
     if (grasp_solutions.empty()) continue;
     for (const Eigen::VectorXd& q_grasp : grasp_solutions) {
-      RobotContacts at_grasp = world.checkRobot(robot, q_grasp, options);
+      RobotContacts at_grasp = checkEnd(q_grasp);
       ++out.checks;
       if (!at_grasp.valid() || at_grasp.grasp_object_by_arm) continue;
       // The pre-grasp on the grasp's branch, 10 cm back: asked only of a
       // grasp that can be used.
       const std::optional<Eigen::VectorXd> q_pre = kinematics.solveOnBranch(X_BPre, q_grasp);
       if (!q_pre) continue;
-      RobotContacts at_pre = world.checkRobot(robot, *q_pre, options);
+      RobotContacts at_pre = checkEnd(*q_pre);
       ++out.checks;
       if (!at_pre.valid() || at_pre.grasp_object_by_arm || at_pre.grasp_object_by_hand) continue;
       GraspGoal goal;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -43,6 +44,12 @@ struct GraspGoalOptions {
   /// and at_grasp), for a planner that labels its goals with them: the
   /// same checks then answer both questions.
   bool list_removable = false;
+  /// How each end is checked, instead of world.checkRobot with the goal's
+  /// options (present, the object as grasp object, list_removable): a
+  /// planner that keeps what configurations touch answers from that. It
+  /// must answer as the world would; where it returns invalid, only
+  /// valid() is read.
+  std::function<RobotContacts(const Eigen::VectorXd& q)> check;
 };
 
 /// Every usable goal for grasping `object` (scene index `object_index`):

@@ -223,6 +223,38 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     GraspGoalOptions lazy_and_listed;
     lazy_and_listed.lines = false;
     lazy_and_listed.list_removable = true;
+    // Each end as the world would answer it, from what is kept: its
+    // validity by the roadmap (fixed geometry and the arm itself), what it
+    // touches of each removable object (the target too) by the memo and the
+    // roadmap's per-object contacts. The same goals again, from this request
+    // or a later one on the same table, cost no check.
+    long validity_checks = 0;
+    const int target = request.object;
+    lazy_and_listed.check = [&](const Eigen::VectorXd& q) {
+      RobotContacts contacts;
+      std::optional<bool> valid = map->keptValidity(q);
+      if (!valid) {
+        RobotCheckOptions fixed_and_self;
+        fixed_and_self.list_removable = false;
+        valid = world_.checkRobot(request.robot, q, fixed_and_self).valid();
+        ++validity_checks;
+        map->keepValidity(q, *valid);
+      }
+      if (!*valid) {
+        contacts.fixed = true;  // or itself: only valid() is read
+        return contacts;
+      }
+      const detail::Contact& touched = memo.configuration(q, /*proven_valid=*/true);
+      contacts.removable_by_hand = touched.by_hand;
+      contacts.removable_by_arm = touched.by_arm;
+      contacts.grasp_object_by_hand = touched.by_hand.contains(target);
+      contacts.grasp_object_by_arm = touched.by_arm.contains(target);
+      contacts.removable_by_hand.erase(target);
+      contacts.removable_by_arm.erase(target);
+      contacts.removable = contacts.removable_by_hand;
+      contacts.removable |= contacts.removable_by_arm;
+      return contacts;
+    };
     cached.set = computeGraspGoals(world_, request.robot, model, kinematics_[request.robot],
                                    world_.object(request.object), request.object, request.grasps,
                                    nullptr, lazy_and_listed);
@@ -236,7 +268,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       memo.learnConfiguration(goal.q_pre, goal.at_pre, request.object);
       memo.learnConfiguration(goal.q_grasp, goal.at_grasp, request.object);
     }
-    result.stats.validity_checks += cached.set.checks;
+    result.stats.validity_checks += validity_checks;  // the memo counts its own
   }
   const GraspGoalSet& goals = cached.set;
   auto& lifts = cached.lifts;

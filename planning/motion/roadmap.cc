@@ -111,19 +111,33 @@ std::vector<int> Roadmap::keptNearest(const Eigen::VectorXd& q, int count) const
   std::vector<double> key(q.data(), q.data() + q.size());
   key.push_back(count);
   {
-    std::lock_guard<std::mutex> lock(nearest_mutex_);
+    std::lock_guard<std::mutex> lock(kept_mutex_);
     if (const std::vector<int>* kept = nearest_kept_.find(key)) return *kept;
   }
   std::vector<int> found = nearest(q, count);
   const std::size_t cost =
       kNearestOverhead + key.size() * sizeof(double) + found.size() * sizeof(int);
-  std::lock_guard<std::mutex> lock(nearest_mutex_);
+  std::lock_guard<std::mutex> lock(kept_mutex_);
   nearest_kept_.insert(std::move(key), found, cost);
   return found;
 }
 
+std::optional<bool> Roadmap::keptValidity(const Eigen::VectorXd& q) const {
+  const std::vector<double> key(q.data(), q.data() + q.size());
+  std::lock_guard<std::mutex> lock(kept_mutex_);
+  if (const bool* kept = validity_kept_.find(key)) return *kept;
+  return std::nullopt;
+}
+
+void Roadmap::keepValidity(const Eigen::VectorXd& q, bool valid) const {
+  std::vector<double> key(q.data(), q.data() + q.size());
+  const std::size_t cost = kNearestOverhead + key.size() * sizeof(double);
+  std::lock_guard<std::mutex> lock(kept_mutex_);
+  validity_kept_.insert(std::move(key), valid, cost);
+}
+
 std::size_t Roadmap::keptNearestCount() const {
-  std::lock_guard<std::mutex> lock(nearest_mutex_);
+  std::lock_guard<std::mutex> lock(kept_mutex_);
   return nearest_kept_.size();
 }
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,13 @@ class Roadmap {
   /// How many keptNearest() answers are kept.
   std::size_t keptNearestCount() const;
 
+  /// Whether a configuration is clear of fixed geometry and of the arm
+  /// itself (what the roadmap's own vertices are), as far as keepValidity
+  /// was told: a goal's configurations are the same in every request on
+  /// the same table. Kept like keptNearest.
+  std::optional<bool> keptValidity(const Eigen::VectorXd& q) const;
+  void keepValidity(const Eigen::VectorXd& q, bool valid) const;
+
   enum class EdgeState : std::int8_t { kUnknown = 0, kFree = 1, kBlocked = 2 };
   EdgeState edgeState(int edge) const {
     return static_cast<EdgeState>(edge_state_[edge].load(std::memory_order_relaxed));
@@ -92,10 +100,12 @@ class Roadmap {
   std::unique_ptr<ObjectContactCache> object_contacts_;
   double build_seconds_ = 0.0;
   // Some 16 000 answers: the pre-grasps of a few dozen objects' grasps.
-  static constexpr std::size_t kNearestBytes = 4u << 20;
-  mutable std::mutex nearest_mutex_;
+  static constexpr std::size_t kKeptBytes = 4u << 20;
+  mutable std::mutex kept_mutex_;
   mutable detail::LruCache<std::vector<double>, std::vector<int>, detail::DoubleVectorHash>
-      nearest_kept_{kNearestBytes};
+      nearest_kept_{kKeptBytes};
+  mutable detail::LruCache<std::vector<double>, bool, detail::DoubleVectorHash> validity_kept_{
+      kKeptBytes};
 };
 
 /// A digest of everything a roadmap depends on: the robot (URDF, links, base

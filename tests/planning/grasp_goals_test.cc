@@ -22,8 +22,10 @@ TEST_CASE("goals made without their lines get, on request, the lines made with t
     const std::vector<Grasp> grasps = graspsOf(objects[0]);
     const GraspGoalSet eager =
         computeGraspGoals(world, robot, model, kinematics, objects[0], 0, grasps, nullptr);
+    GraspGoalOptions without_lines;
+    without_lines.lines = false;
     GraspGoalSet lazy = computeGraspGoals(world, robot, model, kinematics, objects[0], 0, grasps,
-                                          nullptr, {/*lines=*/false});
+                                          nullptr, without_lines);
     REQUIRE_FALSE(eager.goals.empty());
     CHECK(lazy.checks == eager.checks);
     std::size_t matched = 0;

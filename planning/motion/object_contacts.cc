@@ -60,6 +60,7 @@ void countObjectContacts(std::uint64_t from_cache, std::uint64_t swept) {
 std::size_t ObjectContactCache::SegmentHash::operator()(const SegmentKey& key) const {
   detail::DoubleHash h;
   h.add(key.ends.data(), static_cast<std::size_t>(key.size));
+  h.add(key.midpoints_of);
   return static_cast<std::size_t>(h.value());
 }
 
@@ -71,7 +72,8 @@ ObjectContactCache::~ObjectContactCache() {
   segments_named -= segments_.size();
 }
 
-int ObjectContactCache::segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+int ObjectContactCache::segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                double midpoints_of) {
   const bool a_first =
       std::lexicographical_compare(a.data(), a.data() + a.size(), b.data(), b.data() + b.size());
   const Eigen::VectorXd& first = a_first ? a : b;
@@ -79,6 +81,7 @@ int ObjectContactCache::segment(const Eigen::VectorXd& a, const Eigen::VectorXd&
   if (a.size() + b.size() > kMaxEnds) return -1;
   SegmentKey key;
   key.size = static_cast<int>(a.size() + b.size());
+  key.midpoints_of = midpoints_of;
   std::copy(first.data(), first.data() + first.size(), key.ends.begin());
   std::copy(second.data(), second.data() + second.size(), key.ends.begin() + first.size());
   std::lock_guard<std::mutex> lock(mutex_);

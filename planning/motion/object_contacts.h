@@ -82,8 +82,10 @@ class ObjectContactCache {
   int edgeSegment(int edge) const { return edge; }
   int vertexSegment(int vertex) const { return edges_ + vertex; }
   /// The number of the segment a -> b (or b -> a) at the search's
-  /// resolution; -1 when no more can be named.
-  int segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
+  /// resolution; -1 when no more can be named. `midpoints_of` > 0 names
+  /// instead the samples halfway between those of its sweep at that
+  /// resolution: what a dense recheck adds.
+  int segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double midpoints_of = 0.0);
 
  private:
   using ObjectKey = std::vector<double>;  // shape type, sizes, then the pose's 12 numbers
@@ -97,8 +99,9 @@ class ObjectContactCache {
   struct SegmentKey {
     std::array<double, kMaxEnds> ends{};
     int size = 0;
+    double midpoints_of = 0.0;
     bool operator==(const SegmentKey& other) const {
-      return size == other.size &&
+      return size == other.size && midpoints_of == other.midpoints_of &&
              std::equal(ends.begin(), ends.begin() + size, other.ends.begin());
     }
   };

@@ -219,10 +219,19 @@ class ContactMemo {
     }
     Contact contact = segment(a, b, kMotionResolution, at_a, at_b);
     if (contact.valid) {
-      const SegmentCheck between =
-          checkSegmentMidpoints(world_, robot_, a, b, RobotCheckOptions{},
-                                GraspObjectRule::kUntouchable, kMotionResolution);
-      checks_ += between.checks;
+      // The midpoints are kept per object as a segment of their own: the
+      // answer of a later request on the same table is rechecked free.
+      const int kept_as =
+          shared_ && a != b ? roadmap_.objectContacts().segment(a, b, kMotionResolution) : -1;
+      Contact between;
+      if (!assembled(&between, kept_as)) {
+        const SegmentCheck check =
+            checkSegmentMidpoints(world_, robot_, a, b, RobotCheckOptions{},
+                                  GraspObjectRule::kUntouchable, kMotionResolution);
+        checks_ += check.checks;
+        between = Contact{check.valid, check.by_hand, check.by_arm};
+        if (between.valid) keep(between, kept_as);
+      }
       contact.valid = between.valid;
       contact.by_hand |= between.by_hand;
       contact.by_arm |= between.by_arm;

@@ -384,6 +384,15 @@ class Checker {
 
     std::map<std::string, std::size_t>
         open;  // violations seen at the sample before, by what they are
+    // Per arm without an action this step: its last check, and what was on
+    // the table then (its configuration and what it holds stay as they are).
+    struct Standing {
+      bool checked = false;
+      ObjectSet present;
+      int held = -1;
+      RobotContacts contacts;
+    };
+    std::vector<Standing> standing(static_cast<std::size_t>(robots));
     auto sampleAt = [&](double t) {
       std::map<std::string, std::size_t> now;
       auto report = [&](int robot, ViolationKind kind, std::vector<std::string> objects,
@@ -430,11 +439,23 @@ class Checker {
           check.grasp_object = replay->action->object;
           kind = replay->kindAt(t);
         }
-        ++report_->collision_checks;
-        RobotContacts contacts = world_.checkRobot(r, q[r], check);
-        if (contacts.fixed) {
-          check.collect_fixed = true;
+        // An arm that stands still this step touches the same things until
+        // what is on the table changes: checked again only then.
+        Standing* still = replay ? nullptr : &standing[static_cast<std::size_t>(r)];
+        RobotContacts contacts;
+        const int holding = held[r] ? held[r]->object : -1;
+        if (still && still->checked && still->present == present && still->held == holding) {
+          contacts = still->contacts;
+        } else {
+          ++report_->collision_checks;
           contacts = world_.checkRobot(r, q[r], check);
+          if (contacts.fixed) {
+            check.collect_fixed = true;
+            contacts = world_.checkRobot(r, q[r], check);
+          }
+          if (still) *still = Standing{true, present, holding, contacts};
+        }
+        if (contacts.fixed) {
           std::vector<std::string> hit;
           for (int f : contacts.fixed_hits) hit.push_back(world_.fixedId(f));
           report(r, ViolationKind::kFixed, hit,

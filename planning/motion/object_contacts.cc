@@ -72,25 +72,41 @@ ObjectContactCache::~ObjectContactCache() {
   segments_named -= segments_.size();
 }
 
-int ObjectContactCache::segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                                double midpoints_of) {
+std::optional<ObjectContactCache::SegmentKey> ObjectContactCache::keyOf(const Eigen::VectorXd& a,
+                                                                        const Eigen::VectorXd& b,
+                                                                        double midpoints_of) {
+  if (a.size() + b.size() > kMaxEnds) return std::nullopt;
   const bool a_first =
       std::lexicographical_compare(a.data(), a.data() + a.size(), b.data(), b.data() + b.size());
   const Eigen::VectorXd& first = a_first ? a : b;
   const Eigen::VectorXd& second = a_first ? b : a;
-  if (a.size() + b.size() > kMaxEnds) return -1;
   SegmentKey key;
   key.size = static_cast<int>(a.size() + b.size());
   key.midpoints_of = midpoints_of;
   std::copy(first.data(), first.data() + first.size(), key.ends.begin());
   std::copy(second.data(), second.data() + second.size(), key.ends.begin() + first.size());
+  return key;
+}
+
+int ObjectContactCache::segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                double midpoints_of) {
+  std::optional<SegmentKey> key = keyOf(a, b, midpoints_of);
+  if (!key) return -1;
   std::lock_guard<std::mutex> lock(mutex_);
-  if (const auto found = segments_.find(key); found != segments_.end()) return found->second;
+  if (const auto found = segments_.find(*key); found != segments_.end()) return found->second;
   const std::size_t next = static_cast<std::size_t>(edges_ + vertices_) + segments_.size();
   if (next >= ObjectContacts::kBlock * ObjectContacts::kMaxBlocks) return -1;
-  segments_.emplace(std::move(key), static_cast<int>(next));
+  segments_.emplace(std::move(*key), static_cast<int>(next));
   ++segments_named;
   return static_cast<int>(next);
+}
+
+int ObjectContactCache::namedSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  const std::optional<SegmentKey> key = keyOf(a, b, 0.0);
+  if (!key) return -1;
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto found = segments_.find(*key);
+  return found == segments_.end() ? -1 : found->second;
 }
 
 std::shared_ptr<ObjectContacts> ObjectContactCache::contactsOf(const SceneObject& object) {

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -86,6 +87,9 @@ class ObjectContactCache {
   /// instead the samples halfway between those of its sweep at that
   /// resolution: what a dense recheck adds.
   int segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double midpoints_of = 0.0);
+  /// segment()'s number when the segment was named before, else -1 (and it
+  /// stays unnamed).
+  int namedSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
 
  private:
   using ObjectKey = std::vector<double>;  // shape type, sizes, then the pose's 12 numbers
@@ -108,6 +112,8 @@ class ObjectContactCache {
   struct SegmentHash {
     std::size_t operator()(const SegmentKey& key) const;
   };
+  static std::optional<SegmentKey> keyOf(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                         double midpoints_of);
   int edges_;
   int vertices_;
   std::size_t max_objects_;

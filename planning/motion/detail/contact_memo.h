@@ -143,9 +143,9 @@ class ContactMemo {
   // whole segment is swept, and then memoised as a segment.
   template <class Settled>
   // `from_kept`: the sweep is wanted whole, and may come from what the
-  // roadmap keeps. A sweep that stops early (a shortcut refused at its
-  // first outside sample) does not ask: in clutter most do, and asking
-  // cost more than it saved.
+  // roadmap keeps. A sweep that may stop early (a shortcut refused at its
+  // first outside sample) asks only for a segment named before: in clutter
+  // most are new, and naming each cost more than it saved.
   bool sweepFromEnd(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Contact* at_a,
                     const Contact* at_b, Settled&& settled, bool from_kept = false) {
     if (knownSegment(a, b, kMotionResolution)) return true;
@@ -154,8 +154,9 @@ class ContactMemo {
     // A single configuration is one check, cheaper than the asking (and
     // the grown samples are new with each seed).
     const bool keepable = shared_ && a != b;
-    if (!partial && keepable && from_kept) {
-      kept_as = roadmap_.objectContacts().segment(a, b);
+    if (!partial && keepable) {
+      kept_as = from_kept ? roadmap_.objectContacts().segment(a, b)
+                          : roadmap_.objectContacts().namedSegment(a, b);
       Contact from_kept;
       if (assembled(&from_kept, kept_as)) {
         store(a, b, kMotionResolution, std::move(from_kept));

@@ -310,18 +310,18 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     graph.link(start, pre);  // often the direct way is free
     // Made and checked when the search first labels the goal's last edge:
     // most goals are never the answer's.
-    auto lift = [this, &request, &model, &lifts, &lift_checks, g,
-                 &cached]() -> std::optional<ObjectSet> {
+    auto lift = [this, &request, &model, &lifts, &lift_checks, g, &cached,
+                 &memo]() -> std::optional<ObjectSet> {
       if (!lifts[g]) {
         const StageScope stage(Stage::kApproachLift);
         GraspGoal& goal = cached.set.goals[g];
         if (goal.lift.empty() && !planLift(model, kinematics_[request.robot], &goal)) {
           lifts[g].emplace(std::nullopt);  // no straight lift from this grasp
         } else {
-          long checks = 0;
-          lifts[g] = checkLift(world_, request.robot, model, world_.object(request.object),
-                               request.object, goal, kMotionResolution, &checks);
-          lift_checks += checks;
+          lifts[g] = memo.lift(goal.lift, request.object, kMotionResolution, [&] {
+            return checkLift(world_, request.robot, model, world_.object(request.object),
+                             request.object, goal, kMotionResolution, &lift_checks);
+          });
         }
       }
       return *lifts[g];
@@ -612,12 +612,12 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
       const std::size_t g = static_cast<std::size_t>(goal_of_terminal.at(found.vertices.back()));
       if (!cached.lift_dense[g]) {
         cached.lift_dense[g] = 1;
-        long checks = 0;
         const StageScope stage(Stage::kApproachLift);
         std::optional<ObjectSet> dense =
-            checkLift(world_, request.robot, model, world_.object(request.object), request.object,
-                      goal, kDenseResolution, &checks);
-        lift_checks += checks;
+            memo.lift(goal.lift, request.object, kDenseResolution, [&] {
+              return checkLift(world_, request.robot, model, world_.object(request.object),
+                               request.object, goal, kDenseResolution, &lift_checks);
+            });
         std::optional<ObjectSet> merged;
         if (dense && lifts[g] && *lifts[g]) {
           merged = **lifts[g];

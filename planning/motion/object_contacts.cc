@@ -69,7 +69,7 @@ ObjectContactCache::ObjectContactCache(int vertices, int edges, std::size_t max_
 
 ObjectContactCache::~ObjectContactCache() {
   objects_kept -= entries_.size();
-  segments_named -= segments_.size();
+  segments_named -= segments_.size() + lifts_.size();
 }
 
 std::optional<ObjectContactCache::SegmentKey> ObjectContactCache::keyOf(const Eigen::VectorXd& a,
@@ -94,11 +94,48 @@ int ObjectContactCache::segment(const Eigen::VectorXd& a, const Eigen::VectorXd&
   if (!key) return -1;
   std::lock_guard<std::mutex> lock(mutex_);
   if (const auto found = segments_.find(*key); found != segments_.end()) return found->second;
-  const std::size_t next = static_cast<std::size_t>(edges_ + vertices_) + segments_.size();
-  if (next >= ObjectContacts::kBlock * ObjectContacts::kMaxBlocks) return -1;
-  segments_.emplace(std::move(*key), static_cast<int>(next));
+  const int next = nextNumber();
+  if (next < 0) return -1;
+  segments_.emplace(std::move(*key), next);
   ++segments_named;
+  return next;
+}
+
+int ObjectContactCache::nextNumber() const {
+  const std::size_t next =
+      static_cast<std::size_t>(edges_ + vertices_) + segments_.size() + lifts_.size();
+  if (next >= ObjectContacts::kBlock * ObjectContacts::kMaxBlocks) return -1;
   return static_cast<int>(next);
+}
+
+int ObjectContactCache::liftSegment(const std::vector<Eigen::VectorXd>& waypoints,
+                                    const SceneObject& target, double resolution) {
+  std::optional<ObjectKey> key = objectKey(target);
+  if (!key) return -1;
+  key->push_back(resolution);
+  for (const Eigen::VectorXd& q : waypoints) {
+    key->push_back(static_cast<double>(q.size()));
+    key->insert(key->end(), q.data(), q.data() + q.size());
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (const auto found = lifts_.find(*key); found != lifts_.end()) return found->second;
+  const int next = nextNumber();
+  if (next < 0) return -1;
+  lifts_.emplace(std::move(*key), next);
+  ++segments_named;
+  return next;
+}
+
+std::optional<bool> ObjectContactCache::liftValid(int lift) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto found = lift_valid_.find(lift);
+  if (found == lift_valid_.end()) return std::nullopt;
+  return found->second;
+}
+
+void ObjectContactCache::setLiftValid(int lift, bool valid) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  lift_valid_[lift] = valid;
 }
 
 int ObjectContactCache::namedSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
@@ -109,7 +146,8 @@ int ObjectContactCache::namedSegment(const Eigen::VectorXd& a, const Eigen::Vect
   return found == segments_.end() ? -1 : found->second;
 }
 
-std::shared_ptr<ObjectContacts> ObjectContactCache::contactsOf(const SceneObject& object) {
+std::optional<ObjectContactCache::ObjectKey> ObjectContactCache::objectKey(
+    const SceneObject& object) {
   ObjectKey key;
   const bool kept = std::visit(detail::Overloaded{
                                    [&](const Cylinder& c) {
@@ -127,9 +165,16 @@ std::shared_ptr<ObjectContacts> ObjectContactCache::contactsOf(const SceneObject
                                    [&](const Mesh&) { return false; },
                                },
                                object.shape);
-  if (!kept) return nullptr;
+  if (!kept) return std::nullopt;
   const Eigen::Matrix<double, 3, 4> pose = object.X_WO.matrix().topRows<3>();
   key.insert(key.end(), pose.data(), pose.data() + pose.size());
+  return key;
+}
+
+std::shared_ptr<ObjectContacts> ObjectContactCache::contactsOf(const SceneObject& object) {
+  std::optional<ObjectKey> made = objectKey(object);
+  if (!made) return nullptr;
+  ObjectKey& key = *made;
 
   std::lock_guard<std::mutex> lock(mutex_);
   if (auto found = entries_.find(key); found != entries_.end()) {

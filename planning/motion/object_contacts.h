@@ -13,6 +13,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "planning/detail/double_hash.h"
 #include "planning/scene/scene_object.h"
 
 #include <Eigen/Core>
@@ -91,6 +92,17 @@ class ObjectContactCache {
   /// stays unnamed).
   int namedSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
 
+  /// The number of a lift, the arm carrying `target` along `waypoints`
+  /// checked at `resolution`: what each other object's entry says is what
+  /// the lift touches of it. -1 for a mesh target, or when no more can be
+  /// named. Whether the lift can be made at all (clear of fixed geometry,
+  /// of the arm itself, the target held by the hand alone) depends on no
+  /// other object: liftValid, kept beside it.
+  int liftSegment(const std::vector<Eigen::VectorXd>& waypoints, const SceneObject& target,
+                  double resolution);
+  std::optional<bool> liftValid(int lift) const;
+  void setLiftValid(int lift, bool valid);
+
  private:
   using ObjectKey = std::vector<double>;  // shape type, sizes, then the pose's 12 numbers
   struct Entry {
@@ -112,15 +124,20 @@ class ObjectContactCache {
   struct SegmentHash {
     std::size_t operator()(const SegmentKey& key) const;
   };
+  /// Shape type, sizes, then the pose's 12 numbers; nullopt for a mesh.
+  static std::optional<ObjectKey> objectKey(const SceneObject& object);
+  int nextNumber() const;  // the next segment number free, or -1; under mutex_
   static std::optional<SegmentKey> keyOf(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                                          double midpoints_of);
   int edges_;
   int vertices_;
   std::size_t max_objects_;
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::map<ObjectKey, Entry> entries_;
   std::list<const ObjectKey*> ages_;  // most recently asked first
   std::unordered_map<SegmentKey, int, SegmentHash> segments_;
+  std::unordered_map<std::vector<double>, int, detail::DoubleVectorHash> lifts_;
+  std::unordered_map<int, bool> lift_valid_;
 };
 
 namespace detail {

@@ -241,6 +241,32 @@ class ContactMemo {
   }
   long checks() const { return checks_; }
 
+  // What a lift touches (every object present; nullopt: it cannot be made),
+  // from what the roadmap keeps when every object's part is known, else
+  // `check()`, whose answer is kept: the lift depends only on its waypoints,
+  // the target it carries and each other object alone.
+  template <class Check>
+  std::optional<ObjectSet> lift(const std::vector<Eigen::VectorXd>& waypoints, int target,
+                                double resolution, Check&& check) {
+    ObjectContactCache& kept = roadmap_.objectContacts();
+    const int kept_as = shared_ && !waypoints.empty()
+                            ? kept.liftSegment(waypoints, world_.object(target), resolution)
+                            : -1;
+    if (kept_as >= 0) {
+      if (const std::optional<bool> valid = kept.liftValid(kept_as)) {
+        if (!*valid) return std::nullopt;
+        Contact contact;
+        if (assembled(&contact, kept_as)) return contact.by_arm;
+      }
+    }
+    std::optional<ObjectSet> touched = check();
+    if (kept_as >= 0) {
+      kept.setLiftValid(kept_as, touched.has_value());
+      if (touched) keep(Contact{true, ObjectSet(world_.objectCount()), *touched}, kept_as);
+    }
+    return touched;
+  }
+
  private:
   struct Segment {
     Eigen::VectorXd a, b;

@@ -13,6 +13,7 @@ namespace reachgraph::detail {
 class DoubleHash {
  public:
   void add(double value) {
+    if (value == 0.0) value = 0.0;  // -0.0 equals 0.0: it must hash the same
     std::uint64_t bits;
     std::memcpy(&bits, &value, sizeof bits);
     hash_ = (hash_ ^ bits) * 0xbf58476d1ce4e5b9ull;

@@ -28,10 +28,11 @@ class LruCache {
   }
 
   /// Keeps `value` under `key` at `cost`, dropping the least recent until
-  /// it fits. False (nothing changes) when the key is kept already or the
-  /// value alone is over the budget.
+  /// it fits. False (nothing changes) when the key is kept already, the
+  /// value alone is over the budget, or the key does not equal itself (a
+  /// NaN in it: it could never be found, nor dropped).
   bool insert(Key key, Value value, std::size_t cost) {
-    if (cost > max_cost_ || entries_.count(key)) return false;
+    if (cost > max_cost_ || !(key == key) || entries_.count(key)) return false;
     while (cost_ + cost > max_cost_ && !ages_.empty()) {
       const auto oldest = entries_.find(*ages_.back());
       cost_ -= oldest->second.cost;

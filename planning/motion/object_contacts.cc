@@ -88,11 +88,12 @@ std::optional<ObjectContactCache::SegmentKey> ObjectContactCache::keyOf(const Ei
   return key;
 }
 
-int ObjectContactCache::segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                                double midpoints_of) {
+int ObjectContactCache::segment(std::uint64_t epoch, const Eigen::VectorXd& a,
+                                const Eigen::VectorXd& b, double midpoints_of) {
   std::optional<SegmentKey> key = keyOf(a, b, midpoints_of);
   if (!key) return -1;
   std::lock_guard<std::mutex> lock(mutex_);
+  if (epoch != epoch_) return -1;
   if (const auto found = segments_.find(*key); found != segments_.end()) return found->second;
   const int next = nextNumber();
   if (next < 0) return -1;
@@ -101,14 +102,31 @@ int ObjectContactCache::segment(const Eigen::VectorXd& a, const Eigen::VectorXd&
   return next;
 }
 
-int ObjectContactCache::nextNumber() const {
-  const std::size_t next =
-      static_cast<std::size_t>(edges_ + vertices_) + segments_.size() + lifts_.size();
-  if (next >= ObjectContacts::kBlock * ObjectContacts::kMaxBlocks) return -1;
-  return static_cast<int>(next);
+int ObjectContactCache::nextNumber() {
+  const std::size_t names = segments_.size() + lifts_.size();
+  const std::size_t next = static_cast<std::size_t>(edges_ + vertices_) + names;
+  if (names < kMaxNames && next < ObjectContacts::kBlock * ObjectContacts::kMaxBlocks)
+    return static_cast<int>(next);
+  // Start over: holders of the old tables keep them (and their numbers)
+  // until they are done; asked with the old epoch, nothing more is named.
+  objects_kept -= entries_.size();
+  segments_named -= names;
+  entries_.clear();
+  ages_.clear();
+  segments_.clear();
+  lifts_.clear();
+  lift_valid_.clear();
+  ++epoch_;
+  return -1;
 }
 
-int ObjectContactCache::liftSegment(const std::vector<Eigen::VectorXd>& waypoints,
+std::uint64_t ObjectContactCache::epoch() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return epoch_;
+}
+
+int ObjectContactCache::liftSegment(std::uint64_t epoch,
+                                    const std::vector<Eigen::VectorXd>& waypoints,
                                     const SceneObject& target, double resolution) {
   std::optional<ObjectKey> key = objectKey(target);
   if (!key) return -1;
@@ -118,6 +136,7 @@ int ObjectContactCache::liftSegment(const std::vector<Eigen::VectorXd>& waypoint
     key->insert(key->end(), q.data(), q.data() + q.size());
   }
   std::lock_guard<std::mutex> lock(mutex_);
+  if (epoch != epoch_) return -1;
   if (const auto found = lifts_.find(*key); found != lifts_.end()) return found->second;
   const int next = nextNumber();
   if (next < 0) return -1;
@@ -126,22 +145,26 @@ int ObjectContactCache::liftSegment(const std::vector<Eigen::VectorXd>& waypoint
   return next;
 }
 
-std::optional<bool> ObjectContactCache::liftValid(int lift) const {
+std::optional<bool> ObjectContactCache::liftValid(std::uint64_t epoch, int lift) const {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (epoch != epoch_) return std::nullopt;
   const auto found = lift_valid_.find(lift);
   if (found == lift_valid_.end()) return std::nullopt;
   return found->second;
 }
 
-void ObjectContactCache::setLiftValid(int lift, bool valid) {
+void ObjectContactCache::setLiftValid(std::uint64_t epoch, int lift, bool valid) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (epoch != epoch_) return;  // the number names another lift now, or none
   lift_valid_[lift] = valid;
 }
 
-int ObjectContactCache::namedSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+int ObjectContactCache::namedSegment(std::uint64_t epoch, const Eigen::VectorXd& a,
+                                     const Eigen::VectorXd& b) {
   const std::optional<SegmentKey> key = keyOf(a, b, 0.0);
   if (!key) return -1;
   std::lock_guard<std::mutex> lock(mutex_);
+  if (epoch != epoch_) return -1;
   const auto found = segments_.find(*key);
   return found == segments_.end() ? -1 : found->second;
 }

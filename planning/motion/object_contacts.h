@@ -69,17 +69,28 @@ ObjectContactStats objectContactStats();
 /// One roadmap's ObjectContacts, by the full value of each object's shape
 /// and pose (compared in full, not by a digest), with the numbering of the
 /// segments they share: the roadmap's edges, then its vertices, then any
-/// other segment by its two ends (either way). The least recently asked
-/// objects go first past `max_objects`; past the segments an object's
-/// table can hold, a segment is swept each time. Mesh objects are not kept.
+/// other segment by its two ends (either way), dense midpoints and lifts.
+/// The least recently asked objects go first past `max_objects`. Names are
+/// never given back one by one: past kMaxNames the whole cache starts over
+/// (every table and name dropped, the epoch counted on), so a long-lived
+/// roadmap's memory stays bounded and it keeps learning. A name is asked
+/// with the epoch its caller's tables came from, and is -1 across a start
+/// over: old tables never meet new numbers. Mesh objects are not kept.
 class ObjectContactCache {
  public:
+  /// Segments named beyond the edges and vertices before starting over:
+  /// some 60 MB of names and, per object, a table of 220 000 bytes at most.
+  static constexpr std::size_t kMaxNames = 200000;
+
   ObjectContactCache(int vertices, int edges, std::size_t max_objects);
   ~ObjectContactCache();
 
   /// The object's contacts, made empty when new; nullptr for a mesh. The
   /// caller's pointer keeps them alive if they are dropped meanwhile.
   std::shared_ptr<ObjectContacts> contactsOf(const SceneObject& object);
+  /// How many times the cache started over: a caller's tables and the names
+  /// it asks for agree while this is what it was when it took the tables.
+  std::uint64_t epoch() const;
 
   int edgeSegment(int edge) const { return edge; }
   int vertexSegment(int vertex) const { return edges_ + vertex; }
@@ -87,10 +98,11 @@ class ObjectContactCache {
   /// resolution; -1 when no more can be named. `midpoints_of` > 0 names
   /// instead the samples halfway between those of its sweep at that
   /// resolution: what a dense recheck adds.
-  int segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double midpoints_of = 0.0);
+  int segment(std::uint64_t epoch, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+              double midpoints_of = 0.0);
   /// segment()'s number when the segment was named before, else -1 (and it
   /// stays unnamed).
-  int namedSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
+  int namedSegment(std::uint64_t epoch, const Eigen::VectorXd& a, const Eigen::VectorXd& b);
 
   /// The number of a lift, the arm carrying `target` along `waypoints`
   /// checked at `resolution`: what each other object's entry says is what
@@ -98,10 +110,10 @@ class ObjectContactCache {
   /// named. Whether the lift can be made at all (clear of fixed geometry,
   /// of the arm itself, the target held by the hand alone) depends on no
   /// other object: liftValid, kept beside it.
-  int liftSegment(const std::vector<Eigen::VectorXd>& waypoints, const SceneObject& target,
-                  double resolution);
-  std::optional<bool> liftValid(int lift) const;
-  void setLiftValid(int lift, bool valid);
+  int liftSegment(std::uint64_t epoch, const std::vector<Eigen::VectorXd>& waypoints,
+                  const SceneObject& target, double resolution);
+  std::optional<bool> liftValid(std::uint64_t epoch, int lift) const;
+  void setLiftValid(std::uint64_t epoch, int lift, bool valid);
 
  private:
   using ObjectKey = std::vector<double>;  // shape type, sizes, then the pose's 12 numbers
@@ -126,7 +138,7 @@ class ObjectContactCache {
   };
   /// Shape type, sizes, then the pose's 12 numbers; nullopt for a mesh.
   static std::optional<ObjectKey> objectKey(const SceneObject& object);
-  int nextNumber() const;  // the next segment number free, or -1; under mutex_
+  int nextNumber();  // the next number free, or -1 (then the cache starts over); under mutex_
   static std::optional<SegmentKey> keyOf(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                                          double midpoints_of);
   int edges_;
@@ -138,6 +150,7 @@ class ObjectContactCache {
   std::unordered_map<SegmentKey, int, SegmentHash> segments_;
   std::unordered_map<std::vector<double>, int, detail::DoubleVectorHash> lifts_;
   std::unordered_map<int, bool> lift_valid_;
+  std::uint64_t epoch_ = 0;
 };
 
 namespace detail {

@@ -196,7 +196,8 @@ void Roadmap::finish() {
   for (int i = 0; i < dof; ++i)
     for (const Eigen::VectorXd& q : vertices_) packed_.push_back(q[i]);
   // A table of an object holds blocks of 4 KiB as its segments are swept:
-  // some 20-60 KiB for a table's objects here; 512 objects, tens of MiB.
+  // some 20-60 KiB for a table's objects here, at most 220 KB before the
+  // cache starts over (ObjectContactCache::kMaxNames); 512 objects.
   object_contacts_ = std::make_unique<ObjectContactCache>(vertexCount(), edge_count_, 512);
   edge_state_ = std::make_unique<std::atomic<std::int8_t>[]>(static_cast<std::size_t>(edge_count_));
   for (int e = 0; e < edge_count_; ++e) edge_state_[e].store(0);

@@ -22,6 +22,7 @@ reachgraph_add_tests(reachgraph_planning_tests
   executable_plan_test.cc
   stage_times_test.cc
   roadmap_test.cc
+  object_contacts_test.cc
   roadmap_file_test.cc
 )
 target_link_libraries(reachgraph_planning_tests PRIVATE fcl)

@@ -43,6 +43,9 @@ class ContactMemo {
         vertices_(roadmap.vertexCount()) {
     // The roadmap keeps what earlier requests swept of each object; a sweep
     // can be skipped only where every removable object's part is known.
+    // Tables taken across a start over of the cache would not agree: then
+    // nothing is kept for this memo.
+    epoch_ = roadmap.objectContacts().epoch();
     for (int i = 0; i < world.objectCount(); ++i) {
       if (!world.object(i).movable) continue;
       auto contacts = roadmap.objectContacts().contactsOf(world.object(i));
@@ -52,6 +55,7 @@ class ContactMemo {
       }
       kept_.push_back({i, std::move(contacts)});
     }
+    if (roadmap.objectContacts().epoch() != epoch_) shared_ = false;
   }
   ContactMemo(const ContactMemo&) = delete;
   ContactMemo& operator=(const ContactMemo&) = delete;
@@ -74,7 +78,7 @@ class ContactMemo {
   const Contact& configuration(const Eigen::VectorXd& q, bool proven_valid = false) {
     if (const Contact* known = knownSegment(q, q, kMotionResolution)) return *known;
     if (!proven_valid) return segment(q, q, kMotionResolution);
-    const int kept_as = shared_ ? roadmap_.objectContacts().segment(q, q) : -1;
+    const int kept_as = shared_ ? roadmap_.objectContacts().segment(epoch_, q, q) : -1;
     Contact contact;
     if (!assembled(&contact, kept_as)) {
       contact = removableContact(q);
@@ -155,8 +159,8 @@ class ContactMemo {
     // the grown samples are new with each seed).
     const bool keepable = shared_ && a != b;
     if (!partial && keepable) {
-      kept_as = from_kept ? roadmap_.objectContacts().segment(a, b)
-                          : roadmap_.objectContacts().namedSegment(a, b);
+      kept_as = from_kept ? roadmap_.objectContacts().segment(epoch_, a, b)
+                          : roadmap_.objectContacts().namedSegment(epoch_, a, b);
       Contact from_kept;
       if (assembled(&from_kept, kept_as)) {
         store(a, b, kMotionResolution, std::move(from_kept));
@@ -193,7 +197,7 @@ class ContactMemo {
     }
     if (partial->next >= partial->last) return false;
     if (partial->contact.valid && keepable) {
-      if (kept_as < 0) kept_as = roadmap_.objectContacts().segment(partial->a, partial->b);
+      if (kept_as < 0) kept_as = roadmap_.objectContacts().segment(epoch_, partial->a, partial->b);
       keep(partial->contact, kept_as);
     }
     store(partial->a, partial->b, kMotionResolution, std::move(partial->contact));
@@ -222,8 +226,9 @@ class ContactMemo {
     if (contact.valid) {
       // The midpoints are kept per object as a segment of their own: the
       // answer of a later request on the same table is rechecked free.
-      const int kept_as =
-          shared_ && a != b ? roadmap_.objectContacts().segment(a, b, kMotionResolution) : -1;
+      const int kept_as = shared_ && a != b
+                              ? roadmap_.objectContacts().segment(epoch_, a, b, kMotionResolution)
+                              : -1;
       Contact between;
       if (!assembled(&between, kept_as)) {
         const SegmentCheck check =
@@ -250,10 +255,10 @@ class ContactMemo {
                                 double resolution, Check&& check) {
     ObjectContactCache& kept = roadmap_.objectContacts();
     const int kept_as = shared_ && !waypoints.empty()
-                            ? kept.liftSegment(waypoints, world_.object(target), resolution)
+                            ? kept.liftSegment(epoch_, waypoints, world_.object(target), resolution)
                             : -1;
     if (kept_as >= 0) {
-      if (const std::optional<bool> valid = kept.liftValid(kept_as)) {
+      if (const std::optional<bool> valid = kept.liftValid(epoch_, kept_as)) {
         if (!*valid) return std::nullopt;
         Contact contact;
         if (assembled(&contact, kept_as)) return contact.by_arm;
@@ -261,7 +266,7 @@ class ContactMemo {
     }
     std::optional<ObjectSet> touched = check();
     if (kept_as >= 0) {
-      kept.setLiftValid(kept_as, touched.has_value());
+      kept.setLiftValid(epoch_, kept_as, touched.has_value());
       if (touched) keep(Contact{true, ObjectSet(world_.objectCount()), *touched}, kept_as);
     }
     return touched;
@@ -412,7 +417,8 @@ class ContactMemo {
   int robot_;
   const Roadmap& roadmap_;
   std::vector<std::pair<int, std::shared_ptr<ObjectContacts>>> kept_;  // per removable object
-  bool shared_ = true;  // every removable object has kept contacts (none is a mesh)
+  bool shared_ = true;       // every removable object has kept contacts (none is a mesh)
+  std::uint64_t epoch_ = 0;  // of the roadmap's contact cache when kept_ was taken
   std::vector<char> vertex_known_;
   std::vector<Contact> vertices_;
   std::unordered_map<int, Contact> edges_;

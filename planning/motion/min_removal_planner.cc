@@ -220,17 +220,17 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
                   })) {
     const StageScope stage(Stage::kGraspGoals);
     cached.grasps = request.grasps;
-    GraspGoalOptions lazy_and_listed;
-    lazy_and_listed.lines = false;
-    lazy_and_listed.list_removable = true;
+    GraspGoalOptions lazy;
+    lazy.lines = false;
     // Each end as the world would answer it, from what is kept: its
     // validity by the roadmap (fixed geometry and the arm itself), what it
     // touches of each removable object (the target too) by the memo and the
-    // roadmap's per-object contacts. The same goals again, from this request
-    // or a later one on the same table, cost no check.
+    // roadmap's per-object contacts, which also labels it for the search.
+    // The same goals again, from this request or a later one on the same
+    // table, cost no check.
     long validity_checks = 0;
     const int target = request.object;
-    lazy_and_listed.check = [&](const Eigen::VectorXd& q) {
+    lazy.check = [&](const Eigen::VectorXd& q) {
       RobotContacts contacts;
       std::optional<bool> valid = map->keptValidity(q);
       if (!valid) {
@@ -257,17 +257,13 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
     };
     cached.set = computeGraspGoals(world_, request.robot, model, kinematics_[request.robot],
                                    world_.object(request.object), request.object, request.grasps,
-                                   nullptr, lazy_and_listed);
+                                   nullptr, lazy);
     cached.no_approach.assign(cached.set.goals.size(), 0);
     cached.lifts.assign(cached.set.goals.size(), std::nullopt);
     cached.lift_dense.assign(cached.set.goals.size(), 0);
     cached.pre_neighbours.clear();
-    for (const GraspGoal& goal : cached.set.goals) {
+    for (const GraspGoal& goal : cached.set.goals)
       cached.pre_neighbours.push_back(map->keptNearest(goal.q_pre, options_.goal_neighbours));
-      if (!goal.listed) continue;  // labelled by the checks that found it
-      memo.learnConfiguration(goal.q_pre, goal.at_pre, request.object);
-      memo.learnConfiguration(goal.q_grasp, goal.at_grasp, request.object);
-    }
     result.stats.validity_checks += validity_checks;  // the memo counts its own
   }
   const GraspGoalSet& goals = cached.set;

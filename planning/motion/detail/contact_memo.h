@@ -86,15 +86,6 @@ class ContactMemo {
     }
     return store(q, q, kMotionResolution, std::move(contact));
   }
-  // A configuration checked elsewhere against every object (`target` in
-  // the grasp flags): kept as if checked here.
-  void learnConfiguration(const Eigen::VectorXd& q, const RobotContacts& contacts, int target) {
-    if (knownSegment(q, q, kMotionResolution)) return;
-    Contact contact{contacts.valid(), contacts.removable_by_hand, contacts.removable_by_arm};
-    if (contacts.grasp_object_by_hand) contact.by_hand.insert(target);
-    if (contacts.grasp_object_by_arm) contact.by_arm.insert(target);
-    store(q, q, kMotionResolution, std::move(contact));
-  }
   const Contact* knownRoadmapEdge(int id) const {
     auto found = edges_.find(id);
     return found == edges_.end() ? nullptr : &found->second;

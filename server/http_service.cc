@@ -52,6 +52,48 @@ void sendProblem(httplib::Response& response, int status, const std::string& typ
                        "application/problem+json");
 }
 
+// The methods a route may answer, in the order Allow lists them.
+enum class Method { kDelete, kGet, kPatch, kPost, kPut };
+constexpr Method kMethods[] = {Method::kDelete, Method::kGet, Method::kPatch, Method::kPost,
+                               Method::kPut};
+
+const char* methodName(Method method) {
+  switch (method) {
+    case Method::kDelete:
+      return "DELETE";
+    case Method::kGet:
+      return "GET";
+    case Method::kPatch:
+      return "PATCH";
+    case Method::kPost:
+      return "POST";
+    case Method::kPut:
+      return "PUT";
+  }
+  return "";
+}
+
+void handle(httplib::Server& http, Method method, const std::string& pattern,
+            httplib::Server::Handler handler) {
+  switch (method) {
+    case Method::kDelete:
+      http.Delete(pattern, std::move(handler));
+      break;
+    case Method::kGet:
+      http.Get(pattern, std::move(handler));
+      break;
+    case Method::kPatch:
+      http.Patch(pattern, std::move(handler));
+      break;
+    case Method::kPost:
+      http.Post(pattern, std::move(handler));
+      break;
+    case Method::kPut:
+      http.Put(pattern, std::move(handler));
+      break;
+  }
+}
+
 // A thread that reads requests for every client never waits for the mesh
 // importer: when its children are all busy the request is answered 503.
 api::ReadOptions readOptionsForHttp() {
@@ -311,58 +353,55 @@ void HttpService::Impl::routes() {
 
   // Every route once, in this table: registered with httplib, and what the
   // 405 answers (with Allow) and the request metrics' labels are made from.
-  std::map<std::string, std::set<std::string>> methods_of;  // pattern -> its methods
-  std::vector<std::string> patterns;                        // in the order registered
-  auto route = [&](const std::string& method, const std::string& pattern,
-                   httplib::Server::Handler handler) {
-    if (method == "GET") http.Get(pattern, std::move(handler));
-    if (method == "POST") http.Post(pattern, std::move(handler));
-    if (method == "DELETE") http.Delete(pattern, std::move(handler));
-    if (methods_of[pattern].empty()) patterns.push_back(pattern);
+  std::map<std::string, std::set<Method>> methods_of;  // pattern -> its methods
+  auto route = [&](Method method, const std::string& pattern, httplib::Server::Handler handler) {
+    handle(http, method, pattern, std::move(handler));
     methods_of[pattern].insert(method);
   };
 
-  route("POST", "/v1/plans",
+  route(Method::kPost, "/v1/plans",
         [this](const httplib::Request& q, httplib::Response& r) { submit(q, r); });
-  route("GET", "/v1/plans", [this](const httplib::Request& request, httplib::Response& response) {
-    bool repeated = false;
-    const std::string status_word = queryParameter(request, "status", &repeated).value_or("");
-    const std::optional<JobStatus> status = jobStatusFromName(status_word);  // "": every status
-    if (repeated || (!status_word.empty() && !status)) {
-      return sendProblem(
-          response, 400, "bad-query", "Bad status",
-          "status must be given once and be queued, running, succeeded, failed or cancelled");
-    }
-    const auto limit_text = queryParameter(request, "limit", &repeated);
-    const auto limit =
-        limit_text ? plainInteger(*limit_text, 1, 100) : std::optional<std::int64_t>(20);
-    if (repeated || !limit) {
-      return sendProblem(response, 400, "bad-query", "Bad limit",
-                         "limit must be given once, a whole number 1-100");
-    }
-    const auto cursor_text = queryParameter(request, "cursor", &repeated);
-    const auto cursor =
-        cursor_text ? plainInteger(*cursor_text, 0, std::numeric_limits<std::int64_t>::max())
-                    : std::optional<std::int64_t>(0);
-    if (repeated || !cursor) {
-      return sendProblem(response, 400, "bad-query", "Bad cursor",
-                         "cursor must be given once, the next_cursor of a previous page");
-    }
-    json jobs = json::array();
-    const auto page = store.list(status, static_cast<int>(*limit), *cursor);
-    for (const JobRecord& job : page) {
-      json summary = jobJson(job);
-      summary.erase("result");
-      jobs.push_back(std::move(summary));
-    }
-    json out = {{"jobs", std::move(jobs)}};
-    if (static_cast<std::int64_t>(page.size()) == *limit)
-      out["next_cursor"] = std::to_string(page.back().sequence);
-    response.set_content(api::jsonText(out), "application/json");
-  });
-  route("GET", R"(/v1/plans/([0-9a-f]{32}))",
+  route(Method::kGet, "/v1/plans",
+        [this](const httplib::Request& request, httplib::Response& response) {
+          bool repeated = false;
+          const std::string status_word = queryParameter(request, "status", &repeated).value_or("");
+          const std::optional<JobStatus> status =
+              jobStatusFromName(status_word);  // "": every status
+          if (repeated || (!status_word.empty() && !status)) {
+            return sendProblem(
+                response, 400, "bad-query", "Bad status",
+                "status must be given once and be queued, running, succeeded, failed or cancelled");
+          }
+          const auto limit_text = queryParameter(request, "limit", &repeated);
+          const auto limit =
+              limit_text ? plainInteger(*limit_text, 1, 100) : std::optional<std::int64_t>(20);
+          if (repeated || !limit) {
+            return sendProblem(response, 400, "bad-query", "Bad limit",
+                               "limit must be given once, a whole number 1-100");
+          }
+          const auto cursor_text = queryParameter(request, "cursor", &repeated);
+          const auto cursor =
+              cursor_text ? plainInteger(*cursor_text, 0, std::numeric_limits<std::int64_t>::max())
+                          : std::optional<std::int64_t>(0);
+          if (repeated || !cursor) {
+            return sendProblem(response, 400, "bad-query", "Bad cursor",
+                               "cursor must be given once, the next_cursor of a previous page");
+          }
+          json jobs = json::array();
+          const auto page = store.list(status, static_cast<int>(*limit), *cursor);
+          for (const JobRecord& job : page) {
+            json summary = jobJson(job);
+            summary.erase("result");
+            jobs.push_back(std::move(summary));
+          }
+          json out = {{"jobs", std::move(jobs)}};
+          if (static_cast<std::int64_t>(page.size()) == *limit)
+            out["next_cursor"] = std::to_string(page.back().sequence);
+          response.set_content(api::jsonText(out), "application/json");
+        });
+  route(Method::kGet, R"(/v1/plans/([0-9a-f]{32}))",
         [this](const httplib::Request& q, httplib::Response& r) { getJob(q, r); });
-  route("DELETE", R"(/v1/plans/([0-9a-f]{32}))",
+  route(Method::kDelete, R"(/v1/plans/([0-9a-f]{32}))",
         [this](const httplib::Request& request, httplib::Response& response) {
           const std::string id = request.matches[1];
           const auto job = store.get(id);
@@ -389,7 +428,7 @@ void HttpService::Impl::routes() {
     }
     return json::parse(job->result_json);
   };
-  route("GET", R"(/v1/plans/([0-9a-f]{32})/graph)",
+  route(Method::kGet, R"(/v1/plans/([0-9a-f]{32})/graph)",
         [this, resultOf](const httplib::Request& request, httplib::Response& response) {
           bool repeated = false;
           const std::string format = queryParameter(request, "format", &repeated).value_or("json");
@@ -417,7 +456,7 @@ void HttpService::Impl::routes() {
           }
           response.set_content(svg, "image/svg+xml");
         });
-  route("GET", R"(/v1/plans/([0-9a-f]{32})/sequence)",
+  route(Method::kGet, R"(/v1/plans/([0-9a-f]{32})/sequence)",
         [this, resultOf](const httplib::Request& request, httplib::Response& response) {
           bool repeated = false;
           const std::string format = queryParameter(request, "format", &repeated).value_or("json");
@@ -431,7 +470,7 @@ void HttpService::Impl::routes() {
           response.set_content(api::jsonText(json{{"rows", api::sequenceRows(*result)}}),
                                "application/json");
         });
-  route("GET", R"(/v1/plans/([0-9a-f]{32})/urscript)",
+  route(Method::kGet, R"(/v1/plans/([0-9a-f]{32})/urscript)",
         [this, resultOf](const httplib::Request& request, httplib::Response& response) {
           bool repeated = false;
           const std::string robot = queryParameter(request, "robot", &repeated).value_or("");
@@ -453,7 +492,7 @@ void HttpService::Impl::routes() {
                                "the plan has no robot named " + robot);
           response.set_content(*program, "text/plain; charset=utf-8");
         });
-  route("POST", "/v1/validate",
+  route(Method::kPost, "/v1/validate",
         [this](const httplib::Request& request, httplib::Response& response) {
           // A refused request is thrown to the exception handler.
           const api::ReadRequest read = api::parsePlanRequest(request.body, readOptionsForHttp());
@@ -464,10 +503,10 @@ void HttpService::Impl::routes() {
               api::jsonText(json{{"valid", true}, {"warnings", std::move(warnings)}}),
               "application/json");
         });
-  route("GET", "/v1/cells", [](const httplib::Request&, httplib::Response& response) {
+  route(Method::kGet, "/v1/cells", [](const httplib::Request&, httplib::Response& response) {
     response.set_content(api::jsonText(api::cellsJson()), "application/json");
   });
-  route("GET", R"(/v1/cells/([A-Za-z0-9_.-]{1,64}))",
+  route(Method::kGet, R"(/v1/cells/([A-Za-z0-9_.-]{1,64}))",
         [](const httplib::Request& request, httplib::Response& response) {
           const auto cell = builtinCell(request.matches[1]);
           if (!cell)
@@ -475,13 +514,13 @@ void HttpService::Impl::routes() {
                                "no built-in cell " + std::string(request.matches[1]));
           response.set_content(api::jsonText(api::cellJson(*cell, true)), "application/json");
         });
-  route("GET", "/v1/openapi.json", [](const httplib::Request&, httplib::Response& response) {
+  route(Method::kGet, "/v1/openapi.json", [](const httplib::Request&, httplib::Response& response) {
     response.set_content(openApiDocument(), "application/json");
   });
-  route("GET", "/healthz", [](const httplib::Request&, httplib::Response& response) {
+  route(Method::kGet, "/healthz", [](const httplib::Request&, httplib::Response& response) {
     response.set_content(R"({"status":"ok"})", "application/json");
   });
-  route("GET", "/readyz", [this](const httplib::Request&, httplib::Response& response) {
+  route(Method::kGet, "/readyz", [this](const httplib::Request&, httplib::Response& response) {
     const bool ready = !draining && !pool.stopping() && pool.depth() < pool.capacity();
     response.status = ready ? 200 : 503;
     if (!ready) response.set_header("Retry-After", std::to_string(options.retry_after_s));
@@ -490,7 +529,7 @@ void HttpService::Impl::routes() {
             json{{"ready", ready}, {"queue_depth", pool.depth()}, {"workers", pool.workers()}}),
         "application/json");
   });
-  route("GET", "/metrics", [this](const httplib::Request&, httplib::Response& response) {
+  route(Method::kGet, "/metrics", [this](const httplib::Request&, httplib::Response& response) {
     std::string out =
         "# HELP reachgraph_jobs Jobs in the store by status.\n# TYPE reachgraph_jobs gauge\n";
     for (const auto& [status, count] : store.countByStatus())
@@ -551,7 +590,7 @@ void HttpService::Impl::routes() {
 
   // Requests are counted by route template ({id}, {name}), never by job id.
   auto templates = std::make_shared<std::vector<std::pair<std::regex, std::string>>>();
-  for (const std::string& pattern : patterns) {
+  for (const auto& [pattern, methods] : methods_of) {
     std::string name = std::regex_replace(pattern, std::regex(R"(\(\[0-9a-f\]\{32\}\))"), "{id}");
     name = std::regex_replace(name, std::regex(R"(\(\[A-Za-z0-9_\.-\]\{1,64\}\))"), "{name}");
     templates->emplace_back(std::regex(pattern), name);
@@ -564,20 +603,17 @@ void HttpService::Impl::routes() {
         metrics.countRequest(route, response.status);
       });
   // A known route with the wrong method: 405 and what is allowed.
-  for (const std::string& pattern : patterns) {
-    const std::set<std::string>& allowed = methods_of[pattern];
+  for (const auto& [pattern, allowed] : methods_of) {
     std::string allow;
-    for (const auto& method : allowed) allow += (allow.empty() ? "" : ", ") + method;
+    for (const Method method : allowed)
+      allow += (allow.empty() ? "" : ", ") + std::string(methodName(method));
     const auto refuse = [allow](const httplib::Request& request, httplib::Response& response) {
       response.set_header("Allow", allow);
       sendProblem(response, 405, "method-not-allowed", "Method not allowed",
                   request.method + " is not one of " + allow);
     };
-    if (!allowed.count("GET")) http.Get(pattern, refuse);
-    if (!allowed.count("POST")) http.Post(pattern, refuse);
-    if (!allowed.count("DELETE")) http.Delete(pattern, refuse);
-    http.Put(pattern, refuse);
-    http.Patch(pattern, refuse);
+    for (const Method method : kMethods)
+      if (!allowed.count(method)) handle(http, method, pattern, refuse);
   }
 }
 

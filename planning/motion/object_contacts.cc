@@ -88,18 +88,22 @@ std::optional<ObjectContactCache::SegmentKey> ObjectContactCache::keyOf(const Ei
   return key;
 }
 
+template <class Names, class Key>
+int ObjectContactCache::nameIn(std::uint64_t epoch, Names* names, Key key) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (epoch != epoch_) return -1;
+  if (const auto found = names->find(key); found != names->end()) return found->second;
+  const int next = nextNumber();
+  if (next < 0) return -1;
+  names->emplace(std::move(key), next);
+  ++segments_named;
+  return next;
+}
+
 int ObjectContactCache::segment(std::uint64_t epoch, const Eigen::VectorXd& a,
                                 const Eigen::VectorXd& b, double midpoints_of) {
   std::optional<SegmentKey> key = keyOf(a, b, midpoints_of);
-  if (!key) return -1;
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (epoch != epoch_) return -1;
-  if (const auto found = segments_.find(*key); found != segments_.end()) return found->second;
-  const int next = nextNumber();
-  if (next < 0) return -1;
-  segments_.emplace(std::move(*key), next);
-  ++segments_named;
-  return next;
+  return key ? nameIn(epoch, &segments_, std::move(*key)) : -1;
 }
 
 int ObjectContactCache::nextNumber() {
@@ -135,14 +139,7 @@ int ObjectContactCache::liftSegment(std::uint64_t epoch,
     key->push_back(static_cast<double>(q.size()));
     key->insert(key->end(), q.data(), q.data() + q.size());
   }
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (epoch != epoch_) return -1;
-  if (const auto found = lifts_.find(*key); found != lifts_.end()) return found->second;
-  const int next = nextNumber();
-  if (next < 0) return -1;
-  lifts_.emplace(std::move(*key), next);
-  ++segments_named;
-  return next;
+  return nameIn(epoch, &lifts_, std::move(*key));
 }
 
 std::optional<bool> ObjectContactCache::liftValid(std::uint64_t epoch, int lift) const {

@@ -139,6 +139,9 @@ class ObjectContactCache {
   /// Shape type, sizes, then the pose's 12 numbers; nullopt for a mesh.
   static std::optional<ObjectKey> objectKey(const SceneObject& object);
   int nextNumber();  // the next number free, or -1 (then the cache starts over); under mutex_
+  // The number `key` has in `names` (segments_ or lifts_), named now if new.
+  template <class Names, class Key>
+  int nameIn(std::uint64_t epoch, Names* names, Key key);
   static std::optional<SegmentKey> keyOf(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                                          double midpoints_of);
   int edges_;

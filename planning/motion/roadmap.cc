@@ -30,9 +30,9 @@ namespace reachgraph {
 
 namespace {
 
-// What a kept nearest() answer costs besides its numbers: the map's node,
-// the age list's node, the vectors' headers.
-constexpr std::size_t kNearestOverhead = 128;
+// What a kept answer (nearest vertices, validity) costs besides its
+// numbers: the map's node, the age list's node, the vectors' headers.
+constexpr std::size_t kKeptOverhead = 128;
 
 }  // namespace
 
@@ -115,8 +115,7 @@ std::vector<int> Roadmap::keptNearest(const Eigen::VectorXd& q, int count) const
     if (const std::vector<int>* kept = nearest_kept_.find(key)) return *kept;
   }
   std::vector<int> found = nearest(q, count);
-  const std::size_t cost =
-      kNearestOverhead + key.size() * sizeof(double) + found.size() * sizeof(int);
+  const std::size_t cost = kKeptOverhead + key.size() * sizeof(double) + found.size() * sizeof(int);
   std::lock_guard<std::mutex> lock(kept_mutex_);
   nearest_kept_.insert(std::move(key), found, cost);
   return found;
@@ -131,7 +130,7 @@ std::optional<bool> Roadmap::keptValidity(const Eigen::VectorXd& q) const {
 
 void Roadmap::keepValidity(const Eigen::VectorXd& q, bool valid) const {
   std::vector<double> key(q.data(), q.data() + q.size());
-  const std::size_t cost = kNearestOverhead + key.size() * sizeof(double);
+  const std::size_t cost = kKeptOverhead + key.size() * sizeof(double);
   std::lock_guard<std::mutex> lock(kept_mutex_);
   validity_kept_.insert(std::move(key), valid, cost);
 }

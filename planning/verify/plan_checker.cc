@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -387,12 +388,11 @@ class Checker {
     // Per arm without an action this step: its last check, and what was on
     // the table then (its configuration and what it holds stay as they are).
     struct Standing {
-      bool checked = false;
       ObjectSet present;
       int held = -1;
       RobotContacts contacts;
     };
-    std::vector<Standing> standing(static_cast<std::size_t>(robots));
+    std::vector<std::optional<Standing>> standing(static_cast<std::size_t>(robots));
     auto sampleAt = [&](double t) {
       std::map<std::string, std::size_t> now;
       auto report = [&](int robot, ViolationKind kind, std::vector<std::string> objects,
@@ -441,11 +441,11 @@ class Checker {
         }
         // An arm that stands still this step touches the same things until
         // what is on the table changes: checked again only then.
-        Standing* still = replay ? nullptr : &standing[static_cast<std::size_t>(r)];
+        std::optional<Standing>* still = replay ? nullptr : &standing[static_cast<std::size_t>(r)];
         RobotContacts contacts;
         const int holding = held[r] ? held[r]->object : -1;
-        if (still && still->checked && still->present == present && still->held == holding) {
-          contacts = still->contacts;
+        if (still && *still && (*still)->present == present && (*still)->held == holding) {
+          contacts = (*still)->contacts;
         } else {
           ++report_->collision_checks;
           contacts = world_.checkRobot(r, q[r], check);
@@ -453,7 +453,7 @@ class Checker {
             check.collect_fixed = true;
             contacts = world_.checkRobot(r, q[r], check);
           }
-          if (still) *still = Standing{true, present, holding, contacts};
+          if (still) *still = Standing{present, holding, contacts};
         }
         if (contacts.fixed) {
           std::vector<std::string> hit;

@@ -447,6 +447,7 @@ MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termina
         break;
       }
       if (found.outcome != SearchOutcome::kExhausted) break;
+      if (!graph.anyTerminalCrossable()) break;  // no way in would help: every goal is walled
       if (round == options_.grow_rounds && !bridged) {
         // Growing did not reach a goal either: throw RRT-Connect bridges from
         // the start to the nearest goals and search once more over them.

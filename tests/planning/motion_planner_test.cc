@@ -406,6 +406,32 @@ TEST_CASE("out of reach and walled in: the right status, fast", "[motion]") {
   }
 }
 
+TEST_CASE("every approach into a forbidden object: walled at once, the roadmap not grown",
+          "[motion]") {
+  // B stands in front of the enclosure's only opening: with B forbidden
+  // (the task graph's way around a dead end) every goal's approach runs
+  // into a wall, and growing the roadmap towards the pre-grasps, round
+  // after round, could not change that.
+  std::vector<SceneObject> scene = {standingCylinder("T", 0.55, 0.10),
+                                    standingCylinder("B", 0.45, 0.10)};
+  addEnclosure(&scene, 0.55, 0.10, 0.42);
+  const Fixture fixture(scene);
+  MinRemovalOptions options;
+  MinRemovalPlanner dut(*fixture.cell, fixture.world, options);
+  MotionRequest request = fixture.request(0, "T");
+  ObjectSet forbidden(fixture.world.objectCount());
+  forbidden.insert(1);
+  request.forbidden = &forbidden;
+  const MotionResult walled = dut.plan(request, Termination::after(kTimeLimit));
+  CHECK(walled.status == MotionStatus::kBlockedByFixed);
+  CHECK(walled.stats.searches <= options.grow_rounds);  // each round of growth is a search more
+  // Without B forbidden, the same planner goes through it.
+  request.forbidden = nullptr;
+  const MotionResult through = dut.plan(request, Termination::after(kTimeLimit));
+  checkPathIsHonest(fixture, request, through);
+  CHECK(fixture.ids(through.obstacles) == std::vector<std::string>{"B"});
+}
+
 TEST_CASE("a cancelled call returns promptly", "[motion]") {
   const Fixture fixture({standingCylinder("T", 0.55, 0.0)});
   std::atomic<bool> cancel{true};

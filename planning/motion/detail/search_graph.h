@@ -387,6 +387,19 @@ class SearchGraph {
     }
   }
 
+  // Whether the last edge into some goal may be crossed, each swept whole
+  // (approach and lift) until one may. Growth and bridges only add ways to
+  // the pre-grasps: where no goal's last edge may be crossed (forbidden
+  // objects or fixed geometry at every approach or lift), no way in helps.
+  bool anyTerminalCrossable() {
+    for (const TerminalEdge& edge : terminal_edges_) {
+      if (!edgeLabel(edge.id, edge.from, edge.terminal).valid) continue;
+      while (!refined(edge.id)) refineStep(edge.id, edge.from, edge.terminal);
+      if (edgeLabel(edge.id, edge.from, edge.terminal).valid) return true;
+    }
+    return false;
+  }
+
   // Whether every sweep the local edge's label needs is in the memo.
   bool knownLocally(int id, int from, int to) const {
     if (isApproach(id)) return approachKnown(id) && approaches_.at(id).lift.known();

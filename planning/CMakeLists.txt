@@ -36,6 +36,7 @@ add_library(reachgraph_planning
   motion/motion_planner.cc
   motion/memoized_planner.cc
   motion/free_motion.cc
+  motion/free_motion_memo.cc
   task/task_graph.cc
   task/task_planner.cc
   task/task_distribution.cc

@@ -36,7 +36,8 @@ bool sameSchedule(const TaskSequence& a, const TaskSequence& b) {
 // The schedule and the executable plan of the task plan's actions (the
 // reached targets').
 void makeExecutable(const PlanRequest& request, const CollisionWorld& world,
-                    const Termination& termination, int robots, PlanResult* result) {
+                    const Termination& termination, int robots, FreeMotionMemo* free_motions,
+                    PlanResult* result) {
   result->sequence = TaskSequence{};
   result->execution = ExecutionOutcome{};
   if (result->tasks.actions.empty()) return;
@@ -64,15 +65,15 @@ void makeExecutable(const PlanRequest& request, const CollisionWorld& world,
     }
     return;
   }
-  result->execution =
-      buildExecutablePlan(request, world, result->tasks, result->sequence, termination);
+  result->execution = buildExecutablePlan(request, world, result->tasks, result->sequence,
+                                          termination, {}, free_motions);
   if (!result->execution.executable && result->execution.reason != ExecutionFailure::kTimeLimit &&
       !sameSchedule(plain, result->sequence)) {
     // Compacting moved an action beside the other arm's: with objects
     // still on the table that the schedule had removed first, or a target
     // held in the way. Try the schedule as the scheduler made it.
     ExecutionOutcome second =
-        buildExecutablePlan(request, world, result->tasks, plain, termination);
+        buildExecutablePlan(request, world, result->tasks, plain, termination, {}, free_motions);
     if (second.executable) {
       result->sequence = std::move(plain);
       result->execution = std::move(second);
@@ -201,6 +202,9 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
   std::vector<double> query_time_s;
   long collision_checks = 0;
   int alternative_queries = 0;
+  // Transports and retreats asked again (the plain schedule after the
+  // compacted, each checker round) are answered from here.
+  FreeMotionMemo free_motions;
   for (int round = 1;; ++round) {
     // The targets still asked for: not those no arm is left for.
     TaskQuery asked = query;
@@ -244,7 +248,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
     result.timed_out = false;
     for (const TargetOutcome& target : result.tasks.targets)
       if (!target.solved && target.reason == TargetFailure::kTimeLimit) result.timed_out = true;
-    makeExecutable(request, world, termination, robots, &result);
+    makeExecutable(request, world, termination, robots, &free_motions, &result);
     if (result.execution.reason == ExecutionFailure::kTimeLimit) result.timed_out = true;
     result.checked = false;
     result.check = PlanCheckReport{};

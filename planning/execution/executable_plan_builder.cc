@@ -10,6 +10,7 @@
 #include "planning/detail/seconds_since.h"
 #include "planning/kinematics/arm_kinematics.h"
 #include "planning/motion/free_motion.h"
+#include "planning/motion/free_motion_memo.h"
 #include "planning/motion/grasp_goals.h"
 #include "planning/stage_times.h"
 
@@ -59,7 +60,7 @@ class Builder {
  public:
   Builder(const PlanRequest& request, const CollisionWorld& world, const TaskPlan& tasks,
           const Termination& termination, const ExecutionOptions& options,
-          const std::set<int>& carry_home, ExecutionOutcome* out)
+          const std::set<int>& carry_home, FreeMotionMemo* free_motions, ExecutionOutcome* out)
       : request_(request),
         cell_(*request.cell),
         world_(world),
@@ -67,6 +68,7 @@ class Builder {
         termination_(termination),
         options_(options),
         carry_home_(carry_home),
+        free_motions_(*free_motions),
         out_(out),
         present_(world.objectCount()) {
     options_.coordination.max_joint_speed = 0.0;
@@ -139,7 +141,7 @@ class Builder {
       free.held = std::move(held);
       free.seed = motion_seed;
       free.checks_per_goal = straight_only ? 0 : options_.free_motion_checks;
-      return planFreeMotion(world_, model, free, termination_, &out_->stats.checks);
+      return free_motions_.plan(world_, model, free, termination_, &out_->stats.checks);
     };
     if (action.grasp_target) {
       if (carry_home_.count(action.object) == 0) return out;
@@ -422,6 +424,7 @@ class Builder {
   const Termination& termination_;
   ExecutionOptions options_;
   const std::set<int>& carry_home_;
+  FreeMotionMemo& free_motions_;
   ExecutionOutcome* out_;
   std::set<int> conflicting_targets_;
   ObjectSet present_;
@@ -435,14 +438,17 @@ class Builder {
 ExecutionOutcome buildExecutablePlan(const PlanRequest& request, const CollisionWorld& world,
                                      const TaskPlan& tasks, const TaskSequence& sequence,
                                      const Termination& termination,
-                                     const ExecutionOptions& options) {
+                                     const ExecutionOptions& options,
+                                     FreeMotionMemo* free_motions) {
+  FreeMotionMemo own;
+  if (!free_motions) free_motions = &own;
   // Targets are held where they were lifted unless that is in the other
   // arm's way; then the plan is built again with them carried home.
   std::set<int> carry_home;
   ExecutionStats spent;
   for (;;) {
     ExecutionOutcome out;
-    Builder builder(request, world, tasks, termination, options, carry_home, &out);
+    Builder builder(request, world, tasks, termination, options, carry_home, free_motions, &out);
     out.executable = builder.run(sequence);
     spent.segments_s += out.stats.segments_s;
     spent.timing_s += out.stats.timing_s;

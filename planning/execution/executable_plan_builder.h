@@ -6,6 +6,7 @@
 #include "planning/execution/arm_coordination.h"
 #include "planning/execution/time_parameterization.h"
 #include "planning/execution/trajectory.h"
+#include "planning/motion/free_motion_memo.h"
 #include "planning/motion/termination.h"
 #include "planning/plan_request.h"
 #include "planning/task/task_distribution.h"
@@ -57,9 +58,12 @@ struct ExecutionOutcome {
 /// on the table. Every segment is timed within the arm's limits. In a step
 /// where both arms act they are coordinated (see coordinateArms), else the
 /// step runs as two; a still arm is checked against the one that moves.
+/// `free_motions`: transports and retreats planned before on this world,
+/// shared by the calls of one solve (nullptr: this call's own).
 ExecutionOutcome buildExecutablePlan(const PlanRequest& request, const CollisionWorld& world,
                                      const TaskPlan& tasks, const TaskSequence& sequence,
                                      const Termination& termination,
-                                     const ExecutionOptions& options = {});
+                                     const ExecutionOptions& options = {},
+                                     FreeMotionMemo* free_motions = nullptr);
 
 }  // namespace reachgraph

@@ -14,6 +14,7 @@ reachgraph_add_tests(reachgraph_planning_tests
   robot_digest_test.cc
   reachability_test.cc
   motion_planner_test.cc
+  free_motion_memo_test.cc
   task_planner_test.cc
   memoized_planner_test.cc
   task_distribution_test.cc

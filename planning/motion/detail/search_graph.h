@@ -11,6 +11,7 @@
 #include "planning/collision/collision_world.h"
 #include "planning/geometry/object_set.h"
 #include "planning/motion/detail/contact_memo.h"
+#include "planning/motion/detail/roadmap_edge_labels.h"
 #include "planning/motion/path_checks.h"
 #include "planning/motion/roadmap.h"
 
@@ -41,71 +42,6 @@ struct LocalEdge {
   int to = 0;
   int id = 0;
   double length = 0.0;
-};
-
-struct EdgeLabel {
-  bool valid = false;
-  ObjectSet obstacles;
-};
-
-/// The labels of a roadmap's edges for one query, kept by the planner for
-/// its next: a stamp per edge says which entries the current query wrote,
-/// so beginning a query clears nothing, and full labels (an ObjectSet each)
-/// are held only for the edges a query touches, in slots reused by the
-/// next. Made new for each query, an ObjectSet per edge cost more than the
-/// label search in the experiment scenes, most of it page faults.
-class RoadmapEdgeLabels {
- public:
-  enum : char { kUnknown = 0, kCoarse = 1, kFine = 2 };
-  enum : char { kShapeUnknown = 0, kNoObjects = 1, kSomeObjects = 2, kCrossingForbidden = 3 };
-
-  void begin(int edges) {
-    if (static_cast<int>(stamps_.size()) != edges) {
-      stamps_.assign(static_cast<std::size_t>(edges), 0);
-      states_.assign(static_cast<std::size_t>(edges), kUnknown);
-      shapes_.assign(static_cast<std::size_t>(edges), kShapeUnknown);
-      slots_.assign(static_cast<std::size_t>(edges), 0);
-      stamp_ = 0;
-    }
-    if (++stamp_ == 0) {  // wrapped: every entry is old again
-      std::fill(stamps_.begin(), stamps_.end(), 0);
-      stamp_ = 1;
-    }
-    used_ = 0;
-  }
-  char state(int id) const { return stamps_[id] == stamp_ ? states_[id] : char{kUnknown}; }
-  /// The shape of an edge whose state is known.
-  char shape(int id) const { return shapes_[id]; }
-  void setShape(int id, char shape) { shapes_[id] = shape; }
-  /// Sets the state; an entry new to this query starts with no shape and
-  /// an empty label.
-  void setState(int id, char state) {
-    touch(id);
-    states_[id] = state;
-  }
-  EdgeLabel& label(int id) {
-    touch(id);
-    return labels_[slots_[id]];
-  }
-
- private:
-  void touch(int id) {
-    if (stamps_[id] == stamp_) return;
-    stamps_[id] = stamp_;
-    states_[id] = kUnknown;
-    shapes_[id] = kShapeUnknown;
-    if (used_ == labels_.size()) labels_.emplace_back();
-    labels_[used_] = EdgeLabel{};
-    slots_[id] = static_cast<std::uint32_t>(used_++);
-  }
-
-  std::uint32_t stamp_ = 0;
-  std::vector<std::uint32_t> stamps_;
-  std::vector<char> states_;
-  std::vector<char> shapes_;
-  std::vector<std::uint32_t> slots_;  // where the label of an edge touched this query is
-  std::deque<EdgeLabel> labels_;      // a deque: a label's address holds while more are made
-  std::size_t used_ = 0;
 };
 
 /// min_removal's graph for one query: the roadmap plus the query's own
@@ -156,9 +92,8 @@ class SearchGraph {
     local_is_approach_[id - kFirstLocalEdge] = 1;
     terminal_edges_.push_back({from, terminal, id});
     const int local = terminal - roadmap_.vertexCount();
-    if (static_cast<int>(terminal_flags_.size()) <= local) terminal_flags_.resize(local + 1, 0);
-    terminal_flags_[local] =
-        static_cast<int>(terminal_edges_.size());  // its edge's place, plus one
+    if (static_cast<int>(terminal_edge_of_.size()) <= local) terminal_edge_of_.resize(local + 1);
+    terminal_edge_of_[local] = terminal_edges_.size() - 1;
     addLocalEdge(from, terminal, id, (vertex(from) - q_grasp).norm(), /*both_ways=*/false);
     return terminal;
   }
@@ -178,7 +113,8 @@ class SearchGraph {
   }
   bool isTerminal(int v) const {
     const int local = v - roadmap_.vertexCount();
-    return local >= 0 && local < static_cast<int>(terminal_flags_.size()) && terminal_flags_[local];
+    return local >= 0 && local < static_cast<int>(terminal_edge_of_.size()) &&
+           terminal_edge_of_[local].has_value();
   }
   int vertexCount() const {
     return roadmap_.vertexCount() + static_cast<int>(local_vertices_.size());
@@ -204,7 +140,7 @@ class SearchGraph {
       if (id < roadmap_.edgeCount() || !isApproach(id)) visit(from, id, length);
     });
     if (!isTerminal(v)) return;
-    const TerminalEdge& edge = terminal_edges_[terminal_flags_[v - roadmap_.vertexCount()] - 1];
+    const TerminalEdge& edge = terminal_edges_[*terminal_edge_of_[v - roadmap_.vertexCount()]];
     visit(edge.from, edge.id, (vertex(edge.from) - vertex(v)).norm());
   }
 
@@ -236,34 +172,34 @@ class SearchGraph {
     EdgeLabel* slot;
     if (id < roadmap_.edgeCount()) {
       slot = &edges_.label(id);
-      if (edges_.state(id) != kUnknown) return *slot;
-      edges_.setState(id, kCoarse);
+      if (edges_.state(id) != LabelState::kUnknown) return *slot;
+      edges_.setState(id, LabelState::kCoarse);
       if (roadmap_.edgeState(id) == Roadmap::EdgeState::kBlocked) {
         *slot = EdgeLabel{};
-        edges_.setState(id, kFine);
+        edges_.setState(id, LabelState::kFine);
         return *slot;
       }
       if (memo_->knownRoadmapEdge(id)) {
         *slot = exactLabel(id, from, to);
-        edges_.setState(id, kFine);
+        edges_.setState(id, LabelState::kFine);
         return *slot;
       }
     } else {
-      if (const LocalLabel* found = local_labels_.find(id)) return found->second;
+      if (const LocalLabel* found = local_labels_.find(id)) return found->label;
       // Swept by an earlier question (Algorithm 1 asks again after each
       // removal): exact at once, no search round spent finding that out.
       if (knownLocally(id, from, to)) {
         auto& entry = local_labels_[id];
-        entry = {kFine, exactLabel(id, from, to)};
-        return entry.second;
+        entry = {LabelState::kFine, exactLabel(id, from, to)};
+        return entry.label;
       }
       if (approachKnown(id)) {  // a goal asked before, its lift not yet
         auto& entry = local_labels_[id];
-        entry = {kApproachOnly, approachLabel(id, from, to)};
-        return entry.second;
+        entry = {LabelState::kApproachOnly, approachLabel(id, from, to)};
+        return entry.label;
       }
-      slot = &local_labels_[id].second;
-      local_labels_[id].first = kCoarse;
+      slot = &local_labels_[id].label;
+      local_labels_[id].state = LabelState::kCoarse;
     }
     const auto& a = vertexLabel(from);
     const auto& b = vertexLabel(to);
@@ -326,13 +262,13 @@ class SearchGraph {
   };
   EdgeView edgeView(int id, int from, int to) {
     const bool on_roadmap = id < roadmap_.edgeCount();
-    if (on_roadmap && edges_.state(id) != kUnknown) {
+    if (on_roadmap && edges_.state(id) != LabelState::kUnknown) {
       switch (edges_.shape(id)) {
-        case kNoObjects:
+        case EdgeShape::kNoObjects:
           return {true, nullptr};
-        case kSomeObjects:
+        case EdgeShape::kSomeObjects:
           return {true, &edges_.label(id).obstacles};
-        case kCrossingForbidden:
+        case EdgeShape::kCrossingForbidden:
           return {false, nullptr};
         default:
           break;
@@ -341,7 +277,9 @@ class SearchGraph {
     const EdgeLabel& label = edgeLabel(id, from, to);
     const bool touches = label.valid && !label.obstacles.empty();
     if (on_roadmap)
-      edges_.setShape(id, !label.valid ? kCrossingForbidden : touches ? kSomeObjects : kNoObjects);
+      edges_.setShape(id, !label.valid ? EdgeShape::kCrossingForbidden
+                          : touches    ? EdgeShape::kSomeObjects
+                                       : EdgeShape::kNoObjects);
     return {label.valid, touches ? &label.obstacles : nullptr};
   }
 
@@ -417,9 +355,9 @@ class SearchGraph {
 
   bool refined(int id) const {
     if (id < roadmap_.edgeCount())
-      return edges_.state(id) == kFine || memo_->knownRoadmapEdge(id) != nullptr;
+      return edges_.state(id) == LabelState::kFine || memo_->knownRoadmapEdge(id) != nullptr;
     const LocalLabel* found = local_labels_.find(id);
-    return found && found->first == kFine;
+    return found && found->state == LabelState::kFine;
   }
 
   // Makes the edge's label more exact by a step. A goal's last edge takes
@@ -434,10 +372,10 @@ class SearchGraph {
     edgeLabel(id, from, to);  // the entry exists
     changed_.push_back(id);
     auto& entry = local_labels_[id];
-    if (entry.first == kCoarse)
-      entry = {kApproachOnly, approachLabel(id, from, to)};
+    if (entry.state == LabelState::kCoarse)
+      entry = {LabelState::kApproachOnly, approachLabel(id, from, to)};
     else
-      entry = {kFine, exactLabel(id, from, to)};
+      entry = {LabelState::kFine, exactLabel(id, from, to)};
   }
 
   // Sweeps the edge, and notes it changed when its label did.
@@ -449,10 +387,10 @@ class SearchGraph {
     if (changed) changed_.push_back(id);
     if (id < roadmap_.edgeCount()) {
       edges_.label(id) = std::move(label);
-      edges_.setState(id, kFine);
-      edges_.setShape(id, kShapeUnknown);
+      edges_.setState(id, LabelState::kFine);
+      edges_.setShape(id, EdgeShape::kUnknown);
     } else {
-      local_labels_[id] = {kFine, std::move(label)};
+      local_labels_[id] = {LabelState::kFine, std::move(label)};
     }
   }
 
@@ -522,9 +460,9 @@ class SearchGraph {
   void relabel(int id) {
     changed_.push_back(id);
     if (id < roadmap_.edgeCount()) {
-      if (edges_.state(id) != kUnknown) {
-        edges_.setState(id, kUnknown);
-        edges_.setShape(id, kShapeUnknown);
+      if (edges_.state(id) != LabelState::kUnknown) {
+        edges_.setState(id, LabelState::kUnknown);
+        edges_.setShape(id, EdgeShape::kUnknown);
       }
     } else {
       local_labels_.erase(id);
@@ -536,10 +474,10 @@ class SearchGraph {
     changed_.push_back(id);
     if (id < roadmap_.edgeCount()) {
       edges_.label(id) = EdgeLabel{};
-      edges_.setState(id, kFine);
-      edges_.setShape(id, kShapeUnknown);
+      edges_.setState(id, LabelState::kFine);
+      edges_.setShape(id, EdgeShape::kUnknown);
     } else {
-      local_labels_[id] = {kFine, EdgeLabel{}};
+      local_labels_[id] = {LabelState::kFine, EdgeLabel{}};
     }
   }
 
@@ -587,9 +525,9 @@ class SearchGraph {
     auto& entry = local_labels_[id];
     const auto seen = labelFor(*partial, query_, false);
     if (!seen)
-      entry = {kFine, EdgeLabel{}};
+      entry = {LabelState::kFine, EdgeLabel{}};
     else
-      entry.second.obstacles |= *seen;
+      entry.label.obstacles |= *seen;
   }
   static EdgeLabel fromContact(std::optional<ObjectSet> derived) {
     EdgeLabel label;
@@ -612,7 +550,10 @@ class SearchGraph {
     return id >= kFirstLocalEdge && local_is_approach_[id - kFirstLocalEdge];
   }
 
-  using LocalLabel = std::pair<char, EdgeLabel>;  // state, label
+  struct LocalLabel {
+    LabelState state = LabelState::kUnknown;
+    EdgeLabel label;
+  };
   // The labels of local edges by id, those derived so far: the interface of
   // the map it replaces, references stable (a deque grown only as ids are made).
   class LocalLabels {
@@ -661,27 +602,12 @@ class SearchGraph {
   std::vector<char> proven_valid_;  // per local vertex
   std::unordered_map<int, std::vector<LocalEdge>> roadmap_links_;
   std::unordered_map<int, Approach> approaches_;
-  std::vector<int>
-      terminal_flags_;  // per local vertex: a goal's terminal (its edge's place, plus one), or 0
+  // Per local vertex: for a goal's terminal, the place of its edge in terminal_edges_.
+  std::vector<std::optional<std::size_t>> terminal_edge_of_;
   struct TerminalEdge {
     int from, terminal, id;
   };
   std::vector<TerminalEdge> terminal_edges_;
-  // kApproachOnly: a goal's last edge with its approach swept and its lift
-  // not yet, a lower bound like kCoarse.
-  enum : char {
-    kUnknown = RoadmapEdgeLabels::kUnknown,
-    kCoarse = RoadmapEdgeLabels::kCoarse,
-    kFine = RoadmapEdgeLabels::kFine,
-    kApproachOnly = 3
-  };
-  enum : char {
-    kShapeUnknown = RoadmapEdgeLabels::kShapeUnknown,
-    kNoObjects = RoadmapEdgeLabels::kNoObjects,
-    kSomeObjects = RoadmapEdgeLabels::kSomeObjects,
-    kCrossingForbidden = RoadmapEdgeLabels::kCrossingForbidden
-  };
-
   LocalLabels local_labels_;
   std::vector<char> local_is_approach_;  // per local edge
   std::vector<std::optional<ObjectSet>> vertex_labels_;

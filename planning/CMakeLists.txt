@@ -37,6 +37,7 @@ add_library(reachgraph_planning
   motion/memoized_planner.cc
   motion/free_motion.cc
   motion/free_motion_memo.cc
+  motion/detail/search_graph.cc
   task/task_graph.cc
   task/task_planner.cc
   task/task_distribution.cc

@@ -85,27 +85,12 @@ class SearchGraph {
   // `approach`. The edge's length is the straight joint distance, which the
   // approach's waypoints barely exceed: the goal is ordered alike whether
   // its approach has been made or not.
-  int addTerminal(int from, const Eigen::VectorXd& q_grasp, Approach approach) {
-    const int terminal = addVertex(q_grasp, /*proven_valid=*/true);
-    const int id = newLocalEdgeId();
-    approaches_[id] = std::move(approach);
-    local_is_approach_[id - kFirstLocalEdge] = 1;
-    terminal_edges_.push_back({from, terminal, id});
-    const int local = terminal - roadmap_.vertexCount();
-    if (static_cast<int>(terminal_edge_of_.size()) <= local) terminal_edge_of_.resize(local + 1);
-    terminal_edge_of_[local] = terminal_edges_.size() - 1;
-    addLocalEdge(from, terminal, id, (vertex(from) - q_grasp).norm(), /*both_ways=*/false);
-    return terminal;
-  }
-  void link(int a, int b) {
-    addLocalEdge(a, b, newLocalEdgeId(), (vertex(a) - vertex(b)).norm(), true);
-  }
+  int addTerminal(int from, const Eigen::VectorXd& q_grasp, Approach approach);
+  void link(int a, int b);
   void linkToRoadmap(int local, int count) {
     linkTo(local, roadmap_.nearest(vertex(local), count));
   }
-  void linkTo(int local, const std::vector<int>& vertices) {
-    for (int v : vertices) link(local, v);
-  }
+  void linkTo(int local, const std::vector<int>& vertices);
 
   const Eigen::VectorXd& vertex(int v) const {
     return v < roadmap_.vertexCount() ? roadmap_.vertex(v)
@@ -146,17 +131,7 @@ class SearchGraph {
 
   // What the arm touches at a vertex for this query; nullopt where it may
   // not be. A terminal's hand holds the target.
-  const std::optional<ObjectSet>& vertexLabel(int v) {
-    if (static_cast<int>(vertex_labels_.size()) < vertexCount()) {
-      vertex_labels_.resize(vertexCount());
-      vertex_known_.resize(vertexCount(), 0);
-    }
-    if (!vertex_known_[v]) {
-      vertex_labels_[v] = labelFor(vertexContact(v), query_, isTerminal(v));
-      vertex_known_[v] = 1;
-    }
-    return vertex_labels_[v];
-  }
+  const std::optional<ObjectSet>& vertexLabel(int v);
 
   // What the arm touches at a vertex, every object present and no target.
   const Contact& vertexContact(int v) {
@@ -168,68 +143,16 @@ class SearchGraph {
   // for an earlier query), else the union of its ends' labels, which can
   // only grow when swept. A search on these is a lower bound; a path whose
   // edges are all swept is exact.
-  const EdgeLabel& edgeLabel(int id, int from, int to) {
-    EdgeLabel* slot;
-    if (id < roadmap_.edgeCount()) {
-      slot = &edges_.label(id);
-      if (edges_.state(id) != LabelState::kUnknown) return *slot;
-      edges_.setState(id, LabelState::kCoarse);
-      if (roadmap_.edgeState(id) == Roadmap::EdgeState::kBlocked) {
-        *slot = EdgeLabel{};
-        edges_.setState(id, LabelState::kFine);
-        return *slot;
-      }
-      if (memo_->knownRoadmapEdge(id)) {
-        *slot = exactLabel(id, from, to);
-        edges_.setState(id, LabelState::kFine);
-        return *slot;
-      }
-    } else {
-      if (const LocalLabel* found = local_labels_.find(id)) return found->label;
-      // Swept by an earlier question (Algorithm 1 asks again after each
-      // removal): exact at once, no search round spent finding that out.
-      if (knownLocally(id, from, to)) {
-        auto& entry = local_labels_[id];
-        entry = {LabelState::kFine, exactLabel(id, from, to)};
-        return entry.label;
-      }
-      if (approachKnown(id)) {  // a goal asked before, its lift not yet
-        auto& entry = local_labels_[id];
-        entry = {LabelState::kApproachOnly, approachLabel(id, from, to)};
-        return entry.label;
-      }
-      slot = &local_labels_[id].label;
-      local_labels_[id].state = LabelState::kCoarse;
-    }
-    const auto& a = vertexLabel(from);
-    const auto& b = vertexLabel(to);
-    *slot = EdgeLabel{};
-    if (a && b) {
-      slot->valid = true;
-      slot->obstacles = *a;
-      slot->obstacles |= *b;
-    }
-    if (id >= roadmap_.edgeCount() && slot->valid && !isApproach(id)) addPartial(id, from, to);
-    return *slot;
-  }
+  const EdgeLabel& edgeLabel(int id, int from, int to);
 
   // Whether the straight segment between two vertices is clear of fixed
   // geometry and touches nothing outside `allowed`, at the search's
   // resolution. The sweep, from `b` back, stops at the first sample that
   // says no: a shortcut through clutter is refused within a few checks.
-  bool segmentWithin(int a, int b, const ObjectSet& allowed) {
-    auto outside = [&](const Contact& sample) { return leaves(sample, allowed); };
-    const Contact& at_a = vertexContact(a);
-    const Contact& at_b = vertexContact(b);
-    if (!memo_->sweepFromEnd(vertex(a), vertex(b), &at_a, &at_b, outside)) return false;
-    return !outside(*memo_->knownSegment(vertex(a), vertex(b), kMotionResolution));
-  }
+  bool segmentWithin(int a, int b, const ObjectSet& allowed);
   // Whether the edge, as far as its label is known, may not be crossed or
   // adds an object outside `allowed`.
-  bool grows(int id, int from, int to, const ObjectSet& allowed) {
-    const EdgeLabel& label = edgeLabel(id, from, to);
-    return !label.valid || !label.obstacles.isSubsetOf(allowed);
-  }
+  bool grows(int id, int from, int to, const ObjectSet& allowed);
 
   // Sweeps a local edge from its end nearer the goal (`to`) and stops at the
   // first sample that adds to `allowed` (the path's obstacles as the search
@@ -237,20 +160,7 @@ class SearchGraph {
   // from the goal's end, and the search, sent another way, seldom comes back
   // for the rest; what was swept keeps the edge's bound tighter meanwhile.
   // True when the path's obstacles grow.
-  bool refineWithin(int id, int from, int to, const ObjectSet& allowed) {
-    if (id >= roadmap_.edgeCount() && !isApproach(id)) {
-      const Contact& at_from = vertexContact(from);
-      const Contact& at_to = vertexContact(to);
-      auto outside = [&](const Contact& sample) { return leaves(sample, allowed); };
-      if (!memo_->sweepFromEnd(vertex(from), vertex(to), &at_from, &at_to, outside)) {
-        local_labels_.erase(id);  // derived anew: the ends with what the sweep saw
-        changed_.push_back(id);
-        return grows(id, from, to, allowed);
-      }
-    }
-    refine(id, from, to);
-    return grows(id, from, to, allowed);
-  }
+  bool refineWithin(int id, int from, int to, const ObjectSet& allowed);
 
   // An edge's label as the search's inner loop reads it: whether it may be
   // crossed, and what it adds (nullptr: nothing). Roadmap edges answer from
@@ -287,71 +197,24 @@ class SearchGraph {
   // labels are known now, without the supersets: whatever the way to a
   // goal, its obstacles include one of these. They make the search's
   // heuristic on the number of removals.
-  std::vector<ObjectSet> terminalBounds() {
-    std::vector<ObjectSet> bounds;
-    for (const TerminalEdge& edge : terminal_edges_) {
-      const EdgeLabel& label = edgeLabel(edge.id, edge.from, edge.terminal);
-      if (!label.valid) continue;
-      bool covered = false;
-      for (auto kept = bounds.begin(); kept != bounds.end() && !covered;) {
-        if (kept->isSubsetOf(label.obstacles))
-          covered = true;
-        else if (label.obstacles.isSubsetOf(*kept))
-          kept = bounds.erase(kept);
-        else
-          ++kept;
-      }
-      if (!covered) bounds.push_back(label.obstacles);
-    }
-    return bounds;
-  }
+  std::vector<ObjectSet> terminalBounds();
 
   // Sweeps the last edge into the goal whose bound is the smallest, until
   // that smallest is exact: a goal then never looks cheaper to the search
   // than its approach and lift make it. Each sweep is one the search would
   // otherwise have made a round at a time, one goal per round.
-  void refineCheapestTerminals() {
-    for (;;) {
-      const TerminalEdge* cheapest = nullptr;
-      int fewest = std::numeric_limits<int>::max();
-      for (const TerminalEdge& edge : terminal_edges_) {
-        const EdgeLabel& label = edgeLabel(edge.id, edge.from, edge.terminal);
-        if (!label.valid) continue;
-        const int size = label.obstacles.size();
-        if (size < fewest || (size == fewest && !refined(edge.id))) fewest = size, cheapest = &edge;
-      }
-      if (!cheapest || refined(cheapest->id)) return;
-      refineStep(cheapest->id, cheapest->from, cheapest->terminal);
-    }
-  }
+  void refineCheapestTerminals();
 
   // Whether the last edge into some goal may be crossed, each swept whole
   // (approach and lift) until one may. Growth and bridges only add ways to
   // the pre-grasps: where no goal's last edge may be crossed (forbidden
   // objects or fixed geometry at every approach or lift), no way in helps.
-  bool anyTerminalCrossable() {
-    for (const TerminalEdge& edge : terminal_edges_) {
-      if (!edgeLabel(edge.id, edge.from, edge.terminal).valid) continue;
-      while (!refined(edge.id)) refineStep(edge.id, edge.from, edge.terminal);
-      if (edgeLabel(edge.id, edge.from, edge.terminal).valid) return true;
-    }
-    return false;
-  }
+  bool anyTerminalCrossable();
 
   // Whether every sweep the local edge's label needs is in the memo.
-  bool knownLocally(int id, int from, int to) const {
-    if (isApproach(id)) return approachKnown(id) && approaches_.at(id).lift.known();
-    return memo_->knownSegment(vertex(from), vertex(to), kMotionResolution) != nullptr;
-  }
+  bool knownLocally(int id, int from, int to) const;
   // Whether a goal's approach is swept (its lift may not be).
-  bool approachKnown(int id) const {
-    if (!isApproach(id)) return false;
-    const std::vector<Eigen::VectorXd>& way = *approaches_.at(id).way;
-    if (way.empty()) return false;
-    for (std::size_t i = 0; i + 1 < way.size(); ++i)
-      if (!memo_->knownSegment(way[i], way[i + 1], kMotionResolution)) return false;
-    return true;
-  }
+  bool approachKnown(int id) const;
 
   bool refined(int id) const {
     if (id < roadmap_.edgeCount())
@@ -364,122 +227,25 @@ class SearchGraph {
   // two: its approach, then its lift, the costlier (the object in the
   // hand), which a goal whose approach already makes it dearer than another
   // goal's bound is never asked.
-  void refineStep(int id, int from, int to) {
-    if (!isApproach(id)) {
-      refine(id, from, to);
-      return;
-    }
-    edgeLabel(id, from, to);  // the entry exists
-    changed_.push_back(id);
-    auto& entry = local_labels_[id];
-    if (entry.state == LabelState::kCoarse)
-      entry = {LabelState::kApproachOnly, approachLabel(id, from, to)};
-    else
-      entry = {LabelState::kFine, exactLabel(id, from, to)};
-  }
+  void refineStep(int id, int from, int to);
 
   // Sweeps the edge, and notes it changed when its label did.
-  void refine(int id, int from, int to) {
-    const EdgeLabel before = edgeLabel(id, from, to);  // a copy: the slot is overwritten below
-    EdgeLabel label = exactLabel(id, from, to);
-    const bool changed =
-        label.valid != before.valid || (label.valid && label.obstacles != before.obstacles);
-    if (changed) changed_.push_back(id);
-    if (id < roadmap_.edgeCount()) {
-      edges_.label(id) = std::move(label);
-      edges_.setState(id, LabelState::kFine);
-      edges_.setShape(id, EdgeShape::kUnknown);
-    } else {
-      local_labels_[id] = {LabelState::kFine, std::move(label)};
-    }
-  }
+  void refine(int id, int from, int to);
 
   // The edge's label from its sweeps (made now if the memo lacks them),
   // with what a final check found sweeping it more finely, once it has.
-  EdgeLabel exactLabel(int id, int from, int to) {
-    EdgeLabel label;
-    if (id < roadmap_.edgeCount()) {
-      label = fromContact(labelFor(memo_->roadmapEdge(id, from, to), query_, false));
-      addDense(&label, vertex(from), vertex(to), false);
-    } else if (isApproach(id)) {
-      label = approachLabel(id, from, to);
-      if (label.valid) {
-        auto lifted = approaches_.at(id).lift.label();
-        if (lifted && query_.present) *lifted &= *query_.present;
-        if (lifted && !(query_.forbidden && lifted->intersects(*query_.forbidden))) {
-          label.obstacles |= *lifted;
-        } else {
-          label.valid = false;
-        }
-      }
-    } else {
-      const Contact* known = memo_->knownSegment(vertex(from), vertex(to), kMotionResolution);
-      const Contact& swept = known ? *known
-                                   : memo_->segment(vertex(from), vertex(to), kMotionResolution,
-                                                    &vertexContact(from), &vertexContact(to));
-      label = fromContact(labelFor(swept, query_, false));
-      addDense(&label, vertex(from), vertex(to), false);
-    }
-    return label;
-  }
+  EdgeLabel exactLabel(int id, int from, int to);
 
   // A goal's last edge without its lift: the approach's sweeps (made now if
   // the memo lacks them), a lower bound on the whole.
-  EdgeLabel approachLabel(int id, int from, int to) {
-    const Approach& approach = approaches_.at(id);
-    if (approach.way->empty() && !approach.make()) return EdgeLabel{};  // no straight line in
-    EdgeLabel label;
-    label.valid = true;
-    const std::vector<Eigen::VectorXd>& way = *approach.way;
-    // The waypoints once each: every one but the ends begins one segment
-    // and ends another.
-    auto at = [&](std::size_t i) -> const Contact& {
-      return i == 0                ? vertexContact(from)
-             : i + 1 == way.size() ? vertexContact(to)
-                                   : memo_->configuration(way[i]);
-    };
-    for (std::size_t i = 0; i + 1 < way.size() && label.valid; ++i) {
-      // A segment in the memo needs no contact at its waypoints (asking
-      // for one would check it).
-      const Contact* known = memo_->knownSegment(way[i], way[i + 1], kMotionResolution);
-      const Contact& swept =
-          known ? *known
-                : memo_->segment(way[i], way[i + 1], kMotionResolution, &at(i), &at(i + 1));
-      const auto part = labelFor(swept, query_, true);
-      if (part)
-        label.obstacles |= *part;
-      else
-        label.valid = false;
-      addDense(&label, way[i], way[i + 1], true);
-    }
-    return label;
-  }
+  EdgeLabel approachLabel(int id, int from, int to);
 
   // Forgets an edge's label: what it is made of changed (a lift checked
   // again, a denser sweep in the memo). The next use derives it anew.
-  void relabel(int id) {
-    changed_.push_back(id);
-    if (id < roadmap_.edgeCount()) {
-      if (edges_.state(id) != LabelState::kUnknown) {
-        edges_.setState(id, LabelState::kUnknown);
-        edges_.setShape(id, EdgeShape::kUnknown);
-      }
-    } else {
-      local_labels_.erase(id);
-    }
-  }
+  void relabel(int id);
 
   // Strikes an edge out for this query: it failed the dense check.
-  void forbid(int id) {
-    changed_.push_back(id);
-    if (id < roadmap_.edgeCount()) {
-      edges_.label(id) = EdgeLabel{};
-      edges_.setState(id, LabelState::kFine);
-      edges_.setShape(id, EdgeShape::kUnknown);
-    } else {
-      local_labels_[id] = {LabelState::kFine, EdgeLabel{}};
-    }
-  }
+  void forbid(int id);
 
   // The edges whose labels changed since the last call: what a search kept
   // from an earlier round must not trust.
@@ -501,40 +267,14 @@ class SearchGraph {
   // A sweep at the final check's resolution sees what the search's may
   // step over: it can only add to a label, or take its validity away.
   void addDense(EdgeLabel* label, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                bool hand_may_touch) const {
-    if (!label->valid) return;
-    const Contact* dense = memo_->knownSegment(a, b, kDenseResolution);
-    if (!dense) return;
-    const auto part = labelFor(*dense, query_, hand_may_touch);
-    if (part)
-      label->obstacles |= *part;
-    else
-      *label = EdgeLabel{};
-  }
+                bool hand_may_touch) const;
   // Whether a sample away from the goal's hand (the target untouchable)
   // may not be crossed or touches an object outside `allowed`.
-  bool leaves(const Contact& sample, const ObjectSet& allowed) const {
-    const auto label = labelFor(sample, query_, false);
-    return !label || !label->isSubsetOf(allowed);
-  }
+  bool leaves(const Contact& sample, const ObjectSet& allowed) const;
   // A local edge swept in part: its bound holds what was swept, and is
   // exact when that already forbids the edge for this query.
-  void addPartial(int id, int from, int to) {
-    const Contact* partial = memo_->partialSegment(vertex(from), vertex(to));
-    if (!partial) return;
-    auto& entry = local_labels_[id];
-    const auto seen = labelFor(*partial, query_, false);
-    if (!seen)
-      entry = {LabelState::kFine, EdgeLabel{}};
-    else
-      entry.label.obstacles |= *seen;
-  }
-  static EdgeLabel fromContact(std::optional<ObjectSet> derived) {
-    EdgeLabel label;
-    label.valid = derived.has_value();
-    if (derived) label.obstacles = std::move(*derived);
-    return label;
-  }
+  void addPartial(int id, int from, int to);
+  static EdgeLabel fromContact(std::optional<ObjectSet> derived);
   // Local edge ids count up from kFirstLocalEdge, so their labels and flags
   // live in arrays by id: the search reads them for every local edge it
   // relaxes, and a hash map's lookups were a fifth of a clutter plan.
@@ -582,16 +322,7 @@ class SearchGraph {
     std::vector<char> known_;
   };
 
-  void addLocalEdge(int a, int b, int id, double length, bool both_ways) {
-    auto attach = [&](int from, int to) {
-      if (from < roadmap_.vertexCount())
-        roadmap_links_[from].push_back(LocalEdge{to, id, length});
-      else
-        local_adjacency_[from - roadmap_.vertexCount()].push_back(LocalEdge{to, id, length});
-    };
-    attach(a, b);
-    if (both_ways) attach(b, a);
-  }
+  void addLocalEdge(int a, int b, int id, double length, bool both_ways);
 
   const Roadmap& roadmap_;
   ContactMemo* memo_;

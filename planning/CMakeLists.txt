@@ -21,6 +21,9 @@ add_library(reachgraph_planning
   robot/robot_digest.cc
   robot/builtin_cells.cc
   collision/collision_world.cc
+  collision/segment_clear_of.cc
+  collision/detail/narrow_phase.cc
+  collision/detail/posed_bodies.cc
   collision/self_collision_filter.cc
   collision/detail/fcl_geometry.cc
   collision/detail/inscribed_capsule.cc

@@ -1,41 +1,25 @@
 #include "planning/collision/collision_world.h"
 
 #include <algorithm>
-#include <atomic>
-#include <cstdint>
-#include <deque>
 #include <stdexcept>
 
+#include "planning/collision/detail/collision_world_impl.h"
 #include "planning/collision/detail/fcl_geometry.h"
-#include "planning/collision/detail/inscribed_capsule.h"
+#include "planning/collision/detail/narrow_phase.h"
 #include "planning/collision/self_collision_filter.h"
 
 #include <fcl/fcl.h>
 
 namespace reachgraph {
 
-namespace {
-
+using detail::BodyGeometry;
+using detail::narrowPhase;
+using detail::ObjectTag;
+using detail::PosedBody;
+using detail::RobotGeometry;
 using fcl::CollisionObjectd;
 
-struct BodyGeometry {
-  std::shared_ptr<fcl::CollisionGeometryd> geometry;
-  int frame = 0;
-  Pose X_FS = Pose::Identity();
-  bool is_hand = false;
-};
-
-struct RobotGeometry {
-  KinematicChain chain;
-  Pose X_WB = Pose::Identity();
-  std::vector<BodyGeometry> bodies;
-  std::vector<std::vector<char>> allowed;  // allowed[i][j]: never checked
-  // reach[b][i]: how far a point of body b can move per unit of joint i's
-  // motion, whatever the other joints do: its farthest distance from joint
-  // i's axis for a revolute joint (the links between, end to end), 1 for a
-  // prismatic one, 0 for a joint the body does not follow.
-  std::vector<std::vector<double>> reach;
-};
+namespace {
 
 // The bound RobotGeometry::reach holds, from the chain's fixed offsets.
 std::vector<std::vector<double>> bodyReach(const KinematicChain& chain,
@@ -57,61 +41,6 @@ std::vector<std::vector<double>> bodyReach(const KinematicChain& chain,
     }
   }
   return reach;
-}
-
-// Scene objects carry their identity in FCL's user data: an index into
-// either the fixed list or the request's object list.
-struct ObjectTag {
-  bool fixed = false;
-  int index = 0;
-};
-
-// A posed robot body for one query.
-struct PosedBody {
-  CollisionObjectd object;
-  bool is_hand;
-  bool is_held;
-  int frame;
-  // The world box, copied out of FCL after posing: the self and arm-to-arm
-  // loops test it inline, hundreds of times a check.
-  Eigen::Vector3d box_min = Eigen::Vector3d::Zero(), box_max = Eigen::Vector3d::Zero();
-
-  void pose(const Pose& X_WS) {
-    object.setTransform(X_WS);
-    object.computeAABB();
-    box_min = object.getAABB().min_;
-    box_max = object.getAABB().max_;
-  }
-  bool boxesOverlap(const PosedBody& other) const {
-    return (box_min.array() <= other.box_max.array()).all() &&
-           (other.box_min.array() <= box_max.array()).all();
-  }
-};
-
-// The object's shape's local box, posed: as tight as the shape for a box
-// and around a cylinder, unlike the world-axis box the broad phase uses.
-fcl::OBBd orientedBox(const CollisionObjectd& object) {
-  const fcl::AABBd& local = object.collisionGeometry()->aabb_local;
-  const Pose& X = object.getTransform();
-  return fcl::OBBd(X.linear(), X * local.center(), 0.5 * (local.max_ - local.min_));
-}
-
-bool narrowPhase(const CollisionObjectd* a, const CollisionObjectd* b) {
-  // Separate oriented boxes are the common answer where the world boxes
-  // overlap (an arm link at an angle, a cylinder beside the hand), and a
-  // separating-axis test costs a fraction of GJK.
-  if (!orientedBox(*a).overlap(orientedBox(*b))) return false;
-  // Touching is the common answer past that in clutter (a hand among
-  // cylinders): capsules inside both shapes that meet prove it at a
-  // fraction of GJK.
-  const std::optional<detail::Capsule> inside_a = detail::inscribedCapsule(*a);
-  if (inside_a) {
-    const std::optional<detail::Capsule> inside_b = detail::inscribedCapsule(*b);
-    if (inside_b && detail::capsulesOverlap(*inside_a, *inside_b)) return true;
-  }
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  return fcl::collide(a, b, request, result) > 0;
 }
 
 const ObjectTag* tagOf(CollisionObjectd* a, CollisionObjectd* b, CollisionObjectd** query) {
@@ -185,142 +114,6 @@ bool removableCallback(CollisionObjectd* a, CollisionObjectd* b, void* data) {
 }
 
 }  // namespace
-
-struct CollisionWorld::Impl {
-  std::vector<RobotGeometry> robots;
-  std::vector<std::string> fixed_ids;
-  std::vector<std::unique_ptr<CollisionObjectd>> fixed_objects;
-  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> object_geometry;  // per request object
-  std::vector<std::unique_ptr<CollisionObjectd>> removable_objects;
-  std::vector<const CollisionObjectd*>
-      removable_by_index;  // per request object; nullptr for fixed ones
-  std::vector<std::unique_ptr<CollisionObjectd>>
-      held_templates;  // per request object, as a hand would hold it
-  std::vector<ObjectTag> fixed_tags;
-  std::vector<ObjectTag> object_tags;
-  fcl::DynamicAABBTreeCollisionManagerd fixed_manager;
-  fcl::DynamicAABBTreeCollisionManagerd removable_manager;
-  // Per robot: the other robots' bodies at home, when they count as fixed.
-  bool parked = false;
-  std::vector<std::unique_ptr<CollisionObjectd>> parked_objects;
-  std::vector<ObjectTag> parked_tags;
-  std::vector<std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd>> parked_managers;
-  int object_count = 0;
-  std::vector<SceneObject> objects;
-
-  // Posed bodies are kept per thread and reused while the same world and
-  // robot are checked: only their transforms and boxes change, so a check
-  // constructs no FCL object and touches no shared_ptr count.
-  struct PosedCache {
-    std::uint64_t generation = 0;
-    int robot = -1;
-    std::vector<PosedBody> bodies;
-    std::vector<Pose> X_WF;        // the chain's frames in the world, for placeBody
-    Pose X_WH = Pose::Identity();  // the held object, where it is
-    int held_object = -1;          // whose body follows the arm's, if any
-    // What the frames were posed for, and whether every body has been
-    // placed there since: an arm standing still while the other moves (the
-    // checker, the coordination) is then posed once, not at every check.
-    Eigen::VectorXd q;
-    Pose X_TH = Pose::Identity();  // the held object in the tip frame
-    bool all_placed = false;
-
-    bool posedFor(const Eigen::VectorXd& q_now, const std::optional<HeldObject>& held) const {
-      if (q.size() != q_now.size() || q != q_now) return false;
-      if (!held) return held_object < 0;
-      return held_object == held->object && X_TH.matrix() == held->X_TO.matrix();
-    }
-  };
-
-  // Every body where q puts it.
-  void poseBodies(int robot, const Eigen::VectorXd& q, const std::optional<HeldObject>& held,
-                  PosedCache* cache) const {
-    if (alreadyPosed(robot, q, held, *cache)) return;
-    poseFrames(robot, q, held, cache);
-    for (std::size_t i = 0; i < cache->bodies.size(); ++i) placeBody(robot, i, cache);
-    cache->all_placed = true;
-  }
-  bool alreadyPosed(int robot, const Eigen::VectorXd& q, const std::optional<HeldObject>& held,
-                    const PosedCache& cache) const {
-    return cache.all_placed && cache.generation == generation && cache.robot == robot &&
-           cache.posedFor(q, held);
-  }
-  // The frames now, each body when placeBody is asked: a check that meets
-  // something fixed early (most goal candidates do, the arm in the table)
-  // never places the bodies after it.
-  void placeBody(int robot, std::size_t i, PosedCache* cache) const {
-    const RobotGeometry& geometry = robots[robot];
-    if (i < geometry.bodies.size()) {
-      const BodyGeometry& body = geometry.bodies[i];
-      cache->bodies[i].pose(cache->X_WF[body.frame] * body.X_FS);
-    } else {
-      cache->bodies[i].pose(cache->X_WH);
-    }
-  }
-  void poseFrames(int robot, const Eigen::VectorXd& q, const std::optional<HeldObject>& held,
-                  PosedCache* cache) const {
-    const RobotGeometry& geometry = robots.at(robot);
-    thread_local std::vector<Pose> X_BF;
-    geometry.chain.framePoses(q, &X_BF);
-    std::vector<PosedBody>& posed = cache->bodies;
-    if (cache->generation != generation || cache->robot != robot) {
-      posed.clear();
-      posed.reserve(geometry.bodies.size() + 1);
-      for (const BodyGeometry& body : geometry.bodies) {
-        posed.push_back(
-            PosedBody{CollisionObjectd(body.geometry), body.is_hand, false, body.frame});
-      }
-      cache->generation = generation;
-      cache->robot = robot;
-      cache->held_object = -1;
-    }
-    const int held_object = held ? held->object : -1;
-    if (cache->held_object != held_object) {
-      while (posed.size() > geometry.bodies.size()) posed.pop_back();  // last call's held object
-      cache->held_object = -1;
-    }
-    cache->all_placed = false;
-    cache->q = q;
-    std::vector<Pose>& X_WF = cache->X_WF;
-    X_WF.resize(X_BF.size());
-    for (std::size_t f = 0; f < X_BF.size(); ++f) X_WF[f] = geometry.X_WB * X_BF[f];
-    if (held) {
-      if (held->object < 0 || held->object >= object_count)
-        throw std::invalid_argument("held object out of range");
-      const Pose X_WT = X_WF.back() * geometry.chain.tipOffset();
-      // Copied from a template: constructing one would recompute the shared
-      // geometry's local box while other threads read it.
-      if (cache->held_object != held->object) {
-        posed.push_back(
-            PosedBody{*held_templates[held->object], false, true, geometry.chain.dof()});
-        cache->held_object = held->object;
-      }
-      cache->X_WH = X_WT * held->X_TO;
-      cache->X_TH = held->X_TO;
-    }
-  }
-
-  // The calling thread's posed bodies of `robot`, one set per robot: with
-  // one set for all, a check that alternates arms (the plan checker's, the
-  // coordination's) built every body again at each switch, and that was a
-  // quarter of the checker's time. A deque, so that taking robot 1's set
-  // leaves a reference to robot 0's valid.
-  PosedCache& threadCache(int robot) const {
-    if (robot < 0 || robot >= static_cast<int>(robots.size()))
-      throw std::out_of_range("robot index out of range");
-    thread_local std::deque<PosedCache> caches;
-    if (caches.size() <= static_cast<std::size_t>(robot))
-      caches.resize(static_cast<std::size_t>(robot) + 1);
-    return caches[static_cast<std::size_t>(robot)];
-  }
-
-  const std::uint64_t generation = nextGeneration();
-
-  static std::uint64_t nextGeneration() {
-    static std::atomic<std::uint64_t> counter{0};
-    return ++counter;
-  }
-};
 
 CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>& objects,
                                const CollisionWorldOptions& options)
@@ -577,79 +370,6 @@ bool CollisionWorld::robotsCollide(const Eigen::VectorXd& q0, const Eigen::Vecto
     }
   }
   return false;
-}
-
-namespace {
-
-// Where body and object are within this of each other by their world
-// boxes, the exact distance is asked; farther, the boxes' gap bounds it.
-constexpr double kNearGap = 0.03;          // m
-constexpr double kDistanceSlack = 1e-6;    // m taken off GJK's distance, which it nears from above
-constexpr double kShortestStretch = 1e-4;  // rad: shorter and still unproven counts as touching
-
-}  // namespace
-
-bool CollisionWorld::segmentClearOf(int robot, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
-                                    int object, long* distances) const {
-  if (object < 0 || object >= impl_->object_count || !impl_->removable_by_index[object])
-    return true;
-  const CollisionObjectd* target = impl_->removable_by_index[object];
-  const RobotGeometry& geometry = impl_->robots.at(robot);
-  const std::size_t bodies = geometry.bodies.size();
-  Impl::PosedCache& cache = impl_->threadCache(robot);
-  // Per body, a lower bound on its distance to the target at q; false when
-  // a body touches it.
-  auto measure = [&](const Eigen::VectorXd& q, std::vector<double>* out) {
-    if (distances) ++*distances;
-    impl_->poseBodies(robot, q, std::nullopt, &cache);
-    out->resize(bodies);
-    for (std::size_t b = 0; b < bodies; ++b) {
-      const CollisionObjectd& body = cache.bodies[b].object;
-      double d = body.getAABB().distance(target->getAABB());
-      if (d < kNearGap) {
-        if (narrowPhase(&body, target)) return false;
-        fcl::DistanceRequestd request;
-        fcl::DistanceResultd result;
-        fcl::distance(&body, target, request, result);
-        d = std::max(0.0, result.min_distance - kDistanceSlack);
-      }
-      (*out)[b] = d;
-    }
-    return true;
-  };
-  struct Stretch {
-    Eigen::VectorXd a, b;
-    std::vector<double> at_a, at_b;
-  };
-  std::vector<Stretch> open(1);
-  open[0].a = qa;
-  open[0].b = qb;
-  if (!measure(qa, &open[0].at_a) || !measure(qb, &open[0].at_b)) return false;
-  while (!open.empty()) {
-    Stretch stretch = std::move(open.back());
-    open.pop_back();
-    const Eigen::VectorXd step = (stretch.b - stretch.a).cwiseAbs();
-    bool proven = true;
-    for (std::size_t body = 0; body < bodies && proven; ++body) {
-      // No point of the body moves farther than this between the ends; a
-      // contact between needs it to cover both ends' distances.
-      double travel = 0.0;
-      for (int i = 0; i < step.size(); ++i) travel += geometry.reach[body][i] * step[i];
-      proven = stretch.at_a[body] + stretch.at_b[body] > travel;
-    }
-    if (proven) continue;
-    if (step.maxCoeff() < kShortestStretch) return false;
-    Stretch second;
-    second.a = 0.5 * (stretch.a + stretch.b);
-    if (!measure(second.a, &second.at_a)) return false;
-    second.b = std::move(stretch.b);
-    second.at_b = std::move(stretch.at_b);
-    stretch.b = second.a;
-    stretch.at_b = second.at_a;
-    open.push_back(std::move(stretch));
-    open.push_back(std::move(second));
-  }
-  return true;
 }
 
 }  // namespace reachgraph

@@ -30,6 +30,9 @@ add_library(reachgraph_server
   connection_reactor.cc
   gathering_http_server.cc
   http_service.cc
+  http_exchange.cc
+  route_table.cc
+  plan_routes.cc
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cc
 )
 target_include_directories(reachgraph_server PUBLIC ${PROJECT_SOURCE_DIR})

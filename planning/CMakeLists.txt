@@ -43,6 +43,8 @@ add_library(reachgraph_planning
   motion/detail/search_graph.cc
   task/task_graph.cc
   task/task_planner.cc
+  task/detail/backtracking.cc
+  task/detail/graph_expansion.cc
   task/task_distribution.cc
   execution/trajectory.cc
   execution/time_parameterization.cc

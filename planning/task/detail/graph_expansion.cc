@@ -1,0 +1,462 @@
+#include "planning/task/detail/graph_expansion.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace reachgraph::detail {
+
+namespace {
+
+// Questions again per arm and node around children found dead.
+constexpr int kMaxAlternatives = 4;
+// Per target: nodes explored after a solution was found, in search of one
+// of fewer actions.
+constexpr int kMaxImprovingExplorations = 32;
+
+}  // namespace
+
+GraphExpansion::GraphExpansion(const TaskQuery& query, MotionPlanner& planner, int robots,
+                               const Termination& termination)
+    : query_(query),
+      planner_(planner),
+      robots_(robots),
+      termination_(termination),
+      graph_(plan_.graph) {
+  plan_.graph = TaskGraph(robots);
+  plan_.paths.assign(robots, 0);
+  plan_.planning_time_s.assign(robots, 0.0);
+  for (std::size_t t = 0; t < query.target_objects.size(); ++t) {
+    const int node = graph_.addNode(query.target_objects[t], true, query.target_objects[t], 0);
+    allowed_robot_.resize(graph_.nodes().size(), -1);
+    allowed_robot_[node] = query.target_robots[t];
+  }
+}
+
+TaskPlan GraphExpansion::run() {
+  for (int object : query_.target_objects) plan_.targets.push_back(planTarget(object));
+  // SA: removals in the order found, each target's grasp last.
+  std::vector<char> is_target(graph_.nodes().size(), 0);
+  for (int object : query_.target_objects) {
+    const int node = graph_.nodeOf(object);  // every target is a node from the start
+    if (node >= 0) is_target[static_cast<std::size_t>(node)] = 1;
+  }
+  std::set<int> removed;
+  for (const auto& [node, choice] : solution_) removed.insert(graph_.nodes()[node].object);
+  for (const auto& [node, choice] : solution_)
+    graph_.nodes()[node].chosen_way[choice.robot] = choice.way;
+  for (const auto& [node, choice] : solution_)
+    if (!is_target[node]) plan_.actions.push_back(makeAction(node, choice, is_target, removed));
+  for (const auto& [node, choice] : solution_)
+    if (is_target[node]) plan_.actions.push_back(makeAction(node, choice, is_target, removed));
+  return std::move(plan_);
+}
+
+TargetOutcome GraphExpansion::planTarget(int target_object) {
+  const int target_node = graph_.nodeOf(target_object);
+  TargetOutcome outcome;
+  outcome.object = target_object;
+  bool loop_seen = false;
+  int improving = 0;  // explorations after a solution was found, for a better one
+  while (true) {
+    int aux = -1;
+    {
+      // Line 15-18: a solution from what the graph holds already?
+      BacktrackingOptions search_options;
+      search_options.share_nodes = query_.alternatives;
+      Backtracking search(graph_, allowed_robot_, in_solution_, search_options);
+      std::vector<char> on_branch(graph_.nodes().size(), 0);
+      const int cost = search.cost(target_node, &on_branch);
+      // Beyond the paper: the first solution found need not be the one of
+      // fewest actions. Counting each unexplored node as one free action
+      // bounds what exploring could still give; while that bound is lower,
+      // the unexplored node on the hopeful solution nearest the root is
+      // explored next (best first, as AO* does), so that the solution
+      // taken is the fewest over the ways the planner offers.
+      if (query_.alternatives && cost < kUnsolvable && improving < kMaxImprovingExplorations &&
+          !termination_.shouldStop()) {
+        BacktrackingOptions hopeful_options = search_options;
+        hopeful_options.unexplored_free = true;
+        Backtracking hopeful(graph_, allowed_robot_, in_solution_, hopeful_options);
+        const int bound = hopeful.cost(target_node, &on_branch);
+        if (bound < cost) {
+          for (int node : hopeful.unexplored(target_node))
+            if (aux < 0 || graph_.nodes()[node].root_cost < graph_.nodes()[aux].root_cost)
+              aux = node;
+          ++improving;
+        }
+      }
+      if (cost < kUnsolvable && aux < 0) {
+        std::set<int> seen;
+        std::vector<std::pair<int, WayChoice>> actions;
+        search.collect(target_node, &seen, &actions);
+        for (const auto& action : actions) {
+          if (in_solution_.emplace(action.first, action.second.robot).second)
+            solution_.push_back(action);
+        }
+        outcome.solved = true;
+        break;
+      }
+    }
+    if (termination_.shouldStop()) {
+      stopped_ = true;
+      break;
+    }
+    // Line 5: the unexplored node of least root cost below this target.
+    const bool hopeful_chose = aux >= 0;
+    for (std::size_t i = 0; !hopeful_chose && i < graph_.nodes().size(); ++i) {
+      const TaskNode& node = graph_.nodes()[i];
+      if (!isUnexplored(node) || !graph_.isAncestor(target_node, static_cast<int>(i))) continue;
+      // Least root cost; among equals the node of the smaller branch (the
+      // paper's choice of "the branch with the lower number of obstacles").
+      auto branch = [&](int n) {
+        std::size_t smallest = std::numeric_limits<std::size_t>::max();
+        for (const TaskArc& arc : graph_.arcs())
+          if (arc.child == n)
+            smallest = std::min(
+                smallest, graph_.nodes()[arc.parent].ways[arc.robot][arc.way].obstacles.size());
+        return smallest;
+      };
+      const int candidate = static_cast<int>(i);
+      if (aux < 0 || node.root_cost < graph_.nodes()[aux].root_cost ||
+          (node.root_cost == graph_.nodes()[aux].root_cost && branch(candidate) < branch(aux)))
+        aux = candidate;
+    }
+    if (aux < 0) break;  // line 23: no solution for this target
+    // Lines 7-14: a motion plan for each arm.
+    for (int r = 0; r < robots_; ++r) {
+      if (allowed_robot_[aux] >= 0 && allowed_robot_[aux] != r) {
+        graph_.nodes()[aux].state[r] = ArmState::kUnreachable;
+        graph_.nodes()[aux].reason[r] = UnreachableReason::kUnreachable;
+        continue;
+      }
+      if (query_.not_executable.count({graph_.nodes()[aux].object, r})) {
+        graph_.nodes()[aux].state[r] = ArmState::kUnreachable;
+        graph_.nodes()[aux].reason[r] = UnreachableReason::kNotExecutable;
+        continue;
+      }
+      if (explore(aux, r)) loop_seen = true;
+    }
+    // Lines 20-21. Beyond the paper: a parent whose way ran through the
+    // node now known dead is asked again around it before it loses the arm.
+    if (nullForEveryArm(graph_.nodes()[aux])) {
+      if (query_.alternatives) {
+        if (reaskAround(aux)) loop_seen = true;
+      } else {
+        propagateUnreachable(aux);
+      }
+    }
+  }
+  if (!outcome.solved) explainFailure(target_node, loop_seen, &outcome);
+  return outcome;
+}
+
+void GraphExpansion::explainFailure(int target_node, bool loop_seen, TargetOutcome* outcome) const {
+  const TaskNode& target = graph_.nodes()[target_node];
+  // What the arms' unconstrained answers said, for the arms allowed.
+  bool any_grasp = false, any_way = false, not_executable = false;
+  ObjectSet blocking;
+  for (int r = 0; r < robots_; ++r) {
+    if (allowed_robot_[target_node] >= 0 && allowed_robot_[target_node] != r) continue;
+    if (target.reason[r] == UnreachableReason::kNotExecutable) not_executable = true;
+    const auto first = first_answers_.find({target_node, r});
+    if (first == first_answers_.end()) continue;
+    if (first->second.first != MotionStatus::kUnreachable) any_grasp = true;
+    if (first->second.first != MotionStatus::kFound) continue;
+    any_way = true;
+    for (int object : first->second.second.elements()) {
+      const int child = graph_.nodeOf(object);
+      if (child >= 0 && (nullForEveryArm(graph_.nodes()[child]) || graph_.nodes()[child].target))
+        blocking.insert(object);
+    }
+  }
+  if (stopped_)
+    outcome->reason = TargetFailure::kTimeLimit;
+  else if (query_.alternatives && not_executable)
+    outcome->reason = TargetFailure::kNoTransport;
+  else if (query_.alternatives && !any_grasp)
+    outcome->reason = TargetFailure::kUnreachable;
+  else if (query_.alternatives && !any_way)
+    outcome->reason = TargetFailure::kBlockedByFixed;
+  else if (query_.alternatives) {
+    outcome->reason = TargetFailure::kBlockedByUnremovable;
+    outcome->blocking = blocking.elements();
+  } else if (loop_seen)
+    outcome->reason = TargetFailure::kLoop;
+  else {
+    outcome->reason = TargetFailure::kUnreachable;
+    for (int r = 0; r < robots_; ++r) {
+      if (target.reason[r] == UnreachableReason::kBlockedByFixed)
+        outcome->reason = TargetFailure::kBlockedByFixed;
+      if (target.reason[r] == UnreachableReason::kNotExecutable)
+        outcome->reason = TargetFailure::kNoTransport;
+    }
+    for (int r = 0; r < robots_; ++r)
+      if (target.state[r] == ArmState::kBlocked) outcome->reason = TargetFailure::kUnreachable;
+  }
+}
+
+ObjectSet GraphExpansion::deadEnds(int node, bool with_targets) const {
+  ObjectSet out;
+  for (std::size_t i = 0; i < graph_.nodes().size(); ++i) {
+    const TaskNode& n = graph_.nodes()[i];
+    if ((with_targets && n.target) || nullForEveryArm(n) ||
+        graph_.isAncestor(static_cast<int>(i), node))
+      out.insert(n.object);
+  }
+  out.erase(graph_.nodes()[node].object);
+  return out;
+}
+
+bool GraphExpansion::loopsBack(const ObjectSet& obstacles, int node) const {
+  for (int object : obstacles.elements()) {
+    const int existing = graph_.nodeOf(object);
+    if (existing >= 0 && graph_.isAncestor(existing, node)) return true;
+  }
+  return false;
+}
+
+MotionResult GraphExpansion::ask(int node, int r, const ObjectSet* forbidden) {
+  MotionRequest request;
+  request.robot = r;
+  request.start = query_.starts[r];
+  request.object = graph_.nodes()[node].object;
+  request.grasps = query_.grasps[request.object];
+  request.forbidden = forbidden;
+  if (const auto excluded = query_.excluded_grasps.find({request.object, r});
+      excluded != query_.excluded_grasps.end())
+    request.excluded_grasps = excluded->second;
+  request.seed = query_.seed;
+  MotionResult result = planner_.plan(request, termination_);
+  // What the checker saw this arm's path touch counts. Even asked to keep
+  // clear of it, the planner would not know it touches it (its sampled
+  // checks stepped over the graze), so it counts then too, and such a way
+  // is no way around it.
+  const auto contacts = query_.known_contacts.find({request.object, r});
+  if (contacts != query_.known_contacts.end() && result.status == MotionStatus::kFound)
+    result.obstacles |= contacts->second;
+  if (!result.stats.from_memory) {
+    plan_.paths[r] += std::max(1, result.stats.paths);
+    plan_.query_time_s.push_back(result.stats.time_s);
+  }
+  plan_.planning_time_s[r] += result.stats.time_s;
+  plan_.collision_checks += result.stats.validity_checks;
+  if (forbidden) ++plan_.alternative_queries;
+  return result;
+}
+
+std::pair<MotionResult, ObjectSet> GraphExpansion::askAround(int node, int r,
+                                                             const MotionResult* first) {
+  MotionResult result;
+  ObjectSet forbidden;
+  for (const bool with_targets : {true, false}) {
+    forbidden = deadEnds(node, with_targets);
+    if (!with_targets && first && first->status == MotionStatus::kFound &&
+        !first->obstacles.intersects(forbidden)) {
+      result = *first;
+      break;
+    }
+    result = ask(node, r, &forbidden);
+    if (result.status == MotionStatus::kFound && !result.obstacles.intersects(forbidden)) break;
+    if (termination_.shouldStop()) break;
+  }
+  return std::make_pair(std::move(result), std::move(forbidden));
+}
+
+bool GraphExpansion::throughNull(const ObjectSet& obstacles) const {
+  for (int object : obstacles.elements()) {
+    const int existing = graph_.nodeOf(object);
+    if (existing >= 0 && nullForEveryArm(graph_.nodes()[existing])) return true;
+  }
+  return false;
+}
+
+void GraphExpansion::addWay(int node, int r, const MotionResult& result) {
+  std::vector<int> so = result.obstacles.elements();
+  std::vector<TaskWay>& ways = graph_.nodes()[node].ways[r];
+  for (const TaskWay& way : ways)
+    if (way.obstacles == so) return;
+  const int way = static_cast<int>(ways.size());
+  ways.push_back(TaskWay{so, result});
+  TaskNode& explored = graph_.nodes()[node];
+  if (so.empty()) {
+    explored.state[r] = ArmState::kFree;
+    return;
+  }
+  if (explored.state[r] != ArmState::kFree) explored.state[r] = ArmState::kBlocked;
+  const int root = explored.root;
+  const int root_cost = explored.root_cost;
+  for (int object : so) {
+    int child = graph_.nodeOf(object);
+    if (child < 0) {
+      child = graph_.addNode(object, false, root, root_cost + 1);
+      allowed_robot_.resize(graph_.nodes().size(), -1);
+    } else {
+      graph_.nodes()[child].root_cost = std::min(graph_.nodes()[child].root_cost, root_cost + 1);
+    }
+    std::vector<int>& parents = graph_.nodes()[child].parents;
+    if (std::find(parents.begin(), parents.end(), node) == parents.end()) parents.push_back(node);
+    graph_.arcs().push_back(TaskArc{node, child, r, way, so.size() > 1});
+  }
+}
+
+bool GraphExpansion::adoptWay(int node, int r, const MotionResult& result, bool dead_end,
+                              const ObjectSet& forbidden, UnreachableReason dead_end_reason) {
+  TaskNode& explored = graph_.nodes()[node];
+  const bool has_way = !explored.ways[r].empty();
+  // A planner that cannot avoid what it was told to: no way either.
+  const bool found =
+      result.status == MotionStatus::kFound && !result.obstacles.intersects(forbidden);
+  if (!found) {
+    if (has_way) return false;
+    explored.state[r] = ArmState::kUnreachable;
+    explored.reason[r] =
+        dead_end                                         ? dead_end_reason
+        : result.status == MotionStatus::kBlockedByFixed ? UnreachableReason::kBlockedByFixed
+        : result.status == MotionStatus::kTimeLimit      ? UnreachableReason::kTimeLimit
+                                                         : UnreachableReason::kUnreachable;
+    return dead_end;
+  }
+  if (!result.obstacles.empty() && loopsBack(result.obstacles, node)) {
+    if (has_way) return false;
+    explored.state[r] = ArmState::kUnreachable;
+    explored.reason[r] = UnreachableReason::kLoop;
+    return true;
+  }
+  addWay(node, r, result);
+  return false;
+}
+
+bool GraphExpansion::explore(int node, int r) {
+  const MotionResult first = ask(node, r, nullptr);
+  first_answers_[{node, r}] = {first.status, first.obstacles};
+  const bool through_dead_end =
+      first.status == MotionStatus::kFound && first.obstacles.intersects(deadEnds(node, true));
+  if (!query_.alternatives || !through_dead_end) {
+    return adoptWay(node, r, first, false, ObjectSet(), UnreachableReason::kLoop);
+  }
+  auto [result, forbidden] = askAround(node, r, &first);
+  const bool avoided =
+      result.status == MotionStatus::kFound && !result.obstacles.intersects(forbidden);
+  // No way around. A first way blocked by a target or by an object no arm
+  // can take away stays in the graph, as the paper draws it (the search
+  // takes the target first, or cannot choose it); only a loop makes the
+  // arm Null.
+  if (!avoided && !loopsBack(first.obstacles, node)) {
+    return adoptWay(node, r, first, false, ObjectSet(), UnreachableReason::kLoop);
+  }
+  if (avoided && !loopsBack(first.obstacles, node) && !throughNull(first.obstacles))
+    addWay(node, r, first);
+  return adoptWay(node, r, result, true, forbidden, UnreachableReason::kLoop);
+}
+
+void GraphExpansion::dropWaysThrough(int node, int r, int object) {
+  std::vector<TaskWay>& ways = graph_.nodes()[node].ways[r];
+  std::vector<int> renumbered(ways.size(), -1);
+  std::vector<TaskWay> kept;
+  for (std::size_t w = 0; w < ways.size(); ++w) {
+    if (std::find(ways[w].obstacles.begin(), ways[w].obstacles.end(), object) !=
+        ways[w].obstacles.end())
+      continue;
+    renumbered[w] = static_cast<int>(kept.size());
+    kept.push_back(std::move(ways[w]));
+  }
+  ways = std::move(kept);
+  // An earlier target's solution may take another of these ways (never
+  // one through the dead node, which was unexplored then): it follows.
+  for (auto& [chosen, choice] : solution_)
+    if (chosen == node && choice.robot == r) {
+      if (renumbered[choice.way] < 0)
+        throw std::logic_error("a way the solution_ takes was dropped");
+      choice.way = renumbered[choice.way];
+    }
+  std::vector<TaskArc>& arcs = graph_.arcs();
+  std::vector<int> children;
+  for (TaskArc& arc : arcs) {
+    if (arc.parent != node || arc.robot != r) continue;
+    if (renumbered[arc.way] < 0) children.push_back(arc.child);
+    arc.way = renumbered[arc.way];
+  }
+  arcs.erase(
+      std::remove_if(arcs.begin(), arcs.end(), [](const TaskArc& arc) { return arc.way < 0; }),
+      arcs.end());
+  for (int child : children) {
+    const bool still = std::any_of(arcs.begin(), arcs.end(), [&](const TaskArc& arc) {
+      return arc.parent == node && arc.child == child;
+    });
+    std::vector<int>& parents = graph_.nodes()[child].parents;
+    if (!still) parents.erase(std::remove(parents.begin(), parents.end(), node), parents.end());
+  }
+}
+
+bool GraphExpansion::reaskAround(int dead) {
+  bool dead_end = false;
+  std::vector<int> pending = {dead};
+  while (!pending.empty() && !termination_.shouldStop()) {
+    const int current = pending.back();
+    pending.pop_back();
+    std::vector<std::pair<int, int>> ways;
+    for (const TaskArc& arc : graph_.arcs())
+      if (arc.child == current) ways.emplace_back(arc.parent, arc.robot);
+    std::sort(ways.begin(), ways.end());
+    ways.erase(std::unique(ways.begin(), ways.end()), ways.end());
+    for (const auto& [parent, r] : ways) {
+      TaskNode& node = graph_.nodes()[parent];
+      if (node.state[r] != ArmState::kBlocked) continue;
+      dropWaysThrough(parent, r, graph_.nodes()[current].object);
+      if (!graph_.nodes()[parent].ways[r].empty()) continue;  // another way is left
+      if (++reasked_[{parent, r}] > kMaxAlternatives) {
+        node.state[r] = ArmState::kUnreachable;
+        node.reason[r] = UnreachableReason::kChildUnreachable;
+      } else {
+        node.state[r] = ArmState::kUnexplored;
+        const auto [result, forbidden] = askAround(parent, r, nullptr);
+        if (adoptWay(parent, r, result, true, forbidden, UnreachableReason::kChildUnreachable))
+          dead_end = true;
+      }
+      if (nullForEveryArm(graph_.nodes()[parent])) pending.push_back(parent);
+    }
+  }
+  return dead_end;
+}
+
+TaskAction GraphExpansion::makeAction(int node, WayChoice choice,
+                                      const std::vector<char>& is_target,
+                                      const std::set<int>& removed) const {
+  const TaskNode& n = graph_.nodes()[node];
+  TaskAction action;
+  action.object = n.object;
+  action.robot = choice.robot;
+  action.grasp_target = is_target[node] != 0;
+  action.after.assign(robots_, {});
+  action.way.assign(robots_, -1);
+  for (int r = 0; r < robots_; ++r) {
+    if (allowed_robot_[node] >= 0 && allowed_robot_[node] != r) continue;
+    if (n.state[r] != ArmState::kFree && n.state[r] != ArmState::kBlocked) continue;
+    // Another arm could take it by a way that needs nothing the plan does
+    // not remove: its first such.
+    int way = r == choice.robot ? choice.way : -1;
+    for (std::size_t w = 0; way < 0 && w < n.ways[r].size(); ++w) {
+      const std::vector<int>& so = n.ways[r][w].obstacles;
+      if (std::all_of(so.begin(), so.end(), [&](int o) { return removed.count(o) > 0; }))
+        way = static_cast<int>(w);
+    }
+    if (way < 0) continue;
+    action.capable.push_back(r);
+    action.way[r] = way;
+    action.after[r] = n.ways[r][way].obstacles;
+  }
+  return action;
+}
+
+void GraphExpansion::propagateUnreachable(int node) {
+  for (const TaskArc& arc : graph_.arcs()) {
+    if (arc.child != node) continue;
+    TaskNode& parent = graph_.nodes()[arc.parent];
+    if (parent.state[arc.robot] == ArmState::kUnreachable) continue;
+    parent.state[arc.robot] = ArmState::kUnreachable;
+    parent.reason[arc.robot] = UnreachableReason::kChildUnreachable;
+    if (nullForEveryArm(parent)) propagateUnreachable(arc.parent);
+  }
+}
+
+}  // namespace reachgraph::detail

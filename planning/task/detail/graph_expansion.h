@@ -1,0 +1,100 @@
+#pragma once
+
+#include <map>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "planning/motion/motion_planner.h"
+#include "planning/task/detail/backtracking.h"
+#include "planning/task/task_planner.h"
+
+namespace reachgraph::detail {
+
+/// Algorithm 1 for one query: the task graph grown from its targets by
+/// motion questions, the cheapest unexplored leaf first, each target's
+/// solution found by the backtracking search, and the action set (SA) that
+/// planTasks returns. One object per call of planTasks.
+class GraphExpansion {
+ public:
+  GraphExpansion(const TaskQuery& query, MotionPlanner& planner, int robots,
+                 const Termination& termination);
+
+  /// Each target in request order, then the actions: the whole plan.
+  TaskPlan run();
+
+ private:
+  // One target's search: lines 3-23 of Algorithm 1, and beyond the paper
+  // the search for a solution of fewer actions and the ways around dead
+  // ends. Adds what it solves to the solution.
+  TargetOutcome planTarget(int target_object);
+  // Why a target has no solution, from what the arms' first answers said
+  // (with alternatives) or the node's states and reasons (without);
+  // `loop_seen`: a question of its search ended Null through a loop.
+  void explainFailure(int target_node, bool loop_seen, TargetOutcome* outcome) const;
+
+  // Objects that can be in no solution of `node`: every node above it (a
+  // loop) and every object that no arm can take away; with `with_targets`,
+  // also every other target (each is a node), which cannot be thrown out
+  // (only taken first, which costs the order of the targets and an arm).
+  // The node's own object is never among them: it is the one grasped, which
+  // a planner must not count as a wall.
+  ObjectSet deadEnds(int node, bool with_targets) const;
+  // A loop: an obstacle that is this node or above it on the branch.
+  bool loopsBack(const ObjectSet& obstacles, int node) const;
+  MotionResult ask(int node, int r, const ObjectSet* forbidden);
+  // Asks arm r around the dead ends of `node`, then around the hard ones
+  // alone (a way through another target can still be had by taking that
+  // target first). Returns the answer and what it was asked to avoid.
+  // `first`: the arm's way asked without constraints, which serves as the
+  // second answer when it avoids the hard dead ends.
+  std::pair<MotionResult, ObjectSet> askAround(int node, int r, const MotionResult* first);
+  // A way through an object no arm can take away (Null for every arm).
+  bool throughNull(const ObjectSet& obstacles) const;
+  // Adds `result` as another way (an OR branch) of arm r to `node` and
+  // grows the graph by its obstacles; a way it has already is not repeated.
+  void addWay(int node, int r, const MotionResult& result);
+  // Records arm r's answer for `node`: a way, or why there is none.
+  // `dead_end`: the answer to a question around dead ends (`forbidden`),
+  // whose failure is told as `dead_end_reason`. Returns true when the arm
+  // ended Null through a loop or a dead end.
+  bool adoptWay(int node, int r, const MotionResult& result, bool dead_end,
+                const ObjectSet& forbidden, UnreachableReason dead_end_reason);
+  // Asks arm `r` for its way to `node`. A way through a dead end is asked
+  // again with the dead ends forbidden (the paper stops at it); the arm is
+  // Null only when no way avoids them. A first way through another target
+  // stays beside the way around it, an OR branch of its own: taking that
+  // target first may cost fewer actions. Returns true when the arm ended
+  // Null through a loop or a dead end.
+  bool explore(int node, int r);
+  // Forgets arm r's ways to `node` that pass through `object`: their arcs,
+  // and the node as a parent of children no other arc of it reaches. The
+  // ways left are numbered again in order.
+  void dropWaysThrough(int node, int r, int object);
+  // `dead` is Null for every arm: each way through it is dropped, an arm
+  // left with no way is asked again around it, and a parent left Null for
+  // every arm passes the question up.
+  bool reaskAround(int dead);
+  TaskAction makeAction(int node, WayChoice choice, const std::vector<char>& is_target,
+                        const std::set<int>& removed) const;
+  // Null for every arm: the arcs into it cannot be satisfied, so each parent
+  // loses that arm's branch (and passes it on when it has no arm left).
+  void propagateUnreachable(int node);
+
+  const TaskQuery& query_;
+  MotionPlanner& planner_;
+  const int robots_;
+  const Termination& termination_;
+  TaskPlan plan_;
+  TaskGraph& graph_;
+  std::vector<int> allowed_robot_;  // per node: the only arm a pinned target allows, else -1
+  // Per (node, robot): the unconstrained answer's status and SO, from which
+  // an unsolved target's reason is told.
+  std::map<std::pair<int, int>, std::pair<MotionStatus, ObjectSet>> first_answers_;
+  std::vector<std::pair<int, WayChoice>> solution_;  // SA in removal order: node, arm, way
+  std::map<int, int> in_solution_;                   // node -> robot, the same
+  std::map<std::pair<int, int>, int> reasked_;       // (node, robot) -> questions around dead ends
+  bool stopped_ = false;
+};
+
+}  // namespace reachgraph::detail

@@ -8,6 +8,10 @@ add_library(reachgraph_api
   reachability_writer.cc
   request_error.cc
   request_reader.cc
+  detail/read_context.cc
+  detail/geometry_reader.cc
+  detail/scene_reader.cc
+  detail/cell_reader.cc
   result_writer.cc
   result_reader.cc
   urscript_writer.cc

@@ -13,7 +13,8 @@ bool passesThrough(const MotionResult& result, const std::vector<int>& objects) 
 
 }  // namespace
 
-MotionResult MemoizedPlanner::plan(const MotionRequest& request, const Termination& termination) {
+MotionResult MemoizedPlanner::planChecked(const MotionRequest& request,
+                                          const Termination& termination) {
   const std::vector<double> start(request.start.data(),
                                   request.start.data() + request.start.size());
   Key key{request.robot,

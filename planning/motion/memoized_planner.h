@@ -26,12 +26,15 @@ namespace reachgraph {
 class MemoizedPlanner : public MotionPlanner {
  public:
   explicit MemoizedPlanner(MotionPlanner& planner) : planner_(planner) {}
-  MotionResult plan(const MotionRequest& request, const Termination& termination) override;
   std::string name() const override { return planner_.name(); }
   /// Questions answered from memory, and of those, answers that followed
   /// from one to fewer forbidden objects.
   int hits() const { return hits_; }
   int inferred() const { return inferred_; }
+
+ protected:
+  void checkRequest(const MotionRequest&) const override {}  // the planner asked checks it
+  MotionResult planChecked(const MotionRequest& request, const Termination& termination) override;
 
  private:
   // Everything an answer depends on but the objects it must avoid; grasps

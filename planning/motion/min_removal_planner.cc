@@ -185,14 +185,13 @@ class GrownSamples {
 
 }  // namespace
 
-MotionResult MinRemovalPlanner::plan(const MotionRequest& request, const Termination& termination) {
-  const auto started = std::chrono::steady_clock::now();
+void MinRemovalPlanner::checkRequest(const MotionRequest& request) const {
   validateMotionRequest(request, cell_, world_);
-  if (termination.shouldStop()) {
-    MotionResult stopped;
-    stopped.status = MotionStatus::kTimeLimit;
-    return stopped;
-  }
+}
+
+MotionResult MinRemovalPlanner::planChecked(const MotionRequest& request,
+                                            const Termination& termination) {
+  const auto started = std::chrono::steady_clock::now();
   const RobotModel& model = cell_.robots[request.robot];
   const std::shared_ptr<const Roadmap> map = roadmap(request.robot);
   ContactMemo& memo = *memos_[request.robot];

@@ -55,11 +55,14 @@ struct MinRemovalOptions {
 class MinRemovalPlanner : public MotionPlanner {
  public:
   MinRemovalPlanner(const Cell& cell, const CollisionWorld& world, MinRemovalOptions options = {});
-  MotionResult plan(const MotionRequest& request, const Termination& termination) override;
   std::string name() const override { return "min_removal"; }
 
   /// The roadmap `robot` plans on (built or taken from the cache on first use).
   std::shared_ptr<const Roadmap> roadmap(int robot, bool* built = nullptr);
+
+ protected:
+  void checkRequest(const MotionRequest& request) const override;
+  MotionResult planChecked(const MotionRequest& request, const Termination& termination) override;
 
  private:
   const Cell& cell_;

@@ -9,6 +9,16 @@
 
 namespace reachgraph {
 
+MotionResult MotionPlanner::plan(const MotionRequest& request, const Termination& termination) {
+  checkRequest(request);
+  if (termination.shouldStop()) {
+    MotionResult stopped;
+    stopped.status = MotionStatus::kTimeLimit;
+    return stopped;
+  }
+  return planChecked(request, termination);
+}
+
 void validateMotionRequest(const MotionRequest& request, const Cell& cell,
                            const CollisionWorld& world) {
   if (request.robot < 0 || request.robot >= static_cast<int>(cell.robots.size()))

@@ -81,13 +81,28 @@ struct MotionResult {
 
 /// A motion planner whose paths may pass through removable objects, never
 /// through fixed ones or the arm itself, and that reports the objects passed.
+///
+/// plan() is the same for every planner (the non-virtual interface Drake's
+/// systems use): it checks the request, answers kTimeLimit at once when the
+/// termination is already due, and only then calls the planner's own
+/// planChecked().
 class MotionPlanner {
  public:
   virtual ~MotionPlanner() = default;
   /// The best path to a grasp of the request's object, or why there is none.
   /// Throws std::invalid_argument on a malformed request.
-  virtual MotionResult plan(const MotionRequest& request, const Termination& termination) = 0;
+  MotionResult plan(const MotionRequest& request, const Termination& termination);
   virtual std::string name() const = 0;
+
+ protected:
+  /// Throws std::invalid_argument when the request does not fit the cell
+  /// and world the planner plans in (validateMotionRequest). A planner that
+  /// answers by asking another leaves the check to that one.
+  virtual void checkRequest(const MotionRequest& request) const = 0;
+  /// The planning itself: the request is well formed and the termination
+  /// was not yet due.
+  virtual MotionResult planChecked(const MotionRequest& request,
+                                   const Termination& termination) = 0;
 };
 
 /// Throws std::invalid_argument when the request names a robot or object

@@ -46,15 +46,14 @@ RrtConnectPlanner::RrtConnectPlanner(const Cell& cell, const CollisionWorld& wor
   for (const RobotModel& robot : cell.robots) kinematics_.emplace_back(robot.chain);
 }
 
-MotionResult RrtConnectPlanner::plan(const MotionRequest& request, const Termination& termination) {
-  const auto started = std::chrono::steady_clock::now();
+void RrtConnectPlanner::checkRequest(const MotionRequest& request) const {
   validateMotionRequest(request, cell_, world_);
+}
+
+MotionResult RrtConnectPlanner::planChecked(const MotionRequest& request,
+                                            const Termination& termination) {
+  const auto started = std::chrono::steady_clock::now();
   const RobotModel& model = cell_.robots[request.robot];
-  if (termination.shouldStop()) {
-    MotionResult stopped;
-    stopped.status = MotionStatus::kTimeLimit;
-    return stopped;
-  }
 
   MotionResult result;
   result.mode = SearchMode::kRrtConnect;

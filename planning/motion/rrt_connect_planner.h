@@ -16,8 +16,11 @@ namespace reachgraph {
 class RrtConnectPlanner : public MotionPlanner {
  public:
   RrtConnectPlanner(const Cell& cell, const CollisionWorld& world);
-  MotionResult plan(const MotionRequest& request, const Termination& termination) override;
   std::string name() const override { return "rrt_connect"; }
+
+ protected:
+  void checkRequest(const MotionRequest& request) const override;
+  MotionResult planChecked(const MotionRequest& request, const Termination& termination) override;
 
  private:
   const Cell& cell_;

@@ -9,7 +9,8 @@ namespace {
 // each way is a wall the question may forbid.
 class WalledPlanner : public MotionPlanner {
  public:
-  MotionResult plan(const MotionRequest& request, const Termination&) override {
+  void checkRequest(const MotionRequest&) const override {}
+  MotionResult planChecked(const MotionRequest& request, const Termination&) override {
     ++calls;
     MotionResult result;
     result.obstacles = ObjectSet(8);

@@ -26,7 +26,8 @@ class ScriptedPlanner : public MotionPlanner {
   void otherwise(int robot, int object, std::vector<int> obstacles) {
     alternatives_[{robot, object - 1}].push_back(obstacles);
   }
-  MotionResult plan(const MotionRequest& request, const Termination&) override {
+  void checkRequest(const MotionRequest&) const override {}
+  MotionResult planChecked(const MotionRequest& request, const Termination&) override {
     ++calls;
     asked.push_back(request);
     if (request.forbidden) ++forbidden_calls;

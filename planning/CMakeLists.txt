@@ -36,6 +36,7 @@ add_library(reachgraph_planning
   motion/rrt_connect_bridge.cc
   motion/rrt_connect_planner.cc
   motion/min_removal_planner.cc
+  motion/min_removal_growth.cc
   motion/motion_planner.cc
   motion/memoized_planner.cc
   motion/free_motion.cc

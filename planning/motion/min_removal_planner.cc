@@ -14,10 +14,10 @@
 #include "planning/detail/seconds_since.h"
 #include "planning/motion/detail/contact_memo.h"
 #include "planning/motion/detail/label_search.h"
+#include "planning/motion/detail/roadmap_growth.h"
 #include "planning/motion/detail/search_graph.h"
 #include "planning/motion/path_checks.h"
 #include "planning/motion/path_shortcut.h"
-#include "planning/motion/rrt_connect_bridge.h"
 #include "planning/robot/robot_digest.h"
 #include "planning/stage_times.h"
 
@@ -74,116 +74,72 @@ std::shared_ptr<const Roadmap> MinRemovalPlanner::roadmap(int robot, bool* built
 
 namespace {
 
-constexpr int kBridgedGoals = 6;      // goals nearest the start that get a bridge
-constexpr int kLooseBound = 2;        // objects a goal's swept last edge adds beyond its bound
-constexpr int kVerifyAttempts = 20;   // searches again after the dense check changed a label
-constexpr long kBridgeChecks = 4000;  // validity checks per bridge (about 0.05 s)
-
-// Adds RRT-Connect paths (clear of fixed geometry, never touching the
-// target) from the start to the goals nearest it as chains of local
-// vertices: completeness where the roadmap has a gap the growth missed.
-void bridgeToGoals(SearchGraph& graph, int start, const std::vector<int>& anchors,
-                   const std::vector<Eigen::VectorXd>& goals, const MotionRequest& request,
-                   const Termination& termination, ContactMemo& memo, const KinematicChain& chain,
-                   const RobotCheckOptions& options, MotionResult* result) {
-  const StageScope stage(Stage::kGrowAndBridge);
-  RrtConnectBridge bridge(
-      chain,
-      [&](const Eigen::VectorXd& q) {
-        return labelFor(memo.segment(q, q, kMotionResolution), options, false).has_value();
-      },
-      request.seed);
-  std::vector<std::size_t> order(goals.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return (goals[a] - request.start).norm() < (goals[b] - request.start).norm();
-  });
-  for (std::size_t k = 0; k < order.size() && k < static_cast<std::size_t>(kBridgedGoals); ++k) {
-    const auto path = bridge.connect(request.start, goals[order[k]], kBridgeChecks, termination);
-    if (!path) continue;
-    int previous = start;
-    for (std::size_t i = 1; i + 1 < path->size(); ++i) {
-      const int v = graph.addVertex((*path)[i]);
-      graph.link(previous, v);
-      previous = v;
-    }
-    graph.link(previous, anchors[order[k] + 1]);  // anchors: the start, then each goal's pre-grasp
-  }
-  result->stats.validity_checks += bridge.checks();
-}
-
-// One growth round's samples, sorted by their first joint and packed side
-// by side, for their nearest neighbours: a scan outward from a vertex's own
-// value stops where that joint alone is farther than the k-th nearest so
-// far (the samples come in clusters around the goals, so it stops soon;
-// GNAT over them cost as much as the plain scan, through its distance
-// calls).
-class GrownSamples {
- public:
-  GrownSamples(const SearchGraph& graph, std::vector<int> samples)
-      : graph_(graph), by_first_(std::move(samples)) {
-    std::sort(by_first_.begin(), by_first_.end(), [&](int a, int b) {
-      return std::make_pair(graph.vertex(a)[0], a) < std::make_pair(graph.vertex(b)[0], b);
-    });
-    dof_ = by_first_.empty() ? 0 : static_cast<std::size_t>(graph.vertex(by_first_.front()).size());
-    packed_.resize(by_first_.size() * dof_);
-    for (std::size_t i = 0; i < by_first_.size(); ++i)
-      std::copy(graph.vertex(by_first_[i]).data(), graph.vertex(by_first_[i]).data() + dof_,
-                packed_.begin() + i * dof_);
-  }
-
-  /// The `k` samples nearest vertex `v` within 1 rad, nearest first (ties
-  /// by vertex), `v` itself left out.
-  std::vector<int> nearest(int v, std::size_t k) const {
-    std::vector<std::pair<double, int>>
-        near;  // a max-heap of the k nearest so far: (squared distance, vertex)
-    if (k == 0 || by_first_.empty()) return {};
-    const double* q = graph_.vertex(v).data();
-    auto limit = [&] { return near.size() < k ? 1.0 : near.front().first; };  // squared
-    auto consider = [&](std::size_t i) {
-      const double* p = packed_.data() + i * dof_;
-      double squared = 0.0;
-      for (std::size_t j = 0; j < dof_; ++j) squared += (p[j] - q[j]) * (p[j] - q[j]);
-      const std::pair<double, int> candidate{squared, by_first_[i]};
-      if (squared >= 1.0 || candidate.second == v) return;
-      if (near.size() < k) {
-        near.push_back(candidate);
-        std::push_heap(near.begin(), near.end());
-      } else if (candidate < near.front()) {
-        std::pop_heap(near.begin(), near.end());
-        near.back() = candidate;
-        std::push_heap(near.begin(), near.end());
-      }
-    };
-    std::size_t up = static_cast<std::size_t>(
-        std::lower_bound(by_first_.begin(), by_first_.end(), q[0],
-                         [&](int a, double value) { return graph_.vertex(a)[0] < value; }) -
-        by_first_.begin());
-    std::size_t down = up;
-    while (true) {
-      const double up_gap = up < by_first_.size() ? packed_[up * dof_] - q[0] : 2.0;
-      const double down_gap = down > 0 ? q[0] - packed_[(down - 1) * dof_] : 2.0;
-      const double gap = std::min(up_gap, down_gap);
-      if (gap >= 1.0 || gap * gap > limit()) break;
-      if (up_gap <= down_gap)
-        consider(up++);
-      else
-        consider(--down);
-    }
-    std::sort_heap(near.begin(), near.end());
-    std::vector<int> out;
-    for (const auto& [squared, sample] : near) out.push_back(sample);
-    return out;
-  }
-
- private:
-  const SearchGraph& graph_;
-  std::vector<int> by_first_;
-  std::size_t dof_ = 0;
-  std::vector<double> packed_;
-};
+constexpr int kLooseBound = 2;       // objects a goal's swept last edge adds beyond its bound
+constexpr int kVerifyAttempts = 20;  // searches again after the dense check changed a label
 
 }  // namespace
+
+MinRemovalPlanner::CachedGoals& MinRemovalPlanner::goalsFor(const MotionRequest& request,
+                                                            const Roadmap& map,
+                                                            detail::ContactMemo& memo,
+                                                            long* validity_checks) {
+  const RobotModel& model = cell_.robots[request.robot];
+  CachedGoals& cached = goal_cache_[{request.robot, request.object}];
+  if (cached.grasps.size() != request.grasps.size() || cached.set.goals.empty() ||
+      !std::equal(cached.grasps.begin(), cached.grasps.end(), request.grasps.begin(),
+                  [](const Grasp& a, const Grasp& b) {
+                    return a.X_OG.isApprox(b.X_OG, 0.0) && a.X_OPre.isApprox(b.X_OPre, 0.0);
+                  })) {
+    const StageScope stage(Stage::kGraspGoals);
+    cached.grasps = request.grasps;
+    GraspGoalOptions lazy;
+    lazy.lines = false;
+    // Each end as the world would answer it, from what is kept: its
+    // validity by the roadmap (fixed geometry and the arm itself), what it
+    // touches of each removable object (the target too) by the memo and the
+    // roadmap's per-object contacts, which also labels it for the search.
+    // The same goals again, from this request or a later one on the same
+    // table, cost no check.
+    long checked = 0;
+    const int target = request.object;
+    lazy.check = [&](const Eigen::VectorXd& q) {
+      RobotContacts contacts;
+      std::optional<bool> valid = map.keptValidity(q);
+      if (!valid) {
+        RobotCheckOptions fixed_and_self;
+        fixed_and_self.list_removable = false;
+        valid = world_.checkRobot(request.robot, q, fixed_and_self).valid();
+        ++checked;
+        map.keepValidity(q, *valid);
+      }
+      if (!*valid) {
+        contacts.fixed = true;  // or itself: only valid() is read
+        return contacts;
+      }
+      const detail::Contact& touched = memo.configuration(q, /*proven_valid=*/true);
+      contacts.removable_by_hand = touched.by_hand;
+      contacts.removable_by_arm = touched.by_arm;
+      contacts.grasp_object_by_hand = touched.by_hand.contains(target);
+      contacts.grasp_object_by_arm = touched.by_arm.contains(target);
+      contacts.removable_by_hand.erase(target);
+      contacts.removable_by_arm.erase(target);
+      contacts.removable = contacts.removable_by_hand;
+      contacts.removable |= contacts.removable_by_arm;
+      return contacts;
+    };
+    cached.set = computeGraspGoals(world_, request.robot, model, kinematics_[request.robot],
+                                   world_.object(request.object), request.object, request.grasps,
+                                   nullptr, lazy);
+    cached.no_approach.assign(cached.set.goals.size(), 0);
+    cached.lifts.assign(cached.set.goals.size(), std::nullopt);
+    cached.lift_dense.assign(cached.set.goals.size(), 0);
+    cached.pre_neighbours.clear();
+    for (const GraspGoal& goal : cached.set.goals)
+      cached.pre_neighbours.push_back(map.keptNearest(goal.q_pre, options_.goal_neighbours));
+    *validity_checks += checked;  // the memo counts its own
+  }
+  return cached;
+}
 
 void MinRemovalPlanner::checkRequest(const MotionRequest& request) const {
   validateMotionRequest(request, cell_, world_);
@@ -211,60 +167,7 @@ MotionResult MinRemovalPlanner::planChecked(const MotionRequest& request,
     return result;
   };
 
-  auto& cached = goal_cache_[{request.robot, request.object}];
-  if (cached.grasps.size() != request.grasps.size() || cached.set.goals.empty() ||
-      !std::equal(cached.grasps.begin(), cached.grasps.end(), request.grasps.begin(),
-                  [](const Grasp& a, const Grasp& b) {
-                    return a.X_OG.isApprox(b.X_OG, 0.0) && a.X_OPre.isApprox(b.X_OPre, 0.0);
-                  })) {
-    const StageScope stage(Stage::kGraspGoals);
-    cached.grasps = request.grasps;
-    GraspGoalOptions lazy;
-    lazy.lines = false;
-    // Each end as the world would answer it, from what is kept: its
-    // validity by the roadmap (fixed geometry and the arm itself), what it
-    // touches of each removable object (the target too) by the memo and the
-    // roadmap's per-object contacts, which also labels it for the search.
-    // The same goals again, from this request or a later one on the same
-    // table, cost no check.
-    long validity_checks = 0;
-    const int target = request.object;
-    lazy.check = [&](const Eigen::VectorXd& q) {
-      RobotContacts contacts;
-      std::optional<bool> valid = map->keptValidity(q);
-      if (!valid) {
-        RobotCheckOptions fixed_and_self;
-        fixed_and_self.list_removable = false;
-        valid = world_.checkRobot(request.robot, q, fixed_and_self).valid();
-        ++validity_checks;
-        map->keepValidity(q, *valid);
-      }
-      if (!*valid) {
-        contacts.fixed = true;  // or itself: only valid() is read
-        return contacts;
-      }
-      const detail::Contact& touched = memo.configuration(q, /*proven_valid=*/true);
-      contacts.removable_by_hand = touched.by_hand;
-      contacts.removable_by_arm = touched.by_arm;
-      contacts.grasp_object_by_hand = touched.by_hand.contains(target);
-      contacts.grasp_object_by_arm = touched.by_arm.contains(target);
-      contacts.removable_by_hand.erase(target);
-      contacts.removable_by_arm.erase(target);
-      contacts.removable = contacts.removable_by_hand;
-      contacts.removable |= contacts.removable_by_arm;
-      return contacts;
-    };
-    cached.set = computeGraspGoals(world_, request.robot, model, kinematics_[request.robot],
-                                   world_.object(request.object), request.object, request.grasps,
-                                   nullptr, lazy);
-    cached.no_approach.assign(cached.set.goals.size(), 0);
-    cached.lifts.assign(cached.set.goals.size(), std::nullopt);
-    cached.lift_dense.assign(cached.set.goals.size(), 0);
-    cached.pre_neighbours.clear();
-    for (const GraspGoal& goal : cached.set.goals)
-      cached.pre_neighbours.push_back(map->keptNearest(goal.q_pre, options_.goal_neighbours));
-    result.stats.validity_checks += validity_checks;  // the memo counts its own
-  }
+  CachedGoals& cached = goalsFor(request, *map, memo, &result.stats.validity_checks);
   const GraspGoalSet& goals = cached.set;
   auto& lifts = cached.lifts;
   result.stats.goals = static_cast<int>(goals.goals.size());
@@ -451,74 +354,13 @@ MotionResult MinRemovalPlanner::planChecked(const MotionRequest& request,
         // Growing did not reach a goal either: throw RRT-Connect bridges from
         // the start to the nearest goals and search once more over them.
         bridged = true;
-        bridgeToGoals(graph, start, anchors, goal_configurations, request, termination, memo,
-                      model.chain, options, &result);
+        detail::bridgeToGoals(graph, start, anchors, goal_configurations, request, termination,
+                              memo, model.chain, options, &result);
         continue;
       }
       if (round >= options_.grow_rounds) break;
       // The roadmap reaches no goal: grow it around the goals (and the start).
-      // Narrow passages first: the valid neighbourhood of a goal in a slot is
-      // small, so start close and widen each round.
-      const StageScope stage(Stage::kGrowAndBridge);
-      Growth& growth = growth_[{request.robot, request.object}];
-      if (growth.start.size() != request.start.size() || growth.start != request.start ||
-          growth.excluded_grasps != request.excluded_grasps) {
-        growth = Growth{request.start, request.excluded_grasps, {}};
-      }
-      const std::size_t this_round = static_cast<std::size_t>(round);
-      if (this_round < growth.rounds.size() &&
-          growth.rounds[this_round].first_vertex == graph.vertexCount() &&
-          growth.rounds[this_round].rng_before == rng) {
-        // Asked before: the same samples and links, in the same order.
-        const GrowthRound& kept = growth.rounds[this_round];
-        for (const Eigen::VectorXd& q : kept.samples) graph.addVertex(q);
-        for (const auto& [a, b] : kept.links) graph.link(a, b);
-        rng = kept.rng_after;
-        continue;
-      }
-      growth.rounds.resize(this_round);  // what follows a round not replayed is made anew
-      GrowthRound made;
-      made.rng_before = rng;
-      made.first_vertex = graph.vertexCount();
-      std::normal_distribution<double> offset(0.0, 0.1 * (1 << round));
-      const auto& joints = model.chain.joints();
-      std::vector<Eigen::VectorXd> centres = goal_configurations;
-      centres.push_back(request.start);
-      std::vector<int> added;
-      for (const auto& centre : centres) {
-        for (int s = 0; s < options_.grow_samples; ++s) {
-          Eigen::VectorXd q = centre;
-          for (int i = 0; i < q.size(); ++i)
-            q[i] = std::clamp(q[i] + offset(rng), joints[i].lower, joints[i].upper);
-          if (memo.segment(q, q, kMotionResolution).valid) {
-            added.push_back(graph.addVertex(q));
-            made.samples.push_back(q);
-          }
-        }
-      }
-      auto link = [&](int a, int b) {
-        graph.link(a, b);
-        made.links.emplace_back(a, b);
-      };
-      // Each vertex to its nearest grown samples within 1 rad, each pair
-      // linked once.
-      const GrownSamples grown(graph, added);
-      std::unordered_set<std::uint64_t> linked;
-      auto linkNearest = [&](int v) {
-        for (const int a :
-             grown.nearest(v, static_cast<std::size_t>(std::max(0, options_.grow_neighbours)))) {
-          const std::uint64_t pair = (static_cast<std::uint64_t>(std::min(v, a)) << 32) |
-                                     static_cast<std::uint32_t>(std::max(v, a));
-          if (linked.insert(pair).second) link(v, a);
-        }
-      };
-      for (int a : added) {
-        for (int v : map->nearest(graph.vertex(a), options_.start_neighbours)) link(a, v);
-        linkNearest(a);
-      }
-      for (int anchor : anchors) linkNearest(anchor);
-      made.rng_after = rng;
-      growth.rounds.push_back(std::move(made));
+      grow(request, round, goal_configurations, anchors, *map, memo, &graph, &rng);
     }
     result.stats.paths = 1;  // one query, one path: what Table I counts
     result.mode = exact ? SearchMode::kExact : SearchMode::kGreedy;

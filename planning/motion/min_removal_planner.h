@@ -16,6 +16,7 @@ namespace reachgraph {
 
 namespace detail {
 class ContactMemo;
+class SearchGraph;
 class RoadmapEdgeLabels;
 }  // namespace detail
 
@@ -86,6 +87,10 @@ class MinRemovalPlanner : public MotionPlanner {
     std::vector<std::vector<int>> pre_neighbours;
   };
   std::map<std::pair<int, int>, CachedGoals> goal_cache_;
+  // The question's goals, from the cache or computed now (their checks
+  // added to `validity_checks`).
+  CachedGoals& goalsFor(const MotionRequest& request, const Roadmap& map, detail::ContactMemo& memo,
+                        long* validity_checks);
   // What each round of growth around an object's goals added: its samples
   // (valid against fixed geometry, which is all they depend on) and the
   // links it made, in order. A later question about the same object from
@@ -104,6 +109,12 @@ class MinRemovalPlanner : public MotionPlanner {
     std::vector<GrowthRound> rounds;
   };
   std::map<std::pair<int, int>, Growth> growth_;
+  // One round of growth around the question's goals and start (replayed
+  // when the same question grew so before): min_removal_growth.cc.
+  void grow(const MotionRequest& request, int round,
+            const std::vector<Eigen::VectorXd>& goal_configurations,
+            const std::vector<int>& anchors, const Roadmap& map, detail::ContactMemo& memo,
+            detail::SearchGraph* graph, std::mt19937_64* rng);
 
  public:
   ~MinRemovalPlanner() override;

@@ -112,18 +112,14 @@ class Builder {
   std::optional<ActionWaypoints> waypoints(int robot, const TaskAction& action) {
     const RobotModel& model = cell_.robots[robot];
     const MotionResult& motion = tasks_.motion(action, robot);
-    if (motion.path.empty() || motion.lift.empty())
-      throw std::logic_error("an action without its path");
-    if ((motion.path.front() - arms_[robot].q).cwiseAbs().maxCoeff() > 1e-9)
+    if (!motion.path.complete()) throw std::logic_error("an action without its path");
+    if ((motion.path.start() - arms_[robot].q).cwiseAbs().maxCoeff() > 1e-9)
       throw std::logic_error("an action planned from another start than where its arm is");
     ActionWaypoints out;
-    const auto pre = motion.path.begin() + motion.approach_start;
-    out.segments.emplace_back(SegmentKind::kApproach,
-                              std::vector<Eigen::VectorXd>(motion.path.begin(), pre + 1));
-    out.segments.emplace_back(SegmentKind::kGrasp,
-                              std::vector<Eigen::VectorXd>(pre, motion.path.end()));
-    out.segments.emplace_back(SegmentKind::kLift, motion.lift);
-    out.held = heldAtGrasp(model, world_.object(action.object), action.object, motion.path.back());
+    out.segments.emplace_back(SegmentKind::kApproach, motion.path.way_in);
+    out.segments.emplace_back(SegmentKind::kGrasp, motion.path.approach);
+    out.segments.emplace_back(SegmentKind::kLift, motion.path.lift);
+    out.held = heldAtGrasp(model, world_.object(action.object), action.object, motion.path.grasp());
     // Every motion after the lift runs among what is still on the table (an
     // object the other arm takes this step counts as there).
     ObjectSet around = present_;
@@ -147,13 +143,13 @@ class Builder {
       if (carry_home_.count(action.object) == 0) return out;
       // Held where it was lifted, the target was in the other arm's way:
       // carry it home instead (if there is no way, it stays lifted).
-      if (const auto home = moveClear(motion.lift.back(), {model.home}, out.held, seed))
+      if (const auto home = moveClear(motion.path.lift.back(), {model.home}, out.held, seed))
         out.segments.emplace_back(SegmentKind::kTransport, home->path);
       return out;
     }
 
     // Carry it to the disposal pose, then go home.
-    const Eigen::VectorXd& lifted = motion.lift.back();
+    const Eigen::VectorXd& lifted = motion.path.lift.back();
     std::vector<Eigen::VectorXd> disposal =
         kinematics_[robot].solve(model.X_WB.inverse() * request_.disposalPose(robot));
     std::stable_sort(disposal.begin(), disposal.end(), [&](const auto& a, const auto& b) {
@@ -307,7 +303,7 @@ class Builder {
         return false;
       if (arms_[r].held) return false;  // done: it holds its target
       const MotionResult& motion = tasks_.motion(action, robot);
-      if (motion.path.empty() || motion.lift.empty()) return false;
+      if (!motion.path.complete()) return false;
       for (int o : action.after[r])
         if (present_.contains(o)) return false;  // its way is not clear yet
       if (action.grasp_target) {                 // a grasp ends the arm's work

@@ -478,10 +478,11 @@ MotionResult MinRemovalPlanner::planChecked(const MotionRequest& request,
     }
     std::vector<Eigen::VectorXd> shortened;
     for (std::size_t k : kept) shortened.push_back(path[k]);
-    result.path = std::move(shortened);
-    result.approach_start = static_cast<int>(result.path.size()) - 1;
-    result.path.insert(result.path.end(), goal.approach.begin() + 1, goal.approach.end());
-    result.lift = goal.lift;
+    result.path.way_in = std::move(shortened);
+    result.path.approach = {result.path.way_in.back()};
+    result.path.approach.insert(result.path.approach.end(), goal.approach.begin() + 1,
+                                goal.approach.end());
+    result.path.lift = goal.lift;
     result.obstacles = obstacles;
     result.grasp = goal.grasp;
     result.optimal = exact && obstacles == found.obstacles;

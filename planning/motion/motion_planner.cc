@@ -32,20 +32,16 @@ void validateMotionRequest(const MotionRequest& request, const Cell& cell,
 std::optional<ObjectSet> recheckMotion(const CollisionWorld& world, const Cell& cell,
                                        const MotionRequest& request, const MotionResult& result,
                                        double resolution) {
-  if (result.status != MotionStatus::kFound || result.path.empty() || result.approach_start < 0 ||
-      result.approach_start >= static_cast<int>(result.path.size()))
-    return std::nullopt;
+  if (result.status != MotionStatus::kFound || !result.path.complete()) return std::nullopt;
   RobotCheckOptions options;
   options.present = request.present;
   options.grasp_object = request.object;
-  const auto pre = result.path.begin() + result.approach_start;
-  const SegmentCheck way =
-      checkPath(world, request.robot, std::vector<Eigen::VectorXd>(result.path.begin(), pre + 1),
-                options, GraspObjectRule::kUntouchable, resolution);
+  const SegmentCheck way = checkPath(world, request.robot, result.path.way_in, options,
+                                     GraspObjectRule::kUntouchable, resolution);
   GraspGoal goal;
-  goal.approach.assign(pre, result.path.end());
-  goal.q_grasp = result.path.back();
-  goal.lift = result.lift;
+  goal.approach = result.path.approach;
+  goal.q_grasp = result.path.grasp();
+  goal.lift = result.path.lift;
   const SegmentCheck approach = checkPath(world, request.robot, goal.approach, options,
                                           GraspObjectRule::kHandOnly, resolution);
   long checks = 0;

@@ -66,14 +66,28 @@ struct MotionStats {
 /// its greedy fallback (past its label budget), or RRT-Connect.
 enum class SearchMode { kNone, kExact, kGreedy, kRrtConnect };
 
+/// A found path in the parts a cell runs, each joint waypoints: the way in
+/// (which must not touch the target), the straight approach (where the hand
+/// may touch it) and the lift with the object in hand.
+struct MotionPath {
+  std::vector<Eigen::VectorXd> way_in;    ///< start ... pre-grasp
+  std::vector<Eigen::VectorXd> approach;  ///< pre-grasp ... grasp: begins where way_in ends
+  std::vector<Eigen::VectorXd> lift;      ///< grasp ... lifted: the tip straight up
+
+  /// Whether it holds a path: a way in, an approach and a lift.
+  bool complete() const { return !way_in.empty() && !approach.empty() && !lift.empty(); }
+  const Eigen::VectorXd& start() const { return way_in.front(); }
+  const Eigen::VectorXd& grasp() const { return approach.back(); }
+  bool operator==(const MotionPath& other) const {
+    return way_in == other.way_in && approach == other.approach && lift == other.lift;
+  }
+};
+
 struct MotionResult {
   MotionStatus status = MotionStatus::kUnreachable;
-  std::vector<Eigen::VectorXd> path;  ///< start ... pre-grasp, grasp; joint waypoints
-  int approach_start = 0;  ///< index of the pre-grasp in `path`: the straight approach follows
-  std::vector<Eigen::VectorXd>
-      lift;             ///< grasp ... lifted: the tip straight up with the object in hand
-  ObjectSet obstacles;  ///< SO: removable objects the path passes through
-  int grasp = -1;       ///< index into the request's grasps
+  MotionPath path;                      ///< with kFound
+  ObjectSet obstacles;                  ///< SO: removable objects the path passes through
+  int grasp = -1;                       ///< index into the request's grasps
   SearchMode mode = SearchMode::kNone;  ///< how the answer was found
   bool optimal = false;                 ///< fewest obstacles proven over what was searched
   MotionStats stats;

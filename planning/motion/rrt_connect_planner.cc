@@ -147,10 +147,11 @@ MotionResult RrtConnectPlanner::planChecked(const MotionRequest& request,
       result.grasp = goal.grasp;
       result.obstacles = obstacles;
       best_length = length;
-      result.path = path;
-      result.approach_start = static_cast<int>(result.path.size()) - 1;
-      result.path.insert(result.path.end(), goal.approach.begin() + 1, goal.approach.end());
-      result.lift = goal.lift;
+      result.path.way_in = path;
+      result.path.approach = {path.back()};
+      result.path.approach.insert(result.path.approach.end(), goal.approach.begin() + 1,
+                                  goal.approach.end());
+      result.path.lift = goal.lift;
     }
   }
   result.stats.validity_checks += bridge.checks();

@@ -66,8 +66,8 @@ struct Fixture {
 void checkPathIsHonest(const Fixture& fixture, const MotionRequest& request,
                        const MotionResult& result) {
   REQUIRE(result.status == MotionStatus::kFound);
-  REQUIRE(result.path.size() >= 2);
-  CHECK((result.path.front() - request.start).norm() < 1e-12);
+  REQUIRE(result.path.complete());
+  CHECK((result.path.start() - request.start).norm() < 1e-12);
   // Twice as finely as the planners' own final check.
   const std::optional<ObjectSet> touched =
       recheckMotion(fixture.world, *fixture.cell, request, result, 0.005);
@@ -309,9 +309,7 @@ TEST_CASE(
       again_planner.plan(again.request(0, "C5", 3), Termination::after(kTimeLimit));
   REQUIRE(warm.status == MotionStatus::kFound);
   CHECK(again.ids(warm.obstacles) == first.ids(cold.obstacles));
-  CHECK(warm.path.size() == cold.path.size());
-  for (std::size_t i = 0; i < std::min(warm.path.size(), cold.path.size()); ++i)
-    CHECK(warm.path[i] == cold.path[i]);
+  CHECK(warm.path == cold.path);
   CHECK(warm.stats.validity_checks < cold.stats.validity_checks);
 
   // One object gone that the answer did not need: what is known of the
@@ -453,8 +451,7 @@ TEST_CASE("the same seed twice gives identical paths", "[motion]") {
                                    ->plan(fixture.request(0, "T", 3), Termination());
     const MotionResult second = makeMotionPlanner(kind, *fixture.cell, fixture.world)
                                     ->plan(fixture.request(0, "T", 3), Termination());
-    REQUIRE(first.path.size() == second.path.size());
-    for (std::size_t i = 0; i < first.path.size(); ++i) CHECK(first.path[i] == second.path[i]);
+    CHECK(first.path == second.path);
     CHECK(first.grasp == second.grasp);
   }
 }

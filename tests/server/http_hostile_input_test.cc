@@ -2,23 +2,19 @@
 // media types, query ranges, non-UTF-8 text in every place a request can
 // carry it, and a mesh that hangs the importer. Each exchange is one raw
 // connection with a bounded receive time, so no test can hang.
-#include <arpa/inet.h>
+#include <atomic>
 #include <chrono>
-#include <cstring>
 #include <memory>
-#include <netinet/in.h>
 #include <string>
-#include <sys/socket.h>
 #include <thread>
-#include <unistd.h>
+#include <utility>
 #include <vector>
 
 #include "api/base64.h"
 #include "planning/geometry/mesh_loader.h"
 #include "server/http_service.h"
-#include "server/job_store.h"
-#include "server/service_metrics.h"
 #include "server/worker_pool.h"
+#include "tests/server/test_server.h"
 #include "tests/support/example_file.h"
 
 #include <catch2/catch.hpp>
@@ -41,94 +37,10 @@ JobOutcome succeedWhenLetGo(const JobRecord&, const std::atomic<bool>* cancel) {
   return {JobStatus::kSucceeded, "{}", ""};
 }
 
-struct Reply {
-  int status = 0;
-  std::string head;
-  std::string body;
-};
-
-class LiveService {
- public:
+// The fixture, with this file's runner unless a test gives its own.
+struct LiveService : TestServer {
   explicit LiveService(HttpOptions options = {}, JobRunner runner = succeedAtOnce)
-      : store_(":memory:"),
-        pool_(store_, std::move(runner), 1, 16),
-        service_(store_, pool_, metrics_, [&] {
-          options.port = 0;
-          return options;
-        }()) {
-    port_ = service_.bind();
-    thread_ = std::thread([this] { service_.serve(); });
-  }
-  ~LiveService() {
-    service_.stop();
-    thread_.join();
-    pool_.shutdown(0.0);
-  }
-
-  // Sends the bytes as they are on a new connection and reads the answer,
-  // for at most `seconds`; status 0 when none came.
-  Reply exchange(const std::string& bytes, double seconds = 10.0) const {
-    Reply reply;
-    const int fd = socket(AF_INET, SOCK_STREAM, 0);
-    REQUIRE(fd >= 0);
-    timeval timeout{static_cast<long>(seconds),
-                    static_cast<long>((seconds - static_cast<long>(seconds)) * 1e6)};
-    setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
-    setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &timeout, sizeof timeout);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_port = htons(static_cast<std::uint16_t>(port_));
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    REQUIRE(connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0);
-    std::size_t sent = 0;
-    while (sent < bytes.size()) {
-      const ssize_t n = send(fd, bytes.data() + sent, bytes.size() - sent, MSG_NOSIGNAL);
-      if (n <= 0) break;  // the server may refuse before reading it all
-      sent += static_cast<std::size_t>(n);
-    }
-    std::string raw;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    char buffer[65536];
-    while (std::chrono::steady_clock::now() < deadline) {
-      const ssize_t n = recv(fd, buffer, sizeof buffer, 0);
-      if (n <= 0) break;
-      raw.append(buffer, static_cast<std::size_t>(n));
-      const auto end_of_head = raw.find("\r\n\r\n");
-      if (end_of_head == std::string::npos) continue;
-      const auto length_at = raw.find("Content-Length: ");
-      if (length_at != std::string::npos && length_at < end_of_head &&
-          raw.size() >= end_of_head + 4 + std::stoul(raw.substr(length_at + 16))) {
-        break;
-      }
-    }
-    close(fd);
-    if (raw.compare(0, 9, "HTTP/1.1 ") == 0) reply.status = std::stoi(raw.substr(9, 3));
-    const auto end_of_head = raw.find("\r\n\r\n");
-    reply.head = raw.substr(0, end_of_head);
-    if (end_of_head != std::string::npos) reply.body = raw.substr(end_of_head + 4);
-    return reply;
-  }
-
-  Reply request(const std::string& method, const std::string& target,
-                const std::string& headers = "", const std::string& body = "",
-                double seconds = 10.0) const {
-    std::string bytes =
-        method + " " + target + " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n" + headers;
-    if (method == "POST" || !body.empty())
-      bytes += "Content-Length: " + std::to_string(body.size()) + "\r\n";
-    return exchange(bytes + "\r\n" + body, seconds);
-  }
-
-  bool healthy() const { return request("GET", "/healthz").status == 200; }
-  int port() const { return port_; }
-
- private:
-  JobStore store_;
-  ServiceMetrics metrics_;
-  WorkerPool pool_;
-  HttpService service_;
-  int port_ = 0;
-  std::thread thread_;
+      : TestServer(std::move(options), std::move(runner)) {}
 };
 
 // A problem document: JSON that parses (so valid UTF-8) with its own status.
@@ -300,8 +212,8 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "while meshes hold every importer, another mesh gets 503 with Retry-After; the same bytes "
-    "again cost nothing",
+    "while meshes hold every importer, another mesh gets 503 with Retry-After, and the same "
+    "bytes again cost nothing",
     "[server]") {
   const LiveService dut;
   json hanging = json::parse(exampleBody());
@@ -354,44 +266,6 @@ TEST_CASE(
              Catch::Contains(spun ? "reachgraph_mesh_imports_total{outcome=\"busy\"} 1"
                                   : "reachgraph_mesh_imports_total{outcome=\"busy\"}"));
 }
-
-// One client connection kept open between sends; every receive is bounded.
-class OpenConnection {
- public:
-  explicit OpenConnection(int port) : fd_(socket(AF_INET, SOCK_STREAM, 0)) {
-    REQUIRE(fd_ >= 0);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_port = htons(static_cast<std::uint16_t>(port));
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    REQUIRE(connect(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0);
-  }
-  ~OpenConnection() { close(fd_); }
-  OpenConnection(const OpenConnection&) = delete;
-  OpenConnection& operator=(const OpenConnection&) = delete;
-
-  void send(const std::string& bytes) const {
-    ::send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL);
-  }
-  // What arrives within `seconds`, until the server closes or `until` is seen.
-  std::string receive(double seconds, const std::string& until = "") const {
-    std::string raw;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    char buffer[65536];
-    while (std::chrono::steady_clock::now() < deadline &&
-           (until.empty() || raw.find(until) == std::string::npos)) {
-      timeval step{0, 100000};
-      setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &step, sizeof step);
-      const ssize_t n = recv(fd_, buffer, sizeof buffer, 0);
-      if (n == 0) break;
-      if (n > 0) raw.append(buffer, static_cast<std::size_t>(n));
-    }
-    return raw;
-  }
-
- private:
-  int fd_;
-};
 
 int countOf(const std::string& text, const std::string& part) {
   int count = 0;

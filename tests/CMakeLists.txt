@@ -23,6 +23,9 @@ function(reachgraph_add_tests name)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT ${REACHGRAPH_TEST_TIMEOUT})
 endfunction()
 
+# Every TEST_CASE name must reach CTest whole.
+add_test(NAME test_names COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_names_test.sh)
+
 add_subdirectory(planning)
 add_subdirectory(api)
 add_subdirectory(cli)

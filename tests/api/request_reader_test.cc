@@ -459,7 +459,7 @@ TEST_CASE("object ids are unique identifiers that no fixed object of the cell us
   CHECK_NOTHROW(readPlanRequest(withMember(body, "/objects/1/id", "a-b_c.9")));
 }
 
-TEST_CASE("movable defaults to true; a fixed request object is an obstacle, never a target") {
+TEST_CASE("movable defaults to true, and a fixed request object is an obstacle, never a target") {
   Json body = validBody();
   body["objects"][1]["movable"] = false;
   const ReadRequest dut = readPlanRequest(body);
@@ -712,7 +712,7 @@ TEST_CASE("inline cell hands and mesh resources") {
   }
 }
 
-TEST_CASE("a URDF mesh must come with its bytes; it is never opened as a file") {
+TEST_CASE("a URDF mesh must come with its bytes: it is never opened as a file") {
   // One revolute joint whose base link's collision is a mesh named by a package:// URL.
   const std::string urdf = R"(<robot name="one">
     <link name="base_link"><collision><geometry>

@@ -44,7 +44,7 @@ TEST_CASE("poseJson writes position and a unit quaternion with w >= 0") {
   CHECK(poseJson(X_r)["orientation"]["x"].get<double>() == Approx(-std::sin(1.0)));
 }
 
-TEST_CASE("shapeJson writes each shape as a request gives it; meshes as counts") {
+TEST_CASE("shapeJson writes each shape as a request gives it, meshes as counts") {
   CHECK(shapeJson(Cylinder{0.03, 0.12}) ==
         R"({"type": "cylinder", "radius": 0.03, "height": 0.12})"_json);
   CHECK(shapeJson(Box{Eigen::Vector3d(0.1, 0.2, 0.3)}) ==

@@ -43,7 +43,7 @@ TEST_CASE("home and zero are free for both built-in arms") {
   CHECK_FALSE(dut.robotsCollide(cell->robots[0].home, cell->robots[1].home));
 }
 
-TEST_CASE("a cylinder through a link is touched; one 10 cm away is not") {
+TEST_CASE("a cylinder through a link is touched, one 10 cm away is not") {
   const auto cell = builtinCell("dual_ur5");
   const RobotModel& r1 = cell->robots[0];
   const Eigen::Vector3d through = forearmMidpoint(r1, r1.home);

@@ -25,7 +25,7 @@ TEST_CASE("automatic grasps wrap the vertical axis, never from the top") {
   CHECK((dut[0].X_OG.linear().col(2) - dut[17].X_OG.linear().col(2)).norm() > 1.0);
 }
 
-TEST_CASE("given grasps take precedence; heights spread along the axis") {
+TEST_CASE("given grasps take precedence, and heights spread along the axis") {
   SceneObject object = testing::standingCylinder("O1", 0.5, 0.1);
   AutoGraspOptions options;
   options.count = 6;

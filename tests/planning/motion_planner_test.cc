@@ -103,7 +103,7 @@ TEST_CASE("a target in the open: SO is empty for both planners", "[motion]") {
   }
 }
 
-TEST_CASE("excluded grasps are never the answer's; with all excluded, no way", "[motion]") {
+TEST_CASE("excluded grasps are never the answer's, and with all excluded, no way", "[motion]") {
   const Fixture fixture({standingCylinder("T", 0.55, 0.0)});
   for (PlannerKind kind : {PlannerKind::kMinRemoval, PlannerKind::kRrtConnect}) {
     auto dut = makeMotionPlanner(kind, *fixture.cell, fixture.world);

@@ -34,7 +34,7 @@ Digest256 keyOf(const char* text) {
 }
 
 TEST_CASE(
-    "a roadmap read back from its bytes is the same; bytes that do not check out are refused") {
+    "a roadmap read back from its bytes is the same, and bytes that do not check out are refused") {
   const auto cell = builtinCell("dual_ur5");
   const CollisionWorld world(*cell, {});
   RoadmapOptions options;

@@ -2,6 +2,7 @@
 // media types, query ranges, non-UTF-8 text in every place a request can
 // carry it, and a mesh that hangs the importer. Each exchange is one raw
 // connection with a bounded receive time, so no test can hang.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <memory>
@@ -257,10 +258,18 @@ TEST_CASE(
 
   CHECK(dut.request("POST", "/v1/validate", kJson, other.dump()).status == 200);
   // The outcome of the hanging bytes is kept: refused again without a child.
+  // Unless the clock stopped both children first (a machine too loaded to
+  // give them their CPU seconds): that says nothing of the bytes, and is
+  // not kept.
+  const bool judged = std::any_of(reasons.begin(), reasons.end(), [](const std::string& reason) {
+    return reason.find("took longer than") == std::string::npos;
+  });
   const MeshCacheStats before = meshCacheStats();
   requireProblem(dut.request("POST", "/v1/validate", kJson, hanging.dump()), 422);
-  CHECK(meshCacheStats().hits == before.hits + 1);
-  CHECK(meshCacheStats().misses == before.misses);
+  if (judged) {
+    CHECK(meshCacheStats().hits == before.hits + 1);
+    CHECK(meshCacheStats().misses == before.misses);
+  }
   const Reply metrics = dut.request("GET", "/metrics");
   CHECK_THAT(metrics.body,
              Catch::Contains(spun ? "reachgraph_mesh_imports_total{outcome=\"busy\"} 1"

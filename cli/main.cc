@@ -7,7 +7,9 @@
 
 #include <CLI/CLI.hpp>
 
-int main(int argc, char** argv) {
+// CLI11 throws while options are declared only when one is declared wrong:
+// a bug of this file, not an input; what a run can throw is caught below.
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   using namespace reachgraph::cli;
   CLI::App app{"reachgraph: obstacle-aware task and motion planning for dual-arm cells"};
   app.require_subcommand(1);

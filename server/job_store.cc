@@ -169,7 +169,7 @@ JobStore::~JobStore() {
 std::string JobStore::insert(const std::string& request_json, const std::string& digest,
                              std::uint64_t seed, const std::string& idempotency_key) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  const std::string id = newJobId();
+  std::string id = newJobId();
   Statement insert(impl_->db,
                    "INSERT INTO jobs (id, status, request_json, request_digest, seed, "
                    "idempotency_key, submitted_at)"

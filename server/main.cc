@@ -26,7 +26,9 @@ void fromEnvironment(CLI::Option* option, const char* name) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// CLI11 throws while options are declared only when one is declared wrong:
+// a bug of this file, not an input; what a run can throw is caught below.
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   using namespace reachgraph::server;
   HttpOptions http;
   std::string db = "reachgraph.db";

@@ -247,7 +247,7 @@ class Builder {
     if (timed.action.kind == ActionKind::kGrasp) arms_[robot].held = timed.held;
   }
 
-  PlanStep stepWith(std::vector<std::pair<int, const TimedAction*>> acting, double duration,
+  PlanStep stepWith(const std::vector<std::pair<int, const TimedAction*>>& acting, double duration,
                     bool split) const {
     PlanStep step;
     step.arms.resize(cell_.robots.size());

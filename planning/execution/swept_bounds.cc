@@ -27,6 +27,7 @@ SweptBounds::SweptBounds(const CollisionWorld& world, int robot, const ArmMotion
   times.erase(std::unique(times.begin(), times.end()), times.end());
 
   std::vector<Eigen::VectorXd> q;
+  q.reserve(times.size());
   for (double t : times) q.push_back(arm.at(t));
   // Each key moment's bound, posed with what the arm holds during the piece
   // that starts there; a piece's end reuses the next one's when that holds

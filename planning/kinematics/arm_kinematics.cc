@@ -100,7 +100,7 @@ bool straightLineNow(const KinematicChain& chain, const InverseKinematics& solve
   if (depth >= kMaxDepth) return false;
   const std::optional<Eigen::VectorXd> on_line = solveOnBranchNow(chain, solver, X_m, qm);
   if (!on_line) return false;
-  const Eigen::VectorXd q_line = *on_line;
+  const Eigen::VectorXd& q_line = *on_line;
   return straightLineNow(chain, solver, qa, X_a, q_line, X_m, depth + 1, out) &&
          straightLineNow(chain, solver, q_line, X_m, qb, X_b, depth + 1, out);
 }

@@ -103,7 +103,7 @@ int ObjectContactCache::nameIn(std::uint64_t epoch, Names* names, Key key) {
 int ObjectContactCache::segment(std::uint64_t epoch, const Eigen::VectorXd& a,
                                 const Eigen::VectorXd& b, double midpoints_of) {
   std::optional<SegmentKey> key = keyOf(a, b, midpoints_of);
-  return key ? nameIn(epoch, &segments_, std::move(*key)) : -1;
+  return key ? nameIn(epoch, &segments_, *key) : -1;
 }
 
 int ObjectContactCache::nextNumber() {

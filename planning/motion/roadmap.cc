@@ -185,6 +185,7 @@ std::vector<int> Roadmap::nearest(const Eigen::VectorXd& q, int count) const {
   }
   std::sort_heap(best.begin(), best.end());
   std::vector<int> out;
+  out.reserve(best.size());
   for (const auto& [distance, v] : best) out.push_back(v);
   return out;
 }
@@ -371,8 +372,11 @@ std::size_t Roadmap::memoryBytes() const {
   std::size_t bytes = sizeof(*this);
   for (const auto& v : vertices_) bytes += sizeof(v) + v.size() * sizeof(double);
   bytes += packed_.capacity() * sizeof(double);
-  for (const auto& edges : adjacency_)
+  for (const auto& edges : adjacency_) {
+    // Each vector's own bytes, then its elements'.
+    // NOLINTNEXTLINE(bugprone-sizeof-container)
     bytes += sizeof(edges) + edges.capacity() * sizeof(RoadmapEdge);
+  }
   return bytes + edge_count_;
 }
 

@@ -66,7 +66,7 @@ constexpr double kTcpOffset = 0.10;
 
 std::vector<HandShape> allegroLikeHand() {
   std::vector<HandShape> hand;
-  auto box = [&](Eigen::Vector3d size, Eigen::Vector3d centre) {
+  auto box = [&](const Eigen::Vector3d& size, const Eigen::Vector3d& centre) {
     hand.push_back(HandShape{Box{size}, makePose(centre)});
   };
   box({0.10, 0.10, 0.04}, {0.0, 0.0, -kTcpOffset + 0.02});  // palm, flange to 4 cm out
@@ -80,7 +80,7 @@ std::vector<HandShape> allegroLikeHand() {
 }  // namespace
 
 std::string ur5Urdf(const std::string& prefix) {
-  const std::string p = prefix;
+  const std::string& p = prefix;
   const double two_pi = 2 * M_PI;
   std::ostringstream urdf;
   urdf << "<?xml version=\"1.0\"?>\n<robot name=\"" << p << "ur5\">\n";

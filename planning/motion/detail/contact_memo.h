@@ -115,12 +115,14 @@ class ContactMemo {
   // A segment swept before (either way: the same configurations), or nullptr.
   const Contact* knownSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                               double resolution) const {
-    for (const auto& [from, to] :
+    // Not a structured binding: C++17 lets no lambda capture one.
+    for (const auto& ends :
          {std::pair<const Eigen::VectorXd*, const Eigen::VectorXd*>{&a, &b}, {&b, &a}}) {
-      const Segment* found =
-          segments_.find(hash(*from, *to, resolution), [&](const Segment& entry) {
-            return entry.resolution == resolution && entry.a == *from && entry.b == *to;
-          });
+      const Eigen::VectorXd& from = *ends.first;
+      const Eigen::VectorXd& to = *ends.second;
+      const Segment* found = segments_.find(hash(from, to, resolution), [&](const Segment& entry) {
+        return entry.resolution == resolution && entry.a == from && entry.b == to;
+      });
       if (found) return &found->contact;
     }
     return nullptr;

@@ -3,7 +3,8 @@ reachgraph_add_tests(reachgraph_server_tests
   job_store_test.cc
   worker_pool_test.cc
   http_hostile_input_test.cc
-  http_routes_test.cc
+  plan_routes_test.cc
+  service_routes_test.cc
   plan_result_cache_test.cc
 )
 # SQLite directly too: a test writes a row the store itself never would.

@@ -14,6 +14,8 @@ reachgraph_add_tests(reachgraph_planning_tests
   robot_digest_test.cc
   reachability_test.cc
   motion_planner_test.cc
+  search_graph_test.cc
+  contact_memo_test.cc
   free_motion_memo_test.cc
   task_planner_test.cc
   memoized_planner_test.cc

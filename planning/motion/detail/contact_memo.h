@@ -104,12 +104,12 @@ class ContactMemo {
         !knownSegment(a, b, kMotionResolution) && assembled(&from_kept, kept_as)) {
       return edges_.emplace(id, store(a, b, kMotionResolution, std::move(from_kept))).first->second;
     }
+    // Kept under the edge's own number (a sweep that met fixed geometry
+    // stopped there, its objects unknown, and is not kept).
     const Contact& contact =
-        segment(a, b, kMotionResolution, &roadmapVertex(from), &roadmapVertex(to));
+        segment(a, b, kMotionResolution, &roadmapVertex(from), &roadmapVertex(to), kept_as);
     roadmap_.setEdgeState(id,
                           contact.valid ? Roadmap::EdgeState::kFree : Roadmap::EdgeState::kBlocked);
-    if (contact.valid)
-      keep(contact, kept_as);  // a sweep that met fixed geometry stopped there, its objects unknown
     return edges_.emplace(id, contact).first->second;
   }
   // A segment swept before (either way: the same configurations), or nullptr.
@@ -142,9 +142,12 @@ class ContactMemo {
   // `from_kept`: the sweep is wanted whole, and may come from what the
   // roadmap keeps. A sweep that may stop early (a shortcut refused at its
   // first outside sample) asks only for a segment named before: in clutter
-  // most are new, and naming each cost more than it saved.
+  // most are new, and naming each cost more than it saved. `kept_name`:
+  // the segment's number among what the roadmap keeps when the caller has
+  // one (a roadmap edge's own), so that it is not named a second time.
   bool sweepFromEnd(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Contact* at_a,
-                    const Contact* at_b, Settled&& settled, bool from_kept = false) {
+                    const Contact* at_b, Settled&& settled, bool from_kept = false,
+                    int kept_name = -1) {
     if (knownSegment(a, b, kMotionResolution)) return true;
     PartialSweep* partial = findPartial(a, b);
     int kept_as = -1;  // its number among what the roadmap keeps of each object
@@ -152,8 +155,9 @@ class ContactMemo {
     // the grown samples are new with each seed).
     const bool keepable = shared_ && a != b;
     if (!partial && keepable) {
-      kept_as = from_kept ? roadmap_.objectContacts().segment(epoch_, a, b)
-                          : roadmap_.objectContacts().namedSegment(epoch_, a, b);
+      kept_as = kept_name >= 0 ? kept_name
+                : from_kept    ? roadmap_.objectContacts().segment(epoch_, a, b)
+                               : roadmap_.objectContacts().namedSegment(epoch_, a, b);
       Contact from_kept;
       if (assembled(&from_kept, kept_as)) {
         store(a, b, kMotionResolution, std::move(from_kept));
@@ -190,7 +194,10 @@ class ContactMemo {
     }
     if (partial->next >= partial->last) return false;
     if (partial->contact.valid && keepable) {
-      if (kept_as < 0) kept_as = roadmap_.objectContacts().segment(epoch_, partial->a, partial->b);
+      if (kept_as < 0)
+        kept_as = kept_name >= 0
+                      ? kept_name
+                      : roadmap_.objectContacts().segment(epoch_, partial->a, partial->b);
       keep(partial->contact, kept_as);
     }
     store(partial->a, partial->b, kMotionResolution, std::move(partial->contact));
@@ -203,8 +210,10 @@ class ContactMemo {
   // (made now if new) and the samples halfway between its own: each
   // configuration is checked once. Ends not given are looked up among the
   // configurations checked before.
+  // `kept_name`: as sweepFromEnd's, for the search's resolution.
   const Contact& segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution,
-                         const Contact* at_a = nullptr, const Contact* at_b = nullptr) {
+                         const Contact* at_a = nullptr, const Contact* at_b = nullptr,
+                         int kept_name = -1) {
     static_assert(kDenseResolution * 2 == kMotionResolution,
                   "dense sweeps reuse the search's samples");
     if (const Contact* known = knownSegment(a, b, resolution)) return *known;
@@ -212,7 +221,7 @@ class ContactMemo {
     if (!at_b) at_b = knownSegment(b, b, kMotionResolution);
     if (resolution == kMotionResolution) {  // begun or not, swept to the end
       sweepFromEnd(
-          a, b, at_a, at_b, [](const Contact&) { return false; }, /*from_kept=*/true);
+          a, b, at_a, at_b, [](const Contact&) { return false; }, /*from_kept=*/true, kept_name);
       return *knownSegment(a, b, resolution);
     }
     Contact contact = segment(a, b, kMotionResolution, at_a, at_b);

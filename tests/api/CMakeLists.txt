@@ -1,6 +1,8 @@
 reachgraph_add_tests(reachgraph_api_tests
   strict_json_test.cc
   request_reader_test.cc
+  inline_cell_reader_test.cc
+  problem_test.cc
   writers_test.cc
   plan_end_to_end_test.cc
   plan_verify_test.cc

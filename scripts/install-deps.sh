@@ -26,6 +26,11 @@ if [ "${1:-}" = "--format" ]; then
   packages+=(clang-format-14)
 fi
 
+# `--tidy`: clang-tidy, for scripts/tidy.sh (run by .ci/run).
+if [ "${1:-}" = "--tidy" ]; then
+  packages+=(clang-tidy-14)
+fi
+
 # Node.js runs the schema tests (ajv from npm); any node will do, so Debian's
 # is installed only where none is on the PATH.
 if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then

@@ -43,7 +43,7 @@ void HttpService::Impl::routes() {
              [this](const char* reason) { metrics.countRefusal(reason); });
 
   http.set_exception_handler([this](const httplib::Request&, httplib::Response& response,
-                                    std::exception_ptr thrown) {
+                                    const std::exception_ptr& thrown) {
     // A request refused as it was read, from whichever route read it.
     try {
       if (thrown) std::rethrow_exception(thrown);

@@ -118,6 +118,7 @@ class GrownSamples {
     }
     std::sort_heap(near.begin(), near.end());
     std::vector<int> out;
+    out.reserve(near.size());
     for (const auto& [squared, sample] : near) out.push_back(sample);
     return out;
   }

@@ -477,6 +477,7 @@ MotionResult MinRemovalPlanner::planChecked(const MotionRequest& request,
       obstacles |= lifted;
     }
     std::vector<Eigen::VectorXd> shortened;
+    shortened.reserve(kept.size());
     for (std::size_t k : kept) shortened.push_back(path[k]);
     result.path.way_in = std::move(shortened);
     result.path.approach = {result.path.way_in.back()};

@@ -57,6 +57,20 @@ std::optional<std::string> queryParameter(const httplib::Request& request, const
   return request.get_param_value(name);
 }
 
+std::optional<std::size_t> queryChoice(const httplib::Request& request, const char* name,
+                                       std::initializer_list<const char*> choices) {
+  bool repeated = false;
+  const std::optional<std::string> given = queryParameter(request, name, &repeated);
+  if (repeated) return std::nullopt;
+  if (!given) return 0;
+  std::size_t index = 0;
+  for (const char* choice : choices) {
+    if (*given == choice) return index;
+    ++index;
+  }
+  return std::nullopt;
+}
+
 // A whole number written as plain digits within [low, high]; nullopt otherwise
 // ("5abc", "+5", "1e3", "" and values past int64 alike).
 std::optional<std::int64_t> plainInteger(const std::string& text, std::int64_t low,

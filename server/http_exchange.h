@@ -5,7 +5,9 @@
 // with a problem document or a job. Include it last among headers: it
 // brings in httplib.h, whose <resolv.h> macros break Eigen headers.
 
+#include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <optional>
 #include <string>
 
@@ -35,6 +37,12 @@ nlohmann::json jobJson(const JobRecord& job);
 /// given more than once (which value a client meant would be a guess).
 std::optional<std::string> queryParameter(const httplib::Request& request, const char* name,
                                           bool* repeated);
+
+/// Which of `choices` the query parameter `name` is (its index), the first
+/// when it is absent; nullopt when it is given twice or is none of them.
+/// The routes decide by the index, as an enum of their own, not by the text.
+std::optional<std::size_t> queryChoice(const httplib::Request& request, const char* name,
+                                       std::initializer_list<const char*> choices);
 
 /// A whole number written as plain digits within [low, high]; nullopt
 /// otherwise ("5abc", "+5", "1e3", "" and values past int64 alike).

@@ -110,7 +110,8 @@ void HttpService::Impl::guardRequests() {
                   "send the body uncompressed");
       return httplib::Server::HandlerResponse::Handled;
     }
-    if (request.method == "POST" && !request.has_header("Content-Length")) {
+    const bool post = methodNamed(request.method) == Method::kPost;
+    if (post && !request.has_header("Content-Length")) {
       sendProblem(response, 411, "length-required", "Content-Length required",
                   "a POST needs Content-Length");
       return httplib::Server::HandlerResponse::Handled;
@@ -129,8 +130,7 @@ void HttpService::Impl::guardRequests() {
       }
     }
     const bool takes_json = request.path == "/v1/plans" || request.path == "/v1/validate";
-    if (request.method == "POST" && takes_json &&
-        !isJsonMediaType(request.get_header_value("Content-Type"))) {
+    if (post && takes_json && !isJsonMediaType(request.get_header_value("Content-Type"))) {
       sendProblem(response, 415, "not-json", "Not JSON",
                   "Content-Type must be application/json (or a +json type); the body was sent as " +
                       (request.has_header("Content-Type")

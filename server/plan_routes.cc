@@ -27,6 +27,10 @@ using nlohmann::json;
 
 constexpr std::size_t kMaxSvgBytes = 64 * 1024 * 1024;
 
+// The forms a job's graph and sequence are written in, in queryChoice's order.
+enum class GraphFormat { kJson, kDot, kSvg };
+enum class SequenceFormat { kJson, kCsv };
+
 }  // namespace
 
 void HttpService::Impl::addPlanRoutes(RouteTable& table) {
@@ -103,18 +107,18 @@ void HttpService::Impl::addPlanRoutes(RouteTable& table) {
   table.add(
       Method::kGet, R"(/v1/plans/([0-9a-f]{32})/graph)",
       [this, resultOf](const httplib::Request& request, httplib::Response& response) {
-        bool repeated = false;
-        const std::string format = queryParameter(request, "format", &repeated).value_or("json");
-        if (repeated || (format != "json" && format != "dot" && format != "svg")) {
+        const auto choice = queryChoice(request, "format", {"json", "dot", "svg"});
+        if (!choice) {
           return sendProblem(response, 400, "bad-query", "Bad format",
                              "format must be given once: json, dot or svg");
         }
+        const auto format = static_cast<GraphFormat>(*choice);
         const auto result = resultOf(request, response);
         if (!result) return;
-        if (format == "json")
+        if (format == GraphFormat::kJson)
           return response.set_content(api::jsonText((*result)["graph"]), "application/json");
         const std::string dot = api::graphDot((*result)["graph"]);
-        if (format == "dot") return response.set_content(dot, "text/vnd.graphviz");
+        if (format == GraphFormat::kDot) return response.set_content(dot, "text/vnd.graphviz");
         std::string svg;
         const SvgOutcome rendered = renderSvg(dot, &svg, options.svg_time_limit, kMaxSvgBytes);
         if (rendered == SvgOutcome::kTimedOut) {
@@ -131,16 +135,14 @@ void HttpService::Impl::addPlanRoutes(RouteTable& table) {
       });
   table.add(Method::kGet, R"(/v1/plans/([0-9a-f]{32})/sequence)",
             [this, resultOf](const httplib::Request& request, httplib::Response& response) {
-              bool repeated = false;
-              const std::string format =
-                  queryParameter(request, "format", &repeated).value_or("json");
-              if (repeated || (format != "json" && format != "csv")) {
+              const auto choice = queryChoice(request, "format", {"json", "csv"});
+              if (!choice) {
                 return sendProblem(response, 400, "bad-query", "Bad format",
                                    "format must be given once: json or csv");
               }
               const auto result = resultOf(request, response);
               if (!result) return;
-              if (format == "csv")
+              if (static_cast<SequenceFormat>(*choice) == SequenceFormat::kCsv)
                 return response.set_content(api::sequenceCsv(*result), "text/csv");
               response.set_content(api::jsonText(json{{"rows", api::sequenceRows(*result)}}),
                                    "application/json");

@@ -53,6 +53,12 @@ const char* methodName(Method method) {
   return "";
 }
 
+std::optional<Method> methodNamed(const std::string& name) {
+  for (const Method method : kMethods)
+    if (name == methodName(method)) return method;
+  return std::nullopt;
+}
+
 void RouteTable::add(Method method, const std::string& pattern, httplib::Server::Handler handler) {
   handle(http_, method, pattern, std::move(handler));
   methods_of_[pattern].insert(method);

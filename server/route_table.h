@@ -4,6 +4,7 @@
 // macros break Eigen headers.
 
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -16,6 +17,8 @@ namespace reachgraph::server {
 // The methods a route may answer, in the order Allow lists them.
 enum class Method { kDelete, kGet, kPatch, kPost, kPut };
 const char* methodName(Method method);
+/// The method an HTTP request names, or nullopt for one no route answers.
+std::optional<Method> methodNamed(const std::string& name);
 
 /// Every route once: registered with httplib as it is added, and what
 /// finish() makes of the whole table: the 405 (with Allow) that a known

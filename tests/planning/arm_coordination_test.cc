@@ -44,8 +44,9 @@ TEST_CASE("arms that cross in the middle of the table: one waits, then both run"
                             timing.delayed == 1 ? shorter : 0.0, 0.003, &checks));
 }
 
-TEST_CASE("arms whose paths never meet start together, and one parked in the way cannot be waited out",
-          "[coordination]") {
+TEST_CASE(
+    "arms whose paths never meet start together, and one parked in the way cannot be waited out",
+    "[coordination]") {
   const auto cell = builtinCell("dual_ur5");
   const CollisionWorld world(*cell, {});
   // Both turn outwards: they never meet.

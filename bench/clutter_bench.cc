@@ -32,6 +32,7 @@
 #include "planning/motion/grasp_goals.h"
 #include "planning/motion/path_checks.h"
 #include "planning/plan_solver.h"
+#include "planning/planning_caches.h"
 #include "planning/scene/grasps.h"
 #include "planning/verify/plan_checker.h"
 
@@ -101,7 +102,8 @@ Outcome peel(const PlanRequest& request) {
   world_options.park_other_robots = true;
   const CollisionWorld world(cell, request.objects, world_options);
   std::vector<ArmKinematics> kinematics;
-  for (const RobotModel& model : cell.robots) kinematics.emplace_back(model.chain);
+  for (const RobotModel& model : cell.robots)
+    kinematics.emplace_back(model.chain, IkOptions{}, &PlanningCaches::process().kinematics);
   std::vector<std::vector<Grasp>> grasps;
   AutoGraspOptions grasp_options;
   grasp_options.count = request.options.grasps_per_object;

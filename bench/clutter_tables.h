@@ -15,6 +15,7 @@
 #include "planning/collision/collision_world.h"
 #include "planning/kinematics/arm_kinematics.h"
 #include "planning/motion/grasp_goals.h"
+#include "planning/planning_caches.h"
 #include "planning/scene/grasps.h"
 
 #include "bench/bench_scenes.h"
@@ -48,7 +49,8 @@ inline std::optional<PlanRequest> randomTable(const nlohmann::json& base, int co
   for (std::size_t i = first; i < request.objects.size(); ++i) order.push_back(static_cast<int>(i));
   std::shuffle(order.begin(), order.end(), rng);
   std::vector<ArmKinematics> kinematics;
-  for (const RobotModel& model : request.cell->robots) kinematics.emplace_back(model.chain);
+  for (const RobotModel& model : request.cell->robots)
+    kinematics.emplace_back(model.chain, IkOptions{}, &PlanningCaches::process().kinematics);
   request.targets.clear();
   for (int object : order) {
     bool both = true;

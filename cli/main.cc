@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
-#include "planning/motion/roadmap.h"
+#include "planning/planning_caches.h"
 
 #include <CLI/CLI.hpp>
 
@@ -54,16 +54,20 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
     return app.exit(error) == 0 ? kExitOk : kExitBadRequest;
   }
   // Roadmaps kept between runs, so that a plan does not build them each
-  // time: REACHGRAPH_ROADMAP_DIR, else the user's cache; "off" for none.
+  // time: REACHGRAPH_ROADMAP_DIR, else the user's cache; "off" for none. One
+  // run plans once: the process's caches are this run's.
   const char* roadmaps = std::getenv("REACHGRAPH_ROADMAP_DIR");
   const char* cache_home = std::getenv("XDG_CACHE_HOME");
   const char* home = std::getenv("HOME");
   if (roadmaps) {
-    if (std::string(roadmaps) != "off") reachgraph::setRoadmapDirectory(roadmaps);
+    if (std::string(roadmaps) != "off")
+      reachgraph::PlanningCaches::process().roadmaps.setDirectory(roadmaps);
   } else if (cache_home && *cache_home) {
-    reachgraph::setRoadmapDirectory(std::string(cache_home) + "/reachgraph/roadmaps");
+    reachgraph::PlanningCaches::process().roadmaps.setDirectory(std::string(cache_home) +
+                                                                "/reachgraph/roadmaps");
   } else if (home && *home) {
-    reachgraph::setRoadmapDirectory(std::string(home) + "/.cache/reachgraph/roadmaps");
+    reachgraph::PlanningCaches::process().roadmaps.setDirectory(std::string(home) +
+                                                                "/.cache/reachgraph/roadmaps");
   }
   try {
     if (app.got_subcommand("cells")) return runCells(cell_name, with_urdf, std::cout, std::cerr);

@@ -32,6 +32,7 @@ add_library(reachgraph_planning
   motion/path_shortcut.cc
   motion/grasp_goals.cc
   motion/roadmap.cc
+  motion/roadmap_cache.cc
   motion/object_contacts.cc
   motion/rrt_connect_bridge.cc
   motion/rrt_connect_planner.cc
@@ -54,6 +55,7 @@ add_library(reachgraph_planning
   execution/executable_plan_builder.cc
   verify/plan_checker.cc
   plan_solver.cc
+  planning_caches.cc
 )
 target_include_directories(reachgraph_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachgraph_planning

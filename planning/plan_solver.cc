@@ -37,7 +37,7 @@ bool sameSchedule(const TaskSequence& a, const TaskSequence& b) {
 // reached targets').
 void makeExecutable(const PlanRequest& request, const CollisionWorld& world,
                     const Termination& termination, int robots, FreeMotionMemo* free_motions,
-                    PlanResult* result) {
+                    KinematicsMemory* kinematics, PlanResult* result) {
   result->sequence = TaskSequence{};
   result->execution = ExecutionOutcome{};
   if (result->tasks.actions.empty()) return;
@@ -66,14 +66,14 @@ void makeExecutable(const PlanRequest& request, const CollisionWorld& world,
     return;
   }
   result->execution = buildExecutablePlan(request, world, result->tasks, result->sequence,
-                                          termination, {}, free_motions);
+                                          termination, {}, free_motions, kinematics);
   if (!result->execution.executable && result->execution.reason != ExecutionFailure::kTimeLimit &&
       !sameSchedule(plain, result->sequence)) {
     // Compacting moved an action beside the other arm's: with objects
     // still on the table that the schedule had removed first, or a target
     // held in the way. Try the schedule as the scheduler made it.
-    ExecutionOutcome second =
-        buildExecutablePlan(request, world, result->tasks, plain, termination, {}, free_motions);
+    ExecutionOutcome second = buildExecutablePlan(request, world, result->tasks, plain, termination,
+                                                  {}, free_motions, kinematics);
     if (second.executable) {
       result->sequence = std::move(plain);
       result->execution = std::move(second);
@@ -160,7 +160,8 @@ bool pinToAnotherArm(const PlanResult& result, TaskQuery* query, std::set<int>* 
 
 }  // namespace
 
-PlanResult solvePlan(const PlanRequest& request, const Termination& termination) {
+PlanResult solvePlan(const PlanRequest& request, const Termination& termination,
+                     PlanningCaches& caches) {
   const auto started = std::chrono::steady_clock::now();
   if (!request.cell) throw std::invalid_argument("plan request without a cell");
   StageTimes stages;
@@ -171,7 +172,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
   CollisionWorldOptions world_options;
   world_options.park_other_robots = true;
   const CollisionWorld world(cell, request.objects, world_options);
-  auto planner = makeMotionPlanner(request.options.planner, cell, world);
+  auto planner = makeMotionPlanner(request.options.planner, cell, world, caches);
   MemoizedPlanner memo(*planner);
 
   TaskQuery query;
@@ -248,7 +249,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination)
     result.timed_out = false;
     for (const TargetOutcome& target : result.tasks.targets)
       if (!target.solved && target.reason == TargetFailure::kTimeLimit) result.timed_out = true;
-    makeExecutable(request, world, termination, robots, &free_motions, &result);
+    makeExecutable(request, world, termination, robots, &free_motions, &caches.kinematics, &result);
     if (result.execution.reason == ExecutionFailure::kTimeLimit) result.timed_out = true;
     result.checked = false;
     result.check = PlanCheckReport{};

@@ -6,6 +6,7 @@
 #include "planning/execution/executable_plan_builder.h"
 #include "planning/motion/termination.h"
 #include "planning/plan_request.h"
+#include "planning/planning_caches.h"
 #include "planning/stage_times.h"
 #include "planning/task/task_distribution.h"
 #include "planning/task/task_planner.h"
@@ -54,6 +55,9 @@ struct PlanResult {
 /// an obstacle of that action, and the graph solved again (a few rounds);
 /// a plan the checker rejects is never solved. When some targets cannot be
 /// had, the plan for the others is still made.
-PlanResult solvePlan(const PlanRequest& request, const Termination& termination);
+/// What it learns that holds beyond this request (roadmaps, kinematics
+/// answers) goes to `caches`, and comes from there next time.
+PlanResult solvePlan(const PlanRequest& request, const Termination& termination,
+                     PlanningCaches& caches = PlanningCaches::process());
 
 }  // namespace reachgraph

@@ -223,7 +223,11 @@ std::string HttpService::Impl::metricsText() const {
   outcomes("reachgraph_contact_cache_sweeps_total",
            "Sweeps answered from kept contacts (hit) or made (miss).",
            {{"hit", contacts.from_cache}, {"miss", contacts.swept}});
-  const KinematicsMemory::Stats kinematics = KinematicsMemory::shared().stats();
+  gauge("reachgraph_roadmap_cache_entries", "Roadmaps kept in memory, by cell and fixed geometry.",
+        caches.roadmaps.size());
+  gauge("reachgraph_roadmap_cache_capacity", "The most roadmaps kept in memory.",
+        caches.roadmaps.capacity());
+  const KinematicsMemory::Stats kinematics = caches.kinematics.stats();
   gauge("reachgraph_kinematics_cache_answers",
         "IK solutions and straight tip lines kept, by arm and question.", kinematics.answers);
   gauge("reachgraph_kinematics_cache_bytes", "Bytes of kept kinematics answers.", kinematics.bytes);
@@ -246,8 +250,8 @@ std::string HttpService::Impl::metricsText() const {
 }
 
 HttpService::HttpService(JobStore& store, WorkerPool& pool, ServiceMetrics& metrics,
-                         HttpOptions options)
-    : impl_(std::make_unique<Impl>(store, pool, metrics, std::move(options))) {
+                         HttpOptions options, const PlanningCaches& caches)
+    : impl_(std::make_unique<Impl>(store, pool, metrics, std::move(options), caches)) {
   impl_->routes();
 }
 

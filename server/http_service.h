@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+#include "planning/planning_caches.h"
+
 namespace reachgraph::server {
 
 class JobStore;
@@ -37,7 +39,10 @@ struct HttpOptions {
 /// httplib stays inside this one translation unit (its resolv.h breaks Eigen).
 class HttpService {
  public:
-  HttpService(JobStore& store, WorkerPool& pool, ServiceMetrics& metrics, HttpOptions options);
+  /// `caches`: the planning caches whose sizes and hits /metrics reports
+  /// (the ones the workers plan with).
+  HttpService(JobStore& store, WorkerPool& pool, ServiceMetrics& metrics, HttpOptions options,
+              const PlanningCaches& caches = PlanningCaches::process());
   ~HttpService();
 
   /// Binds; returns the port (the free one for port 0). Throws std::runtime_error.

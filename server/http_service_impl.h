@@ -48,8 +48,9 @@ struct HttpService::Impl {
     --waiting;
   }
 
-  Impl(JobStore& s, WorkerPool& p, ServiceMetrics& m, HttpOptions o)
-      : store(s), pool(p), metrics(m), options(std::move(o)) {}
+  Impl(JobStore& s, WorkerPool& p, ServiceMetrics& m, HttpOptions o, const PlanningCaches& c)
+      : store(s), pool(p), metrics(m), options(std::move(o)), caches(c) {}
+  const PlanningCaches& caches;
 
   // The server's limits and handlers, then every route.
   void routes();

@@ -6,7 +6,7 @@
 #include <iostream>
 #include <thread>
 
-#include "planning/motion/roadmap.h"
+#include "planning/planning_caches.h"
 #include "server/http_service.h"
 #include "server/job_store.h"
 #include "server/plan_runner.h"
@@ -92,7 +92,9 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
   if (roadmap_dir.empty() && db != ":memory:") roadmap_dir = db + ".roadmaps";
-  if (roadmap_dir != "off") reachgraph::setRoadmapDirectory(roadmap_dir);
+  // What planning keeps between requests, for the server's life.
+  reachgraph::PlanningCaches caches;
+  if (roadmap_dir != "off") caches.roadmaps.setDirectory(roadmap_dir);
   try {
     JobStore store(db);
     store.purgeFinished(retention);
@@ -101,7 +103,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
     std::atomic<long> finished_jobs{0};
     // Each job's log lines carry its id, seed and request digest: enough to
     // reproduce a failure with `reachgraph plan --seed`.
-    const JobRunner runner = [&metrics, &store, &finished_jobs, retention](
+    const JobRunner runner = [&metrics, &store, &finished_jobs, &caches, retention](
                                  const JobRecord& job, const std::atomic<bool>* cancel) {
       // The retention limit holds while running, not only at start.
       if (++finished_jobs % 100 == 0) store.purgeFinished(retention);
@@ -110,7 +112,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
       const auto started = std::chrono::steady_clock::now();
       JobOutcome outcome;
       try {
-        outcome = runPlanJob(job, cancel);
+        outcome = planJob(job, cancel, caches);
       } catch (const std::exception& error) {
         spdlog::error("job {} failed: seed={} digest={}: {}", job.id, job.seed, job.request_digest,
                       error.what());
@@ -125,7 +127,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
     };
     WorkerPool pool(store, runner, workers, queue_size);
     for (const std::string& id : recovered) pool.enqueue(id, /*over_capacity=*/true);
-    HttpService service(store, pool, metrics, http);
+    HttpService service(store, pool, metrics, http, caches);
     const int port = service.bind();
     spdlog::info("reachgraph-server: roadmaps kept in {}", roadmap_dir);
     spdlog::info(

@@ -23,6 +23,10 @@ std::string requestDigest(const std::string& body) {
 }
 
 JobOutcome runPlanJob(const JobRecord& job, const std::atomic<bool>* cancel) {
+  return planJob(job, cancel, PlanningCaches::process());
+}
+
+JobOutcome planJob(const JobRecord& job, const std::atomic<bool>* cancel, PlanningCaches& caches) {
   // Requests were validated when accepted; a stored request that no longer
   // reads (a newer server with stricter rules) fails as invalid. A worker
   // waits for the mesh importer (MeshLimits' default wait); busy past that
@@ -55,7 +59,7 @@ JobOutcome runPlanJob(const JobRecord& job, const std::atomic<bool>* cancel) {
   }
   const Termination termination =
       Termination::after(read.request.options.time_limit_s).withCancelFlag(cancel);
-  const PlanResult result = solvePlan(read.request, termination);
+  const PlanResult result = solvePlan(read.request, termination, caches);
   if (result.timed_out && !termination.cancelled()) {
     const nlohmann::json problem = api::problemDocument(
         "time-limit", "The time limit ran out", 500,

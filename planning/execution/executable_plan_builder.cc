@@ -60,7 +60,8 @@ class Builder {
  public:
   Builder(const PlanRequest& request, const CollisionWorld& world, const TaskPlan& tasks,
           const Termination& termination, const ExecutionOptions& options,
-          const std::set<int>& carry_home, FreeMotionMemo* free_motions, ExecutionOutcome* out)
+          const std::set<int>& carry_home, FreeMotionMemo* free_motions,
+          KinematicsMemory* kinematics, ExecutionOutcome* out)
       : request_(request),
         cell_(*request.cell),
         world_(world),
@@ -77,7 +78,7 @@ class Builder {
     for (std::size_t r = 0; r < cell_.robots.size(); ++r) {
       const RobotModel& model = cell_.robots[r];
       arms_.push_back({model.home, std::nullopt});
-      kinematics_.emplace_back(model.chain);
+      kinematics_.emplace_back(model.chain, IkOptions{}, kinematics);
       limits_.push_back(jointLimitsOf(model));
       options_.coordination.max_joint_speed =
           std::max(options_.coordination.max_joint_speed, limits_.back().velocity.maxCoeff());
@@ -434,8 +435,8 @@ class Builder {
 ExecutionOutcome buildExecutablePlan(const PlanRequest& request, const CollisionWorld& world,
                                      const TaskPlan& tasks, const TaskSequence& sequence,
                                      const Termination& termination,
-                                     const ExecutionOptions& options,
-                                     FreeMotionMemo* free_motions) {
+                                     const ExecutionOptions& options, FreeMotionMemo* free_motions,
+                                     KinematicsMemory* kinematics) {
   FreeMotionMemo own;
   if (!free_motions) free_motions = &own;
   // Targets are held where they were lifted unless that is in the other
@@ -444,7 +445,8 @@ ExecutionOutcome buildExecutablePlan(const PlanRequest& request, const Collision
   ExecutionStats spent;
   for (;;) {
     ExecutionOutcome out;
-    Builder builder(request, world, tasks, termination, options, carry_home, free_motions, &out);
+    Builder builder(request, world, tasks, termination, options, carry_home, free_motions,
+                    kinematics, &out);
     out.executable = builder.run(sequence);
     spent.segments_s += out.stats.segments_s;
     spent.timing_s += out.stats.timing_s;

@@ -6,6 +6,7 @@
 #include "planning/execution/arm_coordination.h"
 #include "planning/execution/time_parameterization.h"
 #include "planning/execution/trajectory.h"
+#include "planning/kinematics/kinematics_memory.h"
 #include "planning/motion/free_motion_memo.h"
 #include "planning/motion/termination.h"
 #include "planning/plan_request.h"
@@ -60,10 +61,12 @@ struct ExecutionOutcome {
 /// step runs as two; a still arm is checked against the one that moves.
 /// `free_motions`: transports and retreats planned before on this world,
 /// shared by the calls of one solve (nullptr: this call's own).
+/// `kinematics`: where the disposal poses' IK answers are kept (nullptr: none).
 ExecutionOutcome buildExecutablePlan(const PlanRequest& request, const CollisionWorld& world,
                                      const TaskPlan& tasks, const TaskSequence& sequence,
                                      const Termination& termination,
                                      const ExecutionOptions& options = {},
-                                     FreeMotionMemo* free_motions = nullptr);
+                                     FreeMotionMemo* free_motions = nullptr,
+                                     KinematicsMemory* kinematics = nullptr);
 
 }  // namespace reachgraph

@@ -22,8 +22,10 @@ namespace reachgraph {
 /// without solving again — and identically.
 class ArmKinematics {
  public:
+  /// `memory`: where answers are kept (PlanningCaches::kinematics); nullptr
+  /// for none, every question solved.
   explicit ArmKinematics(const KinematicChain& chain, const IkOptions& options = {},
-                         KinematicsMemory* memory = &KinematicsMemory::shared());
+                         KinematicsMemory* memory = nullptr);
 
   const KinematicChain& chain() const { return chain_; }
   /// The solver's name ("ur_analytic", "numeric_dls").

@@ -4,10 +4,6 @@ namespace reachgraph {
 
 namespace {
 
-// Enough for every grasp of a few hundred objects by two arms, with their
-// pre-grasps and lines (an object's 35 grasps take about 100 kB).
-constexpr std::size_t kSharedBytes = 64u << 20;
-
 // What the containers add to each kept answer, roughly: the map's node and
 // bucket, the age list's node, the blocks' headers.
 constexpr std::size_t kEntryOverhead = 128;
@@ -15,11 +11,6 @@ constexpr std::size_t kEntryOverhead = 128;
 }  // namespace
 
 KinematicsMemory::KinematicsMemory(std::size_t max_bytes) : answers_(max_bytes) {}
-
-KinematicsMemory& KinematicsMemory::shared() {
-  static KinematicsMemory memory(kSharedBytes);
-  return memory;
-}
 
 KinematicsMemory::Packed KinematicsMemory::pack(const Answer& answer) {
   Packed packed;

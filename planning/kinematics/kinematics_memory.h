@@ -42,9 +42,6 @@ class KinematicsMemory {
   KinematicsMemory(const KinematicsMemory&) = delete;
   KinematicsMemory& operator=(const KinematicsMemory&) = delete;
 
-  /// The process's memory: what planners use unless given another.
-  static KinematicsMemory& shared();
-
   /// A number for the arm whose full description is `description` (its
   /// chain's and solver's numbers): the same description, the same number.
   /// Numbers are never reused, so answers of an arm forgotten here (past

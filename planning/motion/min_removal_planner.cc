@@ -32,14 +32,16 @@ using detail::SearchResult;
 using detail::secondsSince;
 
 MinRemovalPlanner::MinRemovalPlanner(const Cell& cell, const CollisionWorld& world,
-                                     MinRemovalOptions options)
+                                     MinRemovalOptions options, PlanningCaches& caches)
     : cell_(cell),
       world_(world),
       options_(options),
+      caches_(caches),
       roadmaps_(cell.robots.size()),
       memos_(cell.robots.size()),
       edge_labels_(cell.robots.size()) {
-  for (const RobotModel& robot : cell.robots) kinematics_.emplace_back(robot.chain);
+  for (const RobotModel& robot : cell.robots)
+    kinematics_.emplace_back(robot.chain, IkOptions{}, &caches.kinematics);
 }
 
 MinRemovalPlanner::~MinRemovalPlanner() = default;
@@ -65,7 +67,7 @@ std::shared_ptr<const Roadmap> MinRemovalPlanner::roadmap(int robot, bool* built
       digest = parked.value();
     }
     roadmaps_[robot] =
-        cachedRoadmap(digest, world_, robot, cell_.robots[robot], options_.roadmap, built);
+        caches_.roadmaps.get(digest, world_, robot, cell_.robots[robot], options_.roadmap, built);
     memos_[robot] = std::make_unique<ContactMemo>(world_, robot, *roadmaps_[robot]);
     edge_labels_[robot] = std::make_unique<detail::RoadmapEdgeLabels>();
   }

@@ -11,6 +11,7 @@
 #include "planning/motion/grasp_goals.h"
 #include "planning/motion/motion_planner.h"
 #include "planning/motion/roadmap.h"
+#include "planning/planning_caches.h"
 
 namespace reachgraph {
 
@@ -55,7 +56,9 @@ struct MinRemovalOptions {
 /// roadmap (Hauser's minimum constraint removal) — ties broken by length.
 class MinRemovalPlanner : public MotionPlanner {
  public:
-  MinRemovalPlanner(const Cell& cell, const CollisionWorld& world, MinRemovalOptions options = {});
+  /// Roadmaps and kinematics answers come from, and go to, `caches`.
+  MinRemovalPlanner(const Cell& cell, const CollisionWorld& world, MinRemovalOptions options = {},
+                    PlanningCaches& caches = PlanningCaches::process());
   std::string name() const override { return "min_removal"; }
 
   /// The roadmap `robot` plans on (built or taken from the cache on first use).
@@ -69,6 +72,7 @@ class MinRemovalPlanner : public MotionPlanner {
   const Cell& cell_;
   const CollisionWorld& world_;
   MinRemovalOptions options_;
+  PlanningCaches& caches_;
   std::vector<ArmKinematics> kinematics_;
   std::vector<std::shared_ptr<const Roadmap>> roadmaps_;
   // Goals depend on the arm, the object and its grasps, never on which

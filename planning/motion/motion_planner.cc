@@ -57,9 +57,11 @@ std::optional<ObjectSet> recheckMotion(const CollisionWorld& world, const Cell& 
 }
 
 std::unique_ptr<MotionPlanner> makeMotionPlanner(PlannerKind kind, const Cell& cell,
-                                                 const CollisionWorld& world) {
-  if (kind == PlannerKind::kRrtConnect) return std::make_unique<RrtConnectPlanner>(cell, world);
-  return std::make_unique<MinRemovalPlanner>(cell, world);
+                                                 const CollisionWorld& world,
+                                                 PlanningCaches& caches) {
+  if (kind == PlannerKind::kRrtConnect)
+    return std::make_unique<RrtConnectPlanner>(cell, world, caches);
+  return std::make_unique<MinRemovalPlanner>(cell, world, MinRemovalOptions{}, caches);
 }
 
 }  // namespace reachgraph

@@ -11,6 +11,7 @@
 #include "planning/geometry/object_set.h"
 #include "planning/motion/termination.h"
 #include "planning/plan_request.h"
+#include "planning/planning_caches.h"
 #include "planning/scene/scene_object.h"
 
 #include <Eigen/Core>
@@ -134,8 +135,10 @@ std::optional<ObjectSet> recheckMotion(const CollisionWorld& world, const Cell& 
                                        const MotionRequest& request, const MotionResult& result,
                                        double resolution);
 
-/// The planner of `kind` for robots of `cell` over `world` (both must outlive it).
-std::unique_ptr<MotionPlanner> makeMotionPlanner(PlannerKind kind, const Cell& cell,
-                                                 const CollisionWorld& world);
+/// The planner of `kind` for robots of `cell` over `world`, keeping what it
+/// learns across requests in `caches` (all three must outlive it).
+std::unique_ptr<MotionPlanner> makeMotionPlanner(
+    PlannerKind kind, const Cell& cell, const CollisionWorld& world,
+    PlanningCaches& caches = PlanningCaches::process());
 
 }  // namespace reachgraph

@@ -292,82 +292,6 @@ std::shared_ptr<Roadmap> Roadmap::deserialized(const std::string& bytes, const D
   return roadmap;
 }
 
-namespace {
-
-std::mutex directory_mutex;
-std::string roadmap_directory;
-std::atomic<long> files_loaded{0}, files_saved{0}, files_refused{0};
-
-std::string hex(const Digest256& digest) {
-  static const char* digits = "0123456789abcdef";
-  std::string out;
-  for (std::uint8_t byte : digest) {
-    out += digits[byte >> 4];
-    out += digits[byte & 15];
-  }
-  return out;
-}
-
-std::string roadmapPath(const Digest256& key) {
-  std::lock_guard<std::mutex> lock(directory_mutex);
-  return roadmap_directory.empty() ? std::string()
-                                   : roadmap_directory + "/" + hex(key) + ".roadmap";
-}
-
-std::shared_ptr<Roadmap> loadRoadmap(const Digest256& key, int dof) {
-  const std::string path = roadmapPath(key);
-  if (path.empty()) return nullptr;
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return nullptr;
-  std::ostringstream bytes;
-  bytes << file.rdbuf();
-  auto roadmap = Roadmap::deserialized(bytes.str(), key, dof);
-  if (!roadmap) {
-    ++files_refused;
-    return nullptr;
-  }
-  ++files_loaded;
-  return roadmap;
-}
-
-// Written whole to a file of its own, then renamed into place: a reader
-// never sees half a roadmap, and two writers of one key leave one file.
-void saveRoadmap(const Roadmap& roadmap, const Digest256& key) {
-  const std::string path = roadmapPath(key);
-  if (path.empty()) return;
-  std::error_code error;
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path(), error);
-  const std::string temporary =
-      path + ".tmp" + std::to_string(::getpid()) + "-" +
-      std::to_string(std::hash<std::thread::id>()(std::this_thread::get_id()));
-  {
-    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    if (!file) return;
-    const std::string bytes = roadmap.serialized(key);
-    file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!file.flush()) {
-      std::filesystem::remove(temporary, error);
-      return;
-    }
-  }
-  std::filesystem::rename(temporary, path, error);
-  if (error)
-    std::filesystem::remove(temporary, error);
-  else
-    ++files_saved;
-}
-
-}  // namespace
-
-void setRoadmapDirectory(const std::string& directory) {
-  std::lock_guard<std::mutex> lock(directory_mutex);
-  roadmap_directory = directory;
-}
-
-RoadmapFileStats roadmapFileStats() {
-  return {files_loaded.load(), files_saved.load(), files_refused.load()};
-}
-
 std::size_t Roadmap::memoryBytes() const {
   std::size_t bytes = sizeof(*this);
   for (const auto& v : vertices_) bytes += sizeof(v) + v.size() * sizeof(double);
@@ -378,40 +302,6 @@ std::size_t Roadmap::memoryBytes() const {
     bytes += sizeof(edges) + edges.capacity() * sizeof(RoadmapEdge);
   }
   return bytes + edge_count_;
-}
-
-std::shared_ptr<const Roadmap> cachedRoadmap(const Digest256& digest, const CollisionWorld& world,
-                                             int robot, const RobotModel& model,
-                                             const RoadmapOptions& options, bool* built) {
-  constexpr std::size_t kCapacity = 16;
-  static std::mutex mutex;
-  static std::list<std::pair<Digest256, std::shared_ptr<const Roadmap>>>
-      recent;  // most recent first
-  detail::DigestBuilder key;
-  key.add(digest);
-  key.add(static_cast<double>(options.vertices));
-  key.add(static_cast<double>(options.neighbours));
-  key.add(options.seed);
-  const Digest256 wanted = key.value();
-  std::lock_guard<std::mutex> lock(mutex);
-  for (auto it = recent.begin(); it != recent.end(); ++it) {
-    if (it->first == wanted) {
-      recent.splice(recent.begin(), recent, it);
-      if (built) *built = false;
-      return recent.front().second;
-    }
-  }
-  // Built under the lock: two requests for a new cell wait for one build.
-  std::shared_ptr<Roadmap> roadmap = loadRoadmap(wanted, model.chain.dof());
-  const bool from_disk = roadmap != nullptr;
-  if (!roadmap) {
-    roadmap = Roadmap::build(world, robot, model, options);
-    saveRoadmap(*roadmap, wanted);
-  }
-  recent.emplace_front(wanted, roadmap);
-  if (recent.size() > kCapacity) recent.pop_back();
-  if (built) *built = !from_disk;
-  return roadmap;
 }
 
 }  // namespace reachgraph

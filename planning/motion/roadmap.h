@@ -112,24 +112,4 @@ class Roadmap {
 /// pose, hand, limits) and the fixed objects it must avoid.
 Digest256 roadmapDigest(const RobotModel& model, const std::vector<const SceneObject*>& fixed);
 
-/// The roadmap for this digest, built once and then shared; keeps the most
-/// recently used few. With a roadmap directory set, one built is also
-/// written there, and one not in memory is read from there first (checked:
-/// its key, its checksum, its sizes), so that a restarted server or a new
-/// CLI process starts warm.
-std::shared_ptr<const Roadmap> cachedRoadmap(const Digest256& digest, const CollisionWorld& world,
-                                             int robot, const RobotModel& model,
-                                             const RoadmapOptions& options, bool* built = nullptr);
-
-/// Where cachedRoadmap keeps roadmaps on disk ("" for nowhere, the default).
-/// Made when first written to.
-void setRoadmapDirectory(const std::string& directory);
-/// Roadmaps read from the directory, and written to it, by this process.
-struct RoadmapFileStats {
-  long loaded = 0;
-  long saved = 0;
-  long refused = 0;  ///< files that did not check out (and were rebuilt)
-};
-RoadmapFileStats roadmapFileStats();
-
 }  // namespace reachgraph

@@ -41,9 +41,11 @@ std::vector<const GraspGoal*> nearestGoalPerGrasp(const GraspGoalSet& goals,
 
 }  // namespace
 
-RrtConnectPlanner::RrtConnectPlanner(const Cell& cell, const CollisionWorld& world)
+RrtConnectPlanner::RrtConnectPlanner(const Cell& cell, const CollisionWorld& world,
+                                     PlanningCaches& caches)
     : cell_(cell), world_(world) {
-  for (const RobotModel& robot : cell.robots) kinematics_.emplace_back(robot.chain);
+  for (const RobotModel& robot : cell.robots)
+    kinematics_.emplace_back(robot.chain, IkOptions{}, &caches.kinematics);
 }
 
 void RrtConnectPlanner::checkRequest(const MotionRequest& request) const {

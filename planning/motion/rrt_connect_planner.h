@@ -6,6 +6,7 @@
 
 #include "planning/kinematics/arm_kinematics.h"
 #include "planning/motion/motion_planner.h"
+#include "planning/planning_caches.h"
 
 namespace reachgraph {
 
@@ -15,7 +16,9 @@ namespace reachgraph {
 /// crossed; the path with the fewest obstacles (then the shortest) wins.
 class RrtConnectPlanner : public MotionPlanner {
  public:
-  RrtConnectPlanner(const Cell& cell, const CollisionWorld& world);
+  /// Kinematics answers come from, and go to, `caches`.
+  RrtConnectPlanner(const Cell& cell, const CollisionWorld& world,
+                    PlanningCaches& caches = PlanningCaches::process());
   std::string name() const override { return "rrt_connect"; }
 
  protected:

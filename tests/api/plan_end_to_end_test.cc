@@ -102,7 +102,7 @@ TEST_CASE("a table planned again, on what earlier requests swept, gets the same 
     const api::ReadRequest read = api::parsePlanRequest(example(name));
     const PlanResult first = solvePlan(read.request, Termination::after(kTimeLimit));
     const ObjectContactStats before = objectContactStats();
-    const KinematicsMemory::Stats kinematics_before = KinematicsMemory::shared().stats();
+    const KinematicsMemory::Stats kinematics_before = PlanningCaches::process().kinematics.stats();
     const PlanResult again = solvePlan(read.request, Termination::after(kTimeLimit));
     REQUIRE(first.solved());
     CHECK(withoutWork(api::resultJson(read.request, again)) ==
@@ -110,10 +110,29 @@ TEST_CASE("a table planned again, on what earlier requests swept, gets the same 
     CHECK(again.tasks.collision_checks <= first.tasks.collision_checks);
     CHECK(objectContactStats().from_cache > before.from_cache);
     // Every IK solution and tip line of the first plan was kept: the second asks nothing new.
-    const KinematicsMemory::Stats kinematics_after = KinematicsMemory::shared().stats();
+    const KinematicsMemory::Stats kinematics_after = PlanningCaches::process().kinematics.stats();
     CHECK(kinematics_after.hits > kinematics_before.hits);
     CHECK(kinematics_after.misses == kinematics_before.misses);
   }
+}
+
+TEST_CASE("a plan with caches of its own fills those and leaves the process's alone", "[e2e]") {
+  const api::ReadRequest read = api::parsePlanRequest(example("experiment2.json"));
+  const KinematicsMemory::Stats process_before = PlanningCaches::process().kinematics.stats();
+  PlanningCaches own(2, std::size_t{8} << 20);
+  const PlanResult planned = solvePlan(read.request, Termination::after(kTimeLimit), own);
+  REQUIRE(planned.solved());
+  CHECK(own.roadmaps.size() == 2);  // one per arm
+  CHECK(own.roadmaps.capacity() == 2);
+  CHECK(own.kinematics.stats().misses > 0);
+  CHECK(own.kinematics.stats().max_bytes == std::size_t{8} << 20);
+  const KinematicsMemory::Stats process_after = PlanningCaches::process().kinematics.stats();
+  CHECK(process_after.hits == process_before.hits);
+  CHECK(process_after.misses == process_before.misses);
+  // Planned again with them: nothing new to solve.
+  const KinematicsMemory::Stats own_before = own.kinematics.stats();
+  solvePlan(read.request, Termination::after(kTimeLimit), own);
+  CHECK(own.kinematics.stats().misses == own_before.misses);
 }
 
 TEST_CASE("clutter25: solved, the plan checker passed it before it went out", "[e2e]") {

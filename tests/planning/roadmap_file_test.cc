@@ -8,6 +8,7 @@
 #include "planning/collision/collision_world.h"
 #include "planning/detail/digest_builder.h"
 #include "planning/motion/roadmap.h"
+#include "planning/motion/roadmap_cache.h"
 #include "planning/robot/builtin_cells.h"
 
 #include <catch2/catch.hpp>
@@ -60,19 +61,18 @@ TEST_CASE("with a roadmap directory, a roadmap built is written there for the ne
   const std::filesystem::path directory = std::filesystem::temp_directory_path() /
                                           ("reachgraph-roadmaps-" + std::to_string(::getpid()));
   std::filesystem::remove_all(directory);
-  setRoadmapDirectory(directory.string());
+  RoadmapCache roadmaps;  // this test's own
+  roadmaps.setDirectory(directory.string());
   const auto cell = builtinCell("dual_ur5");
   const CollisionWorld world(*cell, {});
   RoadmapOptions options;
   options.vertices = 150;
   options.seed = 424242;  // a key no other test uses
-  const RoadmapFileStats before = roadmapFileStats();
   bool built = false;
   const auto roadmap =
-      cachedRoadmap(keyOf("roadmap file test"), world, 0, cell->robots[0], options, &built);
-  setRoadmapDirectory("");
+      roadmaps.get(keyOf("roadmap file test"), world, 0, cell->robots[0], options, &built);
   CHECK(built);
-  CHECK(roadmapFileStats().saved == before.saved + 1);
+  CHECK(roadmaps.fileStats().saved == 1);
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(directory)) {
     ++files;
@@ -84,6 +84,16 @@ TEST_CASE("with a roadmap directory, a roadmap built is written there for the ne
     CHECK(bytes.str().size() > 1000);
   }
   CHECK(files == 1);
+  // The next process: a cache of its own on the same directory reads it.
+  RoadmapCache next;
+  next.setDirectory(directory.string());
+  bool rebuilt = true;
+  const auto read_back =
+      next.get(keyOf("roadmap file test"), world, 0, cell->robots[0], options, &rebuilt);
+  CHECK_FALSE(rebuilt);
+  CHECK(next.fileStats().loaded == 1);
+  CHECK(read_back->vertexCount() == roadmap->vertexCount());
+  CHECK(read_back->edgeCount() == roadmap->edgeCount());
   std::filesystem::remove_all(directory);
 }
 

@@ -11,6 +11,7 @@
 #include "planning/motion/path_checks.h"
 #include "planning/motion/roadmap.h"
 #include "planning/robot/builtin_cells.h"
+#include "tests/planning/probe_scene.h"
 
 #include <Eigen/Core>
 #include <catch2/catch.hpp>
@@ -21,87 +22,14 @@ namespace {
 using detail::Contact;
 using detail::ContactMemo;
 
-// Arm R1 at home, its base turned by `pan`: the forearm sweeps a level circle.
-Eigen::VectorXd panned(const RobotModel& arm, double pan) {
-  Eigen::VectorXd q = arm.home;
-  q[0] = pan;
-  return q;
-}
-
-Eigen::Vector3d onForearm(const RobotModel& arm, double pan) {
-  std::vector<Pose> X_BF;
-  arm.chain.framePoses(panned(arm, pan), &X_BF);
-  return arm.X_WB * X_BF[3] * Eigen::Vector3d(0, 0, 0.3);
-}
-
-Eigen::Vector3d onMiddleFinger(const RobotModel& arm, double pan) {
-  return arm.X_WB * arm.chain.tipPose(panned(arm, pan)) * Eigen::Vector3d(0.055, 0, 0.02);
-}
-
-// A small movable cylinder: touched by whatever body passes through `centre`.
-SceneObject probe(const std::string& id, const Eigen::Vector3d& centre) {
-  SceneObject object;
-  object.id = id;
-  object.shape = Cylinder{0.01, 0.05};
-  object.X_WO = makePose(centre);
-  object.movable = true;
-  return object;
-}
-
-ObjectSet setOf(std::initializer_list<int> members) {
-  ObjectSet set(4);
-  for (int m : members) set.insert(m);
-  return set;
-}
-
-// Probes on the forearm's circle at pans 0 (A), 1.2 (B) and 0.6 (C), and one
-// at the middle finger at pan -0.6 (T); pans -0.3, 0.3 and 0.9 touch none.
-struct Scene {
-  enum { kA, kB, kC, kT };
-  Scene() : Scene(1.2) {}
-  explicit Scene(double b_pan)
-      : objects{probe("A", onForearm(arm, 0.0)), probe("B", onForearm(arm, b_pan)),
-                probe("C", onForearm(arm, 0.6)), probe("T", onMiddleFinger(arm, -0.6))},
-        world(*cell, objects) {
-    RoadmapOptions options;
-    options.vertices = 30;
-    options.neighbours = 4;
-    roadmap = Roadmap::build(world, 0, arm, options);
-  }
-  Eigen::VectorXd at(double pan) const { return panned(arm, pan); }
-  // What each named configuration touches, asked of the world here.
-  void requireContacts() const {
-    const std::vector<std::pair<double, std::pair<ObjectSet, ObjectSet>>> expected = {
-        {0.0, {setOf({}), setOf({kA})}}, {1.2, {setOf({}), setOf({kB})}},
-        {0.6, {setOf({}), setOf({kC})}}, {-0.6, {setOf({kT}), setOf({})}},
-        {-0.3, {setOf({}), setOf({})}},  {0.3, {setOf({}), setOf({})}},
-        {0.9, {setOf({}), setOf({})}}};
-    for (const auto& [pan, touched] : expected) {
-      const RobotContacts contacts = world.checkRobot(0, at(pan));
-      INFO("pan " << pan);
-      REQUIRE(contacts.valid());
-      REQUIRE(contacts.removable_by_hand == touched.first);
-      REQUIRE(contacts.removable_by_arm == touched.second);
-    }
-  }
-  std::shared_ptr<const Cell> cell = builtinCell("dual_ur5");
-  const RobotModel& arm = cell->robots[0];
-  std::vector<SceneObject> objects;
-  CollisionWorld world;
-  std::shared_ptr<Roadmap> roadmap;
-};
+using testing::setOf;
+using Scene = testing::ProbeScene;
 
 // The arm straight down through the table: fixed geometry.
 Eigen::VectorXd intoTable() {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
   q[1] = 1.2;
   return q;
-}
-
-SegmentCheck worldSweep(const Scene& scene, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                        double resolution = kMotionResolution) {
-  return checkSegment(scene.world, 0, a, b, RobotCheckOptions{}, GraspObjectRule::kUntouchable,
-                      resolution);
 }
 
 void checkSame(const Contact& contact, const SegmentCheck& swept) {
@@ -136,9 +64,9 @@ TEST_CASE("a memoised contact is what the collision world says of a configuratio
       {scene.at(-0.3), scene.at(-0.6)},  // into T with the hand
       {scene.at(0.3), intoTable()}};
   for (const auto& [a, b] : segments) {
-    checkSame(memo.segment(a, b, kMotionResolution), worldSweep(scene, a, b));
+    checkSame(memo.segment(a, b, kMotionResolution), scene.sweep(a, b));
     // Dense: the search's samples and those halfway between them.
-    SegmentCheck both = worldSweep(scene, a, b);
+    SegmentCheck both = scene.sweep(a, b);
     if (both.valid) {
       const SegmentCheck between =
           checkSegmentMidpoints(scene.world, 0, a, b, RobotCheckOptions{},
@@ -202,7 +130,7 @@ TEST_CASE("a roadmap edge's sweep is recorded on the roadmap as free or blocked"
       CHECK(roadmap.edgeState(edge.id) == Roadmap::EdgeState::kUnknown);
       CHECK(memo.knownRoadmapEdge(edge.id) == nullptr);
       const Contact& contact = memo.roadmapEdge(edge.id, v, edge.to);
-      checkSame(contact, worldSweep(scene, a, b));
+      checkSame(contact, scene.sweep(a, b));
       CHECK(roadmap.edgeState(edge.id) ==
             (contact.valid ? Roadmap::EdgeState::kFree : Roadmap::EdgeState::kBlocked));
       CHECK(memo.knownRoadmapEdge(edge.id) == &contact);
@@ -253,7 +181,7 @@ TEST_CASE("a partial sweep resumes where it stopped and ends as a whole sweep do
   CHECK(memo.partialSegment(a, b) == nullptr);
   const Contact* whole = memo.knownSegment(a, b, kMotionResolution);
   REQUIRE(whole != nullptr);
-  checkSame(*whole, worldSweep(scene, a, b));
+  checkSame(*whole, scene.sweep(a, b));
   CHECK(whole->by_arm == setOf({Scene::kB, Scene::kC}));
 }
 
@@ -266,7 +194,7 @@ TEST_CASE("a second memo on the same roadmap and table takes the first one's swe
   int free_edge = -1, from = 0, to = 0;
   for (int v = 0; v < roadmap.vertexCount() && free_edge < 0; ++v)
     for (const RoadmapEdge& edge : roadmap.edges(v))
-      if (free_edge < 0 && worldSweep(scene, roadmap.vertex(v), roadmap.vertex(edge.to)).valid)
+      if (free_edge < 0 && scene.sweep(roadmap.vertex(v), roadmap.vertex(edge.to)).valid)
         free_edge = edge.id, from = v, to = edge.to;
   REQUIRE(free_edge >= 0);
   const std::vector<Eigen::VectorXd> lift = {grasp, scene.at(-0.3)};
@@ -315,7 +243,7 @@ TEST_CASE("a second memo on the same roadmap and table takes the first one's swe
   ContactMemo third(moved.world, 0, roadmap);
   const Contact& elsewhere = third.segment(a, b, kMotionResolution);
   CHECK(third.checks() == segmentSteps(a, b, kMotionResolution) + 1);
-  checkSame(elsewhere, worldSweep(moved, a, b));
+  checkSame(elsewhere, moved.sweep(a, b));
   CHECK(elsewhere.by_arm == setOf({Scene::kC}));
 }
 

@@ -9,6 +9,7 @@
 #include "planning/motion/detail/contact_memo.h"
 #include "planning/motion/detail/roadmap_edge_labels.h"
 #include "planning/robot/builtin_cells.h"
+#include "tests/planning/probe_scene.h"
 
 #include <Eigen/Core>
 #include <catch2/catch.hpp>
@@ -21,60 +22,11 @@ using detail::EdgeLabel;
 using detail::RoadmapEdgeLabels;
 using detail::SearchGraph;
 
-// Arm R1 at home, its base turned by `pan`: the forearm sweeps a level circle.
-Eigen::VectorXd panned(const RobotModel& arm, double pan) {
-  Eigen::VectorXd q = arm.home;
-  q[0] = pan;
-  return q;
-}
+using testing::setOf;
 
-// A small movable cylinder on the forearm's tube, or in the middle finger,
-// of the arm at that pan: touched by that body there.
-SceneObject probe(const std::string& id, const RobotModel& arm, double pan, bool finger = false) {
-  std::vector<Pose> X_BF;
-  arm.chain.framePoses(panned(arm, pan), &X_BF);
-  const Eigen::Vector3d centre =
-      finger ? arm.X_WB * arm.chain.tipPose(panned(arm, pan)) * Eigen::Vector3d(0.055, 0, 0.02)
-             : arm.X_WB * X_BF[3] * Eigen::Vector3d(0, 0, 0.3);
-  return SceneObject{id, Cylinder{0.01, 0.05}, makePose(centre), /*movable=*/true, std::nullopt};
-}
-
-ObjectSet setOf(std::initializer_list<int> members) {
-  ObjectSet set(4);
-  for (int m : members) set.insert(m);
-  return set;
-}
-
-// Probes on the forearm's circle at pans 0 (A), 1.2 (B) and 0.6 (C), and one
-// at the middle finger at pan -0.6 (T); pans -0.3, 0.3 and 0.9 touch none.
-struct Scene {
-  enum { kA, kB, kC, kT };
-  Scene()
-      : objects{probe("A", arm, 0.0), probe("B", arm, 1.2), probe("C", arm, 0.6),
-                probe("T", arm, -0.6, /*finger=*/true)},
-        world(*cell, objects) {
-    const std::vector<std::pair<double, std::pair<ObjectSet, ObjectSet>>> expected = {
-        {0.0, {setOf({}), setOf({kA})}}, {1.2, {setOf({}), setOf({kB})}},
-        {0.6, {setOf({}), setOf({kC})}}, {-0.6, {setOf({kT}), setOf({})}},
-        {-0.3, {setOf({}), setOf({})}},  {0.3, {setOf({}), setOf({})}},
-        {0.9, {setOf({}), setOf({})}}};
-    for (const auto& [pan, touched] : expected) {  // what each touches, asked of the world
-      const RobotContacts contacts = world.checkRobot(0, at(pan));
-      INFO("pan " << pan);
-      REQUIRE(contacts.valid());
-      REQUIRE(contacts.removable_by_hand == touched.first);
-      REQUIRE(contacts.removable_by_arm == touched.second);
-    }
-  }
-  Eigen::VectorXd at(double pan) const { return panned(arm, pan); }
-  SegmentCheck sweep(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
-    return checkSegment(world, 0, a, b, {}, GraspObjectRule::kUntouchable, kMotionResolution);
-  }
-  std::shared_ptr<const Cell> cell = builtinCell("dual_ur5");
-  const RobotModel& arm = cell->robots[0];
-  std::vector<SceneObject> objects;
-  CollisionWorld world;
-  std::shared_ptr<Roadmap> roadmap = Roadmap::build(world, 0, arm, RoadmapOptions{30, 4});
+// The probe scene, its contacts checked, with a memo of R1's sweeps on it.
+struct Scene : testing::ProbeScene {
+  Scene() { requireContacts(); }
   ContactMemo memo{world, 0, *roadmap};
 };
 

@@ -2,12 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <functional>
-#include <limits>
 #include <optional>
 #include <random>
 #include <unordered_map>
-#include <unordered_set>
 #include <utility>
 
 #include "planning/detail/digest_builder.h"
@@ -17,7 +14,6 @@
 #include "planning/motion/detail/roadmap_growth.h"
 #include "planning/motion/detail/search_graph.h"
 #include "planning/motion/path_checks.h"
-#include "planning/motion/path_shortcut.h"
 #include "planning/robot/robot_digest.h"
 #include "planning/stage_times.h"
 

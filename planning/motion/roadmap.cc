@@ -4,18 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <functional>
-#include <list>
-#include <map>
 #include <mutex>
 #include <random>
 #include <set>
-#include <sstream>
 #include <string_view>
-#include <thread>
-#include <unistd.h>
 
 // OMPL 1.5's GNAT header uses std::cout without including <iostream>.
 #include <iostream>

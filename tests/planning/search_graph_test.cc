@@ -307,7 +307,7 @@ TEST_CASE("anyTerminalCrossable is false while every goal's approach or lift mee
   graph.addTerminal(pre_t, scene.at(-0.6), lift_c.approach());
   CHECK(through_c.makes == 0);  // made when first swept
   CHECK_FALSE(graph.anyTerminalCrossable());
-  CHECK(no_line.makes >= 1);
+  CHECK(no_line.makes == 1);  // a walled approach is exact: never made again
   CHECK(no_line.lifts == 0);
   CHECK(through_c.makes == 1);
   CHECK(through_c.lifts == 0);  // its approach already walls it

@@ -64,7 +64,7 @@ const EdgeLabel& SearchGraph::edgeLabel(int id, int from, int to) {
     }
     if (approachKnown(id)) {  // a goal asked before, its lift not yet
       auto& entry = local_labels_[id];
-      entry = {LabelState::kApproachOnly, approachLabel(id, from, to)};
+      entry = approachOnly(id, from, to);
       return entry.label;
     }
     slot = &local_labels_[id].label;
@@ -176,7 +176,7 @@ void SearchGraph::refineStep(int id, int from, int to) {
   changed_.push_back(id);
   auto& entry = local_labels_[id];
   if (entry.state == LabelState::kCoarse)
-    entry = {LabelState::kApproachOnly, approachLabel(id, from, to)};
+    entry = approachOnly(id, from, to);
   else
     entry = {LabelState::kFine, exactLabel(id, from, to)};
 }
@@ -250,6 +250,13 @@ EdgeLabel SearchGraph::approachLabel(int id, int from, int to) {
     addDense(&label, way[i], way[i + 1], true);
   }
   return label;
+}
+
+SearchGraph::LocalLabel SearchGraph::approachOnly(int id, int from, int to) {
+  EdgeLabel label = approachLabel(id, from, to);
+  // An approach that may not be crossed is exact already: no lift opens it.
+  const LabelState state = label.valid ? LabelState::kApproachOnly : LabelState::kFine;
+  return {state, std::move(label)};
 }
 
 void SearchGraph::relabel(int id) {

@@ -294,6 +294,9 @@ class SearchGraph {
     LabelState state = LabelState::kUnknown;
     EdgeLabel label;
   };
+  // A goal's last edge as far as its approach's sweeps tell: kApproachOnly,
+  // or kFine when the approach itself may not be crossed.
+  LocalLabel approachOnly(int id, int from, int to);
   // The labels of local edges by id, those derived so far: the interface of
   // the map it replaces, references stable (a deque grown only as ids are made).
   class LocalLabels {

@@ -16,9 +16,6 @@ fi
 if [ ! -f "$build/compile_commands.json" ]; then
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 fi
-# The generated sources (the OpenAPI document) must exist for the files
-# that include them.
-cmake --build "$build" --target reachgraph_server -j "$(nproc)" >/dev/null
 log="$(mktemp)"
 trap 'rm -f "$log"' EXIT
 if run-clang-tidy-14 -p "$build" -quiet -j "$(nproc)" \

@@ -100,6 +100,7 @@ Outcome peel(const PlanRequest& request) {
   const Cell& cell = *request.cell;
   CollisionWorldOptions world_options;
   world_options.park_other_robots = true;
+  world_options.self_collision = &PlanningCaches::process().self_collision;
   const CollisionWorld world(cell, request.objects, world_options);
   std::vector<ArmKinematics> kinematics;
   for (const RobotModel& model : cell.robots)

@@ -43,6 +43,7 @@ inline std::optional<PlanRequest> randomTable(const nlohmann::json& base, int co
   request.objects.insert(request.objects.end(), cylinders.begin(), cylinders.end());
   CollisionWorldOptions world_options;
   world_options.park_other_robots = true;
+  world_options.self_collision = &PlanningCaches::process().self_collision;
   const CollisionWorld world(*request.cell, request.objects, world_options);
   const ObjectSet nothing(world.objectCount());
   std::vector<int> order;

@@ -171,6 +171,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination,
   // Each arm plans around the other standing at home, where it waits.
   CollisionWorldOptions world_options;
   world_options.park_other_robots = true;
+  world_options.self_collision = &caches.self_collision;
   const CollisionWorld world(cell, request.objects, world_options);
   auto planner = makeMotionPlanner(request.options.planner, cell, world, caches);
   MemoizedPlanner memo(*planner);
@@ -279,6 +280,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination,
     // The checker shares only the collision world and the kinematics with
     // the planners: what their sampling stepped over, it sees.
     PlanCheckOptions check_options;
+    check_options.self_collision = &caches.self_collision;
     for (const TargetOutcome& target : result.tasks.targets)
       if (target.solved) check_options.held_targets.push_back(request.objects[target.object].id);
     const auto check_started = std::chrono::steady_clock::now();

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 
+#include "planning/collision/self_collision_filter.h"
 #include "planning/kinematics/kinematics_memory.h"
 #include "planning/motion/roadmap_cache.h"
 
@@ -17,13 +18,15 @@ struct PlanningCaches {
   static constexpr std::size_t kDefaultKinematicsBytes = std::size_t{64} << 20;
 
   explicit PlanningCaches(std::size_t roadmaps = RoadmapCache::kDefaultCapacity,
-                          std::size_t kinematics_bytes = kDefaultKinematicsBytes)
-      : roadmaps(roadmaps), kinematics(kinematics_bytes) {}
+                          std::size_t kinematics_bytes = kDefaultKinematicsBytes,
+                          std::size_t robots = SelfCollisionMemory::kDefaultRobots)
+      : roadmaps(roadmaps), kinematics(kinematics_bytes), self_collision(robots) {}
   PlanningCaches(const PlanningCaches&) = delete;
   PlanningCaches& operator=(const PlanningCaches&) = delete;
 
   RoadmapCache roadmaps;
   KinematicsMemory kinematics;
+  SelfCollisionMemory self_collision;
 
   /// The caches of callers that hold none (benchmarks, most tests): one per
   /// process, made on first use.

@@ -133,7 +133,10 @@ CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>&
     }
     // Pairs proven apart at every joint value cost nothing to skip, and were
     // half the narrow-phase calls of a UR5's self check.
-    for (const auto& [i, j] : cachedPairsThatNeverTouch(model)) {
+    const auto never_touching = options.self_collision != nullptr
+                                    ? options.self_collision->pairsThatNeverTouch(model)
+                                    : pairsThatNeverTouch(model);
+    for (const auto& [i, j] : never_touching) {
       geometry.allowed[i][j] = geometry.allowed[j][i] = 1;
     }
     geometry.reach = bodyReach(geometry.chain, geometry.bodies);

@@ -17,6 +17,8 @@ namespace reachgraph {
 
 /// An object carried in a hand: which scene object, and where it sits in the
 /// tip frame.
+class SelfCollisionMemory;
+
 struct HeldObject {
   int object = -1;
   Pose X_TO = Pose::Identity();
@@ -71,11 +73,19 @@ struct CollisionWorldOptions {
   /// for the other arm where it waits. (Arm against arm in motion is
   /// robotsCollide's question.)
   bool park_other_robots = false;
+  /// Where each robot's pairs proven never to touch are kept between worlds
+  /// (PlanningCaches::self_collision); nullptr proves them for this world
+  /// alone, tens of milliseconds a robot.
+  SelfCollisionMemory* self_collision = nullptr;
 };
 
 /// The collision model of a cell with a table of objects, built on FCL with a
 /// broad phase over the scene. Const after construction and safe to query
-/// from several threads at once.
+/// from several threads at once: each thread poses the robots' bodies in
+/// buffers of its own (thread_local, one set per robot, reused while the
+/// same world is checked; a thread that checks many worlds keeps one set,
+/// rebuilt at each change of world), so a check allocates nothing and
+/// shares nothing it writes.
 class CollisionWorld {
  public:
   /// `objects` are the request's objects; the movable ones are indexed 0..n-1

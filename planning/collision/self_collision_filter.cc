@@ -1,7 +1,6 @@
 #include "planning/collision/self_collision_filter.h"
 
 #include <cmath>
-#include <map>
 #include <memory>
 #include <mutex>
 
@@ -141,14 +140,23 @@ std::vector<std::pair<int, int>> pairsThatNeverTouch(const RobotModel& model) {
   return pairs;
 }
 
-std::vector<std::pair<int, int>> cachedPairsThatNeverTouch(const RobotModel& model) {
-  static std::mutex mutex;
-  static std::map<Digest256, std::vector<std::pair<int, int>>> cache;
+SelfCollisionMemory::Pairs SelfCollisionMemory::pairsThatNeverTouch(const RobotModel& model) {
   const Digest256 digest = robotDigest(model);
-  std::lock_guard<std::mutex> lock(mutex);
-  if (const auto known = cache.find(digest); known != cache.end()) return known->second;
-  if (cache.size() >= 64) cache.clear();  // inline robots vary; keep it small
-  return cache.emplace(digest, pairsThatNeverTouch(model)).first->second;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (const Pairs* known = robots_.find(digest)) return *known;
+  }
+  // Proven outside the lock: a second thread asking for a new robot at the
+  // same time proves it too, rather than every other robot waiting.
+  Pairs pairs = reachgraph::pairsThatNeverTouch(model);
+  std::lock_guard<std::mutex> lock(mutex_);
+  robots_.insert(digest, pairs, 1);
+  return pairs;
+}
+
+std::size_t SelfCollisionMemory::size() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return robots_.size();
 }
 
 }  // namespace reachgraph

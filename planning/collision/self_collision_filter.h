@@ -1,8 +1,13 @@
 #pragma once
 
+#include <cstddef>
+#include <cstring>
+#include <mutex>
 #include <utility>
 #include <vector>
 
+#include "planning/detail/lru_cache.h"
+#include "planning/detail/sha256.h"
 #include "planning/robot/robot_model.h"
 
 namespace reachgraph {
@@ -16,7 +21,32 @@ namespace reachgraph {
 /// Adjacent bodies (already allowed) are not listed.
 std::vector<std::pair<int, int>> pairsThatNeverTouch(const RobotModel& model);
 
-/// The same, computed once per distinct robot in the process and kept.
-std::vector<std::pair<int, int>> cachedPairsThatNeverTouch(const RobotModel& model);
+/// pairsThatNeverTouch kept per distinct robot (by its digest), for whoever
+/// builds collision worlds request after request: PlanningCaches holds one.
+/// Proving a UR5's pairs takes tens of milliseconds, as much as a plan.
+/// Past `max_robots` the least recently asked go first. Thread-safe.
+class SelfCollisionMemory {
+ public:
+  using Pairs = std::vector<std::pair<int, int>>;
+  /// Inline cells vary from request to request; a site runs a few robots.
+  static constexpr std::size_t kDefaultRobots = 64;
+
+  explicit SelfCollisionMemory(std::size_t max_robots = kDefaultRobots) : robots_(max_robots) {}
+
+  Pairs pairsThatNeverTouch(const RobotModel& model);
+  std::size_t size() const;
+  std::size_t capacity() const { return robots_.maxCost(); }
+
+ private:
+  struct DigestHash {
+    std::size_t operator()(const Digest256& digest) const {
+      std::size_t value;
+      std::memcpy(&value, digest.data(), sizeof value);  // already uniform
+      return value;
+    }
+  };
+  mutable std::mutex mutex_;
+  detail::LruCache<Digest256, Pairs, DigestHash> robots_;
+};
 
 }  // namespace reachgraph

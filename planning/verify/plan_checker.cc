@@ -67,6 +67,12 @@ struct Replay {
   }
 };
 
+CollisionWorldOptions worldOptions(const PlanCheckOptions& options) {
+  CollisionWorldOptions world;
+  world.self_collision = options.self_collision;
+  return world;
+}
+
 class Checker {
  public:
   Checker(const PlanRequest& request, const PlanCheckOptions& options, PlanCheckReport* report)
@@ -74,7 +80,7 @@ class Checker {
         cell_(*request.cell),
         options_(options),
         report_(report),
-        world_(cell_, request.objects),
+        world_(cell_, request.objects, worldOptions(options)),
         objects_(request.objects.size()) {
     for (const RobotModel& robot : cell_.robots) arms_.push_back(robot.home);
     for (std::size_t i = 0; i < request.objects.size(); ++i)

@@ -8,6 +8,8 @@
 
 namespace reachgraph {
 
+class SelfCollisionMemory;
+
 /// What is wrong. Collisions: with fixed geometry, the arm itself, objects
 /// on the table, the grasped object (by the arm, or by the hand outside its
 /// grasp and lift), the other arm. Motion: joint, velocity and acceleration
@@ -66,6 +68,11 @@ struct PlanCheckOptions {
   /// The targets that must end in a hand; empty: every target of the
   /// request. A partial plan names the ones it reached.
   std::vector<std::string> held_targets;
+  /// Where the robots' pairs proven never to touch are kept between checks
+  /// (PlanningCaches::self_collision); nullptr proves them for this check.
+  /// The proof is the collision model's, not the planners': sharing it
+  /// hides nothing the checker would see.
+  SelfCollisionMemory* self_collision = nullptr;
 };
 
 struct PlanCheckReport {

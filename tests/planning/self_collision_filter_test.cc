@@ -49,7 +49,10 @@ TEST_CASE("pairs proven apart are two joints apart and never touch at sampled jo
       if (bodiesTouch(ur5, a, b, q)) FAIL("they touch at " << q.transpose());
     }
   }
-  CHECK(cachedPairsThatNeverTouch(ur5) == pairs);
+  SelfCollisionMemory memory(1);
+  CHECK(memory.pairsThatNeverTouch(ur5) == pairs);
+  CHECK(memory.pairsThatNeverTouch(ur5) == pairs);
+  CHECK(memory.size() == 1);
 }
 
 TEST_CASE("a pair two joints apart that can touch is not proven apart", "[collision]") {

@@ -49,7 +49,8 @@ class Roadmap {
   const Eigen::VectorXd& vertex(int index) const { return vertices_[index]; }
   const std::vector<RoadmapEdge>& edges(int vertex) const { return adjacency_[vertex]; }
   /// Indices of the `count` vertices nearest to q (Euclidean in joint space),
-  /// nearest first.
+  /// nearest first. Safe from several threads: its scratch distances are
+  /// the calling thread's own (thread_local, as long as the longest roadmap).
   std::vector<int> nearest(const Eigen::VectorXd& q, int count) const;
   /// nearest(), kept (by q's and count's full values, a few MiB, least
   /// recently asked first out) for configurations that come again in later

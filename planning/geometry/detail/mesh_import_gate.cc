@@ -18,14 +18,14 @@ std::size_t outcomeBytes(const MeshImportGate::Outcome& outcome) {
 
 }  // namespace
 
-bool MeshImportGate::Key::operator<(const Key& other) const {
-  return std::tie(digest, format, max_vertices, max_triangles, memory_bytes, cpu_seconds) <
+bool MeshImportGate::Key::operator==(const Key& other) const {
+  return std::tie(digest, format, max_vertices, max_triangles, memory_bytes, cpu_seconds) ==
          std::tie(other.digest, other.format, other.max_vertices, other.max_triangles,
                   other.memory_bytes, other.cpu_seconds);
 }
 
 MeshImportGate::MeshImportGate(std::size_t slots, std::size_t max_cached_bytes)
-    : slots_(slots), max_cached_bytes_(max_cached_bytes) {}
+    : slots_(slots), cache_(max_cached_bytes) {}
 
 MeshImportGate& MeshImportGate::shared() {
   static MeshImportGate gate(kMeshImportSlots, kMeshCacheBytes);
@@ -40,10 +40,9 @@ MeshImportGate::Outcome MeshImportGate::outcome(std::string_view bytes, MeshForm
                 limits.max_triangles, limits.memory_bytes,      limits.cpu_seconds};
   {
     std::unique_lock<std::mutex> lock(mutex_);
-    if (const auto found = cache_.find(key); found != cache_.end()) {
+    if (const Outcome* kept = cache_.find(key)) {
       ++stats_.hits;
-      ages_.splice(ages_.begin(), ages_, found->second.age);
-      return found->second.outcome;
+      return *kept;
     }
     if (!slot_freed_.wait_for(lock, wait, [this] { return running_ < slots_; })) {
       ++stats_.busy;
@@ -65,30 +64,16 @@ MeshImportGate::Outcome MeshImportGate::outcome(std::string_view bytes, MeshForm
   Imported imported = import();
   if (imported.keep) {
     std::lock_guard<std::mutex> lock(mutex_);
-    keep(key, imported.outcome);
+    cache_.insert(key, imported.outcome, outcomeBytes(imported.outcome));
   }
   return std::move(imported.outcome);
-}
-
-void MeshImportGate::keep(const Key& key, Outcome outcome) {
-  const std::size_t size = outcomeBytes(outcome);
-  if (size > max_cached_bytes_ || cache_.count(key)) return;
-  while (cached_bytes_ + size > max_cached_bytes_ && !ages_.empty()) {
-    const auto oldest = cache_.find(ages_.back());
-    cached_bytes_ -= oldest->second.bytes;
-    cache_.erase(oldest);
-    ages_.pop_back();
-  }
-  ages_.push_front(key);
-  cache_.emplace(key, Entry{std::move(outcome), size, ages_.begin()});
-  cached_bytes_ += size;
 }
 
 MeshCacheStats MeshImportGate::stats() const {
   std::lock_guard<std::mutex> lock(mutex_);
   MeshCacheStats stats = stats_;
   stats.entries = cache_.size();
-  stats.bytes = cached_bytes_;
+  stats.bytes = cache_.cost();
   return stats;
 }
 

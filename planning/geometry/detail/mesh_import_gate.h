@@ -4,9 +4,8 @@
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <functional>
-#include <list>
-#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -14,6 +13,7 @@
 #include <string_view>
 #include <variant>
 
+#include "planning/detail/lru_cache.h"
 #include "planning/detail/sha256.h"
 #include "planning/geometry/mesh_loader.h"
 
@@ -49,7 +49,10 @@ class MeshImportGate {
 
   MeshCacheStats stats() const;
 
-  /// The one gate of the process.
+  /// The one gate of the process. Process-wide on purpose: its slots bound
+  /// the importer children of the whole process (each a fork, its memory
+  /// and CPU limited), whoever reads the request, and the outcomes are
+  /// facts about bytes, true for every caller.
   static MeshImportGate& shared();
 
  private:
@@ -58,22 +61,21 @@ class MeshImportGate {
     int format;
     std::size_t max_vertices, max_triangles, memory_bytes;
     double cpu_seconds;
-    bool operator<(const Key& other) const;
+    bool operator==(const Key& other) const;
   };
-  struct Entry {
-    Outcome outcome;
-    std::size_t bytes;
-    std::list<Key>::iterator age;
+  struct KeyHash {
+    std::size_t operator()(const Key& key) const {
+      std::size_t value;
+      std::memcpy(&value, key.digest.data(), sizeof value);  // already uniform
+      return value;
+    }
   };
-  void keep(const Key& key, Outcome outcome);
 
-  std::size_t slots_, max_cached_bytes_;
+  std::size_t slots_;
   mutable std::mutex mutex_;
   std::condition_variable slot_freed_;
   std::size_t running_ = 0;
-  std::map<Key, Entry> cache_;
-  std::list<Key> ages_;  // most recently used first
-  std::size_t cached_bytes_ = 0;
+  LruCache<Key, Outcome, KeyHash> cache_;  // cost: bytes of triangles or of the reason
   MeshCacheStats stats_;
 };
 

@@ -27,6 +27,7 @@ add_library(reachgraph_server
   worker_pool.cc
   plan_runner.cc
   plan_result_cache.cc
+  server_caches.cc
   connection_reactor.cc
   gathering_http_server.cc
   http_service.cc

@@ -13,7 +13,6 @@
 #include "planning/robot/builtin_cells.h"
 #include "server/job_status.h"
 #include "server/openapi_document.h"
-#include "server/plan_result_cache.h"
 
 #include <nlohmann/json.hpp>
 
@@ -207,7 +206,7 @@ std::string HttpService::Impl::metricsText() const {
   gauge("reachgraph_queue_depth", "Jobs waiting for a worker.", pool.depth());
   gauge("reachgraph_jobs_running", "Jobs a worker is planning.",
         static_cast<std::size_t>(pool.running()));
-  const PlanResultCache::Stats plans = PlanResultCache::shared().stats();
+  const PlanResultCache::Stats plans = caches.results.stats();
   gauge("reachgraph_plan_cache_entries",
         "Plan results kept, by the canonical text of their request.", plans.entries);
   gauge("reachgraph_plan_cache_bytes", "Bytes of requests and results kept.", plans.bytes);
@@ -224,10 +223,15 @@ std::string HttpService::Impl::metricsText() const {
            "Sweeps answered from kept contacts (hit) or made (miss).",
            {{"hit", contacts.from_cache}, {"miss", contacts.swept}});
   gauge("reachgraph_roadmap_cache_entries", "Roadmaps kept in memory, by cell and fixed geometry.",
-        caches.roadmaps.size());
+        caches.planning.roadmaps.size());
   gauge("reachgraph_roadmap_cache_capacity", "The most roadmaps kept in memory.",
-        caches.roadmaps.capacity());
-  const KinematicsMemory::Stats kinematics = caches.kinematics.stats();
+        caches.planning.roadmaps.capacity());
+  gauge("reachgraph_self_collision_cache_robots",
+        "Robots whose body pairs proven never to touch are kept.",
+        caches.planning.self_collision.size());
+  gauge("reachgraph_self_collision_cache_capacity", "The most robots whose pairs are kept.",
+        caches.planning.self_collision.capacity());
+  const KinematicsMemory::Stats kinematics = caches.planning.kinematics.stats();
   gauge("reachgraph_kinematics_cache_answers",
         "IK solutions and straight tip lines kept, by arm and question.", kinematics.answers);
   gauge("reachgraph_kinematics_cache_bytes", "Bytes of kept kinematics answers.", kinematics.bytes);
@@ -250,7 +254,7 @@ std::string HttpService::Impl::metricsText() const {
 }
 
 HttpService::HttpService(JobStore& store, WorkerPool& pool, ServiceMetrics& metrics,
-                         HttpOptions options, const PlanningCaches& caches)
+                         HttpOptions options, const ServerCaches& caches)
     : impl_(std::make_unique<Impl>(store, pool, metrics, std::move(options), caches)) {
   impl_->routes();
 }

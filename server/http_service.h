@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "planning/planning_caches.h"
+#include "server/server_caches.h"
 
 namespace reachgraph::server {
 
@@ -39,10 +39,10 @@ struct HttpOptions {
 /// httplib stays inside this one translation unit (its resolv.h breaks Eigen).
 class HttpService {
  public:
-  /// `caches`: the planning caches whose sizes and hits /metrics reports
+  /// `caches`: the caches whose sizes and hits /metrics reports
   /// (the ones the workers plan with).
   HttpService(JobStore& store, WorkerPool& pool, ServiceMetrics& metrics, HttpOptions options,
-              const PlanningCaches& caches = PlanningCaches::process());
+              const ServerCaches& caches = ServerCaches::process());
   ~HttpService();
 
   /// Binds; returns the port (the free one for port 0). Throws std::runtime_error.

@@ -48,9 +48,9 @@ struct HttpService::Impl {
     --waiting;
   }
 
-  Impl(JobStore& s, WorkerPool& p, ServiceMetrics& m, HttpOptions o, const PlanningCaches& c)
+  Impl(JobStore& s, WorkerPool& p, ServiceMetrics& m, HttpOptions o, const ServerCaches& c)
       : store(s), pool(p), metrics(m), options(std::move(o)), caches(c) {}
-  const PlanningCaches& caches;
+  const ServerCaches& caches;
 
   // The server's limits and handlers, then every route.
   void routes();

@@ -93,8 +93,8 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
 
   if (roadmap_dir.empty() && db != ":memory:") roadmap_dir = db + ".roadmaps";
   // What planning keeps between requests, for the server's life.
-  reachgraph::PlanningCaches caches;
-  if (roadmap_dir != "off") caches.roadmaps.setDirectory(roadmap_dir);
+  reachgraph::server::ServerCaches caches;
+  if (roadmap_dir != "off") caches.planning.roadmaps.setDirectory(roadmap_dir);
   try {
     JobStore store(db);
     store.purgeFinished(retention);

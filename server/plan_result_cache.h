@@ -2,11 +2,11 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <list>
 #include <mutex>
 #include <optional>
 #include <string>
-#include <unordered_map>
+
+#include "planning/detail/lru_cache.h"
 
 namespace reachgraph::server {
 
@@ -25,7 +25,7 @@ class PlanResultCache {
     std::uint64_t misses = 0;
   };
 
-  explicit PlanResultCache(std::size_t max_bytes) : max_bytes_(max_bytes) {}
+  explicit PlanResultCache(std::size_t max_bytes) : entries_(max_bytes) {}
 
   /// The result kept for this request, if any (counted as a hit or a miss).
   std::optional<std::string> find(const std::string& canonical_request);
@@ -33,18 +33,9 @@ class PlanResultCache {
   void keep(const std::string& canonical_request, std::string result_json);
   Stats stats() const;
 
-  /// The process's cache, shared by the workers (64 MiB).
-  static PlanResultCache& shared();
-
  private:
-  struct Entry {
-    std::string result;
-    std::list<const std::string*>::iterator age;
-  };
-  std::size_t max_bytes_;
   mutable std::mutex mutex_;
-  std::unordered_map<std::string, Entry> entries_;
-  std::list<const std::string*> ages_;  // keys, most recently used first
+  detail::LruCache<std::string, std::string> entries_;  // cost: request and result bytes
   Stats stats_;
 };
 

@@ -10,7 +10,6 @@
 #include "api/strict_json.h"
 #include "planning/detail/fnv1a.h"
 #include "planning/plan_solver.h"
-#include "server/plan_result_cache.h"
 
 namespace reachgraph::server {
 
@@ -23,10 +22,10 @@ std::string requestDigest(const std::string& body) {
 }
 
 JobOutcome runPlanJob(const JobRecord& job, const std::atomic<bool>* cancel) {
-  return planJob(job, cancel, PlanningCaches::process());
+  return planJob(job, cancel, ServerCaches::process());
 }
 
-JobOutcome planJob(const JobRecord& job, const std::atomic<bool>* cancel, PlanningCaches& caches) {
+JobOutcome planJob(const JobRecord& job, const std::atomic<bool>* cancel, ServerCaches& caches) {
   // Requests were validated when accepted; a stored request that no longer
   // reads (a newer server with stricter rules) fails as invalid. A worker
   // waits for the mesh importer (MeshLimits' default wait); busy past that
@@ -45,7 +44,7 @@ JobOutcome planJob(const JobRecord& job, const std::atomic<bool>* cancel, Planni
   // The same request planned before: the same plan, told as kept, before
   // the request is read again (an inline cell's robots, its meshes).
   const std::string canonical = body.dump();
-  PlanResultCache& kept_results = PlanResultCache::shared();
+  PlanResultCache& kept_results = caches.results;
   if (const auto kept = kept_results.find(canonical)) {
     nlohmann::json result = nlohmann::json::parse(*kept);
     result["stats"]["from_cache"] = true;
@@ -59,7 +58,7 @@ JobOutcome planJob(const JobRecord& job, const std::atomic<bool>* cancel, Planni
   }
   const Termination termination =
       Termination::after(read.request.options.time_limit_s).withCancelFlag(cancel);
-  const PlanResult result = solvePlan(read.request, termination, caches);
+  const PlanResult result = solvePlan(read.request, termination, caches.planning);
   if (result.timed_out && !termination.cancelled()) {
     const nlohmann::json problem = api::problemDocument(
         "time-limit", "The time limit ran out", 500,

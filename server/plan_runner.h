@@ -3,16 +3,17 @@
 #include <atomic>
 #include <string>
 
-#include "planning/planning_caches.h"
+#include "server/server_caches.h"
 #include "server/worker_pool.h"
 
 namespace reachgraph::server {
 
 /// Runs a stored plan job: reads its request, plans it under its time limit
 /// and the cancel flag, and gives the result document (or a problem).
-/// Plans the job with `caches`, the server's planning caches.
-JobOutcome planJob(const JobRecord& job, const std::atomic<bool>* cancel, PlanningCaches& caches);
-/// planJob with the process's caches: a JobRunner for tests and benchmarks.
+/// Plans the job with `caches`, the server's: a request planned before is
+/// answered from its kept result.
+JobOutcome planJob(const JobRecord& job, const std::atomic<bool>* cancel, ServerCaches& caches);
+/// planJob with ServerCaches::process(): a JobRunner for tests and benchmarks.
 JobOutcome runPlanJob(const JobRecord& job, const std::atomic<bool>* cancel);
 
 /// A digest of the request bytes (FNV-1a, hex): logged with the seed so a

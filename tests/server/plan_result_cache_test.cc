@@ -44,27 +44,27 @@ JobRecord jobOf(const std::string& body) {
 
 TEST_CASE("a request planned before gets its plan again at once, told as kept") {
   const std::string body = testing::exampleFile("inline_cell.json");
-  const PlanResultCache::Stats before = PlanResultCache::shared().stats();
-  const JobOutcome first = runPlanJob(jobOf(body), nullptr);
+  ServerCaches caches;  // its own: what other tests planned is not in it
+  const JobOutcome first = planJob(jobOf(body), nullptr, caches);
   REQUIRE(first.status == JobStatus::kSucceeded);
   // The same request with other spacing and key order is the same request.
   const std::string respaced = json::parse(body).dump(2);
-  const JobOutcome again = runPlanJob(jobOf(respaced), nullptr);
+  const JobOutcome again = planJob(jobOf(respaced), nullptr, caches);
   REQUIRE(again.status == JobStatus::kSucceeded);
   json planned = json::parse(first.result_json), kept = json::parse(again.result_json);
   CHECK_FALSE(planned.at("stats").contains("from_cache"));
   CHECK(kept.at("stats").at("from_cache") == true);
   kept.at("stats").erase("from_cache");
   CHECK(kept == planned);
-  CHECK(PlanResultCache::shared().stats().hits == before.hits + 1);
+  CHECK(caches.results.stats().hits == 1);
 
   // Another seed is another request: planned, not found.
   json reseeded = json::parse(body);
   reseeded["options"]["seed"] = reseeded["options"].value("seed", 0) + 1;
-  const JobOutcome other = runPlanJob(jobOf(reseeded.dump()), nullptr);
+  const JobOutcome other = planJob(jobOf(reseeded.dump()), nullptr, caches);
   REQUIRE(other.status == JobStatus::kSucceeded);
   CHECK_FALSE(json::parse(other.result_json).at("stats").contains("from_cache"));
-  CHECK(PlanResultCache::shared().stats().hits == before.hits + 1);
+  CHECK(caches.results.stats().hits == 1);
 }
 
 }  // namespace

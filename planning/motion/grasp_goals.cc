@@ -70,7 +70,7 @@ GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const Rob
   RobotCheckOptions options;
   options.present = present;
   options.grasp_object = object_index;
-  options.list_removable = goal_options.list_removable;  // else the planner's question, asked later
+  options.list_removable = false;  // the planner's question, asked later of what it keeps
   auto checkEnd = [&](const Eigen::VectorXd& q) {
     return goal_options.check ? goal_options.check(q) : world.checkRobot(robot, q, options);
   };
@@ -81,25 +81,20 @@ GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const Rob
     out.ik_solutions += static_cast<int>(grasp_solutions.size());
     if (grasp_solutions.empty()) continue;
     for (const Eigen::VectorXd& q_grasp : grasp_solutions) {
-      RobotContacts at_grasp = checkEnd(q_grasp);
+      const RobotContacts at_grasp = checkEnd(q_grasp);
       ++out.checks;
       if (!at_grasp.valid() || at_grasp.grasp_object_by_arm) continue;
       // The pre-grasp on the grasp's branch, 10 cm back: asked only of a
       // grasp that can be used.
       const std::optional<Eigen::VectorXd> q_pre = kinematics.solveOnBranch(X_BPre, q_grasp);
       if (!q_pre) continue;
-      RobotContacts at_pre = checkEnd(*q_pre);
+      const RobotContacts at_pre = checkEnd(*q_pre);
       ++out.checks;
       if (!at_pre.valid() || at_pre.grasp_object_by_arm || at_pre.grasp_object_by_hand) continue;
       GraspGoal goal;
       goal.grasp = static_cast<int>(g);
       goal.q_pre = *q_pre;
       goal.q_grasp = q_grasp;
-      if (goal_options.list_removable) {
-        goal.listed = true;
-        goal.at_pre = std::move(at_pre);
-        goal.at_grasp = std::move(at_grasp);
-      }
       if (goal_options.lines && (!planApproach(model, kinematics, object, grasps[g], &goal) ||
                                  !planLiftFrom(model, kinematics, X_BG, &goal)))
         continue;

@@ -21,11 +21,6 @@ struct GraspGoal {
   Eigen::VectorXd q_grasp;                ///< the arm at the grasp
   std::vector<Eigen::VectorXd> approach;  ///< q_pre ... q_grasp, the tip on a straight line
   std::vector<Eigen::VectorXd> lift;      ///< q_grasp ... the tip kLiftHeight straight up
-  /// With GraspGoalOptions::list_removable, `listed` and what the arm
-  /// touches at each end, every removable object in the lists (the target
-  /// in its own flags). Unlisted, they are left empty, and say nothing.
-  bool listed = false;
-  RobotContacts at_pre, at_grasp;
 };
 
 struct GraspGoalSet {
@@ -40,12 +35,8 @@ struct GraspGoalOptions {
   /// goal whose line cannot be made is then unusable, as it would have been
   /// left out.
   bool lines = true;
-  /// List the removable objects each goal's ends touch (GraspGoal::at_pre
-  /// and at_grasp), for a planner that labels its goals with them: the
-  /// same checks then answer both questions.
-  bool list_removable = false;
   /// How each end is checked, instead of world.checkRobot with the goal's
-  /// options (present, the object as grasp object, list_removable): a
+  /// options (present, the object as grasp object, no removable listed): a
   /// planner that keeps what configurations touch answers from that. It
   /// must answer as the world would; where it returns invalid, only
   /// valid() is read.

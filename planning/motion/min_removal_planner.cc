@@ -468,20 +468,14 @@ MotionResult MinRemovalPlanner::planChecked(const MotionRequest& request,
         }
       }
       if (!lifts[g] || !*lifts[g]) return finish(MotionStatus::kBlockedByFixed);  // never chosen so
-      ObjectSet lifted = **lifts[g];
-      if (request.present) lifted &= *request.present;
-      if (request.forbidden && lifted.intersects(*request.forbidden))
-        return finish(MotionStatus::kBlockedByFixed);
-      obstacles |= lifted;
+      const std::optional<ObjectSet> lifted = request.obstaclesAmong(**lifts[g]);
+      if (!lifted) return finish(MotionStatus::kBlockedByFixed);
+      obstacles |= *lifted;
     }
     std::vector<Eigen::VectorXd> shortened;
     shortened.reserve(kept.size());
     for (std::size_t k : kept) shortened.push_back(path[k]);
-    result.path.way_in = std::move(shortened);
-    result.path.approach = {result.path.way_in.back()};
-    result.path.approach.insert(result.path.approach.end(), goal.approach.begin() + 1,
-                                goal.approach.end());
-    result.path.lift = goal.lift;
+    result.path = MotionPath::through(std::move(shortened), goal.approach, goal.lift);
     result.obstacles = obstacles;
     result.grasp = goal.grasp;
     result.optimal = exact && obstacles == found.obstacles;

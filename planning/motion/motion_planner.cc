@@ -19,6 +19,23 @@ MotionResult MotionPlanner::plan(const MotionRequest& request, const Termination
   return planChecked(request, termination);
 }
 
+std::optional<ObjectSet> MotionRequest::obstaclesAmong(ObjectSet touched) const {
+  if (present) touched &= *present;
+  if (forbidden && touched.intersects(*forbidden)) return std::nullopt;
+  return touched;
+}
+
+MotionPath MotionPath::through(std::vector<Eigen::VectorXd> way_in,
+                               const std::vector<Eigen::VectorXd>& approach,
+                               std::vector<Eigen::VectorXd> lift) {
+  MotionPath path;
+  path.way_in = std::move(way_in);
+  path.approach = {path.way_in.back()};
+  path.approach.insert(path.approach.end(), approach.begin() + 1, approach.end());
+  path.lift = std::move(lift);
+  return path;
+}
+
 void validateMotionRequest(const MotionRequest& request, const Cell& cell,
                            const CollisionWorld& world) {
   if (request.robot < 0 || request.robot >= static_cast<int>(cell.robots.size()))

@@ -40,6 +40,9 @@ struct MotionRequest {
   bool graspExcluded(int grasp) const {
     return std::binary_search(excluded_grasps.begin(), excluded_grasps.end(), grasp);
   }
+  /// What of `touched` this question counts in the way: the objects still
+  /// present. nullopt when it meets a forbidden one, which is a wall.
+  std::optional<ObjectSet> obstaclesAmong(ObjectSet touched) const;
 };
 
 enum class MotionStatus {
@@ -76,6 +79,13 @@ struct MotionPath {
   std::vector<Eigen::VectorXd> lift;      ///< grasp ... lifted: the tip straight up
 
   /// Whether it holds a path: a way in, an approach and a lift.
+  /// The way in, then the goal's approach begun where the way in ends (its
+  /// pre-grasp, which a shortcut may have moved within tolerance), then the
+  /// goal's lift.
+  static MotionPath through(std::vector<Eigen::VectorXd> way_in,
+                            const std::vector<Eigen::VectorXd>& approach,
+                            std::vector<Eigen::VectorXd> lift);
+
   bool complete() const { return !way_in.empty() && !approach.empty() && !lift.empty(); }
   const Eigen::VectorXd& start() const { return way_in.front(); }
   const Eigen::VectorXd& grasp() const { return approach.back(); }

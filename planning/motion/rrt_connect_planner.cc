@@ -119,9 +119,8 @@ MotionResult RrtConnectPlanner::planChecked(const MotionRequest& request,
         checkLift(world_, request.robot, model, world_.object(request.object), request.object, goal,
                   kDenseResolution, &lift_checks);
     result.stats.validity_checks += lift_checks;
+    if (lifted) lifted = request.obstaclesAmong(*lifted);
     if (!lifted) continue;
-    if (request.present) *lifted &= *request.present;
-    if (request.forbidden && lifted->intersects(*request.forbidden)) continue;
     ObjectSet obstacles = swept.obstacles;
     obstacles |= approach.obstacles;
     obstacles |= *lifted;
@@ -149,11 +148,7 @@ MotionResult RrtConnectPlanner::planChecked(const MotionRequest& request,
       result.grasp = goal.grasp;
       result.obstacles = obstacles;
       best_length = length;
-      result.path.way_in = path;
-      result.path.approach = {path.back()};
-      result.path.approach.insert(result.path.approach.end(), goal.approach.begin() + 1,
-                                  goal.approach.end());
-      result.path.lift = goal.lift;
+      result.path = MotionPath::through(path, goal.approach, goal.lift);
     }
   }
   result.stats.validity_checks += bridge.checks();

@@ -54,53 +54,6 @@ TEST_CASE("goals made without their lines get, on request, the lines made with t
   }
 }
 
-TEST_CASE("goals asked to list what their ends touch list what a check of them finds", "[motion]") {
-  // min_removal labels its goals with these contacts instead of checking
-  // the pre-grasp and the grasp again: with the target put back among the
-  // objects it lists, they must be what a check of the removable objects
-  // alone, the target one of them, finds there.
-  const auto cell = builtinCell("dual_ur5");
-  const std::vector<SceneObject> objects = {testing::standingCylinder("T", 0.50, 0.10),
-                                            testing::standingCylinder("N", 0.47, 0.03),
-                                            testing::standingCylinder("M", 0.53, 0.17)};
-  const CollisionWorld world(*cell, objects);
-  int touching = 0;
-  for (int robot : {0, 1}) {
-    const RobotModel& model = cell->robots[robot];
-    const ArmKinematics kinematics(model.chain);
-    GraspGoalOptions listing;
-    listing.list_removable = true;
-    const GraspGoalSet goals = computeGraspGoals(world, robot, model, kinematics, objects[0], 0,
-                                                 graspsOf(objects[0]), nullptr, listing);
-    REQUIRE_FALSE(goals.goals.empty());
-    RobotCheckOptions removable_only;  // as the planner's memo asks: every object, no target
-    removable_only.check_fixed = false;
-    removable_only.check_self = false;
-    for (const GraspGoal& goal : goals.goals) {
-      REQUIRE(goal.listed);
-      for (const auto& [q, listed] :
-           {std::pair{&goal.q_pre, &goal.at_pre}, {&goal.q_grasp, &goal.at_grasp}}) {
-        const RobotContacts checked = world.checkRobot(robot, *q, removable_only);
-        CHECK(listed->valid());
-        CHECK_FALSE(listed->removable.contains(0));
-        ObjectSet by_hand = listed->removable_by_hand, by_arm = listed->removable_by_arm;
-        if (listed->grasp_object_by_hand) by_hand.insert(0);
-        if (listed->grasp_object_by_arm) by_arm.insert(0);
-        CHECK(by_hand == checked.removable_by_hand);
-        CHECK(by_arm == checked.removable_by_arm);
-        touching += listed->removable.empty() ? 0 : 1;
-      }
-    }
-  }
-  CHECK(touching > 0);  // the neighbours are close enough to be listed somewhere
-}
-
-}  // namespace
-}  // namespace reachgraph
-
-namespace reachgraph {
-namespace {
-
 TEST_CASE("a straight climb keeps the tip on the vertical line and its orientation", "[motion]") {
   const auto cell = builtinCell("dual_ur5");
   for (const RobotModel& model : cell->robots) {

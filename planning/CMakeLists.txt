@@ -54,6 +54,7 @@ add_library(reachgraph_planning
   execution/swept_bounds.cc
   execution/executable_plan_builder.cc
   verify/plan_checker.cc
+  verify/plan_collision_replay.cc
   plan_solver.cc
   planning_caches.cc
 )

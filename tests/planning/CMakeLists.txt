@@ -14,10 +14,12 @@ reachgraph_add_tests(reachgraph_planning_tests
   robot_digest_test.cc
   reachability_test.cc
   motion_planner_test.cc
+  motion_planner_contract_test.cc
   search_graph_test.cc
   contact_memo_test.cc
   free_motion_memo_test.cc
   task_planner_test.cc
+  task_planner_scripted_test.cc
   memoized_planner_test.cc
   task_distribution_test.cc
   time_parameterization_test.cc

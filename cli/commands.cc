@@ -1,5 +1,6 @@
 #include "cli/commands.h"
 
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -87,6 +88,14 @@ int runPlan(const std::string& path, const PlanCommandOptions& options, std::ost
   if (options.planner == "min_removal") request.options.planner = PlannerKind::kMinRemoval;
   if (options.seed >= 0) request.options.seed = static_cast<std::uint64_t>(options.seed);
   const PlanResult result = solvePlan(request, Termination::after(request.options.time_limit_s));
+  if (options.stages) {
+    for (std::size_t s = 0; s < static_cast<std::size_t>(Stage::kCount); ++s) {
+      const auto stage = static_cast<Stage>(s);
+      char line[64];
+      std::snprintf(line, sizeof line, "%-16s %8.3f s\n", stageName(stage), result.stages[stage]);
+      err << line;
+    }
+  }
   if (result.timed_out) {
     err << "reachgraph plan: the time limit of " << request.options.time_limit_s << " s ran out\n";
     return kExitInternal;

@@ -27,6 +27,7 @@ struct PlanCommandOptions {
   long long seed = -1;  ///< < 0: the request's
   std::string format = "json";
   std::string urscript;  ///< a robot's name: print its URScript program instead
+  bool stages = false;   ///< also tell where the plan's time went, on standard error
 };
 int runPlan(const std::string& path, const PlanCommandOptions& options, std::ostream& out,
             std::ostream& err);

@@ -38,6 +38,8 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
       ->check(CLI::IsMember({"json", "dot", "csv"}));
   plan->add_option("--urscript", plan_options.urscript,
                    "print ROBOT's URScript program instead (e.g. R1)");
+  plan->add_flag("--stages", plan_options.stages,
+                 "also print the seconds of each stage of the plan on standard error");
 
   CLI::App* verify = app.add_subcommand(
       "verify", "replay a result over its request's scene and report what would go wrong");

@@ -137,7 +137,7 @@ class Builder {
       free.present = &around;
       free.held = std::move(held);
       free.seed = motion_seed;
-      free.checks_per_goal = straight_only ? 0 : options_.free_motion_checks;
+      free.search_checks = straight_only ? 0 : options_.free_motion_checks;
       return free_motions_.plan(world_, model, free, termination_, &out_->stats.checks);
     };
     if (action.grasp_target) {

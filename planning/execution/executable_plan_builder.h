@@ -18,7 +18,7 @@ namespace reachgraph {
 struct ExecutionOptions {
   double gripper_seconds = 0.5;  ///< closing on a grasp, opening at the disposal pose
   double sample_dt = kSampleInterval;
-  long free_motion_checks = 60000;  ///< validity checks per goal, for a transport or retreat path
+  long free_motion_checks = 60000;  ///< validity checks of a transport's or retreat's search
   CoordinationOptions coordination;
 };
 

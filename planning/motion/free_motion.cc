@@ -36,28 +36,37 @@ std::optional<FreeMotion> planFreeMotion(const CollisionWorld& world, const Robo
   };
   if (!clear(request.start)) return std::nullopt;
 
-  std::optional<RrtConnectBridge> bridge;
+  // A straight line to any goal first, in the goals' order.
+  std::vector<Eigen::VectorXd> searched;  // the clear goals, for one search toward them all
+  std::vector<int> searched_index;
   for (std::size_t g = 0; g < request.goals.size(); ++g) {
     if (termination.shouldStop()) return std::nullopt;
     const Eigen::VectorXd& goal = request.goals[g];
     if (!clear(goal)) continue;
     std::vector<Eigen::VectorXd> path = {request.start, goal};
-    if (!clearPath(path)) {
-      if (request.checks_per_goal <= 0) continue;  // straight lines only
-      if (!bridge) bridge.emplace(model.chain, clear, request.seed);
-      auto connected = bridge->connect(request.start, goal, request.checks_per_goal, termination);
-      if (!connected) continue;
-      path = *connected;
-      *checks += shortcutPath(world, request.robot, options, nothing, &path);
-      // Either may clip something between the search's checks.
-      if (!clearPath(path)) {
-        path = std::move(*connected);
-        if (!clearPath(path)) continue;
-      }
-    }
-    return FreeMotion{std::move(path), static_cast<int>(g)};
+    if (clearPath(path)) return FreeMotion{std::move(path), static_cast<int>(g)};
+    searched.push_back(goal);
+    searched_index.push_back(static_cast<int>(g));
   }
-  return std::nullopt;
+  if (request.search_checks <= 0 || searched.empty()) return std::nullopt;
+  RrtConnectBridge bridge(model.chain, clear, request.seed);
+  // One goal: searched from the start, as RRT-Connect is asked everywhere.
+  std::optional<RrtConnectBridge::Connection> connected;
+  if (searched.size() == 1) {
+    if (auto path = bridge.connect(request.start, searched[0], request.search_checks, termination))
+      connected = RrtConnectBridge::Connection{std::move(*path), 0};
+  } else {
+    connected = bridge.connectToAny(request.start, searched, request.search_checks, termination);
+  }
+  if (!connected) return std::nullopt;
+  std::vector<Eigen::VectorXd> path = connected->path;
+  *checks += shortcutPath(world, request.robot, options, nothing, &path);
+  // Either may clip something between the search's checks.
+  if (!clearPath(path)) {
+    path = std::move(connected->path);
+    if (!clearPath(path)) return std::nullopt;
+  }
+  return FreeMotion{std::move(path), searched_index[static_cast<std::size_t>(connected->goal)]};
 }
 
 }  // namespace reachgraph

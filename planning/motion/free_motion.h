@@ -17,12 +17,13 @@ namespace reachgraph {
 struct FreeMotionRequest {
   int robot = 0;
   Eigen::VectorXd start;
-  std::vector<Eigen::VectorXd> goals;  ///< any will do; tried in this order
+  std::vector<Eigen::VectorXd> goals;  ///< any will do; straight lines tried in this order
   const ObjectSet* present = nullptr;  ///< objects on the table; nullptr: all
   std::optional<HeldObject> held;      ///< carried in the hand, checked with the arm
   std::uint64_t seed = 0;
-  long checks_per_goal = 60000;  ///< RRT-Connect's budget per goal (about 1 s), in validity checks;
-                                 ///< 0: straight lines only
+  /// RRT-Connect's budget in validity checks (about 1 s) for its one
+  /// search toward every goal at once; 0: straight lines only.
+  long search_checks = 60000;
 };
 
 struct FreeMotion {
@@ -39,9 +40,11 @@ bool pathTouchesNothing(const CollisionWorld& world, int robot,
 
 /// A path from the start to one of the goals that touches no fixed or
 /// present object, not the arm itself, and (with `held`) nothing with the
-/// held object either: a straight line when one is clear, else OMPL
-/// RRT-Connect, shortened. nullopt when the start or every goal is in
-/// collision, or no path came in time.
+/// held object either: a straight line to the first goal that has one clear,
+/// else one OMPL RRT-Connect search toward every clear goal, shortened (a
+/// search a goal cost a failed transport its whole budget once per goal).
+/// nullopt when the start or every goal is in collision, or no path came
+/// within the budget or in time.
 std::optional<FreeMotion> planFreeMotion(const CollisionWorld& world, const RobotModel& model,
                                          const FreeMotionRequest& request,
                                          const Termination& termination, long* checks);

@@ -11,9 +11,9 @@ bool sameVector(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 }  // namespace
 
 bool FreeMotionMemo::Question::asks(const FreeMotionRequest& request) const {
-  if (robot != request.robot || seed != request.seed ||
-      checks_per_goal != request.checks_per_goal || !sameVector(start, request.start) ||
-      goals.size() != request.goals.size() || present.has_value() != (request.present != nullptr) ||
+  if (robot != request.robot || seed != request.seed || search_checks != request.search_checks ||
+      !sameVector(start, request.start) || goals.size() != request.goals.size() ||
+      present.has_value() != (request.present != nullptr) ||
       held.has_value() != request.held.has_value())
     return false;
   for (std::size_t g = 0; g < goals.size(); ++g)
@@ -41,7 +41,7 @@ std::optional<FreeMotion> FreeMotionMemo::plan(const CollisionWorld& world, cons
                     request.present ? std::optional<ObjectSet>(*request.present) : std::nullopt,
                     request.held,
                     request.seed,
-                    request.checks_per_goal};
+                    request.search_checks};
   answers_.push_back({std::move(question), motion});
   return motion;
 }

@@ -33,7 +33,7 @@ class FreeMotionMemo {
     std::optional<ObjectSet> present;  // nullopt: every object
     std::optional<HeldObject> held;
     std::uint64_t seed = 0;
-    long checks_per_goal = 0;
+    long search_checks = 0;
 
     bool asks(const FreeMotionRequest& request) const;
   };

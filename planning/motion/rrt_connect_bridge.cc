@@ -31,6 +31,28 @@ Eigen::VectorXd toVector(const ob::State* state, int dof) {
                                            dof);
 }
 
+// RRT-Connect on the problem until an exact solution or `max_checks` more
+// validity checks (counted in `checks`) or `termination`.
+std::optional<std::vector<Eigen::VectorXd>> solveExactly(const ob::SpaceInformationPtr& si,
+                                                         const ob::ProblemDefinitionPtr& pdef,
+                                                         const long& checks, long max_checks,
+                                                         const Termination& termination) {
+  og::RRTConnect planner(si);
+  planner.setProblemDefinition(pdef);
+  planner.setup();
+  const long checks_before = checks;
+  const ob::PlannerTerminationCondition ptc(
+      [&] { return checks - checks_before > max_checks || termination.shouldStop(); });
+  const ob::PlannerStatus status = planner.solve(ptc);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) return std::nullopt;
+  const auto& geometric = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  const int dof = static_cast<int>(si->getStateDimension());
+  std::vector<Eigen::VectorXd> path;
+  for (std::size_t i = 0; i < geometric.getStateCount(); ++i)
+    path.push_back(toVector(geometric.getState(i), dof));
+  return path;
+}
+
 }  // namespace
 
 struct RrtConnectBridge::Impl {
@@ -79,19 +101,38 @@ std::optional<std::vector<Eigen::VectorXd>> RrtConnectBridge::connect(
   // with a budget of checks that wait would last until `termination`.
   if (!impl_->si->isValid(from.get()) || !impl_->si->isValid(to.get())) return std::nullopt;
   pdef->setStartAndGoalStates(from, to);
-  og::RRTConnect planner(impl_->si);
-  planner.setProblemDefinition(pdef);
-  planner.setup();
-  const long checks_before = checks_;
-  const ob::PlannerTerminationCondition ptc(
-      [&] { return checks_ - checks_before > max_checks || termination.shouldStop(); });
-  const ob::PlannerStatus status = planner.solve(ptc);
-  if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) return std::nullopt;
-  const auto& geometric = *pdef->getSolutionPath()->as<og::PathGeometric>();
-  std::vector<Eigen::VectorXd> path;
-  for (std::size_t i = 0; i < geometric.getStateCount(); ++i)
-    path.push_back(toVector(geometric.getState(i), impl_->dof));
-  return path;
+  return solveExactly(impl_->si, pdef, checks_, max_checks, termination);
+}
+
+std::optional<RrtConnectBridge::Connection> RrtConnectBridge::connectToAny(
+    const Eigen::VectorXd& start, const std::vector<Eigen::VectorXd>& goals, long max_checks,
+    const Termination& termination) {
+  // Asked the other way round: RRT-Connect roots its start tree at every
+  // start state at once, but takes a further goal state only once its goal
+  // tree has grown, which a walled first goal's never does. The search is
+  // symmetric; its path is read backwards.
+  auto pdef = std::make_shared<ob::ProblemDefinition>(impl_->si);
+  ob::ScopedState<> to(impl_->space);
+  for (int i = 0; i < impl_->dof; ++i) to[i] = start[i];
+  if (!impl_->si->isValid(to.get())) return std::nullopt;
+  std::vector<int> root_goal;  // each start state's place in `goals`
+  for (std::size_t g = 0; g < goals.size(); ++g) {
+    ob::ScopedState<> from(impl_->space);
+    for (int i = 0; i < impl_->dof; ++i) from[i] = goals[g][i];
+    if (!impl_->si->isValid(from.get())) continue;
+    pdef->addStartState(from);
+    root_goal.push_back(static_cast<int>(g));
+  }
+  if (root_goal.empty()) return std::nullopt;
+  pdef->setGoalState(to);
+  auto reversed = solveExactly(impl_->si, pdef, checks_, max_checks, termination);
+  if (!reversed) return std::nullopt;
+  Connection out;
+  out.path.assign(reversed->rbegin(), reversed->rend());
+  for (int g : root_goal)
+    if (goals[static_cast<std::size_t>(g)] == out.path.back()) out.goal = g;
+  if (out.goal < 0) return std::nullopt;  // never: the path begins at a start state, copied
+  return out;
 }
 
 }  // namespace reachgraph

@@ -34,6 +34,18 @@ class RrtConnectBridge {
                                                       const Eigen::VectorXd& goal, long max_checks,
                                                       const Termination& termination);
 
+  /// Waypoints from `start` to whichever of `goals` the search reaches
+  /// first, both included, and that goal's index; nullopt as connect(). One
+  /// search for them all (a tree rooted at each), one budget:
+  /// where every goal is walled off, that costs one search, not one a goal.
+  struct Connection {
+    std::vector<Eigen::VectorXd> path;
+    int goal = -1;
+  };
+  std::optional<Connection> connectToAny(const Eigen::VectorXd& start,
+                                         const std::vector<Eigen::VectorXd>& goals, long max_checks,
+                                         const Termination& termination);
+
   /// States checked so far.
   long checks() const { return checks_; }
 

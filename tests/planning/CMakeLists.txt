@@ -18,6 +18,7 @@ reachgraph_add_tests(reachgraph_planning_tests
   search_graph_test.cc
   contact_memo_test.cc
   free_motion_memo_test.cc
+  rrt_connect_bridge_test.cc
   task_planner_test.cc
   task_planner_scripted_test.cc
   memoized_planner_test.cc

@@ -77,7 +77,7 @@ TEST_CASE("a free motion memo tells questions apart by every field", "[motion]")
   memo.plan(scene.world, model, holding, Termination(), &checks);
 
   FreeMotionRequest straight_only = request;
-  straight_only.checks_per_goal = 0;
+  straight_only.search_checks = 0;
   memo.plan(scene.world, model, straight_only, Termination(), &checks);
 
   CHECK(memo.hits() == 0);

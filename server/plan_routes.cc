@@ -88,6 +88,16 @@ void HttpService::Impl::addPlanRoutes(RouteTable& table) {
               }
               response.set_content(api::jsonText(jobJson(*store.get(id))), "application/json");
             });
+  // The request as accepted, byte for byte: what a viewer of a job needs to
+  // draw its table, and what a gateway can send again.
+  table.add(Method::kGet, R"(/v1/plans/([0-9a-f]{32})/request)",
+            [this](const httplib::Request& request, httplib::Response& response) {
+              const std::string id = request.matches[1];
+              const auto job = store.get(id);
+              if (!job)
+                return sendProblem(response, 404, "not-found", "Unknown job", "no job " + id);
+              response.set_content(job->request_json, "application/json");
+            });
   // The graph and the sequence of a succeeded job, in several forms.
   auto resultOf = [this](const httplib::Request& request,
                          httplib::Response& response) -> std::optional<json> {

@@ -219,6 +219,23 @@ TEST_CASE("GET /v1/plans/{id}: the job with its result", "[server][routes]") {
   CHECK(preferred.header("Preference-Applied") == "wait=30");
 }
 
+TEST_CASE("GET /v1/plans/{id}/request: the request as accepted, queued or finished",
+          "[server][routes]") {
+  TestServer dut;
+  Client client(dut.port());
+  const std::string body = exampleBody();
+  const std::string finished = finishedJob(client, body);
+  const Answer answer = client.get("/v1/plans/" + finished + "/request");
+  REQUIRE(answer.status == 200);
+  CHECK(answer.type == "application/json");
+  CHECK(answer.body == body);
+  const std::string queued = queuedJob(dut);
+  CHECK(client.get("/v1/plans/" + queued + "/request").status == 200);
+  const Answer unknown = client.get("/v1/plans/0123456789abcdef0123456789abcdef/request");
+  CHECK(unknown.status == 404);
+  CHECK(unknown.document().at("type").get<std::string>().find("not-found") != std::string::npos);
+}
+
 TEST_CASE("GET /v1/plans/{id}: a queued job has no result yet", "[server][routes]") {
   TestServer dut;
   Client client(dut.port());

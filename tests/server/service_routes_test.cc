@@ -92,9 +92,9 @@ TEST_CASE("GET /v1/openapi.json: the OpenAPI document, every route in its paths"
   CHECK_THAT(document.at("openapi").get<std::string>(), Catch::StartsWith("3.1"));
   const json& paths = document.at("paths");
   for (const std::string path :
-       {"/v1/plans", "/v1/plans/{id}", "/v1/plans/{id}/graph", "/v1/plans/{id}/sequence",
-        "/v1/plans/{id}/urscript", "/v1/validate", "/v1/cells", "/v1/cells/{name}", "/healthz",
-        "/readyz", "/metrics", "/v1/openapi.json"}) {
+       {"/v1/plans", "/v1/plans/{id}", "/v1/plans/{id}/graph", "/v1/plans/{id}/request",
+        "/v1/plans/{id}/sequence", "/v1/plans/{id}/urscript", "/v1/validate", "/v1/cells",
+        "/v1/cells/{name}", "/healthz", "/readyz", "/metrics", "/v1/openapi.json"}) {
     INFO(path);
     CHECK(paths.contains(path));
   }

@@ -35,7 +35,18 @@ nlohmann::json robotJson(const RobotModel& robot, bool include_urdf) {
       {"collision_bodies", robot.bodies.size()},
       {"hand_bodies", hand_bodies},
   };
-  if (include_urdf) out["urdf"] = robot.urdf;
+  if (include_urdf) {
+    out["urdf"] = robot.urdf;
+    // The hand is not in the URDF: its shapes in the tip link's frame, for
+    // a viewer to draw it where the planner sees it.
+    nlohmann::json hand = nlohmann::json::array();
+    const Pose X_TF = robot.chain.tipOffset().inverse();
+    for (const CollisionBody& body : robot.bodies) {
+      if (!body.is_hand) continue;
+      hand.push_back({{"shape", shapeJson(body.shape)}, {"pose", poseJson(X_TF * body.X_FS)}});
+    }
+    out["hand"] = std::move(hand);
+  }
   return out;
 }
 

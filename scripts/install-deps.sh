@@ -13,6 +13,8 @@ packages=(
   # SHA-256 (libcrypto) for the keys of caches shared by all clients.
   libssl-dev
   graphviz curl
+  # The web page's browser tests (tests/web): Playwright drives this Chromium.
+  chromium
 )
 
 # `--sanitizers`: also clang with its sanitizer and libFuzzer runtimes, for
@@ -31,7 +33,8 @@ if [ "${1:-}" = "--tidy" ]; then
   packages+=(clang-tidy-14)
 fi
 
-# Node.js runs the schema tests (ajv from npm); any node will do, so Debian's
+# Node.js runs the schema tests (ajv from npm), builds the web page and
+# drives its browser tests; any node will do, so Debian's
 # is installed only where none is on the PATH.
 if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
   packages+=(nodejs npm)

@@ -20,6 +20,13 @@ foreach(name openapi request job result problem)
 endforeach()
 configure_file(openapi_document.cc.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cc @ONLY)
 
+# So does the web page: web/dist (built from web/src by web/build.mjs and
+# checked in), assembled in with .incbin, rebuilt when a file changes.
+set(WEB_DIST ${PROJECT_SOURCE_DIR}/web/dist)
+configure_file(web_assets.cc.in ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cc @ONLY)
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/web_assets.cc PROPERTIES
+  OBJECT_DEPENDS "${WEB_DIST}/index.html;${WEB_DIST}/viewer.js;${WEB_DIST}/viewer.css")
+
 add_library(reachgraph_server
   job_status.cc
   svg_renderer.cc
@@ -35,6 +42,7 @@ add_library(reachgraph_server
   route_table.cc
   plan_routes.cc
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cc
 )
 target_include_directories(reachgraph_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachgraph_server

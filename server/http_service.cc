@@ -13,6 +13,7 @@
 #include "planning/robot/builtin_cells.h"
 #include "server/job_status.h"
 #include "server/openapi_document.h"
+#include "server/web_assets.h"
 
 #include <nlohmann/json.hpp>
 
@@ -23,6 +24,16 @@
 namespace reachgraph::server {
 
 using nlohmann::json;
+
+namespace {
+
+bool isWebAsset(const std::string& path) {
+  for (const WebAsset& asset : webAssets())
+    if (path == asset.path) return true;
+  return false;
+}
+
+}  // namespace
 
 void HttpService::Impl::routes() {
   http.set_payload_max_length(options.max_body_bytes);
@@ -115,8 +126,8 @@ void HttpService::Impl::guardRequests() {
                   "a POST needs Content-Length");
       return httplib::Server::HandlerResponse::Handled;
     }
-    const bool open =
-        request.path == "/healthz" || request.path == "/readyz" || request.path == "/metrics";
+    const bool open = request.path == "/healthz" || request.path == "/readyz" ||
+                      request.path == "/metrics" || isWebAsset(request.path);
     if (!open && !options.api_key.empty()) {
       const std::string header = request.get_header_value("Authorization");
       const std::string prefix = "Bearer ";
@@ -142,6 +153,19 @@ void HttpService::Impl::guardRequests() {
 }
 
 void HttpService::Impl::addServiceRoutes(RouteTable& table) {
+  // The web page, open as the health routes are: it asks for the API key
+  // itself when the API answers 401. Revalidated each time (no-cache): a
+  // newer server serves a newer page.
+  for (const WebAsset& asset : webAssets()) {
+    std::string pattern;
+    for (const char c : asset.path) pattern += c == '.' ? std::string("\\.") : std::string(1, c);
+    table.add(Method::kGet, pattern,
+              [&asset](const httplib::Request&, httplib::Response& response) {
+                response.set_header("Cache-Control", "no-cache");
+                response.set_content(asset.bytes.data(), asset.bytes.size(),
+                                     std::string(asset.content_type).c_str());
+              });
+  }
   table.add(Method::kPost, "/v1/validate",
             [this](const httplib::Request& request, httplib::Response& response) {
               // A refused request is thrown to the exception handler.

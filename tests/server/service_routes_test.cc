@@ -57,7 +57,7 @@ TEST_CASE("GET /v1/cells: the built-in cells, without their URDF", "[server][rou
   for (const json& robot : cells.at(0).at("robots")) CHECK_FALSE(robot.contains("urdf"));
 }
 
-TEST_CASE("GET /v1/cells/{name}: a cell's robots with their URDF, an unknown cell 404",
+TEST_CASE("GET /v1/cells/{name}: a cell's robots with their URDF and hand, an unknown cell 404",
           "[server][routes]") {
   TestServer dut;
   Client client(dut.port());
@@ -75,10 +75,37 @@ TEST_CASE("GET /v1/cells/{name}: a cell's robots with their URDF, an unknown cel
     CHECK(robot.at("home").size() == 6);
     CHECK(robot.at("acceleration_limit") == 1.4);
     CHECK_THAT(robot.at("urdf").get<std::string>(), Catch::Contains("<robot"));
+    // The hand is not in the URDF: its shapes come beside it, in the tip
+    // link's frame, as many as the robot's hand bodies.
+    const json& hand = robot.at("hand");
+    CHECK(hand.size() == robot.at("hand_bodies"));
+    for (const json& body : hand) {
+      CHECK(body.at("shape").at("type").is_string());
+      CHECK(body.at("pose").at("position").is_object());
+    }
   }
   CHECK(cell.at("fixed").is_array());
   checkDetailNames(checkProblem(client.get("/v1/cells/nope"), 404, "not-found"), "nope");
   checkProblem(client.get("/v1/cells/not%20a%20name"), 404, "not-found");
+}
+
+TEST_CASE("GET / and /assets/*: the web page, built in, open without the API key",
+          "[server][routes]") {
+  HttpOptions options;
+  options.api_key = "sesame";
+  TestServer dut(options);
+  Client client(dut.port());
+  const Answer page = client.get("/");
+  REQUIRE(page.status == 200);
+  CHECK_THAT(page.type, Catch::StartsWith("text/html"));
+  CHECK_THAT(page.body, Catch::Contains("/assets/viewer.js"));
+  CHECK(page.header("Cache-Control") == "no-cache");
+  const Answer script = client.get("/assets/viewer.js");
+  REQUIRE(script.status == 200);
+  CHECK_THAT(script.type, Catch::StartsWith("text/javascript"));
+  CHECK(script.body.size() > 100000);  // three.js and urdf-loader inside
+  CHECK(client.get("/assets/viewer.css").status == 200);
+  CHECK(client.get("/v1/cells").status == 401);  // the API still asks for the key
 }
 
 TEST_CASE("GET /v1/openapi.json: the OpenAPI document, every route in its paths",
@@ -161,13 +188,23 @@ TEST_CASE("every route, with a wrong method: 405 with Allow, and an unknown path
   Client client(dut.port());
   const std::string id = "/v1/plans/0123456789abcdef0123456789abcdef";
   const std::vector<std::tuple<std::string, std::string, std::string>> wrong = {
-      {"PUT", "/v1/plans", "GET, POST"},   {"DELETE", "/v1/plans", "GET, POST"},
-      {"POST", id, "DELETE, GET"},         {"PATCH", id, "DELETE, GET"},
-      {"POST", id + "/graph", "GET"},      {"DELETE", id + "/sequence", "GET"},
-      {"PUT", id + "/urscript", "GET"},    {"GET", "/v1/validate", "POST"},
-      {"POST", "/v1/cells", "GET"},        {"DELETE", "/v1/cells/dual_ur5", "GET"},
-      {"POST", "/v1/openapi.json", "GET"}, {"POST", "/healthz", "GET"},
-      {"PUT", "/readyz", "GET"},           {"DELETE", "/metrics", "GET"}};
+      {"PUT", "/v1/plans", "GET, POST"},
+      {"DELETE", "/v1/plans", "GET, POST"},
+      {"POST", id, "DELETE, GET"},
+      {"PATCH", id, "DELETE, GET"},
+      {"POST", id + "/graph", "GET"},
+      {"DELETE", id + "/sequence", "GET"},
+      {"PUT", id + "/urscript", "GET"},
+      {"GET", "/v1/validate", "POST"},
+      {"POST", "/v1/cells", "GET"},
+      {"DELETE", "/v1/cells/dual_ur5", "GET"},
+      {"POST", "/v1/openapi.json", "GET"},
+      {"POST", "/healthz", "GET"},
+      {"PUT", "/readyz", "GET"},
+      {"DELETE", "/metrics", "GET"},
+      {"POST", "/", "GET"},
+      {"PUT", "/assets/viewer.js", "GET"},
+      {"PUT", id + "/request", "GET"}};
   for (const auto& [method, target, allow] : wrong) {
     INFO(method << " " << target);
     const Answer answer = client.send(method, target, method == "GET" ? "" : "{}",
@@ -175,7 +212,8 @@ TEST_CASE("every route, with a wrong method: 405 with Allow, and an unknown path
     checkDetailNames(checkProblem(answer, 405, "method-not-allowed"), method);
     CHECK(answer.header("Allow") == allow);
   }
-  for (const std::string target : {"/v1/nowhere", "/", "/v2/plans", "/v1/plans/0123/graph"}) {
+  for (const std::string target :
+       {"/v1/nowhere", "/index.html", "/assets/viewerXjs", "/v2/plans", "/v1/plans/0123/graph"}) {
     INFO(target);
     checkDetailNames(checkProblem(client.get(target), 404, "not-found"), target);
   }

@@ -6,6 +6,7 @@
 const SVG = 'http://www.w3.org/2000/svg';
 const ARM_COLOURS = ['#2b6cb0', '#c05621', '#2f855a', '#6b46c1'];
 const NODE_RADIUS = 17;
+const MAX_ROW = 6;
 
 function element(name, attributes, parent) {
   const node = document.createElementNS(SVG, name);
@@ -30,7 +31,9 @@ function layers(graph) {
     }
     if (!changed) break;
   }
-  for (const node of graph.nodes) if (!depth.has(node.object)) depth.set(node.object, 0);
+  // Nodes no target's ways reach (asked, then left aside) go below the rest.
+  const deepest = Math.max(0, ...depth.values());
+  for (const node of graph.nodes) if (!depth.has(node.object)) depth.set(node.object, deepest + 1);
   return depth;
 }
 
@@ -46,10 +49,16 @@ export class GraphView {
     this.nodes.clear();
     if (!graph || !graph.nodes.length) return;
     const depth = layers(graph);
-    const rows = [];
+    const layered = [];
     for (const node of graph.nodes) {
       const d = depth.get(node.object);
-      (rows[d] = rows[d] || []).push(node);
+      (layered[d] = layered[d] || []).push(node);
+    }
+    // A wide layer wraps, so that a cluttered table's graph stays legible.
+    const rows = [];
+    for (const layer of layered) {
+      if (!layer) continue;
+      for (let i = 0; i < layer.length; i += MAX_ROW) rows.push(layer.slice(i, i + MAX_ROW));
     }
     const width = Math.max(...rows.map((row) => (row ? row.length : 0))) * 64 + 40;
     const height = rows.length * 72 + 30;

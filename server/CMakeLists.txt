@@ -25,7 +25,7 @@ configure_file(openapi_document.cc.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_docume
 set(WEB_DIST ${PROJECT_SOURCE_DIR}/web/dist)
 configure_file(web_assets.cc.in ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cc @ONLY)
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/web_assets.cc PROPERTIES
-  OBJECT_DEPENDS "${WEB_DIST}/index.html;${WEB_DIST}/viewer.js;${WEB_DIST}/viewer.css")
+  OBJECT_DEPENDS "${WEB_DIST}/index.html;${WEB_DIST}/viewer.js;${WEB_DIST}/viewer.css;${WEB_DIST}/docs.html;${WEB_DIST}/redoc.standalone.js")
 
 add_library(reachgraph_server
   job_status.cc

@@ -1,6 +1,7 @@
 // Bundles the page into dist/ (checked in, and compiled into
 // reachgraph-server): viewer.js with three.js, urdf-loader and the examples
-// inside it, minified; index.html and viewer.css as they are.
+// inside it, minified; index.html and viewer.css as they are; docs.html
+// and Redoc's standalone bundle for the API reference.
 // `node build.mjs --check` builds into a temporary folder and fails when
 // dist/ differs from what the sources make (CI runs it).
 import { build } from 'esbuild';
@@ -24,7 +25,10 @@ await build({
   outfile: join(out, 'viewer.js'),
   logLevel: 'warning',
 });
-for (const file of ['index.html', 'viewer.css']) copyFileSync(join(here, 'src', file), join(out, file));
+for (const file of ['index.html', 'viewer.css', 'docs.html']) copyFileSync(join(here, 'src', file), join(out, file));
+// Redoc's own bundle, as its package publishes it, for the API reference at /docs.
+for (const file of ['redoc.standalone.js', 'redoc.standalone.js.LICENSE.txt'])
+  copyFileSync(join(here, 'node_modules/redoc/bundles', file), join(out, file));
 
 if (check) {
   const dist = join(here, 'dist');

@@ -89,7 +89,7 @@ TEST_CASE("GET /v1/cells/{name}: a cell's robots with their URDF and hand, an un
   checkProblem(client.get("/v1/cells/not%20a%20name"), 404, "not-found");
 }
 
-TEST_CASE("GET / and /assets/*: the web page, built in, open without the API key",
+TEST_CASE("GET /, /docs and /assets/*: the web page, built in, open without the API key",
           "[server][routes]") {
   HttpOptions options;
   options.api_key = "sesame";
@@ -105,6 +105,11 @@ TEST_CASE("GET / and /assets/*: the web page, built in, open without the API key
   CHECK_THAT(script.type, Catch::StartsWith("text/javascript"));
   CHECK(script.body.size() > 100000);  // three.js and urdf-loader inside
   CHECK(client.get("/assets/viewer.css").status == 200);
+  // The API reference: Redoc, built in too, over the served document.
+  const Answer docs = client.get("/docs");
+  REQUIRE(docs.status == 200);
+  CHECK_THAT(docs.body, Catch::Contains("/v1/openapi.json"));
+  CHECK(client.get("/assets/redoc.standalone.js").status == 200);
   CHECK(client.get("/v1/cells").status == 401);  // the API still asks for the key
 }
 

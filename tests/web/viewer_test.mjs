@@ -196,6 +196,19 @@ try {
     assert.equal(await page.locator('#graph .node').count(), job.result.graph.nodes.length);
   });
 
+  await check('the API reference at /docs draws the served document', async () => {
+    const docs = await browser.newPage();
+    const errors = [];
+    docs.on('pageerror', (error) => errors.push(error.message));
+    await docs.goto(`${server.base}/docs`);
+    const openapi = await (await fetch(`${server.base}/v1/openapi.json`)).json();
+    const summary = openapi.paths['/v1/plans'].post.summary;
+    await docs.getByText(summary).first().waitFor({ timeout: 30000 });
+    assert.deepEqual(errors, []);
+    await docs.screenshot({ path: join(artifacts, 'docs.png') });
+    await docs.close();
+  });
+
   await check('no console error in all of it', async () => {
     assert.deepEqual(consoleErrors, []);
   });

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <sstream>
 #include <utility>
 
 #include "planning/geometry/mesh_loader.h"
@@ -92,7 +93,7 @@ RobotRead CellReader::robot(const Json& value, const std::string& pointer) {
   const std::size_t before = context_.errorCount();
   context_.onlyMembers(value, pointer,
                        {"name", "urdf", "base_link", "tip_link", "base_pose", "home", "hand",
-                        "meshes", "acceleration_limit"});
+                        "meshes", "acceleration_limit", "joint_positions"});
   RobotDescription description;
   if (const Json* name = context_.required(value, pointer, "name")) {
     out.name = context_.identifier(*name, member(pointer, "name"));
@@ -142,6 +143,15 @@ RobotRead CellReader::robot(const Json& value, const std::string& pointer) {
   }
   if (const Json* meshes = context_.optional(value, "meshes")) {
     readMeshResources(*meshes, member(pointer, "meshes"), &description.meshes);
+  }
+  if (const Json* held = context_.optional(value, "joint_positions")) {
+    const std::string held_pointer = member(pointer, "joint_positions");
+    if (context_.expectObject(*held, held_pointer)) {
+      for (const auto& item : held->items()) {
+        if (const auto q = context_.number(item.value(), member(held_pointer, item.key())))
+          description.joint_positions[item.key()] = *q;
+      }
+    }
   }
   if (context_.errorCount() == before) out.description = std::move(description);
   return out;
@@ -226,6 +236,24 @@ void CellReader::readFixed(const Json& value, const std::string& pointer, CellRe
   }
 }
 
+namespace {
+
+const char* heldBecause(RobotModel::FrozenRule rule) {
+  switch (rule) {
+    case RobotModel::FrozenRule::kGiven:
+      return " (joint_positions)";
+    case RobotModel::FrozenRule::kMimic:
+      return " (its <mimic>)";
+    case RobotModel::FrozenRule::kOpen:
+      return " (prismatic, a finger: open, at its upper limit)";
+    case RobotModel::FrozenRule::kZero:
+      break;
+  }
+  return " (0 within its limits)";
+}
+
+}  // namespace
+
 void CellReader::buildInlineCell(CellRead* cell, const PlanOptions& options,
                                  const std::set<std::string>& disposal_keys) {
   std::vector<RobotModel> models;
@@ -244,6 +272,17 @@ void CellReader::buildInlineCell(CellRead* cell, const PlanOptions& options,
     const std::string robot_pointer = element("/cell/robots", i);
     try {
       models.push_back(loadRobotModel(description, context_.options().mesh));
+      // Say where each joint off the chain is held: the planner poses the
+      // fingers there, and a value the cell did not give is our guess.
+      for (const RobotModel::FrozenJoint& frozen : models.back().frozen_joints) {
+        std::ostringstream message;
+        message << "joint " << frozen.name << " is off the chain and held at " << frozen.value
+                << heldBecause(frozen.rule);
+        context_.warn(frozen.rule == RobotModel::FrozenRule::kGiven
+                          ? member(member(robot_pointer, "joint_positions"), frozen.name)
+                          : member(robot_pointer, "urdf"),
+                      message.str());
+      }
     } catch (const MeshImporterBusy&) {
       throw;
     } catch (const RobotModelError& e) {

@@ -1,5 +1,6 @@
 #include "planning/robot/robot_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <console_bridge/console.h>
 #include <map>
@@ -241,6 +242,100 @@ void checkPositive(const Shape& shape, const std::string& where) {
   }
 }
 
+// The values at which joints off the chain are held, found once each:
+// given by the cell, else implied by a <mimic> of another held joint, else
+// open (a prismatic joint, which in a gripper is a finger, at its upper
+// limit) or 0, clamped into the joint's limits.
+class FrozenJoints {
+ public:
+  FrozenJoints(const urdf::ModelInterface& model, const RobotDescription& description,
+               const std::set<std::string>& chain_links)
+      : model_(model), description_(description), chain_links_(chain_links) {
+    for (const auto& [name, value] : description.joint_positions) {
+      const urdf::JointConstSharedPtr joint = model.getJoint(name);
+      if (!joint || !isMoving(*joint) || chain_links.count(joint->child_link_name)) {
+        throw RobotModelError("joint_positions",
+                              "\"" + name + "\" is not a moving joint off the chain from '" +
+                                  description.base_link + "' to '" + description.tip_link + "'");
+      }
+      if (!std::isfinite(value) ||
+          (limited(*joint) && (value < joint->limits->lower || value > joint->limits->upper))) {
+        std::ostringstream message;
+        message << "joint " << name << " cannot be held at " << value;
+        if (limited(*joint))
+          message << ": outside its limits [" << joint->limits->lower << ", "
+                  << joint->limits->upper << "]";
+        throw RobotModelError("joint_positions", message.str());
+      }
+    }
+  }
+
+  // Where the joint puts its child link, past its origin.
+  Pose motion(const urdf::Joint& joint) {
+    const double value = valueOf(joint, 0);
+    const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+    if (axis.norm() < 1e-9)
+      throw RobotModelError("urdf", "joint " + joint.name + " has a zero axis");
+    Pose X = Pose::Identity();
+    if (joint.type == urdf::Joint::PRISMATIC)
+      X.translation() = value * axis.normalized();
+    else
+      X.linear() = Eigen::AngleAxisd(value, axis.normalized()).toRotationMatrix();
+    return X;
+  }
+
+  std::vector<RobotModel::FrozenJoint> held() const {
+    std::vector<RobotModel::FrozenJoint> out;
+    for (const auto& [name, joint] : held_) out.push_back(joint);
+    return out;
+  }
+
+ private:
+  static bool limited(const urdf::Joint& joint) {
+    return joint.type != urdf::Joint::CONTINUOUS && joint.limits &&
+           joint.limits->lower < joint.limits->upper;
+  }
+  static double clampInto(const urdf::Joint& joint, double value) {
+    return limited(joint) ? std::clamp(value, joint.limits->lower, joint.limits->upper) : value;
+  }
+
+  double valueOf(const urdf::Joint& joint, int depth) {
+    if (const auto known = held_.find(joint.name); known != held_.end()) return known->second.value;
+    RobotModel::FrozenJoint frozen{joint.name, 0.0, RobotModel::FrozenRule::kZero};
+    if (const auto given = description_.joint_positions.find(joint.name);
+        given != description_.joint_positions.end()) {
+      frozen = {joint.name, given->second, RobotModel::FrozenRule::kGiven};
+    } else if (joint.mimic) {
+      const urdf::JointConstSharedPtr source = model_.getJoint(joint.mimic->joint_name);
+      if (!source || !isMoving(*source)) {
+        throw RobotModelError("urdf", "joint " + joint.name + " mimics '" +
+                                          joint.mimic->joint_name + "', which is no moving joint");
+      }
+      if (chain_links_.count(source->child_link_name)) {
+        throw RobotModelError("urdf", "joint " + joint.name + " mimics " + source->name +
+                                          ", a joint of the chain: it would move with the arm, "
+                                          "which the planner cannot pose");
+      }
+      if (depth > 32) throw RobotModelError("urdf", "joint " + joint.name + " mimics in a loop");
+      frozen = {joint.name,
+                clampInto(joint, joint.mimic->multiplier * valueOf(*source, depth + 1) +
+                                     joint.mimic->offset),
+                RobotModel::FrozenRule::kMimic};
+    } else if (joint.type == urdf::Joint::PRISMATIC && limited(joint)) {
+      frozen = {joint.name, joint.limits->upper, RobotModel::FrozenRule::kOpen};
+    } else {
+      frozen.value = clampInto(joint, 0.0);
+    }
+    held_[joint.name] = frozen;
+    return frozen.value;
+  }
+
+  const urdf::ModelInterface& model_;
+  const RobotDescription& description_;
+  const std::set<std::string>& chain_links_;
+  std::map<std::string, RobotModel::FrozenJoint> held_;
+};
+
 }  // namespace
 
 std::vector<std::string> RobotModel::jointNames() const {
@@ -302,8 +397,11 @@ RobotModel loadRobotModel(const RobotDescription& description, const MeshLimits&
   // Nothing moves after the last moving joint on the path, so the tip's frame is the last one.
   const Pose X_NT = link_frames.at(tip->name).second;
 
-  // Links that hang off the chain through fixed joints carry geometry too
-  // (covers, a flange, hand links); a branch that moves cannot be posed.
+  // Links that hang off the chain carry geometry too (covers, a flange, hand
+  // links, fingers). Through a fixed joint they are where the URDF puts
+  // them; a moving joint off the chain is frozen (FrozenJoints) and its
+  // links posed at that value, as every gripper URDF needs.
+  FrozenJoints frozen(*model, description, on_chain);
   std::vector<urdf::LinkConstSharedPtr> pending(path.begin(), path.end());
   while (!pending.empty()) {
     const urdf::LinkConstSharedPtr link = pending.back();
@@ -311,19 +409,20 @@ RobotModel loadRobotModel(const RobotDescription& description, const MeshLimits&
     for (const auto& child_joint : link->child_joints) {
       const std::string& child = child_joint->child_link_name;
       if (on_chain.count(child)) continue;
-      if (child_joint->type != urdf::Joint::FIXED) {
+      if (child_joint->type != urdf::Joint::FIXED && !isMoving(*child_joint)) {
         throw RobotModelError("urdf", "link '" + child + "' hangs off the chain by " +
                                           jointTypeName(*child_joint) + " joint " +
-                                          child_joint->name + ": the chain from '" +
-                                          description.base_link + "' to '" + description.tip_link +
-                                          "' must be serial");
+                                          child_joint->name + ": only revolute, continuous, " +
+                                          "prismatic and fixed joints can be held still");
       }
       const urdf::LinkConstSharedPtr child_link = model->getLink(child);
       if (!child_link)
         throw RobotModelError("urdf",
                               "joint " + child_joint->name + " names no link '" + child + "'");
       const auto [frame, X_FL] = link_frames.at(link->name);
-      link_frames[child] = {frame, X_FL * toPose(child_joint->parent_to_joint_origin_transform)};
+      Pose X_FC = X_FL * toPose(child_joint->parent_to_joint_origin_transform);
+      if (isMoving(*child_joint)) X_FC = X_FC * frozen.motion(*child_joint);
+      link_frames[child] = {frame, X_FC};
       pending.push_back(child_link);
     }
   }
@@ -335,6 +434,7 @@ RobotModel loadRobotModel(const RobotDescription& description, const MeshLimits&
   robot.tip_link = description.tip_link;
   robot.chain = KinematicChain(std::move(joints), X_NT);
   robot.X_WB = description.X_WB;
+  robot.frozen_joints = frozen.held();
 
   for (const auto& [link_name, frame_pose] : link_frames) {
     const urdf::LinkConstSharedPtr link = model->getLink(link_name);

@@ -41,6 +41,10 @@ struct RobotDescription {
   Eigen::VectorXd home;          ///< joint values, one per moving joint of the chain
   std::vector<HandShape> hand;   ///< extra shapes fixed to the tip
   std::map<std::string, MeshResource> meshes;  ///< keyed by the URDF's mesh filename
+  /// Values (rad, or m for a prismatic joint) at which joints off the
+  /// base->tip chain are held: a gripper's fingers, say. A joint not given
+  /// here is held by the rule of RobotModel::frozen_joints.
+  std::map<std::string, double> joint_positions;
   /// Where the tip releases removed objects; nullopt: the tip pose at home.
   std::optional<Pose> X_W_disposal;
   /// Every joint's acceleration limit (rad/s²) for timing trajectories;
@@ -85,15 +89,31 @@ struct RobotModel {
   Pose X_W_disposal = Pose::Identity();
   double max_joint_acceleration = kDefaultJointAcceleration;  ///< rad/s², every joint
 
+  /// Why a joint off the chain is held where it is: given
+  /// (RobotDescription::joint_positions), its <mimic> of another held
+  /// joint, open (a prismatic joint, a finger, at its upper limit) or 0
+  /// clamped into its limits.
+  enum class FrozenRule { kGiven, kMimic, kOpen, kZero };
+  /// A joint off the chain, held still: its links are posed at `value`.
+  struct FrozenJoint {
+    std::string name;
+    double value = 0.0;
+    FrozenRule rule = FrozenRule::kZero;
+  };
+  std::vector<FrozenJoint> frozen_joints;
+
   std::vector<std::string> jointNames() const;
 };
 
 /// Builds a robot from its description: parses the URDF (refusing DTDs and
 /// entities), extracts the serial chain base_link -> tip_link, its joint
 /// limits, every link's collision geometry (links fixed below the tip become
-/// part of the hand), and adds the hand shapes. Throws RobotModelError naming
-/// what is wrong: a URDF that does not parse, a missing link, a tip that is
-/// not below the base, a branch that moves, a mesh whose bytes are missing.
+/// part of the hand, and so do links below joints off the chain, held still:
+/// see RobotModel::frozen_joints), and adds the hand shapes. Throws
+/// RobotModelError naming what is wrong: a URDF that does not parse, a
+/// missing link, a tip that is not below the base, a floating or planar
+/// branch, a joint off the chain that mimics one on it, a mesh whose bytes
+/// are missing.
 RobotModel loadRobotModel(const RobotDescription& description, const MeshLimits& mesh_limits = {});
 
 }  // namespace reachgraph

@@ -79,6 +79,34 @@ TEST_CASE("inline cell robots: URDF and link problems land on their members") {
   }
 }
 
+TEST_CASE("inline cell fingers off the chain are held, each told in a warning at its pointer") {
+  std::string urdf = ur5Urdf();
+  urdf.insert(urdf.rfind("</robot>"),
+              "<link name=\"finger_l\"/><link name=\"finger_r\"/>"
+              "<joint name=\"finger_joint1\" type=\"prismatic\"><parent link=\"tool0\"/>"
+              "<child link=\"finger_l\"/><axis xyz=\"1 0 0\"/>"
+              "<limit lower=\"0\" upper=\"0.04\" effort=\"20\" velocity=\"0.2\"/></joint>"
+              "<joint name=\"finger_joint2\" type=\"prismatic\"><parent link=\"tool0\"/>"
+              "<child link=\"finger_r\"/><axis xyz=\"-1 0 0\"/>"
+              "<limit lower=\"0\" upper=\"0.04\" effort=\"20\" velocity=\"0.2\"/>"
+              "<mimic joint=\"finger_joint1\"/></joint>");
+  Json body = withMember(inlineBody(), "/cell/robots/0/urdf", urdf);
+  body = withMember(body, "/cell/robots/1/urdf", urdf);
+  body = withMember(body, "/cell/robots/1/joint_positions", Json{{"finger_joint1", 0.02}});
+  const ReadRequest dut = readPlanRequest(body);
+  INFO("warnings:" << listed(dut.warnings));
+  CHECK(hasField(dut.warnings, "/cell/robots/0/urdf",
+                 "finger_joint1 is off the chain and held at 0.04"));
+  CHECK(hasField(dut.warnings, "/cell/robots/0/urdf", "finger_joint2"));
+  CHECK(hasField(dut.warnings, "/cell/robots/1/joint_positions/finger_joint1", "held at 0.02"));
+  CHECK(hasField(dut.warnings, "/cell/robots/1/urdf", "finger_joint2"));
+  REQUIRE(dut.request.cell);
+  CHECK(dut.request.cell->robots[0].chain.dof() == 6);
+  // A value the finger cannot take is the cell's error, at its pointer.
+  requireOnlyError(withMember(body, "/cell/robots/1/joint_positions/finger_joint1", 1.0),
+                   "/cell/robots/1/joint_positions", "outside its limits");
+}
+
 TEST_CASE("inline cell structure: two uniquely named robots, fixed objects fixed") {
   const Json body = inlineBody();
   requireOnlyError(withMember(body, "/cell/robots", Json::array({ur5Robot("left", 0.35)})),

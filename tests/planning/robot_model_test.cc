@@ -216,17 +216,15 @@ TEST_CASE("a bad robot description says what is wrong") {
     CHECK(fieldOfError(description, &message) == "urdf");
     CHECK_FALSE(message.empty());
   }
-  SECTION("a branch that moves") {
+  SECTION("a floating branch, which cannot be held still") {
     RobotDescription description = ur5Description();
     description.urdf = insertBeforeRobotEnd(
         description.urdf,
-        "<link name=\"camera\"/><joint name=\"camera_tilt\" type=\"revolute\"><parent "
-        "link=\"forearm_link\"/>"
-        "<child link=\"camera\"/><axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" "
-        "velocity=\"1\"/></joint>\n");
+        "<link name=\"camera\"/><joint name=\"camera_mount\" type=\"floating\"><parent "
+        "link=\"forearm_link\"/><child link=\"camera\"/></joint>\n");
     CHECK(fieldOfError(description, &message) == "urdf");
-    CHECK_THAT(message, Catch::Contains("must be serial"));
-    CHECK_THAT(message, Catch::Contains("camera_tilt"));
+    CHECK_THAT(message, Catch::Contains("camera_mount"));
+    CHECK_THAT(message, Catch::Contains("held still"));
   }
   SECTION("a home of the wrong size or outside the limits") {
     RobotDescription description = ur5Description();

@@ -6,6 +6,7 @@ reachgraph_add_tests(reachgraph_server_tests
   plan_routes_test.cc
   service_routes_test.cc
   plan_result_cache_test.cc
+  openapi_document_test.cc
 )
 # SQLite directly too: a test writes a row the store itself never would.
 find_package(SQLite3 REQUIRED)

@@ -93,7 +93,7 @@ RobotRead CellReader::robot(const Json& value, const std::string& pointer) {
   const std::size_t before = context_.errorCount();
   context_.onlyMembers(value, pointer,
                        {"name", "urdf", "base_link", "tip_link", "base_pose", "home", "hand",
-                        "meshes", "acceleration_limit", "joint_positions"});
+                        "meshes", "acceleration_limit", "joint_positions", "tcp_offset"});
   RobotDescription description;
   if (const Json* name = context_.required(value, pointer, "name")) {
     out.name = context_.identifier(*name, member(pointer, "name"));
@@ -132,6 +132,10 @@ RobotRead CellReader::robot(const Json& value, const std::string& pointer) {
         }
       }
     }
+  }
+  if (const Json* offset = context_.optional(value, "tcp_offset")) {
+    if (const auto X_LG = geometry_.pose(*offset, member(pointer, "tcp_offset")))
+      description.X_LG = *X_LG;
   }
   if (const Json* hand = context_.optional(value, "hand")) {
     readHand(*hand, member(pointer, "hand"), &description.hand);

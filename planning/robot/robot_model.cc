@@ -394,8 +394,10 @@ RobotModel loadRobotModel(const RobotDescription& description, const MeshLimits&
                                           description.tip_link + "' has no moving joint");
   }
   const int last_frame = static_cast<int>(joints.size());
-  // Nothing moves after the last moving joint on the path, so the tip's frame is the last one.
-  const Pose X_NT = link_frames.at(tip->name).second;
+  // Nothing moves after the last moving joint on the path, so the tip's
+  // frame is the last one; the grasp frame is tcp_offset past the tip link.
+  const Pose X_NL = link_frames.at(tip->name).second;
+  const Pose X_NT = X_NL * description.X_LG;
 
   // Links that hang off the chain carry geometry too (covers, a flange, hand
   // links, fingers). Through a fixed joint they are where the URDF puts
@@ -456,7 +458,7 @@ RobotModel loadRobotModel(const RobotDescription& description, const MeshLimits&
     CollisionBody body;
     body.link = "hand";
     body.frame = last_frame;
-    body.X_FS = X_NT * description.hand[i].X_TS;
+    body.X_FS = X_NL * description.hand[i].X_TS;  // hand shapes are given in the tip link
     body.shape = description.hand[i].shape;
     checkPositive(body.shape, "hand");
     body.is_hand = true;

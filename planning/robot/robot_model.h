@@ -19,7 +19,7 @@ namespace reachgraph {
 /// A collision shape fixed to a hand's tip (TCP) frame.
 struct HandShape {
   Shape shape;
-  Pose X_TS = Pose::Identity();  ///< the shape in the tip frame
+  Pose X_TS = Pose::Identity();  ///< the shape in the tip link's frame
 };
 
 /// Mesh bytes a cell supplies for a URDF `<mesh filename=...>`.
@@ -36,10 +36,15 @@ struct RobotDescription {
   std::string name;
   std::string urdf;  ///< the URDF text; never a path
   std::string base_link;
-  std::string tip_link;          ///< the TCP: grasp centre at its origin, approach along its z
-  Pose X_WB = Pose::Identity();  ///< the base link in the world
-  Eigen::VectorXd home;          ///< joint values, one per moving joint of the chain
-  std::vector<HandShape> hand;   ///< extra shapes fixed to the tip
+  std::string
+      tip_link;  ///< the TCP (with tcp_offset): grasp centre at its origin, approach along z
+  /// The grasp frame in the tip link, for a published URDF whose tip link
+  /// is not the grasp frame (a flange, a hand link): identity when the tip
+  /// link is the TCP itself.
+  Pose X_LG = Pose::Identity();
+  Pose X_WB = Pose::Identity();                ///< the base link in the world
+  Eigen::VectorXd home;                        ///< joint values, one per moving joint of the chain
+  std::vector<HandShape> hand;                 ///< extra shapes fixed to the tip
   std::map<std::string, MeshResource> meshes;  ///< keyed by the URDF's mesh filename
   /// Values (rad, or m for a prismatic joint) at which joints off the
   /// base->tip chain are held: a gripper's fingers, say. A joint not given

@@ -107,6 +107,20 @@ TEST_CASE("inline cell fingers off the chain are held, each told in a warning at
                    "/cell/robots/1/joint_positions", "outside its limits");
 }
 
+TEST_CASE("an inline robot's tcp_offset moves its grasp frame") {
+  const Json body = inlineBody();
+  const ReadRequest plain = readPlanRequest(body);
+  const ReadRequest offset =
+      readPlanRequest(withMember(body, "/cell/robots/0/tcp_offset",
+                                 Json{{"position", {{"x", 0.0}, {"y", 0.0}, {"z", 0.05}}}}));
+  REQUIRE(plain.request.cell);
+  REQUIRE(offset.request.cell);
+  const Pose moved = plain.request.cell->robots[0].chain.tipOffset() * makePose({0, 0, 0.05});
+  CHECK(offset.request.cell->robots[0].chain.tipOffset().isApprox(moved, 1e-12));
+  requireOnlyError(withMember(body, "/cell/robots/0/tcp_offset", "up"), "/cell/robots/0/tcp_offset",
+                   "");
+}
+
 TEST_CASE("inline cell structure: two uniquely named robots, fixed objects fixed") {
   const Json body = inlineBody();
   requireOnlyError(withMember(body, "/cell/robots", Json::array({ur5Robot("left", 0.35)})),

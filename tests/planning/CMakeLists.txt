@@ -3,7 +3,7 @@ reachgraph_add_tests(reachgraph_planning_tests
   inverse_kinematics_test.cc
   arm_kinematics_test.cc
   robot_model_test.cc
-  frozen_joints_test.cc
+  published_robot_test.cc
   mesh_loader_test.cc
   grasps_test.cc
   grasp_goals_test.cc

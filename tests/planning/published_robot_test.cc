@@ -1,5 +1,6 @@
-// Joints off the base->tip chain (a gripper's fingers, a camera tilt) are
-// held still at a documented value, not refused.
+// Published robot descriptions as they come: joints off the base->tip
+// chain (a gripper's fingers, a camera tilt) held still at a documented
+// value, not refused; a grasp frame given as an offset from the tip link.
 #include <string>
 
 #include "planning/robot/builtin_cells.h"
@@ -117,6 +118,29 @@ TEST_CASE("held joints: a value out of range, a chain joint, a mimic of the arm 
     CHECK(errorOf(ur5WithFingers("wrist_3_joint"), &message) == "urdf");
     CHECK_THAT(message, Catch::Contains("finger_joint2") && Catch::Contains("mimics"));
   }
+}
+
+TEST_CASE("a tcp_offset puts the grasp frame past a published tip link, the hand left there",
+          "[robot]") {
+  // The built-in UR5's TCP is a fixed link 10 cm past tool0: the same
+  // robot with tool0 as its tip and that offset must grasp where it does.
+  RobotDescription at_tcp = ur5WithFingers();
+  RobotDescription at_flange = at_tcp;
+  at_flange.tip_link = "tool0";
+  at_flange.X_LG = makePose(Eigen::Vector3d(0, 0, 0.10));
+  const RobotModel tcp = loadRobotModel(at_tcp);
+  const RobotModel flange = loadRobotModel(at_flange);
+  for (const double turn : {0.0, 0.4, -1.3}) {
+    Eigen::VectorXd q = Eigen::VectorXd::Constant(6, turn);
+    q[2] = 0.5 * turn;
+    CHECK(flange.chain.tipPose(q).isApprox(tcp.chain.tipPose(q), 1e-12));
+  }
+  // Hand shapes are given in the tip link's frame, whatever the offset.
+  at_flange.hand.push_back({Box{Eigen::Vector3d(0.02, 0.02, 0.02)}, Pose::Identity()});
+  const RobotModel with_hand = loadRobotModel(at_flange);
+  const CollisionBody& palm = with_hand.bodies.back();
+  CHECK(palm.is_hand);
+  CHECK(palm.X_FS.isApprox(with_hand.chain.tipOffset() * at_flange.X_LG.inverse(), 1e-12));
 }
 
 }  // namespace

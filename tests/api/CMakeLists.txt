@@ -4,6 +4,7 @@ reachgraph_add_tests(reachgraph_api_tests
   inline_cell_reader_test.cc
   problem_test.cc
   writers_test.cc
+  urscript_writer_test.cc
   plan_end_to_end_test.cc
   plan_verify_test.cc
   outcome_names_test.cc

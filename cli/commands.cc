@@ -102,7 +102,11 @@ int runPlan(const std::string& path, const PlanCommandOptions& options, std::ost
   }
   const nlohmann::json document = api::resultJson(request, result);
   if (!options.urscript.empty()) {
-    const auto program = api::urscriptProgram(document, options.urscript);
+    api::UrscriptOptions urscript;
+    urscript.sync = options.sync == "none" ? api::UrscriptSync::kNone : api::UrscriptSync::kIo;
+    urscript.sync_output = options.sync_output;
+    urscript.sync_input = options.sync_input;
+    const auto program = api::urscriptProgram(document, options.urscript, urscript);
     if (!program) {
       err << "reachgraph plan: the cell has no robot named '" << options.urscript << "'\n";
       return kExitBadRequest;

@@ -26,8 +26,11 @@ struct PlanCommandOptions {
   std::string planner;  ///< "", "min_removal" or "rrt_connect"
   long long seed = -1;  ///< < 0: the request's
   std::string format = "json";
-  std::string urscript;  ///< a robot's name: print its URScript program instead
-  bool stages = false;   ///< also tell where the plan's time went, on standard error
+  std::string urscript;     ///< a robot's name: print its URScript program instead
+  std::string sync = "io";  ///< the program's step handshake: "io" or "none" (open-loop)
+  int sync_output = 0;      ///< with "io": the first of its two standard digital outputs
+  int sync_input = 0;       ///< with "io": the first of its two standard digital inputs
+  bool stages = false;      ///< also tell where the plan's time went, on standard error
 };
 int runPlan(const std::string& path, const PlanCommandOptions& options, std::ostream& out,
             std::ostream& err);

@@ -38,6 +38,16 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
       ->check(CLI::IsMember({"json", "dot", "csv"}));
   plan->add_option("--urscript", plan_options.urscript,
                    "print ROBOT's URScript program instead (e.g. R1)");
+  plan->add_option("--sync", plan_options.sync,
+                   "with --urscript: io (default; the step handshake of docs/urscript-sync.md) "
+                   "or none (open-loop: start both programs together)")
+      ->check(CLI::IsMember({"io", "none"}));
+  plan->add_option("--sync-output", plan_options.sync_output,
+                   "with --sync io: the handshake's first standard digital output (default 0)")
+      ->check(CLI::Range(0, 6));
+  plan->add_option("--sync-input", plan_options.sync_input,
+                   "with --sync io: the handshake's first standard digital input (default 0)")
+      ->check(CLI::Range(0, 6));
   plan->add_flag("--stages", plan_options.stages,
                  "also print the seconds of each stage of the plan on standard error");
 

@@ -4,6 +4,7 @@
 #include <limits>
 #include <mutex>
 #include <optional>
+#include <utility>
 
 #include "api/json_text.h"
 #include "api/request_reader.h"
@@ -27,9 +28,11 @@ using nlohmann::json;
 
 constexpr std::size_t kMaxSvgBytes = 64 * 1024 * 1024;
 
-// The forms a job's graph and sequence are written in, in queryChoice's order.
+// The forms a job's graph and sequence are written in, and the URScript
+// programs' handshakes, in queryChoice's order.
 enum class GraphFormat { kJson, kDot, kSvg };
 enum class SequenceFormat { kJson, kCsv };
+enum class UrscriptSyncChoice { kIo, kNone };
 
 }  // namespace
 
@@ -165,6 +168,29 @@ void HttpService::Impl::addPlanRoutes(RouteTable& table) {
                 return sendProblem(response, 400, "bad-query", "Bad robot",
                                    "robot is required, once: the arm whose program to send");
               }
+              api::UrscriptOptions urscript;
+              const auto sync = queryChoice(request, "sync", {"io", "none"});
+              if (!sync) {
+                return sendProblem(response, 400, "bad-query", "Bad sync",
+                                   "sync must be given once: io (the step handshake) or none");
+              }
+              urscript.sync = static_cast<UrscriptSyncChoice>(*sync) == UrscriptSyncChoice::kIo
+                                  ? api::UrscriptSync::kIo
+                                  : api::UrscriptSync::kNone;
+              for (auto [name, line] : {std::pair{"sync_output", &urscript.sync_output},
+                                        std::pair{"sync_input", &urscript.sync_input}}) {
+                const auto text = queryParameter(request, name, &repeated);
+                const auto value = text ? plainInteger(*text, 0, api::kUrscriptLastSyncLine)
+                                        : std::optional<std::int64_t>(*line);
+                if (repeated || !value) {
+                  return sendProblem(
+                      response, 400, "bad-query", std::string("Bad ") + name,
+                      std::string(name) + " must be given once, a whole number 0-" +
+                          std::to_string(api::kUrscriptLastSyncLine) +
+                          ": the first of the handshake's two standard digital lines");
+                }
+                *line = static_cast<int>(*value);
+              }
               const auto result = resultOf(request, response);
               if (!result) return;
               // A partial plan runs for the targets it reached; no sequence, no program.
@@ -173,7 +199,7 @@ void HttpService::Impl::addPlanRoutes(RouteTable& table) {
                 return sendProblem(response, 409, "unsolved", "Plan not solved",
                                    "the plan is not solved: there is no program to run");
               }
-              const auto program = api::urscriptProgram(*result, robot);
+              const auto program = api::urscriptProgram(*result, robot, urscript);
               if (!program)
                 return sendProblem(response, 400, "bad-query", "Bad robot",
                                    "the plan has no robot named " + robot);

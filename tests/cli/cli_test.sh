@@ -115,6 +115,21 @@ expect "verify from standard input" 0 $? "$work/out" '^ok:'
 "$reachgraph" plan "$examples/experiment1.json" --urscript R1 >"$work/r1.script" 2>"$work/err"
 expect "plan --urscript R1" 0 $? "$work/r1.script" '^def reachgraph_R1():' "$work/r1.script" 'servoj(\[' \
   "$work/r1.script" '# grasp O' "$work/r1.script" '^reachgraph_R1()$'
+# The step handshake by default; --sync none: the open-loop program.
+expect "plan --urscript R1: the step handshake" 0 0 "$work/r1.script" '^  reachgraph_handshake(0, 1)' \
+  "$work/r1.script" 'get_standard_digital_in(1)' "$work/r1.script" 'set_standard_digital_out(0, True)'
+"$reachgraph" plan "$examples/experiment1.json" --urscript R1 --sync none >"$work/r1-open.script" 2>"$work/err"
+expect "plan --urscript R1 --sync none" 0 $? "$work/r1-open.script" '^def reachgraph_R1():' \
+  "$work/r1-open.script" '^# Start it together with the other arm'
+! grep -q 'reachgraph_handshake\|standard_digital' "$work/r1-open.script"
+expect "plan --sync none: no handshake" 0 $?
+"$reachgraph" plan "$examples/experiment1.json" --urscript R2 --sync-output 2 --sync-input 5 >"$work/r2.script" 2>"$work/err"
+expect "plan --urscript R2 --sync-output 2 --sync-input 5" 0 $? "$work/r2.script" 'set_standard_digital_out(3, True)' \
+  "$work/r2.script" 'get_standard_digital_in(5)'
+"$reachgraph" plan "$examples/experiment1.json" --urscript R1 --sync serial >"$work/out" 2>"$work/err"
+expect "plan --sync serial" 2 $? "$work/err" "sync"
+"$reachgraph" plan "$examples/experiment1.json" --urscript R1 --sync-output 7 >"$work/out" 2>"$work/err"
+expect "plan --sync-output 7" 2 $? "$work/err" "sync-output"
 "$reachgraph" plan "$examples/experiment1.json" --urscript R9 >"$work/out" 2>"$work/err"
 expect "plan --urscript unknown robot" 2 $? "$work/err" "no robot named 'R9'"
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "api/urscript_writer.h"
 #include "tests/server/route_client.h"  // last: it includes httplib.h
 
 namespace reachgraph::server {
@@ -381,6 +382,60 @@ TEST_CASE(
   checkDetailNames(
       checkProblem(client.get("/v1/plans/" + id + "/urscript?robot=R9"), 400, "bad-query"), "R9");
   checkProblem(client.get("/v1/plans/" + queuedJob(dut) + "/urscript?robot=R1"), 409, "no-result");
+}
+
+TEST_CASE(
+    "GET /v1/plans/{id}/urscript?sync=: the step handshake by default, sync=none the open-loop "
+    "program, 400 for a bad sync or line",
+    "[server][routes]") {
+  TestServer dut;
+  Client client(dut.port());
+  const std::string id = finishedJob(client);
+  const json result = client.get("/v1/plans/" + id).document().at("result");
+  const std::string urscript = "/v1/plans/" + id + "/urscript?robot=R1";
+  const Answer synced = client.get(urscript);
+  REQUIRE(synced.status == 200);
+  CHECK_THAT(synced.body, Catch::Contains("  reachgraph_handshake(0, 1)  # wait for R2's program"));
+  CHECK_THAT(synced.body, Catch::Contains("set_standard_digital_out(0, True)"));
+  CHECK_THAT(synced.body, Catch::Contains("get_standard_digital_in(1)"));
+  CHECK(synced.body == api::urscriptProgram(result, "R1").value());
+  CHECK(client.get(urscript + "&sync=io").body == synced.body);
+
+  const Answer open = client.get(urscript + "&sync=none");
+  REQUIRE(open.status == 200);
+  CHECK(open.type == "text/plain; charset=utf-8");
+  api::UrscriptOptions open_loop;
+  open_loop.sync = api::UrscriptSync::kNone;
+  CHECK(open.body == api::urscriptProgram(result, "R1", open_loop).value());
+  CHECK_THAT(open.body, !Catch::Contains("reachgraph_handshake"));
+  CHECK_THAT(open.body, !Catch::Contains("standard_digital"));
+  // The lines are ignored without a handshake, but must still be good.
+  CHECK(client.get(urscript + "&sync=none&sync_output=4").body == open.body);
+
+  const Answer moved = client.get(urscript + "&sync_output=3&sync_input=6");
+  REQUIRE(moved.status == 200);
+  CHECK_THAT(moved.body, Catch::Contains("set_standard_digital_out(4, True)"));
+  CHECK_THAT(moved.body, Catch::Contains("get_standard_digital_in(7)"));
+  CHECK_THAT(moved.body, !Catch::Contains("set_standard_digital_out(0,"));
+
+  for (const std::string query : {"&sync=serial", "&sync=", "&sync=io&sync=none", "&sync=IO"}) {
+    INFO(query);
+    checkDetailNames(checkProblem(client.get(urscript + query), 400, "bad-query"), "sync");
+  }
+  for (const std::string name : {"sync_output", "sync_input"}) {
+    for (const std::string& value :
+         std::vector<std::string>{"7", "-1", "1e0", "", "x", "0&" + name + "=1"}) {
+      INFO(name << "=" << value);
+      checkDetailNames(
+          checkProblem(client.get(urscript + "&" + name + "=" + value), 400, "bad-query"), name);
+    }
+  }
+  checkProblem(client.get(urscript + "&sync=none&sync_input=9"), 400, "bad-query");
+  // The query is checked before the job is looked at.
+  checkDetailNames(
+      checkProblem(client.get("/v1/plans/" + queuedJob(dut) + "/urscript?robot=R1&sync=open"), 400,
+                   "bad-query"),
+      "sync");
 }
 
 // ------------------------------------------------------------- the service

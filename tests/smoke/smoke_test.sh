@@ -87,6 +87,12 @@ check "sequence csv header" "$(body_has 'step,robot,action,object')"
 check "sequence json rows" "$(body_has '"rows"')"
 [ "$(status GET "/v1/plans/$id/urscript?robot=R1")" = 200 ]; check "urscript R1" $?
 check "urscript R1: a program" "$(body_has 'def reachgraph_R1():')"
+check "urscript R1: the step handshake" "$(body_has 'reachgraph_handshake(0, 1)')"
+[ "$(status GET "/v1/plans/$id/urscript?robot=R1&sync=none")" = 200 ]; check "urscript sync=none" $?
+[ "$(body_has 'reachgraph_handshake')" = 1 ]; check "urscript sync=none: open-loop" $?
+[ "$(status GET "/v1/plans/$id/urscript?robot=R1&sync=udp")" = 400 ]; check "urscript bad sync 400" $?
+check "urscript bad sync: says so" "$(body_has 'sync must be given once')"
+[ "$(status GET "/v1/plans/$id/urscript?robot=R1&sync_output=7")" = 400 ]; check "urscript bad sync_output 400" $?
 [ "$(status GET "/v1/plans/$id/urscript")" = 400 ]; check "urscript without robot 400" $?
 check "urscript without robot: says so" "$(body_has 'robot is required')"
 [ "$(status GET "/v1/plans/$id/urscript?robot=R9")" = 400 ]; check "urscript unknown robot 400" $?

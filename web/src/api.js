@@ -1,5 +1,11 @@
+// @ts-check
 // The service's HTTP API as the page uses it: JSON in and out, the API key
-// (when the server has one) asked for once and sent as a Bearer token.
+// (when the server has one) asked for once and sent as a Bearer token. The
+// answers are typed by api_types.d.ts, generated from the served OpenAPI
+// document, and tsc checks this file and plan_timeline.js against it.
+
+/** @typedef {import('./api_types').components['schemas']} Schemas */
+/** @typedef {import('./api_types').operations} Operations */
 
 const KEY_STORAGE = 'reachgraph.apiKey';
 
@@ -44,13 +50,32 @@ export class Api {
     throw new ApiError(401, null);
   }
 
+  /** @returns {Promise<{cells: {name: string}[]}>} */
   cells() { return this.request('GET', '/v1/cells'); }
+  /** @param {string} name */
   cell(name) { return this.request('GET', `/v1/cells/${encodeURIComponent(name)}`); }
+  /**
+   * @param {string} requestText
+   * @returns {Promise<Schemas['Job']>}
+   */
   submit(requestText) { return this.request('POST', '/v1/plans', requestText); }
+  /**
+   * @param {string} id
+   * @param {number} [waitSeconds]
+   * @returns {Promise<Operations['getPlan']['responses'][200]['content']['application/json']>}
+   */
   job(id, waitSeconds) {
     const wait = waitSeconds ? `?wait=${waitSeconds}` : '';
     return this.request('GET', `/v1/plans/${id}${wait}`);
   }
+  /**
+   * @param {string} id
+   * @returns {Promise<Operations['getPlanRequest']['responses'][200]['content']['application/json']>}
+   */
   jobRequest(id) { return this.request('GET', `/v1/plans/${id}/request`); }
+  /**
+   * @param {number} limit
+   * @returns {Promise<{jobs: Schemas['Job'][], next_cursor?: string}>}
+   */
   jobs(limit) { return this.request('GET', `/v1/plans?limit=${limit}`); }
 }

@@ -1,9 +1,16 @@
+// @ts-check
 // A plan's sequence on one clock: each step starts when the one before it
 // has ended (its duration_s), each arm's timed points are put on that clock,
 // and between its actions an arm stands where its last one left it. Joint
 // values between points are linear in time, as the plan checker replays
 // them and a servoing controller runs them.
 
+/** @typedef {import('./api_types').components['schemas']['Result']} Result */
+
+/**
+ * @param {Result} result a finished job's result
+ * @param {{name: string, joint_names: string[], home: number[]}[]} robots
+ */
 export function buildTimeline(result, robots) {
   const arms = {};
   for (const robot of robots) {

@@ -5,7 +5,7 @@
 FROM debian:12 AS build
 COPY . /src
 WORKDIR /src
-RUN apt-get update && scripts/install-deps.sh && scripts/build.sh \
+RUN apt-get update && scripts/install-deps.sh --build-only && scripts/build.sh \
     && strip build/server/reachgraph-server build/cli/reachgraph
 
 FROM debian:12-slim

@@ -13,9 +13,14 @@ packages=(
   # SHA-256 (libcrypto) for the keys of caches shared by all clients.
   libssl-dev
   graphviz curl
-  # The web page's browser tests (tests/web): Playwright drives this Chromium.
-  chromium
 )
+
+# `--build-only` (the Docker image's build stage): what building needs, not
+# what the tests run on (Chromium, Node.js: the web page is checked in built).
+build_only=false
+if [ "${1:-}" = "--build-only" ]; then build_only=true; fi
+# The web page's browser tests (tests/web): Playwright drives this Chromium.
+if ! $build_only; then packages+=(chromium); fi
 
 # `--sanitizers`: also clang with its sanitizer and libFuzzer runtimes, for
 # scripts/sanitize.sh (the fuzzers and the suite under ASan and UBSan).
@@ -36,7 +41,7 @@ fi
 # Node.js runs the schema tests (ajv from npm), builds the web page and
 # drives its browser tests; any node will do, so Debian's
 # is installed only where none is on the PATH.
-if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+if ! $build_only && { ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; }; then
   packages+=(nodejs npm)
 fi
 

@@ -73,12 +73,19 @@ for (const [method, path, body] of problems) {
 const openapi = JSON.parse((await call("GET", "/v1/openapi.json")).text);
 expect("openapi 3.1", openapi.openapi === "3.1.0");
 expect("openapi has the plan routes", "/v1/plans" in openapi.paths && "/v1/plans/{id}/graph" in openapi.paths);
-// The served components together form a schema set of their own.
+// The served document is self-contained: its components compile with refs
+// into the document alone (no schema ids, no files).
 const served = new Ajv2020({ strict: false });
 addFormats(served);
-for (const schema of Object.values(openapi.components.schemas)) served.addSchema(schema);
-for (const [name, schema] of Object.entries(openapi.components.schemas)) {
-  expect(`openapi component ${name} compiles`, typeof served.getSchema(schema.$id) === "function");
+served.addSchema({ $id: "urn:reachgraph:openapi", components: openapi.components });
+for (const name of Object.keys(openapi.components.schemas)) {
+  let compiles = false;
+  try {
+    compiles = typeof served.compile({ $ref: `urn:reachgraph:openapi#/components/schemas/${name}` }) === "function";
+  } catch (error) {
+    console.log(`openapi component ${name}: ${error.message}`);
+  }
+  expect(`openapi component ${name} compiles`, compiles);
 }
 console.log(`schema: ${passed} passed, ${failed} failed`);
 process.exit(failed === 0 ? 0 : 1);

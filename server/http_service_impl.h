@@ -63,6 +63,9 @@ struct HttpService::Impl {
   std::string metricsText() const;
   void submit(const httplib::Request& request, httplib::Response& response);
   void getJob(const httplib::Request& request, httplib::Response& response);
+  // The job the path's id names, or nullopt with the 404 already answered.
+  std::optional<JobRecord> storedJob(const httplib::Request& request,
+                                     httplib::Response& response) const;
 };
 
 }  // namespace reachgraph::server

@@ -81,10 +81,9 @@ void HttpService::Impl::addPlanRoutes(RouteTable& table) {
             [this](const httplib::Request& q, httplib::Response& r) { getJob(q, r); });
   table.add(Method::kDelete, R"(/v1/plans/([0-9a-f]{32}))",
             [this](const httplib::Request& request, httplib::Response& response) {
-              const std::string id = request.matches[1];
-              const auto job = store.get(id);
-              if (!job)
-                return sendProblem(response, 404, "not-found", "Unknown job", "no job " + id);
+              const auto job = storedJob(request, response);
+              if (!job) return;
+              const std::string& id = job->id;
               if (!pool.cancel(id)) {
                 return sendProblem(response, 409, "finished", "Job already finished",
                                    "job " + id + " is " + jobStatusName(job->status));
@@ -95,24 +94,17 @@ void HttpService::Impl::addPlanRoutes(RouteTable& table) {
   // draw its table, and what a gateway can send again.
   table.add(Method::kGet, R"(/v1/plans/([0-9a-f]{32})/request)",
             [this](const httplib::Request& request, httplib::Response& response) {
-              const std::string id = request.matches[1];
-              const auto job = store.get(id);
-              if (!job)
-                return sendProblem(response, 404, "not-found", "Unknown job", "no job " + id);
-              response.set_content(job->request_json, "application/json");
+              if (const auto job = storedJob(request, response))
+                response.set_content(job->request_json, "application/json");
             });
   // The graph and the sequence of a succeeded job, in several forms.
   auto resultOf = [this](const httplib::Request& request,
                          httplib::Response& response) -> std::optional<json> {
-    const std::string id = request.matches[1];
-    const auto job = store.get(id);
-    if (!job) {
-      sendProblem(response, 404, "not-found", "Unknown job", "no job " + id);
-      return std::nullopt;
-    }
+    const auto job = storedJob(request, response);
+    if (!job) return std::nullopt;
     if (job->status != JobStatus::kSucceeded) {
       sendProblem(response, 409, "no-result", "No result",
-                  "job " + id + " is " + jobStatusName(job->status));
+                  "job " + job->id + " is " + jobStatusName(job->status));
       return std::nullopt;
     }
     return json::parse(job->result_json);
@@ -259,6 +251,14 @@ void HttpService::Impl::submit(const httplib::Request& request, httplib::Respons
   response.set_content(api::jsonText(jobJson(*job)), "application/json");
 }
 
+std::optional<JobRecord> HttpService::Impl::storedJob(const httplib::Request& request,
+                                                      httplib::Response& response) const {
+  const std::string id = request.matches[1];
+  auto job = store.get(id);
+  if (!job) sendProblem(response, 404, "not-found", "Unknown job", "no job " + id);
+  return job;
+}
+
 void HttpService::Impl::getJob(const httplib::Request& request, httplib::Response& response) {
   const std::string id = request.matches[1];
   bool bad_wait = false, prefer = false;
@@ -266,7 +266,7 @@ void HttpService::Impl::getJob(const httplib::Request& request, httplib::Respons
   if (bad_wait)
     return sendProblem(response, 400, "bad-query", "Bad wait",
                        "wait must be a number of seconds, 0-60");
-  if (!store.get(id)) return sendProblem(response, 404, "not-found", "Unknown job", "no job " + id);
+  if (!storedJob(request, response)) return;
   waitFor(id, wait);
   if (prefer)
     response.set_header("Preference-Applied", "wait=" + std::to_string(static_cast<int>(wait)));

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <cstddef>
-#include <cstring>
 #include <mutex>
 #include <utility>
 #include <vector>
@@ -38,15 +37,8 @@ class SelfCollisionMemory {
   std::size_t capacity() const { return robots_.maxCost(); }
 
  private:
-  struct DigestHash {
-    std::size_t operator()(const Digest256& digest) const {
-      std::size_t value;
-      std::memcpy(&value, digest.data(), sizeof value);  // already uniform
-      return value;
-    }
-  };
   mutable std::mutex mutex_;
-  detail::LruCache<Digest256, Pairs, DigestHash> robots_;
+  detail::LruCache<Digest256, Pairs, detail::Digest256Hash> robots_;
 };
 
 }  // namespace reachgraph

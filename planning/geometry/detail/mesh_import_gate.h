@@ -4,7 +4,6 @@
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -64,11 +63,7 @@ class MeshImportGate {
     bool operator==(const Key& other) const;
   };
   struct KeyHash {
-    std::size_t operator()(const Key& key) const {
-      std::size_t value;
-      std::memcpy(&value, key.digest.data(), sizeof value);  // already uniform
-      return value;
-    }
+    std::size_t operator()(const Key& key) const { return Digest256Hash()(key.digest); }
   };
 
   std::size_t slots_;

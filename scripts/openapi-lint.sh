@@ -37,14 +37,8 @@ trap 'stop_server; rm -rf "$work"' EXIT
 env -u REACHGRAPH_API_KEY "$server" --port 0 --bind 127.0.0.1 --db :memory: --roadmap-dir off \
   --workers 1 >"$work/server.log" 2>&1 &
 pid=$!
-port=""
-for _ in $(seq 1 200); do
-  port="$(grep -o 'listening on http://127.0.0.1:[0-9]*' "$work/server.log" | head -1 |
-    sed 's/.*://' || true)"
-  [ -n "$port" ] && break
-  if ! kill -0 "$pid" 2>/dev/null; then break; fi
-  sleep 0.05
-done
+source "$root/scripts/lib/listening_port.sh"
+port=$(listening_port "$work/server.log" "$pid" 200 || true)
 if [ -z "$port" ]; then
   echo "openapi-lint: the server did not start:" >&2
   cat "$work/server.log" >&2

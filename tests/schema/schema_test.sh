@@ -14,11 +14,6 @@ work=$(mktemp -d)
 pid=$!
 disown $pid
 trap 'kill -9 $pid 2>/dev/null; rm -rf "$work"' EXIT
-port=""
-for _ in $(seq 1 100); do
-  port=$(grep -o '127.0.0.1:[0-9]*' "$work/log" | head -1 | cut -d: -f2 || true)
-  [ -n "$port" ] && break
-  sleep 0.05
-done
-[ -n "$port" ] || { echo "server did not start"; cat "$work/log"; exit 1; }
+source "$source_dir/scripts/lib/listening_port.sh"
+port=$(listening_port "$work/log" "$pid" 100) || { echo "server did not start"; cat "$work/log"; exit 1; }
 node "$here/validate_responses.mjs" "$port" "$source_dir/schemas" "$source_dir/examples"

@@ -20,17 +20,14 @@ check() {  # check NAME CONDITION-RESULT(0/1) [DETAIL]
   if [ "$2" = 0 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL $1 ${3:-}"; fi
 }
 
+source "$(dirname "$0")/../../scripts/lib/listening_port.sh"
 start() {  # start NAME ARGS... -> sets $port, appends to pids
   local log="$work/$1.log"
   shift
   "$server" --port 0 "$@" >"$log" 2>&1 &
   pids+=($!)
   disown $!  # no "Killed" notice when the test kills it
-  for _ in $(seq 1 100); do
-    port=$(grep -o '127.0.0.1:[0-9]*' "$log" | head -1 | cut -d: -f2)
-    [ -n "$port" ] && return 0
-    sleep 0.05
-  done
+  port=$(listening_port "$log" "${pids[-1]}" 100) && return 0
   echo "server did not start: $(cat "$log")"
   exit 1
 }

@@ -21,13 +21,9 @@ case "$mode" in
     "$3/server/reachgraph-server" --port 0 --db :memory: --roadmap-dir off >"$work/log" 2>&1 &
     pid=$!
     trap 'kill $pid 2>/dev/null; rm -rf "$work"' EXIT
-    port=""
-    for _ in $(seq 1 100); do
-      port=$(grep -o '127.0.0.1:[0-9]*' "$work/log" | head -1 | cut -d: -f2 || true)
-      [ -n "$port" ] && break
-      sleep 0.05
-    done
-    [ -n "$port" ] || { echo "server did not start"; cat "$work/log"; exit 1; }
+    source "$source_dir/scripts/lib/listening_port.sh"
+    port=$(listening_port "$work/log" "$pid" 100) ||
+      { echo "server did not start"; cat "$work/log"; exit 1; }
     (cd "$web" && node api_types.mjs "http://127.0.0.1:$port" --check)
     ;;
   *) echo "web_test.sh: unknown mode $mode" >&2; exit 2 ;;

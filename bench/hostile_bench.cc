@@ -21,9 +21,9 @@
 
 #include "api/base64.h"
 #include "server/http_service.h"
-#include "server/job_store.h"
 #include "server/plan_runner.h"
 #include "server/service_metrics.h"
+#include "server/sqlite_job_store.h"
 #include "server/worker_pool.h"
 
 #include "bench/bench_scenes.h"
@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
 
   char db_template[] = "/tmp/reachgraph-hostile-XXXXXX";
   close(mkstemp(db_template));
-  server::JobStore store(db_template);
+  server::SqliteJobStore store(db_template);
   server::ServiceMetrics metrics;
   server::WorkerPool pool(store, server::runPlanJob, 2, 256);
   server::HttpOptions options;

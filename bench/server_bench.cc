@@ -24,9 +24,9 @@
 #include "api/result_writer.h"
 #include "planning/plan_solver.h"
 #include "server/http_service.h"
-#include "server/job_store.h"
 #include "server/plan_runner.h"
 #include "server/service_metrics.h"
+#include "server/sqlite_job_store.h"
 #include "server/worker_pool.h"
 
 #include "bench/bench_scenes.h"
@@ -203,7 +203,7 @@ int main(int argc, char** argv) {
   char db_template[] = "/tmp/reachgraph-bench-XXXXXX";
   const int fd = mkstemp(db_template);
   close(fd);
-  server::JobStore store(db_template);
+  server::SqliteJobStore store(db_template);
   server::ServiceMetrics metrics;
   const int workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   server::WorkerPool pool(store, server::runPlanJob, workers, 256);

@@ -10,6 +10,8 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   nlohmann-json3-dev libcli11-dev catch2
   libcpp-httplib-dev libsqlite3-dev libspdlog-dev
+  # libpq: the job store that several replicas share (--db postgresql://...).
+  libpq-dev
   # SHA-256 (libcrypto) for the keys of caches shared by all clients.
   libssl-dev
   graphviz curl
@@ -21,6 +23,9 @@ build_only=false
 if [ "${1:-}" = "--build-only" ]; then build_only=true; fi
 # The web page's browser tests (tests/web): Playwright drives this Chromium.
 if ! $build_only; then packages+=(chromium); fi
+# The PostgreSQL job store's tests start a server of their own from these
+# binaries (scripts/test-postgres.sh).
+if ! $build_only; then packages+=(postgresql); fi
 
 # `--sanitizers`: also clang with its sanitizer and libFuzzer runtimes, for
 # scripts/sanitize.sh (the fuzzers and the suite under ASan and UBSan).

@@ -7,6 +7,8 @@ find_package(PkgConfig REQUIRED)
 # Debian builds cpp-httplib as a shared library: its .pc carries the defines
 # the header's layout must agree with.
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
+# The job store that several replicas share: libpq, in postgres_job_store.cc alone.
+pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET GLOBAL libpq)
 
 # The schemas go into the binary: a request never makes the server read a file.
 foreach(name openapi request job result problem)
@@ -31,6 +33,8 @@ add_library(reachgraph_server
   job_status.cc
   svg_renderer.cc
   job_store.cc
+  sqlite_job_store.cc
+  postgres_job_store.cc
   worker_pool.cc
   plan_runner.cc
   plan_result_cache.cc
@@ -47,7 +51,7 @@ add_library(reachgraph_server
 target_include_directories(reachgraph_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachgraph_server
   PUBLIC reachgraph_api Threads::Threads
-  PRIVATE SQLite::SQLite3 PkgConfig::HTTPLIB reachgraph_warnings)
+  PRIVATE SQLite::SQLite3 PkgConfig::LIBPQ PkgConfig::HTTPLIB reachgraph_warnings)
 
 add_executable(reachgraph-server main.cc)
 target_link_libraries(reachgraph-server PRIVATE reachgraph_server CLI11::CLI11 spdlog::spdlog reachgraph_warnings)

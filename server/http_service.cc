@@ -59,6 +59,12 @@ void HttpService::Impl::routes() {
       if (thrown) std::rethrow_exception(thrown);
     } catch (const api::RequestError& error) {
       return sendRequestError(response, error, options.retry_after_s);
+    } catch (const StoreError&) {
+      // The database is away (restarting, unreachable): nothing was
+      // accepted, and the replica reconnects on its own.
+      response.set_header("Retry-After", std::to_string(options.retry_after_s));
+      return sendProblem(response, 503, "store-unavailable", "Job store unavailable",
+                         "the job database cannot be reached; retry later");
     } catch (...) {
     }
     // Never the exception's text: clients get a generic problem.
@@ -197,13 +203,20 @@ void HttpService::Impl::addServiceRoutes(RouteTable& table) {
     response.set_content(R"({"status":"ok"})", "application/json");
   });
   table.add(Method::kGet, "/readyz", [this](const httplib::Request&, httplib::Response& response) {
-    const bool ready = !draining && !pool.stopping() && pool.depth() < pool.capacity();
+    // Not ready while the database is away: a load balancer sends the
+    // clients to another replica meanwhile.
+    const bool reachable = store.reachable();
+    std::size_t depth = 0;
+    try {
+      if (reachable) depth = pool.depth();
+    } catch (const StoreError&) {
+    }
+    const bool ready = !draining && !pool.stopping() && reachable && depth < pool.capacity();
     response.status = ready ? 200 : 503;
     if (!ready) response.set_header("Retry-After", std::to_string(options.retry_after_s));
-    response.set_content(
-        api::jsonText(
-            json{{"ready", ready}, {"queue_depth", pool.depth()}, {"workers", pool.workers()}}),
-        "application/json");
+    json body = {{"ready", ready}, {"queue_depth", depth}, {"workers", pool.workers()}};
+    if (!reachable) body["store"] = "unreachable";
+    response.set_content(api::jsonText(body), "application/json");
   });
   table.add(Method::kGet, "/metrics", [this](const httplib::Request&, httplib::Response& response) {
     response.set_content(metricsText(), "text/plain; version=0.0.4");

@@ -38,7 +38,6 @@ struct HttpService::Impl {
   HttpOptions options;
   GatheringHttpServer http;
   std::atomic<bool> draining{false};
-  std::mutex submit_mutex;  // one submission at a time decides idempotency
   // HTTP threads in a ?wait= now: at most half of them, so that long polls
   // can never take every thread; a wait past that answers at once.
   std::atomic<int> waiting{0};

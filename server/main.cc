@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <thread>
 
 #include "planning/planning_caches.h"
@@ -40,7 +41,22 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   CLI::App app{"reachgraph-server: the plan service of ../docs/api-v1.md"};
   fromEnvironment<int>(app.add_option("--port", http.port, "TCP port; 0 picks a free one"), "PORT");
   fromEnvironment<std::string>(app.add_option("--bind", http.bind, "address to listen on"), "BIND");
-  fromEnvironment<std::string>(app.add_option("--db", db, "SQLite job store file"), "DB");
+  fromEnvironment<std::string>(
+      app.add_option("--db", db,
+                     "job store: a SQLite file, or postgresql://user@host:port/dbname shared by "
+                     "replicas"),
+      "DB");
+  WorkerOptions leases;
+  fromEnvironment<std::string>(
+      app.add_option("--replica-id", leases.owner,
+                     "this replica's name in job leases (default: host, pid, random)"),
+      "REPLICA_ID");
+  double lease_s = 15.0;
+  fromEnvironment<double>(app.add_option("--lease-seconds", lease_s,
+                                         "how long a running job's lease holds unrenewed: a "
+                                         "replica that dies costs its jobs this long")
+                              ->check(CLI::Range(0.3, 3600.0)),
+                          "LEASE_SECONDS");
   std::string roadmap_dir;
   fromEnvironment<std::string>(
       app.add_option("--roadmap-dir", roadmap_dir,
@@ -91,14 +107,17 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   sigaddset(&signals, SIGINT);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
-  if (roadmap_dir.empty() && db != ":memory:") roadmap_dir = db + ".roadmaps";
+  // Replicas on one database keep their roadmaps where they run.
+  if (roadmap_dir.empty() && db != ":memory:")
+    roadmap_dir = isPostgresUrl(db) ? "reachgraph.roadmaps" : db + ".roadmaps";
   // What planning keeps between requests, for the server's life.
   reachgraph::server::ServerCaches caches;
   if (roadmap_dir != "off") caches.planning.roadmaps.setDirectory(roadmap_dir);
   try {
-    JobStore store(db);
+    const std::unique_ptr<JobStore> opened = openJobStore(db);
+    JobStore& store = *opened;
     store.purgeFinished(retention);
-    const std::vector<std::string> recovered = store.recover(3);
+    const std::vector<std::string> recovered = store.recover(leases.max_attempts);
     ServiceMetrics metrics;
     std::atomic<long> finished_jobs{0};
     // Each job's log lines carry its id, seed and request digest: enough to
@@ -125,17 +144,26 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
                    job.seed, job.request_digest, seconds);
       return outcome;
     };
-    WorkerPool pool(store, runner, workers, queue_size);
-    for (const std::string& id : recovered) pool.enqueue(id, /*over_capacity=*/true);
+    leases.lease = std::chrono::milliseconds(static_cast<long>(lease_s * 1000));
+    // Whether a result went in, or was fenced off because another replica
+    // took the job over after this one's lease lapsed.
+    leases.on_result = [](const JobRecord& job, JobStatus status, bool stored) {
+      if (stored)
+        spdlog::info("job {} {} stored: lease token {}", job.id, jobStatusName(status),
+                     job.lease_token);
+      else
+        spdlog::warn("job {} outcome dropped: lease token {} no longer holds it", job.id,
+                     job.lease_token);
+    };
+    WorkerPool pool(store, runner, workers, queue_size, leases);
     HttpService service(store, pool, metrics, http, caches);
     const int port = service.bind();
     spdlog::info("reachgraph-server: roadmaps kept in {}", roadmap_dir);
     spdlog::info(
-        "reachgraph-server: db={} workers={} queue_size={} http_threads={} max_body_bytes={} "
-        "api_key={} "
-        "recovered_jobs={}",
-        db, workers, queue_size, http.http_threads, http.max_body_bytes,
-        http.api_key.empty() ? "off" : "on", recovered.size());
+        "reachgraph-server: db={} replica={} workers={} queue_size={} http_threads={} "
+        "max_body_bytes={} api_key={} queued_jobs={}",
+        redactedDatabase(db), pool.owner(), workers, queue_size, http.http_threads,
+        http.max_body_bytes, http.api_key.empty() ? "off" : "on", recovered.size());
     std::cout << "listening on http://" << http.bind << ":" << port << std::endl;
     std::thread stopper([&] {
       int signal = 0;
@@ -146,7 +174,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
     });
     service.serve();
     stopper.join();
-    spdlog::info("stopped; unfinished jobs stay queued in {}", db);
+    spdlog::info("stopped; unfinished jobs stay queued in {}", redactedDatabase(db));
   } catch (const std::exception& error) {
     std::cerr << "reachgraph-server: " << error.what() << "\n";
     return 1;

@@ -2,7 +2,6 @@
 // for its end), listing, reading and cancelling jobs, and a succeeded job's
 // graph (JSON, DOT, SVG), sequence (JSON, CSV) and URScript programs.
 #include <limits>
-#include <mutex>
 #include <optional>
 #include <utility>
 
@@ -214,33 +213,23 @@ void HttpService::Impl::submit(const httplib::Request& request, httplib::Respons
   const api::ReadRequest read = api::parsePlanRequest(request.body, readOptionsForHttp());
   const std::string digest = requestDigest(request.body);
   const std::string key = request.get_header_value("Idempotency-Key");
-  std::string id;
-  bool created = true;
-  {
-    std::lock_guard<std::mutex> lock(submit_mutex);
-    if (const auto existing = store.findByIdempotencyKey(key)) {
-      if (existing->request_digest != digest || existing->request_json != request.body) {
-        return sendProblem(response, 422, "idempotency-key-reused", "Idempotency-Key reused",
-                           "this key was used with a different body");
-      }
-      id = existing->id;
-      created = false;
-    } else {
-      if (pool.depth() >= pool.capacity()) {
-        response.set_header("Retry-After", std::to_string(options.retry_after_s));
-        return sendProblem(response, 429, "queue-full", "Queue full",
-                           "too many jobs are waiting; retry later");
-      }
-      id = store.insert(request.body, digest, read.request.options.seed,
-                        key);  // durable before the 202
-      if (!pool.enqueue(id)) {
-        store.cancel(id);
-        response.set_header("Retry-After", std::to_string(options.retry_after_s));
-        return sendProblem(response, 429, "queue-full", "Queue full",
-                           "too many jobs are waiting; retry later");
-      }
-    }
+  // The store decides the key and the queue's bound at once, for every
+  // replica on the database; the job is durable before the 202.
+  const Submitted submitted =
+      store.submit(NewJob{request.body, digest, read.request.options.seed, key}, pool.capacity());
+  if (submitted.outcome == SubmitOutcome::kQueueFull) {
+    response.set_header("Retry-After", std::to_string(options.retry_after_s));
+    return sendProblem(response, 429, "queue-full", "Queue full",
+                       "too many jobs are waiting; retry later");
   }
+  const JobRecord& stored = *submitted.job;
+  if (submitted.outcome == SubmitOutcome::kExisting &&
+      (stored.request_digest != digest || stored.request_json != request.body)) {
+    return sendProblem(response, 422, "idempotency-key-reused", "Idempotency-Key reused",
+                       "this key was used with a different body");
+  }
+  const std::string id = stored.id;
+  const bool created = submitted.outcome == SubmitOutcome::kCreated;
   waitFor(id, wait);
   if (prefer)
     response.set_header("Preference-Applied", "wait=" + std::to_string(static_cast<int>(wait)));

@@ -122,7 +122,9 @@ inline std::string finishedJob(Client& client, const std::string& body = example
 }
 
 // A job in the store that no worker will run: it stays queued, no result.
+// The server's workers take no job after it.
 inline std::string queuedJob(TestServer& dut) {
+  dut.pool().holdClaims(true);
   return dut.store().insert(exampleBody(), "digest", 1, "");
 }
 

@@ -48,10 +48,11 @@ TemporaryDirectory::~TemporaryDirectory() {
   std::filesystem::remove_all(path_, ignored);
 }
 
-TestServer::TestServer(HttpOptions options, JobRunner runner, int workers, std::size_t capacity)
-    : store_(directory_.path() + "/jobs.db"),
-      pool_(store_, std::move(runner), workers, capacity),
-      service_(store_, pool_, metrics_, [&] {
+TestServer::TestServer(HttpOptions options, JobRunner runner, int workers, std::size_t capacity,
+                       const std::string& db, WorkerOptions worker_options)
+    : store_(openJobStore(db.empty() ? directory_.path() + "/jobs.db" : db)),
+      pool_(*store_, std::move(runner), workers, capacity, std::move(worker_options)),
+      service_(*store_, pool_, metrics_, [&] {
         options.port = 0;
         return options;
       }()) {

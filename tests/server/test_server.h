@@ -1,12 +1,13 @@
 #pragma once
 
-// A real HttpService in the test process: a temporary SQLite store, a
-// worker pool and the routes on a free loopback port, served on a thread
+// A real HttpService in the test process: a temporary SQLite store (or
+// the database given), a worker pool and the routes on a free loopback port, served on a thread
 // until the fixture goes. Besides it, raw-socket exchanges with a bounded
 // receive time, for tests about the bytes themselves (no httplib here: its
 // <resolv.h> breaks Eigen headers; the route tests include it themselves).
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <thread>
 
@@ -43,16 +44,18 @@ class TestServer {
  public:
   /// `options.port` is ignored: the server always takes a free port. Jobs
   /// are planned by `runner` (the service's own by default) on `workers`
-  /// threads over a queue of `capacity`.
+  /// threads over a queue of `capacity`, in a SQLite file of its own or on
+  /// `db` (a replica of others on the same database).
   explicit TestServer(HttpOptions options = {}, JobRunner runner = runPlanJob, int workers = 1,
-                      std::size_t capacity = 16);
+                      std::size_t capacity = 16, const std::string& db = "",
+                      WorkerOptions worker_options = {});
   /// Stops the service, then the workers (running jobs are cancelled).
   ~TestServer();
   TestServer(const TestServer&) = delete;
   TestServer& operator=(const TestServer&) = delete;
 
   int port() const { return port_; }
-  JobStore& store() { return store_; }
+  JobStore& store() { return *store_; }
   WorkerPool& pool() { return pool_; }
 
   /// Sends the bytes as they are on a new connection and reads the answer,
@@ -67,7 +70,7 @@ class TestServer {
 
  private:
   TemporaryDirectory directory_;  // first in, last out: after the store closes
-  JobStore store_;
+  std::unique_ptr<JobStore> store_;
   ServiceMetrics metrics_;
   WorkerPool pool_;
   HttpService service_;

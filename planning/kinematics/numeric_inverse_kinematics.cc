@@ -1,6 +1,7 @@
 #include "planning/kinematics/numeric_inverse_kinematics.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -24,6 +25,14 @@ constexpr double kTwoPi = 2.0 * M_PI;
 constexpr double kMaxStep = 0.5;
 // Random starts cover two turns of a joint at most, however wide its limits.
 constexpr double kSampleRange = kTwoPi;
+// A start that fails costs all its iterations (a pose out of reach leaves
+// every start crawling toward a local minimum, 200 iterations each). Over
+// each run of this many steps taken its pace is measured: a start that at
+// that pace would need several times the iterations left to reach the
+// tolerance is given up. (A few that would have made it go too: about one
+// in eight on a 7-joint arm's grasps, for a fifth of the time.)
+constexpr int kPaceWindow = 10;
+constexpr double kPaceSlack = 3.0;
 
 // Uniform in [0, 1) from the top 53 bits: the same on every standard library,
 // unlike std::uniform_real_distribution.
@@ -121,6 +130,11 @@ std::optional<Eigen::VectorXd> NumericInverseKinematics::descend(const Pose& X_B
   double cost = error.squaredNorm();
   double damping = kInitialDamping;
   Eigen::MatrixXd J = chain_.jacobian(q);
+  const double tolerance = std::min(options_.position_tolerance, options_.rotation_tolerance);
+  const double converged_cost = tolerance * tolerance;
+  std::array<double, kPaceWindow> recent{};  // the cost after each of the last steps taken
+  recent[0] = cost;
+  int taken = 0;
   for (int iteration = 0; iteration < options_.max_iterations; ++iteration) {
     if (reproduces(X_BT_reached, X_BT)) return q;
     // Levenberg-Marquardt: damping grows on a failed step, shrinks on success,
@@ -140,6 +154,13 @@ std::optional<Eigen::VectorXd> NumericInverseKinematics::descend(const Pose& X_B
       cost = candidate_cost;
       J = chain_.jacobian(q);
       damping = std::max(damping * 0.2, kMinDamping);
+      double& window_start = recent[static_cast<std::size_t>(++taken % kPaceWindow)];
+      if (taken >= kPaceWindow) {
+        const double pace = cost / window_start;  // < 1: the cost fell
+        const double needed = kPaceWindow * std::log(converged_cost / cost) / std::log(pace);
+        if (needed > kPaceSlack * (options_.max_iterations - iteration)) break;
+      }
+      window_start = cost;
     } else {
       damping *= 10.0;
       if (damping > kMaxDamping) break;

@@ -32,6 +32,8 @@ nlohmann::json robotJson(const RobotModel& robot, bool include_urdf) {
       {"home", vectorJson(robot.home)},
       {"disposal_pose", poseJson(robot.X_W_disposal)},
       {"acceleration_limit", numberJson(robot.max_joint_acceleration)},
+      {"control_period_s", numberJson(robot.control_period_s)},
+      {"universal_robot", robot.universal_robot},
       {"collision_bodies", robot.bodies.size()},
       {"hand_bodies", hand_bodies},
   };

@@ -86,6 +86,8 @@ const char* violationKindName(ViolationKind kind) {
       return "step_duration";
     case ViolationKind::kTargetNotHeld:
       return "target_not_held";
+    case ViolationKind::kOffControlPeriod:
+      return "off_control_period";
   }
   return "unknown";
 }

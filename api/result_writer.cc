@@ -157,7 +157,14 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
                           {"collision_checks", execution.stats.checks}};
   }
   if (result.executable()) stats["sequence_duration_s"] = numberJson(result.sequenceDuration());
+  // What a controller needs beside the points: the grid they fall on.
+  nlohmann::json robots = nlohmann::json::object();
+  for (const RobotModel& robot : cell.robots)
+    robots[robot.name] = {{"universal_robot", robot.universal_robot},
+                          {"control_period_s", numberJson(robot.control_period_s)},
+                          {"acceleration_limit", numberJson(robot.max_joint_acceleration)}};
   return {{"solved", result.solved()},
+          {"robots", std::move(robots)},
           {"unsolved", std::move(unsolved)},
           {"graph", {{"nodes", std::move(nodes)}, {"arcs", std::move(arcs)}}},
           {"sequence", std::move(sequence)},

@@ -162,6 +162,12 @@ std::optional<std::string> urscriptProgram(const nlohmann::json& result, const s
   }
   const auto& paths = result.at("stats").at("paths");
   if (!paths.contains(robot)) return std::nullopt;
+  if (const auto robots = result.find("robots"); robots != result.end() &&
+                                                 robots->contains(robot) &&
+                                                 !robots->at(robot).value("universal_robot", true))
+    throw NotAUniversalRobot("robot '" + robot +
+                             "' is not a UR arm (its chain is not the UR joint layout): its "
+                             "controller runs no URScript; use the result's trajectories");
   std::string other = "the other arm";
   if (paths.size() == 2) {
     for (const auto& entry : paths.items())

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -31,6 +32,13 @@ struct UrscriptOptions {
   int sync_input = 0;   ///< inputs N and N+1 are wired to the other arm's outputs (with kIo), 0-6
 };
 
+/// The robot of a URScript program asked for is not a UR: its controller
+/// runs no URScript. The message says which robot.
+class NotAUniversalRobot : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// One robot's part of a result document as a URScript program: its timed
 /// points as `servoj` calls (each lasting the time to the next point), the
 /// gripper closed at each grasp and opened at each release, and `sleep`s
@@ -45,7 +53,9 @@ struct UrscriptOptions {
 /// kNone it is open-loop in time: start both programs together.
 /// Comments name each step, action and segment.
 /// nullopt when the document has no robot of that name; throws
-/// std::invalid_argument for a sync line outside 0-6.
+/// std::invalid_argument for a sync line outside 0-6, and NotAUniversalRobot
+/// for a robot the result says is not a UR (results from before results
+/// said so are taken for UR arms: every robot then was timed for one).
 std::optional<std::string> urscriptProgram(const nlohmann::json& result, const std::string& robot,
                                            const UrscriptOptions& options = {});
 

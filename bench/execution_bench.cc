@@ -103,7 +103,8 @@ int main(int argc, char** argv) {
   std::printf("%-22s %8s  %6s %7s %7s %7s  %8s %4s %4s %4s %5s  %-8s %7s\n", "scene", "plan s",
               "graph", "segmnt", "timing", "coord", "cell s", "stps", "splt", "acts", "delay",
               "verify", "ver. s");
-  for (const char* name : {"experiment1", "experiment2", "inline_cell", "clutter25"}) {
+  for (const char* name :
+       {"experiment1", "experiment2", "inline_cell", "panda_cell", "clutter25"}) {
     const api::ReadRequest read =
         api::parsePlanRequest(bench::readFile(examples + "/" + name + ".json"));
     print(run(name, read.request));

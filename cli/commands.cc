@@ -106,7 +106,13 @@ int runPlan(const std::string& path, const PlanCommandOptions& options, std::ost
     urscript.sync = options.sync == "none" ? api::UrscriptSync::kNone : api::UrscriptSync::kIo;
     urscript.sync_output = options.sync_output;
     urscript.sync_input = options.sync_input;
-    const auto program = api::urscriptProgram(document, options.urscript, urscript);
+    std::optional<std::string> program;
+    try {
+      program = api::urscriptProgram(document, options.urscript, urscript);
+    } catch (const api::NotAUniversalRobot& e) {
+      err << "reachgraph plan: " << e.what() << "\n";
+      return kExitBadRequest;
+    }
     if (!program) {
       err << "reachgraph plan: the cell has no robot named '" << options.urscript << "'\n";
       return kExitBadRequest;

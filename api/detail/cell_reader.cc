@@ -6,6 +6,7 @@
 #include <sstream>
 #include <utility>
 
+#include "planning/execution/time_parameterization.h"
 #include "planning/geometry/mesh_loader.h"
 #include "planning/robot/builtin_cells.h"
 
@@ -91,9 +92,10 @@ RobotRead CellReader::robot(const Json& value, const std::string& pointer) {
   RobotRead out;
   if (!context_.expectObject(value, pointer)) return out;
   const std::size_t before = context_.errorCount();
-  context_.onlyMembers(value, pointer,
-                       {"name", "urdf", "base_link", "tip_link", "base_pose", "home", "hand",
-                        "meshes", "acceleration_limit", "joint_positions", "tcp_offset"});
+  context_.onlyMembers(
+      value, pointer,
+      {"name", "urdf", "base_link", "tip_link", "base_pose", "home", "hand", "meshes",
+       "acceleration_limit", "control_period_s", "joint_positions", "tcp_offset"});
   RobotDescription description;
   if (const Json* name = context_.required(value, pointer, "name")) {
     out.name = context_.identifier(*name, member(pointer, "name"));
@@ -141,8 +143,25 @@ RobotRead CellReader::robot(const Json& value, const std::string& pointer) {
     readHand(*hand, member(pointer, "hand"), &description.hand);
   }
   if (const Json* limit = context_.optional(value, "acceleration_limit")) {
+    out.acceleration_given = true;
     if (const auto a = context_.positive(*limit, member(pointer, "acceleration_limit"))) {
       description.max_joint_acceleration = *a;
+    }
+  }
+  if (const Json* period = context_.optional(value, "control_period_s")) {
+    out.control_period_given = true;
+    const std::string period_pointer = member(pointer, "control_period_s");
+    if (const auto seconds = context_.positive(*period, period_pointer)) {
+      // Points come every kSampleInterval or closer, each on a whole cycle:
+      // a cycle longer could not hold them; one under 0.1 ms is no controller's.
+      if (*seconds < kMinControlPeriod || *seconds > kSampleInterval) {
+        std::ostringstream message;
+        message << "must be between " << kMinControlPeriod << " and " << kSampleInterval
+                << " s (the time between trajectory points)";
+        context_.error(period_pointer, message.str());
+      } else {
+        description.control_period_s = *seconds;
+      }
     }
   }
   if (const Json* meshes = context_.optional(value, "meshes")) {
@@ -276,6 +295,21 @@ void CellReader::buildInlineCell(CellRead* cell, const PlanOptions& options,
     const std::string robot_pointer = element("/cell/robots", i);
     try {
       models.push_back(loadRobotModel(description, context_.options().mesh));
+      const RobotModel& model = models.back();
+      // The defaults are a UR controller's: say so where another arm takes them.
+      if (!model.universal_robot) {
+        const std::string not_ur = "robot " + inQuotes(model.name) +
+                                   " is not a UR arm (its chain is not the UR joint layout): ";
+        std::ostringstream acceleration, period;
+        acceleration << not_ur << "its joints accelerate at up to the UR's default "
+                     << kDefaultJointAcceleration << " rad/s²";
+        period << not_ur << "its points fall on the UR's " << 1000 * kDefaultControlPeriod
+               << " ms control cycle";
+        if (!read.acceleration_given)
+          context_.warn(member(robot_pointer, "acceleration_limit"), acceleration.str());
+        if (!read.control_period_given)
+          context_.warn(member(robot_pointer, "control_period_s"), period.str());
+      }
       // Say where each joint off the chain is held: the planner poses the
       // fingers there, and a value the cell did not give is our guess.
       for (const RobotModel::FrozenJoint& frozen : models.back().frozen_joints) {

@@ -20,6 +20,10 @@ namespace reachgraph::api::detail {
 struct RobotRead {
   std::optional<RobotDescription> description;  ///< set when every member is valid
   std::optional<std::string> name;              ///< set when the name is valid
+  /// Whether the cell gave these: a robot that is not a UR is warned that
+  /// the UR's defaults stand in for what it left out.
+  bool acceleration_given = false;
+  bool control_period_given = false;
 };
 
 struct CellRead {

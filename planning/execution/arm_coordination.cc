@@ -97,7 +97,8 @@ Coordination coordinateArms(const CollisionWorld& world, const ArmMotion& arm0,
     const ArmMotion& other = *arms[1 - delayed];
     if (!late.moves() || !other.moves()) continue;  // a still arm gains nothing from waiting
     for (int k = 1; k * options.delay_step_s < other.duration(); ++k) {
-      const double delay = k * options.delay_step_s;
+      const double period = options.control_period_s[static_cast<std::size_t>(delayed)];
+      const double delay = std::ceil(k * options.delay_step_s / period - 1e-9) * period;
       candidates.emplace_back(std::max(other.duration(), late.duration() + delay), delay, delayed);
     }
   }

@@ -1,11 +1,13 @@
 #pragma once
 
+#include <array>
 #include <limits>
 #include <optional>
 #include <vector>
 
 #include "planning/collision/collision_world.h"
 #include "planning/execution/trajectory.h"
+#include "planning/robot/robot_model.h"
 
 #include <Eigen/Core>
 
@@ -40,7 +42,10 @@ class ArmMotion {
 };
 
 struct CoordinationOptions {
-  double delay_step_s = 0.096;     ///< delays tried: multiples of this (12 UR control cycles)
+  double delay_step_s = 0.096;  ///< delays tried: multiples of this (12 UR control cycles)
+  /// Each arm's control cycle: a delay is rounded up to whole cycles of the
+  /// arm it delays, so its points stay on its controller's grid.
+  std::array<double, 2> control_period_s{{kDefaultControlPeriod, kDefaultControlPeriod}};
   double joint_resolution = 0.01;  ///< rad of joint motion between two checks, at most
   double max_joint_speed = 3.15;   ///< rad/s: with the resolution, the time between checks
   /// Skip the exact check at moments the arms' swept boxes keep them apart

@@ -80,6 +80,8 @@ class Builder {
       arms_.push_back({model.home, std::nullopt});
       kinematics_.emplace_back(model.chain, IkOptions{}, kinematics);
       limits_.push_back(jointLimitsOf(model));
+      if (r < options_.coordination.control_period_s.size())
+        options_.coordination.control_period_s[r] = model.control_period_s;
       options_.coordination.max_joint_speed =
           std::max(options_.coordination.max_joint_speed, limits_.back().velocity.maxCoeff());
     }
@@ -208,7 +210,8 @@ class Builder {
     double t = 0.0;
     for (const auto& [kind, path] : way.segments) {
       TrajectorySegment segment{kind, {}};
-      const double gripper = ceilToControlPeriod(options_.gripper_seconds);
+      const double gripper =
+          ceilToControlPeriod(options_.gripper_seconds, limits_[robot].control_period);
       if (kind == SegmentKind::kRelease) {
         segment.points = holdStill(path.front(), t, gripper);
       } else {

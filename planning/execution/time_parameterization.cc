@@ -46,15 +46,9 @@ struct Profile {
 
 }  // namespace
 
-double ceilToControlPeriod(double seconds) {
-  return std::ceil(seconds / kControlPeriod - 1e-9) * kControlPeriod;
+double ceilToControlPeriod(double seconds, double period) {
+  return std::ceil(seconds / period - 1e-9) * period;
 }
-
-namespace {
-double roundToControlPeriod(double seconds) {
-  return std::round(seconds / kControlPeriod) * kControlPeriod;
-}
-}  // namespace
 
 JointLimits jointLimitsOf(const RobotModel& robot) {
   JointLimits limits;
@@ -63,6 +57,7 @@ JointLimits jointLimitsOf(const RobotModel& robot) {
   for (std::size_t j = 0; j < joints.size(); ++j)
     limits.velocity[static_cast<Eigen::Index>(j)] = joints[j].velocity;
   limits.acceleration = robot.max_joint_acceleration;
+  limits.control_period = robot.control_period_s;
   return limits;
 }
 
@@ -91,11 +86,13 @@ std::vector<TrajectoryPoint> stopAtEachWaypoint(const std::vector<Eigen::VectorX
     }
     const Profile profile = Profile::of(v_max, a_max);
     // Slowed to last whole control periods, sampled on them.
-    const double total = ceilToControlPeriod(profile.total);
+    const double total = ceilToControlPeriod(profile.total, limits.control_period);
     const int samples = std::max(1, static_cast<int>(std::ceil(total / sample_dt - 1e-9)));
     const double start = points.back().t;
     for (int k = 1; k <= samples; ++k) {
-      const double tau = k == samples ? total : roundToControlPeriod(total * k / samples);
+      const double tau = k == samples ? total
+                                      : std::round(total * k / samples / limits.control_period) *
+                                            limits.control_period;
       const double s = k == samples ? 1.0 : profile.at(tau * profile.total / total);
       points.push_back(
           {start + tau, k == samples ? Eigen::VectorXd(run[i]) : Eigen::VectorXd(a + s * delta)});
@@ -159,8 +156,8 @@ std::vector<TrajectoryPoint> blendRun(const std::vector<Eigen::VectorXd>& run,
   for (std::size_t w = 0; w < run.size(); ++w)
     waypoint_time.push_back(w == 0 ? 0.0 : timeAt(at_waypoint[w] / total));
   waypoint_time.back() = profile.total;
-  const long long grid =
-      std::max(1LL, std::llround(sample_dt / kControlPeriod));  // periods between grid points
+  const long long grid = std::max(
+      1LL, std::llround(sample_dt / limits.control_period));  // periods between grid points
 
   // The profile slowed by `stretch`, on whole control periods: every
   // waypoint at its nearest period (at least one after the one before),
@@ -169,13 +166,15 @@ std::vector<TrajectoryPoint> blendRun(const std::vector<Eigen::VectorXd>& run,
   // see a bend over too short a time).
   auto timed = [&](double stretch) {
     const long long end = std::max(
-        1LL, static_cast<long long>(std::ceil(profile.total * stretch / kControlPeriod - 1e-9)));
+        1LL,
+        static_cast<long long>(std::ceil(profile.total * stretch / limits.control_period - 1e-9)));
     const double scale = profile.total / (static_cast<double>(end) *
-                                          kControlPeriod);  // profile time per real second
-    std::vector<std::pair<long long, int>> ticks;           // (period, waypoint or -1)
+                                          limits.control_period);  // profile time per real second
+    std::vector<std::pair<long long, int>> ticks;                  // (period, waypoint or -1)
     for (std::size_t w = 0; w < run.size(); ++w) {
-      long long tick =
-          w + 1 == run.size() ? end : std::llround(waypoint_time[w] / scale / kControlPeriod);
+      long long tick = w + 1 == run.size()
+                           ? end
+                           : std::llround(waypoint_time[w] / scale / limits.control_period);
       if (!ticks.empty())
         tick = std::max(tick, ticks.back().first + 1);  // waypoints close together: a period each
       ticks.emplace_back(tick, static_cast<int>(w));
@@ -191,7 +190,7 @@ std::vector<TrajectoryPoint> blendRun(const std::vector<Eigen::VectorXd>& run,
     std::vector<TrajectoryPoint> points;
     std::size_t piece = 1;
     for (const auto& [tick, waypoint] : all) {
-      const double t = static_cast<double>(tick) * kControlPeriod;
+      const double t = static_cast<double>(tick) * limits.control_period;
       if (waypoint >= 0) {
         points.push_back({t, run[waypoint]});
         continue;
@@ -228,8 +227,8 @@ double angleBetween(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 std::vector<TrajectoryPoint> timePath(const std::vector<Eigen::VectorXd>& path,
                                       const JointLimits& limits, double t0, double sample_dt) {
   if (path.empty()) return {};
-  if (!(limits.acceleration > 0) || !(sample_dt >= kControlPeriod) ||
-      (limits.velocity.array() <= 0).any()) {
+  if (!(limits.acceleration > 0) || !(limits.control_period > 0) ||
+      !(sample_dt >= limits.control_period) || (limits.velocity.array() <= 0).any()) {
     throw std::invalid_argument(
         "timePath: limits must be > 0 and the sample interval at least one control period");
   }

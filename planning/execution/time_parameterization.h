@@ -10,25 +10,23 @@
 namespace reachgraph {
 
 /// What an arm's joints may do: per joint a speed (rad/s), one acceleration
-/// for all (rad/s²).
+/// for all (rad/s²); and the controller's cycle, on which its points fall.
 struct JointLimits {
   Eigen::VectorXd velocity;
   double acceleration = kDefaultJointAcceleration;
+  double control_period = kDefaultControlPeriod;  ///< s
 };
 
-/// The URDF's velocity limits and the cell's acceleration limit.
+/// The URDF's velocity limits, the cell's acceleration limit and control period.
 JointLimits jointLimitsOf(const RobotModel& robot);
 
 /// The time between trajectory points: UR controllers servo at 125 Hz; a
 /// point every 5 periods keeps results small and is fine enough to follow.
+/// (Points fall on whole control periods: this, rounded to a number of them.)
 constexpr double kSampleInterval = 0.04;
-/// Every point's time is a whole number of these: a UR controller's cycle
-/// (125 Hz; e-Series controllers run 500 Hz, which divides it), so that
-/// servo and wait times add up on the controller exactly as planned and two
-/// arms' programs stay in step.
-constexpr double kControlPeriod = 0.008;
-/// `seconds` rounded up to a whole number of control periods.
-double ceilToControlPeriod(double seconds);
+/// `seconds` rounded up to a whole number of control periods `period`, so
+/// that servo and wait times add up on the controller exactly as planned.
+double ceilToControlPeriod(double seconds, double period);
 /// The most time between two moving points: about servoj's lookahead, the
 /// horizon over which a controller smooths what it is sent.
 constexpr double kMaxPointInterval = 0.1;
@@ -41,7 +39,8 @@ constexpr double kMaxPointInterval = 0.1;
 /// accelerations of the points (what a servoing controller follows, and
 /// what the plan checker measures) are within the limits. Points come every
 /// `sample_dt` or closer, and at every waypoint; the first is `path.front()`
-/// at `t0`. Repeated waypoints are dropped.
+/// at `t0`, and every point's time is `t0` plus a whole number of
+/// `limits.control_period`. Repeated waypoints are dropped.
 std::vector<TrajectoryPoint> timePath(const std::vector<Eigen::VectorXd>& path,
                                       const JointLimits& limits, double t0,
                                       double sample_dt = kSampleInterval);

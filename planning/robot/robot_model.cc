@@ -11,6 +11,7 @@
 
 #include "planning/detail/utf8.h"
 #include "planning/geometry/mesh_loader.h"
+#include "planning/kinematics/ur_inverse_kinematics.h"
 
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
@@ -493,6 +494,8 @@ RobotModel loadRobotModel(const RobotDescription& description, const MeshLimits&
   }
   robot.home = description.home;
   robot.max_joint_acceleration = description.max_joint_acceleration;
+  robot.control_period_s = description.control_period_s;
+  robot.universal_robot = UrInverseKinematics::tryCreate(robot.chain) != nullptr;
   robot.X_W_disposal = description.X_W_disposal ? *description.X_W_disposal
                                                 : robot.X_WB * robot.chain.tipPose(robot.home);
   return robot;

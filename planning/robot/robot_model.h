@@ -30,6 +30,12 @@ struct MeshResource {
 
 /// URScript's default `movej` acceleration (rad/s²): a cell's limit unless it sets one.
 constexpr double kDefaultJointAcceleration = 1.4;
+/// A UR controller's cycle (125 Hz; e-Series controllers run 500 Hz, which
+/// divides it): every trajectory point's time is a whole number of an arm's
+/// control period, unless its cell gives another.
+constexpr double kDefaultControlPeriod = 0.008;
+/// The shortest control period a cell may give (10 kHz): none runs faster.
+constexpr double kMinControlPeriod = 1e-4;
 
 /// Everything needed to build one arm: what a request's inline cell holds.
 struct RobotDescription {
@@ -55,6 +61,9 @@ struct RobotDescription {
   /// Every joint's acceleration limit (rad/s²) for timing trajectories;
   /// URScript's default movej acceleration.
   double max_joint_acceleration = kDefaultJointAcceleration;
+  /// The controller's cycle (s): every point of the arm's trajectories falls
+  /// on a whole number of these from its step's start.
+  double control_period_s = kDefaultControlPeriod;
 };
 
 /// A collision shape of the robot, fixed to one frame of the chain.
@@ -93,6 +102,11 @@ struct RobotModel {
   Eigen::VectorXd home;
   Pose X_W_disposal = Pose::Identity();
   double max_joint_acceleration = kDefaultJointAcceleration;  ///< rad/s², every joint
+  double control_period_s = kDefaultControlPeriod;            ///< s: the time grid of its points
+  /// Its chain has the joint layout of Universal Robots' arms (the one the
+  /// analytic IK solves): its controller runs URScript, and the defaults of
+  /// the acceleration and the control period are its own.
+  bool universal_robot = false;
 
   /// Why a joint off the chain is held where it is: given
   /// (RobotDescription::joint_positions), its <mimic> of another held

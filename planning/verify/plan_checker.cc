@@ -218,6 +218,16 @@ bool PlanReplay::checkLimits(int step, int robot, const Replay& replay) {
     if (reported.insert(kind).second) add(step, arm, t, kind, {object}, message);
   };
   const auto& p = replay.points;
+  // A controller runs a servo for whole cycles: a point between two of them
+  // is reached early or late by up to a cycle.
+  const double period = cell_.robots[robot].control_period_s;
+  for (const TrajectoryPoint& point : p) {
+    const double cycles = point.t / period;
+    if (std::abs(cycles - std::round(cycles)) > 1e-6)
+      once(ViolationKind::kOffControlPeriod, point.t,
+           "a point at " + fixed3(point.t) + " s is not on " + arm + "'s " + fixed3(1000 * period) +
+               " ms control cycle");
+  }
   for (const TrajectoryPoint& point : p) {
     for (int j = 0; j < chain.dof(); ++j) {
       const ChainJoint& joint = chain.joints()[j];

@@ -41,6 +41,7 @@ enum class ViolationKind {
   kWrongDisposal,
   kStepDuration,
   kTargetNotHeld,
+  kOffControlPeriod,  ///< a point between two of its controller's cycles
 };
 
 /// One thing wrong with a plan: where (step, robot, time from the step's

@@ -11,6 +11,7 @@
 #include "planning/robot/builtin_cells.h"
 #include "planning/scene/grasps.h"
 #include "tests/api/request_bodies.h"
+#include "tests/support/example_file.h"
 
 #include <catch2/catch.hpp>
 
@@ -119,6 +120,38 @@ TEST_CASE("an inline robot's tcp_offset moves its grasp frame") {
   CHECK(offset.request.cell->robots[0].chain.tipOffset().isApprox(moved, 1e-12));
   requireOnlyError(withMember(body, "/cell/robots/0/tcp_offset", "up"), "/cell/robots/0/tcp_offset",
                    "");
+}
+
+TEST_CASE("an inline robot's control period and acceleration: UR defaults, warned for other arms") {
+  // The UR5: a UR, its controller's 8 ms and 1.4 rad/s² without a word.
+  const ReadRequest ur = readPlanRequest(inlineBody());
+  REQUIRE(ur.request.cell);
+  CHECK(ur.request.cell->robots[0].universal_robot);
+  CHECK(ur.request.cell->robots[0].control_period_s == 0.008);
+  CHECK_FALSE(hasField(ur.warnings, "/cell/robots/0/control_period_s", ""));
+  // A 7-joint arm that gives neither is told which defaults it takes.
+  Json panda = Json::parse(testing::exampleFile("panda_cell.json"));
+  const ReadRequest given = readPlanRequest(panda);
+  REQUIRE(given.request.cell);
+  CHECK_FALSE(given.request.cell->robots[0].universal_robot);
+  CHECK(given.request.cell->robots[0].control_period_s == 0.001);
+  CHECK(given.request.cell->robots[0].max_joint_acceleration == 2.0);
+  CHECK_FALSE(hasField(given.warnings, "/cell/robots/0/control_period_s", ""));
+  panda["cell"]["robots"][0].erase("control_period_s");
+  panda["cell"]["robots"][0].erase("acceleration_limit");
+  const ReadRequest defaulted = readPlanRequest(panda);
+  INFO("warnings:" << listed(defaulted.warnings));
+  CHECK(hasField(defaulted.warnings, "/cell/robots/0/control_period_s", "is not a UR arm"));
+  CHECK(hasField(defaulted.warnings, "/cell/robots/0/acceleration_limit", "1.4 rad/s²"));
+  CHECK_FALSE(hasField(defaulted.warnings, "/cell/robots/1/control_period_s", ""));
+  REQUIRE(defaulted.request.cell);
+  CHECK(defaulted.request.cell->robots[0].control_period_s == 0.008);
+  // A cycle no controller has, or longer than the points' spacing, is refused.
+  for (const double bad : {0.0, 0.00005, 0.05})
+    requireOnlyError(withMember(inlineBody(), "/cell/robots/0/control_period_s", bad),
+                     "/cell/robots/0/control_period_s", "");
+  requireOnlyError(withMember(inlineBody(), "/cell/robots/0/control_period_s", "8ms"),
+                   "/cell/robots/0/control_period_s", "");
 }
 
 TEST_CASE("inline cell structure: two uniquely named robots, fixed objects fixed") {

@@ -49,9 +49,9 @@ TEST_CASE("every outcome code has its word, the one the result schema allows", "
   }
   // Violation kinds: one word each, none shared.
   std::set<std::string> kinds;
-  for (int k = 0; k <= static_cast<int>(ViolationKind::kTargetNotHeld); ++k)
+  for (int k = 0; k <= static_cast<int>(ViolationKind::kOffControlPeriod); ++k)
     kinds.insert(api::violationKindName(static_cast<ViolationKind>(k)));
-  CHECK(kinds.size() == static_cast<std::size_t>(ViolationKind::kTargetNotHeld) + 1);
+  CHECK(kinds.size() == static_cast<std::size_t>(ViolationKind::kOffControlPeriod) + 1);
   CHECK(kinds.count("unknown") == 0);
 }
 

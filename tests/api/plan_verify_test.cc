@@ -117,6 +117,42 @@ TEST_CASE("every plan the planners make verifies: segments, timing, coordination
   }
 }
 
+TEST_CASE("a 7-joint arm plans, verifies and is timed on its own control cycle", "[verify]") {
+  // Two arms laid out as the Franka Panda is published, solved by numeric
+  // IK, with a 1 ms cycle and a 2 rad/s² acceleration limit of their own.
+  const Planned p = planned(example("panda_cell.json"));
+  REQUIRE(p.request.cell->robots[0].chain.dof() == 7);
+  CHECK_FALSE(p.request.cell->robots[0].universal_robot);
+  const PlanCheckReport report = checkPlan(p.request, p.plan);
+  INFO(describe(report));
+  CHECK(report.ok());
+  bool off_ur_cycle = false;  // some point between two of a UR's 8 ms cycles
+  for (const PlanStep& step : p.plan.steps)
+    for (const auto& action : step.arms)
+      if (action)
+        for (const auto& segment : action->segments)
+          for (const auto& point : segment.points) {
+            const double cycles = point.t / 0.001;
+            CHECK(std::abs(cycles - std::round(cycles)) < 1e-6);
+            off_ur_cycle =
+                off_ur_cycle || std::abs(point.t / 0.008 - std::round(point.t / 0.008)) > 1e-6;
+          }
+  CHECK(off_ur_cycle);
+  // The result says what the controllers need, and no URScript is made.
+  CHECK(p.result["robots"]["left"]["control_period_s"] == 0.001);
+  CHECK(p.result["robots"]["left"]["acceleration_limit"] == 2.0);
+  CHECK(p.result["robots"]["left"]["universal_robot"] == false);
+  CHECK_THROWS_AS(api::urscriptProgram(p.result, "left"), api::NotAUniversalRobot);
+  // Timed within its own acceleration limit: the same plan checked against a
+  // tighter one is not.
+  PlanRequest tighter = p.request;
+  auto cell = std::make_shared<Cell>(*p.request.cell);
+  for (RobotModel& robot : cell->robots) robot.max_joint_acceleration = 0.5;
+  tighter.cell = cell;
+  const PlanCheckReport tight = checkPlan(tighter, p.plan);
+  CHECK(find(tight, "acceleration_limit") != nullptr);
+}
+
 TEST_CASE("two arms whose paths cross in the middle of the table: one waits, and the plan verifies",
           "[verify]") {
   // R1 (at y = +0.35) must take A on R2's side, R2 must take B far out on
@@ -180,6 +216,19 @@ TEST_CASE("verify catches corrupted plans", "[verify]") {
     CHECK(v->step == step + 1);
     CHECK(v->robot == "R2");
     CHECK_FALSE(v->objects.empty());
+  }
+
+  SECTION("a point between two control cycles") {
+    ExecutablePlan bad = p.plan;
+    auto [step, action] = firstAction(&bad, 0);
+    auto& points = action->segments[0].points;
+    points[points.size() / 2].t += 0.003;
+    const PlanCheckReport report = checkPlan(p.request, bad);
+    const PlanViolation* v = find(report, "off_control_period");
+    REQUIRE(v != nullptr);
+    CHECK(v->step == step + 1);
+    CHECK(v->robot == "R1");
+    CHECK(v->message.find("8.000 ms control cycle") != std::string::npos);
   }
 
   SECTION("two steps swapped: an obstacle is passed before it is removed") {

@@ -37,6 +37,11 @@ for scene in experiment1 experiment2 clutter25 inline_cell; do
 done
 # Experiment 1's obstacles stand in front of its targets: some grasps touch them.
 expect "experiment1 obstacles touched" 0 0 "$work/experiment1.json" '"O4"' "$work/experiment1.json" '"O6"'
+# A 7-joint arm is solved numerically, and its URScript refused: it is no UR.
+"$reachgraph" check "$examples/panda_cell.json" >"$work/panda_cell.json" 2>"$work/err"
+expect "check panda_cell" 0 $? "$work/panda_cell.json" '"grasp_reports"' "$work/panda_cell.json" '"numeric_dls"'
+"$reachgraph" plan --urscript left "$examples/panda_cell.json" >"$work/out" 2>"$work/err"
+expect "urscript for a Panda" 2 $? "$work/err" "is not a UR arm"
 # The inline cell's own robot names and hand links come through.
 expect "inline cell robots" 0 0 "$work/inline_cell.json" '"left"' "$work/inline_cell.json" '"right"'
 

@@ -110,6 +110,48 @@ TEST_CASE(
   }
 }
 
+// How far `t` is from a whole number of `period`s, in periods.
+double offGrid(double t, double period) {
+  const double cycles = t / period;
+  return std::abs(cycles - std::round(cycles));
+}
+
+TEST_CASE("every point falls on the arm's own control period, whatever it is", "[timing]") {
+  Eigen::VectorXd a = Eigen::VectorXd::Zero(6), b = a, c = a;
+  b[0] = 1.3;
+  c = b;
+  c[1] = 0.4;
+  for (const double period : {0.008, 0.004, 0.002, 0.001, 0.012}) {
+    JointLimits limits = ur5Limits();
+    limits.control_period = period;
+    const std::vector<TrajectoryPoint> points = timePath({a, b, c, a}, limits, 0.0, 0.04);
+    REQUIRE(points.size() > 3);
+    for (const TrajectoryPoint& point : points) CHECK(offGrid(point.t, period) < 1e-6);
+    const Derivatives d = derivativesOf(points, limits);
+    CHECK(d.max_speed_share <= 1.0 + 1e-9);
+    CHECK(d.max_acceleration <= limits.acceleration * (1 + 1e-6));
+    // Never sparser than the sample interval, give or take the rounding to
+    // whole periods (a period that does not divide it).
+    for (std::size_t i = 1; i < points.size(); ++i)
+      CHECK(points[i].t - points[i - 1].t <= 0.04 + period + 1e-12);
+  }
+  // A finer grid takes no longer than the UR's: the profile is rounded up
+  // to whole periods, less on a finer one.
+  JointLimits fine = ur5Limits();
+  fine.control_period = 0.001;
+  const double on_fine = timePath({a, b}, fine, 0.0).back().t;
+  const double on_ur = timePath({a, b}, ur5Limits(), 0.0).back().t;
+  CHECK(on_fine <= on_ur + 1e-12);
+  CHECK(offGrid(on_ur, 0.008) < 1e-6);
+  // The gripper's wait, too, is whole periods of the arm's own.
+  CHECK(ceilToControlPeriod(0.5, 0.008) == Approx(0.504));
+  CHECK(ceilToControlPeriod(0.5, 0.001) == Approx(0.5));
+  CHECK(ceilToControlPeriod(0.5, 0.012) == Approx(0.504));
+  JointLimits broken = ur5Limits();
+  broken.control_period = 0.0;
+  CHECK_THROWS_AS(timePath({a, b}, broken, 0.0), std::invalid_argument);
+}
+
 TEST_CASE("a repeated waypoint adds no time, and a single point is a still trajectory",
           "[timing]") {
   const JointLimits limits = ur5Limits();

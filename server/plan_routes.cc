@@ -151,51 +151,56 @@ void HttpService::Impl::addPlanRoutes(RouteTable& table) {
               response.set_content(api::jsonText(json{{"rows", api::sequenceRows(*result)}}),
                                    "application/json");
             });
-  table.add(Method::kGet, R"(/v1/plans/([0-9a-f]{32})/urscript)",
-            [this, resultOf](const httplib::Request& request, httplib::Response& response) {
-              bool repeated = false;
-              const std::string robot = queryParameter(request, "robot", &repeated).value_or("");
-              if (repeated || robot.empty()) {
-                return sendProblem(response, 400, "bad-query", "Bad robot",
-                                   "robot is required, once: the arm whose program to send");
-              }
-              api::UrscriptOptions urscript;
-              const auto sync = queryChoice(request, "sync", {"io", "none"});
-              if (!sync) {
-                return sendProblem(response, 400, "bad-query", "Bad sync",
-                                   "sync must be given once: io (the step handshake) or none");
-              }
-              urscript.sync = static_cast<UrscriptSyncChoice>(*sync) == UrscriptSyncChoice::kIo
-                                  ? api::UrscriptSync::kIo
-                                  : api::UrscriptSync::kNone;
-              for (auto [name, line] : {std::pair{"sync_output", &urscript.sync_output},
-                                        std::pair{"sync_input", &urscript.sync_input}}) {
-                const auto text = queryParameter(request, name, &repeated);
-                const auto value = text ? plainInteger(*text, 0, api::kUrscriptLastSyncLine)
-                                        : std::optional<std::int64_t>(*line);
-                if (repeated || !value) {
-                  return sendProblem(
-                      response, 400, "bad-query", std::string("Bad ") + name,
-                      std::string(name) + " must be given once, a whole number 0-" +
-                          std::to_string(api::kUrscriptLastSyncLine) +
-                          ": the first of the handshake's two standard digital lines");
-                }
-                *line = static_cast<int>(*value);
-              }
-              const auto result = resultOf(request, response);
-              if (!result) return;
-              // A partial plan runs for the targets it reached; no sequence, no program.
-              const auto sequence = result->find("sequence");
-              if (sequence == result->end() || !sequence->is_array() || sequence->empty()) {
-                return sendProblem(response, 409, "unsolved", "Plan not solved",
-                                   "the plan is not solved: there is no program to run");
-              }
-              const auto program = api::urscriptProgram(*result, robot, urscript);
-              if (!program)
-                return sendProblem(response, 400, "bad-query", "Bad robot",
-                                   "the plan has no robot named " + robot);
-              response.set_content(*program, "text/plain; charset=utf-8");
-            });
+  table.add(
+      Method::kGet, R"(/v1/plans/([0-9a-f]{32})/urscript)",
+      [this, resultOf](const httplib::Request& request, httplib::Response& response) {
+        bool repeated = false;
+        const std::string robot = queryParameter(request, "robot", &repeated).value_or("");
+        if (repeated || robot.empty()) {
+          return sendProblem(response, 400, "bad-query", "Bad robot",
+                             "robot is required, once: the arm whose program to send");
+        }
+        api::UrscriptOptions urscript;
+        const auto sync = queryChoice(request, "sync", {"io", "none"});
+        if (!sync) {
+          return sendProblem(response, 400, "bad-query", "Bad sync",
+                             "sync must be given once: io (the step handshake) or none");
+        }
+        urscript.sync = static_cast<UrscriptSyncChoice>(*sync) == UrscriptSyncChoice::kIo
+                            ? api::UrscriptSync::kIo
+                            : api::UrscriptSync::kNone;
+        for (auto [name, line] : {std::pair{"sync_output", &urscript.sync_output},
+                                  std::pair{"sync_input", &urscript.sync_input}}) {
+          const auto text = queryParameter(request, name, &repeated);
+          const auto value = text ? plainInteger(*text, 0, api::kUrscriptLastSyncLine)
+                                  : std::optional<std::int64_t>(*line);
+          if (repeated || !value) {
+            return sendProblem(response, 400, "bad-query", std::string("Bad ") + name,
+                               std::string(name) + " must be given once, a whole number 0-" +
+                                   std::to_string(api::kUrscriptLastSyncLine) +
+                                   ": the first of the handshake's two standard digital lines");
+          }
+          *line = static_cast<int>(*value);
+        }
+        const auto result = resultOf(request, response);
+        if (!result) return;
+        // A partial plan runs for the targets it reached; no sequence, no program.
+        const auto sequence = result->find("sequence");
+        if (sequence == result->end() || !sequence->is_array() || sequence->empty()) {
+          return sendProblem(response, 409, "unsolved", "Plan not solved",
+                             "the plan is not solved: there is no program to run");
+        }
+        std::optional<std::string> program;
+        try {
+          program = api::urscriptProgram(*result, robot, urscript);
+        } catch (const api::NotAUniversalRobot& e) {
+          return sendProblem(response, 422, "not-a-universal-robot", "Not a UR arm", e.what());
+        }
+        if (!program)
+          return sendProblem(response, 400, "bad-query", "Bad robot",
+                             "the plan has no robot named " + robot);
+        response.set_content(*program, "text/plain; charset=utf-8");
+      });
 }
 
 void HttpService::Impl::submit(const httplib::Request& request, httplib::Response& response) {

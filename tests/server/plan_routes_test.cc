@@ -361,7 +361,7 @@ TEST_CASE("GET /v1/plans/{id}/sequence?format=json|csv: one row per arm action",
 
 TEST_CASE(
     "GET /v1/plans/{id}/urscript?robot=R1: the arm's program, 400 without a robot or for an "
-    "unknown one",
+    "unknown one, 422 for an arm that is not a UR",
     "[server][routes]") {
   TestServer dut;
   Client client(dut.port());
@@ -381,6 +381,13 @@ TEST_CASE(
       "robot");
   checkDetailNames(
       checkProblem(client.get("/v1/plans/" + id + "/urscript?robot=R9"), 400, "bad-query"), "R9");
+  // An arm that is not a UR runs no URScript: 422, naming it.
+  const std::string panda = finishedJob(client, testing::exampleFile("panda_cell.json"));
+  const Answer refused = client.get("/v1/plans/" + panda + "/urscript?robot=left");
+  CHECK(refused.status == 422);
+  CHECK(refused.document().at("type").get<std::string>().find("not-a-universal-robot") !=
+        std::string::npos);
+  CHECK_THAT(refused.document().at("detail").get<std::string>(), Catch::Contains("'left'"));
   checkProblem(client.get("/v1/plans/" + queuedJob(dut) + "/urscript?robot=R1"), 409, "no-result");
 }
 

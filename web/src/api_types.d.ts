@@ -368,6 +368,16 @@ export interface components {
                     };
                 }[];
             };
+            /** @description per robot: what its controller must know to run the sequence */
+            robots?: {
+                [key: string]: {
+                    acceleration_limit: number;
+                    /** @description every point's t is a whole number of these */
+                    control_period_s: number;
+                    /** @description its chain has the UR joint layout: its controller runs URScript */
+                    universal_robot: boolean;
+                };
+            };
             sequence: ({
                 duration_s?: number;
                 /** @constant */
@@ -415,9 +425,12 @@ export interface components {
             }[];
         };
         Robot: {
+            /** @description rad/s², every joint; default 1.4 (URScript's movej), warned for an arm that is not a UR */
             acceleration_limit?: number;
             base_link: string;
             base_pose: components["schemas"]["Pose"];
+            /** @description the controller's cycle: every trajectory point falls on a whole number of these from its step's start; default 0.008 (a UR's), warned for an arm that is not a UR */
+            control_period_s?: number;
             hand?: {
                 pose: components["schemas"]["Pose"];
                 shape: components["schemas"]["Shape"];
@@ -838,6 +851,7 @@ export interface operations {
             401: components["responses"]["Unauthorized"];
             404: components["responses"]["Problem"];
             409: components["responses"]["Problem"];
+            422: components["responses"]["Problem"];
         };
     };
     validatePlan: {

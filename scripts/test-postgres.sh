@@ -6,14 +6,16 @@
 #   scripts/test-postgres.sh start DIR   # starts one; DIR/url holds its URL
 #   scripts/test-postgres.sh stop DIR    # stops it and removes its files
 #   scripts/test-postgres.sh restart DIR # stops and starts it on the same port
+#   scripts/test-postgres.sh pause DIR   # stops the server, keeping its data
+#   scripts/test-postgres.sh resume DIR  # starts it again on the same port
 #
 # PostgreSQL refuses to run as root: as root (here and in CI) the server runs
 # as the Debian package's user `postgres` (runuser), otherwise as the caller.
 # The cluster trusts local connections and skips fsync: it holds test data.
 set -euo pipefail
 
-action=${1:?usage: test-postgres.sh start|stop|restart DIR}
-dir=${2:?usage: test-postgres.sh start|stop|restart DIR}
+action=${1:?usage: test-postgres.sh start|stop|restart|pause|resume DIR}
+dir=${2:?usage: test-postgres.sh start|stop|restart|pause|resume DIR}
 
 bin=${REACHGRAPH_POSTGRES_BIN:-}
 if [ -z "$bin" ]; then
@@ -85,8 +87,14 @@ case "$action" in
     as_server_user "$bin/pg_ctl" stop -w -t 30 -D "$data" -m fast >/dev/null
     start_on "$data" "$(cat "$dir/port")"
     ;;
+  pause)
+    as_server_user "$bin/pg_ctl" stop -w -t 30 -D "$(cat "$dir/data")" -m fast >/dev/null
+    ;;
+  resume)
+    start_on "$(cat "$dir/data")" "$(cat "$dir/port")"
+    ;;
   *)
-    echo "usage: test-postgres.sh start|stop|restart DIR" >&2
+    echo "usage: test-postgres.sh start|stop|restart|pause|resume DIR" >&2
     exit 2
     ;;
 esac

@@ -43,3 +43,10 @@ target_link_libraries(reachgraph_postgres_tests PRIVATE reachgraph_test_support 
 catch_discover_tests(reachgraph_postgres_tests TEST_PREFIX "reachgraph_postgres_tests:"
   PROPERTIES TIMEOUT ${REACHGRAPH_TEST_TIMEOUT} FIXTURES_REQUIRED postgres
   ENVIRONMENT REACHGRAPH_TEST_POSTGRES_FILE=${REACHGRAPH_TEST_POSTGRES_DIR}/url)
+
+# Three reachgraph-server processes on one PostgreSQL of their own, under
+# kill -9, restarts and a database restart (tests/replicas/).
+add_test(NAME replicas:kill-and-restart
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/replicas/replicas_test.sh
+          $<TARGET_FILE:reachgraph-server> ${PROJECT_SOURCE_DIR})
+set_tests_properties(replicas:kill-and-restart PROPERTIES TIMEOUT 240)

@@ -11,7 +11,7 @@ RUN apt-get update && scripts/install-deps.sh --build-only && scripts/build.sh \
 FROM debian:12-slim
 RUN apt-get update \
     && apt-get install -y --no-install-recommends \
-       libompl16 libfcl0.7 liburdfdom-model3.0 libassimp5 libcpp-httplib0.11 libsqlite3-0 \
+       libompl16 libfcl0.7 liburdfdom-model3.0 libassimp5 libcpp-httplib0.11 libsqlite3-0 libpq5 \
        libspdlog1.10 libboost-serialization1.74.0 libboost-filesystem1.74.0 graphviz ca-certificates \
     && rm -rf /var/lib/apt/lists/* \
     && useradd --system --home /var/lib/reachgraph --create-home reachgraph

@@ -71,9 +71,9 @@ std::string newJobId() {
 }
 
 std::string attemptsExhaustedProblem() {
-  return api::jsonText(api::problemDocument(
-      "attempts-exhausted", "The job was interrupted too often", 500,
-      "the server stopped while running this job on each of its attempts"));
+  return api::jsonText(
+      api::problemDocument("attempts-exhausted", "The job was interrupted too often", 500,
+                           "the server stopped while running this job on each of its attempts"));
 }
 
 }  // namespace reachgraph::server

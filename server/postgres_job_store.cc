@@ -455,6 +455,7 @@ std::vector<std::string> PostgresJobStore::recover(int max_attempts) {
   const Result queued =
       db.run("SELECT id FROM reachgraph_jobs WHERE status = 'queued' ORDER BY sequence");
   std::vector<std::string> ids;
+  ids.reserve(static_cast<std::size_t>(queued.rows()));
   for (int row = 0; row < queued.rows(); ++row) ids.push_back(queued.text(row, 0));
   return ids;
 }
@@ -470,6 +471,7 @@ std::vector<JobRecord> PostgresJobStore::list(std::optional<JobStatus> status, i
                  .c_str(),
              {status ? jobStatusName(*status) : "", std::to_string(before), std::to_string(limit)});
   std::vector<JobRecord> out;
+  out.reserve(static_cast<std::size_t>(rows.rows()));
   for (int row = 0; row < rows.rows(); ++row) out.push_back(readRecord(rows, row));
   return out;
 }

@@ -60,6 +60,7 @@ for round in $(seq 1 10); do
   replica_kill 0
   log=$(tail -1 "$WORK/logs.0")
   orphans=$(grep -o 'job [0-9a-f]* started' "$log" | awk '{print $2}' | while read -r id; do
+    [ "$id" = "$cancel_id" ] && continue  # cancelled, not orphaned
     grep -q "job $id [a-z]* stored\|job $id outcome dropped" "$log" || echo "$id"
   done)
   replica_start 0 --workers 1 --lease-seconds 1 || exit 1

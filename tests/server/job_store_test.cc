@@ -290,6 +290,19 @@ TEST_CASE("the schema carries a version and a newer one is refused not guessed a
   CHECK_THROWS_WITH(database.open(), Catch::Contains("schema version 99"));
 }
 
+TEST_CASE("the database setting picks the backend and its password stays out of the log",
+          "[server][store]") {
+  CHECK(isPostgresUrl("postgresql://reachgraph@db:5432/jobs"));
+  CHECK(isPostgresUrl("postgres://reachgraph@db/jobs"));
+  CHECK_FALSE(isPostgresUrl("reachgraph.db"));
+  CHECK_FALSE(isPostgresUrl("/var/lib/postgresql://x"));
+  CHECK(redactedDatabase("postgresql://reachgraph:s3cret@db:5432/jobs") ==
+        "postgresql://reachgraph:***@db:5432/jobs");
+  CHECK(redactedDatabase("postgresql://reachgraph@db:5432/jobs") ==
+        "postgresql://reachgraph@db:5432/jobs");
+  CHECK(redactedDatabase("jobs.db") == "jobs.db");
+}
+
 #ifndef REACHGRAPH_TEST_POSTGRES
 TEST_CASE("a SQLite file of the first servers (no schema version) is migrated in place",
           "[server][store]") {

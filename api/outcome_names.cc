@@ -18,6 +18,8 @@ const char* reasonName(TargetFailure failure) {
       return "no_transport";
     case TargetFailure::kNoFreeArm:
       return "no_free_arm";
+    case TargetFailure::kNoFreePlace:
+      return "no_free_place";
     case TargetFailure::kTimeLimit:
       return "time_limit";
   }
@@ -88,6 +90,8 @@ const char* violationKindName(ViolationKind kind) {
       return "target_not_held";
     case ViolationKind::kOffControlPeriod:
       return "off_control_period";
+    case ViolationKind::kWrongPlace:
+      return "wrong_place";
   }
   return "unknown";
 }

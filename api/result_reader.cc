@@ -76,10 +76,13 @@ class PlanReader {
     ArmAction out;
     if (!value.is_object()) return fail(pointer, "must be an action object or null"), out;
     const auto kind = value.find("action");
-    if (kind == value.end() || !kind->is_string() || (*kind != "remove" && *kind != "grasp")) {
-      fail(pointer + "/action", "must be \"remove\" or \"grasp\"");
+    if (kind == value.end() || !kind->is_string() ||
+        (*kind != "remove" && *kind != "grasp" && *kind != "deliver")) {
+      fail(pointer + "/action", "must be \"remove\", \"grasp\" or \"deliver\"");
     } else {
-      out.kind = *kind == "grasp" ? ActionKind::kGrasp : ActionKind::kRemove;
+      out.kind = *kind == "grasp"     ? ActionKind::kGrasp
+                 : *kind == "deliver" ? ActionKind::kDeliver
+                                      : ActionKind::kRemove;
     }
     const auto object = value.find("object");
     if (object == value.end() || !object->is_string() ||

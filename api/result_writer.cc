@@ -24,7 +24,10 @@ nlohmann::json actionJson(const PlanRequest& request, const ArmAction& action, i
   }
   nlohmann::json cleared = nlohmann::json::array();
   for (int o : action.obstacles_cleared) cleared.push_back(request.objects[o].id);
-  return {{"action", action.kind == ActionKind::kGrasp ? "grasp" : "remove"},
+  const char* kind = action.kind == ActionKind::kGrasp     ? "grasp"
+                     : action.kind == ActionKind::kDeliver ? "deliver"
+                                                           : "remove";
+  return {{"action", kind},
           {"object", request.objects[action.object].id},
           {"grasp", action.grasp},
           {"obstacles_cleared", std::move(cleared)},

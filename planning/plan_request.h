@@ -13,10 +13,13 @@
 
 namespace reachgraph {
 
-/// An object to end up in a hand; `robot` pins it to one arm.
+/// An object to end up in a hand, or at a place; `robot` pins it to one arm.
 struct Target {
   std::string object;
   std::optional<std::string> robot;
+  /// Where it is put down (the object's pose), first free first: empty, it
+  /// ends held in a hand.
+  std::vector<Pose> places{};
 };
 
 enum class PlannerKind { kMinRemoval, kRrtConnect };

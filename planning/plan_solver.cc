@@ -8,6 +8,7 @@
 
 #include "planning/collision/collision_world.h"
 #include "planning/detail/seconds_since.h"
+#include "planning/kinematics/arm_kinematics.h"
 #include "planning/motion/memoized_planner.h"
 #include "planning/motion/motion_planner.h"
 #include "planning/scene/grasps.h"
@@ -188,6 +189,68 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination,
     query.target_objects.push_back(object);
     query.target_robots.push_back(target.robot ? cell.robotIndex(*target.robot) : -1);
   }
+  // Each delivered target's place: in request order, its first place clear
+  // of the fixed geometry, of every object where it stands and of the
+  // places taken before it. A target left without one is not planned.
+  std::set<int> no_place;
+  std::vector<PlacedObject> taken;
+  for (const Target& target : request.targets) {
+    if (target.places.empty()) continue;
+    const int object = request.objectIndex(target.object);
+    for (const Pose& X_WO : target.places) {
+      if (!world.objectFitsAt(object, X_WO, taken)) continue;
+      query.places[object] = X_WO;
+      taken.push_back(PlacedObject{object, X_WO, false});
+      break;
+    }
+    if (query.places.count(object) == 0) no_place.insert(object);
+  }
+  // A target with nowhere to go stays where it is: no arm takes it away
+  // for another's sake (it would be thrown out with the obstacles).
+  for (int object : no_place)
+    for (int r = 0; r < static_cast<int>(cell.robots.size()); ++r)
+      query.not_executable.insert({object, r});
+  // A grasp by which the arm cannot put the object down at its place, and
+  // back off as it came in, clear of the fixed geometry, of the objects on
+  // the table and of the places taken, is no way to deliver it: asked
+  // around from the start (an arm with none is Null for it).
+  for (const auto& [object, X_WO] : query.places) {
+    ObjectSet others(world.objectCount());
+    for (int i = 0; i < world.objectCount(); ++i)
+      if (i != object && world.object(i).movable) others.insert(i);
+    std::vector<PlacedObject> other_places;
+    for (const PlacedObject& put : taken)
+      if (put.object != object) other_places.push_back(put);
+    for (int r = 0; r < static_cast<int>(cell.robots.size()); ++r) {
+      const RobotModel& model = cell.robots[r];
+      const ArmKinematics kinematics(model.chain, IkOptions{}, &caches.kinematics);
+      RobotCheckOptions around;
+      around.present = &others;
+      around.placed = &other_places;
+      auto clear = [&](const Eigen::VectorXd& q, std::optional<HeldObject> held) {
+        around.held = std::move(held);
+        const RobotContacts contacts = world.checkRobot(r, q, around);
+        return contacts.valid() && contacts.removable.empty();
+      };
+      std::vector<int> unplaceable;
+      const std::vector<Grasp>& grasps = query.grasps[object];
+      for (std::size_t g = 0; g < grasps.size(); ++g) {
+        const Pose X_BW = model.X_WB.inverse();
+        const HeldObject held{object, grasps[g].X_OG.inverse()};
+        bool holds = false;
+        const Pose X_B_release = X_BW * releasePoseAbove(X_WO);
+        for (const Eigen::VectorXd& q : kinematics.solve(X_B_release * grasps[g].X_OG)) {
+          if (!clear(q, held)) continue;
+          const auto backed_off = kinematics.solveOnBranch(X_B_release * grasps[g].X_OPre, q);
+          if (backed_off && clear(*backed_off, std::nullopt)) holds = true;
+          if (holds) break;
+        }
+        if (!holds) unplaceable.push_back(static_cast<int>(g));
+      }
+      if (unplaceable.size() == grasps.size()) query.not_executable.insert({object, r});
+      if (!unplaceable.empty()) query.unplaceable_grasps[{object, r}] = std::move(unplaceable);
+    }
+  }
   query.seed = request.options.seed;
   query.alternatives = request.options.alternatives;
   setup.reset();
@@ -196,8 +259,8 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination,
   result.planner = planner->name();
   const int robots = static_cast<int>(cell.robots.size());
   double check_time_s = 0.0;
-  std::set<int> pinned;     // targets pinned to another arm after no_free_arm
-  std::set<int> abandoned;  // targets no arm is left for
+  std::set<int> pinned;                // targets pinned to another arm after no_free_arm
+  std::set<int> abandoned = no_place;  // targets no arm (or no place) is left for
   // What every round's task graph cost: the last one's graph, all rounds' work.
   std::vector<int> paths(robots, 0);
   std::vector<double> planning_time_s(robots, 0.0);
@@ -235,6 +298,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination,
         outcome.reason = TargetFailure::kNoFreeArm;
         outcome.blocking.clear();
       }
+      if (no_place.count(object)) outcome.reason = TargetFailure::kNoFreePlace;
       outcomes.push_back(std::move(outcome));
     }
     result.tasks.targets = std::move(outcomes);

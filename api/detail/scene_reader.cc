@@ -15,7 +15,10 @@ namespace {
 const double kPreGraspOffset = AutoGraspOptions{}.pre_grasp_offset;
 constexpr double kMaxTimeLimitS = 300.0;
 constexpr std::int64_t kMaxGraspsPerObject = 1000;
-constexpr std::size_t kMaxTargets = 2;
+// Targets that end in a hand: one per arm.
+constexpr std::size_t kMaxHeldTargets = 2;
+// Places one target may choose among.
+constexpr std::size_t kMaxPlaces = 64;
 
 }  // namespace
 
@@ -126,10 +129,20 @@ void SceneReader::readTargets(const Json& value, const std::string& pointer,
                               const std::optional<std::vector<std::string>>& robot_names,
                               const ObjectIds& ids, bool all_ids_known,
                               std::vector<Target>* targets) {
-  if (!context_.expectArray(value, pointer, "1 or 2 targets")) return;
-  if (value.empty() || value.size() > kMaxTargets) {
-    context_.error(pointer, "must hold 1 or 2 targets (each arm ends holding at most one), not " +
+  if (!context_.expectArray(value, pointer, "targets")) return;
+  if (value.empty() || value.size() > kMaxObjects) {
+    context_.error(pointer, "must hold 1 to " + std::to_string(kMaxObjects) + " targets, not " +
                                 std::to_string(value.size()));
+    return;
+  }
+  std::size_t held = 0;  // targets without a place: each ends in a hand
+  for (const Json& item : value)
+    if (!item.is_object() || !item.contains("place")) ++held;
+  if (held > kMaxHeldTargets) {
+    context_.error(pointer, "holds " + std::to_string(held) + " targets without a place, at most " +
+                                std::to_string(kMaxHeldTargets) +
+                                ": each stays in a hand, and each arm holds one; give the others "
+                                "a place to be put down");
   }
   std::map<std::string, std::size_t> target_of_object;
   std::map<std::string, std::size_t> target_of_robot;
@@ -138,8 +151,21 @@ void SceneReader::readTargets(const Json& value, const std::string& pointer,
     const Json& item = value[i];
     if (!context_.expectObject(item, target_pointer)) continue;
     const std::size_t before = context_.errorCount();
-    context_.onlyMembers(item, target_pointer, {"object", "robot"});
+    context_.onlyMembers(item, target_pointer, {"object", "robot", "place"});
     Target target;
+    if (const Json* place = context_.optional(item, "place")) {
+      const std::string place_pointer = member(target_pointer, "place");
+      if (!place->is_array()) {
+        if (const auto X_WO = geometry_.pose(*place, place_pointer)) target.places.push_back(*X_WO);
+      } else if (place->empty() || place->size() > kMaxPlaces) {
+        context_.error(place_pointer,
+                       "must be a pose or a list of 1 to " + std::to_string(kMaxPlaces) + " poses");
+      } else {
+        for (std::size_t p = 0; p < place->size(); ++p)
+          if (const auto X_WO = geometry_.pose((*place)[p], element(place_pointer, p)))
+            target.places.push_back(*X_WO);
+      }
+    }
     const std::string object_pointer = member(target_pointer, "object");
     if (const auto id = context_.requiredString(item, target_pointer, "object")) {
       target.object = *id;
@@ -170,11 +196,12 @@ void SceneReader::readTargets(const Json& value, const std::string& pointer,
           context_.error(robot_pointer, "no robot named " + inQuotes(*name) +
                                             " in the cell (its robots: " + joined(*robot_names) +
                                             ")");
-        } else if (const auto seen = target_of_robot.find(*name); seen != target_of_robot.end()) {
+        } else if (const auto seen = target_of_robot.find(*name);
+                   !item.contains("place") && seen != target_of_robot.end()) {
           context_.error(robot_pointer, element(pointer, seen->second) + " names robot " +
                                             inQuotes(*name) +
                                             " too: each arm ends holding at most one object");
-        } else {
+        } else if (!item.contains("place")) {
           target_of_robot.emplace(*name, i);
         }
       }

@@ -256,7 +256,68 @@ bool touchesForbidden(const std::vector<const CollisionObjectd*>& removable_by_i
   return false;
 }
 
+// Whether a posed body touches an object put down at its place; with
+// `hits`, every such object touched is listed.
+bool touchesPlaced(const std::vector<std::shared_ptr<fcl::CollisionGeometryd>>& geometry,
+                   std::vector<PosedBody>& posed, const std::vector<PlacedObject>& placed,
+                   std::vector<int>* hits) {
+  bool touched = false;
+  for (const PlacedObject& put : placed) {
+    CollisionObjectd object(geometry.at(static_cast<std::size_t>(put.object)), put.X_WO);
+    object.computeAABB();
+    for (PosedBody& body : posed) {
+      if (put.hand_may_touch && body.is_hand) continue;
+      if (!body.object.getAABB().overlap(object.getAABB()) || !narrowPhase(&body.object, &object))
+        continue;
+      touched = true;
+      if (!hits) return true;
+      hits->push_back(put.object);
+      break;
+    }
+  }
+  return touched;
+}
+
+// Collects whether an object's shape touches another object on the table.
+struct FitQuery {
+  int object = -1;  // itself, where it stood
+  bool hit = false;
+};
+
+bool fitCallback(CollisionObjectd* a, CollisionObjectd* b, void* data) {
+  auto* query = static_cast<FitQuery*>(data);
+  CollisionObjectd* shape;
+  const ObjectTag* tag = tagOf(a, b, &shape);
+  if (tag->index == query->object) return false;
+  if (!narrowPhase(shape, tag == a->getUserData() ? a : b)) return false;
+  query->hit = true;
+  return true;
+}
+
 }  // namespace
+
+bool CollisionWorld::objectFitsAt(int object, const Pose& X_WO,
+                                  const std::vector<PlacedObject>& placed) const {
+  // A place is a pose resting on something: its shape is tried where it is
+  // let go, so that the surface it stands on does not count against it.
+  CollisionObjectd shape(impl_->object_geometry.at(static_cast<std::size_t>(object)),
+                         releasePoseAbove(X_WO));
+  shape.computeAABB();
+  FixedQuery fixed_query;
+  impl_->fixed_manager.collide(&shape, &fixed_query, fixedCallback);
+  if (fixed_query.hit) return false;
+  FitQuery fit;
+  fit.object = object;
+  impl_->removable_manager.collide(&shape, &fit, fitCallback);
+  if (fit.hit) return false;
+  for (const PlacedObject& put : placed) {
+    CollisionObjectd other(impl_->object_geometry.at(static_cast<std::size_t>(put.object)),
+                           put.X_WO);
+    other.computeAABB();
+    if (shape.getAABB().overlap(other.getAABB()) && narrowPhase(&shape, &other)) return false;
+  }
+  return true;
+}
 
 RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
                                          const RobotCheckOptions& options) const {
@@ -295,6 +356,15 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
   if (options.forbidden && touchesForbidden(impl_->removable_by_index, posed, options)) {
     contacts.fixed = true;
     if (!options.collect_fixed) return contacts;
+  }
+  if (options.placed && !options.placed->empty()) {
+    if (places_lazily && !cache.all_placed)  // the fixed check stopped early: place the rest
+      impl_->poseBodies(robot, q, options.held, &cache);
+    if (touchesPlaced(impl_->object_geometry, posed, *options.placed,
+                      options.collect_fixed ? &contacts.placed_hits : nullptr)) {
+      contacts.fixed = true;
+      if (!options.collect_fixed) return contacts;
+    }
   }
 
   if (options.check_self) {

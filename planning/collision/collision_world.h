@@ -24,6 +24,15 @@ struct HeldObject {
   Pose X_TO = Pose::Identity();
 };
 
+/// An object put down somewhere else than where it stood: a target
+/// delivered to its place. It counts as fixed there; the hand that let it go
+/// may touch it while it leaves it.
+struct PlacedObject {
+  int object = -1;
+  Pose X_WO = Pose::Identity();
+  bool hand_may_touch = false;
+};
+
 /// What one robot check asks.
 struct RobotCheckOptions {
   /// Which scene objects are still on the table; nullptr: all of them.
@@ -37,6 +46,8 @@ struct RobotCheckOptions {
   const ObjectSet* forbidden = nullptr;
   /// An object in this robot's hand, moving with it.
   std::optional<HeldObject> held;
+  /// Objects put down at their places (see PlacedObject); nullptr: none.
+  const std::vector<PlacedObject>* placed = nullptr;
   bool check_self = true;
   /// Whether to check fixed geometry (and parked robots). Off only where q
   /// is known clear of them, as a roadmap vertex is: `fixed` is then false.
@@ -62,6 +73,7 @@ struct RobotContacts {
   bool grasp_object_by_hand = false;  ///< the hand touches the object being grasped
   bool grasp_object_by_arm = false;   ///< another body touches it
   std::vector<int> fixed_hits;        ///< with collect_fixed: fixed indices (see fixedId)
+  std::vector<int> placed_hits;  ///< with collect_fixed: placed objects touched (scene indices)
 
   /// Free of fixed geometry and of itself: a configuration the planners may use.
   bool valid() const { return !fixed && !self; }
@@ -108,6 +120,12 @@ class CollisionWorld {
   /// Checks robot `robot` at joint values `q`.
   RobotContacts checkRobot(int robot, const Eigen::VectorXd& q,
                            const RobotCheckOptions& options = {}) const;
+
+  /// Whether object `object` at X_WO touches nothing fixed, no other
+  /// object where it stands on the table, and none of `placed`: a place it
+  /// may be put down. It is tried where it is let go, kPlaceClearance above
+  /// X_WO: resting on a surface (the table, a tray) is no contact.
+  bool objectFitsAt(int object, const Pose& X_WO, const std::vector<PlacedObject>& placed) const;
 
   /// Whether robot `robot`, moving straight in joint space from qa to qb
   /// (holding nothing), keeps clear of object `object` all the way: proven,

@@ -40,6 +40,7 @@ struct ActionWaypoints {
 struct TimedAction {
   ArmAction action;
   HeldObject held;
+  std::optional<Pose> place;  ///< a delivery: where the object stands once released
   double held_from = 0.0;
   double held_until = std::numeric_limits<double>::infinity();
 
@@ -127,6 +128,8 @@ class Builder {
     // object the other arm takes this step counts as there).
     ObjectSet around = present_;
     around.erase(action.object);
+    // Targets put down before this action stand at their places: as fixed.
+    std::vector<PlacedObject> placed = placed_;
     const std::uint64_t seed =
         request_.options.seed ^ (static_cast<std::uint64_t>(action.object) << 8) ^ robot;
     auto moveClear = [&](const Eigen::VectorXd& start, std::vector<Eigen::VectorXd> goals,
@@ -140,6 +143,7 @@ class Builder {
       free.held = std::move(held);
       free.seed = motion_seed;
       free.search_checks = straight_only ? 0 : options_.free_motion_checks;
+      free.placed = &placed;
       return free_motions_.plan(world_, model, free, termination_, &out_->stats.checks);
     };
     if (action.grasp_target) {
@@ -151,10 +155,13 @@ class Builder {
       return out;
     }
 
-    // Carry it to the disposal pose, then go home.
+    // Carry it to the disposal pose (or a delivery to its place), then go home.
     const Eigen::VectorXd& lifted = motion.path.lift.back();
+    const Pose X_W_release = action.place
+                                 ? releasePoseAbove(*action.place) * out.held.X_TO.inverse()
+                                 : request_.disposalPose(robot);
     std::vector<Eigen::VectorXd> disposal =
-        kinematics_[robot].solve(model.X_WB.inverse() * request_.disposalPose(robot));
+        kinematics_[robot].solve(model.X_WB.inverse() * X_W_release);
     std::stable_sort(disposal.begin(), disposal.end(), [&](const auto& a, const auto& b) {
       return (a - lifted).cwiseAbs().maxCoeff() < (b - lifted).cwiseAbs().maxCoeff();
     });
@@ -178,14 +185,37 @@ class Builder {
         return fail(action.object, ExecutionFailure::kTimeLimit, "the time limit came"),
                std::nullopt;
       fail(action.object, ExecutionFailure::kNoTransport,
-           model.name + " finds no clear way to its disposal pose carrying " + idOf(action.object),
+           model.name + " finds no clear way to " +
+               (action.place ? "the place of " : "its disposal pose carrying ") +
+               idOf(action.object),
            robot);
       return std::nullopt;
     }
     out.segments.emplace_back(SegmentKind::kTransport, carried->path);
     out.segments.emplace_back(SegmentKind::kRelease,
                               std::vector<Eigen::VectorXd>{carried->path.back()});
-    const auto back = moveClear(carried->path.back(), {model.home}, std::nullopt, seed + 1);
+    // A delivered object stays: the hand backs off along its approach
+    // (the way it came in to grasp, as far), the hand alone may touch the
+    // object it let go meanwhile, and the way home keeps clear of it.
+    std::vector<Eigen::VectorXd> depart = {carried->path.back()};
+    if (action.place) {
+      const Pose X_BT_grasp = model.chain.tipPose(motion.path.grasp());
+      const Eigen::Vector3d pre_T =
+          X_BT_grasp.inverse() * model.chain.tipPose(motion.path.approach.front()).translation();
+      const Pose X_BT_release = model.chain.tipPose(depart.front());
+      const auto line = kinematics_[robot].straightMove(depart.front(), X_BT_release,
+                                                        X_BT_release.linear() * pre_T);
+      placed.push_back(PlacedObject{action.object, *action.place, /*hand_may_touch=*/true});
+      if (!line || !pathTouchesNothing(world_, robot, *line, &around, std::nullopt,
+                                       &out_->stats.checks, &placed)) {
+        fail(action.object, ExecutionFailure::kNoRetreat,
+             model.name + " cannot back off from " + idOf(action.object) + " at its place", robot);
+        return std::nullopt;
+      }
+      placed.back().hand_may_touch = false;
+      depart = *line;
+    }
+    auto back = moveClear(depart.back(), {model.home}, std::nullopt, seed + 1);
     if (!back) {
       if (termination_.shouldStop())
         return fail(action.object, ExecutionFailure::kTimeLimit, "the time limit came"),
@@ -194,6 +224,7 @@ class Builder {
            model.name + " finds no clear way home after releasing " + idOf(action.object), robot);
       return std::nullopt;
     }
+    back->path.insert(back->path.begin(), depart.begin(), depart.end() - 1);
     out.segments.emplace_back(SegmentKind::kRetreat, back->path);
     return out;
   }
@@ -202,7 +233,10 @@ class Builder {
     const TaskAction& action = tasks_.actions[action_index];
     const MotionResult& motion = tasks_.motion(action, robot);
     TimedAction out;
-    out.action.kind = action.grasp_target ? ActionKind::kGrasp : ActionKind::kRemove;
+    out.action.kind = action.grasp_target ? ActionKind::kGrasp
+                      : action.place      ? ActionKind::kDeliver
+                                          : ActionKind::kRemove;
+    out.place = action.place;
     out.action.object = action.object;
     out.action.grasp = motion.grasp;
     out.action.obstacles_cleared = action.after[robot];
@@ -247,6 +281,7 @@ class Builder {
 
   void finish(const TimedAction& timed, int robot) {
     present_.erase(timed.action.object);
+    if (timed.place) placed_.push_back(PlacedObject{timed.action.object, *timed.place, false});
     arms_[robot].q = timed.action.segments.back().points.back().q;
     if (timed.action.kind == ActionKind::kGrasp) arms_[robot].held = timed.held;
   }
@@ -428,6 +463,7 @@ class Builder {
   ExecutionOutcome* out_;
   std::set<int> conflicting_targets_;
   ObjectSet present_;
+  std::vector<PlacedObject> placed_;  // targets delivered so far, at their places
   std::vector<ArmState> arms_;
   std::vector<ArmKinematics> kinematics_;
   std::vector<JointLimits> limits_;

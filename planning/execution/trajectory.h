@@ -28,7 +28,9 @@ struct TrajectorySegment {
   std::vector<TrajectoryPoint> points;
 };
 
-enum class ActionKind { kRemove, kGrasp };
+/// kRemove: to the disposal pose; kGrasp: a target, held to the end;
+/// kDeliver: a target put down at its place (the hand leaves it there).
+enum class ActionKind { kRemove, kGrasp, kDeliver };
 
 /// What one arm does in one step, timed: segments follow each other without
 /// gaps, the first point may come after t = 0 (the arm waits that long).

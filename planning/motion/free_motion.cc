@@ -8,10 +8,12 @@ namespace reachgraph {
 
 bool pathTouchesNothing(const CollisionWorld& world, int robot,
                         const std::vector<Eigen::VectorXd>& path, const ObjectSet* present,
-                        const std::optional<HeldObject>& held, long* checks) {
+                        const std::optional<HeldObject>& held, long* checks,
+                        const std::vector<PlacedObject>* placed) {
   RobotCheckOptions options;
   options.present = present;
   options.held = held;
+  options.placed = placed;
   const ObjectSet nothing(world.objectCount());
   const SegmentCheck check = checkPath(world, robot, path, options, GraspObjectRule::kUntouchable,
                                        kDenseResolution, &nothing);
@@ -25,6 +27,7 @@ std::optional<FreeMotion> planFreeMotion(const CollisionWorld& world, const Robo
   RobotCheckOptions options;
   options.present = request.present;
   options.held = request.held;
+  options.placed = request.placed;
   const ObjectSet nothing(world.objectCount());
   auto clear = [&](const Eigen::VectorXd& q) {
     ++*checks;
@@ -32,7 +35,8 @@ std::optional<FreeMotion> planFreeMotion(const CollisionWorld& world, const Robo
     return contacts.valid() && contacts.removable.empty();
   };
   auto clearPath = [&](const std::vector<Eigen::VectorXd>& path) {
-    return pathTouchesNothing(world, request.robot, path, request.present, request.held, checks);
+    return pathTouchesNothing(world, request.robot, path, request.present, request.held, checks,
+                              request.placed);
   };
   if (!clear(request.start)) return std::nullopt;
 

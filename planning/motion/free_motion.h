@@ -20,6 +20,8 @@ struct FreeMotionRequest {
   std::vector<Eigen::VectorXd> goals;  ///< any will do; straight lines tried in this order
   const ObjectSet* present = nullptr;  ///< objects on the table; nullptr: all
   std::optional<HeldObject> held;      ///< carried in the hand, checked with the arm
+  /// Targets already put down at their places: as fixed. nullptr: none.
+  const std::vector<PlacedObject>* placed = nullptr;
   std::uint64_t seed = 0;
   /// RRT-Connect's budget in validity checks (about 1 s) for its one
   /// search toward every goal at once; 0: straight lines only.
@@ -36,7 +38,8 @@ struct FreeMotion {
 /// checked at kDenseResolution: what planFreeMotion holds its paths to.
 bool pathTouchesNothing(const CollisionWorld& world, int robot,
                         const std::vector<Eigen::VectorXd>& path, const ObjectSet* present,
-                        const std::optional<HeldObject>& held, long* checks);
+                        const std::optional<HeldObject>& held, long* checks,
+                        const std::vector<PlacedObject>* placed = nullptr);
 
 /// A path from the start to one of the goals that touches no fixed or
 /// present object, not the arm itself, and (with `held`) nothing with the

@@ -22,6 +22,14 @@ bool FreeMotionMemo::Question::asks(const FreeMotionRequest& request) const {
   if (held &&
       (held->object != request.held->object || held->X_TO.matrix() != request.held->X_TO.matrix()))
     return false;
+  const std::size_t placed_count = request.placed ? request.placed->size() : 0;
+  if (placed.size() != placed_count) return false;
+  for (std::size_t p = 0; p < placed_count; ++p) {
+    const PlacedObject& put = (*request.placed)[p];
+    if (placed[p].object != put.object || placed[p].hand_may_touch != put.hand_may_touch ||
+        placed[p].X_WO.matrix() != put.X_WO.matrix())
+      return false;
+  }
   return true;
 }
 
@@ -41,7 +49,8 @@ std::optional<FreeMotion> FreeMotionMemo::plan(const CollisionWorld& world, cons
                     request.present ? std::optional<ObjectSet>(*request.present) : std::nullopt,
                     request.held,
                     request.seed,
-                    request.search_checks};
+                    request.search_checks,
+                    request.placed ? *request.placed : std::vector<PlacedObject>{}};
   answers_.push_back({std::move(question), motion});
   return motion;
 }

@@ -34,6 +34,7 @@ class FreeMotionMemo {
     std::optional<HeldObject> held;
     std::uint64_t seed = 0;
     long search_checks = 0;
+    std::vector<PlacedObject> placed;  // targets put down at their places
 
     bool asks(const FreeMotionRequest& request) const;
   };

@@ -15,12 +15,14 @@
 namespace reachgraph {
 
 /// One action of the set SA: `robot` removes `object`, or grasps it when it
-/// is a target (and then holds it to the end).
+/// is a target (and then holds it to the end), or delivers a target to its
+/// place (a removal whose destination is the place: the hand is free after).
 struct TaskAction {
   int object = -1;
   int robot = 0;
-  bool grasp_target = false;
-  std::vector<int> capable;  ///< robots that could take it (the scheduler may move it)
+  bool grasp_target = false;  ///< a target that ends held (never one with a place)
+  std::optional<Pose> place;  ///< a target delivered: the object's pose there
+  std::vector<int> capable;   ///< robots that could take it (the scheduler may move it)
   /// Per robot: the objects that must be gone before that robot's path is
   /// free (its SO); meaningful for the capable robots.
   std::vector<std::vector<int>> after;
@@ -38,6 +40,7 @@ enum class TargetFailure {
   kLoop,                  ///< the paper's mode (no alternatives): a loop, as it says
   kNoTransport,           ///< an arm could reach it, but the cell could not carry out its action
   kNoFreeArm,             ///< (solvePlan) only an arm that holds another target could take it
+  kNoFreePlace,           ///< (solvePlan) every place it may go is taken or in fixed geometry
   kTimeLimit,
 };
 
@@ -54,6 +57,9 @@ struct TaskQuery {
   std::vector<std::vector<Grasp>> grasps;  ///< per scene object
   std::vector<int> target_objects;         ///< scene indices, in request order
   std::vector<int> target_robots;          ///< per target: a robot index, or -1 for either
+  /// Targets delivered (scene index -> the object's pose at its place): each
+  /// is taken to its place like a removal, and no hand holds it at the end.
+  std::map<int, Pose> places;
   std::uint64_t seed = 0;
   /// Ask an arm again, with the dead ends forbidden, when its way to a node
   /// runs through an object that can be in no solution (the node or one
@@ -71,6 +77,10 @@ struct TaskQuery {
   /// the executable-plan stage or the checker found that arm's action could
   /// not be carried out; its questions for that object avoid them.
   std::map<std::pair<int, int>, std::vector<int>> excluded_grasps;
+  /// Per (delivered target, robot): grasps (sorted) from which that arm
+  /// cannot hold the object at its place (no IK solution clear of the fixed
+  /// geometry there); its questions for that target avoid them too.
+  std::map<std::pair<int, int>, std::vector<int>> unplaceable_grasps;
 };
 
 struct TaskPlan {

@@ -50,7 +50,11 @@ void PlanReplay::run(const ExecutablePlan& plan) {
       continue;
     const int object = request_.objectIndex(target.object);
     const ObjectState& state = objects_.at(static_cast<std::size_t>(object));
-    if (state.place != Place::kHeld) {
+    if (!target.places.empty()) {
+      if (state.place != Place::kPlaced)
+        add(0, "", 0.0, ViolationKind::kTargetNotHeld, {target.object},
+            "target " + target.object + " is not at its place at the end");
+    } else if (state.place != Place::kHeld) {
       add(0, "", 0.0, ViolationKind::kTargetNotHeld, {target.object},
           "target " + target.object + " is not in a hand at the end");
     } else if (target.robot && cell_.robots[state.robot].name != *target.robot) {
@@ -93,16 +97,22 @@ bool PlanReplay::prepare(int step, int robot, const ArmAction& action, Replay* r
     }
   }
   bool is_target = false;
+  const Target* delivered = nullptr;  // the target, when it has places
   for (const Target& target : request_.targets) {
     if (target.object != object.id) continue;
     is_target = true;
+    if (!target.places.empty()) delivered = &target;
     if (target.robot && *target.robot != arm)
       add(step, arm, 0.0, ViolationKind::kWrongRobot, {object.id},
           "target " + object.id + " is for " + *target.robot);
   }
-  if (action.kind == ActionKind::kGrasp && !is_target)
+  if (action.kind == ActionKind::kGrasp && (!is_target || delivered))
     add(step, arm, 0.0, ViolationKind::kNotATarget, {object.id},
-        object.id + " is grasped to hold, but it is no target");
+        object.id + (delivered ? " is to be put at its place, not held"
+                               : " is grasped to hold, but it is no target"));
+  if (action.kind == ActionKind::kDeliver && !delivered)
+    add(step, arm, 0.0, ViolationKind::kNotATarget, {object.id},
+        object.id + " is delivered, but it is no target with a place");
   if (action.kind == ActionKind::kRemove && is_target)
     add(step, arm, 0.0, ViolationKind::kNotATarget, {object.id},
         "target " + object.id + " is thrown away");
@@ -183,6 +193,33 @@ bool PlanReplay::prepare(int step, int robot, const ArmAction& action, Replay* r
       add(step, arm, replay->grasp_end, ViolationKind::kWrongGrasp, {object.id},
           "the hand closes " + fixed3(1000 * translationDistance(X_WT, X_WG)) + " mm from grasp " +
               std::to_string(action.grasp) + " of " + object.id);
+  }
+  if (action.kind == ActionKind::kDeliver && delivered) {
+    // Let go at one of its places, then backed off as far as it came in.
+    const Pose X_WR = tipPose(robot, action.segments[4].points.front().q);
+    replay->X_WO_release = X_WR * (X_WT.inverse() * object.X_WO);
+    replay->release_tip = X_WR.translation();
+    replay->depart =
+        (tipPose(robot, action.segments[1].points.front().q).translation() - X_WT.translation())
+            .norm();
+    double nearest = kInfinity;
+    const Pose* rest = nullptr;  // the place it was let go above
+    for (const Pose& X_WP : delivered->places) {
+      const Pose X_WP_release = releasePoseAbove(X_WP);
+      if (rotationDistance(replay->X_WO_release, X_WP_release) > 10 * options_.pose_tolerance)
+        continue;
+      const double distance = translationDistance(replay->X_WO_release, X_WP_release);
+      if (distance < nearest) rest = &X_WP;
+      nearest = std::min(nearest, distance);
+    }
+    // Let go above a place, it comes to rest there; anywhere else, it stays
+    // where it was let go (and is reported).
+    replay->X_WO_rest = rest && nearest <= options_.pose_tolerance ? *rest : replay->X_WO_release;
+    if (nearest > options_.pose_tolerance)
+      add(step, arm, action.segments[4].points.front().t, ViolationKind::kWrongPlace, {object.id},
+          object.id + " is put down " +
+              (nearest < kInfinity ? fixed3(100 * nearest) + " cm from its nearest place"
+                                   : "turned from every place of its"));
   }
   if (action.kind == ActionKind::kRemove) {
     const Pose X_WD = request_.disposalPose(robot);
@@ -321,6 +358,8 @@ void PlanReplay::runStep(int step, const PlanStep& plan_step) {
       state.place = Place::kOnTable;
     else if (replay.action->kind == ActionKind::kRemove)
       state.place = Place::kGone;
+    else if (replay.action->kind == ActionKind::kDeliver)
+      state = ObjectState{Place::kPlaced, -1, replay.held, replay.X_WO_rest};
     else
       state = ObjectState{Place::kHeld, r, replay.held};
   }

@@ -42,6 +42,7 @@ enum class ViolationKind {
   kStepDuration,
   kTargetNotHeld,
   kOffControlPeriod,  ///< a point between two of its controller's cycles
+  kWrongPlace,        ///< a delivered target let go away from each of its places
 };
 
 /// One thing wrong with a plan: where (step, robot, time from the step's

@@ -31,6 +31,7 @@ void PlanReplay::replayCollisions(int step, std::vector<std::optional<Replay>>& 
   struct Standing {
     ObjectSet present;
     int held = -1;
+    std::size_t placed = 0;
     RobotContacts contacts;
   };
   std::vector<std::optional<Standing>> standing(static_cast<std::size_t>(robots));
@@ -61,7 +62,16 @@ void PlanReplay::replayCollisions(int step, std::vector<std::optional<Replay>>& 
         replay->lifted = true;
         state = ObjectState{Place::kHeld, r, replay->held};
       }
-      if (t >= replay->release_end && state.place == Place::kHeld) state.place = Place::kGone;
+      if (t >= replay->release_end && state.place == Place::kHeld) {
+        if (replay->action->kind == ActionKind::kDeliver)
+          state = ObjectState{Place::kPlaced, -1, replay->held, replay->X_WO_rest};
+        else
+          state.place = Place::kGone;
+      }
+      if (t >= replay->release_end && state.place == Place::kPlaced && !replay->departed &&
+          (tipPose(r, q[r]).translation() - replay->release_tip).norm() >=
+              replay->depart - options_.pose_tolerance)
+        replay->departed = true;
     }
     ObjectSet present(world_.objectCount());
     for (std::size_t i = 0; i < objects_.size(); ++i)
@@ -75,6 +85,16 @@ void PlanReplay::replayCollisions(int step, std::vector<std::optional<Replay>>& 
       check.present = &present;
       check.held = held[r];
       const auto& replay = replays[r];
+      // Objects put down stand where they were let go; the hand that let
+      // one go may touch it until it has backed off.
+      std::vector<PlacedObject> placed;
+      for (std::size_t i = 0; i < objects_.size(); ++i) {
+        if (objects_[i].place != Place::kPlaced) continue;
+        const bool leaving =
+            replay && replay->action->object == static_cast<int>(i) && !replay->departed;
+        placed.push_back(PlacedObject{static_cast<int>(i), objects_[i].X_WO_placed, leaving});
+      }
+      check.placed = &placed;
       SegmentKind kind = SegmentKind::kRetreat;
       if (replay && present.contains(replay->action->object)) {
         check.grasp_object = replay->action->object;
@@ -85,7 +105,8 @@ void PlanReplay::replayCollisions(int step, std::vector<std::optional<Replay>>& 
       std::optional<Standing>* still = replay ? nullptr : &standing[static_cast<std::size_t>(r)];
       RobotContacts contacts;
       const int holding = held[r] ? held[r]->object : -1;
-      if (still && *still && (*still)->present == present && (*still)->held == holding) {
+      if (still && *still && (*still)->present == present && (*still)->held == holding &&
+          (*still)->placed == placed.size()) {
         contacts = (*still)->contacts;
       } else {
         ++report_->collision_checks;
@@ -94,9 +115,16 @@ void PlanReplay::replayCollisions(int step, std::vector<std::optional<Replay>>& 
           check.collect_fixed = true;
           contacts = world_.checkRobot(r, q[r], check);
         }
-        if (still) *still = Standing{present, holding, contacts};
+        if (still) *still = Standing{present, holding, placed.size(), contacts};
       }
-      if (contacts.fixed) {
+      if (!contacts.placed_hits.empty()) {
+        std::vector<std::string> ids;
+        for (int o : contacts.placed_hits) ids.push_back(id(o));
+        report(r, ViolationKind::kObject, ids,
+               name(r) + (held[r] ? " or what it holds" : "") +
+                   " touches an object where it was put down");
+      }
+      if (contacts.fixed && (!contacts.fixed_hits.empty() || contacts.placed_hits.empty())) {
         std::vector<std::string> hit;
         for (int f : contacts.fixed_hits) hit.push_back(world_.fixedId(f));
         report(r, ViolationKind::kFixed, hit,

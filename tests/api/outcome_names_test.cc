@@ -37,7 +37,7 @@ TEST_CASE("every outcome code has its word, the one the result schema allows", "
   for (TargetFailure failure :
        {TargetFailure::kUnreachable, TargetFailure::kBlockedByFixed,
         TargetFailure::kBlockedByUnremovable, TargetFailure::kLoop, TargetFailure::kNoTransport,
-        TargetFailure::kNoFreeArm, TargetFailure::kTimeLimit}) {
+        TargetFailure::kNoFreeArm, TargetFailure::kNoFreePlace, TargetFailure::kTimeLimit}) {
     INFO(api::reasonName(failure));
     CHECK(allowed.count(api::reasonName(failure)) == 1);
   }
@@ -49,9 +49,9 @@ TEST_CASE("every outcome code has its word, the one the result schema allows", "
   }
   // Violation kinds: one word each, none shared.
   std::set<std::string> kinds;
-  for (int k = 0; k <= static_cast<int>(ViolationKind::kOffControlPeriod); ++k)
+  for (int k = 0; k <= static_cast<int>(ViolationKind::kWrongPlace); ++k)
     kinds.insert(api::violationKindName(static_cast<ViolationKind>(k)));
-  CHECK(kinds.size() == static_cast<std::size_t>(ViolationKind::kOffControlPeriod) + 1);
+  CHECK(kinds.size() == static_cast<std::size_t>(ViolationKind::kWrongPlace) + 1);
   CHECK(kinds.count("unknown") == 0);
 }
 

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "api/outcome_names.h"
@@ -115,6 +116,81 @@ TEST_CASE("every plan the planners make verifies: segments, timing, coordination
           CHECK((action->segments.size() == 3u || action->segments.size() == 4u));
       }
   }
+}
+
+TEST_CASE("three targets delivered to a tray: each at a free slot, checked, in the fewest steps",
+          "[verify][place]") {
+  const Planned p = planned(example("tray.json"));
+  const PlanCheckReport report = checkPlan(p.request, p.plan);
+  INFO(describe(report));
+  CHECK(report.ok());
+  // Each part goes to a slot of its own (let go just above it, to drop onto
+  // it); the first slot holds a part already.
+  const std::vector<Pose>& slots = p.request.targets[0].places;
+  std::set<int> used;
+  int deliveries = 0;
+  for (const auto& step : p.result["sequence"])
+    for (const auto& [robot, action] : step.items()) {
+      if (!action.is_object() || action["action"] != "deliver") continue;
+      ++deliveries;
+      CHECK(action["trajectory"]["segments"].size() == 6u);
+    }
+  CHECK(deliveries == 3);
+  for (const PlanStep& step : p.plan.steps)
+    for (std::size_t r = 0; r < step.arms.size(); ++r) {
+      const auto& action = step.arms[r];
+      if (!action || action->kind != ActionKind::kDeliver) continue;
+      const RobotModel& robot = p.request.cell->robots[r];
+      const SceneObject& part = p.request.objects[action->object];
+      const Pose X_WT_grasp = robot.X_WB * robot.chain.tipPose(action->segments[1].points.back().q);
+      const Pose X_WT_release =
+          robot.X_WB * robot.chain.tipPose(action->segments[4].points.front().q);
+      const Pose X_WO = X_WT_release * X_WT_grasp.inverse() * part.X_WO;
+      int slot = -1;
+      for (std::size_t s = 0; s < slots.size(); ++s)
+        if (translationDistance(X_WO, releasePoseAbove(slots[s])) < 1e-3)
+          slot = static_cast<int>(s);
+      CHECK(slot > 0);
+      CHECK(used.insert(slot).second);
+    }
+  // The scheduler proves its steps the fewest: the two blockers, then the parts.
+  CHECK(p.result["stats"]["scheduler_optimal"] == true);
+  CHECK(p.plan.steps.size() == 3u);
+
+  SECTION("a part let go away from every slot is caught") {
+    ExecutablePlan bad = p.plan;
+    ArmAction* delivery = nullptr;
+    for (PlanStep& step : bad.steps)
+      for (auto& action : step.arms)
+        if (action && action->kind == ActionKind::kDeliver && !delivery) delivery = &*action;
+    REQUIRE(delivery != nullptr);
+    // Let go where the transport began: far from the tray.
+    delivery->segments[4].points.front().q = delivery->segments[3].points.front().q;
+    CHECK(find(checkPlan(p.request, bad), "wrong_place") != nullptr);
+  }
+  SECTION("a part that is never put down is caught") {
+    ExecutablePlan bad = p.plan;
+    bad.steps.pop_back();
+    const PlanCheckReport short_of_one = checkPlan(p.request, bad);
+    const PlanViolation* v = find(short_of_one, "target_not_held");
+    REQUIRE(v != nullptr);
+    CHECK(v->message.find("not at its place") != std::string::npos);
+  }
+}
+
+TEST_CASE("a target whose every place is taken is told so, and the rest still plan",
+          "[verify][place]") {
+  nlohmann::json body = nlohmann::json::parse(example("tray.json"));
+  // P1 may only go where "done" stands already.
+  body["targets"][0]["place"] = body["targets"][0]["place"][0];
+  PlanRequest request = api::parsePlanRequest(body.dump()).request;
+  const PlanResult result = solvePlan(request, Termination::after(900));
+  REQUIRE(result.tasks.targets.size() == 3u);
+  CHECK(result.tasks.targets[0].reason == TargetFailure::kNoFreePlace);
+  CHECK_FALSE(result.solved());
+  const nlohmann::json document = api::resultJson(request, result);
+  CHECK(document["unsolved"][0]["reason"] == "no_free_place");
+  CHECK(document["sequence"].size() >= 1u);
 }
 
 TEST_CASE("a 7-joint arm plans, verifies and is timed on its own control cycle", "[verify]") {

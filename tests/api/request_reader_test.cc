@@ -384,12 +384,29 @@ TEST_CASE("targets: one or two, each a movable object, robots distinct and of th
     CHECK(dut.request.targets[1].object == "O2");
     CHECK_FALSE(dut.request.targets[1].robot.has_value());
   }
-  SECTION("count") {
-    requireOnlyError(withMember(body, "/targets", Json::array()), "/targets", "1 or 2 targets");
+  SECTION("count: at most two stay in hands, any number go to places") {
+    requireOnlyError(withMember(body, "/targets", Json::array()), "/targets", "1 to 1000 targets");
     const Json three = R"([{"object": "O1"}, {"object": "O2"}, {"object": "O3"}])"_json;
     Json body3 = withMember(body, "/targets", three);
     body3["objects"].push_back(cylinderAt("O3", 0.6, 0.0));
-    requireOnlyError(body3, "/targets", "1 or 2 targets");
+    requireOnlyError(body3, "/targets", "3 targets without a place, at most 2");
+    // With a place, the third goes there; two may even name the same arm.
+    const Json place = R"({"position": {"x": 0.7, "y": 0.3, "z": 0.06}})"_json;
+    body3["targets"][2]["place"] = place;
+    body3["targets"][2]["robot"] = "R1";
+    body3["targets"][0]["robot"] = "R1";
+    const ReadRequest three_read = readPlanRequest(body3);
+    REQUIRE(three_read.request.targets.size() == 3);
+    CHECK(three_read.request.targets[2].places.size() == 1);
+    CHECK(three_read.request.targets[2].places[0].translation().x() == Approx(0.7));
+    CHECK(three_read.request.targets[0].places.empty());
+    // A list of places, in order; each one a pose, named at its pointer.
+    body3["targets"][2]["place"] = Json::array({place, place});
+    CHECK(readPlanRequest(body3).request.targets[2].places.size() == 2);
+    requireOnlyError(withMember(body3, "/targets/2/place", Json::array()), "/targets/2/place",
+                     "a list of 1 to 64 poses");
+    requireOnlyError(withMember(body3, "/targets/2/place/1", "tray"), "/targets/2/place/1", "");
+    requireOnlyError(withMember(body3, "/targets/2/place", 3), "/targets/2/place", "");
   }
   SECTION("references") {
     requireOnlyError(withMember(body, "/targets/0/object", "O9"), "/targets/0/object",

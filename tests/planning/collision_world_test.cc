@@ -62,6 +62,35 @@ TEST_CASE("a cylinder through a link is touched, one 10 cm away is not") {
   CHECK(dut.checkRobot(1, cell->robots[1].home).removable.empty());
 }
 
+TEST_CASE("an object put down at its place counts as fixed there, its hand may leave it") {
+  const auto cell = builtinCell("dual_ur5");
+  const RobotModel& r1 = cell->robots[0];
+  const Eigen::Vector3d at_forearm = forearmMidpoint(r1, r1.home);
+  // "part" stands on the table; put down, it stands at the forearm.
+  const CollisionWorld dut(*cell, {cylinderAt("part", {0.5, 0.0, 0.025})});
+  ObjectSet gone(1);  // it left the table
+  RobotCheckOptions options;
+  options.present = &gone;
+  CHECK(dut.checkRobot(0, r1.home, options).valid());
+  const std::vector<PlacedObject> placed = {{0, makePose(at_forearm), false}};
+  options.placed = &placed;
+  CHECK(dut.checkRobot(0, r1.home, options).fixed);
+  options.collect_fixed = true;
+  const RobotContacts named = dut.checkRobot(0, r1.home, options);
+  CHECK(named.placed_hits == std::vector<int>{0});
+  CHECK(named.fixed_hits.empty());
+  // The forearm is no hand: leaving it is no excuse.
+  const std::vector<PlacedObject> leaving = {{0, makePose(at_forearm), true}};
+  options.placed = &leaving;
+  CHECK(dut.checkRobot(0, r1.home, options).fixed);
+  // Where it may be put down: resting on the table, not in it, not on another object.
+  CHECK(dut.objectFitsAt(0, makePose({0.6, 0.2, 0.025}), {}));
+  CHECK_FALSE(dut.objectFitsAt(0, makePose({0.6, 0.2, 0.0}), {}));
+  CHECK(dut.objectFitsAt(0, makePose({0.5, 0.0, 0.025}), {}));  // where it stands itself
+  CHECK_FALSE(
+      dut.objectFitsAt(0, makePose({0.6, 0.2, 0.025}), {{0, makePose({0.6, 0.21, 0.025})}}));
+}
+
 TEST_CASE("the touched set holds every removable object, not the first one found") {
   const auto cell = builtinCell("dual_ur5");
   const RobotModel& r1 = cell->robots[0];

@@ -42,11 +42,11 @@ async function call(method, path, body) {
   return { status: response.status, type: response.headers.get("content-type") || "", text };
 }
 
-for (const name of ["experiment1", "experiment2", "clutter25", "inline_cell", "panda_cell"]) {
+for (const name of ["experiment1", "experiment2", "clutter25", "inline_cell", "panda_cell", "tray"]) {
   const request = JSON.parse(readFileSync(`${examples}/${name}.json`, "utf8"));
   expectValid(`example ${name} is a valid request`, "urn:reachgraph:schema:request", request);
 }
-for (const name of ["experiment1", "inline_cell", "panda_cell"]) {
+for (const name of ["experiment1", "inline_cell", "panda_cell", "tray"]) {
   const body = readFileSync(`${examples}/${name}.json`, "utf8");
   const submitted = await call("POST", "/v1/plans?wait=60", body);
   expect(`${name}: 201`, submitted.status === 201);

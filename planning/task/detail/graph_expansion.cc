@@ -225,6 +225,14 @@ MotionResult GraphExpansion::ask(int node, int r, const ObjectSet* forbidden) {
   if (const auto excluded = query_.excluded_grasps.find({request.object, r});
       excluded != query_.excluded_grasps.end())
     request.excluded_grasps = excluded->second;
+  if (const auto unplaceable = query_.unplaceable_grasps.find({request.object, r});
+      unplaceable != query_.unplaceable_grasps.end()) {
+    std::vector<int> both;
+    std::set_union(request.excluded_grasps.begin(), request.excluded_grasps.end(),
+                   unplaceable->second.begin(), unplaceable->second.end(),
+                   std::back_inserter(both));
+    request.excluded_grasps = std::move(both);
+  }
   request.seed = query_.seed;
   MotionResult result = planner_.plan(request, termination_);
   // What the checker saw this arm's path touch counts. Even asked to keep
@@ -426,7 +434,9 @@ TaskAction GraphExpansion::makeAction(int node, WayChoice choice,
   TaskAction action;
   action.object = n.object;
   action.robot = choice.robot;
-  action.grasp_target = is_target[node] != 0;
+  if (const auto place = query_.places.find(n.object); place != query_.places.end())
+    action.place = place->second;
+  action.grasp_target = is_target[node] != 0 && !action.place;
   action.after.assign(robots_, {});
   action.way.assign(robots_, -1);
   for (int r = 0; r < robots_; ++r) {

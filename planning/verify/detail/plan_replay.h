@@ -27,22 +27,28 @@ inline std::string fixed3(double value) {
   return text;
 }
 
-enum class Place { kOnTable, kHeld, kGone };
+enum class Place { kOnTable, kHeld, kGone, kPlaced };
 
 struct ObjectState {
   Place place = Place::kOnTable;
   int robot = -1;  // holding it
   HeldObject held;
+  Pose X_WO_placed = Pose::Identity();  // kPlaced: where it was put down
 };
 
 // One arm's action in one step, flattened for replay.
 struct Replay {
   const ArmAction* action = nullptr;
   std::vector<TrajectoryPoint> points;
-  std::vector<SegmentKind> kinds;  // of each point's segment
-  double grasp_end = kInfinity;    // the hand has closed
-  double release_end = kInfinity;  // the hand has opened at the disposal pose
-  double z_grasp = 0.0;            // tip height at the grasp
+  std::vector<SegmentKind> kinds;        // of each point's segment
+  double grasp_end = kInfinity;          // the hand has closed
+  double release_end = kInfinity;        // the hand has opened at the disposal pose (or the place)
+  Pose X_WO_release = Pose::Identity();  // a delivery: where the hand lets the object go
+  Pose X_WO_rest = Pose::Identity();     // a delivery: the place it comes to rest at
+  Eigen::Vector3d release_tip = Eigen::Vector3d::Zero();  // a delivery: the tip at the release
+  double depart = 0.0;    // a delivery: how far the hand backs off before its way home
+  bool departed = false;  // latched once it has: the hand may no longer touch the object
+  double z_grasp = 0.0;   // tip height at the grasp
   HeldObject held;
   bool lifted = false;  // latched when the object leaves its support
 

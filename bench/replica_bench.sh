@@ -5,9 +5,9 @@
 #     replica of three under load (four clients, idempotency keys, retries);
 #  2. throughput of three replicas (one worker each) against one replica
 #     with three workers, over JOBS (150) plans of experiment1 (each its own
-#     seed) queued in the database before the replicas start: jobs per
-#     second from the first claim to the last outcome, by the database's
-#     own timestamps.
+#     seed) queued in the database, after a warm-up pass of as many: jobs
+#     per second from the first claim to the last outcome, by the
+#     database's own timestamps.
 # CYCLES=0 skips the first part.
 # Starts a PostgreSQL of its own (scripts/test-postgres.sh).
 set -uo pipefail
@@ -58,7 +58,9 @@ for i in 0 1 2; do replica_stop "$i"; done
 fi
 
 # Throughput: the same queued jobs for each arrangement.
+# queue_jobs OFFSET: JOBS plans of their own seeds (no kept plan answers them).
 queue_jobs() {
+  local offset=$1
   sql "DELETE FROM reachgraph_jobs" >/dev/null
   {
     for seed in $(seq 1 "$JOBS"); do
@@ -66,17 +68,20 @@ queue_jobs() {
     done
   } | psql -q -v ON_ERROR_STOP=1 "$DB_URL" >/dev/null || exit 1
 }
-# Runs the queue dry with the replicas given as "COUNT WORKERS"; prints jobs/s.
+# Runs the queue dry twice with the replicas given as "COUNT WORKERS", the
+# same processes: the first pass warms each process's caches (kinematics,
+# contacts; roadmaps are on disk), the second is measured. Prints jobs/s.
 throughput() {
   local count=$1 workers=$2 i
-  queue_jobs
+  queue_jobs $((count * 1000000))
   for i in $(seq 0 $((count - 1))); do replica_start "$i" --workers "$workers" || exit 1; done
+  drain 600 || echo "jobs still unfinished after 600 s" >&2
+  queue_jobs $((count * 1000000 + 500000))
   drain 600 || echo "jobs still unfinished after 600 s" >&2
   for i in $(seq 0 $((count - 1))); do replica_stop "$i"; done
   sql "SELECT round(COUNT(*) / EXTRACT(EPOCH FROM (max(finished_at::timestamptz) - min(started_at::timestamptz)))::numeric, 2) FROM reachgraph_jobs WHERE status = 'succeeded'"
 }
-echo "== throughput over $JOBS queued plans of experiment1 (roadmaps on disk warmed by one pass first)"
-throughput 1 3 >/dev/null
+echo "== throughput over $JOBS queued plans of experiment1 (a warm-up pass of as many first)"
 one=$(throughput 1 3)
 three=$(throughput 3 1)
 echo "one replica, 3 workers: $one jobs/s"

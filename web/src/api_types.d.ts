@@ -252,7 +252,7 @@ export interface components {
     schemas: {
         Action: {
             /** @enum {unknown} */
-            action: "remove" | "grasp";
+            action: "remove" | "grasp" | "deliver";
             grasp?: number;
             object: string;
             obstacles_cleared?: string[];
@@ -333,8 +333,11 @@ export interface components {
                 seed?: number;
                 time_limit_s?: number;
             };
+            /** @description at most two without a place (each ends in a hand, one per arm) */
             targets: {
                 object: components["schemas"]["Id"];
+                /** @description where it is put down (the object's pose), or poses in order of preference: the first clear of fixed geometry, of every object on the table and of the places taken before it */
+                place?: components["schemas"]["Pose"] | components["schemas"]["Pose"][];
                 robot?: components["schemas"]["Id"];
             }[];
         };
@@ -421,7 +424,7 @@ export interface components {
                 object: string;
                 objects?: string[];
                 /** @enum {unknown} */
-                reason: "unreachable" | "blocked_by_fixed" | "blocked_by_unremovable" | "loop" | "time_limit" | "no_transport" | "no_retreat" | "arm_conflict" | "no_free_arm" | "check_failed";
+                reason: "unreachable" | "blocked_by_fixed" | "blocked_by_unremovable" | "loop" | "time_limit" | "no_transport" | "no_retreat" | "arm_conflict" | "no_free_arm" | "no_free_place" | "check_failed";
             }[];
         };
         Robot: {

@@ -46,7 +46,7 @@ export function buildTimeline(result, robots) {
       if (heldFrom !== null) {
         holds.push({
           object: action.object, robot: robot.name, from: heldFrom, until: heldUntil,
-          removed: action.action === 'remove',
+          removed: action.action === 'remove', delivered: action.action === 'deliver',
         });
       }
     }
@@ -75,12 +75,14 @@ export function configurationAt(arm, t) {
   return a.q.map((v, i) => v + (b.q[i] - v) * s);
 }
 
-// Where the object is at time t: on the table, in a hand, or gone.
+// Where the object is at time t: on the table, in a hand, gone, or put
+// down at its place (where the hand let it go).
 export function objectStateAt(timeline, object, t) {
   for (const hold of timeline.holds) {
     if (hold.object !== object || t < hold.from) continue;
     if (t < hold.until) return { place: 'held', hold };
     if (hold.removed) return { place: 'gone', hold };
+    if (hold.delivered) return { place: 'placed', hold };
   }
   return { place: 'table' };
 }

@@ -196,6 +196,7 @@ export class SceneView {
     return this.tipMatrix(name).invert().multiply(world);
   }
 
+  // offset: the object in the tip frame when held; its world pose when placed.
   placeObject(id, place, robot, offset) {
     const entry = this.objects.get(id);
     if (!entry) return;
@@ -203,6 +204,8 @@ export class SceneView {
     if (place === 'held') {
       const world = this.tipMatrix(robot).multiply(offset);
       world.decompose(entry.mesh.position, entry.mesh.quaternion, new THREE.Vector3());
+    } else if (place === 'placed') {
+      offset.decompose(entry.mesh.position, entry.mesh.quaternion, new THREE.Vector3());
     } else {
       entry.mesh.position.copy(entry.position);
       entry.mesh.quaternion.copy(entry.quaternion);

@@ -9,8 +9,12 @@ import experiment1 from '../../examples/experiment1.json';
 import experiment2 from '../../examples/experiment2.json';
 import clutter25 from '../../examples/clutter25.json';
 import inlineCell from '../../examples/inline_cell.json';
+import pandaCell from '../../examples/panda_cell.json';
+import tray from '../../examples/tray.json';
 
-const EXAMPLES = { experiment1, experiment2, clutter25, inline_cell: inlineCell };
+const EXAMPLES = {
+  experiment1, experiment2, clutter25, inline_cell: inlineCell, panda_cell: pandaCell, tray,
+};
 const FINAL = new Set(['succeeded', 'failed', 'cancelled']);
 
 const $ = (id) => document.getElementById(id);
@@ -190,9 +194,15 @@ class Viewer {
       name: robot.name, joint_names: this.scene.robots.get(robot.name).jointNames, home: robot.home,
     })));
     this.offsets.clear();
+    this.placedAt = new Map();  // a delivered object's world pose once let go
     for (const hold of this.timeline.holds) {
       this.scene.setJoints(hold.robot, configurationAt(this.timeline.arms[hold.robot], hold.from));
-      this.offsets.set(hold, this.scene.heldOffset(hold.robot, hold.object));
+      const offset = this.scene.heldOffset(hold.robot, hold.object);
+      this.offsets.set(hold, offset);
+      if (hold.delivered) {
+        this.scene.setJoints(hold.robot, configurationAt(this.timeline.arms[hold.robot], hold.until));
+        this.placedAt.set(hold, this.scene.tipMatrix(hold.robot).multiply(offset));
+      }
     }
     this.loaded = { job, request, result };
     this.showVerdict(result);
@@ -272,7 +282,8 @@ class Viewer {
     }
     for (const id of this.scene.objects.keys()) {
       const state = objectStateAt(this.timeline, id, this.time);
-      this.scene.placeObject(id, state.place, state.hold && state.hold.robot, state.hold && this.offsets.get(state.hold));
+      const pose = state.place === 'placed' ? this.placedAt.get(state.hold) : state.hold && this.offsets.get(state.hold);
+      this.scene.placeObject(id, state.place, state.hold && state.hold.robot, pose);
     }
     $('scrubber').value = String(this.time);
     $('time').textContent = `${this.time.toFixed(2)} s`;

@@ -30,11 +30,12 @@ for symbolizer in /usr/lib/llvm-16/bin/llvm-symbolizer "$(command -v llvm-symbol
     break
   fi
 done
-# The Catch2 suite. The CLI, curl smoke and schema scripts plan whole
-# examples against the request's time limit, which a program 5-10x slower
-# under the sanitizers runs out of; they run in the plain build.
+# The Catch2 suite. The CLI, curl smoke, schema and replica scripts plan
+# whole examples against the request's time limit (the replicas' against
+# lease expiries too), which a program 5-10x slower under the sanitizers
+# runs out of; they run in the plain build.
 echo "sanitize: the Catch2 suite under ASan+UBSan"
-ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" --timeout 900 -E '^(cli|smoke|schema):'
+ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" --timeout 900 -E '^(cli|smoke|schema|replicas):'
 
 findings="$build_dir/findings"
 mkdir -p "$findings"

@@ -198,6 +198,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination,
     if (target.places.empty()) continue;
     const int object = request.objectIndex(target.object);
     for (const Pose& X_WO : target.places) {
+      if (termination.shouldStop()) break;
       if (!world.objectFitsAt(object, X_WO, taken)) continue;
       query.places[object] = X_WO;
       taken.push_back(PlacedObject{object, X_WO, false});
@@ -234,7 +235,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination,
       };
       std::vector<int> unplaceable;
       const std::vector<Grasp>& grasps = query.grasps[object];
-      for (std::size_t g = 0; g < grasps.size(); ++g) {
+      for (std::size_t g = 0; g < grasps.size() && !termination.shouldStop(); ++g) {
         const Pose X_BW = model.X_WB.inverse();
         const HeldObject held{object, grasps[g].X_OG.inverse()};
         bool holds = false;

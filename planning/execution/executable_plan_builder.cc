@@ -12,6 +12,7 @@
 #include "planning/motion/free_motion.h"
 #include "planning/motion/free_motion_memo.h"
 #include "planning/motion/grasp_goals.h"
+#include "planning/motion/path_checks.h"
 #include "planning/stage_times.h"
 
 namespace reachgraph {
@@ -113,7 +114,10 @@ class Builder {
 
   const std::string& idOf(int object) const { return world_.object(object).id; }
 
-  std::optional<ActionWaypoints> waypoints(int robot, const TaskAction& action) {
+  // `placed_now`: the parts the other arm puts down this step, counted as
+  // there all step (its release comes at a time this arm's paths do not know).
+  std::optional<ActionWaypoints> waypoints(int robot, const TaskAction& action,
+                                           const std::vector<PlacedObject>& placed_now) {
     const RobotModel& model = cell_.robots[robot];
     const MotionResult& motion = tasks_.motion(action, robot);
     if (!motion.path.complete()) throw std::logic_error("an action without its path");
@@ -128,8 +132,40 @@ class Builder {
     // object the other arm takes this step counts as there).
     ObjectSet around = present_;
     around.erase(action.object);
-    // Targets put down before this action stand at their places: as fixed.
+    // Targets put down in steps before this one stand at their places: the
+    // planner's way in, grasp and lift knew nothing of them. (A part the
+    // other arm puts down this step comes later than these.)
+    if (!placed_.empty()) {
+      // Only the placed parts are asked: the rest the planner checked (the
+      // lift starts with the object resting on the table, no contact to it).
+      const ObjectSet nothing(world_.objectCount());
+      RobotCheckOptions only_placed;
+      only_placed.present = &nothing;
+      only_placed.placed = &placed_;
+      only_placed.check_fixed = false;
+      only_placed.check_self = false;
+      auto clearOfPlaced = [&](const std::vector<Eigen::VectorXd>& path,
+                               std::optional<HeldObject> held) {
+        only_placed.held = std::move(held);
+        const SegmentCheck check = checkPath(world_, robot, path, only_placed,
+                                             GraspObjectRule::kUntouchable, kDenseResolution);
+        out_->stats.checks += check.checks;
+        return check.valid;
+      };
+      const bool clear = clearOfPlaced(motion.path.way_in, std::nullopt) &&
+                         clearOfPlaced(motion.path.approach, std::nullopt) &&
+                         clearOfPlaced(motion.path.lift, out.held);
+      if (!clear) {
+        fail(action.object, ExecutionFailure::kNoTransport,
+             model.name + "'s way to " + idOf(action.object) +
+                 " runs into a part put down at its place",
+             robot);
+        return std::nullopt;
+      }
+    }
+    // From the lift on, those and the other arm's of this step: as fixed.
     std::vector<PlacedObject> placed = placed_;
+    placed.insert(placed.end(), placed_now.begin(), placed_now.end());
     const std::uint64_t seed =
         request_.options.seed ^ (static_cast<std::uint64_t>(action.object) << 8) ^ robot;
     auto moveClear = [&](const Eigen::VectorXd& start, std::vector<Eigen::VectorXd> goals,
@@ -174,8 +210,8 @@ class Builder {
         moveClear(lifted, disposal, out.held, seed, /*straight_only=*/true);
     std::optional<std::vector<Eigen::VectorXd>> climb;
     if (!carried) climb = planStraightUp(model, kinematics_[robot], lifted, kTransportClimb);
-    if (climb &&
-        pathTouchesNothing(world_, robot, *climb, &around, out.held, &out_->stats.checks)) {
+    if (climb && pathTouchesNothing(world_, robot, *climb, &around, out.held, &out_->stats.checks,
+                                    &placed)) {
       carried = moveClear(climb->back(), disposal, out.held, seed);
       if (carried) carried->path.insert(carried->path.begin(), climb->begin(), climb->end() - 1);
     }
@@ -359,11 +395,18 @@ class Builder {
     for (int r = 0; r < robots; ++r) {
       const int a = step.action[r];
       if (a < 0) continue;
+      std::vector<PlacedObject> placed_now;  // by the other arms, this step
+      for (int other = 0; other < robots; ++other) {
+        const int b = step.action[other];
+        if (other != r && b >= 0 && tasks_.actions[b].place)
+          placed_now.push_back(
+              PlacedObject{tasks_.actions[b].object, *tasks_.actions[b].place, false});
+      }
       auto started = Clock::now();
       std::optional<ActionWaypoints> way;
       {
         const StageScope stage(Stage::kSegments);
-        way = waypoints(r, tasks_.actions[a]);
+        way = waypoints(r, tasks_.actions[a], placed_now);
       }
       out_->stats.segments_s += secondsSince(started);
       if (!way) return false;

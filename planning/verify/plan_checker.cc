@@ -194,14 +194,19 @@ bool PlanReplay::prepare(int step, int robot, const ArmAction& action, Replay* r
           "the hand closes " + fixed3(1000 * translationDistance(X_WT, X_WG)) + " mm from grasp " +
               std::to_string(action.grasp) + " of " + object.id);
   }
-  if (action.kind == ActionKind::kDeliver && delivered) {
-    // Let go at one of its places, then backed off as far as it came in.
+  if (action.kind == ActionKind::kDeliver) {
+    // Let go above one of its places, then backed off the way it came in:
+    // the pre-grasp's offset from the grasp, in the tip frame, from the
+    // release on.
     const Pose X_WR = tipPose(robot, action.segments[4].points.front().q);
     replay->X_WO_release = X_WR * (X_WT.inverse() * object.X_WO);
+    replay->X_WO_rest = replay->X_WO_release;
     replay->release_tip = X_WR.translation();
-    replay->depart =
-        (tipPose(robot, action.segments[1].points.front().q).translation() - X_WT.translation())
-            .norm();
+    const Eigen::Vector3d pre_T =
+        X_WT.inverse() * tipPose(robot, action.segments[1].points.front().q).translation();
+    replay->backed_off_tip = X_WR * pre_T;
+  }
+  if (action.kind == ActionKind::kDeliver && delivered) {
     double nearest = kInfinity;
     const Pose* rest = nullptr;  // the place it was let go above
     for (const Pose& X_WP : delivered->places) {

@@ -7,6 +7,13 @@
 
 namespace reachgraph::detail {
 
+namespace {
+// How far the tip may stray from its straight back-off line while its
+// hand may still touch the part it put down (the planner follows the line
+// to 1 mm; between samples the checker interpolates in joint space).
+constexpr double kBackOffTolerance = 0.005;  // m
+}  // namespace
+
 // The arm at time t: where it is, and the object it has (and its phase).
 Eigen::VectorXd PlanReplay::configuration(int robot, const std::optional<Replay>& replay,
                                           double t) const {
@@ -68,10 +75,13 @@ void PlanReplay::replayCollisions(int step, std::vector<std::optional<Replay>>& 
         else
           state.place = Place::kGone;
       }
-      if (t >= replay->release_end && state.place == Place::kPlaced && !replay->departed &&
-          (tipPose(r, q[r]).translation() - replay->release_tip).norm() >=
-              replay->depart - options_.pose_tolerance)
-        replay->departed = true;
+      if (t >= replay->release_end && state.place == Place::kPlaced && !replay->departed) {
+        const Eigen::Vector3d line = replay->backed_off_tip - replay->release_tip;
+        const Eigen::Vector3d tip = tipPose(r, q[r]).translation() - replay->release_tip;
+        const double along = line.squaredNorm() > 0 ? tip.dot(line) / line.squaredNorm() : 1.0;
+        const double off_line = (tip - std::clamp(along, 0.0, 1.0) * line).norm();
+        if (off_line > kBackOffTolerance || along >= 1.0 - 1e-6) replay->departed = true;
+      }
     }
     ObjectSet present(world_.objectCount());
     for (std::size_t i = 0; i < objects_.size(); ++i)

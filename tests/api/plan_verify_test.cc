@@ -168,6 +168,35 @@ TEST_CASE("three targets delivered to a tray: each at a free slot, checked, in t
     delivery->segments[4].points.front().q = delivery->segments[3].points.front().q;
     CHECK(find(checkPlan(p.request, bad), "wrong_place") != nullptr);
   }
+  SECTION("a hand that sweeps sideways through the part it let go is caught") {
+    ExecutablePlan bad = p.plan;
+    ArmAction* delivery = nullptr;
+    for (PlanStep& step : bad.steps)
+      for (auto& action : step.arms)
+        if (action && action->kind == ActionKind::kDeliver && !delivery) delivery = &*action;
+    REQUIRE(delivery != nullptr);
+    // Right after the release, the wrist swings the hand aside instead of
+    // backing it off: it may touch the part only on its way back out.
+    auto& retreat = delivery->segments[5].points;
+    REQUIRE(retreat.size() >= 2);
+    TrajectoryPoint swung = retreat[0];
+    swung.q[4] += 0.3;
+    TrajectoryPoint back = retreat[0];
+    swung.t = retreat[0].t + 0.5;
+    back.t = retreat[0].t + 1.0;
+    for (std::size_t i = 1; i < retreat.size(); ++i) retreat[i].t += 1.0;
+    retreat.insert(retreat.begin() + 1, {swung, back});
+    for (std::size_t s = 0; s < bad.steps.size(); ++s) bad.steps[s].duration_s += 1.0;
+    const PlanCheckReport report = checkPlan(p.request, bad);
+    INFO(describe(report));
+    bool hit = false;
+    for (const PlanViolation& v : report.violations)
+      hit = hit || (v.kind == ViolationKind::kObject &&
+                    v.message.find("where it was put down") != std::string::npos &&
+                    std::count(v.objects.begin(), v.objects.end(),
+                               p.request.objects[delivery->object].id));
+    CHECK(hit);
+  }
   SECTION("a part that is never put down is caught") {
     ExecutablePlan bad = p.plan;
     bad.steps.pop_back();

@@ -46,8 +46,11 @@ struct Replay {
   Pose X_WO_release = Pose::Identity();  // a delivery: where the hand lets the object go
   Pose X_WO_rest = Pose::Identity();     // a delivery: the place it comes to rest at
   Eigen::Vector3d release_tip = Eigen::Vector3d::Zero();  // a delivery: the tip at the release
-  double depart = 0.0;    // a delivery: how far the hand backs off before its way home
-  bool departed = false;  // latched once it has: the hand may no longer touch the object
+  // A delivery: where the tip ends backing off along its approach. While the
+  // tip keeps to the line from the release to there, the hand may touch the
+  // part it let go; once it leaves the line or reaches its end, no more.
+  Eigen::Vector3d backed_off_tip = Eigen::Vector3d::Zero();
+  bool departed = false;  // latched
   double z_grasp = 0.0;   // tip height at the grasp
   HeldObject held;
   bool lifted = false;  // latched when the object leaves its support

@@ -159,6 +159,77 @@ bool pinToAnotherArm(const PlanResult& result, TaskQuery* query, std::set<int>* 
   return false;
 }
 
+// Each delivered target's place: in request order, its first place clear
+// of the fixed geometry, of every object where it stands and of the places
+// taken before it, into query->places. A target left without one stays where
+// it is: no arm takes it away for another's sake (it would be thrown out
+// with the obstacles). A grasp by which an arm cannot put the object down at
+// its place, and back off as it came in, clear of the fixed geometry, of the
+// objects on the table and of the places taken, is no way to deliver it:
+// asked around from the start (an arm with none is Null for it). Returns the
+// targets left without a place.
+std::set<int> assignPlaces(const PlanRequest& request, const CollisionWorld& world,
+                           PlanningCaches& caches, const Termination& termination,
+                           TaskQuery* query) {
+  std::set<int> no_place;
+  std::vector<PlacedObject> taken;
+  for (const Target& target : request.targets) {
+    if (target.places.empty()) continue;
+    const int object = request.objectIndex(target.object);
+    for (const Pose& X_WO : target.places) {
+      if (termination.shouldStop()) break;
+      if (!world.objectFitsAt(object, X_WO, taken)) continue;
+      query->places[object] = X_WO;
+      taken.push_back(PlacedObject{object, X_WO, false});
+      break;
+    }
+    if (query->places.count(object) == 0) no_place.insert(object);
+  }
+  const int robots = static_cast<int>(request.cell->robots.size());
+  for (int object : no_place)
+    for (int r = 0; r < robots; ++r) query->not_executable.insert({object, r});
+  for (const auto& [placed_object, X_WO] : query->places) {
+    // A lambda below needs it, and C++17 lambdas capture no structured binding.
+    const int object = placed_object;
+    ObjectSet others(world.objectCount());
+    for (int i = 0; i < world.objectCount(); ++i)
+      if (i != object && world.object(i).movable) others.insert(i);
+    std::vector<PlacedObject> other_places;
+    for (const PlacedObject& put : taken)
+      if (put.object != object) other_places.push_back(put);
+    for (int r = 0; r < robots; ++r) {
+      const RobotModel& model = request.cell->robots[r];
+      const ArmKinematics kinematics(model.chain, IkOptions{}, &caches.kinematics);
+      RobotCheckOptions around;
+      around.present = &others;
+      around.placed = &other_places;
+      auto clear = [&](const Eigen::VectorXd& q, std::optional<HeldObject> held) {
+        around.held = std::move(held);
+        const RobotContacts contacts = world.checkRobot(r, q, around);
+        return contacts.valid() && contacts.removable.empty();
+      };
+      // Where the tip lets go, and backs off to, follows from the grasp.
+      auto delivers = [&](const Grasp& grasp, const Pose& X_B_release) {
+        const HeldObject held{object, grasp.X_OG.inverse()};
+        for (const Eigen::VectorXd& q : kinematics.solve(X_B_release * grasp.X_OG)) {
+          if (!clear(q, held)) continue;
+          const auto backed_off = kinematics.solveOnBranch(X_B_release * grasp.X_OPre, q);
+          if (backed_off && clear(*backed_off, std::nullopt)) return true;
+        }
+        return false;
+      };
+      const Pose X_B_release = model.X_WB.inverse() * releasePoseAbove(X_WO);
+      std::vector<int> unplaceable;
+      const std::vector<Grasp>& grasps = query->grasps[object];
+      for (std::size_t g = 0; g < grasps.size() && !termination.shouldStop(); ++g)
+        if (!delivers(grasps[g], X_B_release)) unplaceable.push_back(static_cast<int>(g));
+      if (unplaceable.size() == grasps.size()) query->not_executable.insert({object, r});
+      if (!unplaceable.empty()) query->unplaceable_grasps[{object, r}] = std::move(unplaceable);
+    }
+  }
+  return no_place;
+}
+
 }  // namespace
 
 PlanResult solvePlan(const PlanRequest& request, const Termination& termination,
@@ -189,69 +260,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination,
     query.target_objects.push_back(object);
     query.target_robots.push_back(target.robot ? cell.robotIndex(*target.robot) : -1);
   }
-  // Each delivered target's place: in request order, its first place clear
-  // of the fixed geometry, of every object where it stands and of the
-  // places taken before it. A target left without one is not planned.
-  std::set<int> no_place;
-  std::vector<PlacedObject> taken;
-  for (const Target& target : request.targets) {
-    if (target.places.empty()) continue;
-    const int object = request.objectIndex(target.object);
-    for (const Pose& X_WO : target.places) {
-      if (termination.shouldStop()) break;
-      if (!world.objectFitsAt(object, X_WO, taken)) continue;
-      query.places[object] = X_WO;
-      taken.push_back(PlacedObject{object, X_WO, false});
-      break;
-    }
-    if (query.places.count(object) == 0) no_place.insert(object);
-  }
-  // A target with nowhere to go stays where it is: no arm takes it away
-  // for another's sake (it would be thrown out with the obstacles).
-  for (int object : no_place)
-    for (int r = 0; r < static_cast<int>(cell.robots.size()); ++r)
-      query.not_executable.insert({object, r});
-  // A grasp by which the arm cannot put the object down at its place, and
-  // back off as it came in, clear of the fixed geometry, of the objects on
-  // the table and of the places taken, is no way to deliver it: asked
-  // around from the start (an arm with none is Null for it).
-  for (const auto& [object, X_WO] : query.places) {
-    ObjectSet others(world.objectCount());
-    for (int i = 0; i < world.objectCount(); ++i)
-      if (i != object && world.object(i).movable) others.insert(i);
-    std::vector<PlacedObject> other_places;
-    for (const PlacedObject& put : taken)
-      if (put.object != object) other_places.push_back(put);
-    for (int r = 0; r < static_cast<int>(cell.robots.size()); ++r) {
-      const RobotModel& model = cell.robots[r];
-      const ArmKinematics kinematics(model.chain, IkOptions{}, &caches.kinematics);
-      RobotCheckOptions around;
-      around.present = &others;
-      around.placed = &other_places;
-      auto clear = [&](const Eigen::VectorXd& q, std::optional<HeldObject> held) {
-        around.held = std::move(held);
-        const RobotContacts contacts = world.checkRobot(r, q, around);
-        return contacts.valid() && contacts.removable.empty();
-      };
-      std::vector<int> unplaceable;
-      const std::vector<Grasp>& grasps = query.grasps[object];
-      for (std::size_t g = 0; g < grasps.size() && !termination.shouldStop(); ++g) {
-        const Pose X_BW = model.X_WB.inverse();
-        const HeldObject held{object, grasps[g].X_OG.inverse()};
-        bool holds = false;
-        const Pose X_B_release = X_BW * releasePoseAbove(X_WO);
-        for (const Eigen::VectorXd& q : kinematics.solve(X_B_release * grasps[g].X_OG)) {
-          if (!clear(q, held)) continue;
-          const auto backed_off = kinematics.solveOnBranch(X_B_release * grasps[g].X_OPre, q);
-          if (backed_off && clear(*backed_off, std::nullopt)) holds = true;
-          if (holds) break;
-        }
-        if (!holds) unplaceable.push_back(static_cast<int>(g));
-      }
-      if (unplaceable.size() == grasps.size()) query.not_executable.insert({object, r});
-      if (!unplaceable.empty()) query.unplaceable_grasps[{object, r}] = std::move(unplaceable);
-    }
-  }
+  const std::set<int> no_place = assignPlaces(request, world, caches, termination, &query);
   query.seed = request.options.seed;
   query.alternatives = request.options.alternatives;
   setup.reset();

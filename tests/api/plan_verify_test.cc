@@ -79,6 +79,15 @@ std::pair<int, ArmAction*> firstAction(ExecutablePlan* plan, int robot) {
   return {-1, nullptr};
 }
 
+// The plan's first delivery.
+ArmAction* firstDelivery(ExecutablePlan* plan) {
+  for (PlanStep& step : plan->steps)
+    for (auto& action : step.arms)
+      if (action && action->kind == ActionKind::kDeliver) return &*action;
+  FAIL("the plan delivers nothing");
+  return nullptr;
+}
+
 TEST_CASE("every plan the planners make verifies: segments, timing, coordination", "[verify]") {
   for (const auto& [name, planner] : std::vector<std::pair<std::string, PlannerKind>>{
            {"experiment1.json", PlannerKind::kMinRemoval},
@@ -159,22 +168,14 @@ TEST_CASE("three targets delivered to a tray: each at a free slot, checked, in t
 
   SECTION("a part let go away from every slot is caught") {
     ExecutablePlan bad = p.plan;
-    ArmAction* delivery = nullptr;
-    for (PlanStep& step : bad.steps)
-      for (auto& action : step.arms)
-        if (action && action->kind == ActionKind::kDeliver && !delivery) delivery = &*action;
-    REQUIRE(delivery != nullptr);
+    ArmAction* delivery = firstDelivery(&bad);
     // Let go where the transport began: far from the tray.
     delivery->segments[4].points.front().q = delivery->segments[3].points.front().q;
     CHECK(find(checkPlan(p.request, bad), "wrong_place") != nullptr);
   }
   SECTION("a hand that sweeps sideways through the part it let go is caught") {
     ExecutablePlan bad = p.plan;
-    ArmAction* delivery = nullptr;
-    for (PlanStep& step : bad.steps)
-      for (auto& action : step.arms)
-        if (action && action->kind == ActionKind::kDeliver && !delivery) delivery = &*action;
-    REQUIRE(delivery != nullptr);
+    ArmAction* delivery = firstDelivery(&bad);
     // Right after the release, the wrist swings the hand aside instead of
     // backing it off: it may touch the part only on its way back out.
     auto& retreat = delivery->segments[5].points;

@@ -19,13 +19,7 @@ WORK=$(mktemp -d /tmp/reachgraph-replica-bench-XXXXXX)
 REPLICAS=3
 # shellcheck source=../tests/replicas/replica_lib.sh
 source "$ROOT/tests/replicas/replica_lib.sh"
-cleanup() {
-  for i in 0 1 2; do replica_kill "$i"; done
-  db_stop
-  rm -rf "$WORK"
-}
-trap cleanup EXIT
-trap "exit 1" INT TERM
+clean_up_on_exit
 
 db_start
 # A replica's start creates the schema.

@@ -7,6 +7,13 @@
 # shellcheck source=../../scripts/lib/listening_port.sh
 source "$ROOT/scripts/lib/listening_port.sh"
 
+# On exit, however it comes: every replica killed, the database stopped,
+# WORK removed.
+clean_up_on_exit() {
+  trap 'for i in 0 1 2; do replica_kill "$i"; done; db_stop; rm -rf "$WORK"' EXIT
+  trap "exit 1" INT TERM
+}
+
 db_start() {
   "$ROOT/scripts/test-postgres.sh" start "$WORK/pg" >/dev/null
   DB_URL=$(sed 's|/postgres$|/reachgraph|' "$WORK/pg/url")

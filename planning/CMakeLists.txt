@@ -4,6 +4,7 @@
 find_package(OpenSSL REQUIRED)
 add_library(reachgraph_planning
   detail/sha256.cc
+  detail/helper_thread.cc
   geometry/shape.cc
   stage_times.cc
   geometry/mesh_loader.cc

@@ -34,6 +34,9 @@ struct PlanOptions {
   /// Another way around a dead end (TaskQuery::alternatives); false: the
   /// paper's one way per arm and node.
   bool alternatives = true;
+  /// Ask the two arms' motion questions of a node at once, on two threads
+  /// (TaskQuery::concurrent_arms): the same plan either way, sooner.
+  bool concurrent_arms = true;
 };
 
 /// A validated plan request: the cell, the objects on its table and the targets.

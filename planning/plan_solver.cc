@@ -263,6 +263,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination,
   const std::set<int> no_place = assignPlaces(request, world, caches, termination, &query);
   query.seed = request.options.seed;
   query.alternatives = request.options.alternatives;
+  query.concurrent_arms = request.options.concurrent_arms;
   setup.reset();
 
   PlanResult result;

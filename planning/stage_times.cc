@@ -56,6 +56,8 @@ const char* stageName(Stage stage) {
       return "coordination";
     case Stage::kCheck:
       return "checker";
+    case Stage::kSecondArm:
+      return "second arm";
     case Stage::kCount:
       break;
   }

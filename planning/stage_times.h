@@ -22,13 +22,18 @@ enum class Stage : std::size_t {
   kTiming,         ///< time parameterization
   kCoordination,   ///< the two arms' timed motions against each other
   kCheck,          ///< the independent plan checker
+  /// Waiting for the second arm's motion questions, asked on a thread of
+  /// their own beside the first arm's (whose time goes to their stages).
+  kSecondArm,
   kCount
 };
 
 /// Name of a stage as printed.
 const char* stageName(Stage stage);
 
-/// Seconds spent in each stage, exclusive of the stages inside it.
+/// Seconds spent in each stage, exclusive of the stages inside it: the
+/// wall time of the thread that plans, in parts. Work a helper thread does
+/// beside it is not counted; the wait for it is (kSecondArm).
 struct StageTimes {
   std::array<double, static_cast<std::size_t>(Stage::kCount)> seconds{};
   double& operator[](Stage stage) { return seconds[static_cast<std::size_t>(stage)]; }

@@ -27,7 +27,11 @@ MotionResult MemoizedPlanner::planChecked(const MotionRequest& request,
           request.excluded_grasps};
   const std::vector<int> forbidden =
       request.forbidden ? request.forbidden->elements() : std::vector<int>{};
+  std::unique_lock<std::mutex> lock(mutex_);
+  // A map's elements stay where they are as others are added: `known` is
+  // this robot's alone, read and grown below by this thread only.
   std::vector<Answer>& known = answers_[key];
+  lock.unlock();
   const Answer* follows = nullptr;
   for (const Answer& answer : known) {
     if (answer.forbidden == forbidden) {

@@ -1,7 +1,9 @@
 #pragma once
 
+#include <atomic>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -27,10 +29,11 @@ class MemoizedPlanner : public MotionPlanner {
  public:
   explicit MemoizedPlanner(MotionPlanner& planner) : planner_(planner) {}
   std::string name() const override { return planner_.name(); }
+  bool answersRobotsConcurrently() const override { return planner_.answersRobotsConcurrently(); }
   /// Questions answered from memory, and of those, answers that followed
   /// from one to fewer forbidden objects.
-  int hits() const { return hits_; }
-  int inferred() const { return inferred_; }
+  int hits() const { return hits_.load(); }
+  int inferred() const { return inferred_.load(); }
 
  protected:
   void checkRequest(const MotionRequest&) const override {}  // the planner asked checks it
@@ -46,9 +49,10 @@ class MemoizedPlanner : public MotionPlanner {
     MotionResult result;
   };
   MotionPlanner& planner_;
+  std::mutex mutex_;  // answers_: robots may be asked at once (never one robot twice)
   std::map<Key, std::vector<Answer>> answers_;
-  int hits_ = 0;
-  int inferred_ = 0;
+  std::atomic<int> hits_{0};
+  std::atomic<int> inferred_{0};
 };
 
 }  // namespace reachgraph

@@ -142,7 +142,7 @@ void MinRemovalPlanner::grow(const MotionRequest& request, int round,
   // Narrow passages first: the valid neighbourhood of a goal in a slot is
   // small, so start close and widen each round.
   const StageScope stage(Stage::kGrowAndBridge);
-  Growth& growth = growth_[{request.robot, request.object}];
+  Growth& growth = growth_[request.robot][request.object];
   if (growth.start.size() != request.start.size() || growth.start != request.start ||
       growth.excluded_grasps != request.excluded_grasps) {
     growth = Growth{request.start, request.excluded_grasps, {}};

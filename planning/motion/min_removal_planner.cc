@@ -34,6 +34,8 @@ MinRemovalPlanner::MinRemovalPlanner(const Cell& cell, const CollisionWorld& wor
       options_(options),
       caches_(caches),
       roadmaps_(cell.robots.size()),
+      goal_cache_(cell.robots.size()),
+      growth_(cell.robots.size()),
       memos_(cell.robots.size()),
       edge_labels_(cell.robots.size()) {
   for (const RobotModel& robot : cell.robots)
@@ -82,7 +84,7 @@ MinRemovalPlanner::CachedGoals& MinRemovalPlanner::goalsFor(const MotionRequest&
                                                             detail::ContactMemo& memo,
                                                             long* validity_checks) {
   const RobotModel& model = cell_.robots[request.robot];
-  CachedGoals& cached = goal_cache_[{request.robot, request.object}];
+  CachedGoals& cached = goal_cache_[request.robot][request.object];
   if (cached.grasps.size() != request.grasps.size() || cached.set.goals.empty() ||
       !std::equal(cached.grasps.begin(), cached.grasps.end(), request.grasps.begin(),
                   [](const Grasp& a, const Grasp& b) {

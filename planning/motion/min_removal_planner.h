@@ -60,6 +60,9 @@ class MinRemovalPlanner : public MotionPlanner {
   MinRemovalPlanner(const Cell& cell, const CollisionWorld& world, MinRemovalOptions options = {},
                     PlanningCaches& caches = PlanningCaches::process());
   std::string name() const override { return "min_removal"; }
+  /// Everything a question changes is its robot's own (roadmap labels,
+  /// sweeps, goals, growth): questions of different robots may run at once.
+  bool answersRobotsConcurrently() const override { return true; }
 
   /// The roadmap `robot` plans on (built or taken from the cache on first use).
   std::shared_ptr<const Roadmap> roadmap(int robot, bool* built = nullptr);
@@ -90,7 +93,9 @@ class MinRemovalPlanner : public MotionPlanner {
     /// warm query spent half its time finding them again).
     std::vector<std::vector<int>> pre_neighbours;
   };
-  std::map<std::pair<int, int>, CachedGoals> goal_cache_;
+  // Per robot, by object: each robot's questions touch only its own, so two
+  // robots may be asked at once.
+  std::vector<std::map<int, CachedGoals>> goal_cache_;
   // The question's goals, from the cache or computed now (their checks
   // added to `validity_checks`).
   CachedGoals& goalsFor(const MotionRequest& request, const Roadmap& map, detail::ContactMemo& memo,
@@ -112,7 +117,7 @@ class MinRemovalPlanner : public MotionPlanner {
     std::vector<int> excluded_grasps;
     std::vector<GrowthRound> rounds;
   };
-  std::map<std::pair<int, int>, Growth> growth_;
+  std::vector<std::map<int, Growth>> growth_;  // per robot, by object
   // One round of growth around the question's goals and start (replayed
   // when the same question grew so before): min_removal_growth.cc.
   void grow(const MotionRequest& request, int round,

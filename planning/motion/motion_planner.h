@@ -118,6 +118,10 @@ class MotionPlanner {
   /// Throws std::invalid_argument on a malformed request.
   MotionResult plan(const MotionRequest& request, const Termination& termination);
   virtual std::string name() const = 0;
+  /// Whether questions of different robots may be asked at once, from two
+  /// threads (each robot's own questions still one at a time, in order).
+  /// Their answers are then what they would be asked one after another.
+  virtual bool answersRobotsConcurrently() const { return false; }
 
  protected:
   /// Throws std::invalid_argument when the request does not fit the cell

@@ -81,6 +81,10 @@ struct TaskQuery {
   /// cannot hold the object at its place (no IK solution clear of the fixed
   /// geometry there); its questions for that target avoid them too.
   std::map<std::pair<int, int>, std::vector<int>> unplaceable_grasps;
+  /// Ask the two arms' questions of a node at once, one on a thread of its
+  /// own, where the planner allows it. The answers and the graph are the
+  /// same either way; only the time differs.
+  bool concurrent_arms = true;
 };
 
 struct TaskPlan {

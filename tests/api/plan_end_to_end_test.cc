@@ -152,6 +152,28 @@ TEST_CASE("clutter25: solved, the plan checker passed it before it went out", "[
   CHECK(json["stats"]["rounds"] == result.rounds);
 }
 
+TEST_CASE("clutter25: the same plan with the arms asked at once as one after another", "[e2e]") {
+  // Each with caches of its own, so neither answers from what the other learned.
+  api::ReadRequest read = api::parsePlanRequest(example("clutter25.json"));
+  PlanningCaches at_once_caches, one_by_one_caches;
+  read.request.options.concurrent_arms = true;
+  const PlanResult at_once =
+      solvePlan(read.request, Termination::after(kTimeLimit), at_once_caches);
+  read.request.options.concurrent_arms = false;
+  const PlanResult one_by_one =
+      solvePlan(read.request, Termination::after(kTimeLimit), one_by_one_caches);
+  REQUIRE(at_once.solved());
+  nlohmann::json a = api::resultJson(read.request, at_once);
+  nlohmann::json b = api::resultJson(read.request, one_by_one);
+  CHECK(a["stats"]["collision_checks"] == b["stats"]["collision_checks"]);
+  CHECK(a["stats"]["paths"] == b["stats"]["paths"]);
+  a.erase("stats");  // the rest are times
+  b.erase("stats");
+  CHECK(a == b);
+  CHECK(at_once.stages[Stage::kSecondArm] > 0.0);
+  CHECK(one_by_one.stages[Stage::kSecondArm] == 0.0);
+}
+
 TEST_CASE("a target that cannot be had leaves a plan for the others", "[e2e]") {
   api::ReadRequest read = api::parsePlanRequest(R"({"cell": "dual_ur5",
     "objects": [{"id": "far", "shape": {"type": "cylinder", "radius": 0.03, "height": 0.12},

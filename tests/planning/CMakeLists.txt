@@ -22,6 +22,8 @@ reachgraph_add_tests(reachgraph_planning_tests
   rrt_connect_bridge_test.cc
   task_planner_test.cc
   task_planner_scripted_test.cc
+  concurrent_arms_test.cc
+  helper_thread_test.cc
   memoized_planner_test.cc
   task_distribution_test.cc
   time_parameterization_test.cc

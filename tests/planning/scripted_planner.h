@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "planning/motion/motion_planner.h"
+#include "planning/task/task_distribution.h"
 #include "planning/task/task_planner.h"
 
 #include <catch2/catch.hpp>

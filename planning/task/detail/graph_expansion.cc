@@ -1,7 +1,9 @@
 #include "planning/task/detail/graph_expansion.h"
 
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
+#include <tuple>
 
 namespace reachgraph::detail {
 
@@ -123,6 +125,7 @@ TargetOutcome GraphExpansion::planTarget(int target_object) {
     }
     if (aux < 0) break;  // line 23: no solution for this target
     // Lines 7-14: a motion plan for each arm.
+    std::vector<int> arms;
     for (int r = 0; r < robots_; ++r) {
       if (allowed_robot_[aux] >= 0 && allowed_robot_[aux] != r) {
         graph_.nodes()[aux].state[r] = ArmState::kUnreachable;
@@ -134,8 +137,9 @@ TargetOutcome GraphExpansion::planTarget(int target_object) {
         graph_.nodes()[aux].reason[r] = UnreachableReason::kNotExecutable;
         continue;
       }
-      if (explore(aux, r)) loop_seen = true;
+      arms.push_back(r);
     }
+    if (exploreArms(aux, arms)) loop_seen = true;
     // Lines 20-21. Beyond the paper: a parent whose way ran through the
     // node now known dead is asked again around it before it loses the arm.
     if (nullForEveryArm(graph_.nodes()[aux])) {
@@ -215,7 +219,19 @@ bool GraphExpansion::loopsBack(const ObjectSet& obstacles, int node) const {
   return false;
 }
 
-MotionResult GraphExpansion::ask(int node, int r, const ObjectSet* forbidden) {
+void GraphExpansion::tell(const AskLog& log) {
+  for (const AskLog::Entry& entry : log.entries) {
+    if (!entry.stats.from_memory) {
+      plan_.paths[entry.robot] += std::max(1, entry.stats.paths);
+      plan_.query_time_s.push_back(entry.stats.time_s);
+    }
+    plan_.planning_time_s[entry.robot] += entry.stats.time_s;
+    plan_.collision_checks += entry.stats.validity_checks;
+    if (entry.around) ++plan_.alternative_queries;
+  }
+}
+
+MotionResult GraphExpansion::ask(int node, int r, const ObjectSet* forbidden, AskLog* log) const {
   MotionRequest request;
   request.robot = r;
   request.start = query_.starts[r];
@@ -242,18 +258,13 @@ MotionResult GraphExpansion::ask(int node, int r, const ObjectSet* forbidden) {
   const auto contacts = query_.known_contacts.find({request.object, r});
   if (contacts != query_.known_contacts.end() && result.status == MotionStatus::kFound)
     result.obstacles |= contacts->second;
-  if (!result.stats.from_memory) {
-    plan_.paths[r] += std::max(1, result.stats.paths);
-    plan_.query_time_s.push_back(result.stats.time_s);
-  }
-  plan_.planning_time_s[r] += result.stats.time_s;
-  plan_.collision_checks += result.stats.validity_checks;
-  if (forbidden) ++plan_.alternative_queries;
+  log->entries.push_back({r, result.stats, forbidden != nullptr});
   return result;
 }
 
 std::pair<MotionResult, ObjectSet> GraphExpansion::askAround(int node, int r,
-                                                             const MotionResult* first) {
+                                                             const MotionResult* first,
+                                                             AskLog* log) const {
   MotionResult result;
   ObjectSet forbidden;
   for (const bool with_targets : {true, false}) {
@@ -263,7 +274,7 @@ std::pair<MotionResult, ObjectSet> GraphExpansion::askAround(int node, int r,
       result = *first;
       break;
     }
-    result = ask(node, r, &forbidden);
+    result = ask(node, r, &forbidden, log);
     if (result.status == MotionStatus::kFound && !result.obstacles.intersects(forbidden)) break;
     if (termination_.shouldStop()) break;
   }
@@ -334,15 +345,45 @@ bool GraphExpansion::adoptWay(int node, int r, const MotionResult& result, bool 
   return false;
 }
 
-bool GraphExpansion::explore(int node, int r) {
-  const MotionResult first = ask(node, r, nullptr);
-  first_answers_[{node, r}] = {first.status, first.obstacles};
+GraphExpansion::Exploration GraphExpansion::askExplore(int node, int r) const {
+  Exploration exploration;
+  exploration.first = ask(node, r, nullptr, &exploration.log);
+  const MotionResult& first = exploration.first;
   const bool through_dead_end =
       first.status == MotionStatus::kFound && first.obstacles.intersects(deadEnds(node, true));
-  if (!query_.alternatives || !through_dead_end) {
-    return adoptWay(node, r, first, false, ObjectSet(), UnreachableReason::kLoop);
+  if (query_.alternatives && through_dead_end) {
+    exploration.asked_around = true;
+    std::tie(exploration.around, exploration.forbidden) =
+        askAround(node, r, &first, &exploration.log);
   }
-  auto [result, forbidden] = askAround(node, r, &first);
+  return exploration;
+}
+
+bool GraphExpansion::exploreArms(int node, const std::vector<int>& arms) {
+  std::vector<Exploration> explorations(arms.size());
+  if (arms.size() == 2 && query_.concurrent_arms && planner_.answersRobotsConcurrently()) {
+    // The second arm on a thread of its own.
+    if (!helper_) helper_ = std::make_unique<HelperThread>();
+    helper_->runBeside([&] { explorations[1] = askExplore(node, arms[1]); },
+                       [&] { explorations[0] = askExplore(node, arms[0]); }, Stage::kSecondArm);
+  } else {
+    for (std::size_t i = 0; i < arms.size(); ++i) explorations[i] = askExplore(node, arms[i]);
+  }
+  bool dead_end = false;
+  for (std::size_t i = 0; i < arms.size(); ++i) {
+    tell(explorations[i].log);
+    if (adoptExploration(node, arms[i], explorations[i])) dead_end = true;
+  }
+  return dead_end;
+}
+
+bool GraphExpansion::adoptExploration(int node, int r, const Exploration& exploration) {
+  const MotionResult& first = exploration.first;
+  first_answers_[{node, r}] = {first.status, first.obstacles};
+  if (!exploration.asked_around)
+    return adoptWay(node, r, first, false, ObjectSet(), UnreachableReason::kLoop);
+  const MotionResult& result = exploration.around;
+  const ObjectSet& forbidden = exploration.forbidden;
   const bool avoided =
       result.status == MotionStatus::kFound && !result.obstacles.intersects(forbidden);
   // No way around. A first way blocked by a target or by an object no arm
@@ -417,7 +458,9 @@ bool GraphExpansion::reaskAround(int dead) {
         node.reason[r] = UnreachableReason::kChildUnreachable;
       } else {
         node.state[r] = ArmState::kUnexplored;
-        const auto [result, forbidden] = askAround(parent, r, nullptr);
+        AskLog log;
+        const auto [result, forbidden] = askAround(parent, r, nullptr, &log);
+        tell(log);
         if (adoptWay(parent, r, result, true, forbidden, UnreachableReason::kChildUnreachable))
           dead_end = true;
       }

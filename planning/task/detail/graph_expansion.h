@@ -1,10 +1,12 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <set>
 #include <utility>
 #include <vector>
 
+#include "planning/detail/helper_thread.h"
 #include "planning/motion/motion_planner.h"
 #include "planning/task/detail/backtracking.h"
 #include "planning/task/task_planner.h"
@@ -42,13 +44,26 @@ class GraphExpansion {
   ObjectSet deadEnds(int node, bool with_targets) const;
   // A loop: an obstacle that is this node or above it on the branch.
   bool loopsBack(const ObjectSet& obstacles, int node) const;
-  MotionResult ask(int node, int r, const ObjectSet* forbidden);
+  // What the questions cost, told to plan_ in the order they would have
+  // been asked one after another (two arms' questions may run at once).
+  struct AskLog {
+    struct Entry {
+      int robot;
+      MotionStats stats;
+      bool around;  // asked with objects forbidden
+    };
+    std::vector<Entry> entries;
+  };
+  void tell(const AskLog& log);
+  // Asks the planner; changes nothing here but `log`.
+  MotionResult ask(int node, int r, const ObjectSet* forbidden, AskLog* log) const;
   // Asks arm r around the dead ends of `node`, then around the hard ones
   // alone (a way through another target can still be had by taking that
   // target first). Returns the answer and what it was asked to avoid.
   // `first`: the arm's way asked without constraints, which serves as the
   // second answer when it avoids the hard dead ends.
-  std::pair<MotionResult, ObjectSet> askAround(int node, int r, const MotionResult* first);
+  std::pair<MotionResult, ObjectSet> askAround(int node, int r, const MotionResult* first,
+                                               AskLog* log) const;
   // A way through an object no arm can take away (Null for every arm).
   bool throughNull(const ObjectSet& obstacles) const;
   // Adds `result` as another way (an OR branch) of arm r to `node` and
@@ -60,13 +75,30 @@ class GraphExpansion {
   // ended Null through a loop or a dead end.
   bool adoptWay(int node, int r, const MotionResult& result, bool dead_end,
                 const ObjectSet& forbidden, UnreachableReason dead_end_reason);
-  // Asks arm `r` for its way to `node`. A way through a dead end is asked
-  // again with the dead ends forbidden (the paper stops at it); the arm is
-  // Null only when no way avoids them. A first way through another target
-  // stays beside the way around it, an OR branch of its own: taking that
-  // target first may cost fewer actions. Returns true when the arm ended
-  // Null through a loop or a dead end.
-  bool explore(int node, int r);
+  // Arm r's questions for its way to `node`: unconstrained first; a way
+  // through a dead end is asked again with the dead ends forbidden (the
+  // paper stops at it).
+  struct Exploration {
+    MotionResult first;
+    bool asked_around = false;
+    MotionResult around;  // that answer, and what it was asked to avoid
+    ObjectSet forbidden;
+    AskLog log;
+  };
+  // Asks without changing the graph. What it reads (the dead ends of
+  // `node`, which nodes are above it) no other arm's exploration of the
+  // same node changes, so the arms' questions may be asked at once.
+  Exploration askExplore(int node, int r) const;
+  // Each arm of `arms` explored at `node` (at once where the planner can),
+  // the answers adopted in arm order. Returns true when an arm ended Null
+  // through a loop or a dead end.
+  bool exploreArms(int node, const std::vector<int>& arms);
+  // Adopts arm r's answers: the arm is Null only when no way avoids the
+  // dead ends. A first way through another target stays beside the way
+  // around it, an OR branch of its own: taking that target first may cost
+  // fewer actions. Returns true when the arm ended Null through a loop or a
+  // dead end.
+  bool adoptExploration(int node, int r, const Exploration& exploration);
   // Forgets arm r's ways to `node` that pass through `object`: their arcs,
   // and the node as a parent of children no other arc of it reaches. The
   // ways left are numbered again in order.
@@ -95,6 +127,7 @@ class GraphExpansion {
   std::map<int, int> in_solution_;                   // node -> robot, the same
   std::map<std::pair<int, int>, int> reasked_;       // (node, robot) -> questions around dead ends
   bool stopped_ = false;
+  std::unique_ptr<HelperThread> helper_;  // made on the first node two arms explore at once
 };
 
 }  // namespace reachgraph::detail

@@ -1,0 +1,63 @@
+#include "planning/detail/helper_thread.h"
+
+namespace reachgraph::detail {
+
+HelperThread::HelperThread() : thread_([this] { loop(); }) {}
+
+HelperThread::~HelperThread() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  thread_.join();
+}
+
+void HelperThread::loop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    changed_.wait(lock, [this] { return stopping_ || (task_ && !done_); });
+    if (stopping_) return;
+    const std::function<void()>& task = *task_;
+    lock.unlock();
+    std::exception_ptr thrown;
+    try {
+      task();
+    } catch (...) {
+      thrown = std::current_exception();
+    }
+    lock.lock();
+    thrown_ = thrown;
+    done_ = true;
+    changed_.notify_all();
+  }
+}
+
+void HelperThread::runBeside(const std::function<void()>& task, const std::function<void()>& here,
+                             Stage waiting) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    task_ = &task;
+    done_ = false;
+    thrown_ = nullptr;
+  }
+  changed_.notify_all();
+  std::exception_ptr thrown_here;
+  try {
+    here();
+  } catch (...) {
+    thrown_here = std::current_exception();
+  }
+  std::exception_ptr thrown_there;
+  {
+    const StageScope stage(waiting);
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [this] { return done_; });
+    task_ = nullptr;
+    thrown_there = thrown_;
+  }
+  if (thrown_here) std::rethrow_exception(thrown_here);
+  if (thrown_there) std::rethrow_exception(thrown_there);
+}
+
+}  // namespace reachgraph::detail

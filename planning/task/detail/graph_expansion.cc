@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <tuple>
 
@@ -437,36 +438,84 @@ void GraphExpansion::dropWaysThrough(int node, int r, int object) {
   }
 }
 
+bool GraphExpansion::askedAgain(int node, int r, int object) const {
+  const TaskNode& n = graph_.nodes()[node];
+  if (n.state[r] != ArmState::kBlocked) return false;
+  for (const TaskWay& way : n.ways[r])
+    if (std::find(way.obstacles.begin(), way.obstacles.end(), object) == way.obstacles.end())
+      return false;  // a way is left once those through `object` go
+  const auto asked = reasked_.find({node, r});
+  return asked == reasked_.end() || asked->second < kMaxAlternatives;
+}
+
 bool GraphExpansion::reaskAround(int dead) {
   bool dead_end = false;
   std::vector<int> pending = {dead};
   while (!pending.empty() && !termination_.shouldStop()) {
     const int current = pending.back();
     pending.pop_back();
+    const int object = graph_.nodes()[current].object;
     std::vector<std::pair<int, int>> ways;
     for (const TaskArc& arc : graph_.arcs())
       if (arc.child == current) ways.emplace_back(arc.parent, arc.robot);
     std::sort(ways.begin(), ways.end());
     ways.erase(std::unique(ways.begin(), ways.end()), ways.end());
-    for (const auto& [parent, r] : ways) {
-      TaskNode& node = graph_.nodes()[parent];
-      if (node.state[r] != ArmState::kBlocked) continue;
-      dropWaysThrough(parent, r, graph_.nodes()[current].object);
-      if (!graph_.nodes()[parent].ways[r].empty()) continue;  // another way is left
-      if (++reasked_[{parent, r}] > kMaxAlternatives) {
-        node.state[r] = ArmState::kUnreachable;
-        node.reason[r] = UnreachableReason::kChildUnreachable;
-      } else {
-        node.state[r] = ArmState::kUnexplored;
-        AskLog log;
-        const auto [result, forbidden] = askAround(parent, r, nullptr, &log);
-        tell(log);
-        if (adoptWay(parent, r, result, true, forbidden, UnreachableReason::kChildUnreachable))
-          dead_end = true;
+    for (std::size_t i = 0; i < ways.size(); ++i) {
+      const int parent = ways[i].first;  // not a structured binding: the lambdas below take it
+      const int r = ways[i].second;
+      // Both arms of one parent to be asked again: at once, as explored
+      // (neither's answer changes what the other is asked; adopted in order).
+      std::optional<Exploration> both[2];
+      if (i + 1 < ways.size() && ways[i + 1].first == parent && query_.concurrent_arms &&
+          planner_.answersRobotsConcurrently() && askedAgain(parent, r, object) &&
+          askedAgain(parent, ways[i + 1].second, object)) {
+        const int other = ways[i + 1].second;
+        both[0].emplace();
+        both[1].emplace();
+        if (!helper_) helper_ = std::make_unique<HelperThread>();
+        helper_->runBeside(
+            [&] {
+              std::tie(both[1]->around, both[1]->forbidden) =
+                  askAround(parent, other, nullptr, &both[1]->log);
+            },
+            [&] {
+              std::tie(both[0]->around, both[0]->forbidden) =
+                  askAround(parent, r, nullptr, &both[0]->log);
+            },
+            Stage::kSecondArm);
       }
-      if (nullForEveryArm(graph_.nodes()[parent])) pending.push_back(parent);
+      if (reaskArm(parent, r, object, both[0] ? &*both[0] : nullptr, &pending)) dead_end = true;
+      if (both[1]) {
+        ++i;
+        if (reaskArm(parent, ways[i].second, object, &*both[1], &pending)) dead_end = true;
+      }
     }
   }
+  return dead_end;
+}
+
+bool GraphExpansion::reaskArm(int parent, int r, int object, const Exploration* asked,
+                              std::vector<int>* pending) {
+  TaskNode& node = graph_.nodes()[parent];
+  if (node.state[r] != ArmState::kBlocked) return false;
+  dropWaysThrough(parent, r, object);
+  if (!graph_.nodes()[parent].ways[r].empty()) return false;  // another way is left
+  bool dead_end = false;
+  if (++reasked_[{parent, r}] > kMaxAlternatives) {
+    node.state[r] = ArmState::kUnreachable;
+    node.reason[r] = UnreachableReason::kChildUnreachable;
+  } else {
+    node.state[r] = ArmState::kUnexplored;
+    Exploration here;
+    if (!asked) {
+      std::tie(here.around, here.forbidden) = askAround(parent, r, nullptr, &here.log);
+      asked = &here;
+    }
+    tell(asked->log);
+    dead_end = adoptWay(parent, r, asked->around, true, asked->forbidden,
+                        UnreachableReason::kChildUnreachable);
+  }
+  if (nullForEveryArm(graph_.nodes()[parent])) pending->push_back(parent);
   return dead_end;
 }
 

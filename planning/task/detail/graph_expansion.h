@@ -107,6 +107,15 @@ class GraphExpansion {
   // left with no way is asked again around it, and a parent left Null for
   // every arm passes the question up.
   bool reaskAround(int dead);
+  // Whether reaskAround, at `object` gone dead, will ask arm r of `node`
+  // again: it is Blocked, each of its ways runs through `object`, and it
+  // has questions left.
+  bool askedAgain(int node, int r, int object) const;
+  // reaskAround for one parent's arm: its ways through `object` dropped; if
+  // none is left, asked again around the dead ends (or `asked`, its answer
+  // asked beforehand) or, out of questions, Null; a parent left Null for
+  // every arm goes to `pending`. True when it ended Null by a dead end.
+  bool reaskArm(int parent, int r, int object, const Exploration* asked, std::vector<int>* pending);
   TaskAction makeAction(int node, WayChoice choice, const std::vector<char>& is_target,
                         const std::set<int>& removed) const;
   // Null for every arm: the arcs into it cannot be satisfied, so each parent

@@ -87,8 +87,11 @@ class SearchGraph {
   // its approach has been made or not.
   int addTerminal(int from, const Eigen::VectorXd& q_grasp, Approach approach);
   void link(int a, int b);
+  // Kept with the roadmap: the start, which this links, is the same arm's
+  // home in almost every question of a plan, and the scan over every
+  // vertex was a few percent of one.
   void linkToRoadmap(int local, int count) {
-    linkTo(local, roadmap_.nearest(vertex(local), count));
+    linkTo(local, roadmap_.keptNearest(vertex(local), count));
   }
   void linkTo(int local, const std::vector<int>& vertices);
 

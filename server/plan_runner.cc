@@ -1,6 +1,9 @@
 #include "server/plan_runner.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
+#include <thread>
 
 #include "api/json_text.h"
 #include "api/problem.h"
@@ -20,6 +23,30 @@ std::string requestDigest(const std::string& body) {
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash.value()));
   return hex;
 }
+
+namespace {
+
+// The plans this process is solving now. A plan asks its two arms'
+// questions at once only when it starts with a core to spare: with every
+// core planning already, the helper thread only adds switches (experiment1
+// with 2 workers on 2 cores: 8-12% fewer plans a second with it always on).
+std::atomic<int> plans_running{0};
+
+class PlanRunning {
+ public:
+  PlanRunning() : others_(plans_running.fetch_add(1)) {}
+  ~PlanRunning() { plans_running.fetch_sub(1); }
+  PlanRunning(const PlanRunning&) = delete;
+  PlanRunning& operator=(const PlanRunning&) = delete;
+  bool coreToSpare() const {
+    return others_ + 1 < static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  }
+
+ private:
+  int others_;
+};
+
+}  // namespace
 
 JobOutcome runPlanJob(const JobRecord& job, const std::atomic<bool>* cancel) {
   return planJob(job, cancel, ServerCaches::process());
@@ -58,6 +85,8 @@ JobOutcome planJob(const JobRecord& job, const std::atomic<bool>* cancel, Server
   }
   const Termination termination =
       Termination::after(read.request.options.time_limit_s).withCancelFlag(cancel);
+  const PlanRunning running;
+  read.request.options.concurrent_arms = running.coreToSpare();
   const PlanResult result = solvePlan(read.request, termination, caches.planning);
   if (result.timed_out && !termination.cancelled()) {
     const nlohmann::json problem = api::problemDocument(

@@ -63,8 +63,14 @@ struct RrtConnectBridge::Impl {
 
 RrtConnectBridge::RrtConnectBridge(const KinematicChain& chain, Validity valid, std::uint64_t seed)
     : impl_(std::make_unique<Impl>()) {
-  // OMPL logs every solve at info level; a service logs its own way.
-  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  // OMPL logs every solve at info level; a service logs its own way. Its
+  // level is one global, and two arms' questions may make bridges at once:
+  // set once, before either reads it.
+  static const bool quiet = [] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    return true;
+  }();
+  (void)quiet;
   impl_->dof = chain.dof();
   impl_->space = std::make_shared<ob::RealVectorStateSpace>(impl_->dof);
   ob::RealVectorBounds bounds(impl_->dof);

@@ -123,8 +123,10 @@ CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>&
     geometry.chain = model.chain;
     geometry.X_WB = model.X_WB;
     for (const CollisionBody& body : model.bodies) {
-      geometry.bodies.push_back(
-          BodyGeometry{detail::makeFclGeometry(body.shape), body.frame, body.X_FS, body.is_hand});
+      BodyGeometry made{detail::makeFclGeometry(body.shape), body.frame, body.X_FS, body.is_hand,
+                        nullptr};
+      made.posed_template = std::make_shared<const CollisionObjectd>(made.geometry);
+      geometry.bodies.push_back(std::move(made));
     }
     const std::size_t n = geometry.bodies.size();
     geometry.allowed.assign(n, std::vector<char>(n, 0));
@@ -258,13 +260,23 @@ bool touchesForbidden(const std::vector<const CollisionObjectd*>& removable_by_i
 
 // Whether a posed body touches an object put down at its place; with
 // `hits`, every such object touched is listed.
-bool touchesPlaced(const std::vector<std::shared_ptr<fcl::CollisionGeometryd>>& geometry,
+// Objects are copied from `templates` (per request object): constructing
+// one from the shared geometry would recompute its local box while other
+// threads read it.
+CollisionObjectd posedCopy(const std::vector<std::unique_ptr<CollisionObjectd>>& templates,
+                           int object, const Pose& X_WO) {
+  CollisionObjectd copy(*templates.at(static_cast<std::size_t>(object)));
+  copy.setTransform(X_WO);
+  copy.computeAABB();
+  return copy;
+}
+
+bool touchesPlaced(const std::vector<std::unique_ptr<CollisionObjectd>>& templates,
                    std::vector<PosedBody>& posed, const std::vector<PlacedObject>& placed,
                    std::vector<int>* hits) {
   bool touched = false;
   for (const PlacedObject& put : placed) {
-    CollisionObjectd object(geometry.at(static_cast<std::size_t>(put.object)), put.X_WO);
-    object.computeAABB();
+    const CollisionObjectd object = posedCopy(templates, put.object, put.X_WO);
     for (PosedBody& body : posed) {
       if (put.hand_may_touch && body.is_hand) continue;
       if (!body.object.getAABB().overlap(object.getAABB()) || !narrowPhase(&body.object, &object))
@@ -300,9 +312,7 @@ bool CollisionWorld::objectFitsAt(int object, const Pose& X_WO,
                                   const std::vector<PlacedObject>& placed) const {
   // A place is a pose resting on something: its shape is tried where it is
   // let go, so that the surface it stands on does not count against it.
-  CollisionObjectd shape(impl_->object_geometry.at(static_cast<std::size_t>(object)),
-                         releasePoseAbove(X_WO));
-  shape.computeAABB();
+  CollisionObjectd shape = posedCopy(impl_->held_templates, object, releasePoseAbove(X_WO));
   FixedQuery fixed_query;
   impl_->fixed_manager.collide(&shape, &fixed_query, fixedCallback);
   if (fixed_query.hit) return false;
@@ -311,9 +321,7 @@ bool CollisionWorld::objectFitsAt(int object, const Pose& X_WO,
   impl_->removable_manager.collide(&shape, &fit, fitCallback);
   if (fit.hit) return false;
   for (const PlacedObject& put : placed) {
-    CollisionObjectd other(impl_->object_geometry.at(static_cast<std::size_t>(put.object)),
-                           put.X_WO);
-    other.computeAABB();
+    const CollisionObjectd other = posedCopy(impl_->held_templates, put.object, put.X_WO);
     if (shape.getAABB().overlap(other.getAABB()) && narrowPhase(&shape, &other)) return false;
   }
   return true;
@@ -360,7 +368,7 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
   if (options.placed && !options.placed->empty()) {
     if (places_lazily && !cache.all_placed)  // the fixed check stopped early: place the rest
       impl_->poseBodies(robot, q, options.held, &cache);
-    if (touchesPlaced(impl_->object_geometry, posed, *options.placed,
+    if (touchesPlaced(impl_->held_templates, posed, *options.placed,
                       options.collect_fixed ? &contacts.placed_hits : nullptr)) {
       contacts.fixed = true;
       if (!options.collect_fixed) return contacts;

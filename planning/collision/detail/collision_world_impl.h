@@ -25,6 +25,10 @@ struct BodyGeometry {
   int frame = 0;
   Pose X_FS = Pose::Identity();
   bool is_hand = false;
+  // What a thread's posed bodies are copied from: constructing an FCL object
+  // recomputes its geometry's local box, which other threads read (the arm
+  // parked at home is made of the same geometry).
+  std::shared_ptr<const fcl::CollisionObjectd> posed_template;
 };
 
 struct RobotGeometry {

@@ -52,7 +52,7 @@ void CollisionWorld::Impl::poseFrames(int robot, const Eigen::VectorXd& q,
     posed.clear();
     posed.reserve(geometry.bodies.size() + 1);
     for (const BodyGeometry& body : geometry.bodies) {
-      posed.push_back(PosedBody{CollisionObjectd(body.geometry), body.is_hand, false, body.frame});
+      posed.push_back(PosedBody{*body.posed_template, body.is_hand, false, body.frame});
     }
     cache->generation = generation;
     cache->robot = robot;

@@ -1,6 +1,7 @@
 #include "planning/task/detail/graph_expansion.h"
 
 #include <algorithm>
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -363,10 +364,23 @@ GraphExpansion::Exploration GraphExpansion::askExplore(int node, int r) const {
 bool GraphExpansion::exploreArms(int node, const std::vector<int>& arms) {
   std::vector<Exploration> explorations(arms.size());
   if (arms.size() == 2 && query_.concurrent_arms && planner_.answersRobotsConcurrently()) {
-    // The second arm on a thread of its own.
+    // The second arm on a thread of its own. Whichever is done first
+    // prepares its robot's later questions until the other is done too.
     if (!helper_) helper_ = std::make_unique<HelperThread>();
-    helper_->runBeside([&] { explorations[1] = askExplore(node, arms[1]); },
-                       [&] { explorations[0] = askExplore(node, arms[0]); }, Stage::kSecondArm);
+    const std::vector<int> ahead = objectsAhead(node);
+    std::atomic<bool> first_done{false}, second_done{false};
+    helper_->runBeside(
+        [&] {
+          explorations[1] = askExplore(node, arms[1]);
+          second_done = true;
+          prepareWhile(arms[1], ahead, first_done);
+        },
+        [&] {
+          explorations[0] = askExplore(node, arms[0]);
+          first_done = true;
+          prepareWhile(arms[0], ahead, second_done);
+        },
+        Stage::kSecondArm);
   } else {
     for (std::size_t i = 0; i < arms.size(); ++i) explorations[i] = askExplore(node, arms[i]);
   }
@@ -376,6 +390,35 @@ bool GraphExpansion::exploreArms(int node, const std::vector<int>& arms) {
     if (adoptExploration(node, arms[i], explorations[i])) dead_end = true;
   }
   return dead_end;
+}
+
+std::vector<int> GraphExpansion::objectsAhead(int node) const {
+  std::vector<int> unexplored;
+  for (std::size_t i = 0; i < graph_.nodes().size(); ++i)
+    if (static_cast<int>(i) != node && isUnexplored(graph_.nodes()[i]))
+      unexplored.push_back(static_cast<int>(i));
+  // Least root cost first, as they are explored.
+  std::stable_sort(unexplored.begin(), unexplored.end(), [&](int a, int b) {
+    return graph_.nodes()[a].root_cost < graph_.nodes()[b].root_cost;
+  });
+  std::vector<int> objects;
+  for (int n : unexplored) objects.push_back(graph_.nodes()[n].object);
+  return objects;
+}
+
+void GraphExpansion::prepareWhile(int r, const std::vector<int>& objects,
+                                  const std::atomic<bool>& other_done) {
+  for (int object : objects) {
+    if (other_done || termination_.shouldStop()) return;
+    if (query_.not_executable.count({object, r})) continue;
+    MotionRequest request;
+    request.robot = r;
+    request.start = query_.starts[r];
+    request.object = object;
+    request.grasps = query_.grasps[object];
+    request.seed = query_.seed;
+    planner_.prepare(request);
+  }
 }
 
 bool GraphExpansion::adoptExploration(int node, int r, const Exploration& exploration) {
@@ -497,11 +540,17 @@ bool GraphExpansion::reaskAround(int dead) {
 bool GraphExpansion::reaskArm(int parent, int r, int object, const Exploration* asked,
                               std::vector<int>* pending) {
   TaskNode& node = graph_.nodes()[parent];
-  if (node.state[r] != ArmState::kBlocked) return false;
+  // An answer asked beforehand (askedAgain said so) must be the one asked.
+  const auto unused = [asked] {
+    if (asked) throw std::logic_error("an arm asked again ahead of time was not asked again");
+    return false;
+  };
+  if (node.state[r] != ArmState::kBlocked) return unused();
   dropWaysThrough(parent, r, object);
-  if (!graph_.nodes()[parent].ways[r].empty()) return false;  // another way is left
+  if (!graph_.nodes()[parent].ways[r].empty()) return unused();  // another way is left
   bool dead_end = false;
   if (++reasked_[{parent, r}] > kMaxAlternatives) {
+    unused();
     node.state[r] = ArmState::kUnreachable;
     node.reason[r] = UnreachableReason::kChildUnreachable;
   } else {

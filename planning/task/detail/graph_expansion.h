@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <map>
 #include <memory>
 #include <set>
@@ -93,6 +94,12 @@ class GraphExpansion {
   // the answers adopted in arm order. Returns true when an arm ended Null
   // through a loop or a dead end.
   bool exploreArms(int node, const std::vector<int>& arms);
+  // The objects of the unexplored nodes but `node`, least root cost first:
+  // those whose questions are likeliest next.
+  std::vector<int> objectsAhead(int node) const;
+  // Arm r's later questions about `objects` prepared (MotionPlanner::
+  // prepare) one by one until `other_done`: a thread's wait put to use.
+  void prepareWhile(int r, const std::vector<int>& objects, const std::atomic<bool>& other_done);
   // Adopts arm r's answers: the arm is Null only when no way avoids the
   // dead ends. A first way through another target stays beside the way
   // around it, an OR branch of its own: taking that target first may cost

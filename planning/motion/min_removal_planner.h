@@ -60,8 +60,9 @@ class MinRemovalPlanner : public MotionPlanner {
   MinRemovalPlanner(const Cell& cell, const CollisionWorld& world, MinRemovalOptions options = {},
                     PlanningCaches& caches = PlanningCaches::process());
   std::string name() const override { return "min_removal"; }
-  /// Everything a question changes is its robot's own (roadmap labels,
-  /// sweeps, goals, growth): questions of different robots may run at once.
+  /// What a question changes is its robot's own (edge labels, sweeps,
+  /// goals, growth) or shared behind locks (the roadmaps' memos, the
+  /// kinematics memory): questions of different robots may run at once.
   bool answersRobotsConcurrently() const override { return true; }
   /// The question's grasp goals (IK, their checks), kept for it.
   void prepare(const MotionRequest& request) override;

@@ -83,7 +83,8 @@ struct TaskQuery {
   std::map<std::pair<int, int>, std::vector<int>> unplaceable_grasps;
   /// Ask the two arms' questions of a node at once, one on a thread of its
   /// own, where the planner allows it. The answers and the graph are the
-  /// same either way; only the time differs.
+  /// same either way, but where the time limit or a cancel cuts a question
+  /// short (asked one after another, the second arm would be cut at once).
   bool concurrent_arms = true;
 };
 

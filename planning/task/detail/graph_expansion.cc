@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <system_error>
 #include <tuple>
 
 namespace reachgraph::detail {
@@ -347,6 +348,19 @@ bool GraphExpansion::adoptWay(int node, int r, const MotionResult& result, bool 
   return false;
 }
 
+bool GraphExpansion::askAtOnce() {
+  if (!query_.concurrent_arms || !planner_.answersRobotsConcurrently() || no_helper_) return false;
+  if (!helper_) {
+    try {
+      helper_ = std::make_unique<HelperThread>();
+    } catch (const std::system_error&) {
+      no_helper_ = true;  // no thread to be had: one after another, as before
+      return false;
+    }
+  }
+  return true;
+}
+
 GraphExpansion::Exploration GraphExpansion::askExplore(int node, int r) const {
   Exploration exploration;
   exploration.first = ask(node, r, nullptr, &exploration.log);
@@ -363,10 +377,9 @@ GraphExpansion::Exploration GraphExpansion::askExplore(int node, int r) const {
 
 bool GraphExpansion::exploreArms(int node, const std::vector<int>& arms) {
   std::vector<Exploration> explorations(arms.size());
-  if (arms.size() == 2 && query_.concurrent_arms && planner_.answersRobotsConcurrently()) {
+  if (arms.size() == 2 && askAtOnce()) {
     // The second arm on a thread of its own. Whichever is done first
     // prepares its robot's later questions until the other is done too.
-    if (!helper_) helper_ = std::make_unique<HelperThread>();
     const std::vector<int> ahead = objectsAhead(node);
     std::atomic<bool> first_done{false}, second_done{false};
     helper_->runBeside(
@@ -509,13 +522,11 @@ bool GraphExpansion::reaskAround(int dead) {
       // Both arms of one parent to be asked again: at once, as explored
       // (neither's answer changes what the other is asked; adopted in order).
       std::optional<Exploration> both[2];
-      if (i + 1 < ways.size() && ways[i + 1].first == parent && query_.concurrent_arms &&
-          planner_.answersRobotsConcurrently() && askedAgain(parent, r, object) &&
-          askedAgain(parent, ways[i + 1].second, object)) {
+      if (i + 1 < ways.size() && ways[i + 1].first == parent && askedAgain(parent, r, object) &&
+          askedAgain(parent, ways[i + 1].second, object) && askAtOnce()) {
         const int other = ways[i + 1].second;
         both[0].emplace();
         both[1].emplace();
-        if (!helper_) helper_ = std::make_unique<HelperThread>();
         helper_->runBeside(
             [&] {
               std::tie(both[1]->around, both[1]->forbidden) =

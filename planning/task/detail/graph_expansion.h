@@ -143,7 +143,11 @@ class GraphExpansion {
   std::map<int, int> in_solution_;                   // node -> robot, the same
   std::map<std::pair<int, int>, int> reasked_;       // (node, robot) -> questions around dead ends
   bool stopped_ = false;
-  std::unique_ptr<HelperThread> helper_;  // made on the first node two arms explore at once
+  // Whether two arms' questions are to be asked at once: the query and the
+  // planner allow it, and the helper thread is there (made on first use).
+  bool askAtOnce();
+  std::unique_ptr<HelperThread> helper_;
+  bool no_helper_ = false;  // the system had no thread for it
 };
 
 }  // namespace reachgraph::detail

@@ -415,6 +415,7 @@ std::vector<int> GraphExpansion::objectsAhead(int node) const {
     return graph_.nodes()[a].root_cost < graph_.nodes()[b].root_cost;
   });
   std::vector<int> objects;
+  objects.reserve(unexplored.size());
   for (int n : unexplored) objects.push_back(graph_.nodes()[n].object);
   return objects;
 }

@@ -2,6 +2,20 @@
 
 namespace reachgraph::detail {
 
+namespace {
+
+// Runs `work`; what it threw, or nullptr.
+std::exception_ptr thrownBy(const std::function<void()>& work) {
+  try {
+    work();
+  } catch (...) {
+    return std::current_exception();
+  }
+  return nullptr;
+}
+
+}  // namespace
+
 HelperThread::HelperThread() : thread_([this] { loop(); }) {}
 
 HelperThread::~HelperThread() {
@@ -20,12 +34,7 @@ void HelperThread::loop() {
     if (stopping_) return;
     const std::function<void()>& task = *task_;
     lock.unlock();
-    std::exception_ptr thrown;
-    try {
-      task();
-    } catch (...) {
-      thrown = std::current_exception();
-    }
+    const std::exception_ptr thrown = thrownBy(task);
     lock.lock();
     thrown_ = thrown;
     done_ = true;
@@ -42,12 +51,7 @@ void HelperThread::runBeside(const std::function<void()>& task, const std::funct
     thrown_ = nullptr;
   }
   changed_.notify_all();
-  std::exception_ptr thrown_here;
-  try {
-    here();
-  } catch (...) {
-    thrown_here = std::current_exception();
-  }
+  const std::exception_ptr thrown_here = thrownBy(here);
   std::exception_ptr thrown_there;
   {
     const StageScope stage(waiting);

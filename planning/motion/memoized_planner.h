@@ -30,7 +30,6 @@ class MemoizedPlanner : public MotionPlanner {
   explicit MemoizedPlanner(MotionPlanner& planner) : planner_(planner) {}
   std::string name() const override { return planner_.name(); }
   bool answersRobotsConcurrently() const override { return planner_.answersRobotsConcurrently(); }
-  void prepare(const MotionRequest& request) override { planner_.prepare(request); }
   /// Questions answered from memory, and of those, answers that followed
   /// from one to fewer forbidden objects.
   int hits() const { return hits_.load(); }

@@ -141,16 +141,6 @@ MinRemovalPlanner::CachedGoals& MinRemovalPlanner::goalsFor(const MotionRequest&
   return cached;
 }
 
-void MinRemovalPlanner::prepare(const MotionRequest& request) {
-  checkRequest(request);
-  const std::shared_ptr<const Roadmap> map = roadmap(request.robot);
-  ContactMemo& memo = *memos_[request.robot];
-  const long memo_before = memo.checks();
-  long checked = 0;
-  CachedGoals& cached = goalsFor(request, *map, memo, &checked);
-  cached.checks_ahead += checked + memo.checks() - memo_before;
-}
-
 void MinRemovalPlanner::checkRequest(const MotionRequest& request) const {
   validateMotionRequest(request, cell_, world_);
 }
@@ -178,7 +168,6 @@ MotionResult MinRemovalPlanner::planChecked(const MotionRequest& request,
   };
 
   CachedGoals& cached = goalsFor(request, *map, memo, &result.stats.validity_checks);
-  result.stats.validity_checks += std::exchange(cached.checks_ahead, 0);
   const GraspGoalSet& goals = cached.set;
   auto& lifts = cached.lifts;
   result.stats.goals = static_cast<int>(goals.goals.size());

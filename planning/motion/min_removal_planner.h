@@ -64,8 +64,6 @@ class MinRemovalPlanner : public MotionPlanner {
   /// goals, growth) or shared behind locks (the roadmaps' memos, the
   /// kinematics memory): questions of different robots may run at once.
   bool answersRobotsConcurrently() const override { return true; }
-  /// The question's grasp goals (IK, their checks), kept for it.
-  void prepare(const MotionRequest& request) override;
 
   /// The roadmap `robot` plans on (built or taken from the cache on first use).
   std::shared_ptr<const Roadmap> roadmap(int robot, bool* built = nullptr);
@@ -95,9 +93,6 @@ class MinRemovalPlanner : public MotionPlanner {
     /// Per goal: the roadmap vertices its pre-grasp links to (found once: a
     /// warm query spent half its time finding them again).
     std::vector<std::vector<int>> pre_neighbours;
-    /// Checks made preparing them ahead of the first question that uses
-    /// them, which counts them as its own (as it would have made them).
-    long checks_ahead = 0;
   };
   // Per robot, by object: each robot's questions touch only its own, so two
   // robots may be asked at once.

@@ -122,11 +122,6 @@ class MotionPlanner {
   /// threads (each robot's own questions still one at a time, in order).
   /// Their answers are then what they would be asked one after another.
   virtual bool answersRobotsConcurrently() const { return false; }
-  /// Work a later question like `request` (its forbidden objects aside)
-  /// will need, done now where the planner can: what a thread with nothing
-  /// else to do calls. Changes no answer; what it spends is told in that
-  /// question's stats. Called as the robot's questions are: one at a time.
-  virtual void prepare(const MotionRequest& request) { (void)request; }
 
  protected:
   /// Throws std::invalid_argument when the request does not fit the cell

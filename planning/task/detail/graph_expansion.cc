@@ -1,7 +1,6 @@
 #include "planning/task/detail/graph_expansion.h"
 
 #include <algorithm>
-#include <atomic>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -234,13 +233,12 @@ void GraphExpansion::tell(const AskLog& log) {
   }
 }
 
-MotionResult GraphExpansion::ask(int node, int r, const ObjectSet* forbidden, AskLog* log) const {
+MotionRequest GraphExpansion::questionOf(int object, int r) const {
   MotionRequest request;
   request.robot = r;
   request.start = query_.starts[r];
-  request.object = graph_.nodes()[node].object;
-  request.grasps = query_.grasps[request.object];
-  request.forbidden = forbidden;
+  request.object = object;
+  request.grasps = query_.grasps[object];
   if (const auto excluded = query_.excluded_grasps.find({request.object, r});
       excluded != query_.excluded_grasps.end())
     request.excluded_grasps = excluded->second;
@@ -253,6 +251,12 @@ MotionResult GraphExpansion::ask(int node, int r, const ObjectSet* forbidden, As
     request.excluded_grasps = std::move(both);
   }
   request.seed = query_.seed;
+  return request;
+}
+
+MotionResult GraphExpansion::ask(int node, int r, const ObjectSet* forbidden, AskLog* log) const {
+  MotionRequest request = questionOf(graph_.nodes()[node].object, r);
+  request.forbidden = forbidden;
   MotionResult result = planner_.plan(request, termination_);
   // What the checker saw this arm's path touch counts. Even asked to keep
   // clear of it, the planner would not know it touches it (its sampled
@@ -378,22 +382,9 @@ GraphExpansion::Exploration GraphExpansion::askExplore(int node, int r) const {
 bool GraphExpansion::exploreArms(int node, const std::vector<int>& arms) {
   std::vector<Exploration> explorations(arms.size());
   if (arms.size() == 2 && askAtOnce()) {
-    // The second arm on a thread of its own. Whichever is done first
-    // prepares its robot's later questions until the other is done too.
-    const std::vector<int> ahead = objectsAhead(node);
-    std::atomic<bool> first_done{false}, second_done{false};
-    helper_->runBeside(
-        [&] {
-          explorations[1] = askExplore(node, arms[1]);
-          second_done = true;
-          prepareWhile(arms[1], ahead, first_done);
-        },
-        [&] {
-          explorations[0] = askExplore(node, arms[0]);
-          first_done = true;
-          prepareWhile(arms[0], ahead, second_done);
-        },
-        Stage::kSecondArm);
+    // The second arm on a thread of its own.
+    helper_->runBeside([&] { explorations[1] = askExplore(node, arms[1]); },
+                       [&] { explorations[0] = askExplore(node, arms[0]); }, Stage::kSecondArm);
   } else {
     for (std::size_t i = 0; i < arms.size(); ++i) explorations[i] = askExplore(node, arms[i]);
   }
@@ -403,36 +394,6 @@ bool GraphExpansion::exploreArms(int node, const std::vector<int>& arms) {
     if (adoptExploration(node, arms[i], explorations[i])) dead_end = true;
   }
   return dead_end;
-}
-
-std::vector<int> GraphExpansion::objectsAhead(int node) const {
-  std::vector<int> unexplored;
-  for (std::size_t i = 0; i < graph_.nodes().size(); ++i)
-    if (static_cast<int>(i) != node && isUnexplored(graph_.nodes()[i]))
-      unexplored.push_back(static_cast<int>(i));
-  // Least root cost first, as they are explored.
-  std::stable_sort(unexplored.begin(), unexplored.end(), [&](int a, int b) {
-    return graph_.nodes()[a].root_cost < graph_.nodes()[b].root_cost;
-  });
-  std::vector<int> objects;
-  objects.reserve(unexplored.size());
-  for (int n : unexplored) objects.push_back(graph_.nodes()[n].object);
-  return objects;
-}
-
-void GraphExpansion::prepareWhile(int r, const std::vector<int>& objects,
-                                  const std::atomic<bool>& other_done) {
-  for (int object : objects) {
-    if (other_done || termination_.shouldStop()) return;
-    if (query_.not_executable.count({object, r})) continue;
-    MotionRequest request;
-    request.robot = r;
-    request.start = query_.starts[r];
-    request.object = object;
-    request.grasps = query_.grasps[object];
-    request.seed = query_.seed;
-    planner_.prepare(request);
-  }
 }
 
 bool GraphExpansion::adoptExploration(int node, int r, const Exploration& exploration) {
@@ -526,18 +487,8 @@ bool GraphExpansion::reaskAround(int dead) {
       if (i + 1 < ways.size() && ways[i + 1].first == parent && askedAgain(parent, r, object) &&
           askedAgain(parent, ways[i + 1].second, object) && askAtOnce()) {
         const int other = ways[i + 1].second;
-        both[0].emplace();
-        both[1].emplace();
-        helper_->runBeside(
-            [&] {
-              std::tie(both[1]->around, both[1]->forbidden) =
-                  askAround(parent, other, nullptr, &both[1]->log);
-            },
-            [&] {
-              std::tie(both[0]->around, both[0]->forbidden) =
-                  askAround(parent, r, nullptr, &both[0]->log);
-            },
-            Stage::kSecondArm);
+        helper_->runBeside([&] { both[1] = askAgain(parent, other); },
+                           [&] { both[0] = askAgain(parent, r); }, Stage::kSecondArm);
       }
       if (reaskArm(parent, r, object, both[0] ? &*both[0] : nullptr, &pending)) dead_end = true;
       if (both[1]) {
@@ -549,27 +500,31 @@ bool GraphExpansion::reaskAround(int dead) {
   return dead_end;
 }
 
+GraphExpansion::Exploration GraphExpansion::askAgain(int parent, int r) const {
+  Exploration again;
+  std::tie(again.around, again.forbidden) = askAround(parent, r, nullptr, &again.log);
+  return again;
+}
+
 bool GraphExpansion::reaskArm(int parent, int r, int object, const Exploration* asked,
                               std::vector<int>* pending) {
+  // An answer asked beforehand must be one this asks: the prediction holds
+  // still, no other arm's answer having changed what it reads.
+  if (asked && !askedAgain(parent, r, object))
+    throw std::logic_error("an arm asked again ahead of time is not to be asked again");
   TaskNode& node = graph_.nodes()[parent];
-  // An answer asked beforehand (askedAgain said so) must be the one asked.
-  const auto unused = [asked] {
-    if (asked) throw std::logic_error("an arm asked again ahead of time was not asked again");
-    return false;
-  };
-  if (node.state[r] != ArmState::kBlocked) return unused();
+  if (node.state[r] != ArmState::kBlocked) return false;
   dropWaysThrough(parent, r, object);
-  if (!graph_.nodes()[parent].ways[r].empty()) return unused();  // another way is left
+  if (!graph_.nodes()[parent].ways[r].empty()) return false;  // another way is left
   bool dead_end = false;
   if (++reasked_[{parent, r}] > kMaxAlternatives) {
-    unused();
     node.state[r] = ArmState::kUnreachable;
     node.reason[r] = UnreachableReason::kChildUnreachable;
   } else {
     node.state[r] = ArmState::kUnexplored;
     Exploration here;
     if (!asked) {
-      std::tie(here.around, here.forbidden) = askAround(parent, r, nullptr, &here.log);
+      here = askAgain(parent, r);
       asked = &here;
     }
     tell(asked->log);

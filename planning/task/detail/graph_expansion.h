@@ -1,6 +1,5 @@
 #pragma once
 
-#include <atomic>
 #include <map>
 #include <memory>
 #include <set>
@@ -56,6 +55,9 @@ class GraphExpansion {
     std::vector<Entry> entries;
   };
   void tell(const AskLog& log);
+  // Arm r's question about `object`, nothing forbidden yet: its start,
+  // grasps, the grasps ruled out for it, the seed.
+  MotionRequest questionOf(int object, int r) const;
   // Asks the planner; changes nothing here but `log`.
   MotionResult ask(int node, int r, const ObjectSet* forbidden, AskLog* log) const;
   // Asks arm r around the dead ends of `node`, then around the hard ones
@@ -94,12 +96,6 @@ class GraphExpansion {
   // the answers adopted in arm order. Returns true when an arm ended Null
   // through a loop or a dead end.
   bool exploreArms(int node, const std::vector<int>& arms);
-  // The objects of the unexplored nodes but `node`, least root cost first:
-  // those whose questions are likeliest next.
-  std::vector<int> objectsAhead(int node) const;
-  // Arm r's later questions about `objects` prepared (MotionPlanner::
-  // prepare) one by one until `other_done`: a thread's wait put to use.
-  void prepareWhile(int r, const std::vector<int>& objects, const std::atomic<bool>& other_done);
   // Adopts arm r's answers: the arm is Null only when no way avoids the
   // dead ends. A first way through another target stays beside the way
   // around it, an OR branch of its own: taking that target first may cost
@@ -123,6 +119,9 @@ class GraphExpansion {
   // asked beforehand) or, out of questions, Null; a parent left Null for
   // every arm goes to `pending`. True when it ended Null by a dead end.
   bool reaskArm(int parent, int r, int object, const Exploration* asked, std::vector<int>* pending);
+  // Arm r of `parent` asked again around its dead ends (`around`,
+  // `forbidden`, `log`); changes nothing here.
+  Exploration askAgain(int parent, int r) const;
   TaskAction makeAction(int node, WayChoice choice, const std::vector<char>& is_target,
                         const std::set<int>& removed) const;
   // Null for every arm: the arcs into it cannot be satisfied, so each parent

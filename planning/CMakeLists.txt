@@ -24,6 +24,7 @@ add_library(reachgraph_planning
   collision/collision_world.cc
   collision/segment_clear_of.cc
   collision/detail/narrow_phase.cc
+  collision/detail/separating_axes.cc
   collision/detail/posed_bodies.cc
   collision/self_collision_filter.cc
   collision/detail/fcl_geometry.cc

@@ -1,6 +1,7 @@
 #include "planning/collision/collision_world.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 #include "planning/collision/detail/collision_world_impl.h"
@@ -72,13 +73,6 @@ bool fixedCallback(CollisionObjectd* a, CollisionObjectd* b, void* data) {
   return !query->collect;  // true stops the traversal
 }
 
-struct RemovableQuery {
-  const RobotCheckOptions* options = nullptr;
-  RobotContacts* contacts = nullptr;
-  bool body_is_hand = false;
-  int skip_object = -1;  // the object the robot holds
-};
-
 // Notes whether a body touches the object being grasped: asked once for the
 // hand and once for the rest of the arm, whichever bodies meet it.
 void touchGraspObject(RobotContacts* contacts, bool by_hand, const CollisionObjectd* body,
@@ -87,30 +81,36 @@ void touchGraspObject(RobotContacts* contacts, bool by_hand, const CollisionObje
   if (!flag && narrowPhase(body, object)) flag = true;
 }
 
-bool removableCallback(CollisionObjectd* a, CollisionObjectd* b, void* data) {
-  auto* query = static_cast<RemovableQuery*>(data);
-  CollisionObjectd* body;
-  const ObjectTag* tag = tagOf(a, b, &body);
-  CollisionObjectd* object = tag == a->getUserData() ? a : b;
-  const int index = tag->index;
-  if (index == query->skip_object) return false;
-  if (query->options->present && !query->options->present->contains(index)) return false;
-  if (query->options->forbidden && query->options->forbidden->contains(index))
-    return false;  // counted as fixed
-  RobotContacts& contacts = *query->contacts;
-  if (index == query->options->grasp_object) {
-    touchGraspObject(&contacts, query->body_is_hand, body, object);
+// Whether a posed body touches any of `entries`.
+bool touchesAny(const detail::BroadPhaseList& list, PosedBody* body) {
+  if (!list.around.overlaps(body->box_min, body->box_max)) return false;
+  for (const detail::BroadPhaseEntry& entry : list.entries)
+    if (entry.box.overlaps(body->box_min, body->box_max) &&
+        narrowPhase(&body->object, entry.object))
+      return true;
+  return false;
+}
+
+// Notes a contact of one posed body with one removable object whose box
+// its box overlaps. Returns true when the check may stop.
+bool touchRemovable(const RobotCheckOptions& options, RobotContacts* contacts, bool body_is_hand,
+                    int skip_object, const CollisionObjectd* body, const CollisionObjectd* object,
+                    int index) {
+  if (index == skip_object) return false;
+  if (options.present && !options.present->contains(index)) return false;
+  if (options.forbidden && options.forbidden->contains(index)) return false;  // counted as fixed
+  if (index == options.grasp_object) {
+    touchGraspObject(contacts, body_is_hand, body, object);
     return false;
   }
   // Hand and arm are told apart: a caller that caches contacts across
   // targets must know which bodies touched each object.
-  ObjectSet& seen = query->body_is_hand ? contacts.removable_by_hand : contacts.removable_by_arm;
+  ObjectSet& seen = body_is_hand ? contacts->removable_by_hand : contacts->removable_by_arm;
   if (seen.contains(index)) return false;
-  if (narrowPhase(body, object)) {
-    seen.insert(index);
-    contacts.removable.insert(index);
-  }
-  return false;  // the whole set, never the first one found
+  if (!narrowPhase(body, object)) return false;
+  seen.insert(index);
+  contacts->removable.insert(index);
+  return options.first_removable_ends;  // else the whole set, never the first one found
 }
 
 }  // namespace
@@ -178,9 +178,14 @@ CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>&
     impl_->removable_by_index[i] = fcl_object.get();
     impl_->removable_objects.push_back(std::move(fcl_object));
   }
-  for (auto& object : impl_->fixed_objects) impl_->fixed_manager.registerObject(object.get());
-  for (auto& object : impl_->removable_objects)
+  for (auto& object : impl_->fixed_objects) {
+    impl_->fixed_manager.registerObject(object.get());
+    impl_->fixed_entries.add(*object);
+  }
+  for (auto& object : impl_->removable_objects) {
     impl_->removable_manager.registerObject(object.get());
+    impl_->removable_entries.add(*object);
+  }
   impl_->fixed_manager.setup();
   impl_->removable_manager.setup();
 
@@ -208,9 +213,15 @@ CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>&
   }
   for (std::size_t r = 0; r < cell.robots.size(); ++r) {
     auto manager = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
-    for (std::size_t o = 0; o < cell.robots.size(); ++o)
-      if (o != r)
-        for (CollisionObjectd* object : at_home[o]) manager->registerObject(object);
+    detail::BroadPhaseList entries;
+    for (std::size_t o = 0; o < cell.robots.size(); ++o) {
+      if (o == r) continue;
+      for (CollisionObjectd* object : at_home[o]) {
+        manager->registerObject(object);
+        entries.add(*object);
+      }
+    }
+    impl_->parked_entries.push_back(std::move(entries));
     manager->setup();
     impl_->parked_managers.push_back(std::move(manager));
   }
@@ -344,20 +355,24 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
   contacts.removable_by_hand = ObjectSet(impl_->object_count);
   contacts.removable_by_arm = ObjectSet(impl_->object_count);
 
-  FixedQuery fixed_query;
-  fixed_query.collect = options.collect_fixed;
-  fixed_query.hits = &contacts.fixed_hits;
-  for (std::size_t i = 0; i < posed.size() && options.check_fixed; ++i) {
-    if (places_lazily) impl_->placeBody(robot, i, &cache);
-    PosedBody& body = posed[i];
-    impl_->fixed_manager.collide(&body.object, &fixed_query, fixedCallback);
-    if (fixed_query.hit && !options.collect_fixed) break;
-    if (impl_->parked) {
-      impl_->parked_managers[robot]->collide(&body.object, &fixed_query, fixedCallback);
-      if (fixed_query.hit && !options.collect_fixed) break;
+  if (options.collect_fixed) {  // FCL's broad phase, whose order the reports keep
+    FixedQuery fixed_query;
+    fixed_query.collect = true;
+    fixed_query.hits = &contacts.fixed_hits;
+    for (std::size_t i = 0; i < posed.size() && options.check_fixed; ++i) {
+      impl_->fixed_manager.collide(&posed[i].object, &fixed_query, fixedCallback);
+      if (impl_->parked)
+        impl_->parked_managers[robot]->collide(&posed[i].object, &fixed_query, fixedCallback);
+    }
+    contacts.fixed = fixed_query.hit;
+  } else {
+    for (std::size_t i = 0; i < posed.size() && options.check_fixed && !contacts.fixed; ++i) {
+      if (places_lazily) impl_->placeBody(robot, i, &cache);
+      PosedBody& body = posed[i];
+      contacts.fixed = touchesAny(impl_->fixed_entries, &body) ||
+                       (impl_->parked && touchesAny(impl_->parked_entries[robot], &body));
     }
   }
-  contacts.fixed = fixed_query.hit;
   if (places_lazily && !contacts.fixed)
     cache.all_placed = true;  // the loop went through every body
   if (contacts.fixed && !options.collect_fixed) return contacts;
@@ -406,13 +421,26 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
     return contacts;
   }
 
-  RemovableQuery removable_query;
-  removable_query.options = &options;
-  removable_query.contacts = &contacts;
-  removable_query.skip_object = options.held ? options.held->object : -1;
+  // The same pairs FCL's broad phase would hand over (boxes that overlap
+  // or touch); the contacts found are a set, whatever the order.
+  Eigen::Vector3d around_min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d around_max = -around_min;
+  for (const PosedBody& body : posed) {
+    around_min = around_min.cwiseMin(body.box_min);
+    around_max = around_max.cwiseMax(body.box_max);
+  }
+  thread_local std::vector<const detail::BroadPhaseEntry*> near;
+  near.clear();
+  for (const detail::BroadPhaseEntry& entry : impl_->removable_entries.entries)
+    if (entry.box.overlaps(around_min, around_max)) near.push_back(&entry);
+  const int skip_object = options.held ? options.held->object : -1;
   for (PosedBody& body : posed) {
-    removable_query.body_is_hand = body.is_hand;
-    impl_->removable_manager.collide(&body.object, &removable_query, removableCallback);
+    for (const detail::BroadPhaseEntry* entry : near) {
+      if (!entry->box.overlaps(body.box_min, body.box_max)) continue;
+      if (touchRemovable(options, &contacts, body.is_hand, skip_object, &body.object, entry->object,
+                         entry->index))
+        return contacts;
+    }
   }
   return contacts;
 }

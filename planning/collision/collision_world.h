@@ -61,6 +61,10 @@ struct RobotCheckOptions {
   /// hit (slower; for reports). Otherwise a fixed contact ends the check, and
   /// `self` and `removable` are left unset: the configuration is invalid anyway.
   bool collect_fixed = false;
+  /// Only whether anything removable is touched, as a motion that must touch
+  /// nothing asks: the first removable contact ends the check, and the
+  /// removable sets hold that one object alone.
+  bool first_removable_ends = false;
 };
 
 /// What one robot touches in one configuration.

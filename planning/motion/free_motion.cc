@@ -14,6 +14,7 @@ bool pathTouchesNothing(const CollisionWorld& world, int robot,
   options.present = present;
   options.held = held;
   options.placed = placed;
+  options.first_removable_ends = true;
   const ObjectSet nothing(world.objectCount());
   const SegmentCheck check = checkPath(world, robot, path, options, GraspObjectRule::kUntouchable,
                                        kDenseResolution, &nothing);
@@ -28,6 +29,7 @@ std::optional<FreeMotion> planFreeMotion(const CollisionWorld& world, const Robo
   options.present = request.present;
   options.held = request.held;
   options.placed = request.placed;
+  options.first_removable_ends = true;
   const ObjectSet nothing(world.objectCount());
   auto clear = [&](const Eigen::VectorXd& q) {
     ++*checks;

@@ -10,6 +10,7 @@ reachgraph_add_tests(reachgraph_planning_tests
   collision_world_test.cc
   self_collision_filter_test.cc
   inscribed_capsule_test.cc
+  separating_axes_test.cc
   label_search_test.cc
   builtin_cells_test.cc
   robot_digest_test.cc

@@ -120,6 +120,17 @@ TEST_CASE("the touched set holds every removable object, not the first one found
     CHECK(contacts.grasp_object_by_arm);
     CHECK_FALSE(contacts.grasp_object_by_hand);
   }
+  SECTION("a check asked only whether anything is touched stops at one of them") {
+    RobotCheckOptions options;
+    options.first_removable_ends = true;
+    const RobotContacts contacts = dut.checkRobot(0, r1.home, options);
+    REQUIRE(contacts.removable.elements().size() == 1);
+    CHECK(contacts.removable.elements()[0] <= 2);
+    ObjectSet by_either = contacts.removable_by_hand;
+    by_either |= contacts.removable_by_arm;
+    CHECK(by_either == contacts.removable);
+    CHECK(contacts.valid());
+  }
 }
 
 TEST_CASE("fixed objects make a configuration invalid and are named") {

@@ -5,6 +5,7 @@
 // planning/collision includes it.
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -50,6 +51,40 @@ struct ObjectTag {
   int index = 0;
 };
 
+// A world-axis box, as FCL's broad phase compares them (touching counts).
+struct WorldBox {
+  Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();
+
+  bool overlaps(const Eigen::Vector3d& other_min, const Eigen::Vector3d& other_max) const {
+    return (min.array() <= other_max.array()).all() && (other_min.array() <= max.array()).all();
+  }
+};
+
+// A scene object (or a parked arm's body) as the broad phase scans it.
+struct BroadPhaseEntry {
+  WorldBox box;
+  int index = 0;  // its tag's: a request object's, or fixed
+  const CollisionObjectd* object = nullptr;
+
+  explicit BroadPhaseEntry(const CollisionObjectd& posed)
+      : box{posed.getAABB().min_, posed.getAABB().max_},
+        index(static_cast<const ObjectTag*>(posed.getUserData())->index),
+        object(&posed) {}
+};
+
+// Entries, and the box around them all: a body outside it is asked nothing.
+struct BroadPhaseList {
+  WorldBox around{Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()),
+                  Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity())};
+  std::vector<BroadPhaseEntry> entries;
+
+  void add(const CollisionObjectd& posed) {
+    entries.emplace_back(posed);
+    around.min = around.min.cwiseMin(entries.back().box.min);
+    around.max = around.max.cwiseMax(entries.back().box.max);
+  }
+};
+
 // A posed robot body for one query.
 struct PosedBody {
   CollisionObjectd object;
@@ -88,11 +123,18 @@ struct CollisionWorld::Impl {
   std::vector<detail::ObjectTag> object_tags;
   fcl::DynamicAABBTreeCollisionManagerd fixed_manager;
   fcl::DynamicAABBTreeCollisionManagerd removable_manager;
+  // The same objects in flat lists, for a robot's check: a few dozen boxes
+  // compared inline cost less than FCL's tree walked from the root for
+  // every body. The removable ones are scanned once against the box around
+  // all the bodies, then each body against the few left.
+  detail::BroadPhaseList fixed_entries;
+  detail::BroadPhaseList removable_entries;
   // Per robot: the other robots' bodies at home, when they count as fixed.
   bool parked = false;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> parked_objects;
   std::vector<detail::ObjectTag> parked_tags;
   std::vector<std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd>> parked_managers;
+  std::vector<detail::BroadPhaseList> parked_entries;  // per robot, as its manager
   int object_count = 0;
   std::vector<SceneObject> objects;
 

@@ -37,15 +37,15 @@ std::optional<Capsule> inscribedCapsule(const fcl::CollisionObjectd& object) {
   return Capsule{centre - along, centre + along, radius};
 }
 
-double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-                       const Eigen::Vector3d& q0, const Eigen::Vector3d& q1) {
+NearestPoints nearestPoints(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                            const Eigen::Vector3d& q0, const Eigen::Vector3d& q1) {
   // The closest points p0 + s d1 and q0 + t d2, s and t clamped to [0, 1]
   // (Ericson, Real-Time Collision Detection, 5.1.9).
   constexpr double kTiny = 1e-18;
   const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
   const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
   double s = 0.0, t = 0.0;
-  if (a <= kTiny && e <= kTiny) return r.norm();
+  if (a <= kTiny && e <= kTiny) return {p0, q0};
   if (a <= kTiny) {
     t = std::clamp(f / e, 0.0, 1.0);
   } else {
@@ -66,7 +66,7 @@ double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
       }
     }
   }
-  return ((p0 + s * d1) - (q0 + t * d2)).norm();
+  return {p0 + s * d1, q0 + t * d2};
 }
 
 }  // namespace reachgraph::detail

@@ -20,9 +20,19 @@ struct Capsule {
 /// geometry.
 std::optional<Capsule> inscribedCapsule(const fcl::CollisionObjectd& object);
 
+/// The points of the segments p0-p1 and q0-q1 nearest each other.
+struct NearestPoints {
+  Eigen::Vector3d on_p, on_q;
+};
+NearestPoints nearestPoints(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                            const Eigen::Vector3d& q0, const Eigen::Vector3d& q1);
+
 /// The distance between the segments p0-p1 and q0-q1.
-double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-                       const Eigen::Vector3d& q0, const Eigen::Vector3d& q1);
+inline double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                              const Eigen::Vector3d& q0, const Eigen::Vector3d& q1) {
+  const NearestPoints nearest = nearestPoints(p0, p1, q0, q1);
+  return (nearest.on_p - nearest.on_q).norm();
+}
 
 /// True when the capsules share a point: the shapes they lie in overlap.
 inline bool capsulesOverlap(const Capsule& c, const Capsule& d) {

@@ -3,9 +3,18 @@
 #include <optional>
 
 #include "planning/collision/detail/inscribed_capsule.h"
+#include "planning/collision/detail/separating_axes.h"
 #include "planning/geometry/pose.h"
 
 namespace reachgraph::detail {
+
+namespace {
+
+// Farther apart than this (m), FCL's GJK never reports a contact: a pair
+// proven apart by more is apart by FCL's answer too.
+constexpr double kBeyondGjkTolerance = 1e-6;
+
+}  // namespace
 
 fcl::OBBd orientedBox(const fcl::CollisionObjectd& object) {
   const fcl::AABBd& local = object.collisionGeometry()->aabb_local;
@@ -14,9 +23,12 @@ fcl::OBBd orientedBox(const fcl::CollisionObjectd& object) {
 }
 
 bool narrowPhase(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) {
-  // Separate oriented boxes are the common answer where the world boxes
-  // overlap (an arm link at an angle, a cylinder beside the hand), and a
-  // separating-axis test costs a fraction of GJK.
+  // Apart is the common answer where the world boxes overlap (an arm link
+  // at an angle, a cylinder beside the hand, a link over a cylinder's top),
+  // and exact projections on a few axes prove most of those at a fraction
+  // of GJK; oriented boxes on fifteen axes, looser round a cylinder, some
+  // of the rest.
+  if (provenApart(*a, *b, kBeyondGjkTolerance)) return false;
   if (!orientedBox(*a).overlap(orientedBox(*b))) return false;
   // Touching is the common answer past that in clutter (a hand among
   // cylinders): capsules inside both shapes that meet prove it at a

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <optional>
 
 #include "planning/collision/detail/inscribed_capsule.h"
 
@@ -45,31 +44,29 @@ struct Solid {
   }
 };
 
-std::optional<Solid> solidOf(const fcl::CollisionObjectd& object) {
-  const fcl::CollisionGeometryd& geometry = *object.collisionGeometry();
-  const fcl::Transform3d& X = object.getTransform();
-  Solid solid;
-  solid.centre = X.translation();
-  solid.axes = X.linear();
-  solid.half.setZero();
+// False for geometry the test does not know.
+bool solidOf(const fcl::CollisionGeometryd& geometry, const fcl::Transform3d& X, Solid* solid) {
+  solid->centre = X.translation();
+  solid->axes = X.linear();
+  solid->half.setZero();
   switch (geometry.getNodeType()) {
     case fcl::GEOM_BOX:
-      solid.kind = Kind::kBox;
-      solid.half = 0.5 * static_cast<const fcl::Boxd&>(geometry).side;
-      return solid;
+      solid->kind = Kind::kBox;
+      solid->half = 0.5 * static_cast<const fcl::Boxd&>(geometry).side;
+      return true;
     case fcl::GEOM_CYLINDER: {
       const auto& cylinder = static_cast<const fcl::Cylinderd&>(geometry);
-      solid.kind = Kind::kCylinder;
-      solid.half.z() = 0.5 * cylinder.lz;
-      solid.radius = cylinder.radius;
-      return solid;
+      solid->kind = Kind::kCylinder;
+      solid->half.z() = 0.5 * cylinder.lz;
+      solid->radius = cylinder.radius;
+      return true;
     }
     case fcl::GEOM_SPHERE:
-      solid.kind = Kind::kSphere;
-      solid.radius = static_cast<const fcl::Sphered&>(geometry).radius;
-      return solid;
+      solid->kind = Kind::kSphere;
+      solid->radius = static_cast<const fcl::Sphered&>(geometry).radius;
+      return true;
     default:
-      return std::nullopt;
+      return false;
   }
 }
 
@@ -91,10 +88,16 @@ int ownAxes(const Solid& solid, std::array<Eigen::Vector3d, 3>* out) {
 }  // namespace
 
 bool provenApart(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, double margin) {
-  const std::optional<Solid> first = solidOf(a);
-  if (!first) return false;
-  const std::optional<Solid> second = solidOf(b);
-  if (!second || (first->kind == Kind::kBox && second->kind == Kind::kBox)) return false;
+  const fcl::CollisionGeometryd& shape_a = *a.collisionGeometry();
+  const fcl::CollisionGeometryd& shape_b = *b.collisionGeometry();
+  if (shape_a.getNodeType() == fcl::GEOM_BOX && shape_b.getNodeType() == fcl::GEOM_BOX)
+    return false;
+  Solid solid_a, solid_b;
+  if (!solidOf(shape_a, a.getTransform(), &solid_a) ||
+      !solidOf(shape_b, b.getTransform(), &solid_b))
+    return false;
+  const Solid* first = &solid_a;
+  const Solid* second = &solid_b;
   const Eigen::Vector3d between = second->centre - first->centre;
   auto separates = [&](const Eigen::Vector3d& d) {  // d: unit length
     return std::abs(d.dot(between)) > first->support(d) + second->support(d) + margin;

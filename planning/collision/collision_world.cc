@@ -82,11 +82,10 @@ void touchGraspObject(RobotContacts* contacts, bool by_hand, const CollisionObje
 }
 
 // Whether a posed body touches any of `entries`.
-bool touchesAny(const detail::BroadPhaseList& list, PosedBody* body) {
-  if (!list.around.overlaps(body->box_min, body->box_max)) return false;
+bool touchesAny(const detail::BroadPhaseList& list, const PosedBody& body) {
+  if (!list.around.overlaps(body.box_min, body.box_max)) return false;
   for (const detail::BroadPhaseEntry& entry : list.entries)
-    if (entry.box.overlaps(body->box_min, body->box_max) &&
-        narrowPhase(&body->object, entry.object))
+    if (entry.box.overlaps(body.box_min, body.box_max) && narrowPhase(&body.object, entry.object))
       return true;
   return false;
 }
@@ -368,9 +367,8 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
   } else {
     for (std::size_t i = 0; i < posed.size() && options.check_fixed && !contacts.fixed; ++i) {
       if (places_lazily) impl_->placeBody(robot, i, &cache);
-      PosedBody& body = posed[i];
-      contacts.fixed = touchesAny(impl_->fixed_entries, &body) ||
-                       (impl_->parked && touchesAny(impl_->parked_entries[robot], &body));
+      contacts.fixed = touchesAny(impl_->fixed_entries, posed[i]) ||
+                       (impl_->parked && touchesAny(impl_->parked_entries[robot], posed[i]));
     }
   }
   if (places_lazily && !contacts.fixed)

@@ -1,7 +1,6 @@
 #include "planning/collision/collision_world.h"
 
 #include <algorithm>
-#include <limits>
 #include <stdexcept>
 
 #include "planning/collision/detail/collision_world_impl.h"
@@ -81,13 +80,22 @@ void touchGraspObject(RobotContacts* contacts, bool by_hand, const CollisionObje
   if (!flag && narrowPhase(body, object)) flag = true;
 }
 
-// Whether a posed body touches any of `entries`.
-bool touchesAny(const detail::BroadPhaseList& list, const PosedBody& body) {
-  if (!list.around.overlaps(body.box_min, body.box_max)) return false;
+// Whether a posed object, whose world box is `box`, touches any of the
+// list's but the one tagged `skip_index`.
+bool touchesAny(const detail::BroadPhaseList& list, const CollisionObjectd& object,
+                const detail::WorldBox& box, int skip_index = -1) {
+  if (!list.around.overlaps(box)) return false;
   for (const detail::BroadPhaseEntry& entry : list.entries)
-    if (entry.box.overlaps(body.box_min, body.box_max) && narrowPhase(&body.object, entry.object))
+    if (entry.index != skip_index && entry.box.overlaps(box) && narrowPhase(&object, entry.object))
       return true;
   return false;
+}
+
+// The box around every posed body (empty for none).
+detail::WorldBox aroundBodies(const std::vector<PosedBody>& posed) {
+  detail::WorldBox around;
+  for (const PosedBody& body : posed) around.include(body.box);
+  return around;
 }
 
 // Notes a contact of one posed body with one removable object whose box
@@ -181,12 +189,8 @@ CollisionWorld::CollisionWorld(const Cell& cell, const std::vector<SceneObject>&
     impl_->fixed_manager.registerObject(object.get());
     impl_->fixed_entries.add(*object);
   }
-  for (auto& object : impl_->removable_objects) {
-    impl_->removable_manager.registerObject(object.get());
-    impl_->removable_entries.add(*object);
-  }
+  for (auto& object : impl_->removable_objects) impl_->removable_entries.add(*object);
   impl_->fixed_manager.setup();
-  impl_->removable_manager.setup();
 
   if (!options.park_other_robots || cell.robots.size() < 2) return;
   impl_->parked = true;
@@ -300,22 +304,6 @@ bool touchesPlaced(const std::vector<std::unique_ptr<CollisionObjectd>>& templat
   return touched;
 }
 
-// Collects whether an object's shape touches another object on the table.
-struct FitQuery {
-  int object = -1;  // itself, where it stood
-  bool hit = false;
-};
-
-bool fitCallback(CollisionObjectd* a, CollisionObjectd* b, void* data) {
-  auto* query = static_cast<FitQuery*>(data);
-  CollisionObjectd* shape;
-  const ObjectTag* tag = tagOf(a, b, &shape);
-  if (tag->index == query->object) return false;
-  if (!narrowPhase(shape, tag == a->getUserData() ? a : b)) return false;
-  query->hit = true;
-  return true;
-}
-
 }  // namespace
 
 bool CollisionWorld::objectFitsAt(int object, const Pose& X_WO,
@@ -323,13 +311,11 @@ bool CollisionWorld::objectFitsAt(int object, const Pose& X_WO,
   // A place is a pose resting on something: its shape is tried where it is
   // let go, so that the surface it stands on does not count against it.
   CollisionObjectd shape = posedCopy(impl_->held_templates, object, releasePoseAbove(X_WO));
-  FixedQuery fixed_query;
-  impl_->fixed_manager.collide(&shape, &fixed_query, fixedCallback);
-  if (fixed_query.hit) return false;
-  FitQuery fit;
-  fit.object = object;
-  impl_->removable_manager.collide(&shape, &fit, fitCallback);
-  if (fit.hit) return false;
+  const detail::WorldBox box = detail::WorldBox::of(shape);
+  // Not itself, where it stood.
+  if (touchesAny(impl_->fixed_entries, shape, box) ||
+      touchesAny(impl_->removable_entries, shape, box, object))
+    return false;
   for (const PlacedObject& put : placed) {
     const CollisionObjectd other = posedCopy(impl_->held_templates, put.object, put.X_WO);
     if (shape.getAABB().overlap(other.getAABB()) && narrowPhase(&shape, &other)) return false;
@@ -367,8 +353,10 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
   } else {
     for (std::size_t i = 0; i < posed.size() && options.check_fixed && !contacts.fixed; ++i) {
       if (places_lazily) impl_->placeBody(robot, i, &cache);
-      contacts.fixed = touchesAny(impl_->fixed_entries, posed[i]) ||
-                       (impl_->parked && touchesAny(impl_->parked_entries[robot], posed[i]));
+      const PosedBody& body = posed[i];
+      contacts.fixed =
+          touchesAny(impl_->fixed_entries, body.object, body.box) ||
+          (impl_->parked && touchesAny(impl_->parked_entries[robot], body.object, body.box));
     }
   }
   if (places_lazily && !contacts.fixed)
@@ -395,7 +383,7 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
       for (std::size_t j = i + 1; j < posed.size(); ++j) {
         const bool allowed = posed[j].is_held ? (posed[i].is_hand || posed[i].frame == last_frame)
                                               : geometry.allowed[i][j] != 0;
-        if (allowed || !posed[i].boxesOverlap(posed[j])) continue;
+        if (allowed || !posed[i].box.overlaps(posed[j].box)) continue;
         if (narrowPhase(&posed[i].object, &posed[j].object)) {
           contacts.self = true;
           break;
@@ -421,20 +409,15 @@ RobotContacts CollisionWorld::checkRobot(int robot, const Eigen::VectorXd& q,
 
   // The same pairs FCL's broad phase would hand over (boxes that overlap
   // or touch); the contacts found are a set, whatever the order.
-  Eigen::Vector3d around_min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d around_max = -around_min;
-  for (const PosedBody& body : posed) {
-    around_min = around_min.cwiseMin(body.box_min);
-    around_max = around_max.cwiseMax(body.box_max);
-  }
+  const detail::WorldBox around = aroundBodies(posed);
   thread_local std::vector<const detail::BroadPhaseEntry*> near;
   near.clear();
   for (const detail::BroadPhaseEntry& entry : impl_->removable_entries.entries)
-    if (entry.box.overlaps(around_min, around_max)) near.push_back(&entry);
+    if (entry.box.overlaps(around)) near.push_back(&entry);
   const int skip_object = options.held ? options.held->object : -1;
   for (PosedBody& body : posed) {
     for (const detail::BroadPhaseEntry* entry : near) {
-      if (!entry->box.overlaps(body.box_min, body.box_max)) continue;
+      if (!entry->box.overlaps(body.box)) continue;
       if (touchRemovable(options, &contacts, body.is_hand, skip_object, &body.object, entry->object,
                          entry->index))
         return contacts;
@@ -448,11 +431,10 @@ CollisionWorld::RobotBound CollisionWorld::robotBound(int robot, const Eigen::Ve
   Impl::PosedCache& cache = impl_->threadCache(robot);
   impl_->poseBodies(robot, q, held, &cache);
   RobotBound out;
-  for (const PosedBody& body : cache.bodies) {
-    out.min = out.min.cwiseMin(body.box_min);
-    out.max = out.max.cwiseMax(body.box_max);
-  }
   if (cache.bodies.empty()) return out;
+  const detail::WorldBox around = aroundBodies(cache.bodies);
+  out.min = around.min;
+  out.max = around.max;
   for (const Pose& X_WF : cache.X_WF) {
     const Eigen::Vector3d o = X_WF.translation();
     const Eigen::Vector3d farthest = (out.min - o).cwiseAbs().cwiseMax((out.max - o).cwiseAbs());
@@ -473,7 +455,7 @@ bool CollisionWorld::robotsCollide(const Eigen::VectorXd& q0, const Eigen::Vecto
   std::vector<PosedBody>& second = second_cache.bodies;
   for (PosedBody& a : first) {
     for (PosedBody& b : second) {
-      if (a.boxesOverlap(b) && narrowPhase(&a.object, &b.object)) return true;
+      if (a.box.overlaps(b.box) && narrowPhase(&a.object, &b.object)) return true;
     }
   }
   return false;

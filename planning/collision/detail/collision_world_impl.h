@@ -52,11 +52,20 @@ struct ObjectTag {
 };
 
 // A world-axis box, as FCL's broad phase compares them (touching counts).
+// Made empty, it overlaps nothing and grows to what it is made to hold.
 struct WorldBox {
-  Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();
+  Eigen::Vector3d min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d max = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
 
-  bool overlaps(const Eigen::Vector3d& other_min, const Eigen::Vector3d& other_max) const {
-    return (min.array() <= other_max.array()).all() && (other_min.array() <= max.array()).all();
+  static WorldBox of(const CollisionObjectd& posed) {
+    return {posed.getAABB().min_, posed.getAABB().max_};
+  }
+  bool overlaps(const WorldBox& other) const {
+    return (min.array() <= other.max.array()).all() && (other.min.array() <= max.array()).all();
+  }
+  void include(const WorldBox& other) {
+    min = min.cwiseMin(other.min);
+    max = max.cwiseMax(other.max);
   }
 };
 
@@ -67,21 +76,19 @@ struct BroadPhaseEntry {
   const CollisionObjectd* object = nullptr;
 
   explicit BroadPhaseEntry(const CollisionObjectd& posed)
-      : box{posed.getAABB().min_, posed.getAABB().max_},
+      : box(WorldBox::of(posed)),
         index(static_cast<const ObjectTag*>(posed.getUserData())->index),
         object(&posed) {}
 };
 
 // Entries, and the box around them all: a body outside it is asked nothing.
 struct BroadPhaseList {
-  WorldBox around{Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()),
-                  Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity())};
+  WorldBox around;
   std::vector<BroadPhaseEntry> entries;
 
   void add(const CollisionObjectd& posed) {
     entries.emplace_back(posed);
-    around.min = around.min.cwiseMin(entries.back().box.min);
-    around.max = around.max.cwiseMax(entries.back().box.max);
+    around.include(entries.back().box);
   }
 };
 
@@ -91,19 +98,14 @@ struct PosedBody {
   bool is_hand;
   bool is_held;
   int frame;
-  // The world box, copied out of FCL after posing: the self and arm-to-arm
-  // loops test it inline, hundreds of times a check.
-  Eigen::Vector3d box_min = Eigen::Vector3d::Zero(), box_max = Eigen::Vector3d::Zero();
+  // The world box, copied out of FCL after posing: the self, arm-to-arm and
+  // broad-phase loops test it inline, hundreds of times a check.
+  WorldBox box;
 
   void pose(const Pose& X_WS) {
     object.setTransform(X_WS);
     object.computeAABB();
-    box_min = object.getAABB().min_;
-    box_max = object.getAABB().max_;
-  }
-  bool boxesOverlap(const PosedBody& other) const {
-    return (box_min.array() <= other.box_max.array()).all() &&
-           (other.box_min.array() <= box_max.array()).all();
+    box = WorldBox::of(object);
   }
 };
 
@@ -122,11 +124,11 @@ struct CollisionWorld::Impl {
   std::vector<detail::ObjectTag> fixed_tags;
   std::vector<detail::ObjectTag> object_tags;
   fcl::DynamicAABBTreeCollisionManagerd fixed_manager;
-  fcl::DynamicAABBTreeCollisionManagerd removable_manager;
-  // The same objects in flat lists, for a robot's check: a few dozen boxes
-  // compared inline cost less than FCL's tree walked from the root for
-  // every body. The removable ones are scanned once against the box around
-  // all the bodies, then each body against the few left.
+  // The objects in flat lists, for the checks: a few dozen boxes compared
+  // inline cost less than FCL's tree walked from the root for every body.
+  // A robot's check scans the removable ones once against the box around
+  // all its bodies, then each body against the few left. (The fixed ones
+  // are in fixed_manager too, for reports that list every hit in its order.)
   detail::BroadPhaseList fixed_entries;
   detail::BroadPhaseList removable_entries;
   // Per robot: the other robots' bodies at home, when they count as fixed.

@@ -52,7 +52,7 @@ void CollisionWorld::Impl::poseFrames(int robot, const Eigen::VectorXd& q,
     posed.clear();
     posed.reserve(geometry.bodies.size() + 1);
     for (const BodyGeometry& body : geometry.bodies) {
-      posed.push_back(PosedBody{*body.posed_template, body.is_hand, false, body.frame});
+      posed.push_back(PosedBody{*body.posed_template, body.is_hand, false, body.frame, {}});
     }
     cache->generation = generation;
     cache->robot = robot;
@@ -75,7 +75,8 @@ void CollisionWorld::Impl::poseFrames(int robot, const Eigen::VectorXd& q,
     // Copied from a template: constructing one would recompute the shared
     // geometry's local box while other threads read it.
     if (cache->held_object != held->object) {
-      posed.push_back(PosedBody{*held_templates[held->object], false, true, geometry.chain.dof()});
+      posed.push_back(
+          PosedBody{*held_templates[held->object], false, true, geometry.chain.dof(), {}});
       cache->held_object = held->object;
     }
     cache->X_WH = X_WT * held->X_TO;

@@ -6,15 +6,27 @@
 
 namespace reachgraph {
 
-bool pathTouchesNothing(const CollisionWorld& world, int robot,
-                        const std::vector<Eigen::VectorXd>& path, const ObjectSet* present,
-                        const std::optional<HeldObject>& held, long* checks,
-                        const std::vector<PlacedObject>* placed) {
+namespace {
+
+// A check of a motion that must touch nothing: whether anything removable
+// is touched, not what (the first contact ends it).
+RobotCheckOptions touchNothing(const ObjectSet* present, const std::optional<HeldObject>& held,
+                               const std::vector<PlacedObject>* placed) {
   RobotCheckOptions options;
   options.present = present;
   options.held = held;
   options.placed = placed;
   options.first_removable_ends = true;
+  return options;
+}
+
+}  // namespace
+
+bool pathTouchesNothing(const CollisionWorld& world, int robot,
+                        const std::vector<Eigen::VectorXd>& path, const ObjectSet* present,
+                        const std::optional<HeldObject>& held, long* checks,
+                        const std::vector<PlacedObject>* placed) {
+  const RobotCheckOptions options = touchNothing(present, held, placed);
   const ObjectSet nothing(world.objectCount());
   const SegmentCheck check = checkPath(world, robot, path, options, GraspObjectRule::kUntouchable,
                                        kDenseResolution, &nothing);
@@ -25,11 +37,7 @@ bool pathTouchesNothing(const CollisionWorld& world, int robot,
 std::optional<FreeMotion> planFreeMotion(const CollisionWorld& world, const RobotModel& model,
                                          const FreeMotionRequest& request,
                                          const Termination& termination, long* checks) {
-  RobotCheckOptions options;
-  options.present = request.present;
-  options.held = request.held;
-  options.placed = request.placed;
-  options.first_removable_ends = true;
+  const RobotCheckOptions options = touchNothing(request.present, request.held, request.placed);
   const ObjectSet nothing(world.objectCount());
   auto clear = [&](const Eigen::VectorXd& q) {
     ++*checks;

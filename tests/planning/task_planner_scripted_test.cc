@@ -72,8 +72,10 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
     REQUIRE(plan.solved());
     CHECK(names(node(plan, 2).obstacles(0)) == std::vector<int>{3});
     CHECK(plan.actions.size() == 3);
-    CHECK(plan.alternative_queries == 1);
-    CHECK(planner.forbidden_calls == 1);
+    // Around the loop, and then R1 to O1 around O2, which needs O3 first,
+    // for a way of fewer actions (there is none).
+    CHECK(plan.alternative_queries == 2);
+    CHECK(planner.forbidden_calls == 2);
   }
   SECTION("the paper's mode keeps the loop") {
     ScriptedPlanner planner;
@@ -269,6 +271,37 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
       const TaskPlan first = planTasks(paper, planner, 2, Termination());
       REQUIRE(first.solved());
       CHECK(first.actions.size() == 4);
+    }
+  }
+  SECTION(
+      "a child that needs a chain of its own is asked around: a way through what the solution "
+      "takes anyway wins") {
+    // R1 reaches target O1 through O2 and O3. O3's fewest obstacles are O4,
+    // which needs O5, which needs O6: six actions. Around O4, O3 has a way
+    // as short through O2, which O1 needs anyway: three.
+    ScriptedPlanner planner;
+    planner.blocked(0, 1, {2, 3});
+    planner.free(0, 2);
+    planner.blocked(0, 3, {4});
+    planner.otherwise(0, 3, {2});
+    planner.blocked(0, 4, {5});
+    planner.blocked(0, 5, {6});
+    planner.free(0, 6);
+    const TaskPlan plan = planTasks(query({1}), planner, 2, Termination());
+    REQUIRE(plan.solved());
+    CHECK(plan.actions.size() == 3);
+    const TaskNode& o3 = node(plan, 3);
+    REQUIRE(o3.ways[0].size() == 2);
+    CHECK(names(o3.ways[0][1].obstacles) == std::vector<int>{2});
+    CHECK(o3.chosen_way[0] == 1);
+    checkSequenceConsistent(plan, distributeTasks(plan, 2));
+
+    SECTION("the paper's mode keeps the chain") {
+      TaskQuery paper = query({1});
+      paper.alternatives = false;
+      const TaskPlan chained = planTasks(paper, planner, 2, Termination());
+      REQUIRE(chained.solved());
+      CHECK(chained.actions.size() == 6);
     }
   }
   SECTION("grasps the cell could not use are excluded from that arm's questions") {

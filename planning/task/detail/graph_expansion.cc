@@ -89,6 +89,17 @@ TargetOutcome GraphExpansion::planTarget(int target_object) {
           ++improving;
         }
       }
+      // Beyond that: a motion question answers with the fewest obstacles,
+      // blind to what each costs the task; a way through a child that needs
+      // a chain of removals of its own may have a sibling as short through
+      // objects the solution takes anyway. Asked around such a child, the
+      // arm adds that way as an OR branch, and the search weighs both.
+      if (query_.alternatives && cost < kUnsolvable && aux < 0 &&
+          improving < kMaxImprovingExplorations && !termination_.shouldStop() &&
+          askAroundCostliestChild(target_node, search)) {
+        ++improving;
+        continue;
+      }
       if (cost < kUnsolvable && aux < 0) {
         std::set<int> seen;
         std::vector<std::pair<int, WayChoice>> actions;
@@ -286,6 +297,48 @@ std::pair<MotionResult, ObjectSet> GraphExpansion::askAround(int node, int r,
     if (termination_.shouldStop()) break;
   }
   return std::make_pair(std::move(result), std::move(forbidden));
+}
+
+bool GraphExpansion::askAroundCostliestChild(int target_node, Backtracking& search) {
+  std::vector<std::pair<int, WayChoice>> actions;
+  {
+    std::set<int> seen;
+    search.collect(target_node, &seen, &actions);
+  }
+  // What the solution would lose with `child` taken as free: the actions
+  // only it needs (itself included).
+  auto ownActions = [&](int child) {
+    std::set<int> seen = {child};
+    std::vector<std::pair<int, WayChoice>> without;
+    search.collect(target_node, &seen, &without);
+    return actions.size() - without.size();
+  };
+  int best_node = -1, best_robot = -1, best_object = -1;
+  std::size_t best_saving = 1;  // a child that needs nothing first: no way saves anything
+  for (const auto& [node, choice] : actions) {
+    for (int object : graph_.nodes()[node].ways[choice.robot][choice.way].obstacles) {
+      if (asked_around_child_.count({node, choice.robot, object})) continue;
+      const int child = graph_.nodeOf(object);
+      if (child < 0) continue;
+      const std::size_t saving = ownActions(child);  // 0 for one an earlier target took
+      if (saving > best_saving) {
+        best_saving = saving;
+        best_node = node, best_robot = choice.robot, best_object = object;
+      }
+    }
+  }
+  if (best_node < 0) return false;
+  asked_around_child_.insert({best_node, best_robot, best_object});
+  ObjectSet forbidden = deadEnds(best_node, /*with_targets=*/true);
+  forbidden.insert(best_object);
+  AskLog log;
+  const MotionResult result = ask(best_node, best_robot, &forbidden, &log);
+  tell(log);
+  if (result.status != MotionStatus::kFound || result.obstacles.intersects(forbidden) ||
+      loopsBack(result.obstacles, best_node))
+    return true;  // asked: the next search looks for the next child
+  addWay(best_node, best_robot, result);
+  return true;
 }
 
 bool GraphExpansion::throughNull(const ObjectSet& obstacles) const {

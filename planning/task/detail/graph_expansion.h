@@ -3,6 +3,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -67,6 +68,11 @@ class GraphExpansion {
   // second answer when it avoids the hard dead ends.
   std::pair<MotionResult, ObjectSet> askAround(int node, int r, const MotionResult* first,
                                                AskLog* log) const;
+  // The child of the solution below `target_node` (as `search` chose it)
+  // that alone needs the most actions, two at least, asked around by the
+  // arm whose way runs through it: a way found is added beside. False when
+  // no such child is left unasked.
+  bool askAroundCostliestChild(int target_node, Backtracking& search);
   // A way through an object no arm can take away (Null for every arm).
   bool throughNull(const ObjectSet& obstacles) const;
   // Adds `result` as another way (an OR branch) of arm r to `node` and
@@ -141,6 +147,7 @@ class GraphExpansion {
   std::vector<std::pair<int, WayChoice>> solution_;  // SA in removal order: node, arm, way
   std::map<int, int> in_solution_;                   // node -> robot, the same
   std::map<std::pair<int, int>, int> reasked_;       // (node, robot) -> questions around dead ends
+  std::set<std::tuple<int, int, int>> asked_around_child_;  // (node, robot, object) asked around
   bool stopped_ = false;
   // Whether two arms' questions are to be asked at once: the query and the
   // planner allow it, and the helper thread is there (made on first use).

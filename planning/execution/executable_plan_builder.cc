@@ -203,8 +203,9 @@ class Builder {
     });
     // Lifted kLiftHeight, an object in clutter is still among its
     // neighbours, and every way sideways is a narrow passage for RRT-Connect
-    // (a transport that failed took its whole budget to say so). Unless a straight line goes, climb
-    // straight up first where that is clear, and go from there.
+    // (a transport that failed took its whole budget to say so). Unless a
+    // straight line goes, climb straight up first where that is clear, and
+    // go from there.
     std::optional<FreeMotion> carried =
         moveClear(lifted, disposal, out.held, seed, /*straight_only=*/true);
     std::optional<std::vector<Eigen::VectorXd>> climb;

@@ -290,6 +290,8 @@ TEST_CASE("scripted cases: AND arcs, loops, unreachable and pinned targets", "[t
     const TaskPlan plan = planTasks(query({1}), planner, 2, Termination());
     REQUIRE(plan.solved());
     CHECK(plan.actions.size() == 3);
+    // O1 around O3 (no way), then O3 around O4.
+    CHECK(planner.forbidden_calls == 2);
     const TaskNode& o3 = node(plan, 3);
     REQUIRE(o3.ways[0].size() == 2);
     CHECK(names(o3.ways[0][1].obstacles) == std::vector<int>{2});

@@ -13,8 +13,8 @@ namespace {
 
 // Questions again per arm and node around children found dead.
 constexpr int kMaxAlternatives = 4;
-// Per target: nodes explored after a solution was found, in search of one
-// of fewer actions.
+// Per target: nodes explored, and children asked around, after a solution
+// was found, in search of one of fewer actions.
 constexpr int kMaxImprovingExplorations = 32;
 
 }  // namespace
@@ -306,7 +306,10 @@ bool GraphExpansion::askAroundCostliestChild(int target_node, Backtracking& sear
     search.collect(target_node, &seen, &actions);
   }
   // What the solution would lose with `child` taken as free: the actions
-  // only it needs (itself included).
+  // only it needs (itself included). A child two parents need is asked
+  // around by each in turn, one question a round: by one alone it saves
+  // nothing, by both its whole chain (measured per arc instead, inline
+  // seed 5 of clutter_bench kept 7 removals where this takes 5).
   auto ownActions = [&](int child) {
     std::set<int> seen = {child};
     std::vector<std::pair<int, WayChoice>> without;

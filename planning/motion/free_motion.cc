@@ -8,13 +8,6 @@ namespace reachgraph {
 
 namespace {
 
-// RRT-Connect's longest step for a transport or a retreat. OMPL's (a fifth
-// of the joint space, 5.8 rad for a UR5) swings the arm and what it holds
-// across half the table: from a lift among neighbours every such step hit
-// one, the tree there never grew, and the search spent its whole budget to
-// fail where a step of a radian finds a way in a few thousand checks.
-constexpr double kFreeMotionRange = 1.0;  // rad
-
 // A check of a motion that must touch nothing: whether anything removable
 // is touched, not what (the first contact ends it).
 RobotCheckOptions touchNothing(const ObjectSet* present, const std::optional<HeldObject>& held,
@@ -70,7 +63,7 @@ std::optional<FreeMotion> planFreeMotion(const CollisionWorld& world, const Robo
     searched_index.push_back(static_cast<int>(g));
   }
   if (request.search_checks <= 0 || searched.empty()) return std::nullopt;
-  RrtConnectBridge bridge(model.chain, clear, request.seed, kFreeMotionRange);
+  RrtConnectBridge bridge(model.chain, clear, request.seed);
   // One goal: searched from the start, as RRT-Connect is asked everywhere.
   std::optional<RrtConnectBridge::Connection> connected;
   if (searched.size() == 1) {

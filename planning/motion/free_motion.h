@@ -23,7 +23,7 @@ struct FreeMotionRequest {
   /// Targets already put down at their places: as fixed. nullptr: none.
   const std::vector<PlacedObject>* placed = nullptr;
   std::uint64_t seed = 0;
-  /// RRT-Connect's budget in validity checks (0.1–0.2 s here) for its one
+  /// RRT-Connect's budget in validity checks (about 1 s) for its one
   /// search toward every goal at once; 0: straight lines only.
   long search_checks = 60000;
 };

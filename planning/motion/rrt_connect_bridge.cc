@@ -32,15 +32,13 @@ Eigen::VectorXd toVector(const ob::State* state, int dof) {
 }
 
 // RRT-Connect on the problem until an exact solution or `max_checks` more
-// validity checks (counted in `checks`) or `termination`; `range` 0: OMPL's.
+// validity checks (counted in `checks`) or `termination`.
 std::optional<std::vector<Eigen::VectorXd>> solveExactly(const ob::SpaceInformationPtr& si,
                                                          const ob::ProblemDefinitionPtr& pdef,
                                                          const long& checks, long max_checks,
-                                                         double range,
                                                          const Termination& termination) {
   og::RRTConnect planner(si);
   planner.setProblemDefinition(pdef);
-  if (range > 0.0) planner.setRange(range);
   planner.setup();
   const long checks_before = checks;
   const ob::PlannerTerminationCondition ptc(
@@ -59,13 +57,11 @@ std::optional<std::vector<Eigen::VectorXd>> solveExactly(const ob::SpaceInformat
 
 struct RrtConnectBridge::Impl {
   int dof = 0;
-  double range = 0.0;
   std::shared_ptr<ob::RealVectorStateSpace> space;
   std::shared_ptr<ob::SpaceInformation> si;
 };
 
-RrtConnectBridge::RrtConnectBridge(const KinematicChain& chain, Validity valid, std::uint64_t seed,
-                                   double range)
+RrtConnectBridge::RrtConnectBridge(const KinematicChain& chain, Validity valid, std::uint64_t seed)
     : impl_(std::make_unique<Impl>()) {
   // OMPL logs every solve at info level; a service logs its own way. Its
   // level is one global, and two arms' questions may make bridges at once:
@@ -76,7 +72,6 @@ RrtConnectBridge::RrtConnectBridge(const KinematicChain& chain, Validity valid, 
   }();
   (void)quiet;
   impl_->dof = chain.dof();
-  impl_->range = range;
   impl_->space = std::make_shared<ob::RealVectorStateSpace>(impl_->dof);
   ob::RealVectorBounds bounds(impl_->dof);
   for (int i = 0; i < impl_->dof; ++i) {
@@ -112,7 +107,7 @@ std::optional<std::vector<Eigen::VectorXd>> RrtConnectBridge::connect(
   // with a budget of checks that wait would last until `termination`.
   if (!impl_->si->isValid(from.get()) || !impl_->si->isValid(to.get())) return std::nullopt;
   pdef->setStartAndGoalStates(from, to);
-  return solveExactly(impl_->si, pdef, checks_, max_checks, impl_->range, termination);
+  return solveExactly(impl_->si, pdef, checks_, max_checks, termination);
 }
 
 std::optional<RrtConnectBridge::Connection> RrtConnectBridge::connectToAny(
@@ -136,7 +131,7 @@ std::optional<RrtConnectBridge::Connection> RrtConnectBridge::connectToAny(
   }
   if (root_goal.empty()) return std::nullopt;
   pdef->setGoalState(to);
-  auto reversed = solveExactly(impl_->si, pdef, checks_, max_checks, impl_->range, termination);
+  auto reversed = solveExactly(impl_->si, pdef, checks_, max_checks, termination);
   if (!reversed) return std::nullopt;
   Connection out;
   out.path.assign(reversed->rbegin(), reversed->rend());

@@ -21,12 +21,8 @@ class RrtConnectBridge {
   using Validity = std::function<bool(const Eigen::VectorXd&)>;
 
   /// `valid` decides single configurations; motions are checked at
-  /// kMotionResolution. Sampling is seeded by `seed` alone. `range`: the
-  /// longest step a tree takes toward a sample (joint-space L2, radians);
-  /// 0 keeps OMPL's, a fifth of the space's extent (about 5.8 rad for a
-  /// UR5), which a tree rooted in a narrow spot almost never takes clear.
-  RrtConnectBridge(const KinematicChain& chain, Validity valid, std::uint64_t seed,
-                   double range = 0.0);
+  /// kMotionResolution. Sampling is seeded by `seed` alone.
+  RrtConnectBridge(const KinematicChain& chain, Validity valid, std::uint64_t seed);
   ~RrtConnectBridge();
 
   /// Waypoints from `start` to `goal`, both included, or nullopt when no exact

@@ -71,37 +71,5 @@ TEST_CASE("a search toward no valid goal checks nothing more", "[motion]") {
   CHECK(dut.checks() == 2);  // the start and the goal
 }
 
-// Every joint but the first held within `half_width` of the start's: the
-// arm with an object in hand among neighbours, which only one way lets out.
-struct Corridor {
-  Eigen::VectorXd start;
-  double half_width;
-  bool operator()(const Eigen::VectorXd& q) const {
-    return (q - start).tail(q.size() - 1).cwiseAbs().maxCoeff() <= half_width;
-  }
-};
-
-TEST_CASE("from a narrow spot a short range connects where OMPL's never leaves it", "[motion]") {
-  const KinematicChain& chain = builtinCell("dual_ur5")->robots[0].chain;
-  const Eigen::VectorXd start = builtinCell("dual_ur5")->robots[0].home;
-  Eigen::VectorXd goal = start;
-  goal[0] += 2.0;
-  const Corridor valid{start, 0.6};
-  constexpr long kBudget = 20000;
-  // OMPL's range, a fifth of the joint space: every step toward a sample
-  // leaves the corridor, neither tree grows, the budget goes.
-  RrtConnectBridge wide(chain, valid, 5);
-  CHECK_FALSE(wide.connect(start, goal, kBudget, Termination()).has_value());
-  RrtConnectBridge short_steps(chain, valid, 5, 1.0);
-  const auto path = short_steps.connect(start, goal, kBudget, Termination());
-  REQUIRE(path.has_value());
-  CHECK(short_steps.checks() < kBudget / 4);
-  CHECK(path->front() == start);
-  CHECK(path->back() == goal);
-  for (const Eigen::VectorXd& q : *path) CHECK(valid(q));
-  for (std::size_t i = 1; i < path->size(); ++i)
-    CHECK(((*path)[i] - (*path)[i - 1]).norm() <= 1.0 + 1e-9);
-}
-
 }  // namespace
 }  // namespace reachgraph

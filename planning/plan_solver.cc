@@ -345,11 +345,20 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination,
          built.reason == ExecutionFailure::kNoRetreat ||
          built.reason == ExecutionFailure::kArmConflict) &&
         built.failed_robot >= 0 && round <= kCheckRounds) {
+      // An arm that runs into the other standing still with its target (held
+      // where it was lifted, or at home) is not helped by another grasp of
+      // its own: the holding is what is in the way. That target's grasp is
+      // given up for the arm that holds it, so that the other arm, or
+      // another grasp, takes it.
+      const bool held_in_the_way = built.reason == ExecutionFailure::kArmConflict &&
+                                   built.blocking_object >= 0 && built.blocking_robot >= 0;
+      const int object = held_in_the_way ? built.blocking_object : built.failed_object;
+      const int robot = held_in_the_way ? built.blocking_robot : built.failed_robot;
       int grasp = -1;
       for (const TaskAction& action : result.tasks.actions)
-        if (action.object == built.failed_object && action.way[built.failed_robot] >= 0)
-          grasp = result.tasks.motion(action, built.failed_robot).grasp;
-      if (ruleOutGrasp(built.failed_object, built.failed_robot, grasp, &query)) continue;
+        if (action.object == object && action.way[robot] >= 0)
+          grasp = result.tasks.motion(action, robot).grasp;
+      if (ruleOutGrasp(object, robot, grasp, &query)) continue;
     }
     if (!result.execution.executable || result.execution.plan.steps.empty()) break;
     // The checker shares only the collision world and the kinematics with

@@ -482,7 +482,11 @@ class Builder {
     const TimedAction& action = first ? *first : *second;
     const ArmMotion moving = action.motion(), waiting = stillArm(1 - mover);
     if (!(mover == 0 ? apart(moving, waiting) : apart(waiting, moving))) {
-      if (arms_[1 - mover].held) conflicting_targets_.insert(arms_[1 - mover].held->object);
+      if (arms_[1 - mover].held) {
+        conflicting_targets_.insert(arms_[1 - mover].held->object);
+        out_->blocking_object = arms_[1 - mover].held->object;
+        out_->blocking_robot = 1 - mover;
+      }
       if (action.action.kind == ActionKind::kGrasp)
         conflicting_targets_.insert(action.action.object);
       return fail(action.action.object, ExecutionFailure::kArmConflict,

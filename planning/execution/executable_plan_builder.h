@@ -47,6 +47,10 @@ struct ExecutionOutcome {
   /// When not executable: the object whose action failed, and why.
   int failed_object = -1;
   int failed_robot = -1;  ///< the arm whose action it was, when one arm's
+  /// kArmConflict with the other arm standing still holding a target: that
+  /// target and that arm, whose holding it is what the action ran into.
+  int blocking_object = -1;
+  int blocking_robot = -1;
   ExecutionFailure reason = ExecutionFailure::kNone;
   std::string detail;  ///< a sentence for people
   ExecutionStats stats;

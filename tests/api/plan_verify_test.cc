@@ -302,6 +302,26 @@ TEST_CASE(
   CHECK(report.ok());
 }
 
+TEST_CASE(
+    "an arm that runs into the other holding its target gives that grasp up: clutter25 planned "
+    "with another seed is solved",
+    "[verify]") {
+  // At this seed the checker first sends back a graze of R2's way to C13,
+  // R1 is given C13 instead, and R2 then runs into R1 holding it, at its
+  // lift and carried home alike. Giving up R2's grasps of the object it was
+  // taking left the table unsolved after six rounds; giving up R1's grasp
+  // of the target it holds solves it.
+  nlohmann::json request = nlohmann::json::parse(example("clutter25.json"));
+  request["options"]["seed"] = request["options"].value("seed", 0) + 7000;
+  const PlanRequest read = api::parsePlanRequest(request.dump()).request;
+  const PlanResult result = solvePlan(read, Termination::after(900));
+  REQUIRE(result.solved());
+  const ExecutablePlan plan = api::readExecutablePlan(api::resultJson(read, result), read);
+  const PlanCheckReport report = checkPlan(read, plan);
+  INFO(describe(report));
+  CHECK(report.ok());
+}
+
 TEST_CASE("verify catches corrupted plans", "[verify]") {
   const Planned p = planned(example("experiment1.json"));
   REQUIRE(checkPlan(p.request, p.plan).ok());

@@ -22,3 +22,6 @@ target_link_libraries(execution_bench PRIVATE reachgraph_api reachgraph_warnings
 
 add_executable(clutter_bench clutter_bench.cc)
 target_link_libraries(clutter_bench PRIVATE reachgraph_api reachgraph_warnings)
+
+add_executable(seed_bench seed_bench.cc)
+target_link_libraries(seed_bench PRIVATE reachgraph_api reachgraph_warnings)

@@ -192,27 +192,19 @@ int main(int argc, char** argv) {
   std::vector<int> sizes;
   for (int i = 3; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
   if (sizes.empty()) sizes = {10, 25, 40, 80};
-  struct CellSetup {
-    const char* name;
-    std::string example;
-    double x_min, x_max, y_half;
-  };
-  const std::vector<CellSetup> cells = {{"dual_ur5", "clutter25", 0.30, 0.85, 0.45},
-                                        {"inline", "inline_cell", 0.30, 0.80, 0.40}};
   std::printf("%-8s %4s %4s %-12s | %-6s %4s %4s %7s | %-6s %4s %4s %7s %-6s %s\n", "cell", "size",
               "seed", "targets", "peel", "rem", "stps", "s", "plan", "rem", "stps", "s", "verify",
               "note");
   int tables = 0, peel_solved = 0, plan_solved = 0, plan_not_worse = 0, plan_fewer = 0,
       unverified = 0, missed = 0;
   std::vector<double> plan_seconds;
-  for (const CellSetup& setup : cells) {
+  for (const bench::ClutterCell& setup : bench::kClutterCells) {
     const nlohmann::json base =
         nlohmann::json::parse(bench::readFile(examples + "/" + setup.example + ".json"));
     for (const int size : sizes) {
       for (int seed = 0; seed < seeds; ++seed) {
-        const auto request =
-            bench::randomTable(base, size, static_cast<std::uint64_t>(1000 * size + seed),
-                               setup.x_min, setup.x_max, setup.y_half);
+        const auto request = bench::randomTable(base, size, bench::clutterTableSeed(size, seed),
+                                                setup.x_min, setup.x_max, setup.y_half);
         if (!request) continue;
         ++tables;
         if (const char* dump = std::getenv("REACHGRAPH_BENCH_DUMP")) {

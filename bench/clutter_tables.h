@@ -26,6 +26,21 @@ namespace reachgraph::bench {
 inline constexpr double kClutterDiameter = 0.06;
 inline constexpr double kClutterGap = 0.025;
 
+/// A cell clutter tables are laid on: the example they start from and the
+/// part of the table both arms reach there.
+struct ClutterCell {
+  const char* name;
+  const char* example;
+  double x_min, x_max, y_half;
+};
+inline constexpr ClutterCell kClutterCells[] = {{"dual_ur5", "clutter25", 0.30, 0.85, 0.45},
+                                                {"inline", "inline_cell", 0.30, 0.80, 0.40}};
+
+/// The seed of clutter_bench's table `index` of `count` cylinders.
+inline std::uint64_t clutterTableSeed(int count, int index) {
+  return static_cast<std::uint64_t>(1000 * count + index);
+}
+
 /// A table of `count` cylinders over the part of the table both arms reach,
 /// with two targets both arms can grasp clear of fixed geometry.
 inline std::optional<PlanRequest> randomTable(const nlohmann::json& base, int count,

@@ -35,18 +35,12 @@ std::vector<Scene> scenes(const std::string& examples, int tables_per_cell) {
   std::vector<Scene> out;
   for (const char* name : {"experiment1", "experiment2", "inline_cell", "clutter25", "tray"})
     out.push_back({name, nlohmann::json::parse(bench::readFile(examples + "/" + name + ".json"))});
-  // The cells and areas of clutter_bench, its 80-cylinder seeds.
-  struct CellSetup {
-    const char* name;
-    const char* example;
-    double x_min, x_max, y_half;
-  };
-  for (const CellSetup& setup : {CellSetup{"dual_ur5", "clutter25", 0.30, 0.85, 0.45},
-                                 CellSetup{"inline", "inline_cell", 0.30, 0.80, 0.40}}) {
+  // clutter_bench's tables of 80.
+  for (const bench::ClutterCell& setup : bench::kClutterCells) {
     const nlohmann::json base =
         nlohmann::json::parse(bench::readFile(examples + "/" + setup.example + ".json"));
     for (int seed = 0; seed < tables_per_cell; ++seed) {
-      const auto table = bench::randomTable(base, 80, static_cast<std::uint64_t>(80000 + seed),
+      const auto table = bench::randomTable(base, 80, bench::clutterTableSeed(80, seed),
                                             setup.x_min, setup.x_max, setup.y_half);
       if (!table) continue;
       out.push_back({std::string(setup.name) + "_80_" + std::to_string(seed),

@@ -101,10 +101,12 @@ std::vector<std::pair<std::string, std::string>> stageScenes(const std::string& 
   std::vector<std::pair<std::string, std::string>> scenes;
   for (const char* name : {"experiment1", "experiment2", "inline_cell", "clutter25"})
     scenes.emplace_back(name, bench::readFile(examples + "/" + name + ".json"));
-  const nlohmann::json base = nlohmann::json::parse(bench::readFile(examples + "/clutter25.json"));
+  const bench::ClutterCell& cell = bench::kClutterCells[0];  // dual_ur5, from clutter25
+  const nlohmann::json base =
+      nlohmann::json::parse(bench::readFile(examples + "/" + cell.example + ".json"));
   for (int size : {20, 40, 80}) {
     for (std::uint64_t seed = 1000 * size;; ++seed) {  // the first seed that has two targets
-      const auto table = bench::randomTable(base, size, seed, 0.30, 0.85, 0.45);
+      const auto table = bench::randomTable(base, size, seed, cell.x_min, cell.x_max, cell.y_half);
       if (!table) continue;
       scenes.emplace_back("clutter" + std::to_string(size), bench::tableJson(base, *table).dump());
       break;

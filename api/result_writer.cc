@@ -140,6 +140,7 @@ nlohmann::json resultJson(const PlanRequest& request, const PlanResult& result) 
                           {"planning_time_s", std::move(times)},
                           {"average_time_per_path_s", std::move(average)},
                           {"collision_checks", result.tasks.collision_checks},
+                          {"collision_checks_ahead", result.tasks.collision_checks_ahead},
                           {"alternative_queries", result.tasks.alternative_queries},
                           {"total_time_s", numberJson(result.total_time_s)},
                           {"planner", result.planner}};

@@ -124,11 +124,11 @@ void stageTable(const std::string& examples, int port) {
       "store, the worker, parsing again there); total: that POST; again: the same request posted "
       "again:\n");
   std::printf(
-      "%-12s %6s %6s %6s %6s %7s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %7s %6s | %5s "
-      "%6s %6s\n",
+      "%-12s %6s %6s %6s %6s %7s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %7s %6s | "
+      "%5s %6s %6s\n",
       "scene", "parse", "setup", "goals", "sweep", "search", "grow", "dense", "a+lift", "graph",
-      "sched", "segm", "timing", "coord", "check", "arm2", "other", "write", "http", "total",
-      "again", "qrys", "q med", "q p90");
+      "sched", "segm", "timing", "coord", "check", "arm2", "ahead", "other", "write", "http",
+      "total", "again", "qrys", "q med", "q p90");
   for (const auto& [name, body] : stageScenes(examples)) {
     const api::ReadRequest read = api::parsePlanRequest(body);
     const double parse = medianSeconds(3, [&] { api::parsePlanRequest(body); });
@@ -163,7 +163,7 @@ void stageTable(const std::string& examples, int port) {
     for (Stage stage : {Stage::kSetup, Stage::kGraspGoals, Stage::kLabelSweep, Stage::kLabelSearch,
                         Stage::kGrowAndBridge, Stage::kDenseRecheck, Stage::kApproachLift,
                         Stage::kTaskGraph, Stage::kSchedule, Stage::kSegments, Stage::kTiming,
-                        Stage::kCoordination, Stage::kCheck, Stage::kSecondArm})
+                        Stage::kCoordination, Stage::kCheck, Stage::kSecondArm, Stage::kWorkAhead})
       std::printf(" %*.1f", stage == Stage::kLabelSearch ? 7 : 6, ms(result.stages[stage]));
     std::printf(" %6.1f %6.1f %6.1f %7.1f %6.1f | %5d %6.2f %6.2f%s\n",
                 ms(result.total_time_s - staged), ms(write), ms(http), ms(median(over_http)),

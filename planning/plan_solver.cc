@@ -276,7 +276,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination,
   std::vector<int> paths(robots, 0);
   std::vector<double> planning_time_s(robots, 0.0);
   std::vector<double> query_time_s;
-  long collision_checks = 0;
+  long collision_checks = 0, collision_checks_ahead = 0;
   int alternative_queries = 0;
   // Transports and retreats asked again (the plain schedule after the
   // compacted, each checker round) are answered from here.
@@ -320,6 +320,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination,
     query_time_s.insert(query_time_s.end(), result.tasks.query_time_s.begin(),
                         result.tasks.query_time_s.end());
     collision_checks += result.tasks.collision_checks;
+    collision_checks_ahead += result.tasks.collision_checks_ahead;
     alternative_queries += result.tasks.alternative_queries;
     result.rounds = round;
     result.timed_out = false;
@@ -381,6 +382,7 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination,
   result.tasks.planning_time_s = planning_time_s;
   result.tasks.query_time_s = std::move(query_time_s);
   result.tasks.collision_checks = collision_checks;
+  result.tasks.collision_checks_ahead = collision_checks_ahead;
   result.tasks.alternative_queries = alternative_queries;
   result.check_time_s = check_time_s;
   result.memo_hits = memo.hits();

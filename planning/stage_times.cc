@@ -58,6 +58,8 @@ const char* stageName(Stage stage) {
       return "checker";
     case Stage::kSecondArm:
       return "second arm";
+    case Stage::kWorkAhead:
+      return "work ahead";
     case Stage::kCount:
       break;
   }

@@ -25,6 +25,9 @@ enum class Stage : std::size_t {
   /// Waiting for the second arm's motion questions, asked on a thread of
   /// their own beside the first arm's (whose time goes to their stages).
   kSecondArm,
+  /// Work for questions still to come (MotionPlanner::prepare), done while
+  /// the other arm's answer is awaited, in time that would be a wait.
+  kWorkAhead,
   kCount
 };
 

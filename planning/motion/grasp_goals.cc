@@ -75,6 +75,7 @@ GraspGoalSet computeGraspGoals(const CollisionWorld& world, int robot, const Rob
     return goal_options.check ? goal_options.check(q) : world.checkRobot(robot, q, options);
   };
   for (std::size_t g = 0; g < grasps.size(); ++g) {
+    if (goal_options.stop && goal_options.stop()) break;
     const Pose X_BG = X_BW * object.X_WO * grasps[g].X_OG;
     const Pose X_BPre = X_BW * object.X_WO * grasps[g].X_OPre;
     const std::vector<Eigen::VectorXd> grasp_solutions = kinematics.solve(X_BG);

@@ -41,6 +41,9 @@ struct GraspGoalOptions {
   /// must answer as the world would; where it returns invalid, only
   /// valid() is read.
   std::function<RobotContacts(const Eigen::VectorXd& q)> check;
+  /// Asked before each grasp: true ends the set there, with the goals of
+  /// the grasps before (work done ahead, which may be cut short).
+  std::function<bool()> stop;
 };
 
 /// Every usable goal for grasping `object` (scene index `object_index`):

@@ -64,8 +64,10 @@ std::shared_ptr<const Roadmap> MinRemovalPlanner::roadmap(int robot, bool* built
       }
       digest = parked.value();
     }
-    roadmaps_[robot] =
+    std::shared_ptr<const Roadmap> made =
         caches_.roadmaps.get(digest, world_, robot, cell_.robots[robot], options_.roadmap, built);
+    const std::lock_guard<std::mutex> lock(roadmaps_mutex_);
+    roadmaps_[robot] = std::move(made);
     memos_[robot] = std::make_unique<ContactMemo>(world_, robot, *roadmaps_[robot]);
     edge_labels_[robot] = std::make_unique<detail::RoadmapEdgeLabels>();
   }
@@ -139,6 +141,47 @@ MinRemovalPlanner::CachedGoals& MinRemovalPlanner::goalsFor(const MotionRequest&
     *validity_checks += checked;  // the memo counts its own
   }
   return cached;
+}
+
+long MinRemovalPlanner::prepareChecked(const MotionRequest& request,
+                                       const std::function<bool()>& stop) {
+  std::shared_ptr<const Roadmap> map;
+  {
+    const std::lock_guard<std::mutex> lock(roadmaps_mutex_);
+    map = roadmaps_[request.robot];
+  }
+  if (!map) return 0;
+  const StageScope stage(Stage::kWorkAhead);
+  long checked = 0;
+  GraspGoalOptions ahead;
+  ahead.lines = false;
+  ahead.stop = stop;
+  // Validity alone, as goalsFor's check asks it first and keeps it with the
+  // roadmap. What the configuration touches is the question's to ask (its
+  // memo); a pre-grasp is made here for every valid grasp, also one whose
+  // arm the question will find touching the target, which only fills the
+  // kinematics memory the more.
+  ahead.check = [&](const Eigen::VectorXd& q) {
+    RobotContacts contacts;
+    std::optional<bool> valid = map->keptValidity(q);
+    if (!valid) {
+      RobotCheckOptions fixed_and_self;
+      fixed_and_self.list_removable = false;
+      valid = world_.checkRobot(request.robot, q, fixed_and_self).valid();
+      ++checked;
+      map->keepValidity(q, *valid);
+    }
+    contacts.fixed = !*valid;
+    return contacts;
+  };
+  const GraspGoalSet set = computeGraspGoals(
+      world_, request.robot, cell_.robots[request.robot], kinematics_[request.robot],
+      world_.object(request.object), request.object, request.grasps, nullptr, ahead);
+  for (const GraspGoal& goal : set.goals) {
+    if (stop()) break;
+    map->keptNearest(goal.q_pre, options_.goal_neighbours);
+  }
+  return checked;
 }
 
 void MinRemovalPlanner::checkRequest(const MotionRequest& request) const {

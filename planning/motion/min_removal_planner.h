@@ -2,6 +2,7 @@
 
 #include <map>
 #include <memory>
+#include <mutex>
 #include <random>
 #include <string>
 #include <unordered_map>
@@ -71,6 +72,13 @@ class MinRemovalPlanner : public MotionPlanner {
  protected:
   void checkRequest(const MotionRequest& request) const override;
   MotionResult planChecked(const MotionRequest& request, const Termination& termination) override;
+  /// The question's grasp goals as far as shared memory keeps them: each
+  /// grasp's IK solutions and pre-grasps, whether each is clear of fixed
+  /// geometry and of the arm, and the pre-grasps' roadmap neighbours. What
+  /// only its robot's own question may touch (its sweeps, its goals) waits
+  /// for that question. Nothing before the robot's first question, whose
+  /// roadmap it needs.
+  long prepareChecked(const MotionRequest& request, const std::function<bool()>& stop) override;
 
  private:
   const Cell& cell_;
@@ -79,6 +87,9 @@ class MinRemovalPlanner : public MotionPlanner {
   PlanningCaches& caches_;
   std::vector<ArmKinematics> kinematics_;
   std::vector<std::shared_ptr<const Roadmap>> roadmaps_;
+  // Guards roadmaps_ where prepare() reads it beside the robot's own
+  // questions, the only ones that set it.
+  mutable std::mutex roadmaps_mutex_;
   // Goals depend on the arm, the object and its grasps, never on which
   // removable objects are left: Algorithm 1 asks again after each removal.
   struct CachedGoals {

@@ -19,6 +19,11 @@ MotionResult MotionPlanner::plan(const MotionRequest& request, const Termination
   return planChecked(request, termination);
 }
 
+long MotionPlanner::prepare(const MotionRequest& request, const std::function<bool()>& stop) {
+  checkRequest(request);
+  return prepareChecked(request, stop);
+}
+
 std::optional<ObjectSet> MotionRequest::obstaclesAmong(ObjectSet touched) const {
   if (present) touched &= *present;
   if (forbidden && touched.intersects(*forbidden)) return std::nullopt;

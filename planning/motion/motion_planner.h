@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -122,6 +123,13 @@ class MotionPlanner {
   /// threads (each robot's own questions still one at a time, in order).
   /// Their answers are then what they would be asked one after another.
   virtual bool answersRobotsConcurrently() const { return false; }
+  /// Work that a later question like `request` (its robot, object and
+  /// grasps) will need, done ahead by a thread that would otherwise wait:
+  /// it fills what the planner keeps and changes no answer. May run beside
+  /// questions of any robot, its own included (for planners that answer
+  /// robots concurrently), and ends soon after `stop` returns true. Returns
+  /// the collision checks it made; a planner with nothing to prepare, 0.
+  long prepare(const MotionRequest& request, const std::function<bool()>& stop);
 
  protected:
   /// Throws std::invalid_argument when the request does not fit the cell
@@ -132,6 +140,11 @@ class MotionPlanner {
   /// was not yet due.
   virtual MotionResult planChecked(const MotionRequest& request,
                                    const Termination& termination) = 0;
+  /// The preparing itself: the request is well formed.
+  virtual long prepareChecked(const MotionRequest& /*request*/,
+                              const std::function<bool()>& /*stop*/) {
+    return 0;
+  }
 };
 
 /// Throws std::invalid_argument when the request names a robot or object

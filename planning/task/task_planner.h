@@ -98,6 +98,10 @@ struct TaskPlan {
   /// its time, for the distribution of a query's cost inside a plan.
   std::vector<double> query_time_s;
   long collision_checks = 0;
+  /// Of those, the checks made ahead for questions still to come
+  /// (MotionPlanner::prepare) while an arm's answer was awaited; some of
+  /// those questions never come.
+  long collision_checks_ahead = 0;
   int alternative_queries = 0;  ///< motion questions asked again around a dead end
   /// The path `robot` takes for `action`: its way at the action's node.
   /// Throws std::logic_error for a robot not capable of it.

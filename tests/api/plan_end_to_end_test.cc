@@ -91,7 +91,7 @@ TEST_CASE("end to end with the real planner: the examples are solved honestly", 
 nlohmann::json withoutWork(nlohmann::json result) {
   nlohmann::json& stats = result["stats"];
   for (const char* work : {"planning_time_s", "average_time_per_path_s", "total_time_s",
-                           "collision_checks", "execution", "check"})
+                           "collision_checks", "collision_checks_ahead", "execution", "check"})
     stats.erase(work);
   return result;
 }
@@ -99,7 +99,11 @@ nlohmann::json withoutWork(nlohmann::json result) {
 TEST_CASE("a table planned again, on what earlier requests swept, gets the same plan", "[e2e]") {
   for (const char* name : {"clutter25.json", "experiment2.json", "inline_cell.json"}) {
     INFO(name);
-    const api::ReadRequest read = api::parsePlanRequest(example(name));
+    api::ReadRequest read = api::parsePlanRequest(example(name));
+    // One arm after the other: with both at once, the arm answered first
+    // prepares what may come next for as long as the other takes, so what
+    // is asked of the caches would hang on timing.
+    read.request.options.concurrent_arms = false;
     const PlanResult first = solvePlan(read.request, Termination::after(kTimeLimit));
     const ObjectContactStats before = objectContactStats();
     const KinematicsMemory::Stats kinematics_before = PlanningCaches::process().kinematics.stats();
@@ -165,7 +169,14 @@ TEST_CASE("clutter25: the same plan with the arms asked at once as one after ano
   REQUIRE(at_once.solved());
   nlohmann::json a = api::resultJson(read.request, at_once);
   nlohmann::json b = api::resultJson(read.request, one_by_one);
-  CHECK(a["stats"]["collision_checks"] == b["stats"]["collision_checks"]);
+  // Asked at once, the arm answered first prepares questions still to
+  // come: checks the questions then skip, and some for questions that never
+  // come. Asked one after another, nothing is made ahead.
+  CHECK(b["stats"]["collision_checks_ahead"] == 0);
+  CHECK(b["stats"]["collision_checks"] <= a["stats"]["collision_checks"]);
+  CHECK(b["stats"]["collision_checks"] >= a["stats"]["collision_checks"].get<long>() -
+                                              a["stats"]["collision_checks_ahead"].get<long>());
+  CHECK(a["stats"]["collision_checks_ahead"] > 0);
   CHECK(a["stats"]["paths"] == b["stats"]["paths"]);
   a.erase("stats");  // the rest are times
   b.erase("stats");

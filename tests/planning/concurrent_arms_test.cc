@@ -2,6 +2,7 @@
 // thread) must build the task graph the questions asked one after another
 // build: the same nodes, ways, arcs and actions, and each arm asked the
 // same questions in the same order.
+#include <functional>
 #include <map>
 #include <mutex>
 #include <random>
@@ -34,6 +35,11 @@ class ConcurrentScript : public MotionPlanner {
   std::map<int, std::vector<std::pair<int, std::vector<int>>>> asked;
   std::map<int, std::set<std::thread::id>> threads;
   int throw_for_robot = -1;
+  // Questions prepared ahead (robot, object), and of those, how many had
+  // been asked already unconstrained: preparing one then is wasted work.
+  std::vector<std::pair<int, int>> prepared;
+  int prepared_after_asked = 0;
+  static constexpr long kChecksAhead = 3;  // what each preparation reports
 
  protected:
   void checkRequest(const MotionRequest&) const override {}
@@ -44,6 +50,13 @@ class ConcurrentScript : public MotionPlanner {
         request.object, request.forbidden ? request.forbidden->elements() : std::vector<int>{});
     threads[request.robot].insert(std::this_thread::get_id());
     return script_.plan(request, termination);
+  }
+  long prepareChecked(const MotionRequest& request, const std::function<bool()>&) override {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    prepared.emplace_back(request.robot, request.object);
+    for (const auto& [object, forbidden] : asked[request.robot])
+      if (object == request.object && forbidden.empty()) ++prepared_after_asked;
+    return kChecksAhead;
   }
 
  private:
@@ -110,6 +123,7 @@ void randomScript(std::uint64_t seed, ScriptedPlanner* script) {
 TEST_CASE("the arms asked at once build the graph they build asked one after another",
           "[task][concurrent]") {
   int concurrent_nodes = 0;
+  std::size_t prepared = 0;
   for (std::uint64_t seed = 0; seed < 200; ++seed) {
     INFO("seed " << seed);
     ScriptedPlanner script_a, script_b;
@@ -122,6 +136,14 @@ TEST_CASE("the arms asked at once build the graph they build asked one after ano
     CHECK(decided(a) == decided(b));
     CHECK(at_once.asked == one_by_one.asked);
     CHECK(a.query_time_s.size() == b.query_time_s.size());
+    // The arm answered first prepared questions still to come, never one
+    // asked already; their checks count in the plan's, and only theirs.
+    CHECK(one_by_one.prepared.empty());
+    CHECK(at_once.prepared_after_asked == 0);
+    CHECK(a.collision_checks ==
+          b.collision_checks +
+              ConcurrentScript::kChecksAhead * static_cast<long>(at_once.prepared.size()));
+    prepared += at_once.prepared.size();
     // Robot 0 on the planning thread; robot 1 there too when asked alone (a
     // question around a dead end), else on one other thread, kept throughout.
     CHECK(at_once.threads[0] == std::set<std::thread::id>{std::this_thread::get_id()});
@@ -132,6 +154,7 @@ TEST_CASE("the arms asked at once build the graph they build asked one after ano
     CHECK(one_by_one.threads[1].size() <= 1);
   }
   CHECK(concurrent_nodes > 100);  // most scripts do ask both arms at once
+  CHECK(prepared > 0);
 }
 
 TEST_CASE("the arms are asked one after another where the query says so", "[task][concurrent]") {

@@ -252,6 +252,45 @@ TEST_CASE("min_removal's answer does not depend on what it was asked before", "[
   CHECK(compared >= 6);
 }
 
+TEST_CASE("work prepared ahead leaves min_removal's answers as they were, at fewer checks",
+          "[motion]") {
+  // Prepared while another arm is asked, a question's grasp goals (IK,
+  // validity against fixed geometry and the arm) are in shared memory when
+  // it comes: its answer is the one a planner without them gives, and the
+  // checks were made ahead. Caches of their own, so that neither planner
+  // finds what the other kept.
+  std::mt19937_64 rng(120);
+  const Fixture fixture(bench::randomClutter(20, rng, 0.35, 0.85, 0.35));
+  PlanningCaches plain_caches, prepared_caches;
+  MinRemovalPlanner plain(*fixture.cell, fixture.world, {}, plain_caches);
+  MinRemovalPlanner prepared(*fixture.cell, fixture.world, {}, prepared_caches);
+  const auto never = [] { return false; };
+  // Before the arm's first question there is no roadmap to keep anything with.
+  CHECK(prepared.prepare(fixture.request(0, "C3", 1), never) == 0);
+  for (MinRemovalPlanner* planner : {&plain, &prepared})
+    REQUIRE(planner->plan(fixture.request(0, "C1", 1), Termination::after(kTimeLimit)).status !=
+            MotionStatus::kTimeLimit);
+  // Stopped before its first grasp, it makes nothing.
+  CHECK(prepared.prepare(fixture.request(0, "C5", 1), [] { return true; }) == 0);
+  int compared = 0;
+  for (const char* id : {"C3", "C7", "C11", "C15", "C19"}) {
+    const MotionRequest request = fixture.request(0, id, 1);
+    const long ahead = prepared.prepare(request, never);
+    const MotionResult with = prepared.plan(request, Termination::after(kTimeLimit));
+    const MotionResult without = plain.plan(request, Termination::after(kTimeLimit));
+    INFO(id);
+    REQUIRE(with.status == without.status);
+    CHECK(with.obstacles == without.obstacles);
+    CHECK(with.path == without.path);
+    CHECK(with.grasp == without.grasp);
+    if (without.stats.goals == 0) continue;
+    CHECK(ahead > 0);
+    CHECK(with.stats.validity_checks < without.stats.validity_checks);
+    ++compared;
+  }
+  CHECK(compared >= 3);
+}
+
 TEST_CASE("questions about one object around ever more walls answer as a new planner would",
           "[motion]") {
   // Asked again with what the last answer passed through forbidden, one

@@ -401,6 +401,8 @@ export interface components {
                     violations: number;
                 };
                 collision_checks: number;
+                /** @description of collision_checks, those made ahead for motion questions still to come while an arm's answer was awaited; some never come */
+                collision_checks_ahead?: number;
                 /** @description the service planned this very request before and gave its kept result; the timings are that plan's */
                 from_cache?: boolean;
                 memo_hits?: number;

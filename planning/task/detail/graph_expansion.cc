@@ -1,6 +1,7 @@
 #include "planning/task/detail/graph_expansion.h"
 
 #include <algorithm>
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -16,6 +17,41 @@ constexpr int kMaxAlternatives = 4;
 // Per target: nodes explored, and children asked around, after a solution
 // was found, in search of one of fewer actions.
 constexpr int kMaxImprovingExplorations = 32;
+// First questions prepared while an arm's answer is awaited: a few nodes'
+// worth, more than the wait usually has time for.
+constexpr std::size_t kQuestionsAhead = 6;
+
+// Two arms asked at once: whichever is answered first works on the
+// questions ahead (MotionPlanner::prepare) until the other is answered too,
+// in time it would spend waiting.
+class WorkAhead {
+ public:
+  WorkAhead(MotionPlanner& planner, const std::vector<MotionRequest>& ahead,
+            const Termination& termination)
+      : planner_(planner), ahead_(ahead), termination_(termination) {}
+
+  // Called on each thread once its own question is answered.
+  void answered() {
+    if (answered_.fetch_add(1) != 0) return;  // the second: nothing left to wait for
+    const StageScope stage(Stage::kWorkAhead);
+    const auto stop = [this] { return answered_.load() == 2 || termination_.shouldStop(); };
+    for (std::size_t i = 0; i < ahead_.size() && !stop(); ++i) {
+      checks_ += planner_.prepare(ahead_[i], stop);
+      if (!stop()) completed_.push_back(i);
+    }
+  }
+  // Read once both threads are done.
+  long checks() const { return checks_; }
+  const std::vector<std::size_t>& completed() const { return completed_; }
+
+ private:
+  MotionPlanner& planner_;
+  const std::vector<MotionRequest>& ahead_;
+  const Termination& termination_;
+  std::atomic<int> answered_{0};
+  long checks_ = 0;                     // written by the one thread that works ahead
+  std::vector<std::size_t> completed_;  // the same
+};
 
 }  // namespace
 
@@ -152,7 +188,7 @@ TargetOutcome GraphExpansion::planTarget(int target_object) {
       }
       arms.push_back(r);
     }
-    if (exploreArms(aux, arms)) loop_seen = true;
+    if (exploreArms(target_node, aux, arms)) loop_seen = true;
     // Lines 20-21. Beyond the paper: a parent whose way ran through the
     // node now known dead is asked again around it before it loses the arm.
     if (nullForEveryArm(graph_.nodes()[aux])) {
@@ -421,6 +457,33 @@ bool GraphExpansion::askAtOnce() {
   return true;
 }
 
+std::vector<MotionRequest> GraphExpansion::questionsAhead(int target_node, int node) const {
+  std::vector<int> below, elsewhere;
+  for (std::size_t i = 0; i < graph_.nodes().size(); ++i) {
+    const int n = static_cast<int>(i);
+    if (n == node || !isUnexplored(graph_.nodes()[i])) continue;
+    (graph_.isAncestor(target_node, n) ? below : elsewhere).push_back(n);
+  }
+  auto byRootCost = [&](int a, int b) {
+    return graph_.nodes()[a].root_cost < graph_.nodes()[b].root_cost;
+  };
+  std::stable_sort(below.begin(), below.end(), byRootCost);
+  std::stable_sort(elsewhere.begin(), elsewhere.end(), byRootCost);
+  below.insert(below.end(), elsewhere.begin(), elsewhere.end());
+  std::vector<MotionRequest> out;
+  for (int n : below) {
+    const int object = graph_.nodes()[n].object;
+    for (int r = 0; r < robots_ && out.size() < kQuestionsAhead; ++r) {
+      if (allowed_robot_[n] >= 0 && allowed_robot_[n] != r) continue;
+      if (query_.not_executable.count({object, r}) || prepared_.count({object, r}) ||
+          first_answers_.count({n, r}))
+        continue;
+      out.push_back(questionOf(object, r));
+    }
+  }
+  return out;
+}
+
 GraphExpansion::Exploration GraphExpansion::askExplore(int node, int r) const {
   Exploration exploration;
   exploration.first = ask(node, r, nullptr, &exploration.log);
@@ -435,12 +498,26 @@ GraphExpansion::Exploration GraphExpansion::askExplore(int node, int r) const {
   return exploration;
 }
 
-bool GraphExpansion::exploreArms(int node, const std::vector<int>& arms) {
+bool GraphExpansion::exploreArms(int target_node, int node, const std::vector<int>& arms) {
   std::vector<Exploration> explorations(arms.size());
   if (arms.size() == 2 && askAtOnce()) {
-    // The second arm on a thread of its own.
-    helper_->runBeside([&] { explorations[1] = askExplore(node, arms[1]); },
-                       [&] { explorations[0] = askExplore(node, arms[0]); }, Stage::kSecondArm);
+    // The second arm on a thread of its own; the first answered prepares
+    // what comes next.
+    const std::vector<MotionRequest> ahead = questionsAhead(target_node, node);
+    WorkAhead work(planner_, ahead, termination_);
+    helper_->runBeside(
+        [&] {
+          explorations[1] = askExplore(node, arms[1]);
+          work.answered();
+        },
+        [&] {
+          explorations[0] = askExplore(node, arms[0]);
+          work.answered();
+        },
+        Stage::kSecondArm);
+    plan_.collision_checks += work.checks();
+    plan_.collision_checks_ahead += work.checks();
+    for (std::size_t i : work.completed()) prepared_.emplace(ahead[i].object, ahead[i].robot);
   } else {
     for (std::size_t i = 0; i < arms.size(); ++i) explorations[i] = askExplore(node, arms[i]);
   }

@@ -100,8 +100,15 @@ class GraphExpansion {
   Exploration askExplore(int node, int r) const;
   // Each arm of `arms` explored at `node` (at once where the planner can),
   // the answers adopted in arm order. Returns true when an arm ended Null
-  // through a loop or a dead end.
-  bool exploreArms(int node, const std::vector<int>& arms);
+  // through a loop or a dead end. `target_node`: the target whose search
+  // this is, whose nodes are likely asked next.
+  bool exploreArms(int target_node, int node, const std::vector<int>& arms);
+  // The first questions likely asked after those of `node`, for the arm
+  // answered first to prepare while the other is still asked: each arm's
+  // of the unexplored nodes below `target_node` (least root cost first, as
+  // line 5 takes them), then of the other unexplored nodes; none asked or
+  // prepared before.
+  std::vector<MotionRequest> questionsAhead(int target_node, int node) const;
   // Adopts arm r's answers: the arm is Null only when no way avoids the
   // dead ends. A first way through another target stays beside the way
   // around it, an OR branch of its own: taking that target first may cost
@@ -148,6 +155,7 @@ class GraphExpansion {
   std::map<int, int> in_solution_;                   // node -> robot, the same
   std::map<std::pair<int, int>, int> reasked_;       // (node, robot) -> questions around dead ends
   std::set<std::tuple<int, int, int>> asked_around_child_;  // (node, robot, object) asked around
+  std::set<std::pair<int, int>> prepared_;  // (object, robot): its first question prepared
   bool stopped_ = false;
   // Whether two arms' questions are to be asked at once: the query and the
   // planner allow it, and the helper thread is there (made on first use).

@@ -124,11 +124,11 @@ void stageTable(const std::string& examples, int port) {
       "store, the worker, parsing again there); total: that POST; again: the same request posted "
       "again:\n");
   std::printf(
-      "%-12s %6s %6s %6s %6s %7s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %7s %6s | "
-      "%5s %6s %6s\n",
-      "scene", "parse", "setup", "goals", "sweep", "search", "grow", "dense", "a+lift", "graph",
-      "sched", "segm", "timing", "coord", "check", "arm2", "ahead", "other", "write", "http",
-      "total", "again", "qrys", "q med", "q p90");
+      "%-12s %6s %6s %6s %6s %7s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %7s "
+      "%6s | %5s %6s %6s\n",
+      "scene", "parse", "setup", "goals", "sweep", "search", "grow", "dense", "a+lift", "q-oth",
+      "graph", "sched", "segm", "timing", "coord", "check", "arm2", "ahead", "other", "write",
+      "http", "total", "again", "qrys", "q med", "q p90");
   for (const auto& [name, body] : stageScenes(examples)) {
     const api::ReadRequest read = api::parsePlanRequest(body);
     const double parse = medianSeconds(3, [&] { api::parsePlanRequest(body); });
@@ -160,10 +160,11 @@ void stageTable(const std::string& examples, int port) {
     const int queries = static_cast<int>(query_times.size());
     const auto ms = [](double seconds) { return 1e3 * seconds; };
     std::printf("%-12s %6.1f", name.c_str(), ms(parse));
-    for (Stage stage : {Stage::kSetup, Stage::kGraspGoals, Stage::kLabelSweep, Stage::kLabelSearch,
-                        Stage::kGrowAndBridge, Stage::kDenseRecheck, Stage::kApproachLift,
-                        Stage::kTaskGraph, Stage::kSchedule, Stage::kSegments, Stage::kTiming,
-                        Stage::kCoordination, Stage::kCheck, Stage::kSecondArm, Stage::kWorkAhead})
+    for (Stage stage :
+         {Stage::kSetup, Stage::kGraspGoals, Stage::kLabelSweep, Stage::kLabelSearch,
+          Stage::kGrowAndBridge, Stage::kDenseRecheck, Stage::kApproachLift, Stage::kQuestionOther,
+          Stage::kTaskGraph, Stage::kSchedule, Stage::kSegments, Stage::kTiming,
+          Stage::kCoordination, Stage::kCheck, Stage::kSecondArm, Stage::kWorkAhead})
       std::printf(" %*.1f", stage == Stage::kLabelSearch ? 7 : 6, ms(result.stages[stage]));
     std::printf(" %6.1f %6.1f %6.1f %7.1f %6.1f | %5d %6.2f %6.2f%s\n",
                 ms(result.total_time_s - staged), ms(write), ms(http), ms(median(over_http)),
@@ -177,11 +178,15 @@ void stageTable(const std::string& examples, int port) {
       "outside\n"
       " them; grow: roadmap growth and RRT-Connect bridges; dense: the path's dense recheck, "
       "shortcut and\n"
-      " clearance proof; a+lift: approach and lift lines; graph: Algorithm 1 outside the motion "
-      "queries;\n"
-      " arm2: waiting for the second arm's questions, asked beside the first arm's on a thread "
-      "of their\n"
-      " own; other: solvePlan outside every stage)\n\n");
+      " clearance proof; a+lift: approach and lift lines; q-oth: the rest of a motion question "
+      "(its graph\n"
+      " built and linked, labels derived, the search repaired); graph: Algorithm 1 outside the "
+      "motion\n"
+      " queries; arm2: waiting for the second arm's questions, asked beside the first arm's on a "
+      "thread\n"
+      " of their own; ahead: work for questions to come, done in that wait; other: solvePlan "
+      "outside\n"
+      " every stage)\n\n");
 }
 
 }  // namespace

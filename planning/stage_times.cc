@@ -46,6 +46,8 @@ const char* stageName(Stage stage) {
       return "approach, lift";
     case Stage::kTaskGraph:
       return "task graph";
+    case Stage::kQuestionOther:
+      return "question, other";
     case Stage::kSchedule:
       return "schedule";
     case Stage::kSegments:

@@ -17,11 +17,15 @@ enum class Stage : std::size_t {
                    ///< proof
   kApproachLift,   ///< straight approach and lift lines: made and checked
   kTaskGraph,      ///< Algorithm 1 itself, outside the motion queries
-  kSchedule,       ///< the task distribution
-  kSegments,       ///< transports and retreats of the executable plan
-  kTiming,         ///< time parameterization
-  kCoordination,   ///< the two arms' timed motions against each other
-  kCheck,          ///< the independent plan checker
+  /// A min_removal motion question outside the stages above: its graph
+  /// built (start and goals linked to the roadmap), labels derived from the
+  /// memo, the search repaired between rounds.
+  kQuestionOther,
+  kSchedule,      ///< the task distribution
+  kSegments,      ///< transports and retreats of the executable plan
+  kTiming,        ///< time parameterization
+  kCoordination,  ///< the two arms' timed motions against each other
+  kCheck,         ///< the independent plan checker
   /// Waiting for the second arm's motion questions, asked on a thread of
   /// their own beside the first arm's (whose time goes to their stages).
   kSecondArm,

@@ -190,6 +190,7 @@ void MinRemovalPlanner::checkRequest(const MotionRequest& request) const {
 
 MotionResult MinRemovalPlanner::planChecked(const MotionRequest& request,
                                             const Termination& termination) {
+  const StageScope question(Stage::kQuestionOther);  // what the stages inside leave
   const auto started = std::chrono::steady_clock::now();
   const RobotModel& model = cell_.robots[request.robot];
   const std::shared_ptr<const Roadmap> map = roadmap(request.robot);
@@ -320,6 +321,7 @@ MotionResult MinRemovalPlanner::planChecked(const MotionRequest& request,
     for (;; ++round) {
       bool reachable = true;
       if (repair && exact && options_.repair_search) {
+        const StageScope stage(Stage::kLabelSearch);
         search->repair(graph.takeChangedEdges());
         ++result.stats.repaired_searches;
       } else {

@@ -276,7 +276,8 @@ PlanResult solvePlan(const PlanRequest& request, const Termination& termination,
   std::vector<int> paths(robots, 0);
   std::vector<double> planning_time_s(robots, 0.0);
   std::vector<double> query_time_s;
-  long collision_checks = 0, collision_checks_ahead = 0;
+  long collision_checks = 0;
+  long collision_checks_ahead = 0;
   int alternative_queries = 0;
   // Transports and retreats asked again (the plain schedule after the
   // compacted, each checker round) are answered from here.

@@ -17,9 +17,10 @@ enum class Stage : std::size_t {
                    ///< proof
   kApproachLift,   ///< straight approach and lift lines: made and checked
   kTaskGraph,      ///< Algorithm 1 itself, outside the motion queries
-  /// A min_removal motion question outside the stages above: its graph
-  /// built (start and goals linked to the roadmap), labels derived from the
-  /// memo, the search repaired between rounds.
+  /// A min_removal motion question outside the stages above: its search
+  /// graph built (start and goals linked to the roadmap), labels derived
+  /// from the memo; on an arm's first question, its roadmap taken from the
+  /// cache, loaded or built, and its memo made.
   kQuestionOther,
   kSchedule,      ///< the task distribution
   kSegments,      ///< transports and retreats of the executable plan

@@ -38,7 +38,8 @@ class MemoizedPlanner : public MotionPlanner {
  protected:
   void checkRequest(const MotionRequest&) const override {}  // the planner asked checks it
   MotionResult planChecked(const MotionRequest& request, const Termination& termination) override;
-  long prepareChecked(const MotionRequest& request, const std::function<bool()>& stop) override {
+  std::optional<long> prepareChecked(const MotionRequest& request,
+                                     const std::function<bool()>& stop) override {
     return planner_.prepare(request, stop);
   }
 

@@ -81,6 +81,17 @@ constexpr int kVerifyAttempts = 20;  // searches again after the dense check cha
 
 }  // namespace
 
+bool MinRemovalPlanner::keptGoalValidity(const Roadmap& map, int robot, const Eigen::VectorXd& q,
+                                         long* checks) const {
+  if (const std::optional<bool> kept = map.keptValidity(q)) return *kept;
+  RobotCheckOptions fixed_and_self;
+  fixed_and_self.list_removable = false;
+  const bool valid = world_.checkRobot(robot, q, fixed_and_self).valid();
+  ++*checks;
+  map.keepValidity(q, valid);
+  return valid;
+}
+
 MinRemovalPlanner::CachedGoals& MinRemovalPlanner::goalsFor(const MotionRequest& request,
                                                             const Roadmap& map,
                                                             detail::ContactMemo& memo,
@@ -106,15 +117,7 @@ MinRemovalPlanner::CachedGoals& MinRemovalPlanner::goalsFor(const MotionRequest&
     const int target = request.object;
     lazy.check = [&](const Eigen::VectorXd& q) {
       RobotContacts contacts;
-      std::optional<bool> valid = map.keptValidity(q);
-      if (!valid) {
-        RobotCheckOptions fixed_and_self;
-        fixed_and_self.list_removable = false;
-        valid = world_.checkRobot(request.robot, q, fixed_and_self).valid();
-        ++checked;
-        map.keepValidity(q, *valid);
-      }
-      if (!*valid) {
+      if (!keptGoalValidity(map, request.robot, q, &checked)) {
         contacts.fixed = true;  // or itself: only valid() is read
         return contacts;
       }
@@ -143,14 +146,14 @@ MinRemovalPlanner::CachedGoals& MinRemovalPlanner::goalsFor(const MotionRequest&
   return cached;
 }
 
-long MinRemovalPlanner::prepareChecked(const MotionRequest& request,
-                                       const std::function<bool()>& stop) {
+std::optional<long> MinRemovalPlanner::prepareChecked(const MotionRequest& request,
+                                                      const std::function<bool()>& stop) {
   std::shared_ptr<const Roadmap> map;
   {
     const std::lock_guard<std::mutex> lock(roadmaps_mutex_);
     map = roadmaps_[request.robot];
   }
-  if (!map) return 0;
+  if (!map) return std::nullopt;  // the arm's first question builds or loads it
   const StageScope stage(Stage::kWorkAhead);
   long checked = 0;
   GraspGoalOptions ahead;
@@ -163,15 +166,7 @@ long MinRemovalPlanner::prepareChecked(const MotionRequest& request,
   // kinematics memory the more.
   ahead.check = [&](const Eigen::VectorXd& q) {
     RobotContacts contacts;
-    std::optional<bool> valid = map->keptValidity(q);
-    if (!valid) {
-      RobotCheckOptions fixed_and_self;
-      fixed_and_self.list_removable = false;
-      valid = world_.checkRobot(request.robot, q, fixed_and_self).valid();
-      ++checked;
-      map->keepValidity(q, *valid);
-    }
-    contacts.fixed = !*valid;
+    contacts.fixed = !keptGoalValidity(*map, request.robot, q, &checked);
     return contacts;
   };
   const GraspGoalSet set = computeGraspGoals(

@@ -78,7 +78,8 @@ class MinRemovalPlanner : public MotionPlanner {
   /// only its robot's own question may touch (its sweeps, its goals) waits
   /// for that question. Nothing before the robot's first question, whose
   /// roadmap it needs.
-  long prepareChecked(const MotionRequest& request, const std::function<bool()>& stop) override;
+  std::optional<long> prepareChecked(const MotionRequest& request,
+                                     const std::function<bool()>& stop) override;
 
  private:
   const Cell& cell_;
@@ -108,6 +109,11 @@ class MinRemovalPlanner : public MotionPlanner {
   // Per robot, by object: each robot's questions touch only its own, so two
   // robots may be asked at once.
   std::vector<std::map<int, CachedGoals>> goal_cache_;
+  // Whether a goal configuration is clear of fixed geometry and of the arm,
+  // as the roadmap keeps it, else checked (counted in `checks`) and kept:
+  // one answer for goalsFor and for prepare, which fills it ahead.
+  bool keptGoalValidity(const Roadmap& map, int robot, const Eigen::VectorXd& q,
+                        long* checks) const;
   // The question's goals, from the cache or computed now (their checks
   // added to `validity_checks`).
   CachedGoals& goalsFor(const MotionRequest& request, const Roadmap& map, detail::ContactMemo& memo,

@@ -19,7 +19,8 @@ MotionResult MotionPlanner::plan(const MotionRequest& request, const Termination
   return planChecked(request, termination);
 }
 
-long MotionPlanner::prepare(const MotionRequest& request, const std::function<bool()>& stop) {
+std::optional<long> MotionPlanner::prepare(const MotionRequest& request,
+                                           const std::function<bool()>& stop) {
   checkRequest(request);
   return prepareChecked(request, stop);
 }

@@ -128,8 +128,9 @@ class MotionPlanner {
   /// it fills what the planner keeps and changes no answer. May run beside
   /// questions of any robot, its own included (for planners that answer
   /// robots concurrently), and ends soon after `stop` returns true. Returns
-  /// the collision checks it made; a planner with nothing to prepare, 0.
-  long prepare(const MotionRequest& request, const std::function<bool()>& stop);
+  /// the collision checks it made (a planner with nothing to prepare: 0),
+  /// or nullopt when it can prepare nothing yet (the question will do it).
+  std::optional<long> prepare(const MotionRequest& request, const std::function<bool()>& stop);
 
  protected:
   /// Throws std::invalid_argument when the request does not fit the cell
@@ -141,8 +142,8 @@ class MotionPlanner {
   virtual MotionResult planChecked(const MotionRequest& request,
                                    const Termination& termination) = 0;
   /// The preparing itself: the request is well formed.
-  virtual long prepareChecked(const MotionRequest& /*request*/,
-                              const std::function<bool()>& /*stop*/) {
+  virtual std::optional<long> prepareChecked(const MotionRequest& /*request*/,
+                                             const std::function<bool()>& /*stop*/) {
     return 0;
   }
 };

@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -51,7 +52,8 @@ class ConcurrentScript : public MotionPlanner {
     threads[request.robot].insert(std::this_thread::get_id());
     return script_.plan(request, termination);
   }
-  long prepareChecked(const MotionRequest& request, const std::function<bool()>&) override {
+  std::optional<long> prepareChecked(const MotionRequest& request,
+                                     const std::function<bool()>&) override {
     const std::lock_guard<std::mutex> lock(mutex_);
     prepared.emplace_back(request.robot, request.object);
     for (const auto& [object, forbidden] : asked[request.robot])

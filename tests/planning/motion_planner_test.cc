@@ -266,16 +266,27 @@ TEST_CASE("work prepared ahead leaves min_removal's answers as they were, at few
   MinRemovalPlanner prepared(*fixture.cell, fixture.world, {}, prepared_caches);
   const auto never = [] { return false; };
   // Before the arm's first question there is no roadmap to keep anything with.
-  CHECK(prepared.prepare(fixture.request(0, "C3", 1), never) == 0);
+  CHECK_FALSE(prepared.prepare(fixture.request(0, "C3", 1), never).has_value());
   for (MinRemovalPlanner* planner : {&plain, &prepared})
     REQUIRE(planner->plan(fixture.request(0, "C1", 1), Termination::after(kTimeLimit)).status !=
             MotionStatus::kTimeLimit);
   // Stopped before its first grasp, it makes nothing.
-  CHECK(prepared.prepare(fixture.request(0, "C5", 1), [] { return true; }) == 0);
+  CHECK(prepared.prepare(fixture.request(0, "C5", 1), [] { return true; }) == 0L);
+  // Stopped partway (after a few grasps), what it made is as good as none.
+  {
+    const MotionRequest request = fixture.request(0, "C9", 1);
+    int asked = 0;
+    REQUIRE(prepared.prepare(request, [&] { return ++asked > 3; }).has_value());
+    const MotionResult with = prepared.plan(request, Termination::after(kTimeLimit));
+    const MotionResult without = plain.plan(request, Termination::after(kTimeLimit));
+    REQUIRE(with.status == without.status);
+    CHECK(with.obstacles == without.obstacles);
+    CHECK(with.path == without.path);
+  }
   int compared = 0;
   for (const char* id : {"C3", "C7", "C11", "C15", "C19"}) {
     const MotionRequest request = fixture.request(0, id, 1);
-    const long ahead = prepared.prepare(request, never);
+    const long ahead = prepared.prepare(request, never).value_or(-1);
     const MotionResult with = prepared.plan(request, Termination::after(kTimeLimit));
     const MotionResult without = plain.plan(request, Termination::after(kTimeLimit));
     INFO(id);

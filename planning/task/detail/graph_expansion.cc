@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -30,14 +31,22 @@ class WorkAhead {
             const Termination& termination)
       : planner_(planner), ahead_(ahead), termination_(termination) {}
 
-  // Called on each thread once its own question is answered.
-  void answered() {
-    if (answered_.fetch_add(1) != 0) return;  // the second: nothing left to wait for
-    const StageScope stage(Stage::kWorkAhead);
+  // Called on each thread once its own question is answered, or failed
+  // (`work`: false; the other then works no longer than its question).
+  // Work ahead is only ever a saving: what goes wrong in it stops it, and
+  // the question that needs that work meets the same and says so.
+  void answered(bool work = true) {
+    if (answered_.fetch_add(1) != 0 || !work) return;  // the second: nothing left to wait for
     const auto stop = [this] { return answered_.load() == 2 || termination_.shouldStop(); };
-    for (std::size_t i = 0; i < ahead_.size() && !stop(); ++i) {
-      checks_ += planner_.prepare(ahead_[i], stop);
-      if (!stop()) completed_.push_back(i);
+    try {
+      for (std::size_t i = 0; i < ahead_.size() && !stop(); ++i) {
+        const std::optional<long> checks = planner_.prepare(ahead_[i], stop);
+        if (!checks) continue;  // not yet to be had: left for later
+        checks_ += *checks;
+        if (!stop()) completed_.push_back(i);
+      }
+    } catch (const std::exception&) {
+      // Left to the question, as above.
     }
   }
   // Read once both threads are done.
@@ -473,6 +482,7 @@ std::vector<MotionRequest> GraphExpansion::questionsAhead(int target_node, int n
   std::vector<MotionRequest> out;
   for (int n : below) {
     const int object = graph_.nodes()[n].object;
+    if (out.size() == kQuestionsAhead) break;
     for (int r = 0; r < robots_ && out.size() < kQuestionsAhead; ++r) {
       if (allowed_robot_[n] >= 0 && allowed_robot_[n] != r) continue;
       if (query_.not_executable.count({object, r}) || prepared_.count({object, r}) ||
@@ -507,11 +517,21 @@ bool GraphExpansion::exploreArms(int target_node, int node, const std::vector<in
     WorkAhead work(planner_, ahead, termination_);
     helper_->runBeside(
         [&] {
-          explorations[1] = askExplore(node, arms[1]);
+          try {
+            explorations[1] = askExplore(node, arms[1]);
+          } catch (...) {
+            work.answered(/*work=*/false);
+            throw;
+          }
           work.answered();
         },
         [&] {
-          explorations[0] = askExplore(node, arms[0]);
+          try {
+            explorations[0] = askExplore(node, arms[0]);
+          } catch (...) {
+            work.answered(/*work=*/false);
+            throw;
+          }
           work.answered();
         },
         Stage::kSecondArm);

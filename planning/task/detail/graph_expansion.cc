@@ -481,8 +481,8 @@ std::vector<MotionRequest> GraphExpansion::questionsAhead(int target_node, int n
   below.insert(below.end(), elsewhere.begin(), elsewhere.end());
   std::vector<MotionRequest> out;
   for (int n : below) {
-    const int object = graph_.nodes()[n].object;
     if (out.size() == kQuestionsAhead) break;
+    const int object = graph_.nodes()[n].object;
     for (int r = 0; r < robots_ && out.size() < kQuestionsAhead; ++r) {
       if (allowed_robot_[n] >= 0 && allowed_robot_[n] != r) continue;
       if (query_.not_executable.count({object, r}) || prepared_.count({object, r}) ||
@@ -515,26 +515,16 @@ bool GraphExpansion::exploreArms(int target_node, int node, const std::vector<in
     // what comes next.
     const std::vector<MotionRequest> ahead = questionsAhead(target_node, node);
     WorkAhead work(planner_, ahead, termination_);
-    helper_->runBeside(
-        [&] {
-          try {
-            explorations[1] = askExplore(node, arms[1]);
-          } catch (...) {
-            work.answered(/*work=*/false);
-            throw;
-          }
-          work.answered();
-        },
-        [&] {
-          try {
-            explorations[0] = askExplore(node, arms[0]);
-          } catch (...) {
-            work.answered(/*work=*/false);
-            throw;
-          }
-          work.answered();
-        },
-        Stage::kSecondArm);
+    auto explore = [&](std::size_t i) {
+      try {
+        explorations[i] = askExplore(node, arms[i]);
+      } catch (...) {
+        work.answered(/*work=*/false);
+        throw;
+      }
+      work.answered();
+    };
+    helper_->runBeside([&] { explore(1); }, [&] { explore(0); }, Stage::kSecondArm);
     plan_.collision_checks += work.checks();
     plan_.collision_checks_ahead += work.checks();
     for (std::size_t i : work.completed()) prepared_.emplace(ahead[i].object, ahead[i].robot);

@@ -38,8 +38,10 @@ MinRemovalPlanner::MinRemovalPlanner(const Cell& cell, const CollisionWorld& wor
       growth_(cell.robots.size()),
       memos_(cell.robots.size()),
       edge_labels_(cell.robots.size()) {
-  for (const RobotModel& robot : cell.robots)
+  for (const RobotModel& robot : cell.robots) {
     kinematics_.emplace_back(robot.chain, IkOptions{}, &caches.kinematics);
+    label_storage_.push_back(std::make_unique<detail::LabelStorage>());
+  }
 }
 
 MinRemovalPlanner::~MinRemovalPlanner() = default;
@@ -327,7 +329,7 @@ MotionResult MinRemovalPlanner::planChecked(const MotionRequest& request,
           search.emplace(
               graph, start, *at_start,
               [&](int v) { return graph.distanceToGoals(v, goal_configurations); }, exact,
-              options_.max_labels);
+              options_.max_labels, *label_storage_[request.robot]);
       }
       repair = false;
       if (reachable) {

@@ -20,6 +20,7 @@ namespace detail {
 class ContactMemo;
 class SearchGraph;
 class RoadmapEdgeLabels;
+struct LabelStorage;
 }  // namespace detail
 
 struct MinRemovalOptions {
@@ -151,6 +152,8 @@ class MinRemovalPlanner : public MotionPlanner {
   // for one query, reused by the next.
   std::vector<std::unique_ptr<detail::ContactMemo>> memos_;
   std::vector<std::unique_ptr<detail::RoadmapEdgeLabels>> edge_labels_;
+  // Per robot: the memory its label searches work in, one at a time.
+  std::vector<std::unique_ptr<detail::LabelStorage>> label_storage_;
 };
 
 }  // namespace reachgraph

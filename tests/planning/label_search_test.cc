@@ -53,6 +53,7 @@ struct ScriptedGraph {
   }
 
   int vertexCount() const { return static_cast<int>(out.size()); }
+  int edgeIndex(int id) const { return id; }
   bool isTerminal(int v) const { return terminal[v] != 0; }
   template <class Visit>
   void forEachEdge(int v, Visit&& visit) const {
@@ -113,10 +114,16 @@ int fewestByEnumeration(const ScriptedGraph& graph) {
   return fewest;
 }
 
-SearchResult searchFresh(ScriptedGraph& graph, bool exact) {
+// A new search, in `storage` as an earlier search may have left it.
+SearchResult searchFresh(ScriptedGraph& graph, bool exact, detail::LabelStorage& storage) {
   LabelSearch<ScriptedGraph> search(
-      graph, 0, ObjectSet(kObjects), [](int) { return 0.0; }, exact, 1000000);
+      graph, 0, ObjectSet(kObjects), [](int) { return 0.0; }, exact, 1000000, storage);
   return search.run(Termination());
+}
+
+SearchResult searchFresh(ScriptedGraph& graph, bool exact) {
+  detail::LabelStorage storage;
+  return searchFresh(graph, exact, storage);
 }
 
 TEST_CASE("the label search finds the fewest obstacles, then the shortest way", "[motion]") {
@@ -169,6 +176,9 @@ TEST_CASE("a repaired label search answers as a new one on the changed graph", "
   // find the fewest removals, which brute force confirms. (The way may
   // differ: a subset of obstacles prunes a shorter way with more.)
   int repairs = 0;
+  // Kept from seed to seed, as the planner keeps one per arm: what a search
+  // leaves in its storage must not change the next one's answer.
+  detail::LabelStorage repaired_storage, fresh_storage;
   for (unsigned seed = 0; seed < 150; ++seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> length(1.0, 2.0);
@@ -196,12 +206,12 @@ TEST_CASE("a repaired label search answers as a new one on the changed graph", "
       graph.finish(far(rng), kSide * kSide + g, length(rng), randomObstacles());
 
     LabelSearch<ScriptedGraph> repaired(
-        graph, 0, ObjectSet(kObjects), [](int) { return 0.0; }, true, 1000000);
+        graph, 0, ObjectSet(kObjects), [](int) { return 0.0; }, true, 1000000, repaired_storage);
     std::uniform_int_distribution<int> any_edge(0, static_cast<int>(graph.edges.size()) - 1);
     std::bernoulli_distribution forbid(0.15);
     for (int round = 0; round < 8; ++round) {
       const SearchResult kept = repaired.run(Termination());
-      const SearchResult fresh = searchFresh(graph, true);
+      const SearchResult fresh = searchFresh(graph, true, fresh_storage);
       INFO("seed " << seed << " round " << round);
       REQUIRE(kept.outcome == fresh.outcome);
       if (fresh.outcome != SearchOutcome::kFound) {
@@ -209,6 +219,9 @@ TEST_CASE("a repaired label search answers as a new one on the changed graph", "
         break;
       }
       CHECK(kept.obstacles.size() == fresh.obstacles.size());
+      const SearchResult in_new_storage = searchFresh(graph, true);
+      CHECK(in_new_storage.vertices == fresh.vertices);
+      CHECK(in_new_storage.edges == fresh.edges);
       CHECK(fresh.obstacles.size() == fewestByEnumeration(graph));
       std::vector<int> changed;
       auto grow = [&](int id) {

@@ -4,7 +4,6 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
-#include <queue>
 #include <vector>
 
 #include "planning/geometry/object_set.h"
@@ -19,6 +18,48 @@ struct SearchResult {
   std::vector<int> vertices;  // start ... terminal
   std::vector<int> edges;     // the edge into each vertex after the start
   ObjectSet obstacles;
+};
+
+// A search label: one way to reach `vertex`, carrying the obstacles on it.
+struct SearchLabel {
+  int vertex = 0;
+  int parent = -1;
+  int via_edge = -1;  // the edge from the parent
+  double length = 0.0;
+  ObjectSet obstacles;
+  int size = 0;
+  bool dead = false;      // dominated, or removed
+  bool removed = false;   // built on an edge whose label changed
+  bool expanded = false;  // its edges relaxed
+  int next_here = -1;     // the previous living label at the same vertex
+  // What a repair follows from a changed edge: the labels made over the
+  // same edge, and those made from this one.
+  int next_on_edge = -1;
+  int first_child = -1;
+  int next_sibling = -1;
+};
+
+struct SearchQueueEntry {
+  int removals;  // at least this many at any goal (the label's own, with a goal's bound)
+  double f;      // length so far plus the distance to the nearest goal
+  int label;
+  int bounds;  // the goals' bounds `removals` was reckoned with
+  bool operator>(const SearchQueueEntry& other) const {
+    if (removals != other.removals) return removals > other.removals;
+    if (f != other.f) return f > other.f;
+    return label > other.label;  // deterministic among equals
+  }
+};
+
+/// The memory a LabelSearch works in, kept by its owner from one search to
+/// the next: a question in clutter makes some ten thousand labels, and
+/// growing their vector anew each time (copying it, and the kernel's fresh
+/// pages) cost a twentieth of the question. Used by one search at a time.
+struct LabelStorage {
+  std::vector<SearchLabel> labels;
+  std::vector<int> at_vertex;          // newest living label at each vertex
+  std::vector<SearchQueueEntry> open;  // a heap, least first
+  std::vector<int> on_edge;            // by edge index: the newest label made over it
 };
 
 /// The label-setting search over obstacle sets of Hauser's minimum
@@ -38,6 +79,7 @@ struct SearchResult {
 ///
 /// `Graph` provides
 ///   int vertexCount() const;  bool isTerminal(int v) const;
+///   int edgeIndex(int id) const;  // a dense index from 0 of an edge id
 ///   void forEachEdge(int v, visit(int to, int id, double length)) const;
 ///   void forEachEdgeInto(int v, visit(int from, int id, double length)) const;
 ///   View edgeView(int id, int from, int to);  // .valid, .obstacles (nullptr: none)
@@ -47,15 +89,29 @@ template <class Graph>
 class LabelSearch {
  public:
   /// `heuristic(v)`: a consistent lower bound on the length from v to a terminal.
+  /// `storage`: what it works in, whatever an earlier search left there.
   LabelSearch(Graph& graph, int start, const ObjectSet& start_obstacles,
-              std::function<double(int)> heuristic, bool exact, std::size_t max_labels)
+              std::function<double(int)> heuristic, bool exact, std::size_t max_labels,
+              LabelStorage& storage)
       : graph_(graph),
         heuristic_(std::move(heuristic)),
         exact_(exact),
         max_labels_(max_labels),
-        at_vertex_(graph.vertexCount(), -1) {
+        labels_(storage.labels),
+        at_vertex_(storage.at_vertex),
+        open_(storage.open),
+        on_edge_(storage.on_edge) {
+    for (const Label& label : labels_)
+      if (label.via_edge >= 0) on_edge_[graph.edgeIndex(label.via_edge)] = -1;
+    labels_.clear();
+    open_.clear();
+    at_vertex_.assign(graph.vertexCount(), -1);
     refreshBounds();
-    labels_.push_back(Label{start, -1, -1, 0.0, start_obstacles, start_obstacles.size()});
+    Label first;
+    first.vertex = start;
+    first.obstacles = start_obstacles;
+    first.size = start_obstacles.size();
+    labels_.push_back(std::move(first));
     at_vertex_[start] = 0;
     push(0);
   }
@@ -79,15 +135,16 @@ class LabelSearch {
         result.outcome = SearchOutcome::kOverBudget;
         return result;
       }
-      const QueueEntry top = open_.top();
-      open_.pop();
+      std::pop_heap(open_.begin(), open_.end(), std::greater<QueueEntry>());
+      const QueueEntry top = open_.back();
+      open_.pop_back();
       if (labels_[top.label].dead) continue;
       // Keyed before the goals' bounds last grew: a lower bound still, but
       // expanded only once it is the least under the bounds as they are.
       if (top.bounds != bounds_epoch_) {
         const int now = removals(labels_[top.label].obstacles, labels_[top.label].size);
         if (now > top.removals) {
-          open_.push(QueueEntry{now, top.f, top.label, bounds_epoch_});
+          pushEntry(QueueEntry{now, top.f, top.label, bounds_epoch_});
           continue;
         }
       }
@@ -117,21 +174,29 @@ class LabelSearch {
   void repair(std::vector<int> changed) {
     repaired_ = true;
     refreshBounds();
-    std::sort(changed.begin(), changed.end());
-    auto crossesChanged = [&](const Label& label) {
-      return label.via_edge >= 0 &&
-             std::binary_search(changed.begin(), changed.end(), label.via_edge);
-    };
-    // Parents come before their children, so one pass finds every label
-    // built on a changed edge. A vertex that held one living is reached
+    // Every label built on a changed edge, and every label built on one of
+    // those, in the order they were made: parents before their children,
+    // so that the vertices below are marked in the order a pass over all
+    // labels would mark them. A vertex that held one living is reached
     // again below. A dead one was dominated by a label that died in turn
     // only to one dominating it too: the chain ends at a living label,
     // which stays, or goes and marks the vertex.
+    std::vector<int> going;
+    for (int id : changed) {
+      const int index = graph_.edgeIndex(id);
+      if (index < 0 || index >= static_cast<int>(on_edge_.size())) continue;
+      for (int l = on_edge_[index]; l >= 0; l = labels_[l].next_on_edge) going.push_back(l);
+    }
+    for (std::size_t i = 0; i < going.size(); ++i)
+      for (int c = labels_[going[i]].first_child; c >= 0; c = labels_[c].next_sibling)
+        going.push_back(c);
+    std::sort(going.begin(), going.end());
+    going.erase(std::unique(going.begin(), going.end()), going.end());
     std::vector<int> vertices;
     std::vector<char> marked(at_vertex_.size(), 0);
-    for (Label& label : labels_) {
+    for (int l : going) {
+      Label& label = labels_[l];
       if (label.removed) continue;
-      if (!crossesChanged(label) && !(label.parent >= 0 && labels_[label.parent].removed)) continue;
       label.removed = true;
       ++removed_;
       if (label.dead) continue;
@@ -160,30 +225,8 @@ class LabelSearch {
   }
 
  private:
-  // A search label: one way to reach `vertex`, carrying the obstacles on it.
-  struct Label {
-    int vertex = 0;
-    int parent = -1;
-    int via_edge = -1;  // the edge from the parent
-    double length = 0.0;
-    ObjectSet obstacles;
-    int size = 0;
-    bool dead = false;      // dominated, or removed
-    bool removed = false;   // built on an edge whose label changed
-    bool expanded = false;  // its edges relaxed
-    int next_here = -1;     // the previous living label at the same vertex
-  };
-  struct QueueEntry {
-    int removals;  // at least this many at any goal (the label's own, with a goal's bound)
-    double f;      // length so far plus the distance to the nearest goal
-    int label;
-    int bounds;  // the goals' bounds `removals` was reckoned with
-    bool operator>(const QueueEntry& other) const {
-      if (removals != other.removals) return removals > other.removals;
-      if (f != other.f) return f > other.f;
-      return label > other.label;  // deterministic among equals
-    }
-  };
+  using Label = SearchLabel;
+  using QueueEntry = SearchQueueEntry;
 
   // Removals first: the label's obstacles with the cheapest goal's bound.
   // Admissible, and exact at a terminal (its label already holds its bound).
@@ -206,8 +249,12 @@ class LabelSearch {
   }
   void push(int label) {
     const Label& l = labels_[label];
-    open_.push(QueueEntry{removals(l.obstacles, l.size), l.length + heuristic_(l.vertex), label,
-                          bounds_epoch_});
+    pushEntry(QueueEntry{removals(l.obstacles, l.size), l.length + heuristic_(l.vertex), label,
+                         bounds_epoch_});
+  }
+  void pushEntry(const QueueEntry& entry) {
+    open_.push_back(entry);
+    std::push_heap(open_.begin(), open_.end(), std::greater<QueueEntry>());
   }
 
   // The label `current` extended along the edge to `w`, kept unless a
@@ -252,10 +299,22 @@ class LabelSearch {
       old.dead = true;
       *link = old.next_here;
     }
-    Label reaching{w, current, id, total, obstacles, size};  // copied before labels_ may move
+    Label reaching;  // made before labels_ may move
+    reaching.vertex = w;
+    reaching.parent = current;
+    reaching.via_edge = id;
+    reaching.length = total;
+    reaching.obstacles = obstacles;
+    reaching.size = size;
     reaching.next_here = here;
+    reaching.next_sibling = labels_[current].first_child;
+    const int index = graph_.edgeIndex(id);
+    if (index >= static_cast<int>(on_edge_.size())) on_edge_.resize(index + 1, -1);
+    reaching.next_on_edge = on_edge_[index];
     labels_.push_back(std::move(reaching));
     here = static_cast<int>(labels_.size()) - 1;
+    labels_[current].first_child = here;
+    on_edge_[index] = here;
     push(here);
   }
 
@@ -263,9 +322,10 @@ class LabelSearch {
   std::function<double(int)> heuristic_;
   bool exact_;
   std::size_t max_labels_;
-  std::vector<Label> labels_;
-  std::vector<int> at_vertex_;  // newest living label at each vertex
-  std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>> open_;
+  std::vector<Label>& labels_;
+  std::vector<int>& at_vertex_;
+  std::vector<QueueEntry>& open_;
+  std::vector<int>& on_edge_;
   std::vector<ObjectSet> bounds_;
   std::vector<int> bound_sizes_;
   int bounds_epoch_ = 0;

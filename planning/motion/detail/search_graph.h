@@ -107,6 +107,10 @@ class SearchGraph {
   int vertexCount() const {
     return roadmap_.vertexCount() + static_cast<int>(local_vertices_.size());
   }
+  // Edge ids as dense indices from 0, the query's own after the roadmap's.
+  int edgeIndex(int id) const {
+    return id < kFirstLocalEdge ? id : roadmap_.edgeCount() + (id - kFirstLocalEdge);
+  }
 
   template <class Visit>
   void forEachEdge(int v, Visit&& visit) const {

@@ -151,9 +151,11 @@ MinRemovalPlanner::CachedGoals& MinRemovalPlanner::goalsFor(const MotionRequest&
 std::optional<long> MinRemovalPlanner::prepareChecked(const MotionRequest& request,
                                                       const std::function<bool()>& stop) {
   std::shared_ptr<const Roadmap> map;
+  const ContactMemo* memo = nullptr;
   {
     const std::lock_guard<std::mutex> lock(roadmaps_mutex_);
     map = roadmaps_[request.robot];
+    memo = memos_[request.robot].get();  // made with the roadmap, never replaced
   }
   if (!map) return std::nullopt;  // the arm's first question builds or loads it
   const StageScope stage(Stage::kWorkAhead);
@@ -161,14 +163,16 @@ std::optional<long> MinRemovalPlanner::prepareChecked(const MotionRequest& reque
   GraspGoalOptions ahead;
   ahead.lines = false;
   ahead.stop = stop;
-  // Validity alone, as goalsFor's check asks it first and keeps it with the
-  // roadmap. What the configuration touches is the question's to ask (its
-  // memo); a pre-grasp is made here for every valid grasp, also one whose
-  // arm the question will find touching the target, which only fills the
-  // kinematics memory the more.
+  // As goalsFor's check asks: validity, kept with the roadmap, then for a
+  // valid configuration what it touches of the removable objects, kept in
+  // the roadmap's per-object tables, where the question's memo finds it. A
+  // pre-grasp is made here for every valid grasp, also one whose arm the
+  // question will find touching the target, which only fills the caches
+  // the more.
   ahead.check = [&](const Eigen::VectorXd& q) {
     RobotContacts contacts;
     contacts.fixed = !keptGoalValidity(*map, request.robot, q, &checked);
+    if (!contacts.fixed && !stop()) checked += memo->prepareConfiguration(q);
     return contacts;
   };
   const GraspGoalSet set = computeGraspGoals(

@@ -247,5 +247,32 @@ TEST_CASE("a second memo on the same roadmap and table takes the first one's swe
   CHECK(elsewhere.by_arm == setOf({Scene::kC}));
 }
 
+TEST_CASE("a goal configuration prepared ahead is answered as a check would, without one",
+          "[contact_memo]") {
+  // Work ahead gives a configuration's contacts to the roadmap's tables
+  // while the arm's own question may be running; the question's memo then
+  // assembles them. Each configuration touches a different part of the
+  // table: A by the arm, C and B, nothing.
+  const Scene scene;
+  scene.requireContacts();
+  const ContactMemo ahead(scene.world, 0, *scene.roadmap);
+  ContactMemo asking(scene.world, 0, *scene.roadmap);
+  for (const Eigen::VectorXd& q : {scene.at(0.0), scene.at(1.2), scene.at(0.6), scene.at(0.3)}) {
+    const RobotContacts contacts = scene.world.checkRobot(0, q);
+    REQUIRE(contacts.valid());
+    CHECK(ahead.prepareConfiguration(q) == 1);
+    CHECK(ahead.prepareConfiguration(q) == 0);  // kept: nothing left to do
+    const long before = asking.checks();
+    const Contact& answer = asking.configuration(q, /*proven_valid=*/true);
+    CHECK(asking.checks() == before);
+    CHECK(answer.valid);
+    CHECK(answer.by_hand == contacts.removable_by_hand);
+    CHECK(answer.by_arm == contacts.removable_by_arm);
+  }
+  // The checks made ahead are the caller's to count (work ahead's), not
+  // the memo's, whose count is its own questions'.
+  CHECK(ahead.checks() == 0);
+}
+
 }  // namespace
 }  // namespace reachgraph

@@ -86,6 +86,19 @@ class ContactMemo {
     }
     return store(q, q, kMotionResolution, std::move(contact));
   }
+  // What configuration(q, /*proven_valid=*/true) will be answered, worked
+  // out ahead: the removable objects' contacts at q, given to the roadmap's
+  // per-object tables, from which that call then assembles them without a
+  // check. It reads only what this memo never changes after it is made, and
+  // the tables are shared by every thread, so it may run beside the arm's
+  // own question. The checks made (0 or 1).
+  long prepareConfiguration(const Eigen::VectorXd& q) const {
+    if (!shared_) return 0;
+    const int kept_as = roadmap_.objectContacts().segment(epoch_, q, q);
+    if (kept_as < 0 || sweptWhole(kept_as)) return 0;
+    keep(checkRemovable(q), kept_as);
+    return 1;
+  }
   const Contact* knownRoadmapEdge(int id) const {
     auto found = edges_.find(id);
     return found == edges_.end() ? nullptr : &found->second;
@@ -368,8 +381,7 @@ class ContactMemo {
     if (!shared_ || kept_as < 0) return false;
     // Most segments a clutter search asks about are new: find that out
     // before making anything.
-    for (const auto& entry : kept_)
-      if (!(entry.second->entry(kept_as) & ObjectContacts::kSwept)) return false;
+    if (!sweptWhole(kept_as)) return false;
     Contact contact{true, ObjectSet(world_.objectCount()), ObjectSet(world_.objectCount())};
     for (const auto& [object, kept] : kept_) {
       const std::uint8_t known = kept->entry(kept_as);
@@ -380,8 +392,13 @@ class ContactMemo {
     countObjectContacts(1, 0);
     return true;
   }
+  bool sweptWhole(int kept_as) const {
+    for (const auto& entry : kept_)
+      if (!(entry.second->entry(kept_as) & ObjectContacts::kSwept)) return false;
+    return true;
+  }
   // Gives each removable object's part of a whole, valid sweep to the roadmap.
-  void keep(const Contact& contact, int kept_as) {
+  void keep(const Contact& contact, int kept_as) const {
     if (!shared_ || kept_as < 0) return;
     for (const auto& [object, kept] : kept_) {
       std::uint8_t entry = ObjectContacts::kSwept;
@@ -399,11 +416,14 @@ class ContactMemo {
   }
   Contact removableContact(const Eigen::VectorXd& q) {
     const StageScope stage(Stage::kLabelSweep);
+    ++checks_;
+    return checkRemovable(q);
+  }
+  Contact checkRemovable(const Eigen::VectorXd& q) const {
     RobotCheckOptions removable_only;
     removable_only.check_fixed = false;
     removable_only.check_self = false;
     const RobotContacts contacts = world_.checkRobot(robot_, q, removable_only);
-    ++checks_;
     return Contact{true, contacts.removable_by_hand, contacts.removable_by_arm};
   }
   // The search asks this for every local edge it meets: a word at a time.

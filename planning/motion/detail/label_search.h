@@ -171,7 +171,7 @@ class LabelSearch {
   /// last round (grown or forbidden, never shrunk) and with the terminals'
   /// bounds as they are now. For exact searches: a greedy one, keeping one
   /// label per vertex, has dropped ways a repair would need.
-  void repair(std::vector<int> changed) {
+  void repair(const std::vector<int>& changed) {
     repaired_ = true;
     refreshBounds();
     // Every label built on a changed edge, and every label built on one of

@@ -319,10 +319,16 @@ EdgeLabel SearchGraph::fromContact(std::optional<ObjectSet> derived) {
 
 void SearchGraph::addLocalEdge(int a, int b, int id, double length, bool both_ways) {
   auto attach = [&](int from, int to) {
-    if (from < roadmap_.vertexCount())
-      roadmap_links_[from].push_back(LocalEdge{to, id, length});
-    else
+    if (from >= roadmap_.vertexCount()) {
       local_adjacency_[from - roadmap_.vertexCount()].push_back(LocalEdge{to, id, length});
+      return;
+    }
+    int& slot = link_slot_[static_cast<std::size_t>(from)];
+    if (slot < 0) {
+      slot = static_cast<int>(roadmap_links_.size());
+      roadmap_links_.emplace_back();
+    }
+    roadmap_links_[static_cast<std::size_t>(slot)].push_back(LocalEdge{to, id, length});
   };
   attach(a, b);
   if (both_ways) attach(b, a);

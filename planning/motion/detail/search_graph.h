@@ -54,7 +54,11 @@ class SearchGraph {
   // query; begun anew here.
   SearchGraph(const Roadmap& roadmap, ContactMemo* memo, RoadmapEdgeLabels* edges,
               const RobotCheckOptions& query)
-      : roadmap_(roadmap), memo_(memo), edges_(*edges), query_(query) {
+      : roadmap_(roadmap),
+        memo_(memo),
+        edges_(*edges),
+        query_(query),
+        link_slot_(static_cast<std::size_t>(roadmap.vertexCount()), -1) {
     edges_.begin(roadmap_.edgeCount());
   }
 
@@ -116,9 +120,8 @@ class SearchGraph {
   void forEachEdge(int v, Visit&& visit) const {
     if (v < roadmap_.vertexCount()) {
       for (const RoadmapEdge& e : roadmap_.edges(v)) visit(e.to, e.id, e.length);
-      auto extra = roadmap_links_.find(v);
-      if (extra != roadmap_links_.end())
-        for (const LocalEdge& e : extra->second) visit(e.to, e.id, e.length);
+      if (const int slot = link_slot_[v]; slot >= 0)
+        for (const LocalEdge& e : roadmap_links_[slot]) visit(e.to, e.id, e.length);
     } else {
       for (const LocalEdge& e : local_adjacency_[v - roadmap_.vertexCount()])
         visit(e.to, e.id, e.length);
@@ -341,7 +344,10 @@ class SearchGraph {
   std::vector<Eigen::VectorXd> local_vertices_;
   std::vector<std::vector<LocalEdge>> local_adjacency_;
   std::vector<char> proven_valid_;  // per local vertex
-  std::unordered_map<int, std::vector<LocalEdge>> roadmap_links_;
+  // The query's edges out of roadmap vertices: a slot per roadmap vertex
+  // (-1: none), read at every roadmap vertex the search expands.
+  std::vector<int> link_slot_;
+  std::vector<std::vector<LocalEdge>> roadmap_links_;
   std::unordered_map<int, Approach> approaches_;
   // Per local vertex: for a goal's terminal, the place of its edge in terminal_edges_.
   std::vector<std::optional<std::size_t>> terminal_edge_of_;

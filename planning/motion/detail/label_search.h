@@ -54,7 +54,9 @@ struct SearchQueueEntry {
 /// The memory a LabelSearch works in, kept by its owner from one search to
 /// the next: a question in clutter makes some ten thousand labels, and
 /// growing their vector anew each time (copying it, and the kernel's fresh
-/// pages) cost a twentieth of the question. Used by one search at a time.
+/// pages) cost a twentieth of the question. Used by one search at a time, on
+/// any graph (a search begins by clearing it all). It keeps the capacity of
+/// the largest search so far: up to the budget of labels, some tens of MB.
 struct LabelStorage {
   std::vector<SearchLabel> labels;
   std::vector<int> at_vertex;          // newest living label at each vertex
@@ -89,7 +91,8 @@ template <class Graph>
 class LabelSearch {
  public:
   /// `heuristic(v)`: a consistent lower bound on the length from v to a terminal.
-  /// `storage`: what it works in, whatever an earlier search left there.
+  /// `storage`: what it works in, whatever an earlier search, on this graph
+  /// or another, left there.
   LabelSearch(Graph& graph, int start, const ObjectSet& start_obstacles,
               std::function<double(int)> heuristic, bool exact, std::size_t max_labels,
               LabelStorage& storage)
@@ -101,8 +104,9 @@ class LabelSearch {
         at_vertex_(storage.at_vertex),
         open_(storage.open),
         on_edge_(storage.on_edge) {
-    for (const Label& label : labels_)
-      if (label.via_edge >= 0) on_edge_[graph.edgeIndex(label.via_edge)] = -1;
+    // Every head, not only the last search's: its graph may have numbered
+    // its edges otherwise. A few thousand ints, as at_vertex_ below.
+    std::fill(on_edge_.begin(), on_edge_.end(), -1);
     labels_.clear();
     open_.clear();
     at_vertex_.assign(graph.vertexCount(), -1);
@@ -187,9 +191,13 @@ class LabelSearch {
       if (index < 0 || index >= static_cast<int>(on_edge_.size())) continue;
       for (int l = on_edge_[index]; l >= 0; l = labels_[l].next_on_edge) going.push_back(l);
     }
-    for (std::size_t i = 0; i < going.size(); ++i)
+    // A label removed by an earlier repair has had everything built on it
+    // removed with it (a removed label is dead: nothing is made from it).
+    for (std::size_t i = 0; i < going.size(); ++i) {
+      if (labels_[going[i]].removed) continue;
       for (int c = labels_[going[i]].first_child; c >= 0; c = labels_[c].next_sibling)
         going.push_back(c);
+    }
     std::sort(going.begin(), going.end());
     going.erase(std::unique(going.begin(), going.end()), going.end());
     std::vector<int> vertices;

@@ -75,9 +75,10 @@ class MinRemovalPlanner : public MotionPlanner {
   MotionResult planChecked(const MotionRequest& request, const Termination& termination) override;
   /// The question's grasp goals as far as shared memory keeps them: each
   /// grasp's IK solutions and pre-grasps, whether each is clear of fixed
-  /// geometry and of the arm, and the pre-grasps' roadmap neighbours. What
-  /// only its robot's own question may touch (its sweeps, its goals) waits
-  /// for that question. Nothing before the robot's first question, whose
+  /// geometry and of the arm, what each clear one touches of the removable
+  /// objects (the roadmap's per-object tables), and the pre-grasps' roadmap
+  /// neighbours. What only its robot's own question may touch (its memo,
+  /// its goals) waits for that question. Nothing before the robot's first question, whose
   /// roadmap it needs.
   std::optional<long> prepareChecked(const MotionRequest& request,
                                      const std::function<bool()>& stop) override;
